@@ -1,0 +1,139 @@
+"""Running claims: examples, generated instances, float cross-checks, errata evidence and proofs -> a status.
+
+Instance ``i`` of claim ``C`` under seed ``S`` is generated from ``random.Random(f"{S}|{C.id}|{i}")``, so a run
+is reproducible claim by claim, whatever subset of claims is selected.
+"""
+
+from __future__ import annotations
+
+import random
+import time
+import traceback
+
+from .. import __version__
+from ..generate import GenerationFailed, RandomSource
+from .base import PASSING, STATUSES, Claim, jsonable
+
+__all__ = ["run_claim", "verify", "instance_source", "exit_code"]
+
+MAX_FLOAT_EXAMPLES = 3
+
+
+def instance_source(seed, claim_id: str, i: int) -> RandomSource:
+    """The deterministic source of instance ``i`` of a claim."""
+    return RandomSource(rng=random.Random(f"{seed}|{claim_id}|{i}"))
+
+
+def _count(c: Claim, instances: int | None) -> int:
+    if c.generate is None:
+        return 0
+    n = c.default_instances if instances is None else instances
+    return max(1, round(n * c.weight)) if n > 0 else 0
+
+
+def run_claim(c: Claim, seed=0, instances: int | None = None) -> dict:
+    """Run one claim; return its JSON-able result record (the ``claims`` entries of ``verify --json``)."""
+    t0 = time.perf_counter()
+    rec = {"id": c.id, "source": str(c.source), "kind": c.kind, "expected": c.expected, "status": "error",
+           "instances": 0, "detail": "", "evidence": {},
+           "float": {"instances": 0, "agree": 0, "disagree": 0, "examples": []}}
+    try:
+        _run(c, seed, _count(c, instances), rec)
+    except Exception as exc:  # a crash is a status, never hidden
+        rec["status"] = "error"
+        rec["detail"] = f"{type(exc).__name__}: {exc}"
+        rec["evidence"] = {"traceback": traceback.format_exc(limit=8)}
+    rec["seconds"] = round(time.perf_counter() - t0, 3)
+    return rec
+
+
+def _float(c: Claim, inst, label, rec) -> None:
+    if c.float_check is None:
+        return
+    fo = c.float_check(inst)
+    if fo is None:
+        return
+    f = rec["float"]
+    f["instances"] += 1
+    if fo.agree:
+        f["agree"] += 1
+    else:
+        f["disagree"] += 1
+        if len(f["examples"]) < MAX_FLOAT_EXAMPLES:
+            f["examples"].append({"instance": label, "note": fo.note})
+
+
+def _run(c: Claim, seed, n: int, rec: dict) -> None:
+    evidence = {}
+    checked = 0
+    for name, inst in c.examples.items():
+        inst = inst() if callable(inst) else inst
+        out = c.check(inst)
+        checked += 1
+        _float(c, inst, f"example {name}", rec)
+        if not out.ok:
+            rec.update(status="refuted", instances=checked,
+                       detail=f"the paper's example {name!r} fails: {out.detail}",
+                       evidence={"example": name, "instance": jsonable(inst), "outcome": jsonable(out.evidence)})
+            return
+        evidence.setdefault("examples", {})[name] = jsonable(out.evidence)
+    for i in range(n):
+        try:
+            inst = c.generate(instance_source(seed, c.id, i))
+        except GenerationFailed as exc:
+            raise RuntimeError(f"instance {i}: {exc}") from exc
+        out = c.check(inst)
+        checked += 1
+        _float(c, inst, f"instance {i}", rec)
+        if not out.ok:
+            rec.update(status="refuted", instances=checked,
+                       detail=f"instance {i} (seed {seed}) is a counterexample: {out.detail}",
+                       evidence={"instance_index": i, "counterexample": jsonable(inst),
+                                 "outcome": jsonable(out.evidence)})
+            return
+        if i == 0:
+            evidence["first_instance"] = jsonable(out.evidence)
+    rec["instances"] = checked
+    if c.erratum is not None:
+        ev = c.erratum.evidence()
+        evidence["erratum"] = {"printed": c.erratum.printed, "corrected": c.erratum.corrected,
+                               "errata_entry": c.erratum.errata_id, "evidence": jsonable(ev.evidence)}
+        if ev.ok:
+            rec.update(status="erratum", detail=f"as printed the claim fails ({ev.detail}); the corrected "
+                                                f"statement holds on {checked} instances", evidence=evidence)
+        else:
+            rec.update(status="error", detail=f"documented erratum not reproduced: {ev.detail}", evidence=evidence)
+        return
+    if c.proof is not None:
+        from .proofs import run_proof
+
+        pr = run_proof(c.proof)
+        evidence["proof"] = pr
+        if pr["ok"]:
+            rec.update(status="proved", detail=f"symbolic proof {c.proof} passed; {checked} instance checks passed",
+                       evidence=evidence)
+        else:
+            rec.update(status="error", detail=f"symbolic proof {c.proof} failed: {pr.get('detail', '')}",
+                       evidence=evidence)
+        return
+    rec.update(status="verified", detail=f"{checked} checks passed", evidence=evidence)
+
+
+def verify(claims, seed=0, instances: int | None = None, progress=None) -> dict:
+    """Run the given claims; the result has the documented ``verify --json`` shape."""
+    results = []
+    for k, c in enumerate(claims):
+        if progress is not None:
+            progress(k, len(claims), c.id)
+        results.append(run_claim(c, seed=seed, instances=instances))
+    if progress is not None:
+        progress(len(claims), len(claims), "")
+    summary = {s: 0 for s in STATUSES}
+    for r in results:
+        summary[r["status"]] += 1
+    return {"exactchiral": __version__, "seed": seed, "claims": results, "summary": summary}
+
+
+def exit_code(report: dict) -> int:
+    """0 when every claim is proved, verified or a documented erratum; 1 otherwise."""
+    return 0 if all(r["status"] in PASSING for r in report["claims"]) else 1

@@ -1,0 +1,43 @@
+"""The package's error types.
+
+Every error exactchiral raises on bad input is a subclass of :class:`ExactChiralError`, and of the built-in
+exception a Python user would expect (``ValueError`` or ``TypeError``), so that ``except ValueError`` keeps
+working.  Errors name the condition that failed and, where there is one, the paper's assumption it breaks.
+"""
+
+
+class ExactChiralError(Exception):
+    """Base class of every error raised by exactchiral."""
+
+
+class InputError(ExactChiralError, ValueError):
+    """An input is malformed: wrong shape, not a number, not finite, ..."""
+
+
+class NotANumberError(InputError, TypeError):
+    """A value is not an exact-convertible real number (NaN, infinity, complex, bool, arbitrary object)."""
+
+
+class ShapeError(InputError):
+    """A vector or matrix has the wrong shape, or a nested list is ragged."""
+
+
+class SingularMatrixError(InputError):
+    """A square matrix that must be invertible has determinant zero."""
+
+
+class InconsistentSystemError(InputError):
+    """A linear system A x = b has no solution."""
+
+
+class CameraError(InputError):
+    """A camera violates an assumption of the papers (rank 3, finite, ...)."""
+
+
+class ArrangementError(InputError):
+    """An arrangement violates an assumption of the papers (distinct centres, finite cameras, ...)."""
+
+
+class PointError(InputError):
+    """A point of P^3 or P^2 is unusable for the question asked (the zero vector, at infinity where a finite point
+    is required, a camera centre where the projection is undefined, ...)."""

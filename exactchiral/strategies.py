@@ -1,0 +1,115 @@
+"""Hypothesis strategies for exact multiview objects (public API).
+
+Each strategy is a function with keyword parameters returning a ``SearchStrategy``, in the style of
+``hypothesis.extra.numpy``.  They run the same generators as ``exactchiral verify`` (:mod:`exactchiral.generate`)
+on hypothesis' draws, so failing examples shrink towards small integer entries.
+
+>>> from hypothesis import given
+>>> from exactchiral import strategies as xst
+>>> @given(xst.cameras(det_sign=-1))
+... def test_ray_orientation(A):
+...     assert A.det_G < 0
+"""
+
+from __future__ import annotations
+
+from hypothesis import strategies as st
+
+from . import generate as gen
+
+__all__ = ["rationals", "cameras", "cameras_with_center", "rotations", "euclidean_cameras", "arrangements",
+           "points", "homographies", "HypothesisSource"]
+
+
+class HypothesisSource:
+    """A generator source drawing from hypothesis (so examples shrink)."""
+
+    def __init__(self, draw):
+        self.draw = draw
+
+    def integer(self, lo: int, hi: int) -> int:
+        return self.draw(st.integers(lo, hi))
+
+    def choice(self, seq):
+        return self.draw(st.sampled_from(list(seq)))
+
+    def boolean(self) -> bool:
+        return self.draw(st.booleans())
+
+
+def _from_generator(fn, **kwargs):
+    @st.composite
+    def strategy(draw):
+        try:
+            return fn(HypothesisSource(draw), **kwargs)
+        except gen.GenerationFailed:
+            from hypothesis import reject
+
+            reject()
+    return strategy()
+
+
+def rationals(height: int = 10):
+    """Rationals p/q with |p| <= height, 1 <= q <= height (as flint fmpq)."""
+    return _from_generator(gen.rational, height=height)
+
+
+def cameras(height: int = 10, det_sign: int | None = None, rational_entries: bool = False):
+    """Finite cameras [G | t]; ``det_sign`` = +-1 forces the sign of det(G), None draws both."""
+    return _from_generator(gen.camera, height=height, det_sign=det_sign, rational_entries=rational_entries)
+
+
+def cameras_with_center(center, height: int = 10, det_sign: int | None = None):
+    """Finite cameras with the given finite centre."""
+    return _from_generator(gen.camera_with_center, c=center, height=height, det_sign=det_sign)
+
+
+def rotations(height: int = 5):
+    """Exact rational rotation matrices (quaternion parametrisation)."""
+    return _from_generator(gen.rotation, height=height)
+
+
+def euclidean_cameras(height: int = 5):
+    """Euclidean cameras [R | t] with exact rational R."""
+    return _from_generator(gen.euclidean_camera, height=height)
+
+
+def arrangements(m: int | None = None, kind: str | None = None, min_m: int = 1, max_m: int = 6, height: int = 10,
+                 mixed_det_signs: bool = True):
+    """Arrangements of finite cameras with distinct centres.
+
+    ``kind`` is one of :data:`exactchiral.generate.ARRANGEMENT_KINDS` (``generic``, ``collinear``,
+    ``center-on-principal-plane``, ``parallel-principal-planes``); None draws a kind too.  ``m`` fixes the
+    number of cameras, otherwise it is drawn from [min_m, max_m].
+    """
+    @st.composite
+    def strategy(draw):
+        mm = m if m is not None else draw(st.integers(min_m, max_m))
+        kinds = [kind] if kind is not None else [k for k in gen.ARRANGEMENT_KINDS
+                                                 if not (k == "center-on-principal-plane" and mm < 2)]
+        k = draw(st.sampled_from(kinds))
+        try:
+            return gen.arrangement(HypothesisSource(draw), m=mm, kind=k, height=height,
+                                   mixed_det_signs=mixed_det_signs)
+        except gen.GenerationFailed:
+            from hypothesis import reject
+
+            reject()
+    return strategy()
+
+
+def points(kind: str | None = None, arrangement=None, height: int = 10):
+    """Homogeneous points of P^3 with a random nonzero scale; ``kind`` in
+    :data:`exactchiral.generate.POINT_KINDS` (``on-principal-plane`` and ``center`` need ``arrangement``)."""
+    @st.composite
+    def strategy(draw):
+        kinds = [kind] if kind is not None else (list(gen.POINT_KINDS) if arrangement is not None
+                                                 else ["finite", "infinity"])
+        k = draw(st.sampled_from(kinds))
+        return gen.point(HypothesisSource(draw), kind=k, arrangement=arrangement, height=height)
+    return strategy()
+
+
+def homographies(height: int = 5, det_sign: int | None = None):
+    """Invertible 4x4 rational matrices."""
+    return _from_generator(gen.homography, height=height, det_sign=det_sign)
