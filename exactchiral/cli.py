@@ -130,7 +130,8 @@ def _print_report(report: dict) -> None:
     for r in report["claims"]:
         f = r["float"]
         fl = f"  float {f['agree']}/{f['instances']} agree" if f["instances"] else ""
-        print(f"{r['status']:<9} {r['id']:<{width}}  {r['instances']:>4} inst{fl}  ({r['seconds']:.2f}s)")
+        vac = f" ({r['vacuous']} vacuous)" if r.get("vacuous") else ""
+        print(f"{r['status']:<9} {r['id']:<{width}}  {r['instances']:>4} inst{vac}{fl}  ({r['seconds']:.2f}s)")
         if r["status"] not in ("proved", "verified"):
             print(f"          {r['detail']}")
     s = report["summary"]

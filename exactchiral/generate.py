@@ -22,7 +22,7 @@ from .numbers import Matrix, Vector, identity, projectively_equal
 __all__ = [
     "RandomSource", "GenerationFailed", "rational", "integer_vector", "rational_vector", "invertible_matrix",
     "camera", "camera_with_center", "rotation", "euclidean_camera", "arrangement", "ARRANGEMENT_KINDS",
-    "point", "POINT_KINDS", "homography",
+    "point", "POINT_KINDS", "homography", "mirrored", "facing",
 ]
 
 RETRIES = 200
@@ -204,6 +204,26 @@ def arrangement(src, m: int = 3, kind: str = "generic", height: int = 10, mixed_
     return _retry(draw, f"a {kind} arrangement of {m} cameras")
 
 
+def mirrored(A: Camera) -> Camera:
+    """diag(-1, 1, 1) A: same centre and principal plane, opposite principal ray (det G changes sign, the third
+    row does not)."""
+    M = A.matrix
+    return Camera(Matrix([list(-M.row(0)), list(M.row(1)), list(M.row(2))]))
+
+
+def facing(src, arr: Arrangement, height: int = 10) -> tuple:
+    """``(arr', x)``: the arrangement with every camera that sees the random finite point x from behind replaced
+    by its mirror image, so that x has positive depth in every camera and D_A' is nonempty.  Centres, principal
+    planes and the arrangement's kind are unchanged."""
+    def draw():
+        x = Vector(list(integer_vector(src, 3, height, nonzero=False)) + [1])
+        signs = [A.depth_sign(x) for A in arr]
+        if 0 in signs:
+            return None
+        return Arrangement([A if s > 0 else mirrored(A) for A, s in zip(arr, signs)]), x
+    return _retry(draw, "a point off every principal plane")
+
+
 def _finite_point_on_plane(src, plane: Vector, height: int):
     """A finite point q (q_4 = 1) with plane . q = 0, or None if the draw fails."""
     k = next((i for i in range(3) if plane[i] != 0), None)
@@ -215,14 +235,18 @@ def _finite_point_on_plane(src, plane: Vector, height: int):
     return Vector(x)
 
 
-POINT_KINDS = ("finite", "infinity", "on-principal-plane", "center")
+POINT_KINDS = ("finite", "infinity", "on-principal-plane", "center", "on-two-principal-planes",
+               "infinity-on-principal-plane", "near-boundary")
 
 
 def point(src, kind: str = "finite", arrangement: Arrangement | None = None, height: int = 10) -> Vector:
     """A homogeneous point of P^3 (a nonzero 4-vector), scaled by a random nonzero factor of random sign.
 
     kind: ``finite`` (q_4 != 0), ``infinity`` (q_4 = 0), ``on-principal-plane`` (finite, on the principal plane of
-    a random camera of ``arrangement``), ``center`` (a camera centre of ``arrangement``).
+    a random camera of ``arrangement``), ``center`` (a camera centre of ``arrangement``),
+    ``on-two-principal-planes`` (on the principal planes of two cameras at once; needs m >= 2, else one plane),
+    ``infinity-on-principal-plane`` (on L_inf and on a principal plane), ``near-boundary`` (q0 + 2^-k d with q0 on
+    a principal plane or on L_inf, k in 30..60: the float backend's hard cases).
     """
     if kind not in POINT_KINDS:
         raise ValueError(f"unknown point kind {kind!r}; expected one of {POINT_KINDS}")
@@ -240,8 +264,38 @@ def point(src, kind: str = "finite", arrangement: Arrangement | None = None, hei
     A = src.choice(list(arrangement))
     if kind == "center":
         return scale(A.center)
-    q = _retry(lambda: _finite_point_on_plane(src, A.principal_plane, height), "a point on a principal plane")
-    return scale(q)
+    if kind == "on-principal-plane":
+        q = _retry(lambda: _finite_point_on_plane(src, A.principal_plane, height), "a point on a principal plane")
+        return scale(q)
+    if kind == "on-two-principal-planes" and len(arrangement) >= 2:
+        i = src.integer(0, len(arrangement) - 1)
+        j = src.choice([k for k in range(len(arrangement)) if k != i])
+        planes = [arrangement[i].principal_plane, arrangement[j].principal_plane]
+    elif kind == "on-two-principal-planes":
+        planes = [A.principal_plane]
+    elif kind == "infinity-on-principal-plane":
+        planes = [A.principal_plane, Vector([0, 0, 0, 1])]
+    else:  # near-boundary
+        q0 = point(src, src.choice(("on-principal-plane", "infinity", "infinity-on-principal-plane")),
+                   arrangement, height)
+        k = src.integer(30, 60)
+        d = integer_vector(src, 4, height)
+        return q0 + d * fmpq(1, 2 ** k)
+    return scale(_random_in_kernel(src, planes, height))
+
+
+def _random_in_kernel(src, rows: list, height: int) -> Vector:
+    """A random nonzero integer combination of a kernel basis of the given rows."""
+    basis = Matrix.from_rows(rows).nullspace()
+    if not basis:
+        raise GenerationFailed("the planes meet only in 0")
+
+    def draw():
+        v = Vector([0] * len(rows[0]))
+        for b in basis:
+            v = v + b.primitive() * src.integer(-height, height)
+        return None if v.is_zero() else v
+    return _retry(draw, "a point on an intersection of planes")
 
 
 def homography(src, height: int = 5, last_row: Vector | None = None, det_sign: int | None = None) -> Matrix:

@@ -67,6 +67,8 @@ class Outcome:
     ok: bool
     detail: str = ""
     evidence: dict = field(default_factory=dict)
+    #: the instance did not meet the statement's hypothesis (counted apart: a vacuous check checks nothing)
+    vacuous: bool = False
 
 
 @dataclass

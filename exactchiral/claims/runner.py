@@ -35,7 +35,7 @@ def run_claim(c: Claim, seed=0, instances: int | None = None) -> dict:
     """Run one claim; return its JSON-able result record (the ``claims`` entries of ``verify --json``)."""
     t0 = time.perf_counter()
     rec = {"id": c.id, "source": str(c.source), "kind": c.kind, "expected": c.expected, "status": "error",
-           "instances": 0, "detail": "", "evidence": {},
+           "instances": 0, "vacuous": 0, "detail": "", "evidence": {},
            "float": {"instances": 0, "agree": 0, "disagree": 0, "examples": []}}
     try:
         _run(c, seed, _count(c, instances), rec)
@@ -84,6 +84,7 @@ def _run(c: Claim, seed, n: int, rec: dict) -> None:
             raise RuntimeError(f"instance {i}: {exc}") from exc
         out = c.check(inst)
         checked += 1
+        rec["vacuous"] += bool(out.vacuous)
         _float(c, inst, f"instance {i}", rec)
         if not out.ok:
             rec.update(status="refuted", instances=checked,
@@ -94,6 +95,10 @@ def _run(c: Claim, seed, n: int, rec: dict) -> None:
         if i == 0:
             evidence["first_instance"] = jsonable(out.evidence)
     rec["instances"] = checked
+    if checked and rec["vacuous"] == checked:
+        rec.update(status="error", detail=f"all {checked} instances were vacuous (hypothesis never met)",
+                   evidence=evidence)
+        return
     if c.erratum is not None:
         ev = c.erratum.evidence()
         evidence["erratum"] = {"printed": c.erratum.printed, "corrected": c.erratum.corrected,

@@ -218,3 +218,40 @@ def as_camera(A) -> Camera:
 def camera_from_blocks(G, t) -> Camera:
     """The camera [G | t]."""
     return Camera(hstack([as_matrix(G, shape=(3, 3)), as_vector(t)]))
+
+
+def camera_from_ray(n, center) -> Camera:
+    """A finite camera whose principal ray is exactly ``n`` and whose centre is the finite point ``center``
+    (a 3-vector, or a 4-vector with nonzero last entry).
+
+    Construction: G = [e_a / D; e_b; n_{1:3}] with e_a, e_b standard basis rows such that
+    D = det([e_a; e_b; n_{1:3}]) != 0, so det G = 1 and n_A = det(G) A_{3,.}^T = (n_{1:3}, t_3); t = -G c~.
+    The last entry of n_A is then -n_{1:3}.c~, so the construction needs n^T (c~, 1) = 0 (the centre lies on its
+    own principal plane, seed 000 §2); otherwise a CameraError.
+    """
+    from ..numbers import Matrix
+
+    n = as_vector(n)
+    if len(n) != 4:
+        raise ShapeError(f"a principal ray is a 4-vector, got length {len(n)}")
+    c = as_vector(center)
+    if len(c) == 4:
+        if c[3] == 0:
+            raise CameraError("a finite camera has a finite centre")
+        c = c[0:3] / c[3]
+    if len(c) != 3:
+        raise ShapeError("the centre is a 3-vector or a homogeneous 4-vector")
+    if all(x == 0 for x in n[0:3]):
+        raise CameraError("a principal ray of a finite camera has (n_1, n_2, n_3) != 0")
+    if n.dot(Vector(list(c) + [1])) != 0:
+        raise CameraError("the centre must lie on the principal plane: n^T (c, 1) = 0 (seed 000 §2)")
+    e = [Vector([1 if k == i else 0 for k in range(3)]) for i in range(3)]
+    for a in range(3):
+        for b in range(3):
+            if a == b:
+                continue
+            D = Matrix.from_rows([e[a], e[b], n[0:3]]).det()
+            if D != 0:
+                G = Matrix.from_rows([e[a] / D, e[b], n[0:3]])
+                return Camera(hstack([G, -(G @ c)]))
+    raise AssertionError("unreachable: some pair of basis rows completes n_{1:3} to a basis")

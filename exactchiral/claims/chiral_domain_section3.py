@@ -1,0 +1,456 @@
+"""Seed 000 §3: the chiral domain D_A (Definition 1, Theorem 1, Remarks 2–5, Theorem 2, Example 1, Fig. 4–5)."""
+
+from __future__ import annotations
+
+import numpy as np
+from flint import fmpq
+
+from .. import generate as gen
+from ..chirality import domain as dom
+from ..floating import geometry as fgeo
+from ..geometry import N_INF, Arrangement, Camera, camera_from_ray
+from ..numbers import Matrix, Vector
+from .base import Erratum, FloatOutcome, Outcome, Source, claim, register
+
+S3 = "§3"
+
+# --- the paper's arrangements -----------------------------------------------------------------------------------
+
+#: Fig. 4 / Remark 3: two cameras on a train track facing opposite directions (printed matrices).
+TRAIN_TRACK = ([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]], [[1, 0, 0, 0], [0, -1, 0, 1], [0, 0, -1, 0]])
+#: Example 1: the printed principal rays; centres chosen by us on each principal plane (the text gives none).
+EXAMPLE_1_RAYS = ((-1, 0, 0, 0), (1, -1, 0, 0), (0, 1, -1, 0), (0, 0, 1, -1))
+EXAMPLE_1_CENTERS = ((0, 0, 0), (1, 1, 0), (0, 1, 1), (0, 0, 1))
+#: Fig. 5a (arrangement A) and 5c (arrangement B): printed rays; centres ours ("parallel tracks").
+FIG5_A_RAYS = ((0, 0, 1, 0), (0, 0, 1, -1))
+FIG5_B_RAYS = ((0, 0, 1, 0), (0, 0, -1, 1))
+FIG5_CENTERS = ((0, 0, 0), (1, 0, 1))
+
+
+def train_track() -> Arrangement:
+    return Arrangement([Camera(M) for M in TRAIN_TRACK])
+
+
+def from_rays(rays, centers) -> Arrangement:
+    """Finite cameras with exactly the given principal rays and centres (see geometry.camera_from_ray)."""
+    return Arrangement([camera_from_ray(n, c) for n, c in zip(rays, centers)])
+
+
+def example_1() -> Arrangement:
+    return from_rays(EXAMPLE_1_RAYS, EXAMPLE_1_CENTERS)
+
+
+def fig5_A() -> Arrangement:
+    return from_rays(FIG5_A_RAYS, FIG5_CENTERS)
+
+
+def fig5_B() -> Arrangement:
+    return from_rays(FIG5_B_RAYS, FIG5_CENTERS)
+
+
+# --- generators -------------------------------------------------------------------------------------------------
+
+POINTS = gen.POINT_KINDS
+
+
+def _arrangement(src, m_max=6):
+    m = src.integer(1, m_max)
+    kinds = [k for k in gen.ARRANGEMENT_KINDS if not (k == "center-on-principal-plane" and m < 2)]
+    return gen.arrangement(src, m=m, kind=src.choice(kinds), height=6)
+
+
+def boundary_point(src, arr: Arrangement, x: Vector, height: int = 8) -> Vector:
+    """A point on the boundary of D_A: the first point where the segment (1 - t) x + t y (x in front of every
+    camera, y random in R^4) leaves the open cone P_+ = {v_4 > 0, n_i^T v > 0}; it lies on one or more principal
+    planes or on L_inf, with nonnegative values of all the other forms."""
+    fs = [l for _, l in dom.forms(arr)]
+    for _ in range(100):
+        y = gen.integer_vector(src, 4, height)
+        ts = [l.dot(x) / (l.dot(x) - l.dot(y)) for l in fs if l.dot(y) < 0]
+        if ts:
+            t = min(ts)
+            return x * (1 - t) + y * t
+    raise gen.GenerationFailed("no boundary crossing found")
+
+
+def gen_any(src) -> dict:
+    """Any arrangement (m = 1..6, every kind, det G of both signs; D_A often empty) and a point of any kind."""
+    arr = _arrangement(src)
+    return {"arrangement": arr, "q": gen.point(src, src.choice(POINTS), arr, height=8)}
+
+
+def gen_nonempty(src) -> dict:
+    """An arrangement with D_A nonempty by construction (cameras mirrored to face a random point) and a point
+    of any kind (on one or two principal planes, at infinity, centres, near the boundary, ...)."""
+    arr, x = gen.facing(src, _arrangement(src), height=6)
+    kind = src.choice(POINTS + ("boundary", "boundary"))
+    q = boundary_point(src, arr, x) if kind == "boundary" else gen.point(src, kind, arr, height=8)
+    return {"arrangement": arr, "q": q, "point_in_front": x}
+
+
+# --- float cross-check ------------------------------------------------------------------------------------------
+
+def float_membership(inst) -> FloatOutcome:
+    """Float64 decision of q in D_A by the signs of N^T q (Remark 4's test, as float code would do it) vs the
+    exact Definition 1 decision; the note gives the exact smallest nonzero |l(q)|."""
+    arr, q = inst["arrangement"], inst["q"]
+    exact = dom.decide_definition_1(q, arr).inside
+    Nf = fgeo.N([A.to_numpy() for A in arr])
+    vals = q.to_numpy() @ Nf
+    fl = bool(np.all(vals >= 0) or np.all(vals <= 0))
+    if not dom.nonempty(arr).nonempty:
+        return None  # the float test presumes D_A != {} (Remark 4); nothing to compare
+    margins = [abs(l.dot(q)) for _, l in dom.forms(arr) if l.dot(q) != 0]
+    return FloatOutcome(fl == exact, f"float says {fl}, exact {exact}; smallest nonzero |l(q)| = "
+                                     f"{float(min(margins)) if margins else 0:.3e}")
+
+
+# --- checks -----------------------------------------------------------------------------------------------------
+
+def _membership_evidence(m: dom.DomainMembership) -> dict:
+    return {"inside": m.inside, "witness": m.witness, "certificate": m.certificate}
+
+
+def check_definition_1(inst) -> Outcome:
+    """The Definition 1 decision carries a witness (s q + ε d finite with positive depth in every camera for all
+    0 < ε <= ε_0, re-checked form by form and, at ε_0 and ε_0/2^10, by the cameras' own depth signs) or a
+    certificate of non-membership that the independent checker accepts."""
+    arr, q = inst["arrangement"], inst["q"]
+    m = dom.decide_definition_1(q, arr)
+    if m.inside:
+        ok = dom.check_membership_witness(q, arr, m.witness)
+        s, d, eps = m.witness["s"], m.witness["d"], m.witness["eps"]
+        for e in (eps, eps / 1024):
+            p = q * s + d * e
+            ok = ok and p[3] != 0 and all(A.depth_sign(p) == 1 for A in arr)
+    else:
+        ok = dom.check_membership_certificate(q, arr, m.certificate)
+    return Outcome(ok, "" if ok else "witness/certificate rejected", _membership_evidence(m))
+
+
+def check_theorem_1(inst) -> Outcome:
+    """Hypothesis D_A != {} (certified by a finite point of positive depth in every camera); then q in D_A by
+    Definition 1 iff q satisfies the quadratic inequalities (3)."""
+    arr, q = inst["arrangement"], inst["q"]
+    x = inst["point_in_front"]
+    if not (x[3] != 0 and all(A.depth_sign(x) == 1 for A in arr)):
+        return Outcome(False, "generator bug: the hypothesis point is not in front of every camera")
+    m = dom.decide_definition_1(q, arr)
+    t1, pair = dom.in_theorem_1_set(q, arr)
+    ok = m.inside == t1
+    return Outcome(ok, "" if ok else f"Definition 1 says {m.inside}, (3) says {t1} (violated pair {pair})",
+                   {"definition_1": m.inside, "inequalities_3": t1, "violated_pair": pair})
+
+
+def check_remark_4_corrected(inst) -> Outcome:
+    """Corrected Remark 4 (hypothesis D_A != {} restored): q in D_A iff q or -q is in
+    Q = {q_4 >= 0, n_i^T q >= 0}."""
+    arr, q = inst["arrangement"], inst["q"]
+    m = dom.decide_definition_1(q, arr)
+    r4 = dom.in_remark_4_cone(q, arr)
+    ok = m.inside == r4
+    return Outcome(ok, "" if ok else f"Definition 1 says {m.inside}, the cone Q says {r4}",
+                   {"definition_1": m.inside, "in_Q_or_minus_Q": r4})
+
+
+def remark_4_evidence() -> Outcome:
+    """Remark 4 as printed (no hypothesis) fails on the train-track cameras of Fig. 4: D_A is empty (Gordan
+    certificate y with N y = 0) but q = (1, 0, 0, 0) lies in Q (n_1^T q = n_2^T q = q_4 = 0) and Definition 1
+    certifies q is not in D_A."""
+    arr = train_track()
+    q = Vector([1, 0, 0, 0])
+    e = dom.nonempty(arr)
+    m = dom.decide_definition_1(q, arr)
+    ok = (not e.nonempty and dom.check_emptiness_answer(arr, e) and dom.in_remark_4_cone(q, arr)
+          and not m.inside and dom.check_membership_certificate(q, arr, m.certificate))
+    return Outcome(ok, "train-track cameras: D_A empty, yet q = (1,0,0,0) is in Q",
+                   {"cameras": arr, "q": q, "emptiness_certificate": e.certificate,
+                    "definition_1_certificate": m.certificate})
+
+
+def check_remark_2(inst) -> Outcome:
+    """D_A != {} iff D_A has nonempty interior: for a nonempty D_A, the witness x of Theorem 2 has an explicit
+    box neighbourhood |v_k - x_k| < r (all k) of finite points with positive depth in every camera."""
+    arr = inst["arrangement"]
+    e = dom.nonempty(arr)
+    if not e.nonempty:
+        ok = dom.check_emptiness_answer(arr, e)
+        return Outcome(ok, "D_A empty (so its interior is empty too)", {"certificate": e.certificate})
+    x = e.witness / e.witness[3]
+    fs = [l for _, l in dom.forms(arr)]
+    r = min(l.dot(x) / sum(abs(c) for c in l) for l in fs) / 2
+    # every v with |v_k - x_k| < r has l(v) >= l(x) - r * ||l||_1 > 0; check the box's corners exactly
+    ok = r > 0
+    for corner in range(16):
+        v = Vector([x[k] + (r if (corner >> k) & 1 else -r) for k in range(4)])
+        ok = ok and v[3] != 0 and all(A.depth_sign(v) == 1 for A in arr)
+    return Outcome(ok, "" if ok else "the box around the witness leaves D_A", {"center": x, "radius": r})
+
+
+def check_remark_3(inst) -> Outcome:
+    """Fig. 4 train-track cameras: for finite q off the principal planes chi(q; A_1) = -chi(q; A_2); D_A is empty
+    (certified) although the points of L_inf ∩ L_A1 satisfy the inequalities (3)."""
+    arr, q = train_track(), inst["q"]
+    A1, A2 = arr
+    e = dom.nonempty(arr)
+    ok = not e.nonempty and dom.check_emptiness_answer(arr, e)
+    if q[3] != 0 and A1.principal_plane.dot(q) != 0 and A2.principal_plane.dot(q) != 0:
+        ok = ok and A1.chirality(q) == -A2.chirality(q)
+    line_pt = inst["line_point"]
+    t1, _ = dom.in_theorem_1_set(line_pt, arr)
+    ok = ok and t1 and not dom.decide_definition_1(line_pt, arr).inside
+    return Outcome(ok, "", {"q": q, "point_on_Linf_cap_LA": line_pt})
+
+
+def gen_remark_3(src) -> dict:
+    arr = train_track()
+    kind = src.choice(("finite", "finite", "on-principal-plane", "near-boundary", "infinity"))
+    line = gen._random_in_kernel(src, [arr[0].principal_plane, N_INF], 8)
+    return {"q": gen.point(src, kind, arr, height=8), "line_point": line}
+
+
+def check_remark_3_general(inst) -> Outcome:
+    """Remark 3, last sentence: a finite point on the principal planes of some cameras with nonnegative depth in
+    the others satisfies the non-strict inequalities (3)."""
+    arr, q = inst["arrangement"], inst["q"]
+    if q[3] == 0:
+        return Outcome(True, "not applicable (q at infinity)", vacuous=True)
+    signs = [A.depth_sign(q) for A in arr]
+    if 0 not in signs or -1 in signs:
+        return Outcome(True, "hypothesis not met", {"depth_signs": signs}, vacuous=True)
+    t1, pair = dom.in_theorem_1_set(q, arr)
+    return Outcome(t1, "" if t1 else f"(3) fails at {pair}", {"depth_signs": signs})
+
+
+def gen_remark_3_general(src) -> dict:
+    arr, x = gen.facing(src, _arrangement(src), height=6)
+    # the first crossing of a segment leaving the front region: on some principal plane(s) (or at infinity),
+    # nonnegative depth in the other cameras
+    return {"arrangement": arr, "q": boundary_point(src, arr, x)}
+
+
+def check_remark_5(inst) -> Outcome:
+    """One camera: Definition 1 agrees with (n_A^T q)(n_inf^T q) >= 0 everywhere, so chi(q; {A}) = 1 on
+    L_inf ∪ L_A."""
+    arr, q = inst["arrangement"], inst["q"]
+    n = arr[0].principal_ray
+    m = dom.decide_definition_1(q, arr)
+    r5 = n.dot(q) * q[3] >= 0
+    ok = m.inside == r5
+    if n.dot(q) == 0 or q[3] == 0:
+        ok = ok and m.inside
+    return Outcome(ok, "" if ok else f"Definition 1 {m.inside} vs Remark 5 {r5}", {"inside": m.inside})
+
+
+def gen_remark_5(src) -> dict:
+    arr = gen.arrangement(src, m=1, height=6)
+    return {"arrangement": arr, "q": gen.point(src, src.choice(POINTS), arr, height=8)}
+
+
+def check_text_one_camera_approach(inst) -> Outcome:
+    """§3 text before Def. 1: for one camera, a point q of L_inf with n_A^T q >= 0, or of L_A \\ L_inf with
+    q_4 > 0, is the limit of q_t = a/t + q (a finite with positive depth), which has positive depth for all
+    t > 0 (checked for t = 1, 10^3, 10^9 and through the affine-in-1/t argument)."""
+    arr, q, a = inst["arrangement"], inst["q"], inst["a"]
+    A = arr[0]
+    n = A.principal_ray
+    if q[3] == 0 and n.dot(q) < 0:
+        q = -q
+    if q[3] != 0 and q[3] < 0:
+        q = -q
+    ok = True
+    for t in (1, 1000, 10 ** 9):
+        qt = a / t + q
+        ok = ok and qt[3] != 0 and A.depth_sign(qt) == 1
+    # n.q_t = n.a / t + n.q with n.a > 0, n.q >= 0; (q_t)_4 = 1/t + q_4 with q_4 >= 0
+    ok = ok and n.dot(a) > 0 and n.dot(q) >= 0 and q[3] >= 0
+    return Outcome(ok, "", {"q": q, "a": a})
+
+
+def gen_one_camera_approach(src) -> dict:
+    arr, x = gen.facing(src, gen.arrangement(src, m=1, height=6), height=6)
+    kind = src.choice(("infinity", "on-principal-plane", "infinity-on-principal-plane"))
+    return {"arrangement": arr, "q": gen.point(src, kind, arr, height=8), "a": x}
+
+
+def check_theorem_2(inst) -> Outcome:
+    """D_A != {} iff the row space of N meets R^{m+1}_{++}: the right side by the exact simplex (a certified q
+    with N^T q > 0 or a Gordan vector y >= 0, N y = 0), the left side independently by Fourier–Motzkin on
+    {x in R^3 : n_i^T (x, 1) > 0}; both directions compared."""
+    arr = inst["arrangement"]
+    e = dom.nonempty(arr)
+    certified = dom.check_emptiness_answer(arr, e)
+    lhs = dom.theorem_2_independent(arr)
+    ok = certified and lhs == e.nonempty
+    return Outcome(ok, "" if ok else f"row-space LP {e.nonempty} (certified {certified}) vs FM {lhs}",
+                   {"nonempty": e.nonempty, "witness": e.witness, "certificate": e.certificate})
+
+
+def gen_theorem_2(src) -> dict:
+    return {"arrangement": _arrangement(src)}
+
+
+def check_theorem_2_corollary(inst) -> Outcome:
+    """m <= 3 and n_inf, n_1, ..., n_m linearly independent => D_A != {} (hypothesis checked by rank)."""
+    arr = inst["arrangement"]
+    if arr.N.rank() != arr.m + 1:
+        return Outcome(True, "hypothesis not met (dependent rays)", {"rank": arr.N.rank()}, vacuous=True)
+    e = dom.nonempty(arr)
+    ok = e.nonempty and dom.check_emptiness_answer(arr, e)
+    return Outcome(ok, "" if ok else "independent rays but D_A empty", {"witness": e.witness})
+
+
+def gen_corollary(src) -> dict:
+    m = src.integer(1, 3)
+    kinds = [k for k in gen.ARRANGEMENT_KINDS if not (k == "center-on-principal-plane" and m < 2)]
+    return {"arrangement": gen.arrangement(src, m=m, kind=src.choice(kinds), height=6)}
+
+
+def check_example_1(inst) -> Outcome:
+    """Example 1: cameras built with the printed rays; N (built) equals the printed N, has full rank 4, and D_A is
+    empty with a Gordan certificate y >= 0, N y = 0 (the row space misses R^5_{++})."""
+    arr = example_1()
+    printed_N = Matrix([[-1, 1, 0, 0, 0], [0, -1, 1, 0, 0], [0, 0, -1, 1, 0], [0, 0, 0, -1, 1]])
+    built = arr.N
+    e = dom.nonempty(arr)
+    ok = (list(arr.rays) == [Vector(n) for n in EXAMPLE_1_RAYS] and built == printed_N and built.rank() == 4
+          and not e.nonempty and dom.check_emptiness_answer(arr, e) and not dom.theorem_2_independent(arr))
+    return Outcome(ok, "", {"cameras": arr, "N": built, "gordan_certificate": e.certificate,
+                            "constructed": "cameras G = [e_a/D; e_b; n_{1:3}], t = -G c with centres "
+                                           f"{EXAMPLE_1_CENTERS}"})
+
+
+def check_fig5_A(inst) -> Outcome:
+    """Fig. 5a/5b: with n_1 = (0,0,1,0), n_2 = (0,0,1,-1) every point at infinity is in D_A; the principal
+    planes are parallel and distinct and meet L_inf in a line (rank [n_1 n_2 n_inf] = 2)."""
+    arr, q = fig5_A(), inst["q"]
+    m = dom.decide_definition_1(q, arr)
+    ok = m.inside and dom.check_membership_witness(q, arr, m.witness)
+    ok = ok and Matrix.from_rows(arr.rays + [N_INF]).rank() == 2 and arr.rays[0] != arr.rays[1]
+    return Outcome(ok, "" if ok else "a point at infinity outside D_A", {"q": q, "witness": m.witness})
+
+
+def check_fig5_B(inst) -> Outcome:
+    """Fig. 5c/5d: with n_B1 = (0,0,1,0), n_B2 = (0,0,-1,1) a point at infinity is in D_B iff it lies on
+    L_inf ∩ L_B1 ∩ L_B2 (both directions, certificates checked)."""
+    arr, q = fig5_B(), inst["q"]
+    m = dom.decide_definition_1(q, arr)
+    on = all(n.dot(q) == 0 for n in arr.rays)
+    cert_ok = (dom.check_membership_witness(q, arr, m.witness) if m.inside
+               else dom.check_membership_certificate(q, arr, m.certificate))
+    ok = cert_ok and m.inside == on
+    return Outcome(ok, "" if ok else f"q on the triple intersection: {on}, in D_B: {m.inside}", {"q": q})
+
+
+def gen_infinity(src) -> dict:
+    if src.boolean():
+        return {"q": gen.point(src, "infinity", None, height=8)}
+    # on L_inf ∩ L_B1 ∩ L_B2 (= L_inf ∩ {q_3 = 0}), the case the text singles out
+    return {"q": Vector([src.integer(-8, 8), src.integer(1, 8), 0, 0])}
+
+
+def check_not_intersection(inst) -> Outcome:
+    """§3 text: D_{B1,B2} is not the intersection D_{B1} ∩ D_{B2} (Fig. 5c): a point of L_inf lies in both
+    one-camera domains but not in D_B; and relaxing depth > 0 to (n_inf^T q)(n_i^T q) >= 0 admits every point
+    of L_inf."""
+    arr, q = fig5_B(), inst["q"]
+    singles = [dom.decide_definition_1(q, Arrangement([A])).inside for A in arr]
+    both = dom.decide_definition_1(q, arr)
+    relaxed = all(q[3] * n.dot(q) >= 0 for n in arr.rays)
+    ok = all(singles) and relaxed
+    if q[2] != 0:  # off L_B1: the witness of the gap
+        ok = ok and not both.inside and dom.check_membership_certificate(q, arr, both.certificate)
+    return Outcome(ok, "", {"q": q, "in_single_domains": singles, "in_D_B": both.inside})
+
+
+def gen_not_intersection(src) -> dict:
+    return {"q": Vector([src.integer(-8, 8), src.integer(-8, 8), src.choice((-3, -1, 1, 2)), 0])}
+
+
+# --- registration -----------------------------------------------------------------------------------------------
+
+def _src(number):
+    return Source("000", S3, number)
+
+
+register(claim(
+    id="chiral-domain/definition-1", source=_src("Definition 1"), kind="definition",
+    statement="q is in D_A (chi(q; A) = 1) iff q is a limit in P^3 of finite points with positive depth in every "
+              "camera; decided directly with a witness segment or a certificate.",
+    check=check_definition_1, generate=gen_any, float_check=float_membership, default_instances=60))
+
+register(claim(
+    id="chiral-domain/theorem-1", source=_src("Theorem 1"), kind="theorem",
+    statement="If D_A is nonempty, D_A = {q : (n_inf^T q)(n_i^T q) >= 0, (n_i^T q)(n_j^T q) >= 0 for all i, j}.",
+    check=check_theorem_1, generate=gen_nonempty, float_check=float_membership, default_instances=80))
+
+register(claim(
+    id="chiral-domain/remark-2", source=_src("Remark 2"), kind="remark",
+    statement="The chiral domain is nonempty iff it has nonempty interior.",
+    check=check_remark_2, generate=gen_theorem_2))
+
+register(claim(
+    id="chiral-domain/remark-3", source=_src("Remark 3 and Fig. 4"), kind="remark",
+    statement="For the train-track cameras of Fig. 4, chi(q; A_1) = -chi(q; A_2) for finite q off the principal "
+              "planes and D_A is empty, yet the points of L_inf ∩ L_A1 satisfy the inequalities (3).",
+    check=check_remark_3, generate=gen_remark_3))
+
+register(claim(
+    id="chiral-domain/remark-3/general", source=_src("Remark 3, last sentence"), kind="remark",
+    statement="The non-strict inequalities (3) admit all points that lie on the principal planes of some "
+              "cameras and have nonnegative depth in the others.",
+    check=check_remark_3_general, generate=gen_remark_3_general))
+
+register(claim(
+    id="chiral-domain/remark-4", source=_src("Remark 4"), kind="remark",
+    statement="D_A is the projectivisation of the cone Q = {q : q_4 >= 0, n_i^T q >= 0}.",
+    check=check_remark_4_corrected, generate=gen_nonempty, default_instances=60,
+    erratum=Erratum(
+        printed="D_A is the projectivization of the polyhedral cone Q defined by q_4 >= 0 and n_i^T q >= 0 "
+                "(no hypothesis stated).",
+        corrected="If D_A is nonempty, D_A is the projectivization of Q (the hypothesis of Theorem 1, whose proof "
+                  "the remark cites, is needed).",
+        evidence=remark_4_evidence, errata_id="E1 seed 000 Remark 4: missing hypothesis D_A != {}")))
+
+register(claim(
+    id="chiral-domain/remark-5", source=_src("Remark 5"), kind="remark",
+    statement="For one camera, D_{A} = {q : (n_A^T q)(n_inf^T q) >= 0}; so chi(q; {A}) = 1 on L_inf ∪ L_A.",
+    check=check_remark_5, generate=gen_remark_5))
+
+register(claim(
+    id="chiral-domain/section-3/one-camera-approach", source=_src("text before Definition 1"), kind="text claim",
+    statement="For one camera, every point of L_inf ∪ L_A is the limit of q_t = a/t + q (after choosing the sign "
+              "of q), points of positive depth.",
+    check=check_text_one_camera_approach, generate=gen_one_camera_approach))
+
+register(claim(
+    id="chiral-domain/theorem-2", source=_src("Theorem 2"), kind="theorem",
+    statement="D_A is nonempty iff the row space of N = [n_1 ... n_m n_inf] meets the positive orthant.",
+    check=check_theorem_2, generate=gen_theorem_2, default_instances=40))
+
+register(claim(
+    id="chiral-domain/theorem-2/corollary", source=_src("Theorem 2, second sentence"), kind="corollary",
+    statement="For m <= 3 cameras whose rays n_1, ..., n_m and n_inf are linearly independent, D_A is nonempty.",
+    check=check_theorem_2_corollary, generate=gen_corollary))
+
+register(claim(
+    id="chiral-domain/example-1", source=_src("Example 1"), kind="example",
+    statement="The four printed principal rays give a full-rank N whose row space misses R^5_{++}: D_A is empty.",
+    check=check_example_1, examples={"printed rays": {}}))
+
+register(claim(
+    id="chiral-domain/figure-5/A", source=_src("Fig. 5a-b"), kind="figure",
+    statement="For n_1 = (0,0,1,0), n_2 = (0,0,1,-1) every point at infinity is in D_A.",
+    check=check_fig5_A, generate=gen_infinity))
+
+register(claim(
+    id="chiral-domain/figure-5/B", source=_src("Fig. 5c-d"), kind="figure",
+    statement="For n_B1 = (0,0,1,0), n_B2 = (0,0,-1,1) the only points at infinity in D_B are those of "
+              "L_inf ∩ L_B1 ∩ L_B2.",
+    check=check_fig5_B, generate=gen_infinity))
+
+register(claim(
+    id="chiral-domain/section-3/not-intersection", source=_src("text after Fig. 5"), kind="text claim",
+    statement="D_{B1,B2} is not the intersection of the one-camera domains: L_inf lies in D_{B1} and D_{B2} but "
+              "only partly in D_B; relaxing depth > 0 to (n_inf^T q)(n_i^T q) >= 0 admits all of L_inf.",
+    check=check_not_intersection, generate=gen_not_intersection))
