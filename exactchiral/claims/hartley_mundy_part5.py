@@ -1,0 +1,564 @@
+"""Seed 002 (Hartley & Mundy) Part V, §5:2-5:3: trifocal and quadrifocal tensors, counts of independent
+equations (Tables 1-2 of Part V, Propositions 5.2-5.6, Lemma 5.4), transfer and camera retrieval.
+
+Counts are exact ranks over Q on generic instances; each instance records the genericity it was drawn with (all
+4x4 minors of the stacked cameras nonzero).
+"""
+
+from __future__ import annotations
+
+from math import comb
+
+from flint import fmpq, fmpq_mat
+
+from ..numbers import Matrix, Vector
+from ..tensors import epipole, fundamental_matrix, is_generic, quadrifocal_tensor, skew, trifocal_tensor
+from ..tensors.constraints import (epipolar, line, line_transfer, point, point_transfer, quadrilinear,
+                                   reconstruction_matrix, trilinear, trilinear_529)
+from ..tensors.estimation import (cameras_from_trifocal, closed_form_512, design_quadrifocal, design_trifocal,
+                                  epipoles_from_trifocal, projective_gauge)
+from ..tensors.instances import draw_int, generic_cameras, images, line_images, line_through, world_point
+from ..tensors.trifocal import trifocal_hm_528, trifocal_normal_form
+from ..geometry import Camera
+from .base import Erratum, Outcome, Source, claim, register
+
+
+def _src(section: str, number: str) -> Source:
+    return Source("002", section, number)
+
+
+def _vec(src, n=3, h=9, nonzero_entries=False) -> Vector:
+    while True:
+        v = Vector([draw_int(src, -h, h) for _ in range(n)])
+        if not v.is_zero() and (not nonzero_entries or all(x != 0 for x in v)):
+            return v
+
+
+def _rig(src, m: int) -> dict:
+    cams = generic_cameras(src, m)
+    return {"cameras": cams, "generic": is_generic(cams)}
+
+
+def _point_and_line(src, cams) -> tuple:
+    X, Y = world_point(src, cams), world_point(src, cams)
+    return images(cams, X), line_images(cams, X, Y)
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# Tables 1 and 2 of Part V
+# ---------------------------------------------------------------------------------------------------------------
+
+TABLE_1 = (("three points", ("point", "point", "point"), 4), ("two points, one line", ("point", "point", "line"), 2),
+           ("one point, two lines", ("point", "line", "line"), 1), ("three lines", ("line", "line", "line"), 2))
+TABLE_2 = (("4 points", 4, 16), ("3 points, 1 line", 3, 8), ("2 points, 2 lines", 2, 4), ("1 point, 3 lines", 1, 2),
+           ("4 lines", 0, 1))
+
+
+def gen_table(m: int):
+    def gen(src):
+        inst = _rig(src, m)
+        us, ls = _point_and_line(src, inst["cameras"])
+        inst.update(points=us, lines=ls)
+        return inst
+    return gen
+
+
+def check_table_1(inst) -> Outcome:
+    """Each row: the relation vanishes on the true T at a correspondence of that type (point on the 3-D line whose
+    images are the lines), and its equations have exactly the printed rank in the 27 entries of T."""
+    cams, us, ls = inst["cameras"], inst["points"], inst["lines"]
+    T = trifocal_tensor(*cams)
+    ranks = {}
+    for name, kinds, printed in TABLE_1:
+        items = [point(u) if k == "point" else line(l) for k, u, l in zip(kinds, us, ls)]
+        res = trilinear(T, *items)
+        zero = (res == 0) if isinstance(res, fmpq) else res.is_zero()
+        rank = design_trifocal([items]).rank()
+        ranks[name] = rank
+        if not zero or rank != printed or not inst["generic"]:
+            return Outcome(False, f"row {name!r}: relation zero = {zero}, rank {rank}, printed {printed}",
+                           {"ranks": ranks})
+    return Outcome(True, "all four rows: relation holds, rank as printed", {"ranks": ranks})
+
+
+def check_table_2(inst) -> Outcome:
+    """Each row of Table 2 (points in the first views, lines in the rest): the relation vanishes on the true Q and
+    has the printed rank in the 81 entries of Q."""
+    cams, us, ls = inst["cameras"], inst["points"], inst["lines"]
+    Q = quadrifocal_tensor(*cams)
+    ranks = {}
+    for name, npts, printed in TABLE_2:
+        items = [point(u) for u in us[:npts]] + [line(l) for l in ls[npts:]]
+        res = quadrilinear(Q, items)
+        zero = (res == 0) if isinstance(res, fmpq) else res.is_zero()
+        rank = design_quadrifocal([items]).rank()
+        ranks[name] = rank
+        if not zero or rank != printed or not inst["generic"]:
+            return Outcome(False, f"row {name!r}: relation zero = {zero}, rank {rank}, printed {printed}",
+                           {"ranks": ranks})
+    return Outcome(True, "all five rows: relation holds, rank as printed", {"ranks": ranks})
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# Lemma 5.4, Propositions 5.3, 5.6: equal singular values, exactly
+# ---------------------------------------------------------------------------------------------------------------
+
+def gen_vector(src):
+    return {"u": _vec(src)}
+
+
+def check_lemma_5_4(inst) -> Outcome:
+    """S = [u]_x (u != 0): the characteristic polynomial of S S^T is x (x - |u|^2)^2, so the singular values are
+    0, |u|, |u| (two equal nonzero ones)."""
+    u = inst["u"]
+    S = skew(u)
+    cp = (S @ S.T).flint.charpoly()
+    n = u.dot(u)
+    expected = [fmpq(0), n * n, -2 * n, fmpq(1)]  # x^3 - 2n x^2 + n^2 x, low degree first
+    coeffs = [cp.coeffs()[k] if k < len(cp.coeffs()) else 0 for k in range(4)]
+    ok = coeffs == expected and S.T == -S and n != 0
+    return Outcome(ok, "" if ok else f"charpoly coefficients {coeffs}, expected {expected}",
+                   {"u": u, "norm_squared": n, "charpoly": coeffs})
+
+
+def _equal_singular_values(A: Matrix, rank: int, c) -> tuple:
+    """rank(A) == rank and (A A^T)^2 = c A A^T: every nonzero eigenvalue of A A^T is c (exact)."""
+    AAt = A @ A.T
+    return A.rank() == rank and AAt @ AAt == AAt * c, A.rank()
+
+
+def gen_prop_5_3(src):
+    inst = _rig(src, 4)
+    inst["points"] = images(inst["cameras"], world_point(src, inst["cameras"]))
+    return inst
+
+
+def check_prop_5_3(inst) -> Outcome:
+    """The 81x81 matrix of (5.39) at one correspondence has rank 16 and (A A^T)^2 = c A A^T with
+    c = |u|^2 |u'|^2 |u''|^2 |u'''|^2: its 16 nonzero singular values all equal |u||u'||u''||u'''|."""
+    us = inst["points"]
+    A = design_quadrifocal([us])
+    c = fmpq(1)
+    for u in us:
+        c *= u.dot(u)
+    ok, r = _equal_singular_values(A, 16, c)
+    ok = ok and (A @ quadrifocal_tensor(*inst["cameras"]).flat()).is_zero()
+    return Outcome(ok, "" if ok else f"rank {r}", {"rank": r, "singular_value_squared": c})
+
+
+def gen_prop_5_6(src):
+    inst = _rig(src, 3)
+    inst["points"] = images(inst["cameras"], world_point(src, inst["cameras"]))
+    return inst
+
+
+def check_prop_5_6(inst) -> Outcome:
+    """The 9x27 matrix (5.48) has rank 4 and (A A^T)^2 = |u|^2 |u'|^2 |u''|^2 A A^T (4 equal singular values)."""
+    us = inst["points"]
+    A = design_trifocal([us])
+    c = us[0].dot(us[0]) * us[1].dot(us[1]) * us[2].dot(us[2])
+    ok, r = _equal_singular_values(A, 4, c)
+    ok = ok and (A @ trifocal_tensor(*inst["cameras"]).flat()).is_zero()
+    return Outcome(ok, "" if ok else f"rank {r}", {"rank": r, "singular_value_squared": c})
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# Proposition 5.2 (5 points never suffice) and Proposition 5.5 (rank 16n - C(n, 2))
+# ---------------------------------------------------------------------------------------------------------------
+
+def gen_prop_5_2(src):
+    inst = _rig(src, 4)
+    while True:
+        pts = [_vec(src, 4) for _ in range(5)]
+        if all(Matrix.from_rows(list(q)).rank() == 4 for q in _quads(pts)):
+            break
+    inst["world_points"] = pts
+    return inst
+
+
+def _quads(pts):
+    from itertools import combinations
+    return combinations(pts, 4)
+
+
+def check_prop_5_2(inst) -> Outcome:
+    """For 5 world points with no 4 coplanar, each camera's 10x12 DLT system (2 equations per point) has a
+    2-dimensional null space containing a rank-3 camera not proportional to the true one: the cameras are not
+    determined by the images of 5 points (in a fixed projective basis)."""
+    pts = inst["world_points"]
+    nullities = []
+    for P in inst["cameras"]:
+        rows = []
+        for X in pts:
+            u = P.matrix @ X
+            S = skew(u)
+            # u x (P X) = 0: three equations, rank 2, linear in the 12 entries of P
+            for w in range(3):
+                row = [fmpq(0)] * 12
+                for q in range(3):
+                    for a in range(4):
+                        row[4 * q + a] += S[w, q] * X[a]
+                rows.append(row)
+        D = Matrix(rows)
+        basis = D.nullspace()
+        nullities.append(len(basis))
+        true = Vector(P.matrix.entries())
+        other = [b for b in basis if Matrix.from_rows([b, true]).rank() == 2]
+        found = None
+        for b in other:
+            for t in (1, 2, -1, 3):
+                v = true + b * t
+                M = Matrix([list(v[4 * i:4 * i + 4]) for i in range(3)])
+                if M.rank() == 3:
+                    found = M
+                    break
+            if found is not None:
+                break
+        if D.rank() != 10 or len(basis) != 2 or found is None:
+            return Outcome(False, f"DLT rank {D.rank()}, nullity {len(basis)}", {"nullities": nullities})
+        if not all((found @ X).cross(P.matrix @ X).is_zero() for X in pts):
+            return Outcome(False, "the alternative camera does not reproduce the images", {})
+    return Outcome(True, "each camera has a 1-parameter family (null space dimension 2) of exact solutions",
+                   {"nullities": nullities})
+
+
+def gen_prop_5_5(src):
+    inst = _rig(src, 4)
+    cams = inst["cameras"]
+    inst["exact"] = [images(cams, world_point(src, cams)) for _ in range(5)]
+    inst["random"] = [[_vec(src, nonzero_entries=True) for _ in range(4)] for _ in range(5)]
+    return inst
+
+
+def check_prop_5_5(inst) -> Outcome:
+    """For n = 1..5 (the whole range stated), the equations (5.39) of n general correspondences have rank
+    16n - C(n, 2): for exact correspondences and for arbitrary (inconsistent) image points."""
+    ranks = {"exact": [], "random": []}
+    for kind in ("exact", "random"):
+        for n in range(1, 6):
+            r = design_quadrifocal(inst[kind][:n]).rank()
+            ranks[kind].append(r)
+            if r != 16 * n - comb(n, 2):
+                return Outcome(False, f"{kind} n = {n}: rank {r} != {16 * n - comb(n, 2)}", {"ranks": ranks})
+    return Outcome(True, "ranks 16, 31, 45, 58, 70", {"ranks": ranks})
+
+
+def gen_prop_5_5_six(src):
+    inst = _rig(src, 4)
+    cams = inst["cameras"]
+    inst["exact"] = [images(cams, world_point(src, cams)) for _ in range(8)]
+    return inst
+
+
+def check_prop_5_5_six_corrected(inst) -> Outcome:
+    """Corrected text after Prop. 5.5: for n = 6, 7, 8 exact correspondences the rank is 80 (Q spans the null
+    space), not 16n - C(n, 2) = 81, 91, 100."""
+    Q = quadrifocal_tensor(*inst["cameras"])
+    ranks = []
+    for n in (6, 7, 8):
+        D = design_quadrifocal(inst["exact"][:n])
+        ranks.append(D.rank())
+        if D.rank() != 80 or not (D @ Q.flat()).is_zero():
+            return Outcome(False, f"n = {n}: rank {D.rank()}", {"ranks": ranks})
+    return Outcome(True, "rank 80 for n = 6, 7, 8", {"ranks": ranks})
+
+
+def evidence_prop_5_5_six() -> Outcome:
+    from ..generate import RandomSource
+
+    inst = gen_prop_5_5_six(RandomSource(seed=55))
+    D = design_quadrifocal(inst["exact"][:6])
+    ok = D.rank() == 80 and 16 * 6 - comb(6, 2) == 81
+    return Outcome(ok, f"6 exact correspondences give rank {D.rank()}, the formula gives 81",
+                   {"cameras": inst["cameras"], "correspondences": inst["exact"][:6], "rank": D.rank()})
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# "27 trilinear relations, 12 linearly independent" (5:3.2)
+# ---------------------------------------------------------------------------------------------------------------
+
+_TRIPLES = ((0, 1, 2), (1, 2, 0), (2, 0, 1))
+
+
+def gen_27(src):
+    inst = _rig(src, 3)
+    inst["points"] = images(inst["cameras"], world_point(src, inst["cameras"]))
+    return inst
+
+
+def _polynomial_span(cams) -> dict:
+    """Exact dimensions of the spans of the trilinear relations as polynomials in (u, u', u'') (cameras fixed):
+    each relation is multilinear, so its coefficient vector is its values on the 27 triples of basis vectors."""
+    basis = [Vector([1 if k == a else 0 for k in range(3)]) for a in range(3)]
+    from itertools import product
+
+    rows_all, rows_one, rows_bil = [], [], []
+    tensors = {t: trifocal_tensor(*(cams[k] for k in t)) for t in _TRIPLES}
+    Fs = {(a, b): fundamental_matrix(cams[a], cams[b]) for a, b in ((0, 1), (0, 2), (1, 2))}
+    cols = list(product(basis, repeat=3))
+    for t in _TRIPLES:
+        for x in range(3):
+            for y in range(3):
+                row = [trilinear_529(tensors[t], *(trip[k] for k in t))[x, y] for trip in cols]
+                rows_all.append(row)
+                if t == _TRIPLES[0]:
+                    rows_one.append(row)
+    for (a, b), F in Fs.items():
+        c = 3 - a - b
+        for q in range(3):
+            rows_bil.append([epipolar(F, trip[a], trip[b]) * trip[c][q] for trip in cols])
+    return {"one_tensor": Matrix(rows_one).rank(), "all_27": Matrix(rows_all).rank(),
+            "bilinear_products": Matrix(rows_bil).rank(), "trilinear_and_bilinear": Matrix(rows_all + rows_bil).rank()}
+
+
+def check_27(inst) -> Outcome:
+    """At a fixed generic correspondence, the 27 relations (3 distinguished views x 9 choices of omitted rows) are
+    linear equations in the 81 entries of the three trifocal tensors with rank 12 (4 per tensor).  The evidence also
+    records the other reading, as polynomials in the image coordinates, where the spans are smaller."""
+    cams, us = inst["cameras"], inst["points"]
+    blocks = []
+    for t in _TRIPLES:
+        D = design_trifocal([[us[k] for k in t]])
+        blocks.append(D)
+    rows = []
+    for b, D in enumerate(blocks):
+        for i in range(D.nrows):
+            rows.append([fmpq(0)] * (27 * b) + list(D.row(i)) + [fmpq(0)] * (27 * (2 - b)))
+    M = Matrix(rows)
+    per = [D.rank() for D in blocks]
+    ok = M.rank() == 12 and per == [4, 4, 4] and M.nrows == 27
+    return Outcome(ok, "" if ok else f"rank {M.rank()}, per tensor {per}",
+                   {"rank_27_relations": M.rank(), "per_tensor": per, "polynomial_span": _polynomial_span(cams)})
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# transfer, retrieval, identities
+# ---------------------------------------------------------------------------------------------------------------
+
+def check_line_transfer(inst) -> Outcome:
+    """(5.5)/(5.34): l'_q l''_r T_p^{qr} is a nonzero multiple of the true image line l in view 1; (5.6) holds for
+    points of l."""
+    cams, us, ls = inst["cameras"], inst["points"], inst["lines"]
+    T = trifocal_tensor(*cams[:3])
+    t = line_transfer(T, ls[1], ls[2])
+    ok = not t.is_zero() and t.cross(ls[0]).is_zero() and us[0].dot(t) == 0
+    return Outcome(ok, "" if ok else f"transferred {t}, true {ls[0]}", {"transferred": t, "true": ls[0]})
+
+
+def check_point_transfer(inst) -> Outcome:
+    """(5.9): for each pair i != j, u^k (u'^i T_k^{jl} - u'^j T_k^{il}) is a nonzero multiple of u''."""
+    cams, us = inst["cameras"], inst["points"]
+    T = trifocal_tensor(*cams[:3])
+    out = {}
+    for i, j in ((0, 1), (0, 2), (1, 2)):
+        t = point_transfer(T, us[0], us[1], i, j)
+        out[f"{i + 1}{j + 1}"] = t
+        if t.is_zero() or not t.cross(us[2]).is_zero():
+            return Outcome(False, f"pair ({i + 1}, {j + 1}) transfers to {t}, true {us[2]}", out)
+    return Outcome(True, "all three pairs transfer to u''", out)
+
+
+def gen_retrieval(src):
+    inst = _rig(src, 3)
+    cams = inst["cameras"]
+    inst["points"] = [images(cams, world_point(src, cams)) for _ in range(7)]
+    return inst
+
+
+def check_retrieval(inst) -> Outcome:
+    """§5:2.6: from T estimated linearly from 7 exact point triples, the epipoles are the common normals of the
+    slices' null vectors, the cameras ([I|0], M', M'') solve (5.4) in the gauge a_j . a_4 = 0, the tensor
+    recomputed from them by (5.30) equals T, and they equal the true cameras up to a world homography."""
+    from ..tensors.estimation import estimate_trifocal
+
+    cams = inst["cameras"]
+    est = estimate_trifocal(inst["points"])
+    T = est.tensor
+    e2, e3 = epipoles_from_trifocal(T)
+    epi_ok = e2.cross(epipole(cams[0], cams[1])).is_zero() and e3.cross(epipole(cams[0], cams[2])).is_zero()
+    M = cameras_from_trifocal(T)
+    recomputed = trifocal_tensor(*M)
+    gauge = projective_gauge(cams, M)
+    ok = epi_ok and recomputed == T and gauge is not None and est.rank == 26
+    return Outcome(ok, "" if ok else f"epipoles {epi_ok}, recomputed equal {recomputed == T}, gauge {gauge}",
+                   {"design_rank": est.rank, "epipoles": [e2, e3], "cameras": [P.matrix for P in M],
+                    "world_homography": gauge[0] if gauge else None})
+
+
+def gen_512(src):
+    """Normal-form cameras whose epipoles a_4, b_4 are rational unit vectors (Pythagorean quadruples)."""
+    units = [(2, 3, 6, 7), (1, 4, 8, 9), (2, 6, 9, 11), (6, 6, 7, 11), (3, 4, 12, 13), (2, 10, 11, 15)]
+    def unit():
+        a, b, c, d = units[draw_int(src, 0, len(units) - 1)]
+        s = [1 if draw_int(src, 0, 1) else -1 for _ in range(3)]
+        perm = [(0, 1, 2), (1, 2, 0), (2, 0, 1)][draw_int(src, 0, 2)]
+        v = [fmpq(s[0] * a, d), fmpq(s[1] * b, d), fmpq(s[2] * c, d)]
+        return Vector([v[k] for k in perm])
+    while True:
+        a4, b4 = unit(), unit()
+        B = Matrix([[draw_int(src, -9, 9) for _ in range(3)] + [a4[i]] for i in range(3)])
+        C = Matrix([[draw_int(src, -9, 9) for _ in range(3)] + [b4[i]] for i in range(3)])
+        if B.rank() == 3 and C.rank() == 3:
+            return {"B": Camera(B), "C": Camera(C), "a4": a4, "b4": b4}
+
+
+def _rebuilds(inst, a4, b4, rational=False) -> bool:
+    T = trifocal_normal_form(inst["B"], inst["C"])
+    M2, M3 = closed_form_512(T, a4, b4, rational=rational)
+    return trifocal_normal_form(Camera(M2), Camera(M3)) == T
+
+
+def check_512_corrected(inst) -> Outcome:
+    """(5.12) with |a_4| = |b_4| = 1 returns cameras whose tensor (5.4) is exactly T; the scale-free variant
+    (divide by |a_4|^2, |b_4|^2) does so for any scale of the epipoles."""
+    a4, b4 = inst["a4"], inst["b4"]
+    ok = _rebuilds(inst, a4, b4) and _rebuilds(inst, a4 * 3, b4 * -2, rational=True)
+    return Outcome(ok, "" if ok else "closed form does not reproduce T", {"a4": a4, "b4": b4})
+
+
+def evidence_512() -> Outcome:
+    from ..generate import RandomSource
+
+    inst = gen_512(RandomSource(seed=512))
+    a4, b4 = inst["a4"] * 7, inst["b4"] * 5
+    T = trifocal_normal_form(inst["B"], inst["C"])
+    M2, M3 = closed_form_512(T, a4, b4)
+    T2 = trifocal_normal_form(Camera(M2), Camera(M3))
+    ok = not T2.projectively_equal(T)
+    return Outcome(ok, "with epipoles of norm 7 and 5 the printed formula gives cameras whose tensor is not "
+                       "proportional to T", {"B": inst["B"].matrix, "C": inst["C"].matrix, "a4": a4, "b4": b4,
+                                             "M_prime": M2, "M_double_prime": M3})
+
+
+def check_5_18(inst) -> Outcome:
+    """(5.17)-(5.18): det X = u'^T F u as a polynomial identity in (u, u') (checked on all 9 pairs of basis
+    vectors, which suffices since det X is bilinear), with F from (5.19)."""
+    A, B = inst["cameras"][:2]
+    F = fundamental_matrix(A, B)
+    basis = [Vector([1 if k == a else 0 for k in range(3)]) for a in range(3)]
+    bad = [(a, b) for a in range(3) for b in range(3)
+           if reconstruction_matrix([A, B], [basis[a], basis[b]]).det() != epipolar(F, basis[a], basis[b])]
+    return Outcome(not bad, "" if not bad else f"differs at basis pairs {bad}", {"F": F})
+
+
+def check_5_30(inst) -> Outcome:
+    """(5.28) = (5.30) entrywise; with A moved to [I | 0] by a world homography, (5.30) = (5.31) = (5.4)."""
+    A, B, C = inst["cameras"][:3]
+    T = trifocal_tensor(A, B, C)
+    if T != trifocal_hm_528(A, B, C):
+        return Outcome(False, "(5.28) != (5.30)", {})
+    H = None
+    for extra in ([0, 0, 0, 1], [1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]):
+        H = Matrix.from_rows(list(A.matrix.rows()) + [Vector(extra)])
+        if H.det() != 0:
+            break
+    Hi = H.inverse()
+    A0, B0, C0 = (Camera(P.matrix @ Hi) for P in (A, B, C))
+    T0 = trifocal_tensor(A0, B0, C0)
+    ok = T0 == trifocal_normal_form(B0, C0) and T0 == T / H.det()
+    return Outcome(ok, "" if ok else "(5.31) differs", {"T": T})
+
+
+register(claim(
+    id="hartley-mundy/table-5.1", source=_src("§5:3.2", "Table 1 (Trilinear Relations)"), kind="table",
+    statement="Three points / two points and a line / a point and two lines / three lines give 4 / 2 / 1 / 2 "
+              "linearly independent equations in the entries of T_i^{qr}.",
+    check=check_table_1, generate=gen_table(3), default_instances=20))
+
+register(claim(
+    id="hartley-mundy/table-5.2", source=_src("§5:3.3", "Table 2 (Quadrilinear Relations)"), kind="table",
+    statement="4 points / 3 points, 1 line / 2 points, 2 lines / 1 point, 3 lines / 4 lines give 16 / 8 / 4 / 2 / 1 "
+              "linearly independent equations in the entries of Q^{pqrs}.",
+    check=check_table_2, generate=gen_table(4), default_instances=10))
+
+register(claim(
+    id="hartley-mundy/lemma-5.4", source=_src("§5:3.4", "Lemma 5.4"), kind="lemma",
+    statement="A 3x3 skew-symmetric matrix (nonzero) has two equal non-zero singular values.",
+    check=check_lemma_5_4, generate=gen_vector, default_instances=40))
+
+register(claim(
+    id="hartley-mundy/proposition-5.2", source=_src("§5:3.4", "Proposition 5.2"), kind="proposition",
+    statement="It is not possible to determine the positions of 4 (or any number of) cameras from the images of "
+              "5 points (each camera's 10 DLT equations leave a 1-parameter family).",
+    check=check_prop_5_2, generate=gen_prop_5_2, default_instances=10))
+
+register(claim(
+    id="hartley-mundy/proposition-5.3", source=_src("§5:3.4", "Proposition 5.3"), kind="proposition",
+    statement="One point correspondence in four views gives 81 equations (5.39) in Q of rank 16, whose 16 non-zero "
+              "singular values are equal.",
+    check=check_prop_5_3, generate=gen_prop_5_3, default_instances=5, weight=0.5))
+
+register(claim(
+    id="hartley-mundy/proposition-5.5", source=_src("§5:3.4", "Proposition 5.5"), kind="proposition",
+    statement="The equations (5.39) from n general point correspondences across four views have rank "
+              "16n - C(n, 2) for n <= 5.",
+    check=check_prop_5_5, generate=gen_prop_5_5, default_instances=3, weight=0.3))
+
+register(claim(
+    id="hartley-mundy/proposition-5.5/six-points", source=_src("§5:3.4", "text after Proposition 5.5"),
+    kind="text claim",
+    statement="For n = 6 exact correspondences the rank is 80 (Q is determined up to scale), not "
+              "16n - C(n, 2) = 81; it stays 80 for n = 7, 8.",
+    check=check_prop_5_5_six_corrected, generate=gen_prop_5_5_six, default_instances=2, weight=0.2,
+    erratum=Erratum(
+        printed="For n = 6 points, 16n - C(n, 2) = 81, and we have enough equations to solve for the 81 entries of "
+                "Q^{pqrs}.",
+        corrected="For n >= 6 exact correspondences the rank is 80 = 81 - 1 (Q spans the null space), so 6 points "
+                  "determine Q up to scale; the count 16n - C(n, 2) is not the rank beyond n = 5 (it is 81 only "
+                  "for inconsistent, e.g. noisy, image points).",
+        evidence=evidence_prop_5_5_six, errata_id="seed 002 §5:3.4 text after Proposition 5.5: rank 80, not 81")))
+
+register(claim(
+    id="hartley-mundy/proposition-5.6", source=_src("§5:3.4", "Proposition 5.6"), kind="proposition",
+    statement="One point correspondence in three views gives 9 equations (5.29) in T of rank 4, with 4 equal "
+              "non-zero singular values.",
+    check=check_prop_5_6, generate=gen_prop_5_6, default_instances=20))
+
+register(claim(
+    id="hartley-mundy/section-5.3.2/27-trilinear-relations", source=_src("§5:3.2", "27 relations, 12 independent"),
+    kind="text claim",
+    statement="There are 27 trilinear relations (3 choices of the camera giving 3 rows x 9 choices of rows omitted), "
+              "of which 12 are linearly independent (4 per trifocal tensor) - as linear equations in the tensor "
+              "entries at a given correspondence.",
+    check=check_27, generate=gen_27, default_instances=5, weight=0.5))
+
+register(claim(
+    id="hartley-mundy/equation-5.5/line-transfer", source=_src("§5:2.3, §5:3.2", "(5.5), (5.34)"),
+    kind="text claim",
+    statement="lambda_p ~ lambda'_q lambda''_r T_p^{qr} for corresponding lines (line transfer); (5.6) holds for "
+              "the points of lambda.",
+    check=check_line_transfer, generate=gen_table(3), default_instances=20))
+
+register(claim(
+    id="hartley-mundy/equation-5.9/point-transfer", source=_src("§5:2.4", "(5.9)"), kind="text claim",
+    statement="u''^l ~ u^k (u'^i T_k^{jl} - u'^j T_k^{il}) for each pair i != j (point transfer).",
+    check=check_point_transfer, generate=gen_table(3), default_instances=20))
+
+register(claim(
+    id="hartley-mundy/section-5.2.6/retrieval", source=_src("§5:2.6, §5:2.8", "camera retrieval"),
+    kind="algorithm",
+    statement="The epipoles a_4, b_4 are the common perpendiculars of the left / right null spaces of T_1, T_2, T_3; "
+              "the cameras M', M'' follow linearly from (5.4) with the gauge a_j^i a_4^i = 0, and the "
+              "reconstruction is unique up to projectivity.",
+    check=check_retrieval, generate=gen_retrieval, default_instances=8))
+
+register(claim(
+    id="hartley-mundy/equation-5.12", source=_src("§5:2.6", "(5.12) closed form"), kind="text claim",
+    statement="(5.12) a_j^i = sum_l (T_j^{il} - a_4^i a_4^k T_j^{kl}) b_4^l, b_j^i = -sum_k T_j^{ki} a_4^k "
+              "retrieves cameras of T, provided |a_4| = |b_4| = 1.",
+    check=check_512_corrected, generate=gen_512, default_instances=10,
+    erratum=Erratum(
+        printed="(5.12) as printed, with a_4, b_4 'found as common perpendiculars' (no scale fixed).",
+        corrected="(5.12) holds when |a_4| = |b_4| = 1 (the unit vectors an SVD returns); for other scales divide "
+                  "the a_4 a_4^T term and b_j by |a_4|^2 and a_j by |b_4|^2.",
+        evidence=evidence_512, errata_id="seed 002 (5.12): unstated normalisation |a_4| = |b_4| = 1")))
+
+register(claim(
+    id="hartley-mundy/equation-5.18", source=_src("§5:3.1", "(5.17)-(5.19)"), kind="text claim",
+    statement="det of the 6x6 matrix X of (5.17) equals u'^T F u with F_{ji} = (-1)^{i+j} det[~a^i; ~b^j].",
+    check=check_5_18, generate=gen_table(2), default_instances=20))
+
+register(claim(
+    id="hartley-mundy/equation-5.30", source=_src("§5:3.2", "(5.28), (5.30), (5.31)"), kind="definition",
+    statement="(5.28) = (5.30); for A = [I | 0], (5.30) = (5.31) T_i^{qr} = b_i^q c_4^r - b_4^q c_i^r.",
+    check=check_5_30, generate=gen_table(3), default_instances=20))
