@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from math import comb
 
-from flint import fmpq, fmpq_mat
+from flint import fmpq
 
 from ..numbers import Matrix, Vector
 from ..tensors import epipole, fundamental_matrix, is_generic, quadrifocal_tensor, skew, trifocal_tensor
@@ -17,7 +17,7 @@ from ..tensors.constraints import (epipolar, line, line_transfer, point, point_t
                                    reconstruction_matrix, trilinear, trilinear_529)
 from ..tensors.estimation import (cameras_from_trifocal, closed_form_512, design_quadrifocal, design_trifocal,
                                   epipoles_from_trifocal, projective_gauge)
-from ..tensors.instances import draw_int, generic_cameras, images, line_images, line_through, world_point
+from ..tensors.instances import draw_int, generic_cameras, images, line_images, world_point
 from ..tensors.trifocal import trifocal_hm_528, trifocal_normal_form
 from ..geometry import Camera
 from .base import Erratum, Outcome, Source, claim, register

@@ -284,14 +284,15 @@ def gen_trifocal_plane(src):
     while True:
         Ys = [_plane_point(src, centres) for _ in range(3)]
         xs = [P.matrix @ Y for P, Y in zip(cams, Ys)]
-        if all(not x.is_zero() for x in xs) and Matrix.from_rows(Ys).rank() == 3:
+        # the hypothesis: the three rays do not meet in one point (basic system of full rank 7)
+        if all(not x.is_zero() for x in xs) and reconstruction_matrix(cams, xs).rank() == 7:
             return {"cameras": cams, "world_points": Ys, "points": xs}
 
 
 def check_trifocal_plane(inst) -> Outcome:
-    """Images of three different points of the trifocal plane: all three epipolar constraints hold, the
-    trilinear constraints fail, the basic system has full rank 7 (no common point), and each x_i lies on the
-    trifocal line e_j^{(i)} x e_k^{(i)}."""
+    """Images of three points of the trifocal plane whose rays do not meet in one point (basic system of rank 7,
+    the hypothesis, ensured by the generator): all three epipolar constraints hold, the trilinear constraints
+    fail, and each x_i lies on the trifocal line e_j^{(i)} x e_k^{(i)}."""
     cams, xs = inst["cameras"], inst["points"]
     epi = [epipolar(fundamental_matrix(cams[a], cams[b]), xs[a], xs[b]) for a, b in ((0, 1), (0, 2), (1, 2))]
     tri = trilinear_529(trifocal_tensor(*cams), *xs)

@@ -18,7 +18,7 @@ from flint import fmpq, fmpq_mat
 
 from ..errors import ShapeError
 from ..geometry import as_camera
-from ..numbers import Matrix, Vector, as_vector
+from ..numbers import Matrix, as_vector
 from .tensor import Tensor
 
 __all__ = ["levi_civita", "epsilon", "skew", "camera_rows", "stacked_rows", "signed_minor", "det_rows",

@@ -17,13 +17,12 @@ from __future__ import annotations
 
 from flint import fmpq
 
-from ..numbers import as_vector
 from .conventions import HARTLEY_MUNDY, check_convention
 from .epsilon import camera_rows, det_rows, levi_civita, row_without
 from .grassmannian import grassmannian_component
 from .tensor import Tensor
 
-__all__ = ["trifocal_tensor", "trifocal_hm_530", "trifocal_hm_528", "trifocal_normal_form", "trifocal_triggs"]
+__all__ = ["trifocal_tensor", "trifocal_hm_530", "trifocal_hm_528", "trifocal_normal_form", "trifocal_triggs", "trifocal_slices"]
 
 
 def trifocal_hm_530(A, B, C) -> Tensor:
@@ -90,7 +89,3 @@ def trifocal_tensor(A, B, C, convention: str = HARTLEY_MUNDY) -> Tensor:
 def trifocal_slices(T) -> list:
     """``[T_1, T_2, T_3]``: the three 3x3 slices (rows = view 2, columns = view 3), seed 002 §5:2.6."""
     return [T.matrix(i) for i in range(3)]
-
-
-def _unused(v):  # keep as_vector import meaningful for callers that pass arrays
-    return as_vector(v)
