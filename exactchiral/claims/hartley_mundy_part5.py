@@ -506,7 +506,7 @@ register(claim(
         corrected="For n >= 6 exact correspondences the rank is 80 = 81 - 1 (Q spans the null space), so 6 points "
                   "determine Q up to scale; the count 16n - C(n, 2) is not the rank beyond n = 5 (it is 81 only "
                   "for inconsistent, e.g. noisy, image points).",
-        evidence=evidence_prop_5_5_six, errata_id="seed 002 §5:3.4 text after Proposition 5.5: rank 80, not 81")))
+        evidence=evidence_prop_5_5_six, errata_id="E5 seed 002 §5:3.4 text after Proposition 5.5: rank 80, not 81")))
 
 register(claim(
     id="hartley-mundy/proposition-5.6", source=_src("§5:3.4", "Proposition 5.6"), kind="proposition",
@@ -551,7 +551,7 @@ register(claim(
         printed="(5.12) as printed, with a_4, b_4 'found as common perpendiculars' (no scale fixed).",
         corrected="(5.12) holds when |a_4| = |b_4| = 1 (the unit vectors an SVD returns); for other scales divide "
                   "the a_4 a_4^T term and b_j by |a_4|^2 and a_j by |b_4|^2.",
-        evidence=evidence_512, errata_id="seed 002 (5.12): unstated normalisation |a_4| = |b_4| = 1")))
+        evidence=evidence_512, errata_id="E6 seed 002 (5.12): unstated normalisation |a_4| = |b_4| = 1")))
 
 register(claim(
     id="hartley-mundy/equation-5.18", source=_src("§5:3.1", "(5.17)-(5.19)"), kind="text claim",

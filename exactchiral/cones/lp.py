@@ -343,16 +343,12 @@ def solve_inequality_form(A, b, c, hint: str | None = "auto") -> tuple:
 
 
 def _resolve_hint(hint, m: int):
-    if hint == "auto":
-        if m <= CG_THRESHOLD:
-            return None
-        try:
-            import scipy.optimize  # noqa: F401
-        except ImportError:  # pragma: no cover
-            return None
-        return "highs"
-    if hint not in (None, "highs"):
+    """``None`` (pure exact) or ``"highs"``.  ``"auto"`` is the pure exact path: measured (benchmarks/lp.py), the
+    exact constraint-generation loop from a random working set beats calling HiGHS for a starting set."""
+    if hint not in ("auto", None, "highs"):
         raise InputError(f"hint must be 'auto', 'highs' or None, got {hint!r}")
+    if hint == "auto" or m <= CG_THRESHOLD:
+        return None
     return hint
 
 
@@ -396,8 +392,8 @@ def solve_lp(c, A_ub=None, b_ub=None, A_eq=None, b_eq=None, bounds=None, maximiz
     """Solve ``max`` (or ``min`` with ``maximize=False``) ``c^T x`` s.t. ``A_ub x <= b_ub``, ``A_eq x = b_eq``,
     ``lo <= x <= hi`` exactly.  Inputs: anything :func:`~exactchiral.numbers.to_rational` accepts, as nested lists,
     numpy arrays or :class:`~exactchiral.numbers.Matrix`.  ``bounds=None``: all variables free.  ``hint``:
-    ``"auto"`` (a float HiGHS guess of the active rows on large problems, when scipy is importable), ``"highs"``
-    or ``None`` (pure exact).  The result never depends on the hint, only the running time does.
+    ``"auto"`` or ``None`` (pure exact), or ``"highs"`` (a float HiGHS guess of the active rows seeds the
+    working set on large problems; needs scipy).  The result never depends on the hint, only the running time does.
     """
     cq = parse_vector(c, "c")
     n = len(cq)

@@ -56,8 +56,7 @@ class LinearSystem:
 
     def violated(self, x) -> list:
         """Descriptions of the constraints that the exact point ``x`` violates (empty list: ``x`` is in P)."""
-        if len(x) != self.n:
-            raise ShapeError(f"point has length {len(x)}, the system has {self.n} variables")
+        x = parse_vector(x, "point", self.n)
         out = []
         for name, M, r, ok in (("strict", self.S, self.s, lambda v, t: v > t),
                                ("nonstrict", self.B, self.b, lambda v, t: v >= t),

@@ -1,0 +1,278 @@
+"""Seed 000 §2 (background on polyhedral cones, Figures 2–3) and Remark 1, as checkable claims.
+
+``K_U = cone(u_1, ..., u_l)``, ``K_U^* = {y : y^T u_i >= 0}``.  The checks use :mod:`exactchiral.cones` for the
+computation and :mod:`exactchiral.cones.certificates` (plain fractions) to re-check every membership certificate.
+Three "interiors" are kept apart (see :mod:`exactchiral.cones.cone`): ``relint``, the topological ``int`` and the
+strict set ``{y : y^T u_i > 0}``.
+"""
+
+from __future__ import annotations
+
+from ..cones import certificates as cert
+from ..cones.cone import Cone, remark1_lp
+from ..numbers import to_fraction
+from .base import Erratum, Outcome, Source, claim, register
+
+SECTION = "§2"
+
+
+def _src(number: str) -> Source:
+    return Source("000", SECTION, number)
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# instances: small integer cones in R^2..R^4 of four shapes (pointed, with lines, flat, arbitrary)
+# ---------------------------------------------------------------------------------------------------------------
+
+def _vec(src, d: int, h: int = 3) -> list:
+    while True:
+        v = [src.integer(-h, h) for _ in range(d)]
+        if any(v):
+            return v
+
+
+def gen_cone(src) -> dict:
+    """Generators u_i (all nonzero) of a cone of shape ``pointed`` (in an open half-space), ``lines`` (a pointed
+    cone plus ±a line), ``flat`` (in a hyperplane) or ``random``."""
+    d = src.integer(2, 4)
+    l = src.integer(1, 5)
+    shape = src.choice(("pointed", "lines", "flat", "random"))
+    U = [_vec(src, d) for _ in range(l)]
+    if shape in ("pointed", "lines"):
+        y0 = _vec(src, d)
+        U = [u if sum(a * b for a, b in zip(u, y0)) > 0 else [-a for a in u] for u in U
+             if sum(a * b for a, b in zip(u, y0)) != 0] or [y0]
+        if shape == "lines":
+            v = _vec(src, d)
+            U += [v, [-a for a in v]]
+    elif shape == "flat":
+        U = [u[:-1] + [0] for u in U if any(u[:-1])] or [[1] + [0] * (d - 1)]
+    return {"U": U, "d": d, "shape": shape}
+
+
+def _samples(K: Cone, U: list, d: int) -> list:
+    """Test points for set equalities: coordinate vectors, sums of generators, the Remark 1 point, 0."""
+    pts = [[1 if i == j else 0 for i in range(d)] for j in range(d)]
+    pts += [[-a for a in p] for p in pts] + [[0] * d] + [list(u) for u in U]
+    pts.append([sum(u[k] for u in U) for k in range(d)])
+    pts.append(list(K.remark1().y))
+    L, W = K.split()
+    pts += [list(w) for w in W]
+    return [[to_fraction(a) for a in p] for p in pts]
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# biduality, pointed <-> full-dimensional
+# ---------------------------------------------------------------------------------------------------------------
+
+def check_biduality(inst) -> Outcome:
+    """K_U = (K_U^*)^*: every u_i satisfies the inequalities of K^** (g^T u_i >= 0 for the generators g of K^*),
+    and every generator of K^** is in K_U, with a checked nonnegative combination."""
+    U, d = inst["U"], inst["d"]
+    K = Cone(U)
+    D = K.dual()
+    G = [list(g) for g in D.generators]
+    for u in U:
+        if any(sum(a * b for a, b in zip(g, u)) < 0 for g in G):
+            return Outcome(False, f"u = {u} is not in K^**", {"u": u, "dual_generators": G})
+    DD = D.dual()
+    for g in DD.generators:
+        m = K.contains(g)
+        if not (m.member and cert.check_cone_membership(U, g, m.certificate)):
+            return Outcome(False, f"{g} is in K^** but not in K", {"g": g, "certificate": m.certificate})
+    return Outcome(True, f"K^* has {len(G)} generators; K^** = K", {"dual_generators": G})
+
+
+def check_pointed_iff_dual_full(inst) -> Outcome:
+    """K_U pointed <=> K_U^* full-dimensional (both directions on every instance: the instance decides which)."""
+    K = Cone(inst["U"])
+    lin = K.lineality_space()
+    ddim = K.dual().dim
+    ok = (not lin) == (ddim == inst["d"])
+    return Outcome(ok, f"dim L = {len(lin)}, dim K^* = {ddim}, d = {inst['d']}",
+                   {"lineality": lin, "dual_dim": ddim, "pointed": not lin})
+
+
+def check_full_iff_dual_pointed(inst) -> Outcome:
+    """K_U full-dimensional <=> K_U^* pointed (both directions)."""
+    K = Cone(inst["U"])
+    D = K.dual()
+    ok = (K.dim == inst["d"]) == (not D.lineality_space())
+    return Outcome(ok, f"dim K = {K.dim}, dim lineality(K^*) = {len(D.lineality_space())}",
+                   {"dim": K.dim, "dual_lineality": D.lineality_space()})
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# int K^* = {y : y^T u_i > 0} when K^* is full-dimensional
+# ---------------------------------------------------------------------------------------------------------------
+
+def _interior_certificate_holds(U: list, y: list, inside: bool) -> bool:
+    """Topological interior, certified without the formula under test.  Inside: with
+    eps = min_i (u_i^T y) / |u_i|_1 > 0 the 2d points y ± eps e_k are in K^* (so is their convex hull, a
+    neighbourhood of y).  Outside: for u_i with u_i^T y <= 0, y - t u_i is outside K^* for every t > 0."""
+    d = len(y)
+    from fractions import Fraction
+
+    if inside:
+        vals = [Fraction(sum(a * b for a, b in zip(u, y)), sum(abs(a) for a in u)) for u in U]
+        eps = min(vals)
+        if eps <= 0:
+            return False
+        for k in range(d):
+            for s in (1, -1):
+                p = [yy + (s * eps if j == k else 0) for j, yy in enumerate(y)]
+                if not cert.check_dual_membership(U, p, ("in", None)):
+                    return False
+        return True
+    bad = [u for u in U if sum(a * b for a, b in zip(u, y)) <= 0]
+    if not bad:
+        return False
+    u = bad[0]
+    p = [a - b for a, b in zip(y, u)]  # t = 1; then u^T p = u^T y - |u|^2 < 0 (scaling t only helps)
+    return not cert.check_dual_membership(U, p, ("in", None)) and sum(a * a for a in u) > 0
+
+
+def check_interior_formula(inst) -> Outcome:
+    """If K^* is full-dimensional, int K^* = {y : y^T u_i > 0 for all i} (u_i nonzero): on the sample points,
+    strict membership comes with a checked interior / non-interior certificate."""
+    U, d = inst["U"], inst["d"]
+    K = Cone(U)
+    if K.dual_dim < d:
+        return Outcome(True, "K^* is not full-dimensional: the statement says nothing", {"dual_dim": K.dual_dim})
+    for y in _samples(K, U, d):
+        s = K.strict_dual_contains(y)
+        if not cert.check_dual_strict(U, y, s.certificate) or not _interior_certificate_holds(U, y, s.member):
+            return Outcome(False, f"y = {y}: strict membership {s.member} disagrees with the interior",
+                           {"y": y})
+    return Outcome(True, "int K^* = strict set on every sample point", {})
+
+
+def interior_formula_zero_generator() -> dict:
+    """The formula needs u_i != 0: with a zero generator the strict set is empty while int K^* is not."""
+    U = [[1, 0], [0, 1], [0, 0]]
+    K = Cone(U)
+    y = [1, 1]
+    return {"U": U, "y": y, "in_int": K.dual_interior_contains(y).member,
+            "in_strict": K.strict_dual_contains(y).member,
+            "interior_certificate": _interior_certificate_holds([[1, 0], [0, 1]], y, True)}
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# Fig. 3: K_U^* = L^perp ∩ K_W^*  (printed with y^T w_j > 0)
+# ---------------------------------------------------------------------------------------------------------------
+
+def check_split_dual_corrected(inst) -> Outcome:
+    """Corrected Fig. 3 statement: with K_U = L + K_W (Cone.split), K_U^* = {y : A y = 0, y^T w_j >= 0} (A the
+    rows of a basis of L), and {y : A y = 0, y^T w_j > 0} = relint K_U^*.  Checked as equality of cones
+    (L^perp ∩ K_W^* is the dual of cone(W ∪ L ∪ -L)) and pointwise on samples for the relative interior."""
+    U, d = inst["U"], inst["d"]
+    K = Cone(U)
+    L, W = K.split()
+    Lr = [[to_fraction(a) for a in v] for v in L]
+    W = [[to_fraction(a) for a in w] for w in W]
+    M = Cone(W + Lr + [[-a for a in v] for v in Lr], ambient=d)
+    for g in M.dual().generators:  # L^perp ∩ K_W^* ⊆ K_U^*
+        if not cert.check_dual_membership(U, g, ("in", None)):
+            return Outcome(False, f"{g} in L^perp ∩ K_W^* but not in K_U^*", {"g": g})
+    for g in K.dual().generators:  # K_U^* ⊆ L^perp ∩ K_W^*
+        g = [to_fraction(a) for a in g]
+        if any(sum(a * b for a, b in zip(r, g)) != 0 for r in Lr) or \
+                any(sum(a * b for a, b in zip(w, g)) < 0 for w in W):
+            return Outcome(False, f"{g} in K_U^* but not in L^perp ∩ K_W^*", {"g": g})
+    for y in _samples(K, U, d):
+        printed = all(sum(a * b for a, b in zip(r, y)) == 0 for r in Lr) and \
+            all(sum(a * b for a, b in zip(w, y)) > 0 for w in W)
+        if printed != K.dual_relative_interior_contains(y).member:
+            return Outcome(False, f"y = {y}: strict set != relint K_U^*", {"y": y})
+    return Outcome(True, f"dim L = {len(L)}, |W| = {len(W)}", {"L": L, "W": W})
+
+
+def split_dual_evidence() -> Outcome:
+    """As printed, {y : A y = 0, y^T w_j > 0} is not K_U^*: for K_U = cone(e1, -e1, e2, e3) in R^3 (L = span e1,
+    W = {e2, e3}, A = [1 0 0]) the points y = 0 and y = e2 are in K_U^* (checked) but not in the printed set
+    (e2^T w_2 = 0); the printed set is relint K_U^*."""
+    U = [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, 0, 1]]
+    K = Cone(U)
+    L, W = K.split()
+    W = [[to_fraction(a) for a in w] for w in W]
+    ys = ([0, 0, 0], [0, 1, 0])
+    in_dual = [cert.check_dual_membership(U, y, ("in", None)) for y in ys]
+    printed = [all(sum(a * b for a, b in zip(w, y)) > 0 for w in W) and y[0] == 0 for y in ys]
+    ok = all(in_dual) and not any(printed) and [list(v) for v in L] == [[1, 0, 0]]
+    return Outcome(ok, "y = 0 and y = e2 lie in K_U^* but not in {y : Ay = 0, y^T w_j > 0}",
+                   {"U": U, "L": L, "W": W, "points": ys, "in_dual_cone": in_dual, "in_printed_set": printed})
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# Remark 1
+# ---------------------------------------------------------------------------------------------------------------
+
+def check_remark1(inst) -> Outcome:
+    """Remark 1 under the relative-interior reading (the seed's "int"): with the split of Cone.split
+    (w_j not in L) the LP optimum is positive iff relint K_U^* != {}; both always hold (value 1, and the LP's y is a
+    checked point of relint K_U^*).  The evidence records the topological reading, which holds iff K_U is
+    pointed (int K_U^* = {} otherwise while the value is still 1)."""
+    U, d = inst["U"], inst["d"]
+    K = Cone(U)
+    L, W = K.split()
+    r = K.remark1()
+    if not cert.check_remark1([list(v) for v in L], [list(w) for w in W], r):
+        return Outcome(False, "the LP answer does not check", {"result": r})
+    in_relint = K.dual_relative_interior_contains(r.y).member
+    ok = (r.value > 0) == in_relint
+    topo = K.dual_interior_point() is not None
+    return Outcome(ok, f"value {r.value}; relint point {list(r.y)}; int K^* nonempty: {topo}",
+                   {"value": r.value, "y": r.y, "pointed": K.is_pointed, "topological_reading_holds":
+                    (r.value > 0) == topo})
+
+
+def remark1_readings() -> dict:
+    """Instances where the readings differ.  (a) K = cone(e1, -e1, e2): value 1, relint K^* = {y1 = 0, y2 > 0},
+    int K^* = {} (topological reading false).  (b) the admissible-looking split L = span(e1), W = {e1} of
+    K = cone(e1, -e1): value 0 while relint K^* = span(e2) != {} (the reading needs w_j not in L)."""
+    a = Cone([[1, 0], [-1, 0], [0, 1]])
+    ra = a.remark1()
+    rb = remark1_lp([[1, 0]], [[1, 0]])
+    return {"a": {"value": ra.value, "relint_point": ra.y, "int_empty": a.dual_interior_point() is None},
+            "b": {"value": rb.value, "mu": rb.mu, "z": rb.z,
+                  "relint_nonempty": Cone([[1, 0], [-1, 0]]).dual_relative_interior_contains([0, 1]).member}}
+
+
+register(claim(
+    id="chiral-domain/section-2/biduality", source=_src("text after Fig. 2"), kind="text claim",
+    statement="Polyhedral cones are bidual: K_U = (K_U^*)^*.", check=check_biduality, generate=gen_cone))
+
+register(claim(
+    id="chiral-domain/section-2/pointed-iff-dual-full-dimensional", source=_src("text after Fig. 2"),
+    kind="text claim", statement="K_U is pointed if and only if K_U^* is full-dimensional.",
+    check=check_pointed_iff_dual_full, generate=gen_cone))
+
+register(claim(
+    id="chiral-domain/section-2/full-dimensional-iff-dual-pointed", source=_src("text after Fig. 2"),
+    kind="text claim", statement="K_U is full-dimensional if and only if K_U^* is pointed (by biduality).",
+    check=check_full_iff_dual_pointed, generate=gen_cone))
+
+register(claim(
+    id="chiral-domain/section-2/interior-of-dual", source=_src("text after Fig. 2"), kind="text claim",
+    statement="If K_U^* is full-dimensional then int K_U^* = {y : y^T u_i > 0 for all i} (generators u_i nonzero; "
+              "with a zero generator the right side is empty, see interior_formula_zero_generator).",
+    check=check_interior_formula, generate=gen_cone))
+
+register(claim(
+    id="chiral-domain/section-2/figure-3", source=_src("Figure 3 and the text before it"), kind="figure",
+    statement="If K_U = L + K_W with K_W = cone(w_1..w_p) pointed and L^perp = ker A, then "
+              "K_U^* = L^perp ∩ K_W^* = {y : A y = 0, y^T w_j >= 0}; the strict version is relint K_U^*.",
+    check=check_split_dual_corrected, generate=gen_cone,
+    erratum=Erratum(
+        printed="K_U^* = L^perp ∩ K_W^* = {y : A y = 0, y^T w_j > 0 for all j = 1..p}.",
+        corrected="K_U^* = {y : A y = 0, y^T w_j >= 0}; {y : A y = 0, y^T w_j > 0} is relint K_U^* (for w_j not "
+                  "in L), which is what Remark 1 and the later theorems use.",
+        evidence=split_dual_evidence,
+        errata_id="E4 seed 000 §2 (Fig. 3 text): K_U^* printed with a strict inequality")))
+
+register(claim(
+    id="chiral-domain/remark-1", source=_src("Remark 1"), kind="remark",
+    statement="The optimum of max{eps : A y = 0, eps <= 1, y^T w_j >= eps} is positive iff int K_U^* != {}, "
+              "with int read as the relative interior and the split K_U = L + K_W taken with no w_j in L "
+              "(topologically it holds iff K_U is pointed; see remark1_readings).",
+    check=check_remark1, generate=gen_cone))

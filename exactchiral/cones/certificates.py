@@ -1,0 +1,438 @@
+"""The independent certificate checker.
+
+This module imports nothing from exactchiral (no solver, not even :mod:`exactchiral.numbers`): it converts the
+user's original inputs itself, to ``int`` and :class:`fractions.Fraction`, rebuilds the question from them and
+checks the certificate against it with exact integer / rational arithmetic.  A certificate produced for a
+different question, or tampered with, fails.
+
+Every ``check_*`` function returns ``True`` or ``False``; with ``explain=True`` it returns ``(ok, reason)``.
+
+Questions are plain dicts with the keyword names of the solvers:
+
+* LP: ``{"c", "A_ub", "b_ub", "A_eq", "b_eq", "bounds", "maximize"}`` (as for ``solve_lp``);
+* systems: ``{"strict", "nonstrict", "equal", "strict_rhs", "nonstrict_rhs", "equal_rhs", "n"}`` (as for
+  ``feasible``).
+
+Results are read by attribute name only (``status``, ``x``, ``y_ub`` ...), so any object with those attributes
+(or a dict, via :class:`types.SimpleNamespace`) can be checked.
+"""
+
+from __future__ import annotations
+
+import math
+from decimal import Decimal
+from fractions import Fraction
+
+__all__ = ["check_lp", "check_feasibility", "check_cone_membership", "check_dual_membership",
+           "check_dual_strict", "check_remark1", "CertificateFormatError"]
+
+
+class CertificateFormatError(ValueError):
+    """A question given to the checker is malformed (not numbers, ragged rows, wrong lengths)."""
+
+
+class _Fail(Exception):
+    pass
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# exact conversion (int where possible, Fraction otherwise)
+# ---------------------------------------------------------------------------------------------------------------
+
+def _num(x):
+    if isinstance(x, bool):
+        raise CertificateFormatError(f"boolean {x!r} is not a number")
+    if isinstance(x, int):
+        return x
+    if isinstance(x, Fraction):
+        return x if x.denominator != 1 else x.numerator
+    if isinstance(x, float):
+        if not math.isfinite(x):
+            raise CertificateFormatError(f"{x!r} is not a finite number")
+        return Fraction(x)
+    if isinstance(x, Decimal):
+        if not x.is_finite():
+            raise CertificateFormatError(f"{x!r} is not a finite number")
+        return Fraction(x)
+    if isinstance(x, str):
+        t = x.strip()
+        try:
+            if t.lower().lstrip("+-").startswith("0x"):
+                return Fraction(float.fromhex(t))
+            return Fraction(t)
+        except (ValueError, ZeroDivisionError):
+            raise CertificateFormatError(f"string {x!r} is not a number") from None
+    if hasattr(x, "p") and hasattr(x, "q"):  # flint fmpq, sympy Rational
+        return Fraction(int(x.p), int(x.q))
+    mod = type(x).__module__ or ""
+    if mod.startswith("numpy"):
+        if "int" in type(x).__name__:
+            return int(x)
+        if "float" in type(x).__name__:
+            return _num(float(x))
+    if mod.startswith("flint") and hasattr(x, "__int__"):  # fmpz
+        return int(x)
+    raise CertificateFormatError(f"{x!r} of type {type(x).__name__} is not a number")
+
+
+def _vec(v, name: str, length: int | None = None) -> list:
+    if v is None:
+        if length is None:
+            raise _Fail(f"{name} is missing")
+        return [0] * length
+    if hasattr(v, "to_fractions"):
+        v = v.to_fractions()
+    elif hasattr(v, "tolist"):
+        v = v.tolist()
+    v = list(v)
+    if v and isinstance(v[0], list) and all(len(r) == 1 for r in v):
+        v = [r[0] for r in v]
+    out = [_num(a) for a in v]
+    if length is not None and len(out) != length:
+        raise _Fail(f"{name} has length {len(out)}, expected {length}")
+    return out
+
+
+def _mat(M, name: str, ncols: int | None) -> list:
+    if M is None:
+        return []
+    if hasattr(M, "to_fractions"):
+        M = M.to_fractions()
+    elif hasattr(M, "tolist"):
+        M = M.tolist()
+    out = [_vec(r, f"{name} row {i}") for i, r in enumerate(M)]
+    for i, r in enumerate(out):
+        if ncols is not None and len(r) != ncols:
+            raise CertificateFormatError(f"{name} row {i} has {len(r)} entries, expected {ncols}")
+    return out
+
+
+def _dot(u, v):
+    return sum(a * b for a, b in zip(u, v))
+
+
+def _scaled(x: list) -> tuple:
+    """``(p, D)`` with integers ``p`` and ``D > 0`` and ``x = p / D``: dot products then stay in ``int``."""
+    D = 1
+    for a in x:
+        if isinstance(a, Fraction):
+            D = math.lcm(D, a.denominator)
+    return [int(a * D) for a in x], D
+
+
+def _result(fn, explain: bool):
+    try:
+        fn()
+    except _Fail as e:
+        return (False, str(e)) if explain else False
+    return (True, "ok") if explain else True
+
+
+def _get(obj, name):
+    if isinstance(obj, dict):
+        return obj.get(name)
+    return getattr(obj, name, None)
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# LP
+# ---------------------------------------------------------------------------------------------------------------
+
+def _bounds(bounds, n: int) -> tuple:
+    def one(v):
+        if v is None or (isinstance(v, float) and math.isinf(v)):
+            return None
+        return _num(v)
+
+    if bounds is None:
+        return [None] * n, [None] * n
+    if isinstance(bounds, tuple) and len(bounds) == 2 and not isinstance(bounds[0], (list, tuple)):
+        bounds = [bounds] * n
+    bounds = list(bounds)
+    if len(bounds) != n:
+        raise CertificateFormatError(f"bounds has {len(bounds)} pairs, expected {n}")
+    lo = [one(p[0]) if p is not None else None for p in bounds]
+    hi = [one(p[1]) if p is not None else None for p in bounds]
+    return lo, hi
+
+
+def _lp_question(q: dict) -> tuple:
+    c = _vec(q["c"], "c")
+    n = len(c)
+    Aub, Aeq = _mat(q.get("A_ub"), "A_ub", n), _mat(q.get("A_eq"), "A_eq", n)
+    bub = _vec(q.get("b_ub"), "b_ub", len(Aub)) if Aub else []
+    beq = _vec(q.get("b_eq"), "b_eq", len(Aeq)) if Aeq else []
+    lo, hi = _bounds(q.get("bounds"), n)
+    return c, Aub, bub, Aeq, beq, lo, hi, q.get("maximize", True)
+
+
+def _lp_feasible_point(x, Aub, bub, Aeq, beq, lo, hi):
+    p, D = _scaled(x)
+    for i, (r, bi) in enumerate(zip(Aub, bub)):
+        if _dot(r, p) > bi * D:
+            raise _Fail(f"x violates inequality row {i}")
+    for i, (r, bi) in enumerate(zip(Aeq, beq)):
+        if _dot(r, p) != bi * D:
+            raise _Fail(f"x violates equality row {i}")
+    for j, xj in enumerate(x):
+        if lo[j] is not None and xj < lo[j]:
+            raise _Fail(f"x_{j} is below its lower bound")
+        if hi[j] is not None and xj > hi[j]:
+            raise _Fail(f"x_{j} is above its upper bound")
+
+
+def _lp_combination(res, names, n, Aub, Aeq, lo, hi, sign):
+    """Read the multipliers, check their signs (``sign`` = +1: max convention) and return
+    ``(A^T y, b-part evaluator inputs)``."""
+    y_ub = _vec(_get(res, names[0]), names[0], len(Aub))
+    y_eq = _vec(_get(res, names[1]), names[1], len(Aeq))
+    ylo = _vec(_get(res, names[2]), names[2], n)
+    yhi = _vec(_get(res, names[3]), names[3], n)
+    if any(sign * v < 0 for v in y_ub):
+        raise _Fail("an inequality multiplier has the wrong sign")
+    for j in range(n):
+        if (lo[j] is None and ylo[j] != 0) or sign * ylo[j] > 0:
+            raise _Fail(f"lower-bound multiplier {j} is wrong (sign, or the bound does not exist)")
+        if (hi[j] is None and yhi[j] != 0) or sign * yhi[j] < 0:
+            raise _Fail(f"upper-bound multiplier {j} is wrong (sign, or the bound does not exist)")
+    comb = [ylo[j] + yhi[j] for j in range(n)]
+    for r, v in zip(Aub, y_ub):
+        if v:
+            for j in range(n):
+                comb[j] += v * r[j]
+    for r, v in zip(Aeq, y_eq):
+        if v:
+            for j in range(n):
+                comb[j] += v * r[j]
+    return comb, (y_ub, y_eq, ylo, yhi)
+
+
+def _lp_dual_value(ys, bub, beq, lo, hi):
+    y_ub, y_eq, ylo, yhi = ys
+    return (_dot(y_ub, bub) + _dot(y_eq, beq) + sum(l * v for l, v in zip(lo, ylo) if l is not None)
+            + sum(h * v for h, v in zip(hi, yhi) if h is not None))
+
+
+def check_lp(question: dict, result, explain: bool = False):
+    """Check an LP result (optimal: primal feasibility, dual feasibility and equal objective values;
+    infeasible: the Farkas vector; unbounded: feasible point and improving ray) against the original question."""
+    c, Aub, bub, Aeq, beq, lo, hi, maximize = _lp_question(question)
+    n = len(c)
+
+    def run():
+        st = _get(result, "status")
+        if st == "optimal":
+            x = _vec(_get(result, "x"), "x", n)
+            _lp_feasible_point(x, Aub, bub, Aeq, beq, lo, hi)
+            comb, ys = _lp_combination(result, ("y_ub", "y_eq", "y_lower", "y_upper"), n, Aub, Aeq, lo, hi,
+                                       1 if maximize else -1)
+            if comb != c:
+                raise _Fail("the duals do not combine the constraints into c")
+            val = _dot(c, x)
+            if _lp_dual_value(ys, bub, beq, lo, hi) != val:
+                raise _Fail("primal and dual objective values differ")
+            if _get(result, "value") is not None and _num(_get(result, "value")) != val:
+                raise _Fail("the reported value is not c^T x")
+        elif st == "infeasible":
+            f = _get(result, "farkas")
+            if f is None:
+                raise _Fail("no Farkas certificate")
+            comb, ys = _lp_combination(f, ("y_ub", "y_eq", "y_lower", "y_upper"), n, Aub, Aeq, lo, hi, 1)
+            if any(comb):
+                raise _Fail("the Farkas combination of the constraint rows is not zero")
+            if not _lp_dual_value(ys, bub, beq, lo, hi) < 0:
+                raise _Fail("the Farkas combination of the right-hand sides is not negative")
+        elif st == "unbounded":
+            x = _vec(_get(result, "x"), "x", n)
+            d = _vec(_get(result, "ray"), "ray", n)
+            _lp_feasible_point(x, Aub, bub, Aeq, beq, lo, hi)
+            for i, r in enumerate(Aub):
+                if _dot(r, d) > 0:
+                    raise _Fail(f"the ray leaves inequality row {i}")
+            for i, r in enumerate(Aeq):
+                if _dot(r, d) != 0:
+                    raise _Fail(f"the ray leaves equality row {i}")
+            for j in range(n):
+                if (lo[j] is not None and d[j] < 0) or (hi[j] is not None and d[j] > 0):
+                    raise _Fail(f"the ray leaves the bounds of x_{j}")
+            cd = _dot(c, d)
+            if (cd <= 0) if maximize else (cd >= 0):
+                raise _Fail("the ray does not improve the objective")
+        else:
+            raise _Fail(f"unknown status {st!r}")
+
+    return _result(run, explain)
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# mixed systems (Motzkin)
+# ---------------------------------------------------------------------------------------------------------------
+
+def _system_question(q: dict) -> tuple:
+    n = q.get("n")
+    blocks = []
+    for k in ("strict", "nonstrict", "equal"):
+        M = q.get(k)
+        rows_ = _mat(M, k, None)
+        if rows_ and n is None:
+            n = len(rows_[0])
+        blocks.append(rows_)
+    if n is None:
+        raise CertificateFormatError("cannot tell the number of variables")
+    for k, rows_ in zip(("strict", "nonstrict", "equal"), blocks):
+        for i, r in enumerate(rows_):
+            if len(r) != n:
+                raise CertificateFormatError(f"{k} row {i} has {len(r)} entries, expected {n}")
+    rhs = [_vec(q.get(k + "_rhs"), k + "_rhs", len(b)) for k, b in zip(("strict", "nonstrict", "equal"), blocks)]
+    return n, blocks, rhs
+
+
+def check_feasibility(question: dict, result, explain: bool = False):
+    """Check a ``feasible`` answer: the witness satisfies every constraint, or the certificate satisfies the
+    inhomogeneous Motzkin conditions (y_S, y_B >= 0; S^T y_S + B^T y_B + C^T y_C = 0; sigma > 0, or sigma >= 0
+    with y_S != 0) for the question rebuilt from its inputs."""
+    n, (S, B, C), (s, b, c) = _system_question(question)
+
+    def run():
+        if _get(result, "feasible"):
+            x = _vec(_get(result, "witness"), "witness", n)
+            p, D = _scaled(x)
+            for i, (r, v) in enumerate(zip(S, s)):
+                if not _dot(r, p) > v * D:
+                    raise _Fail(f"witness violates strict row {i}")
+            for i, (r, v) in enumerate(zip(B, b)):
+                if not _dot(r, p) >= v * D:
+                    raise _Fail(f"witness violates nonstrict row {i}")
+            for i, (r, v) in enumerate(zip(C, c)):
+                if _dot(r, p) != v * D:
+                    raise _Fail(f"witness violates equation {i}")
+            return
+        cert = _get(result, "certificate")
+        if cert is None:
+            raise _Fail("infeasible answer without a certificate")
+        yS = _vec(_get(cert, "y_strict"), "y_strict", len(S))
+        yB = _vec(_get(cert, "y_nonstrict"), "y_nonstrict", len(B))
+        yC = _vec(_get(cert, "y_equal"), "y_equal", len(C))
+        if any(v < 0 for v in yS) or any(v < 0 for v in yB):
+            raise _Fail("an inequality multiplier is negative")
+        comb = [0] * n
+        for M, y in ((S, yS), (B, yB), (C, yC)):
+            for r, v in zip(M, y):
+                if v:
+                    for j in range(n):
+                        comb[j] += v * r[j]
+        if any(comb):
+            raise _Fail("the multipliers do not combine the rows into 0")
+        sigma = _dot(yS, s) + _dot(yB, b) + _dot(yC, c)
+        if not (sigma > 0 or (sigma >= 0 and any(yS))):
+            raise _Fail("neither sigma > 0 nor (sigma >= 0 and y_strict != 0)")
+
+    return _result(run, explain)
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# cones K = cone(u_1, ..., u_l) and K* = {y : y^T u_i >= 0}
+# ---------------------------------------------------------------------------------------------------------------
+
+def _gens(generators) -> list:
+    G = _mat(generators, "generators", None)
+    if G and any(len(g) != len(G[0]) for g in G):
+        raise CertificateFormatError("generators have different lengths")
+    return G
+
+
+def check_cone_membership(generators, x, certificate, explain: bool = False):
+    """``certificate = ("in", lambdas)``: lambdas >= 0 with sum lambda_i u_i = x;
+    ``("out", y)``: y^T u_i >= 0 for all i and y^T x < 0 (y in K* separates x from K)."""
+    G = _gens(generators)
+    xv = _vec(x, "x")
+
+    def run():
+        kind, data = certificate
+        if kind == "in":
+            lam = _vec(data, "lambdas", len(G))
+            if any(v < 0 for v in lam):
+                raise _Fail("a coefficient is negative")
+            comb = [sum(l * g[j] for l, g in zip(lam, G)) for j in range(len(xv))]
+            if comb != xv:
+                raise _Fail("the combination is not x")
+        elif kind == "out":
+            y = _vec(data, "y", len(xv))
+            if any(_dot(y, g) < 0 for g in G):
+                raise _Fail("y is not in the dual cone")
+            if not _dot(y, xv) < 0:
+                raise _Fail("y does not separate x")
+        else:
+            raise _Fail(f"unknown certificate kind {kind!r}")
+
+    return _result(run, explain)
+
+
+def check_dual_membership(generators, y, certificate, explain: bool = False):
+    """``("in", None)``: y^T u_i >= 0 for every generator; ``("out", i)``: y^T u_i < 0."""
+    G = _gens(generators)
+    yv = _vec(y, "y")
+
+    def run():
+        kind, data = certificate
+        if kind == "in":
+            if any(_dot(yv, g) < 0 for g in G):
+                raise _Fail("y^T u_i < 0 for some generator")
+        elif kind == "out":
+            if not (isinstance(data, int) and 0 <= data < len(G) and _dot(yv, G[data]) < 0):
+                raise _Fail("the named generator does not have y^T u_i < 0")
+        else:
+            raise _Fail(f"unknown certificate kind {kind!r}")
+
+    return _result(run, explain)
+
+
+def check_dual_strict(generators, y, certificate, explain: bool = False):
+    """The strict set {y : y^T u_i > 0 for all i}: ``("in", None)`` or ``("out", i)`` with y^T u_i <= 0."""
+    G = _gens(generators)
+    yv = _vec(y, "y")
+
+    def run():
+        kind, data = certificate
+        if kind == "in":
+            if any(_dot(yv, g) <= 0 for g in G):
+                raise _Fail("y^T u_i <= 0 for some generator")
+        elif kind == "out":
+            if not (isinstance(data, int) and 0 <= data < len(G) and _dot(yv, G[data]) <= 0):
+                raise _Fail("the named generator does not have y^T u_i <= 0")
+        else:
+            raise _Fail(f"unknown certificate kind {kind!r}")
+
+    return _result(run, explain)
+
+
+def check_remark1(A, W, result, explain: bool = False):
+    """Remark 1's LP ``max{eps : A y = 0, eps <= 1, y^T w_j >= eps}``: ``result.y`` is feasible with
+    ``min(1, min_j y^T w_j) >= result.value``, and ``result.certificate`` (a dual ``(mu, z)``, mu >= 0 over the
+    w_j, sum mu <= 1 when value < 1) bounds the optimum: ``sum_j mu_j w_j + A^T z = 0`` and ``sum mu_j = 1``
+    gives value <= 0; the value 1 needs no bound."""
+    Am = _mat(A, "A", None)
+    Wm = _gens(W)
+
+    def run():
+        y = _vec(_get(result, "y"), "y")
+        val = _num(_get(result, "value"))
+        for i, r in enumerate(Am):
+            if _dot(r, y) != 0:
+                raise _Fail(f"A y != 0 in row {i}")
+        if val > 1 or any(_dot(y, w) < val for w in Wm):
+            raise _Fail("y does not attain the value")
+        if val == 1:
+            return
+        mu = _vec(_get(result, "mu"), "mu", len(Wm))
+        z = _vec(_get(result, "z"), "z", len(Am))
+        if any(v < 0 for v in mu) or sum(mu) != 1:
+            raise _Fail("mu is not a probability vector")
+        d = len(y)
+        comb = [sum(m * w[j] for m, w in zip(mu, Wm)) + sum(zz * r[j] for zz, r in zip(z, Am)) for j in range(d)]
+        if any(comb):
+            raise _Fail("sum mu_j w_j + A^T z != 0")
+        if val != 0:
+            raise _Fail("the dual proves value <= 0 but the reported value is not 0")
+
+    return _result(run, explain)

@@ -1,0 +1,173 @@
+"""Instance files: JSON data, parsed exactly and without evaluating anything.
+
+Schema ``exactchiral-instance/1`` (every key optional; each question says which it needs)::
+
+    {"schema": "exactchiral-instance/1",
+     "cameras": [3x4 matrix, ...],                   # rows of numbers
+     "points": [homogeneous 4-vector, ...],
+     "image_points": [[3-vector per camera], ...],   # one list per correspondence
+     "pair": [i, j],                                  # 0-based camera indices
+     "p1": homogeneous 3-vector,
+     "certificate": {...}}                            # written by `exactchiral search`; ignored on input
+
+Numbers: JSON integers; strings ``"p/q"``, ``"-3"``, decimal strings ``"0.1"`` (= 1/10), ``"1e-3"``; JSON number
+literals are read as the decimal they spell (``0.1`` is 1/10, not the binary double nearest to it); the exact
+binary64 value of a double is written as a hex string (``"0x1.999999999999ap-4"``).  NaN, Infinity, booleans,
+null and anything else are errors naming the field.  Limits against hostile files: numbers of at most
+``MAX_NUMBER_CHARS`` characters, nesting of at most ``MAX_DEPTH`` levels, files of at most ``MAX_FILE_BYTES``.
+"""
+
+from __future__ import annotations
+
+import json
+from decimal import Decimal, InvalidOperation
+
+from .errors import InputError
+from .numbers import Matrix, Vector, to_rational
+
+__all__ = ["SCHEMA", "InstanceError", "parse_instance", "load_instance", "dump_instance", "MAX_NUMBER_CHARS"]
+
+SCHEMA = "exactchiral-instance/1"
+MAX_NUMBER_CHARS = 2000
+MAX_DEPTH = 16
+MAX_FILE_BYTES = 20_000_000
+KNOWN_KEYS = ("schema", "cameras", "points", "image_points", "pair", "p1", "certificate", "comment", "claim",
+              "question")
+
+
+class InstanceError(InputError):
+    """A malformed instance file; the message names the field and the problem."""
+
+
+class _JSONDecimal(str):
+    """A JSON number literal with a fraction or exponent, kept as its text (read as the decimal it spells)."""
+
+
+def _depth(obj, field: str, level: int = 0) -> None:
+    if level > MAX_DEPTH:
+        raise InstanceError(f"{field}: nesting deeper than {MAX_DEPTH} levels")
+    if isinstance(obj, dict):
+        for k, v in obj.items():
+            _depth(v, f"{field}.{k}", level + 1)
+    elif isinstance(obj, list):
+        for i, v in enumerate(obj):
+            _depth(v, f"{field}[{i}]", level + 1)
+
+
+def _reject_constant(name):
+    raise InstanceError(f"{name} is not a number exactchiral accepts (NaN and infinities are rejected)")
+
+
+def _number(x, field: str):
+    if isinstance(x, bool) or x is None:
+        raise InstanceError(f"{field}: {json.dumps(x)} is not a number")
+    if isinstance(x, int):
+        return to_rational(x)
+    if isinstance(x, _JSONDecimal):
+        try:
+            return to_rational(Decimal(str(x)))
+        except (InvalidOperation, InputError) as e:
+            raise InstanceError(f"{field}: {e}") from None
+    if isinstance(x, str):
+        if len(x) > MAX_NUMBER_CHARS:
+            raise InstanceError(f"{field}: number string of {len(x)} characters exceeds {MAX_NUMBER_CHARS}")
+        try:
+            return to_rational(x)
+        except InputError as e:
+            raise InstanceError(f"{field}: {e}") from None
+    raise InstanceError(f"{field}: expected a number (integer, \"p/q\" or decimal string), got {type(x).__name__}")
+
+
+def _vector(v, n: int, field: str) -> Vector:
+    if not isinstance(v, list):
+        raise InstanceError(f"{field}: expected a list of {n} numbers, got {type(v).__name__}")
+    if len(v) != n:
+        raise InstanceError(f"{field}: expected {n} numbers, got {len(v)}")
+    return Vector([_number(x, f"{field}[{i}]") for i, x in enumerate(v)])
+
+
+def _matrix(M, r: int, c: int, field: str) -> Matrix:
+    if not isinstance(M, list) or len(M) != r:
+        raise InstanceError(f"{field}: expected a {r}x{c} matrix (a list of {r} rows)")
+    return Matrix([list(_vector(row, c, f"{field}[{i}]")) for i, row in enumerate(M)])
+
+
+def parse_instance(text: str) -> dict:
+    """Parse an instance from JSON text: exact numbers, checked shapes, clear errors, nothing evaluated."""
+    if len(text) > MAX_FILE_BYTES:
+        raise InstanceError(f"instance file larger than {MAX_FILE_BYTES} bytes")
+    try:
+        raw = json.loads(text, parse_float=_JSONDecimal, parse_constant=_reject_constant)
+    except InstanceError:
+        raise
+    except RecursionError:
+        raise InstanceError("instance file nested too deeply") from None
+    except ValueError as e:  # JSONDecodeError and int-too-long
+        raise InstanceError(f"not valid JSON: {e}") from None
+    if not isinstance(raw, dict):
+        raise InstanceError("an instance file is a JSON object")
+    _depth(raw, "instance")
+    unknown = [k for k in raw if k not in KNOWN_KEYS]
+    if unknown:
+        raise InstanceError(f"unknown key(s) {unknown}; known keys: {list(KNOWN_KEYS)}")
+    schema = raw.get("schema", SCHEMA)
+    if schema != SCHEMA:
+        raise InstanceError(f"schema: expected {SCHEMA!r}, got {schema!r}")
+    out: dict = {"schema": SCHEMA}
+    if "cameras" in raw:
+        cams = raw["cameras"]
+        if not isinstance(cams, list) or not cams:
+            raise InstanceError("cameras: expected a non-empty list of 3x4 matrices")
+        out["cameras"] = [_matrix(M, 3, 4, f"cameras[{i}]") for i, M in enumerate(cams)]
+    if "points" in raw:
+        pts = raw["points"]
+        if not isinstance(pts, list) or not pts:
+            raise InstanceError("points: expected a non-empty list of homogeneous 4-vectors")
+        out["points"] = [_vector(q, 4, f"points[{k}]") for k, q in enumerate(pts)]
+    if "image_points" in raw:
+        ips = raw["image_points"]
+        m = len(out.get("cameras", [])) or None
+        if not isinstance(ips, list) or not ips:
+            raise InstanceError("image_points: expected a non-empty list of correspondences")
+        parsed = []
+        for k, corr in enumerate(ips):
+            if not isinstance(corr, list) or (m is not None and len(corr) != m):
+                raise InstanceError(f"image_points[{k}]: expected one 3-vector per camera ({m})")
+            parsed.append([_vector(p, 3, f"image_points[{k}][{i}]") for i, p in enumerate(corr)])
+        out["image_points"] = parsed
+    if "pair" in raw:
+        pr = raw["pair"]
+        if (not isinstance(pr, list) or len(pr) != 2 or any(isinstance(x, bool) or not isinstance(x, int)
+                                                             for x in pr)):
+            raise InstanceError("pair: expected two camera indices [i, j]")
+        m = len(out.get("cameras", []))
+        if m and not all(0 <= x < m for x in pr) or pr[0] == pr[1]:
+            raise InstanceError(f"pair: indices must be distinct and in 0..{m - 1}")
+        out["pair"] = tuple(pr)
+    if "p1" in raw:
+        out["p1"] = _vector(raw["p1"], 3, "p1")
+    for k in ("certificate", "comment", "claim", "question"):
+        if k in raw:
+            out[k] = raw[k]
+    return out
+
+
+def load_instance(path) -> dict:
+    with open(path, "r", encoding="utf-8") as f:
+        return parse_instance(f.read())
+
+
+def _num_out(x):
+    return int(x.p) if x.q == 1 else f"{x.p}/{x.q}"
+
+
+def dump_instance(cameras=None, points=None, **extra) -> str:
+    """Instance JSON text (numbers as integers or "p/q" strings)."""
+    d: dict = {"schema": SCHEMA}
+    if cameras is not None:
+        d["cameras"] = [[[_num_out(x) for x in row] for row in (A.matrix if hasattr(A, "matrix") else A).rows()]
+                        for A in cameras]
+    if points is not None:
+        d["points"] = [[_num_out(x) for x in Vector(q)] for q in points]
+    d.update(extra)
+    return json.dumps(d, indent=1)
