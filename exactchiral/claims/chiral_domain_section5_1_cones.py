@@ -274,7 +274,7 @@ register(claim(
                   "into), which is automatic for two distinct centres but fails for collinear centres with mixed "
                   "signs.",
         evidence=sigma_n_nonpointed_evidence,
-        errata_id="E8 seed 000 after Example 3: the K_sigmaN argument needs K_sigmaC pointed")))
+        errata_id="E8 seed 000 after Example 3: the K_σN argument needs K_σC pointed")))
 
 def example_3_regions_evidence() -> Outcome:
     """As printed ("K_sigmaN, and even all of K_Q^*, lies in a region of mixed signs ..., as in Example 3"): in
