@@ -45,6 +45,29 @@ def _parser() -> argparse.ArgumentParser:
                    help="generated instances per claim (default: each claim's own default)")
     v.add_argument("--json", action="store_true", help="print the JSON report (documented in the README)")
     v.add_argument("--quiet", action="store_true", help="no progress output on stderr")
+    v.add_argument("--report", metavar="FILE.md", help="also write a Markdown report (claims table, errata)")
+
+    pr = sub.add_parser("prove", help="run the symbolic proofs in proofs/ (all, or those of the given claims)")
+    pr.add_argument("ids", nargs="*", metavar="ID", help="claim ids (default: every claim with a proof)")
+    pr.add_argument("--json", action="store_true")
+    pr.add_argument("--no-cache", action="store_true", help="expand even if a result is recorded")
+
+    ck = sub.add_parser("check", help="answer a chirality question about your own instance file (JSON)")
+    ck.add_argument("file", help="instance file (schema exactchiral-instance/1, see the README)")
+    ck.add_argument("--question", "-q", required=True, help="the question (see `exactchiral check --list x`)")
+    ck.add_argument("--json", action="store_true")
+
+    se = sub.add_parser("search", help="search for counterexamples to a conjecture")
+    se.add_argument("target", help="a search target (`exactchiral search list` shows them)")
+    se.add_argument("--seed", default="0")
+    se.add_argument("--seeds", type=int, default=1, metavar="K", help="run K seeds: seed, seed+1, ...")
+    se.add_argument("--max-tries", type=int, default=100_000)
+    se.add_argument("--workers", type=int, default=1, help="local worker processes")
+    se.add_argument("--scheduler", metavar="ADDRESS", help="a Dask distributed scheduler (extra 'dask')")
+    se.add_argument("--out", default="counterexamples", help="directory for the instance files")
+    se.add_argument("--no-shrink", action="store_true")
+    se.add_argument("--state", metavar="FILE", help="resume file (stop with Ctrl-C, rerun to resume)")
+    se.add_argument("--json", action="store_true")
     return p
 
 
@@ -122,7 +145,105 @@ def cmd_verify(args) -> int:
         print(json.dumps(report, indent=1))
     else:
         _print_report(report)
+    if args.report:
+        from .report import markdown_report
+
+        with open(args.report, "w", encoding="utf-8") as f:
+            f.write(markdown_report(report))
     return exit_code(report)
+
+
+def cmd_prove(args) -> int:
+    from .claims import all_claims
+    from .claims.proofs import run_proof
+
+    claims = [c for c in all_claims() if c.proof]
+    if args.ids:
+        claims = _select(claims, only=args.ids)
+    results = []
+    for c in claims:
+        r = run_proof(c.proof, use_cache=not args.no_cache)
+        results.append({"claim": c.id, **r})
+        if not args.json:
+            terms = sum(i["terms_expanded"] for i in r["identities"])
+            print(f"{'ok  ' if r['ok'] else 'FAIL'} {c.id:<40} {r['proof']:<36} {len(r['identities'])} identities, "
+                  f"{terms} terms expanded, {r['seconds']:.2f}s" + (" (recorded)" if r.get("cached") else ""))
+    if args.json:
+        print(json.dumps(results, indent=1))
+    else:
+        print(f"{sum(r['ok'] for r in results)}/{len(results)} proofs passed")
+    return 0 if all(r["ok"] for r in results) else 1
+
+
+def cmd_check(args) -> int:
+    from .check import QUESTIONS, _load_optional, ask
+    from .errors import ExactChiralError
+    from .io import load_instance
+
+    _load_optional()
+    try:
+        inst = load_instance(args.file)
+        out = ask(inst, args.question)
+    except OSError as e:
+        return _usage(f"cannot read {args.file}: {e}")
+    except ExactChiralError as e:
+        print(f"exactchiral: error: {e}", file=sys.stderr)
+        if args.question not in QUESTIONS:
+            print("questions: " + ", ".join(sorted(QUESTIONS)), file=sys.stderr)
+        return 2
+    if args.json:
+        print(json.dumps(out, indent=1))
+    else:
+        print(f"question: {out['question']}\nanswer:   {out['answer']}\nchecked:  {out['checked']}")
+        if out.get("witness") is not None:
+            print("witness:  " + json.dumps(out["witness"]))
+        if out.get("certificate") is not None:
+            print("certificate: " + json.dumps(out["certificate"]))
+    return 0 if out["checked"] else 1
+
+
+def cmd_search(args) -> int:
+    from .search import TARGETS, load_targets, recheck_file, search, shrink_integer_instance, write_hit
+
+    load_targets()
+    if args.target == "list":
+        for name, t in sorted(TARGETS.items()):
+            print(f"{name}\n    {t.statement}")
+        return 0
+    if args.target not in TARGETS:
+        return _usage(f"unknown search target {args.target!r}; `exactchiral search list` shows them")
+    tgt = TARGETS[args.target]
+    base = _seed(args.seed)
+    seeds = [base + k for k in range(args.seeds)] if isinstance(base, int) else [base]
+    summary = []
+    for s in seeds:
+        prog = None
+        if sys.stderr.isatty() and not args.json:
+            def prog(done, total, s=s):
+                print(f"\rseed {s}: {done}/{total} tries", end="", file=sys.stderr, flush=True)
+        r = search(args.target, seed=s, max_tries=args.max_tries, workers=args.workers, scheduler=args.scheduler,
+                   progress=prog, state_file=args.state)
+        if prog:
+            print(file=sys.stderr)
+        rec = {"seed": s, "hit": r.hit, "tries": r.tries, "seconds": round(r.seconds, 2)}
+        if r.hit:
+            inst, out = (r.instance, r.outcome) if args.no_shrink else shrink_integer_instance(tgt, r.instance)
+            stem = f"{args.target.replace('/', '_')}_seed{s}"
+            files = write_hit(tgt, inst, out, args.out, stem)
+            re = recheck_file(files["json"])
+            ents = tgt.entries(inst) if tgt.entries else []
+            rec.update(files=files, rechecked_from_file=re.ok, max_abs_entry=max((abs(e) for e in ents), default=None))
+        summary.append(rec)
+        if not args.json:
+            line = f"seed {s}: " + (f"hit after {r.tries} tries ({r.seconds:.1f}s)" if r.hit
+                                    else f"no hit in {r.tries} tries ({r.seconds:.1f}s)")
+            if r.hit:
+                line += f"; shrunk to max |entry| {rec['max_abs_entry']}; re-checked from file: " \
+                        f"{rec['rechecked_from_file']}; {rec['files']['json']}"
+            print(line)
+    if args.json:
+        print(json.dumps({"target": args.target, "runs": summary}, indent=1))
+    return 0 if all(x.get("rechecked_from_file", True) for x in summary) else 1
 
 
 def _print_report(report: dict) -> None:
@@ -146,7 +267,8 @@ def main(argv=None) -> int:
         parser.print_help()
         return 2
     try:
-        return {"list": cmd_list, "verify": cmd_verify}[args.command](args)
+        return {"list": cmd_list, "verify": cmd_verify, "prove": cmd_prove, "check": cmd_check,
+                "search": cmd_search}[args.command](args)
     except SystemExit as e:
         return e.code if isinstance(e.code, int) else 2
     except BrokenPipeError:

@@ -113,7 +113,7 @@ def _run(c: Claim, seed, n: int, rec: dict) -> None:
         from .proofs import run_proof
 
         pr = run_proof(c.proof)
-        evidence["proof"] = pr
+        evidence["proof"] = {k: v for k, v in pr.items() if k != "cached"}
         if pr["ok"]:
             rec.update(status="proved", detail=f"symbolic proof {c.proof} passed; {checked} instance checks passed",
                        evidence=evidence)

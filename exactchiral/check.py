@@ -1,0 +1,130 @@
+"""Answering chirality questions about a user's own instance (``exactchiral check FILE --question Q``).
+
+Every answer has the shape ``{"question", "answer", "witness", "certificate", "checked"}``; ``checked`` is True
+only when the independent checker re-verified the answer against the instance itself.  ``answer`` is a boolean
+for questions about the whole instance and a list of booleans (input order) for per-point questions.
+Questions register themselves in :data:`QUESTIONS` with the instance keys they need.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+from .claims.base import jsonable
+from .errors import InputError
+from .geometry import Arrangement, Camera
+
+__all__ = ["QUESTIONS", "Question", "ask", "question"]
+
+
+@dataclass
+class Question:
+    name: str
+    needs: tuple
+    description: str
+    run: Callable
+
+
+QUESTIONS: dict = {}
+
+
+def question(name: str, needs: tuple, description: str):
+    def deco(fn):
+        QUESTIONS[name] = Question(name, needs, description, fn)
+        return fn
+    return deco
+
+
+def _arrangement(inst) -> Arrangement:
+    return Arrangement([Camera(M) for M in inst["cameras"]])
+
+
+def ask(inst: dict, name: str) -> dict:
+    """Answer question ``name`` on a parsed instance (see :func:`exactchiral.io.parse_instance`)."""
+    _load_optional()
+    if name not in QUESTIONS:
+        raise InputError(f"unknown question {name!r}; questions: {', '.join(sorted(QUESTIONS))}")
+    q = QUESTIONS[name]
+    missing = [k for k in q.needs if k not in inst]
+    if missing:
+        raise InputError(f"question {name!r} needs the instance key(s) {missing}")
+    out = q.run(inst)
+    return {"question": name, **{k: jsonable(out.get(k)) for k in ("answer", "witness", "certificate")},
+            "checked": bool(out.get("checked")), **({"details": jsonable(out["details"])} if "details" in out else {})}
+
+
+def _load_optional() -> None:
+    """Questions that live with later layers register on import."""
+    import importlib
+
+    for mod in ("exactchiral.chirality.joint_image_questions", "exactchiral.chirality.euclidean_questions"):
+        try:
+            importlib.import_module(mod)
+        except ModuleNotFoundError:
+            pass
+
+
+@question("chiral-domain-nonempty", ("cameras",),
+          "Is the chiral domain D_A nonempty? (seed 000 Theorem 2; witness: a finite point in front of every "
+          "camera; certificate: Gordan y >= 0, N y = 0)")
+def _nonempty(inst):
+    from .chirality.domain import check_emptiness_answer, nonempty
+
+    arr = _arrangement(inst)
+    ans = nonempty(arr)
+    return {"answer": ans.nonempty, "witness": {"q": ans.witness} if ans.nonempty else None,
+            "certificate": None if ans.nonempty else {"gordan_y": ans.certificate},
+            "checked": check_emptiness_answer(arr, ans)}
+
+
+@question("in-chiral-domain", ("cameras", "points"),
+          "Is each point in the chiral domain D_A (seed 000 Definition 1, decided directly)?")
+def _in_domain(inst):
+    from .chirality.domain import check_membership_certificate, check_membership_witness, decide_definition_1
+
+    arr = _arrangement(inst)
+    answers, witnesses, certs, checked = [], [], [], True
+    for q in inst["points"]:
+        m = decide_definition_1(q, arr)
+        answers.append(m.inside)
+        witnesses.append(m.witness)
+        certs.append(m.certificate)
+        checked = checked and (check_membership_witness(q, arr, m.witness) if m.inside
+                               else check_membership_certificate(q, arr, m.certificate))
+    return {"answer": answers, "witness": witnesses, "certificate": certs, "checked": checked}
+
+
+@question("signed", ("cameras", "points"),
+          "Can the projective reconstruction be signed (seed 000 Definition 6 / Lemma 5)?")
+def _signed(inst):
+    from .chirality.reconstruction import Reconstruction, check_signing_certificate, sign_reconstruction
+
+    rec = Reconstruction(_arrangement(inst), inst["points"])
+    sa = sign_reconstruction(rec)
+    if sa.signable:
+        ok = sa.signed.is_signed() and all(p == q or p == -q for p, q in zip(sa.signed.points, rec.points))
+        return {"answer": True, "witness": {"points": sa.signed.points, "flipped": list(sa.flips),
+                                            "sigma": sa.signed.signs()}, "checked": ok}
+    return {"answer": False, "certificate": {"i_j_k_l": list(sa.certificate)},
+            "checked": check_signing_certificate(rec, sa.certificate)}
+
+
+@question("chiral-reconstruction", ("cameras", "points"),
+          "Can the projective reconstruction be made chiral by a homography H, and by which? (seed 000 Theorem 6; "
+          "witness.H with the transformed cameras and points; certificate: Motzkin vectors or unsignability)")
+def _chiral(inst):
+    from .chirality import certify
+    from .chirality.cheiral import make_chiral
+    from .chirality.reconstruction import Reconstruction
+
+    rec = Reconstruction(_arrangement(inst), inst["points"])
+    ans = make_chiral(rec)
+    if ans.possible:
+        return {"answer": True, "witness": {"H": ans.H, "h": ans.h, "delta": ans.delta,
+                                            "cameras": [A.matrix for A in ans.transformed.cameras],
+                                            "points": ans.transformed.points,
+                                            "all_points_finite_and_in_front": ans.strict},
+                "checked": certify.check_yes(rec.cameras, rec.points, ans.H) if ans.strict else False}
+    return {"answer": False, "certificate": ans.certificate,
+            "checked": certify.check_no(rec.cameras, rec.points, ans.certificate)}

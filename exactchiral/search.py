@@ -1,0 +1,250 @@
+"""Counterexample search: random search reproducible by seed, shrinking towards small integers, instance files.
+
+A :class:`Target` is a conjecture to break: ``generate(src)`` draws an instance, ``refutes(instance)`` returns an
+:class:`~exactchiral.claims.base.Outcome` whose ``ok`` is True when the instance is a *verified* counterexample
+(its evidence holds the certificate).  Try ``i`` of a search with seed ``S`` draws from
+``random.Random(f"{S}|{target}|{i}")``; the reported hit is the one with the smallest index, so a run with
+``workers=N`` (local processes) or on a Dask cluster returns exactly what a serial run returns.  Searches can be
+stopped and resumed (``state_file``).
+
+Each hit is shrunk (:func:`shrink_integer_instance`: scale to primitive integers, then greedily move entries
+towards 0 while the instance stays a counterexample) and written as an instance file (with its certificate under
+``certificate``), a Python snippet and a LaTeX matrix; :func:`recheck_file` re-verifies a written file from the
+file alone.
+"""
+
+from __future__ import annotations
+
+import json
+import random
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable
+
+from .claims.base import Outcome, jsonable
+from .generate import GenerationFailed, RandomSource
+from .numbers import Matrix, Vector
+
+__all__ = ["Target", "TARGETS", "target", "SearchResult", "search", "shrink_integer_instance", "write_hit",
+           "recheck_file", "predicate_target"]
+
+CHUNK = 200
+
+
+@dataclass
+class Target:
+    """A conjecture to refute.  ``to_data``/``from_data`` map an instance to and from instance-file keys
+    (``cameras``, ``points``, ...); ``entries``/``with_entries`` expose its integer entries to the shrinker."""
+
+    name: str
+    statement: str
+    generate: Callable
+    refutes: Callable
+    to_data: Callable
+    from_data: Callable
+    entries: Callable | None = None
+    with_entries: Callable | None = None
+
+
+TARGETS: dict = {}
+
+
+def target(t: Target) -> Target:
+    TARGETS[t.name] = t
+    return t
+
+
+@dataclass
+class SearchResult:
+    target: str
+    seed: object
+    hit: bool
+    tries: int
+    index: int | None = None
+    instance: object = None
+    outcome: Outcome | None = None
+    seconds: float = 0.0
+    files: dict = field(default_factory=dict)
+
+
+def _try(tgt: Target, seed, i: int):
+    src = RandomSource(rng=random.Random(f"{seed}|{tgt.name}|{i}"))
+    try:
+        inst = tgt.generate(src)
+    except GenerationFailed:
+        return None
+    out = tgt.refutes(inst)
+    return (inst, out) if out.ok else None
+
+
+def _chunk(args):
+    name, seed, start, stop = args
+    tgt = _get(name)
+    for i in range(start, stop):
+        r = _try(tgt, seed, i)
+        if r is not None:
+            return i
+    return None
+
+
+def _get(name: str) -> Target:
+    load_targets()
+    if name not in TARGETS:
+        raise KeyError(f"unknown search target {name!r}; targets: {', '.join(sorted(TARGETS))}")
+    return TARGETS[name]
+
+
+def load_targets() -> None:
+    import importlib
+
+    for mod in ("exactchiral.chirality.search_targets",):
+        importlib.import_module(mod)
+
+
+def search(name: str, seed=0, max_tries: int = 100_000, workers: int = 1, scheduler: str | None = None,
+           progress: Callable | None = None, state_file: str | None = None) -> SearchResult:
+    """Search target ``name`` for the counterexample of smallest try index below ``max_tries``."""
+    tgt = _get(name)
+    t0 = time.perf_counter()
+    start = 0
+    if state_file and Path(state_file).exists():
+        st = json.loads(Path(state_file).read_text())
+        if st.get("target") == name and st.get("seed") == seed:
+            start = int(st["next"])
+    chunks = [(name, seed, a, min(a + CHUNK, max_tries)) for a in range(start, max_tries, CHUNK)]
+    hit_index = None
+    done = start
+    for idx in _map_in_order(_chunk, chunks, workers, scheduler):
+        done = min(done + CHUNK, max_tries)
+        if progress is not None:
+            progress(done, max_tries)
+        if state_file:
+            Path(state_file).write_text(json.dumps({"target": name, "seed": seed, "next": done}))
+        if idx is not None:
+            hit_index = idx
+            break
+    if hit_index is None:
+        return SearchResult(name, seed, False, done, seconds=time.perf_counter() - t0)
+    inst, out = _try(tgt, seed, hit_index)
+    return SearchResult(name, seed, True, hit_index + 1, hit_index, inst, out, time.perf_counter() - t0)
+
+
+def _map_in_order(fn, items, workers: int, scheduler: str | None):
+    """Yield fn(item) in item order, computed serially, on local processes, or on a Dask cluster; stops early
+    when the consumer stops (the remaining work is cancelled)."""
+    if scheduler:
+        from dask.distributed import Client
+
+        with Client(scheduler) as client:
+            futures = client.map(fn, items, pure=False)
+            try:
+                for f in futures:
+                    yield f.result()
+            finally:
+                client.cancel(futures)
+        return
+    if workers <= 1:
+        for it in items:
+            yield fn(it)
+        return
+    from concurrent.futures import ProcessPoolExecutor
+
+    with ProcessPoolExecutor(workers) as ex:
+        window = workers * 2
+        pending = [ex.submit(fn, it) for it in items[:window]]
+        nxt = window
+        try:
+            while pending:
+                res = pending.pop(0).result()
+                if nxt < len(items):
+                    pending.append(ex.submit(fn, items[nxt]))
+                    nxt += 1
+                yield res
+        finally:
+            for p in pending:
+                p.cancel()
+
+
+# --- shrinking --------------------------------------------------------------------------------------------------
+
+def _candidates(v: int) -> list:
+    out = []
+    for c in (0, 1, -1, 2, -2, 3, -3, v // 2, -((-v) // 2), v - 1 if v > 0 else v + 1):
+        if abs(c) < abs(v) or (abs(c) == abs(v) and c > v):
+            if c not in out:
+                out.append(c)
+    return sorted(out, key=lambda c: (abs(c), -c))
+
+
+def shrink_integer_instance(tgt: Target, inst, max_rounds: int = 50):
+    """Greedy shrinking: replace integer entries by smaller ones (towards 0) while the instance remains a
+    verified counterexample.  Returns (instance, outcome)."""
+    out = tgt.refutes(inst)
+    assert out.ok, "shrink needs a counterexample"
+    for _ in range(max_rounds):
+        changed = False
+        ents = tgt.entries(inst)
+        for k in range(len(ents)):
+            for c in _candidates(ents[k]):
+                trial = list(ents)
+                trial[k] = c
+                try:
+                    cand = tgt.with_entries(inst, trial)
+                    o = tgt.refutes(cand)
+                except Exception:
+                    continue
+                if o.ok:
+                    inst, out, ents, changed = cand, o, trial, True
+                    break
+        if not changed:
+            break
+    return inst, out
+
+
+# --- writing and re-checking ------------------------------------------------------------------------------------
+
+def _latex(M: Matrix) -> str:
+    rows = [" & ".join(str(x) for x in r) for r in M.rows()]
+    return "\\begin{bmatrix} " + " \\\\ ".join(rows) + " \\end{bmatrix}"
+
+
+def write_hit(tgt: Target, inst, out: Outcome, directory, stem: str) -> dict:
+    """Write the instance file (with its certificate), a Python snippet and a LaTeX rendering."""
+    d = Path(directory)
+    d.mkdir(parents=True, exist_ok=True)
+    data = {"schema": "exactchiral-instance/1", "claim": tgt.name, **jsonable(tgt.to_data(inst)),
+            "certificate": jsonable(out.evidence)}
+    jpath = d / f"{stem}.json"
+    jpath.write_text(json.dumps(data, indent=1))
+    cams = tgt.to_data(inst).get("cameras", [])
+    pts = tgt.to_data(inst).get("points", [])
+    py = ["# counterexample to: " + tgt.statement, "from exactchiral import Camera",
+          "from exactchiral.chirality.reconstruction import Reconstruction",
+          "cameras = [Camera(M) for M in " + json.dumps(jsonable(cams)) + "]",
+          "points = " + json.dumps(jsonable(pts)), "reconstruction = Reconstruction(cameras, points)"]
+    (d / f"{stem}.py").write_text("\n".join(py) + "\n")
+    tex = [f"% counterexample to: {tgt.statement}"]
+    for i, A in enumerate(cams):
+        tex.append(f"A_{{{i + 1}}} = {_latex(Matrix(A) if not isinstance(A, Matrix) else A)}")
+    for k, q in enumerate(pts):
+        tex.append(f"q_{{{k + 1}}} = {_latex(Vector(q).column())}")
+    (d / f"{stem}.tex").write_text("\n".join(tex) + "\n")
+    return {"json": str(jpath), "python": str(d / f"{stem}.py"), "latex": str(d / f"{stem}.tex")}
+
+
+def recheck_file(path) -> Outcome:
+    """Re-verify a written counterexample from the file alone (its ``claim`` names the target)."""
+    from .io import load_instance
+
+    inst_data = load_instance(path)
+    tgt = _get(inst_data["claim"])
+    return tgt.refutes(tgt.from_data(inst_data))
+
+
+def predicate_target(name: str, statement: str, generate: Callable, predicate: Callable, to_data: Callable,
+                     from_data: Callable, **kw) -> Target:
+    """A target from a user's conjecture: ``predicate(instance)`` is True when the conjecture holds on it."""
+    def refutes(inst):
+        return Outcome(not predicate(inst), "the predicate is False on this instance")
+    return target(Target(name, statement, generate, refutes, to_data, from_data, **kw))
