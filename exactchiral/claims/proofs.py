@@ -22,11 +22,16 @@ def proofs_dir() -> Path:
     return Path(__file__).resolve().parents[2] / "proofs"
 
 
-def load_proof(name: str):
+def _proof_path(name: str) -> Path:
     path = proofs_dir() / f"{name}.py"
     if not path.exists():
         raise FileNotFoundError(f"proof module {path} not found (proofs/ lives beside the package; install the "
                                 "package editable from a checkout)")
+    return path
+
+
+def load_proof(name: str):
+    path = _proof_path(name)
     d = str(proofs_dir())
     if d not in sys.path:  # proof modules may share helpers (proofs/_*.py)
         sys.path.insert(0, d)
@@ -48,7 +53,7 @@ def _cache_key(name: str) -> str:
     from .. import __version__
 
     h = hashlib.sha256(__version__.encode())
-    files = [proofs_dir() / f"{name}.py"] + sorted(proofs_dir().glob("_*.py"))
+    files = [_proof_path(name)] + sorted(proofs_dir().glob("_*.py"))
     files.append(Path(__file__).resolve().parents[1] / "polynomials.py")
     for f in files:
         h.update(f.name.encode())
