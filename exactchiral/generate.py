@@ -48,12 +48,17 @@ class RandomSource:
         return self.rng.random() < 0.5
 
 
-def _retry(fn, what: str):
-    for _ in range(RETRIES):
+def _retry(fn, what: str, src=None):
+    """``fn()`` until it returns something other than None, at most ``src.retries`` times (default RETRIES).
+
+    A hypothesis source sets a small budget: its simplest draw (all zeros) is usually degenerate, and 200 retries
+    of it would make hypothesis' smallest example huge (its ``large_base_example`` health check fails)."""
+    tries = getattr(src, "retries", RETRIES)
+    for _ in range(tries):
         out = fn()
         if out is not None:
             return out
-    raise GenerationFailed(f"could not generate {what} in {RETRIES} tries")
+    raise GenerationFailed(f"could not generate {what} in {tries} tries")
 
 
 def rational(src, height: int = 10) -> fmpq:
@@ -65,14 +70,14 @@ def integer_vector(src, n: int, height: int = 10, nonzero: bool = True) -> Vecto
     def draw():
         v = Vector([src.integer(-height, height) for _ in range(n)])
         return None if nonzero and v.is_zero() else v
-    return _retry(draw, "a nonzero integer vector")
+    return _retry(draw, "a nonzero integer vector", src)
 
 
 def rational_vector(src, n: int, height: int = 10, nonzero: bool = True) -> Vector:
     def draw():
         v = Vector([rational(src, height) for _ in range(n)])
         return None if nonzero and v.is_zero() else v
-    return _retry(draw, "a nonzero rational vector")
+    return _retry(draw, "a nonzero rational vector", src)
 
 
 def _entry(src, height: int, rational_entries: bool):
@@ -93,7 +98,7 @@ def invertible_matrix(src, n: int, height: int = 10, rational_entries: bool = Fa
             rows[0] = -rows[0]
             M = Matrix.from_rows(rows)
         return M
-    return _retry(draw, f"an invertible {n}x{n} matrix")
+    return _retry(draw, f"an invertible {n}x{n} matrix", src)
 
 
 def camera(src, height: int = 10, det_sign: int | None = None, rational_entries: bool = False) -> Camera:
@@ -108,7 +113,7 @@ def camera(src, height: int = 10, det_sign: int | None = None, rational_entries:
         if det_sign is not None and (d > 0) != (det_sign > 0):
             M = -M
         return Camera(M)
-    return _retry(draw, "a finite camera")
+    return _retry(draw, "a finite camera", src)
 
 
 def camera_with_center(src, c, height: int = 10, det_sign: int | None = None) -> Camera:
@@ -136,7 +141,7 @@ def rotation(src, height: int = 5) -> Matrix:
              [2 * (b * c + a * d), a * a - b * b + c * c - d * d, 2 * (c * d - a * b)],
              [2 * (b * d - a * c), 2 * (c * d + a * b), a * a - b * b - c * c + d * d]]
         return Matrix([[Fraction(x, n) for x in row] for row in M])
-    return _retry(draw, "a rotation")
+    return _retry(draw, "a rotation", src)
 
 
 def euclidean_camera(src, height: int = 5) -> Camera:
@@ -201,7 +206,7 @@ def arrangement(src, m: int = 3, kind: str = "generic", height: int = 10, mixed_
                 if projectively_equal(cams[i].center, cams[j].center):
                     return None
         return Arrangement(cams)
-    return _retry(draw, f"a {kind} arrangement of {m} cameras")
+    return _retry(draw, f"a {kind} arrangement of {m} cameras", src)
 
 
 def mirrored(A: Camera) -> Camera:
@@ -221,7 +226,7 @@ def facing(src, arr: Arrangement, height: int = 10) -> tuple:
         if 0 in signs:
             return None
         return Arrangement([A if s > 0 else mirrored(A) for A, s in zip(arr, signs)]), x
-    return _retry(draw, "a point off every principal plane")
+    return _retry(draw, "a point off every principal plane", src)
 
 
 def _finite_point_on_plane(src, plane: Vector, height: int):
@@ -265,7 +270,8 @@ def point(src, kind: str = "finite", arrangement: Arrangement | None = None, hei
     if kind == "center":
         return scale(A.center)
     if kind == "on-principal-plane":
-        q = _retry(lambda: _finite_point_on_plane(src, A.principal_plane, height), "a point on a principal plane")
+        q = _retry(lambda: _finite_point_on_plane(src, A.principal_plane, height), "a point on a principal plane",
+                   src)
         return scale(q)
     if kind == "on-two-principal-planes" and len(arrangement) >= 2:
         i = src.integer(0, len(arrangement) - 1)
@@ -295,7 +301,7 @@ def _random_in_kernel(src, rows: list, height: int) -> Vector:
         for b in basis:
             v = v + b.primitive() * src.integer(-height, height)
         return None if v.is_zero() else v
-    return _retry(draw, "a point on an intersection of planes")
+    return _retry(draw, "a point on an intersection of planes", src)
 
 
 def homography(src, height: int = 5, last_row: Vector | None = None, det_sign: int | None = None) -> Matrix:
@@ -312,7 +318,7 @@ def homography(src, height: int = 5, last_row: Vector | None = None, det_sign: i
         if det_sign is not None and (d > 0) != (det_sign > 0):
             H = Matrix([[-x for x in rows[0]]] + rows[1:])
         return H
-    return _retry(draw, "a homography with the given last row")
+    return _retry(draw, "a homography with the given last row", src)
 
 
 def identity4() -> Matrix:

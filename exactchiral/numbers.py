@@ -26,25 +26,49 @@ __all__ = [
 
 Q = fmpq  #: the exact scalar type
 
-_INT_RE = re.compile(r"[+-]?\d+")
-_FRAC_RE = re.compile(r"([+-]?\d+)\s*/\s*([+-]?\d+)")
-_DEC_RE = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
-_HEX_RE = re.compile(r"[+-]?0[xX]([0-9a-fA-F]+\.?[0-9a-fA-F]*|\.[0-9a-fA-F]+)([pP][+-]?\d+)?")
+# re.ASCII: only the digits 0-9 are digits (\d would also match other scripts' digits, which int() accepts)
+_INT_RE = re.compile(r"[+-]?\d+", re.ASCII)
+_FRAC_RE = re.compile(r"([+-]?\d+)\s*/\s*([+-]?\d+)", re.ASCII)
+_DEC_RE = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?", re.ASCII)
+_HEX_RE = re.compile(r"([+-]?)0[xX]([0-9a-fA-F]*)(?:\.([0-9a-fA-F]*))?(?:[pP]([+-]?\d+))?", re.ASCII)
 #: exponents beyond this in decimal strings are refused (they would build astronomically large integers)
 MAX_DECIMAL_EXPONENT = 10_000
+#: binary exponents beyond this in hexadecimal strings are refused (2^40000 is about 10^12041)
+MAX_BINARY_EXPONENT = 4 * MAX_DECIMAL_EXPONENT
 
 
 def _from_fraction(f: Fraction) -> fmpq:
     return fmpq(f.numerator, f.denominator)
 
 
+def _int(t: str) -> int:
+    """int(t) for a string of ASCII digits with an optional sign, beyond Python's int-string digit limit too."""
+    try:
+        return int(t)
+    except ValueError:  # more digits than sys.get_int_max_str_digits(): GMP parses them exactly
+        return int(fmpz(t.lstrip("+")))
+
+
+def _parse_hex(s: str, m: re.Match) -> fmpq:
+    """The exact dyadic rational a hexadecimal literal denotes (never rounded to a double)."""
+    sign, whole, frac, exp = m.group(1), m.group(2), m.group(3) or "", m.group(4)
+    if not whole and not frac:
+        raise NotANumberError(f"hexadecimal string {s!r} has no digits")
+    e = int(exp) if exp is not None else 0
+    if abs(e) > MAX_BINARY_EXPONENT:
+        raise NotANumberError(f"hexadecimal string {s!r} has a binary exponent beyond +-{MAX_BINARY_EXPONENT}")
+    mant = int(whole + frac, 16) * (-1 if sign == "-" else 1)
+    e -= 4 * len(frac)
+    return fmpq(mant * 2 ** e) if e >= 0 else fmpq(mant, 2 ** -e)
+
+
 def _parse_string(s: str) -> fmpq:
     t = s.strip()
     if _INT_RE.fullmatch(t):
-        return fmpq(int(t))
+        return fmpq(_int(t))
     m = _FRAC_RE.fullmatch(t)
     if m:
-        num, den = int(m.group(1)), int(m.group(2))
+        num, den = _int(m.group(1)), _int(m.group(2))
         if den == 0:
             raise NotANumberError(f"rational string {s!r} has denominator zero")
         return fmpq(num, den)
@@ -53,8 +77,9 @@ def _parse_string(s: str) -> fmpq:
         if exp and abs(int(exp.group(1))) > MAX_DECIMAL_EXPONENT:
             raise NotANumberError(f"decimal string {s!r} has an exponent beyond +-{MAX_DECIMAL_EXPONENT}")
         return _from_fraction(Fraction(Decimal(t)))
-    if _HEX_RE.fullmatch(t):
-        return _from_fraction(Fraction(float.fromhex(t)))
+    m = _HEX_RE.fullmatch(t)
+    if m:
+        return _parse_hex(s, m)
     raise NotANumberError(
         f"string {s!r} is not a number: expected an integer ('3'), a rational ('-2/7'), a decimal ('0.125', "
         "'1e-3') or a hexadecimal binary64 literal ('0x1.8p-1')")
@@ -90,6 +115,8 @@ def to_rational(x, approximate: int | None = None) -> fmpq:
     if isinstance(x, Decimal):
         if not x.is_finite():
             raise NotANumberError(f"{x!r} is not a finite number")
+        if x and abs(x.adjusted()) > MAX_DECIMAL_EXPONENT:  # as for strings: no astronomically large integers
+            raise NotANumberError(f"{x!r} has a decimal exponent beyond +-{MAX_DECIMAL_EXPONENT}")
         return _from_fraction(Fraction(x))
     mod = type(x).__module__ or ""
     if mod.startswith("numpy"):
@@ -169,6 +196,8 @@ class Vector(Sequence):
             return
         if isinstance(entries, (str, bytes)):
             raise ShapeError("a vector is built from a sequence of numbers, not a string")
+        if isinstance(entries, (set, frozenset, dict)):
+            raise ShapeError(f"a vector is built from an ordered sequence of numbers, not a {type(entries).__name__}")
         try:
             items = list(entries)
         except TypeError:
@@ -390,6 +419,8 @@ def _rows_of(data) -> list:
     """A list of row lists from nested sequences or a 2-d array, with ragged and scalar inputs rejected."""
     if isinstance(data, (str, bytes)):
         raise ShapeError("a matrix is built from a list of rows, not a string")
+    if isinstance(data, (set, frozenset, dict)):
+        raise ShapeError(f"a matrix is built from an ordered list of rows, not a {type(data).__name__}")
     if hasattr(data, "ndim") and hasattr(data, "tolist") and not isinstance(data, (list, tuple)):
         if data.ndim != 2:
             raise ShapeError(f"expected a 2-dimensional array, got shape {data.shape}")
@@ -403,7 +434,7 @@ def _rows_of(data) -> list:
         if isinstance(r, Vector):
             out.append(list(r))
             continue
-        if isinstance(r, (str, bytes)) or not hasattr(r, "__iter__"):
+        if isinstance(r, (str, bytes, set, frozenset, dict)) or not hasattr(r, "__iter__"):
             raise ShapeError(f"matrix row {i} is not a sequence (got {r!r})")
         out.append(list(r))
     if out:
@@ -611,20 +642,61 @@ class Matrix:
     def rank(self) -> int:
         if self.nrows == 0 or self.ncols == 0:
             return 0
+        if self.ncols > self.nrows:
+            # flint clears denominators row by row (each row times the lcm of its denominators): on a wide matrix
+            # that lcm is huge (a 4 x 1000 matrix of 10-digit p/q: ~10^4 digits, seconds); the transpose has short
+            # rows and the same rank.
+            return self._m.transpose().rank()
         return self._m.rank()
 
     def rref(self) -> tuple:
         """``(R, pivots)``: the reduced row echelon form and the tuple of pivot columns."""
         if self.nrows == 0 or self.ncols == 0:
             return self, ()
+        if self.ncols > 2 * self.nrows and self.nrows > 2:
+            R, pivots = self._rref_wide()
+            return Matrix._wrap(R), pivots
         R, r = self._m.rref()
         pivots = []
         i = 0
         for j in range(self.ncols):
-            if i < r and R[i, j] != 0:
+            if i >= r:
+                break
+            if R[i, j] != 0:
                 pivots.append(j)
                 i += 1
         return Matrix._wrap(R), tuple(pivots)
+
+    def _rref_wide(self) -> tuple:
+        """rref of a wide matrix through the integer matrix Z = M C, C = diag(c_j), c_j the lcm of the
+        denominators of column j (flint's own rref would clear each long row instead: see :meth:`rank`).
+
+        Z = M C has the same pivot columns as M; if R_Z / den = rref(Z) = E M C then row i of rref(M) is
+        c_{p_i} (row i of R_Z C^{-1} / den), p_i the pivot column of row i (it puts 1 at the pivot)."""
+        n, m = self.shape
+        ents = self._m.entries()
+        dens = [int(e.q) for e in ents]
+        c = [math.lcm(*dens[j::m]) for j in range(m)]
+        Z = fmpz_mat(n, m, [e.p * (c[k % m] // dens[k]) for k, e in enumerate(ents)])
+        RZ, den, r = Z.rref()
+        RE = RZ.entries()
+        dc = [den * ck for ck in c]
+        zero = fmpq(0)
+        out = [zero] * (n * m)
+        pivots = []
+        j = 0
+        for i in range(r):
+            row = i * m
+            while RE[row + j] == 0:
+                j += 1
+            pivots.append(j)
+            scale = c[j]
+            for k in range(j, m):
+                x = RE[row + k]
+                if x != 0:
+                    out[row + k] = fmpq(x * scale, dc[k])  # canonicalised here: the cost of the output
+            j += 1
+        return fmpq_mat(n, m, out), tuple(pivots)
 
     def nullspace(self) -> list:
         """An exact basis of {x : M x = 0} as a list of vectors (empty if the kernel is zero).
@@ -635,14 +707,17 @@ class Matrix:
         R, pivots = self.rref()
         piv_set = set(pivots)
         free = [j for j in range(n) if j not in piv_set]
-        Rm = R._m
+        RE = R._m.entries()
         basis = []
         one, zero = fmpq(1), fmpq(0)
+        zeros = [zero] * n
         for f in free:
-            v = [zero] * n
+            v = zeros.copy()
             v[f] = one
             for i, p in enumerate(pivots):
-                v[p] = -Rm[i, f]
+                x = RE[i * n + f]
+                if x != 0:
+                    v[p] = -x
             basis.append(Vector._raw(tuple(v)))
         return basis
 
@@ -659,9 +734,12 @@ class Matrix:
 
     def inverse(self) -> "Matrix":
         self._require_square("inverse")
-        if self.det() == 0:
-            raise SingularMatrixError(f"the {self.nrows}x{self.nrows} matrix is singular (det = 0)")
-        return Matrix._wrap(self._m.inv())
+        if self.nrows == 0:
+            return self
+        try:
+            return Matrix._wrap(self._m.inv())
+        except ZeroDivisionError:
+            raise SingularMatrixError(f"the {self.nrows}x{self.nrows} matrix is singular (det = 0)") from None
 
     inv = inverse
 
@@ -675,11 +753,17 @@ class Matrix:
         B = as_vector(b).column() if as_vec else b
         if B.nrows != self.nrows:
             raise ShapeError(f"right-hand side has {B.nrows} rows, the matrix has {self.nrows}")
-        if self.is_square() and self.nrows > 0 and self._m.det() != 0:
-            X = Matrix._wrap(self._m.solve(B._m))
-        else:
-            X = self._solve_general(B)
-        return X.col(0) if as_vec else X
+        X = None
+        if self.is_square() and self.nrows > 0:
+            try:
+                X = self._m.solve(B._m)
+            except ZeroDivisionError:  # singular: fall through to the general (rref) solver
+                pass
+        X = self._solve_general(B) if X is None else Matrix._wrap(X)
+        if as_vec:
+            m = X._m
+            return Vector._raw(tuple(m[i, 0] for i in range(m.nrows())))
+        return X
 
     def _solve_general(self, B: "Matrix") -> "Matrix":
         n, k = self.ncols, B.ncols

@@ -15,22 +15,32 @@ __all__ = ["PolyContext", "det", "adjugate", "matmul", "transpose", "terms"]
 
 
 class PolyContext:
-    """Named generic matrices in one polynomial ring: ``ctx.matrix("a", 3, 4)`` has entries a11 ... a34."""
+    """Named generic matrices in one polynomial ring: ``PolyContext({"a": (3, 4)}).matrix("a")`` has entries
+    a11 ... a34 (a1_11 ... with an underscore once a dimension exceeds 9).  Every entry is its own variable: names
+    that would coincide (``a`` 11 x 11 without the underscore, or blocks ``a`` and ``a1`` both naming ``a11``) are
+    refused, since identifying two variables would prove an identity only on a subvariety."""
 
     def __init__(self, blocks: dict):
         names = []
         self.shapes = dict(blocks)
+        self._names = {}  # prefix -> row-major entry names
         for prefix, (r, c) in blocks.items():
-            names += [f"{prefix}{i + 1}{j + 1}" if c > 1 else f"{prefix}{i + 1}" for i in range(r) for j in range(c)]
+            sep = "_" if max(r, c) > 9 else ""
+            self._names[prefix] = [f"{prefix}{i + 1}{sep}{j + 1}" if c > 1 else f"{prefix}{i + 1}" for i in range(r)
+                                   for j in range(c)]
+            names += self._names[prefix]
+        if len(set(names)) != len(names):
+            dup = sorted({n for n in names if names.count(n) > 1})
+            raise ValueError(f"PolyContext: variable names {dup[:5]} would denote more than one entry; choose "
+                             "prefixes that are not prefixes of one another")
         self.ctx = fmpz_mpoly_ctx.get(tuple(names), "degrevlex")
         gens = self.ctx.gens()
         self._gens = dict(zip(names, gens))
 
     def matrix(self, prefix: str) -> list:
         r, c = self.shapes[prefix]
-        if c == 1:
-            return [[self._gens[f"{prefix}{i + 1}"]] for i in range(r)]
-        return [[self._gens[f"{prefix}{i + 1}{j + 1}"] for j in range(c)] for i in range(r)]
+        names = self._names[prefix]
+        return [[self._gens[names[i * c + j]] for j in range(c)] for i in range(r)]
 
     def vector(self, prefix: str) -> list:
         return [row[0] for row in self.matrix(prefix)]

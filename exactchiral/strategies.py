@@ -24,6 +24,10 @@ __all__ = ["rationals", "cameras", "cameras_with_center", "rotations", "euclidea
 class HypothesisSource:
     """A generator source drawing from hypothesis (so examples shrink)."""
 
+    #: retry budget of the generators (exactchiral.generate._retry): small, so that hypothesis' simplest example
+    #: (all draws zero, usually degenerate) stays small; a failed budget becomes hypothesis.reject()
+    retries = 10
+
     def __init__(self, draw):
         self.draw = draw
 
@@ -106,7 +110,12 @@ def points(kind: str | None = None, arrangement=None, height: int = 10):
         kinds = [kind] if kind is not None else (list(gen.POINT_KINDS) if arrangement is not None
                                                  else ["finite", "infinity"])
         k = draw(st.sampled_from(kinds))
-        return gen.point(HypothesisSource(draw), kind=k, arrangement=arrangement, height=height)
+        try:
+            return gen.point(HypothesisSource(draw), kind=k, arrangement=arrangement, height=height)
+        except gen.GenerationFailed:
+            from hypothesis import reject
+
+            reject()
     return strategy()
 
 

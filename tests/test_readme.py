@@ -1,0 +1,98 @@
+"""The README's Python examples, extracted from README.md and run: the tour (whose comments state values, checked
+here against independent computations) and the property-test block (run as a hypothesis test)."""
+
+import ast
+import re
+from pathlib import Path
+
+import pytest
+import sympy
+from hypothesis import Phase, settings
+from flint import fmpq
+
+from exactchiral.numbers import Matrix, Vector
+
+README = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+
+
+def python_blocks():
+    return re.findall(r"```python\n(.*?)```", README, re.S)
+
+
+def block_containing(text):
+    hits = [b for b in python_blocks() if text in b]
+    assert len(hits) == 1, f"expected one README python block containing {text!r}"
+    return hits[0]
+
+
+#: what the tour's expression lines evaluate to, worked out by hand from seed 000 §3 (Fig. 4):
+#: A_2 = [[1,0,0,0],[0,-1,0,1],[0,0,-1,0]], G = diag(1,-1,-1), t = (0,1,0), det G = 1.
+TOUR_VALUES = {
+    "A2.cramer_center": Vector([0, 1, 0, 1]),                  # c_4 = det G = 1
+    "A2.center": Vector([0, 1, 0, 1]),                         # -G^{-1} t = (0, 1, 0)
+    "A2.principal_ray": Vector([0, 0, -1, 0]),                 # det(G) A_3 = (0, 0, -1, 0)
+    "A2.depth_sign([0, 0, 1, 1])": -1,                         # n^T q = -1, q_4 = 1
+    "A2.depth_expr([1, 2, 3, 1])": sympy.Integer(-3),          # -3 / (1 * 1 * 1)
+    "arr.N": Matrix([[0, 0, 0], [0, 0, 0], [1, -1, 0], [0, 0, 1]]),
+    "to_rational(0.1)": fmpq(3602879701896397, 36028797018963968),
+    'to_rational("0.1")': fmpq(1, 10),
+    "to_rational(0.1, approximate=1000)": fmpq(1, 10),
+}
+
+
+def test_tour_block_runs_and_its_stated_values_hold():
+    block = block_containing("from exactchiral import Camera")
+    tree = ast.parse(block)
+    ns = {}
+    seen = set()
+    for node in tree.body:
+        src = ast.get_source_segment(block, node)
+        if isinstance(node, ast.Expr):
+            value = eval(compile(ast.Expression(node.value), "<README tour>", "eval"), ns)
+            assert src in TOUR_VALUES, f"README tour line {src!r} has no expected value in this test"
+            assert value == TOUR_VALUES[src], (src, value)
+            seen.add(src)
+        else:
+            exec(compile(ast.Module([node], []), "<README tour>", "exec"), ns)
+    assert seen == set(TOUR_VALUES)
+    # the values the comments print
+    for line in block.splitlines():
+        if "#" in line and "Vector(" in line.split("#", 1)[1]:
+            stated = re.search(r"Vector\(\[[^\]]*\]\)", line.split("#", 1)[1]).group(0)
+            assert repr(eval(line.split("#", 1)[0].strip(), ns)) == stated
+    assert "3602879701896397/36028797018963968" in block and str(ns["to_rational"](0.1)) in block
+
+
+def test_property_test_block_runs():
+    block = block_containing("@given")
+    ns = {}
+    exec(compile(block, "<README property test>", "exec"), ns)
+    tests = [v for k, v in ns.items() if k.startswith("test_") and callable(v)]
+    assert len(tests) == 1
+    tests[0]()  # a hypothesis test: runs its examples (the profile of conftest.py)
+
+
+def test_property_test_block_can_fail():
+    """The README's property is not vacuous: the same test with the sign of the claim flipped fails."""
+    block = block_containing("@given").replace("A.scaled(-3).depth_sign(q) == A.depth_sign(q)",
+                                               "A.scaled(-3).depth_sign(q) == -A.depth_sign(q)")
+    assert "== -A.depth_sign(q)" in block
+    ns = {}
+    exec(compile(block, "<README property test, broken>", "exec"), ns)
+    test = next(v for k, v in ns.items() if k.startswith("test_"))
+    test = settings(phases=[Phase.generate], database=None)(test)  # no shrinking: only that it fails matters
+    with pytest.raises(AssertionError):
+        test()
+
+
+def test_readme_names_every_strategy_and_kind():
+    from exactchiral import generate as gen
+    from exactchiral import strategies as xst
+
+    for name in ("rationals", "cameras", "cameras_with_center", "rotations", "euclidean_cameras", "arrangements",
+                 "points", "homographies"):
+        assert f"`{name}`" in README and callable(getattr(xst, name))
+    for kind in gen.ARRANGEMENT_KINDS:
+        assert f"`{kind}`" in README
+    for kind in ("finite", "infinity", "on-principal-plane", "center"):
+        assert f"`{kind}`" in README and kind in gen.POINT_KINDS
