@@ -203,7 +203,7 @@ def cmd_check(args) -> int:
 
 
 def cmd_search(args) -> int:
-    from .search import TARGETS, load_targets, recheck_file, search, shrink_integer_instance, write_hit
+    from .search import TARGETS, load_targets, recheck_file, search, shrink, write_hit
 
     load_targets()
     if args.target == "list":
@@ -227,7 +227,7 @@ def cmd_search(args) -> int:
             print(file=sys.stderr)
         rec = {"seed": s, "hit": r.hit, "tries": r.tries, "seconds": round(r.seconds, 2)}
         if r.hit:
-            inst, out = (r.instance, r.outcome) if args.no_shrink else shrink_integer_instance(tgt, r.instance)
+            inst, out = (r.instance, r.outcome) if args.no_shrink else shrink(tgt, r)
             stem = f"{args.target.replace('/', '_')}_seed{s}"
             files = write_hit(tgt, inst, out, args.out, stem)
             re = recheck_file(files["json"])
@@ -262,7 +262,10 @@ def _print_report(report: dict) -> None:
 
 def main(argv=None) -> int:
     parser = _parser()
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as e:  # --help / --version exit 0, usage errors 2
+        return e.code if isinstance(e.code, int) else 2
     if args.command is None:
         parser.print_help()
         return 2

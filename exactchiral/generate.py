@@ -177,8 +177,12 @@ def arrangement(src, m: int = 3, kind: str = "generic", height: int = 10, mixed_
         elif kind == "collinear":
             p, d = integer_vector(src, 3, height, nonzero=False), integer_vector(src, 3, height)
             ss = set()
-            while len(ss) < m:
+            for _ in range(20 * m):
                 ss.add(src.integer(-3 * m, 3 * m))
+                if len(ss) == m:
+                    break
+            if len(ss) < m:
+                return None
             cams = [camera_with_center(src, p + d * s, height, det_sign=sgn()) for s in sorted(ss)]
         elif kind == "center-on-principal-plane":
             if m < 2:

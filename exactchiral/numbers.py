@@ -564,6 +564,11 @@ class Matrix:
     def __eq__(self, other) -> bool:
         if isinstance(other, Matrix):
             return self.shape == other.shape and self._m == other._m
+        if isinstance(other, (list, tuple)):
+            try:
+                return self == Matrix(other)
+            except Exception:
+                return False
         return NotImplemented
 
     def __hash__(self) -> int:

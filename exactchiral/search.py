@@ -23,11 +23,11 @@ from pathlib import Path
 from typing import Callable
 
 from .claims.base import Outcome, jsonable
-from .generate import GenerationFailed, RandomSource
+from .generate import GenerationFailed
 from .numbers import Matrix, Vector
 
 __all__ = ["Target", "TARGETS", "target", "SearchResult", "search", "shrink_integer_instance", "write_hit",
-           "recheck_file", "predicate_target"]
+           "recheck_file", "predicate_target", "shrink", "shrink_draws", "DrawSource"]
 
 CHUNK = 200
 
@@ -68,14 +68,49 @@ class SearchResult:
     files: dict = field(default_factory=dict)
 
 
+class DrawSource:
+    """A generator source that records its integer draws (``log``), or replays a given list of draws (clamped into
+    each requested range; past the end it draws the value of the range closest to 0).  Choices and booleans are
+    integer draws too, so a whole instance is a function of its draw list: shrinking the list towards 0 (as
+    hypothesis does) shrinks the instance.  Past the end of a replay, draws come from ``random.Random(0)``
+    (deterministic; a constant would hang rejection loops)."""
+
+    MAX_DRAWS = 100_000
+
+    def __init__(self, rng: random.Random | None = None, replay: list | None = None):
+        self.replay, self.log = replay, []
+        self.rng = rng if rng is not None else random.Random(0)
+
+    def integer(self, lo: int, hi: int) -> int:
+        k = len(self.log)
+        if k >= self.MAX_DRAWS:
+            raise GenerationFailed(f"more than {self.MAX_DRAWS} draws")
+        if self.replay is not None and k < len(self.replay):
+            v = min(max(self.replay[k], lo), hi)
+        else:  # recording, or past the end of a replay: deterministic pseudo-random draws
+            v = self.rng.randint(lo, hi)
+        self.log.append(v)
+        return v
+
+    def choice(self, seq):
+        return seq[self.integer(0, len(seq) - 1)]
+
+    def boolean(self) -> bool:
+        return self.integer(0, 1) == 1
+
+
+def _source(seed, name: str, i: int) -> DrawSource:
+    return DrawSource(rng=random.Random(f"{seed}|{name}|{i}"))
+
+
 def _try(tgt: Target, seed, i: int):
-    src = RandomSource(rng=random.Random(f"{seed}|{tgt.name}|{i}"))
+    src = _source(seed, tgt.name, i)
     try:
         inst = tgt.generate(src)
     except GenerationFailed:
         return None
     out = tgt.refutes(inst)
-    return (inst, out) if out.ok else None
+    return (inst, out, src.log) if out.ok else None
 
 
 def _chunk(args):
@@ -126,8 +161,10 @@ def search(name: str, seed=0, max_tries: int = 100_000, workers: int = 1, schedu
             break
     if hit_index is None:
         return SearchResult(name, seed, False, done, seconds=time.perf_counter() - t0)
-    inst, out = _try(tgt, seed, hit_index)
-    return SearchResult(name, seed, True, hit_index + 1, hit_index, inst, out, time.perf_counter() - t0)
+    inst, out, draws = _try(tgt, seed, hit_index)
+    res = SearchResult(name, seed, True, hit_index + 1, hit_index, inst, out, time.perf_counter() - t0)
+    res.draws = draws
+    return res
 
 
 def _map_in_order(fn, items, workers: int, scheduler: str | None):
@@ -175,6 +212,51 @@ def _candidates(v: int) -> list:
             if c not in out:
                 out.append(c)
     return sorted(out, key=lambda c: (abs(c), -c))
+
+
+def shrink_draws(tgt: Target, draws: list, max_rounds: int = 30):
+    """Shrink the generator's draw list towards 0 (entry by entry, as hypothesis shrinks) while the regenerated
+    instance stays a verified counterexample.  Returns (instance, outcome, draws)."""
+    def regen(ds):
+        src = DrawSource(replay=ds)
+        try:
+            inst = tgt.generate(src)
+            out = tgt.refutes(inst)
+        except Exception:
+            return None
+        return (inst, out, src.log) if out.ok else None
+
+    best = regen(draws)
+    assert best is not None, "the draws do not reproduce a counterexample"
+    cur = list(best[2])
+    for _ in range(max_rounds):
+        changed = False
+        for size in (8, 4, 2):  # zero whole blocks of draws first (as hypothesis does)
+            k = 0
+            while k + size <= len(cur):
+                if any(cur[k:k + size]):
+                    r = regen(cur[:k] + [0] * size + cur[k + size:])
+                    if r is not None:
+                        best, cur, changed = r, list(r[2]), True
+                k += size
+        for k in range(len(cur)):
+            for c in _candidates(cur[k]):
+                trial = cur[:k] + [c] + cur[k + 1:]
+                r = regen(trial)
+                if r is not None:
+                    best, cur, changed = r, list(r[2]), True
+                    break
+        if not changed:
+            break
+    return best
+
+
+def shrink(tgt: Target, result: "SearchResult"):
+    """Draw-list shrinking, then entry-wise shrinking of the instance itself.  Returns (instance, outcome)."""
+    inst, out, _ = shrink_draws(tgt, result.draws)
+    if tgt.entries is not None:
+        inst, out = shrink_integer_instance(tgt, inst)
+    return inst, out
 
 
 def shrink_integer_instance(tgt: Target, inst, max_rounds: int = 50):

@@ -60,8 +60,9 @@ def reconstruction_from_scene(src, m: int = 3, n: int = 5, kind: str = "generic"
 
 def signed_reconstruction(src, m: int = 3, n: int = 5, kind: str = "generic", height: int = 6,
                           sigma=None) -> Reconstruction:
-    """Cameras, then a sign pattern sigma (given or drawn), then n points with sign(n_i^T q_k) = sigma_i: around an
-    exact witness y of {sigma_i n_i^T q > 0} (GenerationFailed if that cone is empty)."""
+    """Cameras, then a sign pattern sigma (given or drawn), then n points with sign(n_i^T q_k) = sigma_i, by
+    rejection: each try is a small integer point (entries in [-3, 3]) or a point around an exact witness y of
+    {sigma_i n_i^T q > 0} (GenerationFailed if that cone is empty)."""
     for _ in range(50):
         arr = gen.arrangement(src, m=m, kind=kind, height=height)
         sig = list(sigma) if sigma is not None else [src.choice((1, -1)) for _ in range(m)]
@@ -72,7 +73,10 @@ def signed_reconstruction(src, m: int = 3, n: int = 5, kind: str = "generic", he
         y = res.witness.primitive()
         pts = []
         for _ in range(20 * n):
-            q = y * src.integer(1, 4) * 8 + gen.integer_vector(src, 4, height, nonzero=False)
+            if src.integer(0, 1):  # a small point, when the cone admits one (shrinks well)
+                q = gen.integer_vector(src, 4, 3)
+            else:
+                q = y * src.integer(1, 4) * 8 + gen.integer_vector(src, 4, height, nonzero=False)
             if all(s * n_i.dot(q) > 0 for n_i, s in zip(arr.rays, sig)) and not q.is_zero():
                 pts.append(q)
                 if len(pts) == n:

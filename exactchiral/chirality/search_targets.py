@@ -81,3 +81,15 @@ for _m, _word in ((3, "three"), (2, "two")):
         statement=f"every signed reconstruction with m = {_m} cameras can be made chiral by a homography",
         generate=_gen(_m), refutes=_refutes, to_data=_to_data, from_data=_from_data, entries=_entries,
         with_entries=_with_entries))
+
+
+def _gen_collinear(src):
+    sigma = [src.choice((1, -1)) for _ in range(3)]
+    return signed_reconstruction(src, m=3, n=src.integer(1, 4), kind="collinear", height=6, sigma=sigma)
+
+
+target(Target(
+    name="chiral-domain/three-collinear-view-signed-is-chiral",
+    statement="every signed reconstruction with 3 cameras on a line can be made chiral by a homography",
+    generate=_gen_collinear, refutes=_refutes, to_data=_to_data, from_data=_from_data, entries=_entries,
+    with_entries=_with_entries))

@@ -95,6 +95,10 @@ def _run(c: Claim, seed, n: int, rec: dict) -> None:
         if i == 0:
             evidence["first_instance"] = jsonable(out.evidence)
     rec["instances"] = checked
+    if checked == 0:
+        rec.update(status="error", detail="no instance was checked (--instances 0 and no paper example)",
+                   evidence=evidence)
+        return
     if checked and rec["vacuous"] == checked:
         rec.update(status="error", detail=f"all {checked} instances were vacuous (hypothesis never met)",
                    evidence=evidence)
@@ -103,7 +107,10 @@ def _run(c: Claim, seed, n: int, rec: dict) -> None:
         ev = c.erratum.evidence()
         evidence["erratum"] = {"printed": c.erratum.printed, "corrected": c.erratum.corrected,
                                "errata_entry": c.erratum.errata_id, "evidence": jsonable(ev.evidence)}
-        if ev.ok:
+        if ev.ok and not _documented(c.erratum.errata_id):
+            rec.update(status="error", detail=f"erratum {c.erratum.errata_id!r} has no heading in ERRATA.md "
+                                              "(an erratum is a documented finding)", evidence=evidence)
+        elif ev.ok:
             rec.update(status="erratum", detail=f"as printed the claim fails ({ev.detail}); the corrected "
                                                 f"statement holds on {checked} instances", evidence=evidence)
         else:
@@ -122,6 +129,21 @@ def _run(c: Claim, seed, n: int, rec: dict) -> None:
                        evidence=evidence)
         return
     rec.update(status="verified", detail=f"{checked} checks passed", evidence=evidence)
+
+
+def _errata_headings() -> list:
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[2] / "ERRATA.md"
+    try:
+        return [ln[3:].strip() for ln in path.read_text(encoding="utf-8").splitlines() if ln.startswith("## ")]
+    except OSError:
+        return []
+
+
+def _documented(errata_id: str) -> bool:
+    """The erratum's id is (the start of) a heading of ERRATA.md beside the package."""
+    return any(h.startswith(errata_id) or errata_id.startswith(h) for h in _errata_headings())
 
 
 def verify(claims, seed=0, instances: int | None = None, progress=None) -> dict:

@@ -55,8 +55,11 @@ def depth(A, q) -> float:
 
 
 def depth_sign(A, q) -> int:
-    """The sign of n_A^T q times the sign of q_4, computed in float64 (no error bound)."""
+    """The sign of n_A^T q times the sign of q_4, computed in float64 (no error bound); like the exact
+    function, an error at infinity (q_4 = 0), where depth is undefined."""
     q = np.asarray(q, dtype=float)
+    if q[3] == 0:
+        raise ValueError("depth (seed 000 eq. (2)) is undefined for points at infinity (q_4 = 0)")
     return int(np.sign(principal_ray(A) @ q) * np.sign(q[3]))
 
 
