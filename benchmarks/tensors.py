@@ -175,5 +175,127 @@ def main(argv=None):
     print("('~' = sympy stopped at the time cap; its total is extrapolated from the finished fraction)")
 
 
-if __name__ == "__main__":
+if __name__ == "__main__" and False:  # replaced by the guard at the end of the file (issue 10 section)
     main()
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# issue 10: every Table 1 identity of seed 001 (Triggs §9) for all image triples of m cameras
+# ---------------------------------------------------------------------------------------------------------------
+
+def _table1_all_exact(cams):
+    """Exact: 24 I as integer minors (integer Laplace), then all 14 corrected rows for every ordered image triple."""
+    from itertools import permutations as _perms
+
+    from exactchiral.tensors import grassmann_identities as gi
+    from exactchiral.tensors.joint_image import JointImage
+
+    from exactchiral.tensors.joint_image import _all_minors, _int_rows
+
+    # 24 I as exact integers (integer cameras: the rows need no scaling); every row is homogeneous of degree 2
+    # in I, so it vanishes for I iff it vanishes for 24 I
+    rows, den = _int_rows(JointImage(cams).cameras)
+    assert all(d == 1 for d in den)
+    minors = _all_minors(rows, 4)
+    sgn = {}
+
+    def I24(ix):
+        r = tuple(3 * i + A for i, A in ix)
+        key = tuple(sorted(r))
+        if len(set(key)) < 4:
+            return 0
+        v = minors.get(key, 0)
+        s = sgn.get(r)
+        if s is None:
+            pos = [key.index(x) for x in r]
+            s = 1
+            for a in range(4):
+                for b in range(a + 1, 4):
+                    if pos[a] > pos[b]:
+                        s = -s
+            sgn[r] = s
+        return v if s > 0 else -v
+    nz = 0
+    for tri in _perms(range(len(cams)), 3):
+        t = gi.TripleTensors.from_I(I24, images=tri, zero=0)
+        for name in gi.row_names():
+            res = gi.corrected(name, t)
+            nz += sum(1 for v in res.values() if v != 0)
+    assert nz == 0
+    return nz
+
+
+def sympy_table1_jobs(cams):
+    """Sympy: the same determinants with sympy.Matrix.det on Rationals (cached per row set), the same row formulas
+    with sympy arithmetic; one job per ordered triple."""
+    from itertools import permutations as _perms
+
+    from exactchiral.tensors import grassmann_identities as gi
+
+    R = _sym_rows(cams)
+    cache = {}
+
+    def I(ix):
+        rows = tuple(3 * i + A for i, A in ix)
+        key = tuple(sorted(rows))
+        if len(set(key)) < 4:
+            return sympy.Integer(0)
+        if key not in cache:
+            cache[key] = _sdet([R[k // 3][k % 3] for k in key]) / 24
+        pos = [key.index(r) for r in rows]
+        s = 1
+        for a in range(4):
+            for b in range(a + 1, 4):
+                if pos[a] > pos[b]:
+                    s = -s
+        return cache[key] * s
+
+    jobs = []
+    for tri in _perms(range(len(cams)), 3):
+        def job(tri=tri):
+            t = gi.TripleTensors.from_I(I, images=tri, zero=sympy.Integer(0))
+            for name in gi.row_names():
+                res = gi.corrected(name, t)
+                assert all(v == 0 for v in res.values())
+        jobs.append(job)
+    return jobs
+
+
+def table1_benchmark(cap: float, rng) -> None:
+    print()
+    print("All Table 1 identities (seed 001 §9, 14 rows, every ordered image triple), exact vs sympy")
+    print(f"{'m':>2} {'triples':>8} {'components':>11} {'exact s':>9} {'sympy s':>10} {'sympy/exact':>12}")
+    from exactchiral.tensors import grassmann_identities as gi
+    per_triple = sum(3 ** len(gi.FREE[n].split()) for n in gi.row_names())
+    for m in range(3, 9):
+        cams = generic_cameras(rng, m, height=99)
+        te, _ = timed(_table1_all_exact, cams)
+        jobs = sympy_table1_jobs(cams)
+        ts, extrap = run_capped(jobs, cap)
+        mark = "~" if extrap else " "
+        print(f"{m:>2} {len(jobs):>8} {len(jobs) * per_triple:>11} {te:>9.3f} {mark}{ts:>9.2f} {mark}{ts / te:>11.1f}")
+    print("('~' = sympy stopped at the time cap; its total is extrapolated from the finished triples)")
+
+
+def _main_with_table1(argv=None):
+    import sys as _sys
+
+    args = argv if argv is not None else _sys.argv[1:]
+    if "--table1-only" in args:
+        args = [a for a in args if a != "--table1-only"]
+        ap = argparse.ArgumentParser()
+        ap.add_argument("--cap", type=float, default=20.0)
+        ap.add_argument("--n", type=int, default=1000)
+        ns = ap.parse_args(args)
+        table1_benchmark(ns.cap, random.Random(2025))
+        return
+    main(args)
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--cap", type=float, default=20.0)
+    ap.add_argument("--n", type=int, default=1000)
+    ns = ap.parse_args(args)
+    table1_benchmark(ns.cap, random.Random(2025))
+
+
+if __name__ == "__main__":  # the original benchmark, then the issue-10 section (or that alone: --table1-only)
+    _main_with_table1()

@@ -42,7 +42,7 @@ def test_component_signs_and_from_tensor():
         ex.AntisymmetricTensor(3, 4)
 
 
-@given(st.randoms(use_true_random=False))
+@given(st.integers(0, 2**32 - 1).map(random.Random))
 @settings(max_examples=25, deadline=None)
 def test_grassmann_coordinates_wedge_dual(r):
     n = r.randint(3, 6)

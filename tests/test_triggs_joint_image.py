@@ -33,7 +33,7 @@ def test_golden_rig_values():
     assert sum(1 for x in H.entries() if x != 0) == 52
 
 
-@given(st.randoms(use_true_random=False))
+@given(st.integers(0, 2**32 - 1).map(random.Random))
 @settings(max_examples=8, deadline=None)
 def test_bijection_both_directions(r):
     m = r.randint(2, 4)
@@ -56,7 +56,7 @@ def test_dof_and_coincident_centres():
         JointImage([[[1, 0, 0, 0], [2, 0, 0, 0], [0, 0, 1, 0]]])
 
 
-@given(st.randoms(use_true_random=False))
+@given(st.integers(0, 2**32 - 1).map(random.Random))
 @settings(max_examples=10, deadline=None)
 def test_table1_corrected_rows_hold_and_printed_sign_rows_fail(r):
     cams = generic_cameras(r, 3, 6)

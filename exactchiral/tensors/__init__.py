@@ -21,3 +21,20 @@ __all__ = ["CONVENTIONS", "HARTLEY_MUNDY", "TRIGGS", "TRIGGS_TABLE", "Convention
            "all_maximal_minors", "as_tensor", "convert_epipole", "convert_fundamental", "convert_quadrifocal",
            "convert_trifocal", "epipole", "epsilon", "fundamental_matrix", "is_generic", "joint_image_grassmannian",
            "levi_civita", "quadrifocal_tensor", "signed_minor", "skew", "trifocal_tensor"]
+
+# seed 001 (Triggs) beyond §7: exterior algebra, the joint image Grassmannian, Table 1, reconstruction equations
+from .exterior import (AntisymmetricTensor, antisymmetrize, dual_grassmann_coordinates, dual_grassmann_relation,
+                       grassmann_coordinates, grassmann_relation, grassmann_relations, hodge_dual, hodge_inverse,
+                       in_span, is_simple, simple_factors, simplicity_certificate, symmetrize, wedge)
+from .joint_image import (JointImage, degrees_of_freedom, grassmannian_dimension, grassmannian_from_tensors,
+                          jacobian_rank, joint_projection, tensors_from_grassmannian)
+from .reconstruction_equations import (basic_reconstruction_matrix, joint_image_system, reconstruct,
+                                       reconstruct_in_joint_image, reduced_reconstruction_matrix)
+from . import grassmann_identities
+
+__all__ += ["AntisymmetricTensor", "antisymmetrize", "dual_grassmann_coordinates", "dual_grassmann_relation",
+            "grassmann_coordinates", "grassmann_relation", "grassmann_relations", "hodge_dual", "hodge_inverse",
+            "in_span", "is_simple", "simple_factors", "simplicity_certificate", "symmetrize", "wedge", "JointImage",
+            "degrees_of_freedom", "grassmannian_dimension", "grassmannian_from_tensors", "jacobian_rank",
+            "joint_projection", "tensors_from_grassmannian", "basic_reconstruction_matrix", "joint_image_system",
+            "reconstruct", "reconstruct_in_joint_image", "reduced_reconstruction_matrix", "grassmann_identities"]
