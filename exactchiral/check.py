@@ -128,3 +128,43 @@ def _chiral(inst):
                 "checked": certify.check_yes(rec.cameras, rec.points, ans.H) if ans.strict else False}
     return {"answer": False, "certificate": ans.certificate,
             "checked": certify.check_no(rec.cameras, rec.points, ans.certificate)}
+
+
+@question("chiral-joint-image", ("cameras", "image_points"),
+          "Is each correspondence in the chiral joint image X_A (an exact preimage in D_A), in its closure, and in "
+          "closure(J_A) ∩ C_A? (seed 000 §4; the last two differ exactly on the E_A points and the exceptional "
+          "points of ERRATA E10)")
+def _chiral_joint_image(inst):
+    from .chirality import joint_image as ji
+
+    arr = _arrangement(inst)
+    answers, witnesses, certs, in_closure, in_jc, checked = [], [], [], [], [], True
+    for corr in inst["image_points"]:
+        xa = ji.decide_chiral_joint_image(arr, corr)
+        cl = ji.decide_chiral_closure(arr, corr)
+        answers.append(xa.inside)
+        witnesses.append({"preimage": xa.preimage, "definition_1": xa.domain_witness} if xa.inside else None)
+        certs.append(None if xa.inside else xa.certificate)
+        in_closure.append(cl.inside)
+        jc = ji.decide_joint_image_closure(arr, corr).inside and ji.in_C(arr, corr)[0]
+        in_jc.append(jc)
+        checked = checked and ji.check_chiral_answer(arr, corr, xa) and (
+            ji.check_chiral_closure_witness(arr, corr, cl.witness) if cl.inside
+            else ji.check_chiral_closure_certificate(arr, corr, cl.certificate))
+    return {"answer": answers, "witness": witnesses, "certificate": certs, "checked": checked,
+            "details": {"in_closure": in_closure, "in_joint_image_closure_and_C": in_jc}}
+
+
+@question("epipolar-segment", ("cameras", "p1"),
+          "The exact part of the epipolar line of p1 in image j that can hold chiral matches, as arcs with exact "
+          "endpoints (seed 000 Example 2, Figs. 6-7); `pair` selects (i, j), default (0, 1)")
+def _epipolar_segment(inst):
+    from .chirality.epipolar_segment import chiral_epipolar_segment
+
+    i, j = inst.get("pair", (0, 1))
+    cams = [Camera(M) for M in inst["cameras"]]
+    seg = chiral_epipolar_segment(cams[i], cams[j], inst["p1"])
+    data = seg.to_json()
+    return {"answer": data["closure"], "witness": {"matches": data["matches"], "open": data["open"],
+                                                   "line": data["line"], "parametrisation": data["parametrisation"]},
+            "checked": bool(seg.consistent)}
