@@ -239,13 +239,15 @@ def shrink_draws(tgt: Target, draws: list, max_rounds: int = 30):
                     if r is not None:
                         best, cur, changed = r, list(r[2]), True
                 k += size
-        for k in range(len(cur)):
+        k = 0
+        while k < len(cur):  # the draw list may change length when an entry changes
             for c in _candidates(cur[k]):
                 trial = cur[:k] + [c] + cur[k + 1:]
                 r = regen(trial)
                 if r is not None:
                     best, cur, changed = r, list(r[2]), True
                     break
+            k += 1
         if not changed:
             break
     return best
