@@ -96,3 +96,24 @@ def test_readme_names_every_strategy_and_kind():
         assert f"`{kind}`" in README
     for kind in ("finite", "infinity", "on-principal-plane", "center"):
         assert f"`{kind}`" in README and kind in gen.POINT_KINDS
+
+
+def test_chirality_block_runs_and_its_stated_values_hold():
+    """The README's chirality block (seed 000 Fig. 4 and Example 3 as printed): each stated value holds."""
+    tour = block_containing("from exactchiral import Camera")
+    block = block_containing("make_chiral(rec)")
+    ns = {}
+    exec(compile(tour, "<README tour>", "exec"), ns)
+    expected = {"nonempty(tracks).nonempty": False, "decide_definition_1([1, 0, 0, 0], tracks).inside": False,
+                "ans.possible": True, "certify.check_yes(rec.cameras, rec.points, ans.H)": True}
+    seen = set()
+    tree = ast.parse(block)
+    for node in tree.body:
+        src = ast.get_source_segment(block, node)
+        if isinstance(node, ast.Expr):
+            assert src in expected, f"README chirality line {src!r} has no expected value in this test"
+            assert eval(compile(ast.Expression(node.value), "<README chirality>", "eval"), ns) == expected[src]
+            seen.add(src)
+        else:
+            exec(compile(ast.Module([node], []), "<README chirality>", "exec"), ns)
+    assert seen == set(expected)
