@@ -168,3 +168,51 @@ def _epipolar_segment(inst):
     return {"answer": data["closure"], "witness": {"matches": data["matches"], "open": data["open"],
                                                    "line": data["line"], "parametrisation": data["parametrisation"]},
             "checked": bool(seg.consistent)}
+
+
+@question("euclidean-chiral-reconstruction", ("cameras", "points"),
+          "Can this Euclidean reconstruction (cameras [R | t], R in SO(3)) be made chiral by a Euclidean-preserving "
+          "homography, and by which (the twisted-pair / reflection choice)? (seed 000 §5.2)")
+def _euclidean(inst):
+    from .chirality.euclidean import check_euclidean_answer, make_euclidean_chiral, require_euclidean
+    from .chirality.reconstruction import Reconstruction
+
+    rec = Reconstruction(_arrangement(inst), inst["points"])
+    require_euclidean(rec.cameras)
+    ans = make_euclidean_chiral(rec)
+    if ans.possible:
+        return {"answer": True, "witness": {"choice": ans.choice, "description": ans.description, "H": ans.H,
+                                            "camera_signs": ans.camera_signs,
+                                            "cameras": [A.matrix for A in ans.transformed.cameras],
+                                            "points": ans.transformed.points},
+                "checked": check_euclidean_answer(rec, ans)}
+    # a "no": every admissible choice fails at a point with a Definition 1 certificate (re-checked there)
+    return {"answer": False, "certificate": ans.certificate, "checked": _check_euclidean_no(rec, ans)}
+
+
+def _check_euclidean_no(rec, ans) -> bool:
+    """Rebuild every admissible choice (58)-(61) from the instance (signing, normalisation A_1 = [I | 0]) and
+    re-check that choice's failing point with its Definition 1 certificate; Lemma 9 says no other
+    Euclidean-preserving homography exists."""
+    from .chirality.domain import check_membership_certificate
+    from .chirality.euclidean import admissible_choices, normalise
+    from .chirality.reconstruction import check_signing_certificate, sign_reconstruction
+
+    cert = ans.certificate or {}
+    if "unsignable" in cert:
+        return check_signing_certificate(rec, cert["unsignable"])
+    sa = sign_reconstruction(rec)
+    if not sa.signable:
+        return False
+    rn = normalise(sa.signed).reconstruction
+    fails = cert.get("choices", {})
+    choices = admissible_choices(rn)
+    for ch in choices:
+        f = fails.get(ch.name)
+        if f is None:
+            return False
+        arr = Arrangement([Camera(A.matrix @ ch.H_inv) for A in rn.cameras])
+        q = ch.H @ rn.points[f["point"]]
+        if not check_membership_certificate(q, arr, f["definition_1_certificate"]):
+            return False
+    return bool(choices)

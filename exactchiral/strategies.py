@@ -18,6 +18,7 @@ from hypothesis import strategies as st
 from . import generate as gen
 
 __all__ = ["rationals", "cameras", "cameras_with_center", "rotations", "euclidean_cameras", "arrangements",
+           "facing_arrangements", "reconstructions",
            "points", "homographies", "HypothesisSource"]
 
 
@@ -122,3 +123,31 @@ def points(kind: str | None = None, arrangement=None, height: int = 10):
 def homographies(height: int = 5, det_sign: int | None = None):
     """Invertible 4x4 rational matrices."""
     return _from_generator(gen.homography, height=height, det_sign=det_sign)
+
+
+def facing_arrangements(m: int | None = None, kind: str | None = None, min_m: int = 1, max_m: int = 5,
+                        height: int = 6):
+    """``(arrangement, x)``: arrangements whose cameras all see the finite point x in front (so D_A != {}),
+    of any kind; cameras facing away from x are replaced by their mirror images."""
+    @st.composite
+    def strategy(draw):
+        arr = draw(arrangements(m=m, kind=kind, min_m=min_m, max_m=max_m, height=height))
+        try:
+            return gen.facing(HypothesisSource(draw), arr, height=height)
+        except gen.GenerationFailed:
+            from hypothesis import reject
+
+            reject()
+    return strategy()
+
+
+def reconstructions(family: str = "scene", m: int = 3, n: int = 4, kind: str = "generic", height: int = 6):
+    """Projective reconstructions (A, Q) (seed 000 §5.1).  family ``scene``: a chiral scene seen in a random
+    projective frame with random point signs and camera scales (always projectively equivalent to a chiral one);
+    ``signed``: a random sign pattern first, then points with sign(n_i^T q_k) = sigma_i; ``random``: random
+    points off the principal planes."""
+    from .chirality import scenes
+
+    fn = {"scene": scenes.reconstruction_from_scene, "signed": scenes.signed_reconstruction,
+          "random": scenes.random_reconstruction}[family]
+    return _from_generator(fn, m=m, n=n, kind=kind, height=height)

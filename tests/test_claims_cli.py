@@ -173,6 +173,24 @@ def test_all_vacuous_is_error():
     assert rec["status"] == "verified" and 0 < rec["vacuous"] < 30
 
 
+@pytest.fixture(autouse=True)
+def _toy_errata_are_documented(monkeypatch):
+    """The toy erratum "E0 toy erratum" counts as documented; every real one must have its ERRATA.md heading."""
+    original = runner._documented
+    monkeypatch.setattr(runner, "_documented", lambda eid: eid.startswith("E0 toy") or original(eid))
+
+
+def test_undocumented_erratum_is_error():
+    e = Erratum(printed="p", corrected="c", evidence=lambda: Outcome(True, "fails", {}), errata_id="E999 nowhere")
+    rec = runner.run_claim(toy(erratum=e), instances=2)
+    assert rec["status"] == "error" and "ERRATA.md" in rec["detail"]
+
+
+def test_zero_instances_is_not_verified():
+    rec = runner.run_claim(toy(), instances=0)
+    assert rec["status"] == "error" and "no instance" in rec["detail"]
+
+
 def _erratum(confirmed: bool):
     return Erratum(printed="the printed statement", corrected="the corrected statement",
                    evidence=lambda: Outcome(confirmed, "printed fails on the witness" if confirmed else "it holds",
@@ -424,7 +442,7 @@ def readme_json_keys():
 def check_report_shape(rep, ids):
     block, keys = readme_json_keys()
     assert {"exactchiral", "seed", "claims", "summary", "id", "source", "kind", "expected", "status", "instances",
-            "detail", "evidence", "seconds", "float", "agree", "disagree", "examples", "proved", "verified",
+            "vacuous", "detail", "evidence", "seconds", "float", "agree", "disagree", "examples", "proved", "verified",
             "erratum", "refuted", "error"} == keys
     assert set(rep) == {"exactchiral", "seed", "claims", "summary"} and rep["exactchiral"] == exactchiral.__version__
     assert [r["id"] for r in rep["claims"]] == ids

@@ -124,6 +124,12 @@ def test_answer_in_the_users_frame():
         flipped = Reconstruction(rec.cameras, [q if k % 2 else -q for k, q in enumerate(rec.points)])
         ans = make_euclidean_chiral(flipped)
         if not ans.possible:
+            rn = ans.normalised
+            for ch in admissible_choices(rn):
+                fail = ans.certificate["choices"][ch.name]
+                cams, _ = sign_step([Camera(A.matrix @ ch.H_inv) for A in rn.cameras])
+                assert check_membership_certificate(ch.H @ rn.points[fail["point"]], Arrangement(cams),
+                                                    fail["definition_1_certificate"])
             continue
         found += 1
         assert check_euclidean_answer(flipped, ans)
@@ -169,10 +175,23 @@ def test_no_finite_example():
 @pytest.mark.parametrize("cid,status", [
     ("chiral-domain/definition-8", "verified"), ("chiral-domain/lemma-9", "proved"),
     ("chiral-domain/section-5.2/homographies-58-61", "verified"), ("chiral-domain/lemma-10", "verified"),
-    ("chiral-domain/theorem-10", "erratum"), ("chiral-domain/theorem-10/proof-last-rows", "erratum"),
-    ("chiral-domain/theorem-10/equivalently", "erratum"), ("chiral-domain/theorem-11", "verified"),
-    ("chiral-domain/section-5.2/no-finite-reconstruction", "verified"),
+    ("chiral-domain/theorem-11", "verified"), ("chiral-domain/section-5.2/no-finite-reconstruction", "verified"),
     ("chiral-domain/section-5.2/normalisation", "verified")])
 def test_claims(cid, status):
     r = run_claim(get_claim(cid), seed=3, instances=4)
     assert r["status"] == status, r["detail"]
+
+
+@pytest.mark.parametrize("cid", ["chiral-domain/theorem-10", "chiral-domain/theorem-10/proof-last-rows",
+                                 "chiral-domain/theorem-10/equivalently"])
+def test_errata_claims(cid):
+    """The printed statement fails (evidence confirmed) and the corrected one holds on instances.  (That the
+    erratum has its ERRATA.md entry is checked by tests/test_claims_cli.py.)"""
+    from exactchiral.claims.runner import instance_source
+
+    c = get_claim(cid)
+    ev = c.erratum.evidence()
+    assert ev.ok, ev.detail
+    for i in range(4):
+        out = c.check(c.generate(instance_source(3, cid, i)))
+        assert out.ok, out.detail

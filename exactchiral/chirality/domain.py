@@ -211,3 +211,41 @@ def fourier_motzkin_system(S, rhs):
 
 def point_matrix(points) -> Matrix:
     return Matrix.from_columns(points)
+
+
+@dataclass
+class ChiralDomainCone:
+    """Remark 4: D_A is the projectivisation of Q = {q : N^T q >= 0} (when D_A != {}; ERRATA E1).
+
+    ``generators``: generators of Q (± a basis of its lineality space, then its extreme rays, primitive integer
+    vectors); ``facets``: the labels of the irredundant inequalities among n_1, ..., n_m, n_inf (each removal
+    enlarges Q: witness v with l(v) < 0 and the other forms >= 0); ``redundant``: the others, each with a
+    certificate that it is implied (the system {l(v) < 0, others >= 0} is infeasible — Motzkin vector)."""
+
+    generators: list
+    facets: list
+    redundant: dict
+    full_dimensional: bool
+
+
+def chiral_domain_cone(arr: Arrangement) -> ChiralDomainCone:
+    """The V- and H-descriptions of the cone Q of Remark 4, exactly."""
+    from ..cones.cone import Cone
+
+    fs = forms(arr)
+    K = Cone([list(l) for _, l in fs], ambient=4)
+    gens = [g for g in K.dual().generators]
+    facets, redundant, seen = [], {}, {}
+    for k, (lab, l) in enumerate(fs):
+        key = tuple(l.primitive())
+        if key in seen:  # a positive multiple of an earlier form: implied by it
+            redundant[lab] = {"multiple_of": seen[key]}
+            continue
+        seen[key] = lab
+        others = [list(l2) for k2, (_, l2) in enumerate(fs) if k2 != k]
+        res = feasible(strict=[list(-l)], nonstrict=others or None, n=4)
+        if res.feasible:
+            facets.append(lab)
+        else:
+            redundant[lab] = {"motzkin": res.certificate}
+    return ChiralDomainCone(gens, facets, redundant, K.is_pointed)

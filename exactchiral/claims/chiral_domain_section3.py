@@ -144,13 +144,25 @@ def check_theorem_1(inst) -> Outcome:
 
 def check_remark_4_corrected(inst) -> Outcome:
     """Corrected Remark 4 (hypothesis D_A != {} restored): q in D_A iff q or -q is in
-    Q = {q_4 >= 0, n_i^T q >= 0}."""
+    Q = {q_4 >= 0, n_i^T q >= 0}; Q is full-dimensional and its V-description (generators) and its irredundant
+    H-description (facets) describe the same set, checked at q."""
+    from ..cones.cone import Cone
+
     arr, q = inst["arrangement"], inst["q"]
     m = dom.decide_definition_1(q, arr)
     r4 = dom.in_remark_4_cone(q, arr)
-    ok = m.inside == r4
-    return Outcome(ok, "" if ok else f"Definition 1 says {m.inside}, the cone Q says {r4}",
-                   {"definition_1": m.inside, "in_Q_or_minus_Q": r4})
+    Qc = dom.chiral_domain_cone(arr)
+    V = Cone([list(g) for g in Qc.generators], ambient=4)
+    in_V = bool(V.contains(q)) or bool(V.contains(-q))
+    fs = dict(dom.forms(arr))
+    gens_ok = all(l.dot(g) >= 0 for g in Qc.generators for l in fs.values())
+    facets_only = all(l.dot(q) >= 0 for l in (fs[f] for f in Qc.facets)) or all(
+        l.dot(q) <= 0 for l in (fs[f] for f in Qc.facets))
+    ok = m.inside == r4 == in_V == facets_only and gens_ok and Qc.full_dimensional
+    return Outcome(ok, "" if ok else f"Definition 1 {m.inside}, Q (inequalities) {r4}, Q (generators) {in_V}, "
+                                     f"Q (facets only) {facets_only}",
+                   {"definition_1": m.inside, "in_Q_or_minus_Q": r4, "Q_generators": Qc.generators,
+                    "Q_facets": Qc.facets, "redundant_forms": sorted(Qc.redundant)})
 
 
 def remark_4_evidence() -> Outcome:

@@ -95,7 +95,7 @@ def _run(c: Claim, seed, n: int, rec: dict) -> None:
         if i == 0:
             evidence["first_instance"] = jsonable(out.evidence)
     rec["instances"] = checked
-    if checked == 0:
+    if checked == 0 and c.erratum is None:
         rec.update(status="error", detail="no instance was checked (--instances 0 and no paper example)",
                    evidence=evidence)
         return

@@ -228,8 +228,7 @@ register(claim(
         printed="F_{A2A3} G_{A1}^{A2A3} = 2 F_{A1A2} e_3^{A2} follows from tracing [112, 22233] (e as in §7.9)",
         corrected="F_{A2A3} G_{A1}^{A2A3} = 2 F_{A1A2} hat e_3^{A2} = -2 F_{A1A2} e_3^{A2}: the trace B2 = A2 of "
                   "T12 [112, 22333]",
-        evidence=trace_evidence, errata_id=ERRATUM_SIGN + " (and the trace label [112, 22233] should be "
-                                                          "[112, 22333])")))
+        evidence=trace_evidence, errata_id=ERRATUM_SIGN)))
 
 
 def check_symmetrised(inst) -> Outcome:
