@@ -144,3 +144,14 @@ def table2_identity(name: str, which: str = "corrected"):
     poly = rig.contract_free(res)
     return (f"Table 2 {name} {rq.TABLE2_LABELS[name]} ({which}) with lambda_i x_i = P_i X, generic P_1..P_{m} "
             f"and X, every free-index component", poly, Counted.expanded)
+
+
+#: the shared assumptions and argument of the Table 2 proofs (proofs/triggs_table2_R*.py)
+TABLE2_ASSUMPTIONS = ["F, G, H, e normalised as in seed 001 §7.1-7.3, §7.9, read off one I = det/24",
+                      "lambda_i x_i = P_i X: the true scale factors of the image points of X"]
+TABLE2_ARGUMENT = """
+Every term of the row is (tensor . x_i) lambda_i, so with lambda_i x_i = P_i X it is a polynomial in the camera
+entries and X, linear in the tensors (scaled by 24, which multiplies the row by 24).  The residual is contracted
+with distinct monomials in fresh variables z, one per free-index value, and expands to the zero polynomial: every
+component vanishes for every rig and every world point, whatever the scales of the image points.
+"""

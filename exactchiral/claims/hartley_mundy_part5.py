@@ -20,7 +20,7 @@ from ..tensors.estimation import (cameras_from_trifocal, closed_form_512, design
 from ..tensors.instances import draw_int, generic_cameras, images, line_images, world_point
 from ..tensors.trifocal import trifocal_hm_528, trifocal_normal_form
 from ..geometry import Camera
-from .base import Erratum, Outcome, Source, claim, register
+from .base import Erratum, FloatOutcome, Outcome, Source, claim, register
 
 
 def _src(section: str, number: str) -> Source:
@@ -459,11 +459,61 @@ def check_5_30(inst) -> Outcome:
     return Outcome(ok, "" if ok else "(5.31) differs", {"T": T})
 
 
+# ---------------------------------------------------------------------------------------------------------------
+# float hooks on sign-sensitive claims: the residual's sign at a non-matching correspondence, exact vs float64
+# ---------------------------------------------------------------------------------------------------------------
+
+def _sgn(x) -> int:
+    return (x > 0) - (x < 0)
+
+
+def float_5_18(inst):
+    """(5.18): at the matching pair and at a non-matching one (u' + e_1), the sign of det X in float64
+    (numpy.linalg.det of the 6x6 matrix) and of u'^T F u with the float F of (5.19) against the exact sign."""
+    import numpy as np
+
+    from ..floating import tensors as ft
+
+    A, B = inst["cameras"][:2]
+    u, u1 = inst["points"][0], inst["points"][1]
+    Ff = ft.fundamental_matrix(A.to_numpy(), B.to_numpy())
+    notes, agree = [], True
+    for name, v in (("match", u1), ("non-match", u1 + Vector([1, 0, 0]))):
+        exact = epipolar(fundamental_matrix(A, B), u, v)
+        dX = float(np.linalg.det(reconstruction_matrix([A, B], [u, v]).to_numpy()))
+        fF = float(v.to_numpy() @ Ff @ u.to_numpy())
+        if name == "match":
+            notes.append(f"match: exact 0, float det X {dX:.1e}, float u'Fu {fF:.1e}")
+            continue
+        a = _sgn(dX) == _sgn(exact) == _sgn(fF)
+        agree = agree and a
+        notes.append(f"non-match: exact sign {_sgn(exact)}, float det X {_sgn(dX)}, float u'Fu {_sgn(fF)}")
+    return FloatOutcome(agree, "; ".join(notes))
+
+
+def float_table_1(inst):
+    """(5.29) at a non-matching triple (u'' + (1, -2, 3)): the signs of the 9 exact residual components against
+    float64 (float T of (5.30), numpy contractions).  An exact zero component (possible: a component can vanish
+    at a non-match) that float64 returns as a tiny nonzero counts as a disagreement: float cannot decide a zero."""
+    from ..floating import tensors as ft
+
+    cams, us = inst["cameras"], inst["points"]
+    T = trifocal_tensor(*cams)
+    Tf = ft.trifocal_tensor(*[P.to_numpy() for P in cams])
+    w = us[2] + Vector([1, -2, 3])
+    R = trilinear_529(T, us[0], us[1], w)
+    Rf = ft.trilinear_529(Tf, us[0].to_numpy(), us[1].to_numpy(), w.to_numpy())
+    bad = [(x, y) for x in range(3) for y in range(3) if _sgn(R[x, y]) != _sgn(float(Rf[x, y]))]
+    zeros = sum(1 for x in range(3) for y in range(3) if R[x, y] == 0)
+    return FloatOutcome(not bad, f"{9 - len(bad)}/9 residual signs agree ({zeros} exact zeros)" +
+                        (f", differ at {bad}" if bad else ""))
+
+
 register(claim(
     id="hartley-mundy/table-5.1", source=_src("§5:3.2", "Table 1 (Trilinear Relations)"), kind="table",
     statement="Three points / two points and a line / a point and two lines / three lines give 4 / 2 / 1 / 2 "
               "linearly independent equations in the entries of T_i^{qr}.",
-    check=check_table_1, generate=gen_table(3), default_instances=20))
+    check=check_table_1, generate=gen_table(3), float_check=float_table_1, default_instances=20))
 
 register(claim(
     id="hartley-mundy/table-5.2", source=_src("§5:3.3", "Table 2 (Quadrilinear Relations)"), kind="table",
@@ -556,9 +606,192 @@ register(claim(
 register(claim(
     id="hartley-mundy/equation-5.18", source=_src("§5:3.1", "(5.17)-(5.19)"), kind="text claim",
     statement="det of the 6x6 matrix X of (5.17) equals u'^T F u with F_{ji} = (-1)^{i+j} det[~a^i; ~b^j].",
-    check=check_5_18, generate=gen_table(2), default_instances=20))
+    check=check_5_18, generate=gen_table(2), float_check=float_5_18, default_instances=20))
 
 register(claim(
     id="hartley-mundy/equation-5.30", source=_src("§5:3.2", "(5.28), (5.30), (5.31)"), kind="definition",
     statement="(5.28) = (5.30); for A = [I | 0], (5.30) = (5.31) T_i^{qr} = b_i^q c_4^r - b_4^q c_i^r.",
     check=check_5_30, generate=gen_table(3), default_instances=20))
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# (5.7): the depth t of x = (u; t) for M = [I | 0]  (issue 9 follow-up)
+# ---------------------------------------------------------------------------------------------------------------
+
+_PAIRS = ((0, 1), (0, 2), (1, 2))
+
+
+def _t57(B: Matrix, u: Vector, u1: Vector, i: int, j: int, printed: bool):
+    """(5.7) t = u^k (u'^i a^j_k - u'^j a^i_k) / den with den = u'^j a^i_4 - u'^i a^j_4 (corrected) or the printed
+    u'^j a^j_4 - u'^i a^j_4; returns (numerator, denominator)."""
+    num = sum((u[k] * (u1[i] * B[j, k] - u1[j] * B[i, k]) for k in range(3)), fmpq(0))
+    den = (u1[j] * B[j, 3] - u1[i] * B[j, 3]) if printed else (u1[j] * B[i, 3] - u1[i] * B[j, 3])
+    return num, den
+
+
+def gen_5_7(src):
+    """M = [I | 0], M' = B random; x = (u; t) with t = X_4 scaled like u: X finite, at infinity (t = 0), or on a
+    line where one pair's denominator vanishes (u' on the line through the epipole a_4 and a coordinate vertex)."""
+    while True:
+        B = Matrix([[draw_int(src, -9, 9) for _ in range(4)] for _ in range(3)])
+        if B.rank() == 3 and Matrix([[B[r, c] for c in range(3)] for r in range(3)]).det() != 0:
+            break
+    kind = ("finite", "infinity", "zero-denominator")[draw_int(src, 0, 2)]
+    if kind == "zero-denominator":
+        k = draw_int(src, 0, 2)
+        G = Matrix([[B[r, c] for c in range(3)] for r in range(3)])
+        v = G.inverse() @ Vector([1 if r == k else 0 for r in range(3)]) * fmpq(draw_int(src, 1, 5))
+        X = Vector(list(v) + [fmpq(1)])            # B X = a_4 + s e_k
+    else:
+        X = _vec(src, 4)
+        if kind == "infinity":
+            X = Vector(list(X)[:3] + [0])
+    s = fmpq(draw_int(src, 1, 4)) * (1 if draw_int(src, 0, 1) else -1)
+    u = Vector(list(X)[:3]) * s                     # u = [I|0] X scaled: then x = (u; t) with t = s X_4
+    return {"B": B, "X": X, "u": u, "u1": B @ X, "t": s * X[3], "kind": kind}
+
+
+def check_5_7(inst) -> Outcome:
+    """§5:2.4 corrected (5.7): for each pair i != j with u'^j a^i_4 - u'^i a^j_4 != 0, t = u^k (u'^i a^j_k -
+    u'^j a^i_k) / (u'^j a^i_4 - u'^i a^j_4) is the 4th coordinate of x = (u; t) (all pairs agree: 'three separate
+    estimates'); where the denominator is 0 the equation reads 0 = 0 (numerator 0 too); x is the next display
+    ((u'^j a^i_4 - u'^i a^j_4) u ; u^k (u'^i a^j_k - u'^j a^i_k)) ~ X; and x projects to u' in view 2."""
+    B, u, u1, t, X = inst["B"], inst["u"], inst["u1"], inst["t"], inst["X"]
+    if u.is_zero() or u1.is_zero():
+        return Outcome(True, "X is a centre", {}, vacuous=True)
+    used, zero_den = [], []
+    for i, j in _PAIRS:
+        num, den = _t57(B, u, u1, i, j, printed=False)
+        if den == 0:
+            if num != 0:
+                return Outcome(False, f"pair ({i + 1},{j + 1}): 0 * t = {num}", {})
+            zero_den.append((i + 1, j + 1))
+            continue
+        if num / den != t:
+            return Outcome(False, f"pair ({i + 1},{j + 1}): t = {num / den}, true {t}", {"B": B, "X": X})
+        x = Vector([den * c for c in u] + [num])
+        if Matrix.from_rows([x, X]).rank() != 1:
+            return Outcome(False, "the displayed x is not ~ X", {})
+        used.append((i + 1, j + 1))
+    if not used:
+        return Outcome(True, "every denominator vanishes", {}, vacuous=True)
+    ok = (B @ Vector(list(u) + [t])).cross(u1).is_zero()
+    return Outcome(ok, "" if ok else "(u; t) does not project to u'", {"kind": inst["kind"], "pairs": used,
+                                                                       "zero_denominator": zero_den, "t": t})
+
+
+def evidence_5_7() -> Outcome:
+    """The printed denominator u'^j a^j_4 - u'^i a^j_4 gives a wrong t (certificate: exact values)."""
+    B = Matrix([[1, 2, 0, 3], [0, 1, 1, -2], [2, 0, 1, 1]])
+    X = Vector([1, 2, 3, 5])
+    u, u1 = Vector([1, 2, 3]), B @ X
+    num, den = _t57(B, u, u1, 0, 1, printed=True)
+    numc, denc = _t57(B, u, u1, 0, 1, printed=False)
+    ok = den != 0 and num / den != X[3] and denc != 0 and numc / denc == X[3]
+    return Outcome(ok, f"pair (1,2): printed t = {num / den if den else 'undefined'}, true t = {X[3]}, corrected "
+                       f"{numc / denc}", {"B": B, "X": X, "u": u, "u_prime": u1})
+
+
+register(claim(
+    id="hartley-mundy/equation-5.7", source=_src("§5:2.4", "(5.7)"), kind="text claim",
+    statement="For M = [I | 0] and x = (u; t): t = u^k (u'^i a^j_k - u'^j a^i_k) / (u'^j a^i_4 - u'^i a^j_4), one "
+              "estimate per pair i != j, and x ~ ((u'^j a^i_4 - u'^i a^j_4) u ; u^k (u'^i a^j_k - u'^j a^i_k)).",
+    check=check_5_7, generate=gen_5_7, default_instances=30,
+    erratum=Erratum(
+        printed="t = u^k (u'^i a^j_k - u'^j a^i_k) / (u'^j a^j_4 - u'^i a^j_4)   (5.7)",
+        corrected="t = u^k (u'^i a^j_k - u'^j a^i_k) / (u'^j a^i_4 - u'^i a^j_4), as in the display after (5.7); "
+                  "a pair whose denominator vanishes gives no estimate (its equation is 0 = 0)",
+        evidence=evidence_5_7, errata_id="E51 seed 002 (5.7): the denominator of t")))
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# (5.22)-(5.23): Carlsson's invariant of four lines from two views
+# ---------------------------------------------------------------------------------------------------------------
+
+def _carlsson(A, B, lam, lam1, via_F: bool):
+    """I_ij = det[A^T l_i, A^T l_j, B^T l'_i, B^T l'_j] (5.22 right) or (l'_i x l'_j)^T F (l_i x l_j) (left);
+    returns (I_12 I_34, I_13 I_24, I_14 I_23)."""
+    F = fundamental_matrix(A, B)
+
+    def I(i, j):
+        if via_F:
+            return lam1[i].cross(lam1[j]).dot(F @ lam[i].cross(lam[j]))
+        return Matrix.from_columns([A.matrix.T @ lam[i], A.matrix.T @ lam[j], B.matrix.T @ lam1[i],
+                                    B.matrix.T @ lam1[j]]).det()
+    return Vector([I(0, 1) * I(2, 3), I(0, 2) * I(1, 3), I(0, 3) * I(1, 2)])
+
+
+def gen_5_23(src):
+    inst = _rig(src, 2)
+    A, B = inst["cameras"]
+    lines3d = []
+    while len(lines3d) < 4:
+        X, Y = world_point(src, [A, B]), world_point(src, [A, B])
+        la, lb = (A.matrix @ X).cross(A.matrix @ Y), (B.matrix @ X).cross(B.matrix @ Y)
+        if not la.is_zero() and not lb.is_zero():
+            lines3d.append((X, Y))
+    H = Matrix([[draw_int(src, -4, 4) for _ in range(4)] for _ in range(4)])
+    while H.det() == 0:
+        H = Matrix([[draw_int(src, -4, 4) for _ in range(4)] for _ in range(4)])
+    K = [Matrix([[draw_int(src, -4, 4) for _ in range(3)] for _ in range(3)]) for _ in range(2)]
+    while any(k.det() == 0 for k in K):
+        K = [Matrix([[draw_int(src, -4, 4) for _ in range(3)] for _ in range(3)]) for _ in range(2)]
+    inst.update(lines3d=lines3d, H=H, K=K, scales=[fmpq(draw_int(src, 1, 5), draw_int(src, 1, 5)) *
+                                                     (1 if draw_int(src, 0, 1) else -1) for _ in range(10)])
+    return inst
+
+
+def check_5_23(inst) -> Outcome:
+    """(5.22) exactly: (l'_i x l'_j)^T F (l_i x l_j) = det[A^T l_i, A^T l_j, B^T l'_i, B^T l'_j] for the printed F
+    (5.19); (5.23) I = (I_12 I_34, I_13 I_24, I_14 I_23) is unchanged as a homogeneous vector (compared
+    projectively) under a 3-D projectivity (A -> A H^{-1}, B -> B H^{-1}, the same world lines moved by H), under
+    independent image homographies (A -> K A, lines -> K^{-T} l), under rescaling of the cameras and of each image
+    line, and under the choice of the two points spanning each world line; a second, random 4-line configuration
+    gives a different I (the invariant is not constant).  Completeness ('complete projective invariant', [25]) is
+    not checked."""
+    from ..geometry import Camera
+
+    A, B = inst["cameras"]
+    L = inst["lines3d"]
+
+    def images(A, B, L):
+        return ([(A.matrix @ X).cross(A.matrix @ Y) for X, Y in L], [(B.matrix @ X).cross(B.matrix @ Y) for X, Y in L])
+
+    lam, lam1 = images(A, B, L)
+    I0 = _carlsson(A, B, lam, lam1, via_F=False)
+    if _carlsson(A, B, lam, lam1, via_F=True) != I0:
+        return Outcome(False, "(5.22): the F form differs from the determinant form", {})
+    if I0.is_zero():
+        return Outcome(True, "all I_ij I_kl vanish (lines meeting)", {}, vacuous=True)
+    same = []
+    H = inst["H"]
+    Hi = H.inverse()
+    A2, B2 = Camera(A.matrix @ Hi), Camera(B.matrix @ Hi)
+    LH = [(H @ X, H @ Y) for X, Y in L]
+    same.append(("world projectivity", _carlsson(A2, B2, *images(A2, B2, LH), via_F=False)))
+    K1, K2 = inst["K"]
+    A3, B3 = Camera(K1 @ A.matrix), Camera(K2 @ B.matrix)
+    l3 = [K1.inverse().T @ l for l in lam]
+    l3b = [K2.inverse().T @ l for l in lam1]
+    same.append(("image homographies", _carlsson(A3, B3, l3, l3b, via_F=True)))
+    s = inst["scales"]
+    A4, B4 = Camera(A.matrix * s[0]), Camera(B.matrix * s[1])
+    same.append(("rescaling", _carlsson(A4, B4, [l * k for l, k in zip(lam, s[2:6])],
+                                        [l * k for l, k in zip(lam1, s[6:10])], via_F=True)))
+    L5 = [(X * 2 + Y, X - Y * 3) for X, Y in L]
+    same.append(("other spanning points", _carlsson(A, B, *images(A, B, L5), via_F=False)))
+    bad = [n for n, v in same if Matrix.from_rows([v, I0]).rank() != 1]
+    if bad:
+        return Outcome(False, f"I changed under {bad}", {"I": I0})
+    Lr = [(X + Vector([1, 0, 0, 0]) * k, Y) for k, (X, Y) in enumerate(L)]
+    Ir = _carlsson(A, B, *images(A, B, Lr), via_F=False)
+    varies = Matrix.from_rows([Ir, I0]).rank() == 2 or Ir.is_zero()
+    return Outcome(varies, "" if varies else "a moved configuration has the same I (not conclusive: draw again)",
+                   {"I": I0, "moved_configuration_I": Ir})
+
+
+register(claim(
+    id="hartley-mundy/equation-5.23", source=_src("§5:3.1", "(5.22), (5.23)"), kind="text claim",
+    statement="I_ij = det[A^T l_i, A^T l_j, B^T l'_i, B^T l'_j] = (l'_i x l'_j)^T F (l_i x l_j), and "
+              "I = (I_12 I_34, I_13 I_24, I_14 I_23) is a projective invariant of the four world lines (Carlsson).",
+    check=check_5_23, generate=gen_5_23, default_instances=10))

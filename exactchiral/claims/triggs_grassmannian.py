@@ -511,11 +511,25 @@ def check_linear_independence(inst) -> Outcome:
     """C11, C22 (§5, §7.2): I has C(3m, 4) linearly independent components, i.e. no linear relation holds on
     every rig: the vectors I(P) of C(3m,4) + 5 random rigs span the whole space (rank over GF(2^31 - 1), a lower
     bound for the rank over Q, reaches C(3m, 4)); hence no linear relation among the epipole, F, G, H components."""
+    from itertools import combinations as _comb
+
+    from ..tensors.joint_image import _all_minors
+
     m = inst["m"]
     r = random.Random(inst["seed"])
     N = comb(3 * m, 4)
-    vecs = [JointImage(generic_cameras(r, m, 5)).I.independent_components() for _ in range(N + 5)]
-    rank = linear_span_rank(vecs, prime=PRIME)
+    keys = list(_comb(range(3 * m), 4))
+    vecs = []
+    for _ in range(N + 5):
+        # integer cameras: the 4x4 minors of the stacked rows are 24 I^{...} (sorted indices), the same scale for
+        # every rig, so the rank is that of the I vectors
+        # (any integer rows: a rig of rank < 3 cameras only adds a vector, it cannot raise the rank wrongly)
+        rows = [tuple(r.randint(-5, 5) for _ in range(4)) for _ in range(3 * m)]
+        mi = _all_minors(rows, 4)
+        vecs.extend(mi.get(k, 0) % PRIME for k in keys)
+    from flint import nmod_mat
+
+    rank = nmod_mat(N + 5, N, vecs, PRIME).rank()   # rank mod p <= rank over Q <= N
     return Outcome(rank == N, "" if rank == N else f"rank {rank} < {N}", {"m": m, "rank_mod_p": rank,
                                                                          "components": N})
 
@@ -524,7 +538,8 @@ register(claim(
     id="triggs/section-5/linear-independence", source=_src("§5, §7.2, §7.9", "C11, C22"), kind="text claim",
     statement="The antisymmetric Grassmann tensor I^{alpha_0..alpha_d} has C(D+m, d+1) linearly independent "
               "components (the quadratic Grassmann relations cut the algebraically independent ones down).",
-    check=check_linear_independence, examples={"m = 2": {"m": 2, "seed": 11}, "m = 3": {"m": 3, "seed": 12}}))
+    check=check_linear_independence, examples={"m = 2": {"m": 2, "seed": 11}, "m = 3": {"m": 3, "seed": 12},
+                                                "m = 4": {"m": 4, "seed": 13}}))
 
 
 # ---------------------------------------------------------------------------------------------------------------

@@ -5,6 +5,7 @@ line transfer, two-view line reconstruction, k-subspace constraints (catalogue C
 from __future__ import annotations
 
 from itertools import combinations
+from math import comb
 
 from flint import fmpq
 
@@ -14,6 +15,7 @@ from ..tensors.constraints import line_transfer_triggs, point_line_line_triggs, 
 from ..tensors.exterior import AntisymmetricTensor, grassmann_coordinates, hodge_dual
 from ..tensors.joint_image import JointImage
 from .base import Outcome, claim, register
+from ..tensors.instances import draw_int
 from .triggs_common import _src, rig, vec, world_point
 
 
@@ -122,7 +124,9 @@ def check_k_subspaces(inst) -> Outcome:
     """D19 (§7.5, §8): the covariant k-subspace constraint for k = 0 (points as x_{AB} = eps_{ABC} x^C, any choice
     of d + 1 = 4 contracted indices from 2 or 3 images) and k = 1 (lines, 3 contracted indices, 1 free alpha)
     vanishes for matching data and not for non-matching data; dropping one index (k = 1, two images) gives the
-    line in the third image: l l I^{B3 C3 A1 A2} ~ eps^{A3 B3 C3} l_{A3}."""
+    line in the third image: l l I^{B3 C3 A1 A2} ~ eps^{A3 B3 C3} l_{A3}.  k = 2 (planes): the image of a plane not
+    through the centre is the whole image (rank 3), so there is nothing to match (no constraint); through the
+    centre it is a line (rank 2)."""
     cams, X = inst["cameras"], inst["X"]
     J = JointImage(cams)
     xs = [P.matrix @ X for P in cams]
@@ -147,7 +151,19 @@ def check_k_subspaces(inst) -> Outcome:
     v = Vector([rec[((J.alpha(2, 1), J.alpha(2, 2)), ((), ()))], rec[((J.alpha(2, 2), J.alpha(2, 0)), ((), ()))],
                 rec[((J.alpha(2, 0), J.alpha(2, 1)), ((), ()))]])
     ok = ok and not v.is_zero() and v.cross(ls[2]).is_zero()
-    return Outcome(ok, "" if ok else "a k-subspace constraint failed", {"kind": inst["kind"]})
+    # k = 2 (planes; the paper gives no separate statement, only the general one): a plane projects to the whole
+    # image ('generically k dimensional image subspaces', D_i - k = 0 indices), so its image tensors have no
+    # covariant index to contract with I and the general formula yields no constraint; a plane through centre i is
+    # the non-generic case (its image is a line)
+    c0 = cams[0].cramer_center
+    pi = Vector(list(inst["random"][3]) + [1])                            # a world plane (covector)
+    planes_ok = True
+    if pi.dot(c0) != 0:
+        planes_ok = (cams[0].matrix @ Matrix.from_columns(Matrix([list(pi)]).nullspace())).rank() == 3
+    pi_c = Matrix([list(c0)]).nullspace()[0]                               # a plane through centre 1
+    planes_ok = planes_ok and (cams[0].matrix @ Matrix.from_columns(Matrix([list(pi_c)]).nullspace())).rank() == 2
+    ok = ok and planes_ok
+    return Outcome(ok, "" if ok else "a k-subspace constraint failed", {"kind": inst["kind"], "k=2": planes_ok})
 
 
 register(claim(
@@ -156,3 +172,130 @@ register(claim(
               "tensors with I, leaving k free indices; dropping one index gives the reconstruction of the subspace in "
               "another image.",
     check=check_k_subspaces, generate=gen_lines, default_instances=3, weight=0.7))
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# §7.4: the 4 C(m,3) count over m images (issue 10 follow-up)
+# ---------------------------------------------------------------------------------------------------------------
+
+def line_form_rank(cams) -> dict:
+    """§7.4 'for m matching images of lines this leaves 4 C(m,3) linearly independent constraints': the
+    Grassmannian forms l_{A_i} l_{A_j} l_{A_k} I^{alpha A_i A_j A_k} (every triple i < j < k, every alpha of all
+    3m) and the 3x3 minors of the m x 4 plane matrix (4 per triple: the omitted column) as trilinear polynomials
+    in the line coordinates, written in the monomial basis l_i[A] l_j[B] l_k[C]; exact ranks over Q."""
+    from itertools import product as _prod
+
+    m = len(cams)
+    J = JointImage(cams)
+    trip = list(combinations(range(m), 3))
+    col = {(t, A, B, C): n for n, (t, (A, B, C)) in enumerate(_prod(trip, list(_prod(range(3), repeat=3))))}
+    ncol = len(col)
+    grass, minors = [], []
+    for t in trip:
+        i, j, k = t
+        for al in range(J.n):
+            row = [fmpq(0)] * ncol
+            for A, B, C in _prod(range(3), repeat=3):
+                row[col[t, A, B, C]] = J.component(al, (i, A), (j, B), (k, C))
+            grass.append(row)
+        for omit in range(4):
+            keep = [c for c in range(4) if c != omit]
+            row = [fmpq(0)] * ncol
+            for A, B, C in _prod(range(3), repeat=3):
+                rows3 = [cams[i].matrix.row(A), cams[j].matrix.row(B), cams[k].matrix.row(C)]
+                row[col[t, A, B, C]] = Matrix([[r[c] for c in keep] for r in rows3]).det()
+            minors.append(row)
+    return {"triples": len(trip), "grassmannian_forms": len(grass), "rank_grassmannian": Matrix(grass).rank(),
+            "minor_forms": len(minors), "rank_minors": Matrix(minors).rank(),
+            "rank_union": Matrix(grass + minors).rank()}
+
+
+def gen_line_total(src):
+    m = 3 + src.integer(0, 2)
+    r = rig(src, m, ["generic", "scaled"][src.integer(0, 1)])
+    return {"cameras": r["cameras"], "m": m, "kind": r["kind"]}
+
+
+def check_line_total(inst) -> Outcome:
+    """§7.4: over m images the trilinear line constraints (all 3m alpha for every triple) span exactly 4 C(m,3)
+    dimensions as polynomials in the lines, the same span as the 4 C(m,3) minors of the plane matrix, which are
+    linearly independent (m = 3..5 by default, 6 in the tests)."""
+    cams = inst["cameras"]
+    m = len(cams)
+    if JointImage(cams).rank() < 4:
+        return Outcome(True, "rank-deficient rig", {}, vacuous=True)
+    r = line_form_rank(cams)
+    want = 4 * comb(m, 3)
+    ok = r["rank_grassmannian"] == want and r["rank_minors"] == want and r["rank_union"] == want
+    return Outcome(ok, "" if ok else f"ranks {r}, expected {want}", dict(r, expected=want, m=m))
+
+
+register(claim(
+    id="triggs/section-7.4/line-constraint-total", source=_src("§7.4", "C31, N19 (4 C(m,3))"), kind="text claim",
+    statement="For m matching images of lines there are 4 C(m,3) linearly independent trilinear line constraints "
+              "(the 3m naive constraints of each triple are contractions of its 4 underlying world constraints).",
+    check=check_line_total, generate=gen_line_total, default_instances=3, weight=0.7))
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# §11.1 (catalogue X6): lines in an epipolar plane
+# ---------------------------------------------------------------------------------------------------------------
+
+def gen_epipolar_line(src):
+    kind = ("epipolar-plane", "trifocal-plane", "collinear")[src.integer(0, 2)]
+    r = rig(src, 4, "collinear" if kind == "collinear" else "generic")
+    cams = r["cameras"]
+    c = [P.cramer_center for P in cams]
+    while True:
+        Z = vec(src, 4, 9) if kind != "trifocal-plane" else c[2]
+        a = [draw_int(src, -5, 5) for _ in range(6)]
+        X = c[0] * a[0] + c[1] * a[1] + Z * a[2]
+        Y = c[0] * a[3] + c[1] * a[4] + Z * a[5]
+        ls = [(P.matrix @ X).cross(P.matrix @ Y) for P in cams]
+        if Matrix.from_rows([X, Y]).rank() == 2 and all(not l.is_zero() for l in ls):
+            break
+    return {"cameras": cams, "kind": kind, "X": X, "Y": Y, "lines": ls}
+
+
+def check_epipolar_line(inst) -> Outcome:
+    """§11.1 (X6): a line in an epipolar plane of images 1, 2: the trivalent-tensor constraints of the triple
+    (1, 2, 3) (alpha in images 1-3), as linear forms in l_3, are all zero (vacuous: rank 0; rank 2 for a line in no
+    epipolar plane), so is the transfer l_1 l_2 G_{A3}^{A1A2}; the quadrivalent ones of that triple (alpha in image
+    4) are rank deficient (rank 0 < 2); the constraints of a triple without the pair (1, 3, 4) keep rank 2; the
+    line is reconstructible from images 1-3 (plane matrix rank 2, kernel = the line, although images 1, 2 alone
+    give rank 1) unless it lies in the trifocal plane or the centres are collinear (rank 1 for images 1-3)."""
+    cams, ls, X, Y = inst["cameras"], inst["lines"], inst["X"], inst["Y"]
+    J = JointImage(cams)
+    E = [Vector([1 if k == a else 0 for k in range(3)]) for a in range(3)]
+
+    def rank_in_third(tri, alphas):
+        vals = [ln.line_constraints(J, tri, [ls[tri[0]], ls[tri[1]], e]) for e in E]
+        return Matrix([[v[al] for v in vals] for al in alphas]).rank()
+    ev = {"kind": inst["kind"]}
+    ev["trivalent_123"] = rank_in_third((0, 1, 2), range(9))
+    ev["quadrivalent_123"] = rank_in_third((0, 1, 2), range(9, 12))
+    ev["transfer_into_3"] = line_transfer_triggs(J.trifocal(2, 0, 1), ls[0], ls[1])
+    Pm = ln.line_plane_matrix(cams[:3], ls[:3])
+    ev["plane_rank_12"] = ln.line_plane_matrix(cams[:2], ls[:2]).rank()
+    ev["plane_rank_123"] = Pm.rank()
+    ok = ev["trivalent_123"] == 0 and ev["quadrivalent_123"] == 0 and ev["transfer_into_3"].is_zero()
+    ok = ok and ev["plane_rank_12"] == 1
+    if inst["kind"] == "epipolar-plane":
+        if Matrix.from_rows([X, Y] + [P.cramer_center for P in cams[:3]]).rank() <= 3:
+            return Outcome(True, "the random plane is the trifocal plane", ev, vacuous=True)
+        ev["trivalent_134"] = rank_in_third((0, 2, 3), [0, 1, 2, 6, 7, 8, 9, 10, 11])
+        kernel = Pm.nullspace()
+        ok = ok and ev["plane_rank_123"] == 2 and ev["trivalent_134"] == 2
+        ok = ok and Matrix.from_rows(list(kernel) + [X, Y]).rank() == 2
+    else:
+        ok = ok and ev["plane_rank_123"] == 1
+    return Outcome(ok, "" if ok else f"{ev}", ev)
+
+
+register(claim(
+    id="triggs/section-11.1/lines-in-epipolar-plane", source=_src("§11.1", "X6"), kind="text claim",
+    statement="For lines lying in an epipolar plane of two images the constraints mediated by trivalent tensors are "
+              "vacuous (there is still enough information to reconstruct the 3D line unless it lies in the trifocal "
+              "plane or the optical centres are aligned) and those mediated by quadrivalent tensors are rank "
+              "deficient.",
+    check=check_epipolar_line, generate=gen_epipolar_line, default_instances=6))

@@ -116,21 +116,21 @@ def check_factor(inst) -> Outcome:
     H, s = inst["H"], inst["s"]
     P1, P2 = cams[0].matrix @ H * s[0], cams[1].matrix @ H * s[1]
     Q = P1.T @ F @ P2
-    ok = ok and (Q + Q.T).is_zero() if hasattr(Q, "is_zero") else ok and all(x == 0 for x in (Q + Q.T).entries())
+    ok = ok and all(v == 0 for v in (Q + Q.T).entries())          # compatible pair: P^T F P' antisymmetric
     r = fz.compatible_rescaling(fac, P1, P2)
     if r is None:
         return Outcome(False, "no constant rescaling for a compatible pair", {})
     Pj = Matrix.from_rows(list((P1 * r[0]).rows()) + list((P2 * r[1]).rows()))
     ok = ok and all(x == 0 for x in (C @ Pj).entries()) and Pj.rank() == 4
-    bad = Matrix.from_rows(list(P2.rows()[:2]) + [inst["bad"]]) if False else None
+    # a perturbed second camera: compatible iff the symmetric part of P^T F P'_b vanishes; a non-compatible pair
+    # admits no constant rescaling
     P2b = Matrix.from_rows([P2.row(0), P2.row(1), P2.row(2) + inst["bad"]])
     Qb = P1.T @ F @ P2b
-    sym_zero = all(v == 0 for v in (Qb + Qb.T).entries())
     compatible_b = all(v == 0 for v in (Qb + Qb.T).entries())
-    ok = ok and (fz.compatible_rescaling(fac, P1, P2b) is None or compatible_b)
+    ok = ok and (compatible_b or fz.compatible_rescaling(fac, P1, P2b) is None)
     return Outcome(ok, "" if ok else "a factorisation property failed", {"kind": inst["kind"],
                                                                          "rescaling": list(r),
-                                                                         "perturbed_pair_compatible": sym_zero})
+                                                                         "perturbed_pair_compatible": compatible_b})
 
 
 register(claim(

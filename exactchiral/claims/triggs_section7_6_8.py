@@ -264,3 +264,169 @@ register(claim(
                 "eps^{abcd}",
         corrected="the last factor is eps_{A3B3C3} x^{A3} P_d^{C3} (a constraint plane of image 3)",
         evidence=minimal_evidence, errata_id="E21 seed 001 §8: the three-view minimal reconstruction's last factor")))
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# §7.8: how many of the four line equations are linearly independent (issue 10 follow-up)
+# ---------------------------------------------------------------------------------------------------------------
+
+_PL = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)]
+
+
+def _line_forms(P, l) -> dict:
+    """For a fixed image line l: the 4 x 6 coefficient matrices, in the Plücker coordinates (a < b), of the four
+    contravariant equations l_A P^A_a l^{ab} (b free) and of the four covariant ones l_A P^A_a l_{bc} eps^{abcd}
+    (d free)."""
+    from ..tensors.epsilon import levi_civita
+
+    w = P.matrix.T @ l
+    contra = [[fmpq(0)] * 6 for _ in range(4)]
+    cov = [[fmpq(0)] * 6 for _ in range(4)]
+    for n, (a, b) in enumerate(_PL):
+        # l^{ab} = -l^{ba}: the coordinate (a, b) enters equation b with w_a and equation a with -w_b
+        contra[b][n] += w[a]
+        contra[a][n] -= w[b]
+        for d in range(4):
+            s = fmpq(0)
+            for x in range(4):
+                s += levi_civita(x, a, b, d) * w[x] * 2   # l_{bc} and l_{cb} both occur in the sum
+            cov[d][n] += s
+    return {"contravariant": Matrix(contra), "covariant": Matrix(cov), "plane": w}
+
+
+def gen_3d2d_lines(src):
+    r = rig(src, 1, ["generic", "any"][src.integer(0, 1)])
+    P = r["cameras"][0]
+    while True:
+        X, Y = world_point(src, [P]), world_point(src, [P])
+        l = (P.matrix @ X).cross(P.matrix @ Y)
+        if not l.is_zero():
+            return {"P": P, "X": X, "Y": Y, "l": l}
+
+
+def check_3d2d_lines(inst) -> Outcome:
+    """Corrected §7.8 count: for a given image line l the four equations (either form) have rank 3 as linear forms
+    in the six Plücker coordinates; their common zeros are exactly the Plücker vectors of the lines in the
+    pulled-back plane w = l_A P^A_a (the 3-dimensional span of x ^ y for x, y in the plane); restricted to the
+    tangent space of the Klein quadric at a line of that plane they have rank 2 (two conditions on a line: the
+    lines of a plane have codimension 2 in the 4-dimensional Grassmannian); as forms in l_A for a fixed world
+    line they have rank 2 (checked in triggs/section-7.8/3d-to-2d)."""
+    P, l, X, Y = inst["P"], inst["l"], inst["X"], inst["Y"]
+    f = _line_forms(P, l)
+    w = f["plane"]
+    ev = {}
+    ok = True
+    basis = Matrix([list(w)]).nullspace()     # three points spanning the plane w
+    plane_lines = [grassmann_coordinates([basis[i], basis[j]]) for i, j in ((0, 1), (0, 2), (1, 2))]
+    vecs = [Vector([L[a, b] for a, b in _PL]) for L in plane_lines]
+    cov_vecs = [Vector([hodge_dual(L)[a, b] for a, b in _PL]) for L in plane_lines]
+    L0 = grassmann_coordinates([X, Y])
+    for name in ("contravariant", "covariant"):
+        M = f[name]
+        if name == "covariant":
+            vecs, L0 = cov_vecs, hodge_dual(grassmann_coordinates([X, Y]))
+        l0 = Vector([L0[a, b] for a, b in _PL])
+        # tangent space of the Klein quadric at l0: {M : l0 ^ M = 0}, the hyperplane q(l0, M) = 0
+        q = Vector([l0[5], -l0[4], l0[3], l0[2], -l0[1], l0[0]])
+        tangent = Matrix([list(q)]).nullspace()
+        ker = M.nullspace()
+        ev[name + "_rank"] = M.rank()
+        ev[name + "_tangent_rank"] = (M @ Matrix.from_columns(tangent)).rank()
+        ok = ok and M.rank() == 3 and Matrix.from_rows(vecs).rank() == 3
+        ok = ok and Matrix.from_rows(list(ker) + vecs).rank() == 3 and all((M @ v).is_zero() for v in vecs)
+        ok = ok and (M @ l0).is_zero() and ev[name + "_tangent_rank"] == 2
+    return Outcome(ok, "" if ok else f"ranks {ev}", ev)
+
+
+def evidence_3d2d_lines() -> Outcome:
+    """The printed 'only two of which are linearly independent for any given image line': for the camera
+    [I | 0] and the image line (0, 0, 1) the four equations l_A P^A_a l^{ab} = 0 have rank 3 in l^{ab}."""
+    from ..geometry import Camera
+
+    P = Camera(Matrix([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]]))
+    f = _line_forms(P, Vector([0, 0, 1]))
+    r1, r2 = f["contravariant"].rank(), f["covariant"].rank()
+    return Outcome(r1 == 3 and r2 == 3, f"ranks {r1} (contravariant) and {r2} (covariant), not 2",
+                   {"contravariant": f["contravariant"], "covariant": f["covariant"]})
+
+
+register(claim(
+    id="triggs/section-7.8/line-equation-count", source=_src("§7.8", "D22, N23"), kind="text claim",
+    statement="Each form (l_A P^A_a l_{bc} eps^{abcd} = 0, or l_A P^A_a l^{ab} = 0) contains four bilinear "
+              "equations, only two of which are linearly independent for any given image line.",
+    check=check_3d2d_lines, generate=gen_3d2d_lines, default_instances=10,
+    erratum=Erratum(
+        printed="Each form contains four bilinear equations, only two of which are linearly independent for any "
+                "given image line.",
+        corrected="For a given image line the four equations have rank 3 as linear forms in the Plücker "
+                  "coordinates (they say that the line lies in the plane l_A P^A_a); they impose two independent "
+                  "conditions on a line (rank 2 on the tangent space of the Klein quadric), and for a given world "
+                  "line they have rank 2 as linear forms in l_A.",
+        evidence=evidence_3d2d_lines,
+        errata_id="E50 seed 001 §7.8: three of the four line equations are linearly independent, not two")))
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# §7.6 / §7.7: which constraint types exist (planar scenes, 1D cameras)
+# ---------------------------------------------------------------------------------------------------------------
+
+def irreducible_patterns(rows_per_image, m: int, columns: int) -> list:
+    """Row-count patterns (r_1..r_m) of an irreducible (columns + m)-minor of the basic reconstruction system
+    (r_i <= rows_per_image, every r_i >= 2: an image with fewer rows can be eliminated, seed 001 §7)."""
+    return [r for r in product(range(rows_per_image + 1), repeat=m) if sum(r) == columns + m and min(r) >= 2]
+
+
+def gen_types(src):
+    return {"seed": src.integer(0, 10 ** 6)}
+
+
+def check_types(inst) -> Outcome:
+    """§7.6: 2D images of a plane (3 columns, 3 rows per image): irreducible minors exist for m = 2 (bilinear) and
+    m = 3 (trilinear) only, m = 2..8; §7.7: all-1D cameras in 3D (4 columns, 2 rows): only m = 4 (the scalar
+    quadrilinear, one minor); a 2D camera with two 1D cameras: one scalar 7 x 7 minor; and the constraints that
+    exist are nontrivial: for a planar rig the 5 x 5 minors of the 6 x 5 two-view system and the (2,2,2) 6 x 6
+    minors of the three-view system vanish at a match and not at random points."""
+    import random
+
+    planar = {m: irreducible_patterns(3, m, 3) for m in range(2, 9)}
+    oned = {m: irreducible_patterns(2, m, 4) for m in range(2, 9)}
+    mixed = [r for r in product([3], [0, 1, 2], [0, 1, 2]) if sum(r) == 7 and min(r) >= 2]
+    ok = all((len(v) > 0) == (m in (2, 3)) for m, v in planar.items())
+    ok = ok and all((len(v) > 0) == (m == 4) for m, v in oned.items()) and oned[4] == [(2, 2, 2, 2)]
+    ok = ok and mixed == [(3, 2, 2)]
+    r = random.Random(inst["seed"])
+    Ps = [Matrix([[r.randint(-6, 6) for _ in range(3)] for _ in range(3)]) for _ in range(3)]
+    if any(P.det() == 0 for P in Ps):
+        return Outcome(True, "singular planar camera drawn", {}, vacuous=True)
+    Xp = Vector([r.randint(-6, 6) for _ in range(3)])
+    xs = [P @ Xp for P in Ps]
+    rnd = [Vector([r.randint(-6, 6) for _ in range(3)]) for _ in range(3)]
+
+    def system(pts, m):
+        rows = []
+        for i in range(m):
+            for A in range(3):
+                rows.append(list(Ps[i].row(A)) + [pts[i][A] if k == i else 0 for k in range(m)])
+        return Matrix(rows)
+    def minors5(pts):
+        S = system(pts, 2)
+        return [Matrix([[S[i, j] for j in range(5)] for i in rows]).det() for rows in combinations(range(6), 5)]
+    ok = ok and all(v == 0 for v in minors5(xs)) and any(v != 0 for v in minors5(rnd))
+    def minors6(pts):
+        S = system(pts, 3)
+        return [Matrix([[S[i, j] for j in range(6)] for i in rows]).det() for rows in combinations(range(9), 6)
+                if all(sum(1 for x in rows if x // 3 == k) == 2 for k in range(3))]
+    ok = ok and all(v == 0 for v in minors6(xs))
+    rnd3 = minors6(rnd)
+    ok = ok and any(v != 0 for v in rnd3)
+    return Outcome(ok, "" if ok else "a type count failed", {
+        "planar_patterns": {m: [list(p) for p in v] for m, v in planar.items() if v},
+        "1d_patterns": {m: [list(p) for p in v] for m, v in oned.items() if v}, "mixed": [list(p) for p in mixed]})
+
+
+register(claim(
+    id="triggs/section-7.6/constraint-types", source=_src("§7.6, §7.7", "N24, N25"), kind="text claim",
+    statement="For 2D images of a planar scene there are only bilinear and trilinear matching constraints; with all "
+              "cameras 1D the only irreducible constraint is the scalar quadrilinear; one 2D and two 1D cameras "
+              "give a scalar trilinear constraint.",
+    check=check_types, generate=gen_types, default_instances=6))

@@ -324,3 +324,164 @@ def printed(name: str, t: TripleTensors) -> dict:
 def corrected(name: str, t: TripleTensors) -> dict:
     """The row with the table-consistent epipole ``\\hat e = -e`` (and T14 repaired)."""
     return ROWS[name](t, t.ehat)
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# all image triples at once: the rows compiled to one sparse quadratic map (issue 10 benchmark)
+# ---------------------------------------------------------------------------------------------------------------
+#
+# Every row is a polynomial of degree 2 in the 126 entries of F^(12), F^(13), F^(23), G^(1;23), G^(2;13),
+# G^(3;12) and the six epipoles (the inputs of TripleTensors.from_I).  compile_rows() runs the very row functions
+# above once over a polynomial ring (flint fmpz_mpoly) in those 126 variables, so the compiled form is the rows'
+# own expansion, not a second transcription; evaluate_batch() then evaluates it exactly (Python integers in
+# numpy object arrays) for every triple at once: W = X[:, u] * X[:, v] over the distinct monomials, and each
+# component is a small integer combination of the columns of W.
+
+#: the 126 input variables, in the order of TripleTensors.from_I: (kind, positions, coordinates of the 4 I indices)
+def _input_variables() -> list:
+    out = []
+    for a, b in ((0, 1), (0, 2), (1, 2)):
+        for A in R3:
+            for B in R3:
+                out.append((("F", a, b, A, B), ((a, (A + 1) % 3), (a, (A + 2) % 3), (b, (B + 1) % 3),
+                                                 (b, (B + 2) % 3))))
+    for a, b, c in ((0, 1, 2), (1, 0, 2), (2, 0, 1)):
+        for A in R3:
+            for B in R3:
+                for C in R3:
+                    out.append((("G", a, b, c, A, B, C), ((a, (A + 1) % 3), (a, (A + 2) % 3), (b, B), (c, C))))
+    for a in range(3):
+        for b in range(3):
+            if a != b:
+                for A in R3:
+                    out.append((("e", a, b, A), ((b, A), (a, 0), (a, 1), (a, 2))))
+    return out
+
+
+class CompiledRows:
+    """The rows as one sparse quadratic map in the 126 input variables.
+
+    ``components``: (row name, free index tuple) of every component that is not the zero polynomial;
+    ``zero_components``: the number of components whose expansion is identically 0 (true for every input);
+    ``u, v``: the variable indices of the distinct monomials x_u x_v; ``k, coef, starts``: component c is
+    ``sum(coef[t] * W[k[t]] for t in starts[c]:starts[c+1])``; it is evaluated as sums of gathered columns of
+    ``W`` and of ``c W[:, ks]`` for the monomials ``ks`` that occur with a coefficient ``c != 1``."""
+
+    def __init__(self, names, which):
+        import numpy as np
+        from flint import fmpz_mpoly_ctx
+
+        self.names, self.which = tuple(names), which
+        self.variables = _input_variables()
+        ctx = fmpz_mpoly_ctx.get(tuple(f"x{i}" for i in range(len(self.variables))), "lex")
+        gens = ctx.gens()
+        pos = {key: n for n, (key, _) in enumerate(self.variables)}
+        F = {(a, b): [[gens[pos["F", a, b, A, B]] for B in R3] for A in R3] for a, b in ((0, 1), (0, 2), (1, 2))}
+        G = {(a, b, c): [[[gens[pos["G", a, b, c, A, B, C]] for C in R3] for B in R3] for A in R3]
+             for a, b, c in ((0, 1, 2), (1, 0, 2), (2, 0, 1))}
+        e = {(a, b): [gens[pos["e", a, b, A]] for A in R3] for a in range(3) for b in range(3) if a != b}
+        t = TripleTensors(F, G, e, gens[0] * 0)
+        fn = corrected if which == "corrected" else printed
+        mono, self.components, k, coef, starts = {}, [], [], [], []
+        self.zero_components = 0
+        for name in self.names:
+            for free, p in fn(name, t).items():
+                if p == 0:
+                    self.zero_components += 1
+                    continue
+                starts.append(len(k))
+                self.components.append((name, free))
+                for ex, c in zip(p.monoms(), p.coeffs()):
+                    vs = [i for i, d in enumerate(ex) for _ in range(d)]
+                    if len(vs) != 2:
+                        raise ValueError(f"row {name} is not quadratic in the tensors")
+                    k.append(mono.setdefault(tuple(vs), len(mono)))
+                    coef.append(int(c))
+        pairs = list(mono)
+        self.u = np.array([p[0] for p in pairs], dtype=np.intp)
+        self.v = np.array([p[1] for p in pairs], dtype=np.intp)
+        self.k = np.array(k, dtype=np.intp)
+        self.coef = np.array(coef, dtype=object)
+        self.starts = np.array(starts, dtype=np.intp)
+        # evaluation without multiplying by the coefficients: the distinct coefficients c_1..c_r, and each term
+        # as a column of [c_1 W | c_2 W | ... | c_r W] (a gather, no arithmetic); c = 1 costs nothing
+        scaled = sorted({(c, kk) for kk, c in zip(k, coef) if c != 1})
+        self.scaled = {}                      # c -> monomial indices needed with coefficient c
+        for c, kk in scaled:
+            self.scaled.setdefault(c, []).append(kk)
+        col, base = {}, len(pairs)
+        for c, ks in self.scaled.items():
+            for kk in ks:
+                col[c, kk] = base
+                base += 1
+        self.scaled = {c: np.array(ks, dtype=np.intp) for c, ks in self.scaled.items()}
+        self.gather = np.array([kk if c == 1 else col[c, kk] for kk, c in zip(k, coef)], dtype=np.intp)
+
+    @property
+    def n_terms(self) -> int:
+        return len(self.k)
+
+    def evaluate(self, X):
+        """X: object array (n, 126) of ring elements (one row per triple) -> object array (n, components)."""
+        import numpy as np
+
+        XT = np.ascontiguousarray(np.asarray(X, dtype=object).T)      # (126, n): each op runs over all triples
+        W = XT[self.u] * XT[self.v]
+        Ws = np.concatenate([W] + [-W[ks] if c == -1 else W[ks] * c for c, ks in self.scaled.items()], axis=0)
+        return np.add.reduceat(Ws[self.gather], self.starts, axis=0).T
+
+
+_COMPILED: dict = {}
+
+
+def compile_rows(names=None, which: str = "corrected") -> CompiledRows:
+    """The rows ``names`` (all 14 by default) as printed or corrected, compiled once (cached)."""
+    if which not in ("corrected", "printed"):
+        raise ValueError("which is 'corrected' or 'printed'")
+    key = (tuple(names or row_names()), which)
+    if key not in _COMPILED:
+        _COMPILED[key] = CompiledRows(key[0], which)
+    return _COMPILED[key]
+
+
+def batch_inputs(Ifun, triples):
+    """Object array (len(triples), 126): the inputs of TripleTensors.from_I(Ifun, images=tri) for every triple."""
+    import numpy as np
+
+    var = _input_variables()
+    X = np.empty((len(triples), len(var)), dtype=object)
+    for n, tri in enumerate(triples):
+        X[n, :] = [Ifun(tuple((tri[p], c) for p, c in ix)) for _, ix in var]
+    return X
+
+
+def batch_inputs_from_minors(minors: dict, triples, n_rows: int | None = None):
+    """As :func:`batch_inputs` for ``Ifun`` = the signed 4x4 minor of the stacked integer camera rows (24 I):
+    ``minors`` maps sorted global row 4-tuples (row 3 i + A of image i) to their determinant (absent = 0);
+    ``n_rows`` = 3m (default: from the triples).  Sorting and the permutation signs are vectorised (numpy
+    integers); the values are gathered from object arrays of the minors and of their negatives (no arithmetic)."""
+    import numpy as np
+
+    var = _input_variables()
+    T = np.asarray(triples, dtype=np.intp).reshape(-1, 3)
+    N = n_rows if n_rows is not None else 3 * (int(T.max()) + 1)
+    pos = np.array([[p for p, _ in ix] for _, ix in var], dtype=np.intp)        # (126, 4)
+    crd = np.array([[c for _, c in ix] for _, ix in var], dtype=np.intp)
+    r = 3 * T[:, pos] + crd                                                    # (n, 126, 4) global rows
+    inv = np.zeros(r.shape[:2], dtype=np.intp)
+    for a in range(4):
+        for b in range(a + 1, 4):
+            inv += r[..., a] > r[..., b]
+    rs = np.sort(r, axis=-1)
+    code = ((rs[..., 0] * N + rs[..., 1]) * N + rs[..., 2]) * N + rs[..., 3]
+    plus = np.zeros(N ** 4, dtype=object)
+    minus = np.zeros(N ** 4, dtype=object)
+    for key, v in minors.items():
+        c = ((key[0] * N + key[1]) * N + key[2]) * N + key[3]
+        plus[c], minus[c] = v, -v
+    return np.where(inv % 2 == 0, plus[code], minus[code])
+
+
+def evaluate_batch(X, names=None, which: str = "corrected"):
+    """Residuals of the rows for every triple: object array (n, components) (see :class:`CompiledRows`)."""
+    return compile_rows(names, which).evaluate(X)
