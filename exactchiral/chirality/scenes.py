@@ -73,7 +73,7 @@ def signed_reconstruction(src, m: int = 3, n: int = 5, kind: str = "generic", he
         y = res.witness.primitive()
         pts = []
         for _ in range(20 * n):
-            if src.integer(0, 1):  # a small point, when the cone admits one (shrinks well)
+            if src.integer(0, 1) == 0:  # a small point when the cone admits one (0: shrinking prefers it)
                 q = gen.integer_vector(src, 4, 3)
             else:
                 q = y * src.integer(1, 4) * 8 + gen.integer_vector(src, 4, height, nonzero=False)
