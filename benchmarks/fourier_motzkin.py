@@ -2,10 +2,12 @@
 
 1. a random 200-row system ``a_k x >= b_k`` in 4 variables (integer a_k in [-9, 9], b_k in [-20, -1], so 0 is
    feasible) projected onto x_0, with Chernikov's rule + exact LP-based removal;
-2. the Klee–Minty cube of dimension 8 projected onto x_1 (Chernikov only);
+2. the Klee–Minty cube of dimension 8 projected onto x_1 and onto x_8 (Chernikov, then also with LP removal);
 3. feasibility of the 200-row system by Fourier–Motzkin vs the simplex (``cones.feasible``).
 
-Prints the row count after each elimination step (and the number of pairs combined in that step).
+Prints the row count after each elimination step (the number of pairs combined in that step, the rows left
+after Chernikov's rule and deduplication, and how many of them the pruning decided by stored LP bases /
+by an LP of their own).  The projection of the random system is compared with the simplex's min / max of x_0.
 
     python benchmarks/fourier_motzkin.py [--rows 200]
 """
@@ -18,7 +20,7 @@ import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
 
-from exactchiral.cones import feasible  # noqa: E402
+from exactchiral.cones import feasible, solve_lp  # noqa: E402
 from exactchiral.cones import fourier_motzkin as fm  # noqa: E402
 
 
@@ -36,7 +38,13 @@ def klee_minty(d):
 def show(title, P, el):
     print(f"{title}: {el:.2f} s")
     for s in P.log:
-        print(f"  step {s['step']}: eliminated {s['eliminated']}, {s.get('how', 'input')}: {s['rows']} rows")
+        extra = ""
+        if "generated" in s:
+            extra = f" ({s['generated']} rows before pruning"
+            if "lp" in s:
+                extra += f"; pruning: {s['precheck']} rows decided by stored bases, {s['lp']} exact LPs"
+            extra += ")"
+        print(f"  step {s['step']}: eliminated {s['eliminated']}, {s.get('how', 'input')}: {s['rows']} rows{extra}")
     print(f"  projection: {len(P.system.B)} non-strict + {len(P.system.S)} strict rows: "
           + ", ".join(f"{list(map(str, a))} x >= {b}" for a, b in zip(P.system.B, P.system.b)))
 
@@ -49,11 +57,17 @@ def main():
     t = time.perf_counter()
     P = fm.project(nonstrict=A, nonstrict_rhs=b, keep=[0], lp_redundancy=True)
     show(f"random {args.rows}x4 -> x_0 (Chernikov + LP removal)", P, time.perf_counter() - t)
+    # independent check of the projection: the exact simplex's min and max of x_0 over the system
+    lo = solve_lp([1, 0, 0, 0], A_ub=[[-a for a in r] for r in A], b_ub=[-v for v in b], maximize=False)
+    hi = solve_lp([1, 0, 0, 0], A_ub=[[-a for a in r] for r in A], b_ub=[-v for v in b], maximize=True)
+    print(f"  simplex: min x_0 = {lo.value}, max x_0 = {hi.value}")
     rows, rhs = klee_minty(8)
     for order_name, keep in (("x_1", [0]), ("x_8", [7])):
-        t = time.perf_counter()
-        P = fm.project(nonstrict=rows, nonstrict_rhs=rhs, keep=keep)
-        show(f"Klee-Minty d=8 -> {order_name} (Chernikov)", P, time.perf_counter() - t)
+        for lp in (False, True):
+            t = time.perf_counter()
+            P = fm.project(nonstrict=rows, nonstrict_rhs=rhs, keep=keep, lp_redundancy=lp)
+            show(f"Klee-Minty d=8 -> {order_name} (Chernikov{' + LP removal' if lp else ''})", P,
+                 time.perf_counter() - t)
     for lp in (False, True):
         t = time.perf_counter()
         r = fm.feasible(nonstrict=A, nonstrict_rhs=b, lp_redundancy=lp) if lp or args.rows <= 40 else None

@@ -8,7 +8,7 @@ Compared: exactchiral (``feasible`` + the independent checker ``check_feasibilit
 max t s.t. A v >= t, t <= 1, -1 <= v <= 1) and sympy ``lpmax`` on the same LP (in a subprocess with a time cap; its
 verdict "t* > 0" and its argmax are checked exactly against exactchiral's certified answer).
 
-    python benchmarks/lp.py [--sizes 10 100 1000 10000] [--sympy-cap 20]
+    python benchmarks/lp.py [--sizes 10 100 1000 10000] [--sympy-cap 20] [--sympy-max-n 10000]
 """
 
 import argparse
@@ -107,12 +107,13 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--sizes", type=int, nargs="+", default=[10, 100, 1000, 10000])
     ap.add_argument("--dims", type=int, nargs="+", default=[4, 5])
-    ap.add_argument("--sympy-cap", type=float, default=20.0)
+    ap.add_argument("--sympy-cap", type=float, default=20.0, help="seconds per sympy problem")
+    ap.add_argument("--sympy-max-n", type=int, default=1000, help="largest n given to sympy (10000: minutes)")
     ap.add_argument("--repeat", type=int, default=3)
     args = ap.parse_args()
     run_exact([[1, 0, 0, 0]])  # warm-up imports
     run_highs([[1.0, 0, 0, 0]])
-    wrong = finished = 0
+    wrong = finished = timeouts = 0
     print(f"{'d':>2} {'n':>6} {'case':>8} {'exact':>9} {'HiGHS':>9} {'ratio':>7} {'sympy':>9} {'sym/ex':>8}  verdicts")
     for d in args.dims:
         for n in args.sizes:
@@ -121,10 +122,11 @@ def main():
                 te = min(run_exact(rows)[0] for _ in range(args.repeat))
                 _, verdict, ok = run_exact(rows)
                 th, hv = min((run_highs(rows) for _ in range(args.repeat)), key=lambda x: x[0])
-                ts, sv, sarg = run_sympy(rows, args.sympy_cap) if n <= 1000 else (None, "skipped", None)
+                ts, sv, sarg = run_sympy(rows, args.sympy_cap) if n <= args.sympy_max_n else (None, "skipped", None)
                 note = f"exact={'feas' if verdict else 'infeas'} checked={ok} highs={'feas' if hv else 'infeas'}"
                 if sv in ("timeout", "error", "skipped"):
-                    note += f" sympy={sv}"
+                    timeouts += sv == "timeout"
+                    note += f" sympy={sv}" + (f" (cap {args.sympy_cap:g} s)" if sv == "timeout" else "")
                     sym = "-"
                     ratio_s = "-"
                 else:
@@ -137,7 +139,7 @@ def main():
                 case = "noisy" if noisy else "feasible"
                 print(f"{d:>2} {n:>6} {case:>8} {te:9.4f} {th:9.4f} {te / th:7.2f} {sym:>9} {ratio_s:>8}  {note}",
                       flush=True)
-    print(f"sympy finished {finished} problems, wrong answers: {wrong}")
+    print(f"sympy finished {finished} problems, wrong answers: {wrong}; timed out: {timeouts}")
 
 
 if __name__ == "__main__":

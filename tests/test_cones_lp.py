@@ -38,6 +38,42 @@ def test_every_lp_certificate_verifies(q):
     r = solve_lp(**q)
     assert r.status in ("optimal", "infeasible", "unbounded")
     assert check_lp(q, r, explain=True) == (True, "ok")
+    # Fourier-Motzkin decides the feasibility of the same constraints independently
+    from exactchiral.cones import fourier_motzkin as fm
+
+    n = len(q["c"])
+    rows, rhs = [[-a for a in r_] for r_ in (q["A_ub"] or [])], [-v for v in (q["b_ub"] or [])]
+    lo_hi = [q["bounds"]] * n if isinstance(q["bounds"], tuple) else (q["bounds"] or [(None, None)] * n)
+    for j, (lo, hi) in enumerate(lo_hi):
+        e = [1 if k == j else 0 for k in range(n)]
+        if lo is not None:
+            rows.append(e)
+            rhs.append(lo)
+        if hi is not None:
+            rows.append([-v for v in e])
+            rhs.append(-hi)
+    sy = dict(nonstrict=rows, nonstrict_rhs=rhs, equal=q["A_eq"] or [], equal_rhs=q["b_eq"] or [], n=n)
+    assert fm.feasible(**sy).feasible == (r.status != "infeasible")
+
+
+def test_lp_generator_reaches_every_status():
+    import random
+
+    rng = random.Random(1)
+    seen = {"optimal": 0, "infeasible": 0, "unbounded": 0}
+    for _ in range(300):
+        n, m = rng.randint(1, 4), rng.randint(0, 6)
+        q = dict(c=[rng.randint(-3, 3) for _ in range(n)],
+                 A_ub=[[rng.randint(-3, 3) for _ in range(n)] for _ in range(m)] or None,
+                 b_ub=[rng.randint(-3, 3) for _ in range(m)] or None,
+                 A_eq=[[rng.randint(-3, 3) for _ in range(n)]] if rng.random() < 0.3 else None, b_eq=None,
+                 bounds=rng.choice([None, (0, None)]), maximize=rng.random() < 0.5)
+        if q["A_eq"]:
+            q["b_eq"] = [rng.randint(-3, 3)]
+        r = solve_lp(**q)
+        assert check_lp(q, r)
+        seen[r.status] += 1
+    assert min(seen.values()) >= 20, seen
 
 
 def scipy_status(q):

@@ -129,3 +129,153 @@ def test_bad_input(bad, err):
         feasible(**bad)
     with pytest.raises(err):
         fm.feasible(**bad)
+
+
+def _highs_strict(S):
+    """scipy HiGHS on the benchmark's float LP for {x : S x > 0}: max t, S x >= t, -1 <= x <= 1, t <= 1.
+    Returns (verdict t* > 0, t*)."""
+    import numpy as np
+    from scipy.optimize import linprog
+
+    A = np.array([[float(a) for a in r] for r in S])
+    m, d = A.shape
+    res = linprog(np.r_[np.zeros(d), -1.0], A_ub=np.c_[-A, np.ones(m)], b_ub=np.zeros(m),
+                  bounds=[(-1, 1)] * d + [(None, 1)], method="highs")
+    assert res.status == 0
+    return -res.fun > 0, -res.fun
+
+
+def _cheiral_rows(rng, m, d, noisy):
+    """Benchmark-shaped rows sigma_k H X_k (signs from a hidden plane; a few flipped when noisy)."""
+    H = [[rng.randint(-5, 5) for _ in range(d)] for _ in range(d)]
+    v = [rng.randint(-5, 5) for _ in range(d)]
+    out = []
+    while len(out) < m:
+        X = [rng.randint(-20, 20) for _ in range(d - 1)] + [rng.randint(1, 5)]
+        a = [sum(H[i][j] * X[j] for j in range(d)) for i in range(d)]
+        s = sum(x * y for x, y in zip(a, v))
+        if s:
+            sg = (1 if s > 0 else -1) * (-1 if noisy and rng.random() < 0.1 else 1)
+            out.append([sg * x for x in a])
+    return out
+
+
+def test_float_cross_check_against_highs_on_cheiral_shaped_systems():
+    """The same strict homogeneous systems to the exact solver and to HiGHS: report the agreement; every
+    disagreement must be one where HiGHS's optimum is inside its own tolerance (|t*| < 1e-6)."""
+    pytest.importorskip("scipy")
+    rng = random.Random(5)
+    agree = total = feas = 0
+    for k in range(80):
+        d, m = rng.choice([3, 4, 5]), rng.choice([5, 20, 150])
+        S = _cheiral_rows(rng, m, d, noisy=k % 2 == 1)
+        r = feasible(strict=S)
+        assert check_feasibility({"strict": S}, r, explain=True) == (True, "ok")
+        hv, t = _highs_strict(S)
+        total += 1
+        feas += r.feasible
+        if hv == r.feasible:
+            agree += 1
+        else:
+            assert abs(t) < 1e-6, (S, r, t)
+            print(f"disagreement: d={len(S[0])}, m={len(S)}, exact feasible={r.feasible}, HiGHS t*={t!r}")
+    print(f"HiGHS agreement on cheiral-shaped strict systems: {agree}/{total} ({feas} feasible)")
+    assert 10 <= feas <= total - 10  # both verdicts reached
+    assert agree >= total - 2
+
+
+def test_nearly_degenerate_sliver_where_highs_is_wrong():
+    """{x : x_1 > 0, 10^-9 x_2 - x_1 > 0} is a cone of angular width ~10^-9 (x = (1/(2 10^9), 1) is in it).
+    HiGHS's optimum of max t (S x >= t, |x| <= 1) is 5e-10, below its 1e-7 feasibility tolerance: it reports
+    t* = 0, i.e. "infeasible"; the exact answer is feasible with a checked witness."""
+    pytest.importorskip("scipy")
+    from fractions import Fraction
+
+    S = [[1, 0], [-1, Fraction(1, 10**9)]]
+    r = feasible(strict=S)
+    assert r.feasible and check_feasibility({"strict": S}, r)
+    assert fm.feasible(strict=S).feasible  # the second exact procedure agrees
+    hv, t = _highs_strict([[1, 0], [-1, 1e-9]])
+    assert not hv and t == 0  # the float verdict: wrong
+
+
+def test_fm_lp_pruning_with_chernikov_regression():
+    """Found by hypothesis: LP pruning removed x_0 >= 0 (implied by x_0 >= x_2 >= 0), after which Chernikov's
+    count (relative to the input rows) discarded x_0 - x_2 >= 0 + x_2 >= 0 and the contradiction with -x_0 > 0
+    was lost.  Chernikov's count now restarts after every pruning."""
+    sy = {"strict": [[0, 1, 0, 0], [-1, 0, 0, 0]],
+          "nonstrict": [[0, 0, 1, -1], [0, 0, -1, 1], [0, 0, 0, 1], [1, 0, 0, -1]], "n": 4}
+    for lp in (False, True):
+        r = fm.feasible(**sy, lp_redundancy=lp)
+        assert not r.feasible and check_feasibility(sy, r)
+
+
+def _random_system(rng):
+    """Mirror of the hypothesis strategy plus deliberately degenerate shapes (repeated, zero and opposite rows)."""
+    n = rng.randint(1, 4)
+
+    def M(k):
+        return [[rng.randint(-2, 2) for _ in range(n)] for _ in range(k)]
+
+    sy = dict(strict=M(rng.randint(0, 4)), nonstrict=M(rng.randint(0, 5)), equal=M(rng.randint(0, 2)), n=n)
+    if rng.random() < 0.3 and sy["nonstrict"]:  # degenerate: repeat a row, add its opposite or a zero row
+        r = sy["nonstrict"][0]
+        sy["nonstrict"] += [list(r), [-a for a in r], [0] * n][: rng.randint(1, 3)]
+    if rng.random() < 0.5:
+        sy.update(strict_rhs=[rng.randint(-2, 2) for _ in sy["strict"]],
+                  nonstrict_rhs=[rng.randint(-2, 2) for _ in sy["nonstrict"]],
+                  equal_rhs=[rng.randint(-2, 2) for _ in sy["equal"]])
+    return sy
+
+
+def test_simplex_and_fourier_motzkin_agree_across_all_kinds():
+    """Seeded companion of the hypothesis test that also counts what it reached: feasible and infeasible,
+    with strict rows, with equations, inhomogeneous, unbounded feasible sets (an LP with a random objective
+    over the closed system is unbounded) and degenerate systems."""
+    from exactchiral.cones import solve_lp
+
+    rng = random.Random(2024)
+    seen = dict(feasible=0, infeasible=0, strict=0, equal=0, inhomogeneous=0, unbounded=0, degenerate=0)
+    for _ in range(300):
+        sy = _random_system(rng)
+        r1, r2 = feasible(**sy), fm.feasible(**sy)
+        assert r1.feasible == r2.feasible, sy
+        assert check_feasibility(sy, r1) and check_feasibility(sy, r2)
+        seen["feasible" if r1.feasible else "infeasible"] += 1
+        seen["strict"] += bool(sy["strict"])
+        seen["equal"] += bool(sy["equal"])
+        seen["inhomogeneous"] += "strict_rhs" in sy
+        rows = sy["nonstrict"]
+        seen["degenerate"] += len({tuple(r) for r in rows}) < len(rows) or any(not any(r) for r in rows)
+        if r1.feasible and not sy["strict"]:
+            n = sy["n"]
+            q = dict(c=[rng.randint(-2, 2) for _ in range(n)], A_ub=[[-a for a in r] for r in rows] or None,
+                     b_ub=[-v for v in sy.get("nonstrict_rhs", [0] * len(rows))] or None,
+                     A_eq=sy["equal"] or None, b_eq=sy.get("equal_rhs", [0] * len(sy["equal"])) or None)
+            lp = solve_lp(**q)
+            assert lp.status != "infeasible"  # the simplex LP agrees with both feasibility answers
+            seen["unbounded"] += lp.status == "unbounded"
+    print(seen)
+    assert all(v >= 15 for v in seen.values()), seen
+
+
+def test_large_inhomogeneous_rational_system_uses_constraint_generation():
+    """More rows than CG_THRESHOLD, rational and inhomogeneous (the inhomogeneous start basis), both verdicts."""
+    from fractions import Fraction
+
+    from exactchiral.cones.lp import CG_THRESHOLD
+
+    rng = random.Random(9)
+    x = [Fraction(1, 3), Fraction(-2, 7), Fraction(5, 2)]
+    S, s = [], []
+    while len(S) < 3 * CG_THRESHOLD:
+        r = [Fraction(rng.randint(-9, 9), rng.randint(1, 4)) for _ in range(3)]
+        v = sum(a * b for a, b in zip(r, x))
+        S.append(r)
+        s.append(v - Fraction(rng.randint(1, 5), 7))  # x satisfies r.x > rhs
+    sy = dict(strict=S, strict_rhs=s)
+    r = feasible(**sy)
+    assert r.feasible and check_feasibility(sy, r) and r.stats.get("rounds", 0) >= 1
+    sy2 = dict(strict=S + [[-a for a in S[3]]], strict_rhs=s + [-s[3]])  # r.x > s and -r.x > -s: empty
+    r2 = feasible(**sy2)
+    assert not r2.feasible and check_feasibility(sy2, r2)

@@ -20,6 +20,7 @@ Results are read by attribute name only (``status``, ``x``, ``y_ub`` ...), so an
 from __future__ import annotations
 
 import math
+import operator
 from decimal import Decimal
 from fractions import Fraction
 
@@ -87,7 +88,7 @@ def _vec(v, name: str, length: int | None = None) -> list:
     v = list(v)
     if v and isinstance(v[0], list) and all(len(r) == 1 for r in v):
         v = [r[0] for r in v]
-    out = [_num(a) for a in v]
+    out = v if all(type(a) is int for a in v) else [_num(a) for a in v]  # plain ints need no conversion
     if length is not None and len(out) != length:
         raise _Fail(f"{name} has length {len(out)}, expected {length}")
     return out
@@ -108,7 +109,7 @@ def _mat(M, name: str, ncols: int | None) -> list:
 
 
 def _dot(u, v):
-    return sum(a * b for a, b in zip(u, v))
+    return sum(map(operator.mul, u, v))
 
 
 def _scaled(x: list) -> tuple:

@@ -16,7 +16,11 @@ Motzkin 1936).  Redundancy control:
   involves more than ``k + 1`` original inequalities is redundant (its multiplier vector is not an extreme ray of
   ``{h >= 0 : h^T A_eliminated = 0}``, so it is a sum of rows of smaller support, one of them strict whenever it is);
 * optionally (``lp_redundancy=True``) exact LP-based removal: a row is dropped when the minimum of its left-hand
-  side over the closure of the other rows is ``>= beta`` (non-strict) or ``> beta`` (strict).
+  side over the closure of the other rows is ``>= beta`` (non-strict) or ``> beta`` (strict).  Before an LP, the
+  optimal bases of the earlier LPs of the same pruning are tried (:class:`_Bases`, an exact weak-duality test
+  with one flint product); on the 200-row benchmark they decide ~97% of the rows.  After a pruning, Chernikov's
+  count restarts with the kept rows as the new base (:func:`_rebase`): the rule needs every row of smaller
+  support to be present, and the pruning may have removed some (keeping the old count lost a contradiction).
 
 Witnesses for feasible systems come from back-substitution through the stored stages; every witness is checked
 exactly against the original system before it is returned.
@@ -27,7 +31,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from math import floor, gcd, lcm, ceil
 
-from flint import fmpq
+from flint import fmpq, fmpq_mat
 
 from ..errors import ExactChiralError, ShapeError
 from ..numbers import Vector
@@ -47,10 +51,13 @@ class FMRow:
     strict: bool
     h: dict
     g: dict
+    #: support for Chernikov's rule: the rows of the current *base* system this row combines (the input rows, or
+    #: the rows kept by the last LP-based pruning, which restarts the count; see :func:`_rebase`)
+    sup: frozenset = frozenset()
 
     def scaled(self, k: fmpq) -> "FMRow":
         return FMRow([v * k for v in self.a], self.beta * k, self.strict, {i: v * k for i, v in self.h.items()},
-                     {i: v * k for i, v in self.g.items()})
+                     {i: v * k for i, v in self.g.items()}, self.sup)
 
     def plus(self, other: "FMRow", k1: fmpq, k2: fmpq) -> "FMRow":
         h = {i: v * k1 for i, v in self.h.items()}
@@ -61,7 +68,7 @@ class FMRow:
             g[i] = g.get(i, ZERO) + v * k2
         return FMRow([x * k1 + y * k2 for x, y in zip(self.a, other.a)], self.beta * k1 + other.beta * k2,
                      self.strict or other.strict, {i: v for i, v in h.items() if v != 0},
-                     {i: v for i, v in g.items() if v != 0})
+                     {i: v for i, v in g.items() if v != 0}, self.sup | other.sup)
 
     def is_contradiction(self) -> bool:
         return not any(self.a) and (self.beta >= 0 if self.strict else self.beta > 0)
@@ -86,7 +93,7 @@ def _stronger(r: FMRow, o: FMRow) -> bool:
     dropping ``o`` keeps Chernikov's rule valid (a stronger row with a larger support could be cut by the rule
     where ``o`` would not)."""
     implies = r.beta > o.beta or (r.beta == o.beta and (r.strict or not o.strict))
-    return implies and r.h.keys() <= o.h.keys()
+    return implies and r.sup <= o.sup
 
 
 def _dedupe(rs: list) -> list:
@@ -138,8 +145,9 @@ class _Contradiction(Exception):
 
 def _initial_rows(sy: LinearSystem) -> tuple:
     p = len(sy.S)
-    ineq = [FMRow(list(r), v, True, {i: ONE}, {}) for i, (r, v) in enumerate(zip(sy.S, sy.s))]
-    ineq += [FMRow(list(r), v, False, {p + i: ONE}, {}) for i, (r, v) in enumerate(zip(sy.B, sy.b))]
+    ineq = [FMRow(list(r), v, True, {i: ONE}, {}, frozenset((i,))) for i, (r, v) in enumerate(zip(sy.S, sy.s))]
+    ineq += [FMRow(list(r), v, False, {p + i: ONE}, {}, frozenset((p + i,)))
+             for i, (r, v) in enumerate(zip(sy.B, sy.b))]
     eqs = [FMRow(list(r), v, False, {}, {k: ONE}) for k, (r, v) in enumerate(zip(sy.C, sy.c))]
     return ineq, eqs
 
@@ -179,7 +187,7 @@ def _eliminate_inequalities(j: int, ineq: list, k_elim: int, stages: list, chern
     stages.append(_Stage(j, "fm", pos + neg))
     for p in pos:
         for q in neg:
-            if chernikov and len(p.h.keys() | q.h.keys()) > k_elim + 1:
+            if chernikov and len(p.sup | q.sup) > k_elim + 1:
                 continue
             r = p.plus(q, -q.a[j], p.a[j])
             r.a[j] = ZERO
@@ -188,32 +196,141 @@ def _eliminate_inequalities(j: int, ineq: list, k_elim: int, stages: list, chern
     return _dedupe(out)
 
 
+def _lp_min(r: FMRow, others: list) -> tuple:
+    """``(status, x, basis)`` of the exact LP ``min r.a . x`` over the closure of ``others`` (rows handed to the
+    solver as flint matrices); ``basis``: indices into ``others`` of an optimal basis, when there is one."""
+    from .lp import _solve_general
+
+    n = len(r.a)
+    A = fmpq_mat(len(others), n, [-v for o in others for v in o.a])
+    stats: dict = {}
+    raw = _solve_general(A, [-o.beta for o in others], fmpq_mat(0, n), [], [None] * n, [None] * n,
+                         [-v for v in r.a], None, stats)
+    return raw["status"], raw.get("x"), stats.get("basis")
+
+
+def _decides(r: FMRow, value) -> bool:
+    """Given ``value = min r.a . x`` over the closure of the other rows (or a lower bound of it): is ``r``
+    implied?  (Sound: the set of the other rows lies in its closure.)"""
+    return value > r.beta if r.strict else value >= r.beta
+
+
+def _dot(u, v):
+    return sum((a * b for a, b in zip(u, v)), ZERO)
+
+
 def _implied(r: FMRow, others: list) -> bool:
     """Exact LP test: ``min a.x`` over the closure of ``others`` is ``>= beta`` (``> beta`` for a strict row)."""
-    from .lp import solve_lp
-
     if not others:
         return False
-    res = solve_lp(r.a, A_ub=[[-v for v in o.a] for o in others], b_ub=[-o.beta for o in others],
-                   maximize=False)
-    return res.status == "optimal" and (res.value > r.beta if r.strict else res.value >= r.beta)
+    status, x, _ = _lp_min(r, others)
+    return status == "optimal" and _decides(r, _dot(r.a, x))
 
 
-def _lp_prune(rs: list) -> list:
+class _Bases:
+    """Optimal bases of earlier pruning LPs, reused as an exact pre-check before a new LP.
+
+    A basis is ``n`` kept rows ``o_i`` with invertible ``O`` (rows ``o_i.a``) and vertex ``x_B = O^{-1} beta_B``.
+    For a new row ``r`` let ``lambda^T = r.a^T O^{-1}``.  If ``lambda >= 0`` then for every ``x`` in the closure
+    of the kept rows ``r.a . x = lambda . (O x) >= lambda . beta_B`` (weak duality with the basis rows alone), so
+    ``r`` is implied when ``lambda . beta_B >= beta`` (``>`` for a strict row); and if moreover ``x_B`` satisfies
+    (the closure of) every kept row, ``lambda . beta_B`` *is* the minimum, so ``r`` is implied iff that holds.
+    One flint product ``r.a^T [O_1^{-1} | O_2^{-1} | ...]`` tests all stored bases at once."""
+
+    def __init__(self, n: int):
+        self.n = n
+        self.items: list = []  # [beta_B, x_B, x_B satisfies every kept row]
+        self.M = None  # n x (k n): block k holds O_k^{-1}
+
+    def add(self, rows_B: list):
+        n = self.n
+        O = fmpq_mat(n, n, [v for o in rows_B for v in o.a])
+        if O.det() == 0:
+            return
+        Oi = O.inv()
+        beta = [o.beta for o in rows_B]
+        x = (Oi * fmpq_mat(n, 1, beta)).entries()
+        k = len(self.items)
+        old = self.M.entries() if self.M is not None else []
+        new = Oi.entries()
+        ent = []
+        for i in range(n):
+            ent += old[i * k * n:(i + 1) * k * n] + new[i * n:(i + 1) * n]
+        self.items.append([beta, x, True])
+        self.M = fmpq_mat(n, (k + 1) * n, ent)
+
+    def kept(self, row: FMRow):
+        """``row`` joined the kept set: stored vertices that violate its closure are no longer known minima."""
+        for it in self.items:
+            if it[2] and _dot(row.a, it[1]) < row.beta:
+                it[2] = False
+
+    def decide(self, r: FMRow):
+        """``True`` (implied by the kept rows), ``False`` (not implied) or ``None`` (no stored basis decides)."""
+        if not self.items or self.n == 0:
+            return None
+        n = self.n
+        lam = (fmpq_mat(1, n, r.a) * self.M).entries()
+        for k, (beta, x, feas) in enumerate(self.items):
+            block = lam[k * n:(k + 1) * n]
+            if all(v >= 0 for v in block):
+                if _decides(r, _dot(block, beta)):
+                    return True
+                if feas:
+                    return False
+        return None
+
+
+def _lp_prune(rs: list, stats: dict | None = None) -> list:
     """Exact LP-based removal of implied rows, in two passes: (1) keep a row only if the rows kept so far do not
     imply it (implied by a subset means implied by the whole set); (2) re-test every kept row against the other
-    kept rows.  The result is irredundant and defines the same set."""
+    kept rows.  The result is irredundant and defines the same set.  Pass 1 first asks :class:`_Bases` (the
+    optimal bases of the earlier LPs of this pass, an exact test); only rows it cannot decide get an LP."""
+    st = stats if stats is not None else {}
+    if not rs:
+        return rs
+    # work in the variables that still occur (eliminated ones are zero columns: the LPs would be rank deficient)
+    cols = [j for j in range(len(rs[0].a)) if any(r.a[j] != 0 for r in rs)]
+    proxies = [FMRow([r.a[j] for j in cols], r.beta, r.strict, {}, {}, frozenset((i,))) for i, r in enumerate(rs)]
+    return [rs[next(iter(p.sup))] for p in _prune_proxies(proxies, len(cols), st)]
+
+
+def _prune_proxies(rs: list, n: int, st: dict) -> list:
     kept: list = []
+    bases = _Bases(n)
     for r in rs:
-        if not _implied(r, kept):
+        d = bases.decide(r)
+        if d is None:
+            if kept:
+                st["lp"] = st.get("lp", 0) + 1
+                status, x, basis = _lp_min(r, kept)
+                d = status == "optimal" and _decides(r, _dot(r.a, x))
+                if status == "optimal" and basis is not None:
+                    bases.add([kept[i] for i in basis])
+            else:
+                d = False
+        else:
+            st["precheck"] = st.get("precheck", 0) + 1
+        if not d:
             kept.append(r)
+            bases.kept(r)
     i = 0
     while i < len(kept):
+        st["lp"] = st.get("lp", 0) + 1
         if _implied(kept[i], kept[:i] + kept[i + 1:]):
             kept.pop(i)
         else:
             i += 1
     return kept
+
+
+def _rebase(rs: list) -> list:
+    """Make ``rs`` the base system for Chernikov's rule.  The rule (a row combining more than ``k + 1`` rows of
+    the base after ``k`` eliminations is redundant) relies on every row of smaller support still being there; LP
+    pruning may have removed such rows (as implied by others), so after a pruning the count restarts with the
+    kept rows as the new base: each kept row gets its own support.  The histories ``h`` / ``g`` (the Motzkin
+    certificates) still refer to the input rows."""
+    return [FMRow(r.a, r.beta, r.strict, r.h, r.g, frozenset((i,))) for i, r in enumerate(rs)]
 
 
 def _run(sy: LinearSystem, order: list, chernikov: bool, lp_redundancy: bool) -> tuple:
@@ -236,9 +353,14 @@ def _run(sy: LinearSystem, order: list, chernikov: bool, lp_redundancy: bool) ->
             generated = sum(1 for r in ineq if r.a[j] > 0) * sum(1 for r in ineq if r.a[j] < 0)
             ineq = _eliminate_inequalities(j, ineq, k_elim, stages, chernikov)
             how = f"fourier-motzkin ({generated} pairs)"
+        before = len(ineq)
         if lp_redundancy and len(ineq) > 1:
-            ineq = _lp_prune(ineq)
-        log.append({"step": len(log), "eliminated": j, "how": how, "rows": len(ineq), "equations": len(eqs)})
+            pst: dict = {}
+            ineq = _rebase(_lp_prune(ineq, pst))
+            k_elim = 0  # Chernikov's count restarts from the pruned (equivalent) system
+        log.append({"step": len(log), "eliminated": j, "how": how, "rows": len(ineq), "equations": len(eqs),
+                    "generated": before, **({"lp": pst.get("lp", 0), "precheck": pst.get("precheck", 0)}
+                                            if lp_redundancy and before > 1 else {})})
     return ineq, eqs, stages, log
 
 

@@ -26,8 +26,13 @@ a cycle would consist of degenerate pivots only, all chosen by Bland's rule, whi
 For many rows the simplex runs inside an exact constraint-generation loop: solve on a working set ``W`` of rows,
 check the answer on all rows with one flint matrix product, add violated rows, repeat.  The answer on ``W`` is
 always exact and its certificate is valid for the whole problem once no row is violated (Farkas vectors of a
-subsystem are Farkas vectors of the system).  The initial working set may come from a float LP (scipy's HiGHS,
-when importable): that is only a hint; nothing a float says is trusted.
+subsystem are Farkas vectors of the system).  Every round warm starts from the previous optimal basis (adding
+primal rows adds dual columns, so it stays dual feasible): phase 1 runs at most once per problem.  A caller may
+hand in a starting basis (``start``; :func:`~exactchiral.cones.systems.feasible` knows a dual feasible one in
+closed form), which is used only after an exact check; the initial working set is then the rows most violated at
+its vertex.  Pricing and the all-rows check are integer (fmpz) matrix products after one common-denominator split
+(:class:`_RowCheck`).  The initial working set may also come from a float LP (``hint="highs"``): that is only a
+hint; nothing a float says is trusted.
 """
 
 from __future__ import annotations
@@ -36,7 +41,9 @@ import math
 import random
 from dataclasses import dataclass, field
 
-from flint import fmpq, fmpq_mat
+import heapq
+
+from flint import fmpq, fmpq_mat, fmpz, fmpz_mat
 
 from ..errors import InputError, ShapeError
 from ..numbers import Vector, to_rational
@@ -46,7 +53,9 @@ from ._linalg import ONE, ZERO, dot, from_rows, matvec, nullspace, parse_matrix,
 __all__ = ["solve_lp", "LPResult", "Farkas", "solve_inequality_form"]
 
 #: above this many rows the simplex runs inside the constraint-generation loop
-CG_THRESHOLD = 60
+CG_THRESHOLD = 120
+#: with a start basis, the initial working set is the START_ROWS_FACTOR * n rows most violated at its vertex
+START_ROWS_FACTOR = 4
 
 
 @dataclass(frozen=True)
@@ -98,6 +107,7 @@ class _Simplex:
         self.Arows = rows(A)
         self.s = [ONE if ck >= 0 else -ONE for ck in c]
         self.stats = stats
+        self.check = None
 
     def col(self, j: int) -> list:
         if j < self.m:
@@ -110,35 +120,53 @@ class _Simplex:
         cols = [self.col(j) for j in basis]
         return fmpq_mat(n, n, [cols[p][i] for i in range(n) for p in range(n)])
 
+    def _pricing(self, pi: list, phase: int) -> tuple:
+        """Reduced costs of all columns at ``pi``, as integers ``e_j`` with ``e_j = -K * red_j`` for one common
+        factor ``K > 0`` (so ``red_j < 0`` iff ``e_j > 0``, and larger ``e_j`` means more negative ``red_j``).
+        Phase 2: ``red = b - A pi`` (``e`` is the :class:`_RowCheck` excess); phase 1: ``red = -A pi`` for the
+        rows and ``1 - s_k pi_k`` for the artificials."""
+        if self.check is None:
+            self.check = _RowCheck(self.A, self.b)
+        ch = self.check
+        D = fmpz(1)
+        for v in pi:
+            if v.q != 1:
+                D = D * v.q // D.gcd(v.q)
+        pz = [v.p * (D // v.q) for v in pi]
+        e = ch.N * fmpz_mat(self.n, 1, pz)
+        if phase == 2:
+            e = e * ch.db - ch.bN * (ch.dA * D)
+            return e.entries(), D
+        # phase 1: e_j = dA D (A pi)_j for rows; artificial k: -dA D (1 - s_k pi_k) = dA (s_k p_k - D)
+        return e.entries() + [ch.dA * (pk if sk > 0 else -pk) - ch.dA * D for pk, sk in zip(pz, self.s)], D
+
     def run(self, basis: list, phase: int) -> tuple:
         """Pivot until optimal; returns ``("optimal", basis, pi)`` or ``("unbounded", basis, ray_y)``."""
         m, n = self.m, self.n
         degenerate = False
+        cvec = fmpq_mat(n, 1, self.c)
         while True:
             self.stats["pivots"] = self.stats.get("pivots", 0) + 1
             B = self.basis_matrix(basis)
             cost = [self.cost(j, phase) for j in basis]
             pi = B.transpose().solve(fmpq_mat(n, 1, cost)).entries()
-            Api = matvec(self.A, pi)
-            red = [(-v if phase == 1 else bj - v) for bj, v in zip(self.b, Api)]
-            if phase == 1:
-                red += [ONE - self.s[k] * pi[k] for k in range(n)]
+            e, _ = self._pricing(pi, phase)
             inb = set(basis)
             enter = None
             if degenerate:  # Bland: smallest index with negative reduced cost
-                for j, r in enumerate(red):
-                    if r < 0 and j not in inb:
+                for j, r in enumerate(e):
+                    if r > 0 and j not in inb:
                         enter = j
                         break
             else:  # Dantzig: most negative reduced cost
-                best = ZERO
-                for j, r in enumerate(red):
-                    if r < best and j not in inb:
+                best = 0
+                for j, r in enumerate(e):
+                    if r > best and j not in inb:
                         best, enter = r, j
             if enter is None:
                 return "optimal", basis, pi
             u = B.solve(fmpq_mat(n, 1, self.col(enter))).entries()
-            yB = B.solve(fmpq_mat(n, 1, self.c)).entries()
+            yB = B.solve(cvec).entries()
             leave, ratio = None, None
             for p in range(n):
                 if u[p] > 0:
@@ -208,6 +236,7 @@ def _simplex_full_rank(A: fmpq_mat, b: list, c: list, stats: dict, start: list |
     y = [ZERO] * m
     for p, v in zip(basis, S.basic_values(basis)):
         y[p] = v
+    stats["basis"] = list(basis)  # row indices of the optimal basis (a warm start for the next round)
     return "optimal", out, y
 
 
@@ -218,7 +247,10 @@ def _simplex_full_rank(A: fmpq_mat, b: list, c: list, stats: dict, start: list |
 def _core(A: fmpq_mat, b: list, c: list, stats: dict, start: list | None = None) -> tuple:
     """``max c^T x  s.t.  A x <= b`` for any ``A``; same return values as :func:`_simplex_full_rank`."""
     m, n = A.nrows(), A.ncols()
-    J = pivots_of(A)
+    if start is not None and len(set(start)) == n == len(start) and _nonsingular(A, start):
+        J = list(range(n))  # rows ``start`` already have full rank n: no rref of the whole of A needed
+    else:
+        J = pivots_of(A)
     ray = None
     if len(J) < n:
         for v in nullspace(A):
@@ -235,7 +267,10 @@ def _core(A: fmpq_mat, b: list, c: list, stats: dict, start: list | None = None)
         return "optimal", [ZERO] * n, [ZERO] * m
     AJ = A if len(J) == n else from_rows([[r[j] for j in J] for r in rows(A)], len(J))
     cJ = [ZERO] * len(J) if ray is not None else [c[j] for j in J]
-    res = _simplex_full_rank(AJ, b, cJ, stats, start if len(J) == n else None)
+    stats.pop("basis", None)
+    res = _simplex_full_rank(AJ, b, cJ, stats, start if len(J) == n and ray is None else None)
+    if len(J) < n or ray is not None:
+        stats.pop("basis", None)
     if res[0] == "infeasible":
         return res
 
@@ -293,46 +328,100 @@ def _highs_guess(A: fmpq_mat, b: list, c: list):
     return sorted(W), start
 
 
-def _violations(A: fmpq_mat, b: list, x: list) -> list:
-    """``(excess, row)`` for every row with ``A_i x > b_i``."""
-    return [(v - bi, i) for i, (v, bi) in enumerate(zip(matvec(A, x), b)) if v > bi]
+class _RowCheck:
+    """Exact check of ``A x <= b`` on all rows at once, in integers: with ``A = N / d_A`` and ``b = b_N / d_b``
+    (flint's common-denominator split) and ``x = p / D`` (``D > 0``), row ``i`` is violated iff
+    ``e_i = d_b (N p)_i - d_A D (b_N)_i > 0``.  ``e_i`` is ``d_A d_b D (A_i x - b_i)``, one positive factor for
+    all rows, so it also ranks the violations exactly.  (fmpz products avoid most of the cost of fmpq.)"""
+
+    def __init__(self, A: fmpq_mat, b: list):
+        self.m, self.n = A.nrows(), A.ncols()
+        self.N, self.dA = A.numer_denom()
+        self.bN, self.db = fmpq_mat(self.m, 1, b).numer_denom()
+
+    def violated(self, x: list, homogeneous: bool = False) -> list:
+        """``(e_i, i)`` for the violated rows (``homogeneous``: test ``A x <= 0`` instead of ``A x <= b``)."""
+        D = fmpz(1)
+        for v in x:
+            D = D * v.q // D.gcd(v.q) if v.q != 1 else D
+        p = fmpz_mat(self.n, 1, [v.p * (D // v.q) for v in x])
+        e = self.N * p
+        if not homogeneous:
+            e = e * self.db - self.bN * (self.dA * D)
+        return [(v, i) for i, v in enumerate(e.entries()) if v > 0]
 
 
-def _solve_ineq(A: fmpq_mat, b: list, c: list, hint: str | None, stats: dict) -> tuple:
-    """``max c^T x, A x <= b`` (x free) by exact constraint generation around :func:`_core`."""
+def _nonsingular(A: fmpq_mat, idx: list) -> bool:
+    n = A.ncols()
+    return fmpq_mat(n, n, [A[i, j] for i in idx for j in range(n)]).det() != 0
+
+
+def _solve_ineq(A: fmpq_mat, b: list, c: list, hint: str | None, stats: dict, start: list | None = None) -> tuple:
+    """``max c^T x, A x <= b`` (x free) by exact constraint generation around :func:`_core`.
+
+    ``start``: optional row indices of a basis of ``A`` that the caller believes dual feasible (``A_B^T y = c``
+    with ``y >= 0``); :func:`_simplex_full_rank` checks it exactly and ignores it otherwise.  Every round warm
+    starts from the previous round's optimal basis, which stays dual feasible when rows are added (adding primal
+    rows adds dual columns), so phase 1 runs at most once.
+    """
     m, n = A.nrows(), A.ncols()
     if m <= CG_THRESHOLD:
-        return _core(A, b, c, stats)
-    W, start = _initial_rows(A, b, c, hint, stats)
-    Arows = rows(A)
+        return _core(A, b, c, stats, start)
+    if hint is not None:
+        W, hstart = _initial_rows(A, b, c, hint, stats)
+        if start is None or hstart is not None:
+            start = hstart
+    else:
+        W = _start_rows(A, b, start, stats)
+    if start is not None:
+        W = sorted(set(W) | set(start))
+    check = _RowCheck(A, b)
     batch = max(2 * n, 8)
     stats["rounds"] = 0
     while True:
         stats["rounds"] += 1
-        AW = from_rows([Arows[i] for i in W], n)
+        AW = fmpq_mat(len(W), n, [A[i, j] for i in W for j in range(n)])
         pos = {i: p for p, i in enumerate(W)}
         st = [pos[i] for i in start] if start is not None and all(i in pos for i in start) else None
         res = _core(AW, [b[i] for i in W], c, stats, st)
-        start = None
+        basis = stats.pop("basis", None)
+        start = [W[p] for p in basis] if basis is not None else None
         if res[0] == "infeasible":
             y = [ZERO] * m
             for i, v in zip(W, res[1]):
                 y[i] = v
             return "infeasible", y
-        viol = _violations(A, b, res[1])
+        viol = check.violated(res[1])
         if res[0] == "unbounded":
-            viol += _violations(A, [ZERO] * m, res[2])
+            viol += check.violated(res[2], homogeneous=True)
         if not viol:
             if res[0] == "unbounded":
                 return res
             y = [ZERO] * m
             for i, v in zip(W, res[2]):
                 y[i] = v
+            if start is not None:
+                stats["basis"] = start
             return "optimal", res[1], y
-        viol.sort(key=lambda t: -t[0])
-        new = {i for _, i in viol[:batch]}
+        new = {i for _, i in heapq.nlargest(batch, viol)}
         W = sorted(set(W) | new)
         stats["working_rows"] = len(W)
+
+
+def _start_rows(A: fmpq_mat, b: list, start: list | None, stats: dict) -> list:
+    """Initial working set without a float hint: with a start basis, the rows most violated at its vertex
+    (one flint product), otherwise a random sample."""
+    m, n = A.nrows(), A.ncols()
+    k = min(m, max(4 * n, int(3 * n * math.sqrt(m) ** 0.5)))
+    if start is not None and len(set(start)) == n == len(start) and _nonsingular(A, start):
+        stats["hint"] = "start-vertex"
+        AB = fmpq_mat(n, n, [A[i, j] for i in start for j in range(n)])
+        x = AB.solve(fmpq_mat(n, 1, [b[i] for i in start])).entries()
+        viol = _RowCheck(A, b).violated(x)
+        return sorted({i for _, i in heapq.nlargest(START_ROWS_FACTOR * n, viol)})
+    stats["hint"] = "none"
+    rng = random.Random(m * 1000003 + n)
+    return sorted(rng.sample(range(m), k))
 
 
 def solve_inequality_form(A, b, c, hint: str | None = "auto") -> tuple:
@@ -414,8 +503,10 @@ def solve_lp(c, A_ub=None, b_ub=None, A_eq=None, b_eq=None, bounds=None, maximiz
     return _package(raw, cq, Aub, bub, Aeq, beq, lo, hi, maximize, stats)
 
 
-def _solve_general(Aub, bub, Aeq, beq, lo, hi, c, hint, stats) -> dict:
-    """Maximise ``c^T x``; returns a dict with the status and the multipliers of every original constraint."""
+def _solve_general(Aub, bub, Aeq, beq, lo, hi, c, hint, stats, start=None) -> dict:
+    """Maximise ``c^T x``; returns a dict with the status and the multipliers of every original constraint.
+    ``start``: optional basis (indices into the rows A_ub, then lower bounds, then upper bounds, in variable
+    order) believed dual feasible; a hint only (checked exactly), used when there are no equations."""
     n = len(c)
     m_ub, m_eq = Aub.nrows(), Aeq.nrows()
     # inequality rows: A_ub, then -x_j <= -lo_j, then x_j <= hi_j
@@ -426,10 +517,8 @@ def _solve_general(Aub, bub, Aeq, beq, lo, hi, c, hint, stats) -> dict:
     for j in range(n):
         if hi[j] is not None:
             brow.append(("hi", j, [(ONE if k == j else ZERO) for k in range(n)], hi[j]))
-    Arows = rows(Aub) + [r for _, _, r, _ in brow]
     b = list(bub) + [v for _, _, _, v in brow]
-    m = len(Arows)
-    Eq_rows = rows(Aeq)
+    m = m_ub + len(brow)
     # eliminate equalities: x = x0 + N z
     x0 = solve_any(Aeq, beq) if m_eq else [ZERO] * n
     if x0 is None:
@@ -439,21 +528,24 @@ def _solve_general(Aub, bub, Aeq, beq, lo, hi, c, hint, stats) -> dict:
                 return {"status": "infeasible", "y": [ZERO] * m, "y_eq": [t / (-s) for t in v], "brow": brow}
     N = nullspace(Aeq) if m_eq else [[ONE if i == j else ZERO for i in range(n)] for j in range(n)]
     k = len(N)
-    Afull = from_rows(Arows, n)
+    Afull = Aub if not brow else fmpq_mat(m, n, Aub.entries() + [x for _, _, r, _ in brow for x in r])
     if m_eq == 0:
         Ared = Afull
     elif k:
         Ared = Afull * fmpq_mat(n, k, [v[i] for i in range(n) for v in N])
     else:
         Ared = fmpq_mat(m, 0)
-    Ax0 = matvec(Afull, x0)
-    bred = [bi - ai for bi, ai in zip(b, Ax0)]
-    cred = [dot(c, v) for v in N]
+    bred = b if m_eq == 0 else [bi - ai for bi, ai in zip(b, matvec(Afull, x0))]
+    cred = list(c) if m_eq == 0 else [dot(c, v) for v in N]
 
     def lift(z):
+        if m_eq == 0:
+            return list(z)
         return [x0[i] + sum((zj * v[i] for zj, v in zip(z, N)), ZERO) for i in range(n)]
 
     def lift_dir(z):
+        if m_eq == 0:
+            return list(z)
         return [sum((zj * v[i] for zj, v in zip(z, N)), ZERO) for i in range(n)]
 
     def eq_mult(y, target):  # solve A_eq^T y_eq = target - A^T y
@@ -465,7 +557,7 @@ def _solve_general(Aub, bub, Aeq, beq, lo, hi, c, hint, stats) -> dict:
             raise AssertionError("internal error: equality multipliers do not exist")
         return ye
 
-    res = _solve_ineq(Ared, bred, cred, _resolve_hint(hint, m), stats)
+    res = _solve_ineq(Ared, bred, cred, _resolve_hint(hint, m), stats, start if m_eq == 0 else None)
     if res[0] == "infeasible":
         y = res[1]
         return {"status": "infeasible", "y": y, "y_eq": eq_mult(y, [ZERO] * n), "brow": brow}

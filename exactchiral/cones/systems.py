@@ -12,15 +12,23 @@ Special cases: Gordan (``S x > 0`` only: ``y_S >= 0, y_S != 0, S^T y_S = 0``), F
 ``y_B >= 0, B^T y_B = 0, b.y_B > 0``), Stiemke (``B x >= 0`` with ``B x != 0`` is a different question and is
 asked here as ``B x >= 0, u^T B x > 0`` for the user's choice of ``u``).
 
-**Strictness is exact** (no epsilon): homogenise with ``x0`` and maximise a slack ``t``,
+**Strictness is exact** (no epsilon): homogenise with ``x0`` and maximise a slack ``t`` over a box,
 
-    ``max t  s.t.  S x - s x0 >= t 1,  B x - b x0 >= 0,  C x - c x0 = 0,  x0 >= t,  t <= 1``.
+    ``max t  s.t.  S x - s x0 >= t 1,  B x - b x0 >= 0,  C x - c x0 = 0,  x0 >= t,  -1 <= x_j <= 1,  x0 <= 1``
 
-``(x, x0, t) = 0`` is feasible and the optimum is 1 when ``P`` is non-empty (scale a point of ``P``) and 0
-otherwise.  At optimum 1 the witness is ``x / x0`` (``x0 >= t > 0``).  At optimum 0 the LP duals are a Motzkin
-certificate: the dual equations read ``S^T y_S + B^T y_B - C^T y_E = 0``, ``s.y_S + b.y_B - c.y_E = y_0``,
-``sum(y_S) + y_0 + y_t = 1`` and ``y_t = 0`` (the dual value), so with ``y_C = -y_E``: ``sigma = y_0 >= 0`` and
-``sum(y_S) + y_0 = 1``.
+(homogeneous systems drop ``x0`` and its two rows; without strict rows they have the solution 0).  The LP is
+feasible (0) and bounded (``t <= x0 <= 1``, resp. ``t <= S_1 x``), and apart from the box it is invariant under
+scaling ``(x, x0, t)`` by ``lambda > 0``; so its optimum is positive iff ``P`` is non-empty (scale a point of ``P``
+into the box).  At a positive optimum the witness is ``x / x0`` (``x0 >= t > 0``; ``x`` when homogeneous).  At
+optimum 0 the point ``(x, x0, t) = 0`` is optimal and leaves every box row slack, so by complementary slackness
+every optimal dual vanishes on the box rows (checked); the remaining dual equations read
+``S^T y_S + B^T y_B - C^T y_E = 0``, ``s.y_S + b.y_B - c.y_E = y_0`` and ``sum(y_S) + y_0 = 1``, so with
+``y_C = -y_E``: ``sigma = y_0 >= 0`` and ``y_S != 0`` whenever ``sigma = 0`` — a Motzkin certificate (for the
+homogeneous form: ``sum(y_S) = 1``, ``sigma = 0``).
+
+The box is what makes the LP fast: the simplex starts from a dual feasible basis known in closed form (one strict
+row and one box row per coordinate, resp. ``t <= x0``, ``x0 <= 1`` and ``x_j <= 1``), so it needs no phase 1, and
+the box removes the degeneracy of the cone's apex (without it every vertex of the LP sits at ``x = 0``).
 """
 
 from __future__ import annotations
@@ -151,25 +159,55 @@ def feasible(strict=None, nonstrict=None, equal=None, strict_rhs=None, nonstrict
                                                      equal_rhs, n)
     n = sy.n
     p, q, k = len(sy.S), len(sy.B), len(sy.C)
-    N = n + 2  # variables (x, x0, t)
-    ub = [[-a for a in r] + [si, ONE] for r, si in zip(sy.S, sy.s)]
-    ub += [[-a for a in r] + [bi, ZERO] for r, bi in zip(sy.B, sy.b)]
-    ub.append([ZERO] * n + [-ONE, ONE])
-    bub = [ZERO] * (p + q + 1)
-    lo, hi = [None] * N, [None] * N
-    hi[n + 1] = ONE
-    eq = [list(r) + [-ci, ZERO] for r, ci in zip(sy.C, sy.c)]
-    cobj = [ZERO] * (n + 1) + [ONE]
+    homogeneous = sy.is_homogeneous
+    if homogeneous and p == 0:  # 0 is a solution
+        return FeasibilityResult(True, witness=vec([ZERO] * n), system=sy, stats={"trivial": True})
+    # variables (x, t) when homogeneous, (x, x0, t) otherwise; the box |x_j| <= 1 (and x0 <= 1) bounds the LP.
+    # Rows of A_ub: strict, nonstrict, [t <= x0], then the box rows -x_j <= 1 (j < n), x_j <= 1 (j < n), [x0 <= 1].
+    h = 0 if homogeneous else 1
+    N = n + h + 1
+    ub = [x for r, si in zip(sy.S, sy.s) for x in (*(-a for a in r), *((si,) * h), ONE)]
+    ub += [x for r, bi in zip(sy.B, sy.b) for x in (*(-a for a in r), *((bi,) * h), ZERO)]
+    if h:
+        ub += [ZERO] * n + [-ONE, ONE]
+    m_sys = len(ub) // N
+    box = [(-ONE if k == j else ZERO) for j in range(n) for k in range(N)]
+    box += [(ONE if k == j else ZERO) for j in range(n + h) for k in range(N)]
+    m_ub = m_sys + 2 * n + h
+    bub = [ZERO] * m_sys + [ONE] * (2 * n + h)
+    eq = [list(r) + [-ci] * h + [ZERO] for r, ci in zip(sy.C, sy.c)]
+    cobj = [ZERO] * (N - 1) + [ONE]
+    # a dual feasible starting basis (checked exactly by the simplex):
+    if homogeneous:  # strict row i0 with multiplier 1, box rows x_j <= 1 / -x_j <= 1 cancelling -S_i0
+        i0 = _start_row(sy.S)
+        start = [i0] + [m_sys + j if sy.S[i0][j] < 0 else m_sys + n + j for j in range(n)]
+    else:  # t <= x0 and x0 <= 1 with multiplier 1, the rows x_j <= 1 with multiplier 0
+        start = [m_sys - 1, m_ub - 1] + [m_sys + n + j for j in range(n)]
     stats: dict = {}
-    raw = _solve_general(from_rows(ub, N), bub, from_rows(eq, N), [ZERO] * k, lo, hi, cobj, hint, stats)
-    if raw["status"] != "optimal":  # the LP is feasible (0) and bounded (t <= 1)
+    raw = _solve_general(fmpq_mat(m_ub, N, ub + box), bub, from_rows(eq, N), [ZERO] * k, [None] * N, [None] * N,
+                         cobj, hint, stats, start=start)
+    if raw["status"] != "optimal":  # the LP is feasible (0) and bounded (the box and t <= x0 / t <= S_i x)
         raise AssertionError(f"internal error: the slack LP came back {raw['status']}")
     x = raw["x"]
-    if x[n + 1] > 0:
-        w = [xi / x[n] for xi in x[:n]]
+    if x[N - 1] > 0:
+        w = x[:n] if homogeneous else [xi / x[n] for xi in x[:n]]
         return FeasibilityResult(True, witness=vec(w), system=sy, stats=stats)
+    # optimum t = 0: (x, x0, t) = 0 is optimal and leaves every box row slack, so by complementary slackness
+    # every optimal dual vanishes on the box rows; the rest is the Motzkin certificate of the module docstring.
+    if any(v != 0 for v in raw["y"][m_sys:]):
+        raise AssertionError("internal error: a box multiplier is nonzero at optimum 0")
     y = raw["y"]
     yS, yB = y[:p], y[p:p + q]
     yC = [-v for v in raw["y_eq"]]
     yS, yB, yC = _primitive([yS, yB, yC])
     return FeasibilityResult(False, certificate=Motzkin(vec(yS), vec(yB), vec(yC)), system=sy, stats=stats)
+
+
+def _start_row(S: tuple) -> int:
+    """The strict row with the smallest l1 norm among the first few (its start vertex bounds t most tightly)."""
+    best, arg = None, 0
+    for i, r in enumerate(S[:16]):
+        v = sum(abs(a) for a in r)
+        if v != 0 and (best is None or v < best):
+            best, arg = v, i
+    return arg
