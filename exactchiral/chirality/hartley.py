@@ -33,7 +33,8 @@ __all__ = ["as_hartley_camera", "signed_centre", "augmented_det", "camera_w", "c
            "is_normalized", "normalized", "in_front", "predicted_cheirality", "hat", "homogeneous",
            "QuasiAffineAnswer", "quasi_affine_by_hull", "quasi_affine_by_signs", "is_quasi_affine", "w_values",
            "hull_membership", "same_side", "jacobian_det", "projective_basis_map", "standard_frame",
-           "planar_homography"]
+           "planar_homography", "chart_orientation", "chart_numerators", "chart_lift", "chart", "chart_inverse",
+           "chart_map_jacobian_det", "transition_jacobian_det", "chart_jacobian_formula", "chart_jacobian_sign"]
 
 
 # --- cameras and centres -----------------------------------------------------------------------------------------
@@ -284,6 +285,138 @@ def jacobian_det(H, x) -> fmpq:
     hl = H.row(n)
     J = Matrix([[(H[i, j] * w - y[i] * hl[j]) / (w * w) for j in range(n)] for i in range(n)])
     return J.det()
+
+
+# --- the affine charts of P^n and orientation on the whole of P^n (§4:6, after Prop. 4.17) -------------------------
+#
+# Chart k (k = 1..n+1, 1-indexed as in the paper) is U_k = {x : x_k != 0} with coordinates
+#     psi_k(x) = (eps_k x_{j_1} / x_k, x_{j_2} / x_k, ..., x_{j_n} / x_k),   j_1 < ... < j_n the indices != k,
+# i.e. the natural chart with its first coordinate negated when eps_k = -1.  The sign convention of the oriented
+# atlas is eps_k = (-1)^(k+n+1) (for P^3: eps = (-1, +1, -1, +1), so chart 4 = R^3 keeps its standard
+# orientation).  Derivation: psi_k^{-1}(y) = A_k (y; 1) and psi_l(z) = dehom(B_l z) with B_l the signed
+# permutation matrix moving coordinate l last and multiplying the first coordinate by eps_l, det B_l =
+# eps_l (-1)^(n+1-l), A_k = B_k^{-1}.  So psi_l o h o psi_k^{-1} is the affine-chart map of B_l H A_k, and by the
+# quotient rule identity of Prop. 4.17/4.18 (det N = det(K) w^(n-1) for y -> dehom(K (y;1)))
+#     det J_{kl}(y) = eps_k eps_l (-1)^(k+l) det(H) / w^(n+1),   w = (H psi_k^{-1}(y))_l  (psi_k^{-1}(y)_k = 1).
+# H = I gives the transition maps: det = eps_k eps_l (-1)^(k+l) / (x_l/x_k)^(n+1).  For n odd, w^(n+1) > 0 and
+# eps_k eps_l (-1)^(k+l) = 1 for all k, l iff eps_k = c (-1)^k: the atlas is oriented, and then det J_{kl} has the
+# sign of det H at every point of every chart.  For n even (P^2) w^(n+1) has the sign of w, which takes both signs
+# on every overlap U_k ∩ U_l, whatever the eps_k.  proofs/hartley_mundy_section_4_6_orientable.py expands the
+# identities; chart_map_jacobian_det computes det J by differentiating the rational map itself.
+
+def chart_orientation(k: int, n: int = 3) -> int:
+    """eps_k = (-1)^(k+n+1): the orientation sign of chart k (1-indexed) of P^n in the oriented atlas (n odd)."""
+    if not 1 <= k <= n + 1:
+        raise ShapeError(f"P^{n} has charts 1..{n + 1}, got {k}")
+    return 1 if (k + n + 1) % 2 == 0 else -1
+
+
+def _eps(k: int, n: int, oriented) -> int:
+    """The chart sign used for chart k: ``oriented`` is True (the oriented atlas, eps_k = (-1)^(k+n+1)), False
+    (the natural charts, eps = 1) or a sequence (eps_1, ..., eps_{n+1}) of +-1."""
+    if oriented is True:
+        return chart_orientation(k, n)
+    if oriented is False:
+        return 1
+    eps = tuple(int(e) for e in oriented)
+    if len(eps) != n + 1 or any(e not in (1, -1) for e in eps):
+        raise ShapeError(f"chart signs are n+1 = {n + 1} values +-1, got {oriented!r}")
+    return eps[k - 1]
+
+
+def chart_numerators(z, k: int, eps: int = 1) -> list:
+    """The numerators of psi_k(z): (eps z_{j_1}, z_{j_2}, ..., z_{j_n}) (the denominator is z_k).  Pure ring
+    arithmetic on any sequence (rationals, floats, polynomials), so proofs use the very same chart."""
+    z = list(z)
+    out = [z[j] for j in range(len(z)) if j != k - 1]
+    out[0] = out[0] * eps
+    return out
+
+
+def chart_lift(y, k: int, eps: int = 1, one=1) -> list:
+    """psi_k^{-1}(y) with x_k = one: insert ``one`` at position k and multiply the first chart coordinate by
+    eps (eps = +-1, so this inverts :func:`chart_numerators`)."""
+    y = list(y)
+    y[0] = y[0] * eps
+    return y[:k - 1] + [one] + y[k - 1:]
+
+
+def chart(x, k: int, oriented=True) -> Vector:
+    """psi_k(x) in R^n for a point x of U_k = {x_k != 0} of P^n (oriented=True: eps_k of the oriented atlas;
+    False: the natural chart; or an explicit sign).  A :class:`PointError` off U_k."""
+    x = as_vector(x)
+    n = len(x) - 1
+    if not 1 <= k <= n + 1:
+        raise ShapeError(f"P^{n} has charts 1..{n + 1}, got {k}")
+    if x[k - 1] == 0:
+        raise PointError(f"the point is not in chart {k} (x_{k} = 0)")
+    return Vector([a / x[k - 1] for a in chart_numerators(x, k, _eps(k, n, oriented))])
+
+
+def chart_inverse(y, k: int, oriented=True) -> Vector:
+    """psi_k^{-1}(y): the representative with x_k = 1."""
+    y = as_vector(y)
+    n = len(y)
+    if not 1 <= k <= n + 1:
+        raise ShapeError(f"P^{n} has charts 1..{n + 1}, got {k}")
+    return Vector(chart_lift(list(y), k, _eps(k, n, oriented), fmpq(1)))
+
+
+def chart_map_jacobian_det(H, y, k: int, l: int, oriented=True) -> fmpq:
+    """det of the derivative of psi_l o h o psi_k^{-1} at y (chart-k coordinates), computed from the map itself:
+    z(y) = H psi_k^{-1}(y) is affine in y with dz/dy_j = H (psi_k^{-1}(e_j) - psi_k^{-1}(0)); the components are
+    num_i(z) / z_l with num linear, so by the quotient rule J_ij = (num_i(dz_j) z_l - num_i(z) (dz_j)_l) / z_l^2,
+    exactly.  A :class:`PointError` where h(x) is not in chart l (z_l = 0)."""
+    H = as_matrix(H)
+    y = as_vector(y)
+    n = len(y)
+    if H.nrows != n + 1 or H.ncols != n + 1:
+        raise ShapeError(f"H is {n + 1}x{n + 1} for charts of P^{n}")
+    ek, el = _eps(k, n, oriented), _eps(l, n, oriented)
+    lift = lambda v: Vector(chart_lift(list(v), k, ek, fmpq(1)))  # noqa: E731
+    z = H @ lift(y)
+    zl = z[l - 1]
+    if zl == 0:
+        raise PointError(f"h(x) is not in chart {l} ((H x)_{l} = 0)")
+    base = lift(Vector([0] * n))
+    dz = [H @ (lift(Vector([int(i == j) for i in range(n)])) - base) for j in range(n)]
+    num = chart_numerators(z, l, el)
+    J = Matrix([[(chart_numerators(dz[j], l, el)[i] * zl - num[i] * dz[j][l - 1]) / (zl * zl) for j in range(n)]
+                for i in range(n)])
+    return J.det()
+
+
+def transition_jacobian_det(y, k: int, l: int, oriented=True) -> fmpq:
+    """det of the derivative of the transition map psi_l o psi_k^{-1} at y (H = I)."""
+    n = len(as_vector(y))
+    return chart_map_jacobian_det(Matrix([[int(i == j) for j in range(n + 1)] for i in range(n + 1)]), y, k, l,
+                                  oriented)
+
+
+def chart_jacobian_formula(H, x, k: int, l: int, oriented=True) -> fmpq:
+    """The derived formula eps_k eps_l (-1)^(k+l) det(H) / w^(n+1), w = (H x)_l / x_k (x any representative of a
+    point of U_k with h(x) in U_l)."""
+    H = as_matrix(H)
+    x = as_vector(x)
+    n = len(x) - 1
+    if x[k - 1] == 0:
+        raise PointError(f"the point is not in chart {k}")
+    w = (H @ x)[l - 1] / x[k - 1]
+    if w == 0:
+        raise PointError(f"h(x) is not in chart {l}")
+    s = _eps(k, n, oriented) * _eps(l, n, oriented) * (1 if (k + l) % 2 == 0 else -1)
+    return H.det() * s / w ** (n + 1)
+
+
+def chart_jacobian_sign(H, x, oriented=True) -> int:
+    """The sign of det J of h at x in the oriented atlas, using chart k = the first index with x_k != 0 and
+    l = the first with (H x)_l != 0 (for P^3 the answer does not depend on the choice: it is sign det H)."""
+    H = as_matrix(H)
+    x = as_vector(x)
+    k = next(i + 1 for i in range(len(x)) if x[i] != 0)
+    z = H @ x
+    l = next(i + 1 for i in range(len(z)) if z[i] != 0)
+    return sign(chart_map_jacobian_det(H, chart(x, k, oriented), k, l, oriented))
 
 
 # --- projective frames --------------------------------------------------------------------------------------------

@@ -12,10 +12,10 @@ the question rebuilt from the instance, and every "strong realization" answer by
 
 from __future__ import annotations
 
-import numpy as np
 from flint import fmpq
 
 from .. import generate as gen
+from ..floating import hartley as fl
 from ..chirality import certify
 from ..chirality import cheiral_sequences as cs
 from ..chirality import hartley as hm
@@ -131,10 +131,9 @@ def check_proposition_4_3(inst) -> Outcome:
 
 def float_chi(inst):
     P, x = inst["P"], inst["x"]
-    A, X = P.to_numpy(), x.to_numpy()
-    val = np.linalg.det(A[:, :3]) * X[3] / (A[2] @ X)
+    got = fl.chi_sign(x.to_numpy(), P.to_numpy())
     exact = hm.chi_sign(x, P)
-    return FloatOutcome(int(np.sign(val)) == exact, f"float chi sign {np.sign(val)}, exact {exact}")
+    return FloatOutcome(got == exact, f"float chi sign {got}, exact {exact}")
 
 
 def gen_signed_centre(src) -> dict:
@@ -259,10 +258,10 @@ def check_theorem_4_5(inst) -> Outcome:
 
 def float_theorem_4_5(inst):
     H, pts = inst["H"].to_numpy(), [p.to_numpy() for p in inst["points"]]
-    ws = [H[-1] @ p for p in pts]
-    fl = all(w > 0 for w in ws) or all(w < 0 for w in ws)
+    ws = fl.w_values(H, pts)
+    got = fl.quasi_affine_by_signs(H, pts)
     ex = hm.quasi_affine_by_signs(inst["H"], inst["points"]).quasi_affine
-    return FloatOutcome(fl == ex, f"float {fl}, exact {ex}, min |w| = {min(abs(w) for w in ws):.3g}")
+    return FloatOutcome(got == ex, f"float {got}, exact {ex}, min |w| = {min(abs(ws)):.3g}")
 
 
 def check_composition_inverse(inst) -> Outcome:
@@ -634,11 +633,11 @@ def check_corollary_4_12(inst) -> Outcome:
 
 
 def float_sign_condition(inst):
-    P, P2 = inst["P"].to_numpy(), inst["P2"].to_numpy()
-    ws = [(P[2] @ x.to_numpy()) * (P2[2] @ x.to_numpy()) for x in inst["xs"]]
-    fl = all(w > 0 for w in ws) or all(w < 0 for w in ws)
+    P, P2, X = inst["P"].to_numpy(), inst["P2"].to_numpy(), [x.to_numpy() for x in inst["xs"]]
+    ws = fl.depth_products(P, P2, X)
+    got = fl.sign_condition(P, P2, X)
     ex = rz.sign_condition(inst["P"], inst["P2"], inst["xs"])
-    return FloatOutcome(fl == ex, f"float {fl}, exact {ex}; min |w w'| = {min(abs(w) for w in ws):.3g}")
+    return FloatOutcome(got == ex, f"float {got}, exact {ex}; min |w w'| = {min(abs(ws)):.3g}")
 
 
 def gen_three_view(src) -> dict:
@@ -832,6 +831,66 @@ def gen_counterexample(src) -> dict:
     raise gen.GenerationFailed("no point behind exactly one camera")
 
 
+def gen_condition_4_15(src) -> dict:
+    """A weak realization (gen_two_view: any arrangement kind, points at infinity, centres at infinity, det of
+    both signs) and a second one related to it by a random H (random, through a point, near a point, or through a
+    centre: a camera sent to infinity)."""
+    inst = gen_two_view(src)
+    mode = src.choice(("random", "random", "through-point", "near-point", "through-centre"))
+    finite = [x for x in inst["xs"] if x[3] != 0]  # projective_frame's targets must be finite points / centres
+    cams = [A for A in (inst["P"], inst["P2"]) if A.det_G != 0]
+    if (mode in ("through-point", "near-point") and not finite) or (mode == "through-centre" and not cams):
+        mode = "random"
+    inst["H_mode"] = mode
+    inst["H"] = projective_frame(src, finite or inst["xs"], cams or [inst["P"]], mode)
+    return inst
+
+
+def check_condition_4_15(inst) -> Outcome:
+    """Condition 4.15 and the text after it, for the finite X of an instance.  (1) 'image coordinates are
+    unchanged under transformation': (P H^{-1})(H x_i) = P x_i as vectors (so w_i and u^_i are the same), for both
+    cameras; the image points are the configuration's u^_i (finite), so their coordinates are bounded, by the same
+    bound in both realizations.  (2) a camera centre is not a limit point of X: a finite set has no accumulation
+    point at all; in the closure reading (c in the closure of X iff c in X for finite X) it says c_P is none of the
+    x_i, which holds because c cannot be imaged (P c_P = 0, Def. 4.8, whereas P x_i ≈ u_i != 0: replacing x_1 by
+    c_P is refused as a realization) and is preserved: c_{P H^{-1}} ≈ H c_P ((4.2)) and H x_i ≈ H c_P iff x_i ≈
+    c_P.  Both conditions are checked in both realizations, for both cameras."""
+    F, us, vs, P, P2, xs, H = inst["F"], inst["us"], inst["vs"], inst["P"], inst["P2"], inst["xs"], inst["H"]
+    (Q, Q2), ys = rz.transform(H, [P, P2], xs)
+    for name, (a, b, xa, xb) in {"first": (P, Q, xs, ys), "second": (P2, Q2, xs, ys)}.items():
+        for x, y in zip(xa, xb):
+            if a.matrix @ x != b.matrix @ y:
+                return Outcome(False, f"{name} camera: the image vector changed under H")
+    for R in ((P, P2, xs), (Q, Q2, ys)):
+        ok, why = rz.is_weak_realization(F, us, vs, *R)
+        if not ok:
+            return Outcome(False, f"not a weak realization: {why}")
+    bounds = []
+    for R in ((P, P2, xs), (Q, Q2, ys)):
+        hats = [hm.hat(R[j].matrix @ x) for j in (0, 1) for x in R[2]]  # a PointError if an image were infinite
+        if hats != [hm.hat(u) for u in us] + [hm.hat(v) for v in vs]:
+            return Outcome(False, "the image points of the realization are not the configuration's")
+        bounds.append(max(abs(c) for u in hats for c in u))
+    if bounds[0] != bounds[1]:
+        return Outcome(False, f"image coordinate bounds differ: {bounds}")
+    at_inf = []
+    for A, B in ((P, Q), (P2, Q2)):
+        c, cq = hm.signed_centre(A), hm.signed_centre(B)
+        if not projectively_equal(cq, H @ c) or cq != (H @ c) / H.det():
+            return Outcome(False, "c_{P H^-1} != H c_P det H^-1 ((4.2))")
+        if not (A.matrix @ c).is_zero():
+            return Outcome(False, "P c_P != 0")
+        for cam, cen, pts in ((A, c, xs), (B, cq, ys)):
+            if any(projectively_equal(x, cen) or (cam.matrix @ x).is_zero() for x in pts):
+                return Outcome(False, "a camera centre is a point of X", {"centre": cen})
+        ok, _ = rz.is_weak_realization(F, us, vs, P, P2, [c] + list(xs[1:]))  # x_1 moved to the centre
+        if ok:
+            return Outcome(False, "a 'realization' with a point at a camera centre was accepted")
+        at_inf.append(H.row(3).dot(c) == 0)
+    return Outcome(True, "", {"image_bound": bounds[0], "centre_sent_to_infinity": at_inf, "H_mode": inst["H_mode"],
+                              "points_at_infinity": sum(1 for x in xs if x[3] == 0)})
+
+
 # =================================================================================================================
 # §4:6 orientation
 # =================================================================================================================
@@ -866,6 +925,165 @@ def check_jacobian(inst) -> Outcome:
     J = f.jacobian(syms).subs({s: sympy.Rational(int(v.p), int(v.q)) for s, v in zip(syms, x)})
     ok = ok and sympy.simplify(J.det() - sympy.Rational(int(dJ.p), int(dJ.q))) == 0
     return Outcome(ok, "", {"det_J": dJ, "w": w})
+
+
+def _p3_point(src, H, k, kind) -> Vector:
+    """A point of chart k of P^3 (x_k != 0) of the given kind: "random", "infinity" (x_4 = 0: on the plane at
+    infinity of R^3), "pi-inf" (h_4^T x = 0: h sends it to infinity, where Prop. 4.17 says nothing), "all"
+    (every coordinate nonzero: in every chart)."""
+    for _ in range(gen.RETRIES):
+        x = list(gen.integer_vector(src, 4, 6, nonzero=False))
+        if kind == "infinity":
+            x[3] = 0
+        elif kind == "pi-inf":
+            h = H.row(3)
+            j = next((i for i in range(4) if h[i] != 0 and i != k - 1), None)
+            if j is None:
+                continue
+            x[j] = 0
+            x[j] = -Vector(x).dot(h) / h[j]
+        elif kind == "all":
+            x = [a if a != 0 else src.choice((-1, 1)) for a in x]
+        x = Vector(x)
+        if x[k - 1] != 0 and not x.is_zero():
+            return x * src.choice((1, -1, fmpq(1, 3), -2))
+    raise gen.GenerationFailed("no chart point")
+
+
+def gen_orientation(src) -> dict:
+    """A random 4x4 H (det of both signs) with, for every chart k of P^3, points of kinds random / on the plane at
+    infinity of R^3 / on pi_inf = h^{-1}(L_inf) / in every chart; a random non-affine 3x3 H2 (det of both signs)
+    and points of P^2 with every coordinate nonzero."""
+    H = gen.invertible_matrix(src, 4, 5, det_sign=src.choice((1, -1)))
+    pts = []
+    for k in range(1, 5):
+        kinds = ["random", "all", "pi-inf"] + (["infinity"] if k < 4 else [])
+        pts += [(k, _p3_point(src, H, k, kind), kind) for kind in kinds]
+    while True:
+        H2 = gen.invertible_matrix(src, 3, 5, det_sign=src.choice((1, -1)))
+        if H2[2, 0] != 0 or H2[2, 1] != 0:  # pi_inf is a finite line: w takes both signs on R^2 - pi_inf
+            break
+    q = [Vector([a if a != 0 else 1 for a in gen.integer_vector(src, 3, 6, nonzero=False)]) for _ in range(3)]
+    return {"H": H, "points": pts, "H2": H2, "points2": q}
+
+
+def _sympy_chart_det(H, k, l, y, eps) -> object:
+    """det D(psi_l o h o psi_k^{-1}) at y by sympy differentiation of the rational map written from the chart
+    definitions (an independent evaluation of the derivative)."""
+    import sympy
+
+    n = len(y)
+    ys = sympy.symbols(f"y1:{n + 1}")
+    Hs = H.to_sympy()
+    x = sympy.Matrix(hm.chart_lift(list(ys), k, eps[k - 1], sympy.Integer(1)))
+    z = Hs * x
+    f = sympy.Matrix([a / z[l - 1] for a in hm.chart_numerators(list(z), l, eps[l - 1])])
+    J = f.jacobian(ys).xreplace({s: sympy.Rational(int(v.p), int(v.q)) for s, v in zip(ys, y)})
+    return J.det()
+
+
+def check_p3_orientable(inst) -> Outcome:
+    """§4:6 after Prop. 4.17 (both directions) and the P^2 contrast, on instances (the proof covers all points):
+    (i) transition maps of the oriented atlas (eps_k = (-1)^k) have det = 1 / w^4 > 0, w = x_l / x_k, at points of
+    every overlap, while with the natural charts (eps = 1) the pairs with k + l odd have det < 0; (ii) at points of
+    every chart, for every chart l containing h(x), det D(psi_l o h o psi_k^{-1}) (differentiated exactly; by sympy
+    for one l per point) equals det(H) / w^4, w = (H x)_l / x_k, and has the sign of det H -- also on the plane at
+    infinity of R^3 and on pi_inf, outside Prop. 4.17; so h preserves orientation everywhere iff det H > 0, and
+    reverses it everywhere iff det H < 0; (iii) P^2: for each of the 8 choices of chart signs and every pair
+    k != l, the transition Jacobian has opposite signs at x and at x with x_l negated (both in U_k ∩ U_l); and
+    det J = det(H2) / w^3 (chart 3) takes both signs, one on each side of the finite line pi_inf."""
+    from itertools import product
+
+    H, dH = inst["H"], inst["H"].det()
+    eps3 = tuple(hm.chart_orientation(k, 3) for k in range(1, 5))
+    n_maps = n_trans = 0
+    kinds = set()
+    for k, x, kind in inst["points"]:
+        y = hm.chart(x, k)
+        first = True
+        for l in range(1, 5):
+            if (H @ x)[l - 1] == 0:
+                continue
+            dJ = hm.chart_map_jacobian_det(H, y, k, l)
+            w = (H @ x)[l - 1] / x[k - 1]
+            if dJ != dH / w ** 4 or dJ != hm.chart_jacobian_formula(H, x, k, l) or sign(dJ) != sign(dH):
+                return Outcome(False, f"chart {k} -> {l}: det J = {dJ}, det H / w^4 = {dH / w ** 4}",
+                               {"H": H, "x": x, "k": k, "l": l})
+            if first:
+                ds = _sympy_chart_det(H, k, l, y, eps3)
+                if ds != sympy_rational(dJ):
+                    return Outcome(False, f"chart {k} -> {l}: sympy's det J {ds} != {dJ}")
+                first = False
+            n_maps += 1
+            kinds.add(kind)
+            if l != k and x[l - 1] != 0:
+                t, tn = hm.transition_jacobian_det(y, k, l), hm.transition_jacobian_det(
+                    hm.chart(x, k, False), k, l, False)
+                wt = x[l - 1] / x[k - 1]
+                if t != 1 / wt ** 4 or tn != (1 if (k + l) % 2 == 0 else -1) / wt ** 4:
+                    return Outcome(False, f"transition {k} -> {l}: {t} (oriented), {tn} (natural), w = {wt}")
+                n_trans += 1
+    pairs = {(k, l) for k, x, _ in inst["points"] for l in range(1, 5) if l != k and x[l - 1] != 0}
+    if len(pairs) != 12 or len(kinds) != 4:
+        return Outcome(False, f"the instance does not reach every overlap / kind: {len(pairs)} pairs, {kinds}")
+    # (iii) P^2
+    H2 = inst["H2"]
+    for eps in product((1, -1), repeat=3):
+        for x in inst["points2"]:
+            for k in range(1, 4):
+                for l in range(1, 4):
+                    if l == k:
+                        continue
+                    x2 = Vector([-a if i == l - 1 else a for i, a in enumerate(x)])
+                    a = hm.transition_jacobian_det(hm.chart(x, k, eps), k, l, eps)
+                    b = hm.transition_jacobian_det(hm.chart(x2, k, eps), k, l, eps)
+                    if sign(a) * sign(b) != -1:
+                        return Outcome(False, f"P^2 chart signs {eps}: transition {k} -> {l} has one sign")
+    d2 = H2.det()
+    signs = set()
+    for x in inst["points2"] + _far_points_both_sides(H2):
+        xh = x / x[2]
+        w = H2.row(2).dot(xh)
+        if w == 0:
+            continue
+        dJ = hm.jacobian_det(H2, xh)
+        if dJ != d2 / w ** 3 or dJ != hm.chart_map_jacobian_det(H2, hm.chart(xh, 3), 3, 3):
+            return Outcome(False, "P^2: det J != det H / w^3")
+        signs.add(sign(dJ))
+    if signs != {1, -1}:
+        return Outcome(False, f"P^2: det J = det H / w^3 did not change sign ({signs})")
+    return Outcome(True, "", {"det_H": dH, "chart_maps": n_maps, "transitions": n_trans, "kinds": sorted(kinds)})
+
+
+def _far_points_both_sides(H2) -> list:
+    """Two finite points of R^2 on opposite sides of pi_inf = {h_3^T (u; 1) = 0} (a finite line): the foot point
+    of the line plus and minus its normal."""
+    h = H2.row(2)
+    nrm = Vector([h[0], h[1]])
+    foot = nrm * (-h[2] / nrm.dot(nrm))
+    return [Vector(list(foot + nrm * s) + [1]) for s in (1, -1)]
+
+
+def sympy_rational(q):
+    import sympy
+
+    return sympy.Rational(int(q.p), int(q.q))
+
+
+def float_orientation(inst):
+    """The float sign of det J in chart coordinates (exactchiral.floating.hartley.chart_map_jacobian_det) at every
+    chart map of the instance, against the exact sign."""
+    H = inst["H"]
+    Hf, bad, tot = H.to_numpy(), 0, 0
+    for k, x, _ in inst["points"]:
+        for l in range(1, 5):
+            if (H @ x)[l - 1] == 0:
+                continue
+            v = fl.chart_map_jacobian_det(Hf, fl.chart(x.to_numpy(), k), k, l)
+            got = (v > 0) - (v < 0)
+            tot += 1
+            bad += got != sign(H.det())
+    return FloatOutcome(bad == 0, f"{tot - bad}/{tot} chart-map Jacobian signs agree")
 
 
 def check_theorem_4_20(inst) -> Outcome:
@@ -983,22 +1201,20 @@ def check_printed_lp(inst) -> Outcome:
 
 
 def float_printed_lp(inst):
-    from scipy.optimize import linprog
-
+    """The whole §4:7 pipeline in float (normalisation, centres, (4.4), the LP with HiGHS) from the float data."""
     P, P2, xs = inst["P"], inst["P2"], inst["xs"]
     if not rz.sign_condition(P, P2, xs):
         return None
+    Pf, P2f, Xf = P.to_numpy(), P2.to_numpy(), [x.to_numpy() for x in xs]
+    if not fl.sign_condition(Pf, P2f, Xf):
+        return FloatOutcome(False, "float sign condition fails where the exact one holds")
     agree, notes = True, []
     for d in (1, -1):
         q = rz.cheiral_inequalities(P, P2, xs, d)
-        A = np.array([[float(a) for a in r] for r in q["strict"]])
-        A = A / np.linalg.norm(A, axis=1, keepdims=True)
-        res = linprog(c=[0, 0, 0, 0, -1], A_ub=np.hstack([-A, np.ones((len(A), 1))]), b_ub=np.zeros(len(A)),
-                      bounds=[(-1, 1)] * 4 + [(None, None)], method="highs")
-        fl = res.status == 0 and -res.fun > 1e-9
+        dstar, _, got = fl.cheiral_lp(Pf, P2f, Xf, d)
         ex = feasible(strict=q["strict"], n=4).feasible
-        agree = agree and fl == ex
-        notes.append(f"delta {d}: float d* = {-res.fun:.3g}, exact feasible {ex}")
+        agree = agree and got == ex
+        notes.append(f"delta {d}: float d* = {dstar:.3g}, exact feasible {ex}")
     return FloatOutcome(agree, "; ".join(notes))
 
 
@@ -1311,13 +1527,8 @@ def check_theorem_4_24(inst) -> Outcome:
 def float_sequence(inst):
     pts = inst["points"]
     s = cs.cheiral_sequence(pts)
-    G = s.G.to_numpy()
-    G = G / np.abs(G).max()
-    et = [G[-1] @ (p.to_numpy() / float(p[len(p) - 1])) for p in pts]
-    fl = tuple(int(np.sign(e)) for e in et)
-    f0 = next((x for x in fl if x != 0), 1)
-    fl = tuple(x * f0 for x in fl)
-    return FloatOutcome(fl == s.signs, f"float {fl}, exact {s.signs}; min |eta| = {min(abs(e) for e in et):.3g}")
+    et, got = fl.cheiral_sequence([p.to_numpy() for p in pts])
+    return FloatOutcome(got == s.signs, f"float {got}, exact {s.signs}; min |eta| = {min(abs(et)):.3g}")
 
 
 def e5_evidence() -> Outcome:
@@ -1749,6 +1960,15 @@ register(claim(
     examples={"E2 (stereo)": _example(E2_P2), "E3 (facing)": _example(E3_P2)}))
 
 register(claim(
+    id="hartley-mundy/condition-4.15", source=_src(S45, "Condition 4.15 and the text after it"), kind="condition",
+    statement="For finite point sets both conditions of 4.15 hold trivially (finitely many finite image points are "
+              "bounded; a finite set has no limit point, and no x_i is a camera centre since a centre cannot be "
+              "imaged); the first is independent of the weak realization (image coordinates are unchanged under "
+              "a homography: (P H^-1)(H x) = P x), and so is the second (c_{P H^-1} = H c_P det H^-1, and "
+              "H x_i ≈ H c_P iff x_i ≈ c_P).",
+    check=check_condition_4_15, generate=gen_condition_4_15, default_instances=20))
+
+register(claim(
     id="hartley-mundy/theorem-4.16/constructive-proof", source=_src(S45, "proof of Theorem 4.16, Figs 4.4-4.7"),
     kind="text claim",
     statement="The two-step construction (pi_inf through the line of the principal planes; then a plane separating "
@@ -1791,6 +2011,16 @@ register(claim(
     statement="det J = det H / w^3 in P^2, so h is orientation-preserving at u iff w det H > 0.",
     check=check_jacobian, generate=lambda src: gen_jacobian(src, 2), proof="hartley_mundy_proposition_4_18",
     expected="proved", default_instances=5))
+
+register(claim(
+    id="hartley-mundy/section-4.6/p3-orientable", source=_src(S46, "text after Proposition 4.17"), kind="text claim",
+    statement="P^3 is orientable -- the charts U_k = {x_k != 0}, psi_k = (eps_k x_j1, x_j2, x_j3) / x_k with "
+              "eps_k = (-1)^k, form an oriented atlas (transition Jacobians 1/w^4 > 0) -- and h is orientation-"
+              "preserving on the whole of P^3 iff det H > 0 (det J = det(H)/w^4 in every pair of charts); P^2 is "
+              "different: its analogous transition Jacobians (-1)^(k+l)/w^3 take both signs on every overlap "
+              "whatever the chart signs, and det J = det(H)/w^3 changes sign with w (Prop. 4.18).",
+    check=check_p3_orientable, generate=gen_orientation, float_check=float_orientation,
+    proof="hartley_mundy_section_4_6_orientable", expected="proved", default_instances=6))
 
 register(claim(
     id="hartley-mundy/corollary-4.19", source=_src(S46, "Corollary 4.19"), kind="corollary",
