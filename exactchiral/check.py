@@ -42,7 +42,6 @@ def _arrangement(inst) -> Arrangement:
 
 def ask(inst: dict, name: str) -> dict:
     """Answer question ``name`` on a parsed instance (see :func:`exactchiral.io.parse_instance`)."""
-    _load_optional()
     if name not in QUESTIONS:
         raise InputError(f"unknown question {name!r}; questions: {', '.join(sorted(QUESTIONS))}")
     q = QUESTIONS[name]
@@ -52,17 +51,6 @@ def ask(inst: dict, name: str) -> dict:
     out = q.run(inst)
     return {"question": name, **{k: jsonable(out.get(k)) for k in ("answer", "witness", "certificate")},
             "checked": bool(out.get("checked")), **({"details": jsonable(out["details"])} if "details" in out else {})}
-
-
-def _load_optional() -> None:
-    """Questions that live with later layers register on import."""
-    import importlib
-
-    for mod in ("exactchiral.chirality.joint_image_questions", "exactchiral.chirality.euclidean_questions"):
-        try:
-            importlib.import_module(mod)
-        except ModuleNotFoundError:
-            pass
 
 
 @question("chiral-domain-nonempty", ("cameras",),

@@ -176,11 +176,10 @@ def cmd_prove(args) -> int:
 
 
 def cmd_check(args) -> int:
-    from .check import QUESTIONS, _load_optional, ask
+    from .check import QUESTIONS, ask
     from .errors import ExactChiralError
     from .io import load_instance
 
-    _load_optional()
     try:
         inst = load_instance(args.file)
         out = ask(inst, args.question)
@@ -222,7 +221,7 @@ def cmd_search(args) -> int:
             def prog(done, total, s=s):
                 print(f"\rseed {s}: {done}/{total} tries", end="", file=sys.stderr, flush=True)
         r = search(args.target, seed=s, max_tries=args.max_tries, workers=args.workers, scheduler=args.scheduler,
-                   progress=prog, state_file=args.state)
+                   progress=prog, state_file=(f"{args.state}.{s}" if args.state and len(seeds) > 1 else args.state))
         if prog:
             print(file=sys.stderr)
         rec = {"seed": s, "hit": r.hit, "tries": r.tries, "seconds": round(r.seconds, 2)}
@@ -238,7 +237,8 @@ def cmd_search(args) -> int:
             line = f"seed {s}: " + (f"hit after {r.tries} tries ({r.seconds:.1f}s)" if r.hit
                                     else f"no hit in {r.tries} tries ({r.seconds:.1f}s)")
             if r.hit:
-                line += f"; shrunk to max |entry| {rec['max_abs_entry']}; re-checked from file: " \
+                line += f"; {'' if args.no_shrink else 'shrunk to '}max |entry| {rec['max_abs_entry']}; " \
+                        f"re-checked from file: " \
                         f"{rec['rechecked_from_file']}; {rec['files']['json']}"
             print(line)
     if args.json:

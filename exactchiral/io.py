@@ -43,9 +43,26 @@ class _JSONDecimal(str):
     """A JSON number literal with a fraction or exponent, kept as its text (read as the decimal it spells)."""
 
 
+class _JSONLongInt(str):
+    """A JSON integer literal of more than MAX_NUMBER_CHARS characters, kept as text (rejected naming its field)."""
+
+
+class _JSONConstant(str):
+    """A NaN, Infinity or -Infinity literal, kept as text (rejected naming its field)."""
+
+
+def _parse_int(text: str):
+    return int(text) if len(text) <= MAX_NUMBER_CHARS else _JSONLongInt(text)
+
+
 def _depth(obj, field: str, level: int = 0) -> None:
+    """Nesting limit, and the literals rejected wherever they occur (NaN/Infinity, over-long integers)."""
     if level > MAX_DEPTH:
         raise InstanceError(f"{field}: nesting deeper than {MAX_DEPTH} levels")
+    if isinstance(obj, _JSONConstant):
+        raise InstanceError(f"{field}: {obj} is not a number exactchiral accepts (NaN and infinities are rejected)")
+    if isinstance(obj, _JSONLongInt):
+        raise InstanceError(f"{field}: integer of {len(obj)} characters exceeds {MAX_NUMBER_CHARS}")
     if isinstance(obj, dict):
         for k, v in obj.items():
             _depth(v, f"{field}.{k}", level + 1)
@@ -54,16 +71,14 @@ def _depth(obj, field: str, level: int = 0) -> None:
             _depth(v, f"{field}[{i}]", level + 1)
 
 
-def _reject_constant(name):
-    raise InstanceError(f"{name} is not a number exactchiral accepts (NaN and infinities are rejected)")
-
-
 def _number(x, field: str):
     if isinstance(x, bool) or x is None:
         raise InstanceError(f"{field}: {json.dumps(x)} is not a number")
     if isinstance(x, int):
         return to_rational(x)
     if isinstance(x, _JSONDecimal):
+        if len(x) > MAX_NUMBER_CHARS:
+            raise InstanceError(f"{field}: number literal of {len(x)} characters exceeds {MAX_NUMBER_CHARS}")
         try:
             return to_rational(Decimal(str(x)))
         except (InvalidOperation, InputError) as e:
@@ -92,21 +107,28 @@ def _matrix(M, r: int, c: int, field: str) -> Matrix:
     return Matrix([list(_vector(row, c, f"{field}[{i}]")) for i, row in enumerate(M)])
 
 
+def _no_duplicates(pairs):
+    keys = [k for k, _ in pairs]
+    dup = sorted({k for k in keys if keys.count(k) > 1})
+    if dup:
+        raise InstanceError(f"duplicate key(s) {dup} in a JSON object")
+    return dict(pairs)
+
+
 def parse_instance(text: str) -> dict:
     """Parse an instance from JSON text: exact numbers, checked shapes, clear errors, nothing evaluated."""
     if len(text) > MAX_FILE_BYTES:
         raise InstanceError(f"instance file larger than {MAX_FILE_BYTES} bytes")
     try:
-        raw = json.loads(text, parse_float=_JSONDecimal, parse_constant=_reject_constant)
-    except InstanceError:
-        raise
+        raw = json.loads(text, parse_float=_JSONDecimal, parse_int=_parse_int, parse_constant=_JSONConstant, object_pairs_hook=_no_duplicates)
     except RecursionError:
         raise InstanceError("instance file nested too deeply") from None
     except ValueError as e:  # JSONDecodeError and int-too-long
         raise InstanceError(f"not valid JSON: {e}") from None
     if not isinstance(raw, dict):
         raise InstanceError("an instance file is a JSON object")
-    _depth(raw, "instance")
+    for k, v in raw.items():
+        _depth(v, k, 1)
     unknown = [k for k in raw if k not in KNOWN_KEYS]
     if unknown:
         raise InstanceError(f"unknown key(s) {unknown}; known keys: {list(KNOWN_KEYS)}")
@@ -142,7 +164,7 @@ def parse_instance(text: str) -> dict:
             raise InstanceError("pair: expected two camera indices [i, j]")
         m = len(out.get("cameras", []))
         if m and not all(0 <= x < m for x in pr) or pr[0] == pr[1]:
-            raise InstanceError(f"pair: indices must be distinct and in 0..{m - 1}")
+            raise InstanceError("pair: indices must be distinct" + (f" and in 0..{m - 1}" if m else ""))
         out["pair"] = tuple(pr)
     if "p1" in raw:
         out["p1"] = _vector(raw["p1"], 3, "p1")
@@ -165,7 +187,7 @@ def dump_instance(cameras=None, points=None, **extra) -> str:
     """Instance JSON text (numbers as integers or "p/q" strings)."""
     d: dict = {"schema": SCHEMA}
     if cameras is not None:
-        d["cameras"] = [[[_num_out(x) for x in row] for row in (A.matrix if hasattr(A, "matrix") else A).rows()]
+        d["cameras"] = [[[_num_out(x) for x in row] for row in (A.matrix if hasattr(A, "matrix") else Matrix(A)).rows()]
                         for A in cameras]
     if points is not None:
         d["points"] = [[_num_out(x) for x in Vector(q)] for q in points]

@@ -154,8 +154,9 @@ def search(name: str, seed=0, max_tries: int = 100_000, workers: int = 1, schedu
         done = min(done + CHUNK, max_tries)
         if progress is not None:
             progress(done, max_tries)
-        if state_file:
-            Path(state_file).write_text(json.dumps({"target": name, "seed": seed, "next": done}))
+        if state_file:  # no hit below "next": a resumed run returns what an uninterrupted run returns
+            Path(state_file).write_text(json.dumps({"target": name, "seed": seed,
+                                                    "next": done if idx is None else idx}))
         if idx is not None:
             hit_index = idx
             break
@@ -214,10 +215,16 @@ def _candidates(v: int) -> list:
     return sorted(out, key=lambda c: (abs(c), -c))
 
 
-def shrink_draws(tgt: Target, draws: list, max_rounds: int = 30):
+def shrink_draws(tgt: Target, draws: list, max_rounds: int = 30, max_evals: int = 3000):
     """Shrink the generator's draw list towards 0 (entry by entry, as hypothesis shrinks) while the regenerated
-    instance stays a verified counterexample.  Returns (instance, outcome, draws)."""
+    instance stays a verified counterexample, with at most ``max_evals`` regenerations.  Returns
+    (instance, outcome, draws)."""
+    evals = [0]
+
     def regen(ds):
+        evals[0] += 1
+        if evals[0] > max_evals:
+            return None
         src = DrawSource(replay=ds)
         try:
             inst = tgt.generate(src)
@@ -261,18 +268,22 @@ def shrink(tgt: Target, result: "SearchResult"):
     return inst, out
 
 
-def shrink_integer_instance(tgt: Target, inst, max_rounds: int = 50):
+def shrink_integer_instance(tgt: Target, inst, max_rounds: int = 50, max_evals: int = 3000):
     """Greedy shrinking: replace integer entries by smaller ones (towards 0) while the instance remains a
-    verified counterexample.  Returns (instance, outcome)."""
+    verified counterexample, with at most ``max_evals`` checks.  Returns (instance, outcome)."""
     out = tgt.refutes(inst)
     assert out.ok, "shrink needs a counterexample"
+    evals = 0
     for _ in range(max_rounds):
+        if evals > max_evals:
+            break
         changed = False
         ents = tgt.entries(inst)
         for k in range(len(ents)):
             for c in _candidates(ents[k]):
                 trial = list(ents)
                 trial[k] = c
+                evals += 1
                 try:
                     cand = tgt.with_entries(inst, trial)
                     o = tgt.refutes(cand)

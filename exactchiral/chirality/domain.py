@@ -105,8 +105,11 @@ def check_membership_witness(q, arr: Arrangement, witness: dict) -> bool:
     s q + ε d for all 0 < ε <= eps (affine in ε: positive at eps, and at 0+ either positive or zero with positive
     slope), hence s q + ε d is finite with positive depth in every camera and tends to s q."""
     q = as_point(q)
-    s, d, eps = witness["s"], Vector(witness["d"]), fmpq(witness["eps"]) if not isinstance(witness["eps"], fmpq) \
-        else witness["eps"]
+    if not isinstance(witness, dict) or not {"s", "d", "eps"} <= set(witness):
+        return False
+    from ..numbers import to_rational
+
+    s, d, eps = witness["s"], Vector(witness["d"]), to_rational(witness["eps"])
     if s not in (1, -1) or not eps > 0:
         return False
     for _, l in forms(arr):
