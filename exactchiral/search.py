@@ -45,6 +45,8 @@ class Target:
     from_data: Callable
     entries: Callable | None = None
     with_entries: Callable | None = None
+    #: an optional map to an equivalent counterexample with smaller entries (e.g. a change of projective frame)
+    reduce: Callable | None = None
 
 
 TARGETS: dict = {}
@@ -265,6 +267,18 @@ def shrink(tgt: Target, result: "SearchResult"):
     inst, out, _ = shrink_draws(tgt, result.draws)
     if tgt.entries is not None:
         inst, out = shrink_integer_instance(tgt, inst)
+    if tgt.reduce is not None and tgt.entries is not None:
+        size = max(abs(e) for e in tgt.entries(inst))
+        for _ in range(8):  # alternate equivalence-preserving reduction and entry shrinking while it helps
+            red = tgt.reduce(inst)
+            o = tgt.refutes(red)
+            if not o.ok:  # the reduction must keep a verified counterexample
+                break
+            red, o = shrink_integer_instance(tgt, red, max_evals=1000)
+            new = max(abs(e) for e in tgt.entries(red))
+            if new >= size:
+                break
+            inst, out, size = red, o, new
     return inst, out
 
 

@@ -42,10 +42,17 @@ def _from_data(d: dict) -> Reconstruction:
 
 
 def _primitive_row_block(entries: list) -> list:
+    """The entries times the positive factor making them coprime integers."""
+    from math import gcd
+
     den = 1
     for x in entries:
         den = lcm(den, int(x.q))
-    return [int(x.p) * (den // int(x.q)) for x in entries]
+    ints = [int(x.p) * (den // int(x.q)) for x in entries]
+    g = 0
+    for v in ints:
+        g = gcd(g, v)
+    return [v // g for v in ints] if g > 1 else ints
 
 
 def _entries(rec: Reconstruction) -> list:
@@ -69,6 +76,72 @@ def _with_entries(rec: Reconstruction, ents: list) -> Reconstruction:
     return Reconstruction(Arrangement(cams), pts)
 
 
+def _max_entry(rec: Reconstruction) -> int:
+    return max(abs(e) for e in _entries(rec))
+
+
+def _reduce(rec: Reconstruction) -> Reconstruction:
+    """Smaller entries by world homographies: (A H^{-1}, H Q) is a counterexample iff (A, Q) is (chirality up to a
+    homography and signedness are invariant), so greedily apply elementary unimodular H = I + k e_i e_j^T
+    (k = ±1) while the largest integer entry (cameras and points scaled to primitive integers) decreases."""
+    from ..numbers import identity
+
+    cur, best = rec, _max_entry(rec)
+    for _ in range(200):
+        improved = False
+        for i in range(4):
+            for j in range(4):
+                if i == j:
+                    continue
+                for k in (1, -1):
+                    rows = identity(4).rows()
+                    rows[i] = rows[i] + identity(4).row(j) * k
+                    H = Matrix.from_rows(rows)
+                    try:
+                        cand = cur.transformed(H)
+                    except Exception:
+                        continue
+                    v = _max_entry(cand)
+                    if v < best:
+                        cur, best, improved = cand, v, True
+        if not improved:
+            break
+    cams = [_reduce_camera(A) for A in cur.cameras]
+    return _with_entries(Reconstruction(Arrangement(cams), cur.points), _entries(
+        Reconstruction(Arrangement(cams), cur.points)))
+
+
+def _reduce_camera(A: Camera) -> Camera:
+    """K A with K = [[*, *, *], [*, *, *], [0, 0, g]], g > 0, det K > 0: the centre, and the principal ray up to a
+    positive factor (n_{KA} = det(K) g n_A), are unchanged, hence so are the signs sigma_ik and the chirality
+    question.  Rows are made primitive (positive factors) and rows 1-2 reduced greedily by adding ±(another row)
+    while the largest entry decreases."""
+    rows = [Vector(_primitive_row_block(list(A.matrix.row(r)))) for r in range(3)]
+    for _ in range(100):
+        best = max(abs(x) for r in rows for x in r)
+        improved = False
+        for r in (0, 1):
+            for t in range(3):
+                if t == r:
+                    continue
+                for k in (1, -1):
+                    trial = list(rows)
+                    trial[r] = Vector(_primitive_row_block(list(rows[r] + rows[t] * k)))
+                    M = Matrix.from_rows(trial)
+                    if M[:, 0:3].det() == 0:
+                        continue
+                    v = max(abs(x) for row in trial for x in row)
+                    if v < best:
+                        rows, best, improved = trial, v, True
+        if not improved:
+            break
+    B = Camera(Matrix.from_rows(rows))
+    # keep the ray's orientation: n_B must be a positive multiple of n_A (else use -B's mirror: undo)
+    nA, nB = A.principal_ray, B.principal_ray
+    k = next(i for i in range(4) if nA[i] != 0)
+    return B if nB[k] * nA[k] > 0 and all(nB[i] * nA[k] == nA[i] * nB[k] for i in range(4)) else A
+
+
 def _gen(m):
     def generate(src):
         return signed_reconstruction(src, m=m, n=src.integer(1, 6), kind="generic", height=6)
@@ -80,7 +153,7 @@ for _m, _word in ((3, "three"), (2, "two")):
         name=f"chiral-domain/{_word}-view-signed-is-chiral",
         statement=f"every signed reconstruction with m = {_m} cameras can be made chiral by a homography",
         generate=_gen(_m), refutes=_refutes, to_data=_to_data, from_data=_from_data, entries=_entries,
-        with_entries=_with_entries))
+        with_entries=_with_entries, reduce=_reduce))
 
 
 def _gen_collinear(src):
@@ -92,4 +165,4 @@ target(Target(
     name="chiral-domain/three-collinear-view-signed-is-chiral",
     statement="every signed reconstruction with 3 cameras on a line can be made chiral by a homography",
     generate=_gen_collinear, refutes=_refutes, to_data=_to_data, from_data=_from_data, entries=_entries,
-    with_entries=_with_entries))
+    with_entries=_with_entries, reduce=_reduce))
