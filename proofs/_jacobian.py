@@ -17,3 +17,15 @@ def jacobian_identity(n: int):
     rhs = det(H) * w ** (n - 1)
     checks = [(f"dw/dx_{j + 1} = h_{n + 1},{j + 1}", w.derivative(names[j]) - H[n][j]) for j in range(n)]
     return lhs, rhs, checks
+
+
+def jacobian_argument(n: int) -> str:
+    """The shared ARGUMENT of the Prop. 4.17 (n = 3) and 4.18 (n = 2) proofs."""
+    return """
+h(x~) = (y_1 / w, ..., y_{n} / w) with y = H x^, w = y_{n1} (polynomials in the generic entries of H and x).
+By the quotient rule J_ij = N_ij / w^2 with N_ij = (dy_i/dx_j) w - y_i (dw/dx_j), the derivatives taken
+symbolically.  Identity (a): det N = det(H) w^{nm1} (matrix determinant lemma).  Hence
+det J = det N / w^{two_n} = det(H) / w^{n1}.  For n = 3, w^4 > 0, so h is orientation-preserving (det J > 0) at every
+point of R^3 - pi_inf iff det H > 0 (Prop. 4.17); for n = 2, w^3 has the sign of w, so h is orientation-preserving
+at u iff w det H > 0 (Prop. 4.18).
+""".format(n=n, n1=n + 1, nm1=n - 1, two_n=2 * n)

@@ -155,3 +155,15 @@ entries and X, linear in the tensors (scaled by 24, which multiplies the row by 
 with distinct monomials in fresh variables z, one per free-index value, and expands to the zero polynomial: every
 component vanishes for every rig and every world point, whatever the scales of the image points.
 """
+
+
+#: the assumptions and argument shared by the Table 1 proofs (proofs/triggs_table1_T*.py)
+TABLE1_ASSUMPTIONS = ["F, G, e normalised as in seed 001 §7.1, §7.2 (with the 1/2), §7.9, all read off one I = det/24",
+               "no assumption on the cameras: the identity is polynomial in their 36 entries"]
+TABLE1_ARGUMENT = """
+Each tensor is a single component of I (F = I^(i,A+1)(i,A+2)(j,B+1)(j,B+2), G = I^(i,A+1)(i,A+2)(j,B)(k,C),
+e_i^(j) = I^(j,A)(i,0)(i,1)(i,2), e^ = -e), and I = det(rows)/24 is a polynomial in the camera entries.  The row
+is homogeneous of degree 2 in the tensors, so it vanishes iff it vanishes with 24 I in place of I.  The identity
+contracts the residual with a distinct monomial in fresh variables z per free-index value; it expands to the zero
+polynomial, so every component vanishes for every rig (rank-deficient ones included).
+"""

@@ -1,18 +1,11 @@
 """Symbolic proof of seed 002 Proposition 4.18: det J = det H / w^3 for a projectivity of P^2 (H x^ = w x^')."""
 
-from _jacobian import jacobian_identity
+from _jacobian import jacobian_argument, jacobian_identity
 
 CLAIM = "hartley-mundy/proposition-4.18"
 STATEMENT = "det J = det(H) / w^3 at every x of R^2 off pi_inf, where H x^ = w x^'."
 ASSUMPTIONS = ["w = h_{3}^T x^ != 0 (x off pi_inf = h^{-1}(L_inf))"]
-ARGUMENT = """
-h(x~) = (y_1 / w, ..., y_2 / w) with y = H x^, w = y_3 (polynomials in the generic entries of H and x).
-By the quotient rule J_ij = N_ij / w^2 with N_ij = (dy_i/dx_j) w - y_i (dw/dx_j), the derivatives taken
-symbolically.  Identity (a): det N = det(H) w^1 (matrix determinant lemma).  Hence
-det J = det N / w^4 = det(H) / w^3.  For n = 3, w^4 > 0, so h is orientation-preserving (det J > 0) at every
-point of R^3 - pi_inf iff det H > 0 (Prop. 4.17); for n = 2, w^3 has the sign of w, so h is orientation-preserving
-at u iff w det H > 0 (Prop. 4.18).
-"""
+ARGUMENT = jacobian_argument(2)
 
 
 def identities():
