@@ -50,7 +50,7 @@ def ask(inst: dict, name: str) -> dict:
         raise InputError(f"question {name!r} needs the instance key(s) {missing}")
     out = q.run(inst)
     return {"question": name, **{k: jsonable(out.get(k)) for k in ("answer", "witness", "certificate")},
-            "checked": bool(out.get("checked")), **({"details": jsonable(out["details"])} if "details" in out else {})}
+            "checked": bool(out.get("checked")), **{k: jsonable(v) for k, v in out.get("extra", {}).items()}}
 
 
 @question("chiral-domain-nonempty", ("cameras",),
@@ -140,7 +140,7 @@ def _chiral_joint_image(inst):
             ji.check_chiral_closure_witness(arr, corr, cl.witness) if cl.inside
             else ji.check_chiral_closure_certificate(arr, corr, cl.certificate))
     return {"answer": answers, "witness": witnesses, "certificate": certs, "checked": checked,
-            "details": {"in_closure": in_closure, "in_joint_image_closure_and_C": in_jc}}
+            "extra": {"in_closure": in_closure, "in_joint_image_closure_and_C": in_jc}}
 
 
 @question("epipolar-segment", ("cameras", "p1"),

@@ -115,7 +115,8 @@ def instance(**kw) -> dict:
 
 def asked(inst: dict, q: str) -> dict:
     out = ask(inst, q)
-    assert set(out) - {"details"} == {"question", "answer", "witness", "certificate", "checked"}
+    extra = {"in_closure", "in_joint_image_closure_and_C"} if q == "chiral-joint-image" else set()
+    assert set(out) == {"question", "answer", "witness", "certificate", "checked"} | extra
     assert out["question"] == q and isinstance(out["checked"], bool)
     text = json.dumps(out)  # JSON-serialisable ...
     assert is_exact(json.loads(text)), "a float in the output"  # ... and exact
@@ -465,7 +466,7 @@ def test_chiral_joint_image():
         assert out["checked"] is True
         n = len(corr)
         assert len(out["answer"]) == len(out["witness"]) == len(out["certificate"]) == n
-        det = out["details"]
+        det = out
         assert len(det["in_closure"]) == len(det["in_joint_image_closure_and_C"]) == n
         cams = cams_of(inst)
         for k, q in enumerate(front):
