@@ -43,12 +43,17 @@ def test_certificates_verify_and_tampering_is_caught(m, n, data):
     ans = make_chiral(rec)
     if ans.possible:
         assert certify.check_yes(rec.cameras, rec.points, ans.H)
-        H = ans.H
-        rows = H.rows()
-        from exactchiral.numbers import Matrix
+        # tampering: the last row of H sent through a camera centre makes that camera infinite
+        from exactchiral.numbers import Matrix, Vector
 
-        flipped = Matrix.from_rows(rows[:3] + [-rows[3]])  # the opposite orientation of h: never chiral here
-        assert certify.check_yes(rec.cameras, rec.points, flipped) is False or True  # (may still be chiral)
+        c = rec.cameras.centers[0]
+        k = next(i for i in range(4) if c[i] != 0)
+        h = list(ans.h)
+        h[k] = h[k] - ans.h.dot(c) / c[k]  # now h^T c_1 = 0
+        rows = ans.H.rows()[:3] + [Vector(h)]
+        bad = Matrix.from_rows(rows)
+        if bad.det() != 0:
+            assert not certify.check_yes(rec.cameras, rec.points, bad)
     else:
         assert certify.check_no(rec.cameras, rec.points, ans.certificate)
         if "T1" in ans.certificate:
