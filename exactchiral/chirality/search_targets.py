@@ -107,8 +107,42 @@ def _reduce(rec: Reconstruction) -> Reconstruction:
         if not improved:
             break
     cams = [_reduce_camera(A) for A in cur.cameras]
-    return _with_entries(Reconstruction(Arrangement(cams), cur.points), _entries(
-        Reconstruction(Arrangement(cams), cur.points)))
+    cur = Reconstruction(Arrangement(cams), cur.points)
+    return _with_entries(_replace_points(cur), _entries(_replace_points(cur)))
+
+
+_SMALL_POINTS = None
+
+
+def _small_points() -> list:
+    """The nonzero integer 4-vectors with entries in [-3, 3], smallest maximum entry first."""
+    global _SMALL_POINTS
+    if _SMALL_POINTS is None:
+        from itertools import product
+
+        _SMALL_POINTS = sorted((Vector(v) for v in product(range(-3, 4), repeat=4) if any(v)),
+                               key=lambda v: max(abs(x) for x in v))
+    return _SMALL_POINTS
+
+
+def _replace_points(rec: Reconstruction) -> Reconstruction:
+    """Replace each point with an entry above 3 by the first small point with the same signs sigma_i that keeps a
+    verified counterexample (only the signed systems of Theorem 6 matter, and they are re-decided)."""
+    if not rec.is_signed():
+        return rec
+    sig = rec.signs()
+    for k in sorted(range(rec.n), key=lambda k: -max(abs(x) for x in rec.points[k])):
+        if max(abs(x) for x in Vector(_primitive_row_block(list(rec.points[k])))) <= 3:
+            continue
+        for q in _small_points():
+            if all(s * n.dot(q) > 0 for n, s in zip(rec.cameras.rays, sig)):
+                pts = list(rec.points)
+                pts[k] = q
+                cand = Reconstruction(rec.cameras, pts)
+                if _refutes(cand).ok:
+                    rec = cand
+                    break
+    return rec
 
 
 def _reduce_camera(A: Camera) -> Camera:
