@@ -9,7 +9,6 @@
 
 from __future__ import annotations
 
-from math import lcm
 
 from ..claims.base import Outcome
 from ..geometry import Arrangement, Camera
@@ -42,17 +41,8 @@ def _from_data(d: dict) -> Reconstruction:
 
 
 def _primitive_row_block(entries: list) -> list:
-    """The entries times the positive factor making them coprime integers."""
-    from math import gcd
-
-    den = 1
-    for x in entries:
-        den = lcm(den, int(x.q))
-    ints = [int(x.p) * (den // int(x.q)) for x in entries]
-    g = 0
-    for v in ints:
-        g = gcd(g, v)
-    return [v // g for v in ints] if g > 1 else ints
+    """The entries times the positive factor making them coprime integers (Vector.primitive), as ints."""
+    return [int(x) for x in Vector(entries).primitive()]
 
 
 def _entries(rec: Reconstruction) -> list:

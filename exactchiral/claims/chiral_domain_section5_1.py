@@ -7,7 +7,7 @@ from flint import fmpq
 from .. import generate as gen
 from ..chirality import certify
 from ..chirality.cheiral import check_reduction_at, complete_to_homography, in_printed_S, make_chiral
-from ..chirality.domain import decide_definition_1
+from ..chirality.domain import _eps_for, decide_definition_1
 from ..chirality.reconstruction import Reconstruction, check_signing_certificate, sign_reconstruction
 from ..chirality.scenes import random_reconstruction, reconstruction_from_scene, signed_reconstruction
 from ..geometry import Arrangement, Camera
@@ -187,22 +187,11 @@ def check_strict_replacement(inst) -> Outcome:
             continue
         found = True
         h0 = res.witness
-        g = rs.cameras[0].principal_ray * rs.signs()[0]
-        # positivity of sigma_i c_i^T h and of sgn q_k^T h along h0 + eps g
+        # g = sgn sigma_1 n_1 has sgn q_k^T g = |n_1^T q_k| > 0 (signed reconstruction): move h0 along it
+        g = rs.cameras[0].principal_ray * (rs.signs()[0] * sgn)
         pairs = [(h0.dot(c * s), g.dot(c * s)) for c, s in zip(rs.cameras.centers, rs.signs())]
         pairs += [(sgn * h0.dot(q), sgn * g.dot(q)) for q in rs.points]
-        eps = fmpq(1)
-        for a, b in pairs:
-            if a > 0 and b < 0:
-                eps = min(eps, a / -b / 2)
-        if sgn < 0:
-            g = -g  # for T2 the points must go negative: use -sigma_1 n_1 (then sgn q^T g > 0)
-            pairs = [(h0.dot(c * s), g.dot(c * s)) for c, s in zip(rs.cameras.centers, rs.signs())]
-            pairs += [(sgn * h0.dot(q), sgn * g.dot(q)) for q in rs.points]
-            eps = fmpq(1)
-            for a, b in pairs:
-                if a > 0 and b < 0:
-                    eps = min(eps, a / -b / 2)
+        eps = _eps_for([a for a, _ in pairs], [b for _, b in pairs])
         h = h0 + g * eps
         H = complete_to_homography(h, fmpq(sgn))
         if not certify.check_yes(rec.cameras, rec.points, H):
