@@ -11,7 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Callable
 
-from .claims.base import jsonable
+from .outcome import jsonable
 from .errors import InputError
 from .geometry import Arrangement, Camera
 

@@ -22,7 +22,7 @@ import json
 import sys
 
 from exactchiral.chirality import epipolar_segment as es
-from exactchiral.claims.chiral_domain_section4 import example_2
+from exactchiral.claims.chiral_domain.section4 import example_2
 
 ARR = example_2()
 P1 = (-4, 0, 1)

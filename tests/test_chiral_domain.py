@@ -56,7 +56,7 @@ def test_theorem_2_simplex_and_fourier_motzkin_agree(arr):
 
 
 def test_certificates_reject_tampering():
-    from exactchiral.claims.chiral_domain_section3 import train_track
+    from exactchiral.claims.chiral_domain.section3 import train_track
 
     arr = train_track()
     q = Vector([1, 0, 0, 0])

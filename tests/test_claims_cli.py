@@ -168,7 +168,9 @@ def test_crashing_claim_is_error_never_hidden():
 
 def test_all_vacuous_is_error():
     rec = runner.run_claim(toy(check=lambda inst: Outcome(True, "", {}, vacuous=True)), instances=4)
-    assert rec["status"] == "error" and rec["vacuous"] == 4 and "vacuous" in rec["detail"]
+    # issue 15: a mostly vacuous claim draws more, up to EXTRA_DRAWS_FACTOR times the instances asked
+    assert rec["status"] == "error" and rec["vacuous"] == 4 * runner.EXTRA_DRAWS_FACTOR and "vacuous" in rec["detail"]
+    assert rec["checked"] == 0 and "met the hypothesis" in rec["shortfall"]
     rec = runner.run_claim(toy(check=lambda inst: Outcome(True, "", {}, vacuous=inst["x"] > 4)), instances=30)
     assert rec["status"] == "verified" and 0 < rec["vacuous"] < 30
 
@@ -195,14 +197,14 @@ def _erratum(confirmed: bool):
     return Erratum(printed="the printed statement", corrected="the corrected statement",
                    evidence=lambda: Outcome(confirmed, "printed fails on the witness" if confirmed else "it holds",
                                             {"witness": [1, "2/3"]}),
-                   errata_id="E0 toy erratum")
+                   errata_id="E0 toy erratum", kind="error")
 
 
 def test_erratum_with_confirmed_evidence_is_erratum():
     rec = runner.run_claim(toy(erratum=_erratum(True)), instances=3)
     assert rec["status"] == "erratum" and rec["instances"] == 3
     e = rec["evidence"]["erratum"]
-    assert e == {"printed": "the printed statement", "corrected": "the corrected statement",
+    assert e == {"printed": "the printed statement", "corrected": "the corrected statement", "kind": "error",
                  "errata_entry": "E0 toy erratum", "evidence": {"witness": [1, "2/3"]}}
     assert runner.exit_code(runner.verify([toy(erratum=_erratum(True))], instances=2)) == 0
 
@@ -442,16 +444,18 @@ def readme_json_keys():
 def check_report_shape(rep, ids):
     block, keys = readme_json_keys()
     assert {"exactchiral", "seed", "claims", "summary", "id", "source", "kind", "expected", "status", "instances",
-            "vacuous", "detail", "evidence", "seconds", "float", "agree", "disagree", "examples", "proved", "verified",
+            "drawn", "checked", "vacuous", "directions", "if", "only_if", "erratum_kind", "shortfall", "detail",
+            "evidence", "seconds", "float", "agree", "disagree", "skipped", "skipped_reason", "examples", "proved", "verified",
             "erratum", "refuted", "error"} == keys
     assert set(rep) == {"exactchiral", "seed", "claims", "summary"} and rep["exactchiral"] == exactchiral.__version__
     assert [r["id"] for r in rep["claims"]] == ids
     for r in rep["claims"]:
-        assert set(r) >= {"id", "source", "kind", "expected", "status", "instances", "detail", "evidence", "seconds",
-                          "float"}
+        assert set(r) >= {"id", "source", "kind", "expected", "status", "instances", "drawn", "checked", "vacuous",
+                          "directions", "detail", "evidence", "seconds", "float"}
+        assert r["checked"] + r["vacuous"] == r["instances"] or r["status"] in ("refuted", "error")
         assert r["status"] in base.STATUSES and isinstance(r["instances"], int) and isinstance(r["seconds"], float)
         assert isinstance(r["detail"], str) and isinstance(r["evidence"], dict)
-        assert set(r["float"]) == {"instances", "agree", "disagree", "examples"}
+        assert set(r["float"]) - {"skipped_reason"} == {"instances", "agree", "disagree", "skipped", "examples"}
         assert r["float"]["agree"] + r["float"]["disagree"] == r["float"]["instances"]
         assert isinstance(r["float"]["examples"], list)
         c = get_claim(r["id"])

@@ -8,7 +8,7 @@ import pytest
 from exactchiral import generate as gen
 from exactchiral.chirality import epipolar_segment as es
 from exactchiral.chirality import joint_image as ji
-from exactchiral.claims import chiral_domain_section4 as c4
+from exactchiral.claims.chiral_domain import section4 as c4
 from exactchiral.errors import PointError
 from exactchiral.generate import RandomSource
 from exactchiral.numbers import Vector

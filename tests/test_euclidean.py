@@ -5,7 +5,7 @@ from flint import fmpq
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-import exactchiral.claims.chiral_domain_section5_2 as S52
+import exactchiral.claims.chiral_domain.section5_2 as S52
 from exactchiral import generate as gen
 from exactchiral.chirality.domain import check_membership_certificate, check_membership_witness
 from exactchiral.chirality.euclidean import (

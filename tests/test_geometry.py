@@ -15,7 +15,7 @@ from hypothesis import assume, given, strategies as st
 
 from exactchiral import generate as gen
 from exactchiral import strategies as xst
-from exactchiral.claims import chiral_domain_lemma4 as lemma4
+from exactchiral.claims.chiral_domain import lemma4 as lemma4
 from exactchiral.errors import (ArrangementError, CameraError, ExactChiralError, PointError, ShapeError,
                                 SingularMatrixError)
 from exactchiral.floating import geometry as fgeo

@@ -15,7 +15,7 @@ from exactchiral import generate as gen
 from exactchiral.chirality import hartley as hm
 from exactchiral.chirality import realizations as rz
 from exactchiral.chirality import cheiral_sequences as cs
-from exactchiral.claims import hartley_mundy_part4 as part4
+from exactchiral.claims.hartley_mundy import part4 as part4
 from exactchiral.claims.base import get_claim
 from exactchiral.claims.proofs import expand_proof
 from exactchiral.claims.runner import run_claim

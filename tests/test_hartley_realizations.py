@@ -13,7 +13,7 @@ from exactchiral.chirality import certify
 from exactchiral.chirality import hartley as hm
 from exactchiral.chirality import realizations as rz
 from exactchiral.chirality.hartley_scenes import projective_frame, true_scene, weak_realization
-from exactchiral.claims import hartley_mundy_part4 as cl
+from exactchiral.claims.hartley_mundy import part4 as cl
 from exactchiral.claims.base import get_claim
 from exactchiral.claims.runner import run_claim
 from exactchiral.cones import feasible

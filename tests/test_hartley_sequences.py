@@ -8,7 +8,7 @@ from hypothesis import strategies as st
 from exactchiral import generate as gen
 from exactchiral.chirality import cheiral_sequences as cs
 from exactchiral.chirality import hartley as hm
-from exactchiral.claims import hartley_mundy_part4 as cl
+from exactchiral.claims.hartley_mundy import part4 as cl
 from exactchiral.cones.certificates import check_feasibility
 from exactchiral.errors import PointError, ShapeError
 from exactchiral.numbers import Vector, sign

@@ -107,7 +107,7 @@ def test_verify_json_shape_for_errata_and_float_claims():
     assert set(rep["summary"]) == set(base.STATUSES) and sum(rep["summary"].values()) == len(REPORT_IDS)
     for r in rep["claims"]:
         assert set(r) <= documented and {"id", "status", "instances", "detail", "evidence", "float"} <= set(r)
-        assert set(r["float"]) == {"instances", "agree", "disagree", "examples"}
+        assert set(r["float"]) - {"skipped_reason"} == {"instances", "agree", "disagree", "skipped", "examples"}
         assert r["float"]["agree"] + r["float"]["disagree"] == r["float"]["instances"]
     for r in rep["claims"][:2]:
         e = r["evidence"]["erratum"]

@@ -9,9 +9,9 @@ from itertools import permutations
 import numpy as np
 import pytest
 
-from exactchiral.claims import hartley_mundy_part5 as h5
-from exactchiral.claims import triggs_lines as tl
-from exactchiral.claims import triggs_section7_6_8 as t768
+from exactchiral.claims.hartley_mundy import part5 as h5
+from exactchiral.claims.triggs import lines as tl
+from exactchiral.claims.triggs import section7_6_8 as t768
 from exactchiral.generate import RandomSource
 from exactchiral.tensors import grassmann_identities as gi
 from exactchiral.tensors.instances import generic_cameras

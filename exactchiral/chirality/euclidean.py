@@ -48,7 +48,7 @@ failing point of each choice with its Definition 1 certificate).
 
 **Theorems 10 and 11.**  :func:`theorem_10_printed`, :func:`theorem_10_corrected` and :func:`theorem_11_condition`
 evaluate the printed and corrected conditions.  As printed, Theorem 10 is wrong in three ways (see the claims
-module :mod:`exactchiral.claims.chiral_domain_section5_2` and ERRATA): (a) the last row of H_3 is (-v, 1) =
+module :mod:`exactchiral.claims.chiral_domain.section5_2` and ERRATA): (a) the last row of H_3 is (-v, 1) =
 [2 R^T t / ||t||^2; 1], not r = [-2 R^T t / ||t||^2; 1] (the proof calls r "h_3", but r is the last row of H_3^{-1});
 (b) the condition on n_inf applies only when sigma_1 = sigma_2 and the one on r only when sigma_1 != sigma_2
 (Lemma 10): the printed "or" drops the case split; (c) "exactly one of the following holds" should be "at least

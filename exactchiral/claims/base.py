@@ -15,30 +15,35 @@ Statuses (issue 2):
 * ``refuted``  — a check failed and no erratum is documented: the counterexample is in the evidence;
 * ``error``    — the check crashed (never hidden).
 
-Writing a claim::
+Writing a claim (the builder: one decorator beside the check it registers)::
 
-    register(claim(
-        id="chiral-domain/lemma-4/1", source=Source("000", "§5.1", "Lemma 4 (1)"), kind="lemma",
-        statement="...", generate=gen_fn, check=check_fn, float_check=float_fn, examples={"name": inst}))
+    @checks("chiral-domain/lemma-4/1", Source("000", "§5.1", "Lemma 4 (1)"), "lemma",
+            "Under q -> H q, the plane h^T q = 0 maps to the plane at infinity.",
+            generate=gen_fn, hypothesis=None, float_check=float_fn, examples={"name": inst})
+    def check_part1(inst) -> Outcome: ...
 
 ``generate(src)`` receives a source (see :mod:`exactchiral.generate`) and returns an instance (a dict);
-``check(instance)`` returns an :class:`Outcome`; ``float_check(instance)`` returns a :class:`FloatOutcome` or
-None when the float backend has nothing to say on that instance.
+``check(instance)`` returns an :class:`Outcome`; ``hypothesis(instance) -> bool`` is the statement's hypothesis
+(the runner counts an instance where it fails as vacuous and does not check it); ``float_check(instance)``
+returns a :class:`FloatOutcome` or None when the float backend has nothing to say on that instance.  An "iff"
+claim sets ``Outcome.direction`` and may ask for a minimum number of instances per direction with
+``directions={"if": k, "only_if": k}``.  An erratum claim passes ``erratum=Erratum(...)`` with the printed
+statement, its kind, a per-instance predicate ``printed_check`` for the printed form, and the instance
+(``witness``) on which that predicate fails; the check then tests the corrected statement.
 """
 
 from __future__ import annotations
 
-import dataclasses
 import importlib
 import pkgutil
+import sys
 from dataclasses import dataclass, field
-from fractions import Fraction
 from typing import Callable
 
-from flint import fmpq, fmpz
+from ..outcome import DIRECTIONS, FloatOutcome, Outcome, jsonable
 
-__all__ = ["STATUSES", "KINDS", "EXPECTED", "Source", "Outcome", "FloatOutcome", "Erratum", "Claim", "claim",
-           "register", "all_claims", "get_claim", "jsonable", "REGISTRY"]
+__all__ = ["STATUSES", "KINDS", "EXPECTED", "ERRATUM_KINDS", "Source", "Outcome", "FloatOutcome", "Erratum", "Claim",
+           "claim", "checks", "register", "all_claims", "get_claim", "claim_modules", "jsonable", "REGISTRY"]
 
 STATUSES = ("proved", "verified", "erratum", "refuted", "error")
 #: statuses with which ``verify`` exits 0 (an erratum only when documented, which the status implies)
@@ -60,24 +65,9 @@ class Source:
         return f"seed {self.seed} {self.section} {self.number}"
 
 
-@dataclass
-class Outcome:
-    """The result of checking one instance: ``ok`` and a JSON-able ``evidence`` dict (witness, certificate or
-    counterexample data)."""
-
-    ok: bool
-    detail: str = ""
-    evidence: dict = field(default_factory=dict)
-    #: the instance did not meet the statement's hypothesis (counted apart: a vacuous check checks nothing)
-    vacuous: bool = False
-
-
-@dataclass
-class FloatOutcome:
-    """What the float backend said on one instance compared with the exact answer."""
-
-    agree: bool
-    note: str = ""
+#: the kinds of an erratum (issue 15): false under every reasonable reading; a misprint whose intended form is
+#: clear; false as literally printed but true under the intended reading (e.g. a hypothesis stated elsewhere)
+ERRATUM_KINDS = ("error", "typo", "reading")
 
 
 @dataclass
@@ -85,15 +75,52 @@ class Erratum:
     """A documented error of the seed.
 
     ``printed``: the statement as printed; ``corrected``: the corrected statement (or "" if unknown);
-    ``evidence``: a function returning an :class:`Outcome` whose ``ok`` is True iff the checker confirms that the
-    printed statement fails (the counterexample / certificate is in its evidence); ``errata_id``: the heading
-    of the entry in ERRATA.md.
+    ``errata_id``: the heading of the entry in ERRATA.md; ``kind``: one of :data:`ERRATUM_KINDS`.
+
+    ``printed_check(instance) -> Outcome``: the printed statement tested on one instance (``ok`` iff it holds
+    there); counterexample search refutes it on the claim's own generator.  ``witness``: an instance (or a
+    function returning one) on which the printed form fails.  ``evidence() -> Outcome``: a bespoke confirmation
+    (``ok`` iff the checker confirms that the printed statement fails, the certificate in its evidence), for
+    errata whose evidence is more than one failing instance.  :meth:`confirm` runs whichever are given; at
+    least one is required.
     """
 
     printed: str
     corrected: str
-    evidence: Callable[[], Outcome]
     errata_id: str
+    kind: str = ""
+    printed_check: Callable | None = None
+    witness: object = None
+    evidence: Callable | None = None
+
+    def __post_init__(self):
+        if self.kind and self.kind not in ERRATUM_KINDS:
+            raise ValueError(f"erratum {self.errata_id!r}: kind {self.kind!r} is not one of {ERRATUM_KINDS}")
+        if self.evidence is None and (self.printed_check is None or self.witness is None):
+            raise ValueError(f"erratum {self.errata_id!r}: give evidence, or printed_check with a witness")
+
+    def witness_instance(self):
+        w = self.witness
+        return w() if callable(w) else w
+
+    def confirm(self) -> Outcome:
+        """``ok`` iff the printed statement is confirmed to fail: the printed form is false on the witness and
+        the bespoke evidence (if any) holds."""
+        evidence, details = {}, []
+        if self.printed_check is not None and self.witness is not None:
+            inst = self.witness_instance()
+            out = self.printed_check(inst)
+            evidence["witness"] = {"instance": jsonable(inst), "printed_form": jsonable(out.evidence)}
+            if out.ok:
+                return Outcome(False, f"the printed form holds on the witness ({out.detail})", evidence)
+            details.append(f"the printed form fails on the witness: {out.detail}")
+        if self.evidence is not None:
+            ev = self.evidence()
+            evidence.update(jsonable(ev.evidence) if isinstance(ev.evidence, dict) else {"evidence": ev.evidence})
+            if not ev.ok:
+                return Outcome(False, ev.detail, evidence)
+            details.append(ev.detail)
+        return Outcome(True, "; ".join(d for d in details if d), evidence)
 
 
 @dataclass
@@ -112,6 +139,15 @@ class Claim:
     default_instances: int = 30
     #: the claim's instances cost more than most; verify's --instances N is multiplied by this (0 < w <= 1)
     weight: float = 1.0
+    #: the statement's hypothesis on an instance; where it fails the instance is vacuous (not checked)
+    hypothesis: Callable | None = None
+    #: for an "iff": the minimum number of generated instances exercising each direction (see Outcome.direction)
+    directions: dict | None = None
+    #: instance <-> JSON-able data (instance-file keys where they exist), for search hit files
+    to_data: Callable | None = None
+    from_data: Callable | None = None
+    #: the module that registered the claim (set by :func:`register`)
+    module: str | None = None
 
     @property
     def paper(self) -> str:
@@ -130,10 +166,22 @@ def claim(*, id: str, source: Source, kind: str, statement: str, check: Callable
         raise ValueError(f"claim {id}: expected status must come from the seed's text: one of {EXPECTED}")
     if "/" not in id:
         raise ValueError(f"claim id {id!r} must name the paper and the number, e.g. chiral-domain/lemma-4/1")
+    dirs = kw.get("directions")
+    if dirs is not None and (not set(dirs) <= set(DIRECTIONS) or any(int(v) < 0 for v in dirs.values())):
+        raise ValueError(f"claim {id}: directions must map {DIRECTIONS} to minimum counts, got {dirs!r}")
     c = Claim(id=id, source=source, kind=kind, statement=statement, check=check, **kw)
     if c.generate is None and not c.examples and c.erratum is None:
         raise ValueError(f"claim {id}: a claim needs a generator, examples or an erratum to check")
     return c
+
+
+def checks(id: str, source: Source, kind: str, statement: str, **kw):
+    """Decorator: register the decorated function as the check of the claim ``id`` (see :func:`claim` for the
+    keywords); the function is returned unchanged, so it stays importable and testable by name."""
+    def deco(fn):
+        register(claim(id=id, source=source, kind=kind, statement=statement, check=fn, **kw))
+        return fn
+    return deco
 
 
 REGISTRY: dict = {}
@@ -142,24 +190,39 @@ REGISTRY: dict = {}
 def register(c: Claim) -> Claim:
     if c.id in REGISTRY and REGISTRY[c.id] is not c:
         raise ValueError(f"duplicate claim id {c.id}")
+    frame = sys._getframe(1)
+    while frame is not None and frame.f_globals.get("__name__") == __name__:
+        frame = frame.f_back
+    c.module = frame.f_globals.get("__name__") if frame is not None else None
     REGISTRY[c.id] = c
     return c
 
 
 _LOADED = False
+#: modules of this package that hold no claims
+_NOT_CLAIMS = ("base", "runner", "proofs", "patterns")
+
+
+def claim_modules() -> list:
+    """The dotted names of every claim module: the modules of this package and of its subpackages (one per
+    seed), recursively, except the machinery (:data:`_NOT_CLAIMS`) and private helpers (``_name``)."""
+    import exactchiral.claims as pkg
+
+    names = []
+    for info in pkgutil.walk_packages(pkg.__path__, prefix=f"{pkg.__name__}."):
+        leaf = info.name.rsplit(".", 1)[1]
+        if info.ispkg or leaf.startswith("_") or leaf in _NOT_CLAIMS:
+            continue
+        names.append(info.name)
+    return sorted(names)
 
 
 def _load_all() -> None:
     global _LOADED
     if _LOADED:
         return
-    from . import __name__ as pkg_name
-    import exactchiral.claims as pkg
-
-    for info in sorted(pkgutil.iter_modules(pkg.__path__), key=lambda i: i.name):
-        if info.name in ("base", "runner") or info.name.startswith("_"):
-            continue
-        importlib.import_module(f"{pkg_name}.{info.name}")
+    for name in claim_modules():
+        importlib.import_module(name)
     _LOADED = True
 
 
@@ -174,31 +237,3 @@ def get_claim(claim_id: str) -> Claim:
     if claim_id not in REGISTRY:
         raise KeyError(f"no claim with id {claim_id!r}; `exactchiral list` shows them all")
     return REGISTRY[claim_id]
-
-
-def jsonable(obj):
-    """A JSON-able rendering of exact objects: rationals as int or "p/q" strings, vectors and matrices as
-    (nested) lists, anything with ``to_strings()`` through it, containers recursively."""
-    if obj is None or isinstance(obj, (bool, str)):
-        return obj
-    if isinstance(obj, int):
-        return obj
-    if isinstance(obj, fmpz):
-        return int(obj)
-    if isinstance(obj, fmpq):
-        return int(obj.p) if obj.q == 1 else f"{obj.p}/{obj.q}"
-    if isinstance(obj, Fraction):
-        return obj.numerator if obj.denominator == 1 else f"{obj.numerator}/{obj.denominator}"
-    if isinstance(obj, float):
-        return obj
-    if hasattr(obj, "to_strings"):
-        return obj.to_strings()
-    if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
-        return {f.name: jsonable(getattr(obj, f.name)) for f in dataclasses.fields(obj) if f.repr}
-    if isinstance(obj, dict):
-        return {str(k): jsonable(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple, set, frozenset)):
-        return [jsonable(v) for v in obj]
-    if hasattr(obj, "tolist"):
-        return obj.tolist()
-    return repr(obj)

@@ -12,6 +12,7 @@ import traceback
 
 from .. import __version__
 from ..generate import GenerationFailed, RandomSource
+from ..outcome import DIRECTIONS, Outcome
 from .base import PASSING, STATUSES, Claim, jsonable
 
 __all__ = ["run_claim", "verify", "instance_source", "exit_code"]
@@ -22,6 +23,11 @@ MAX_FLOAT_EXAMPLES = 3
 def instance_source(seed, claim_id: str, i: int) -> RandomSource:
     """The deterministic source of instance ``i`` of a claim."""
     return RandomSource(rng=random.Random(f"{seed}|{claim_id}|{i}"))
+
+
+#: a claim whose instances are mostly vacuous, or short of an "iff" direction, draws more, up to this many
+#: times its requested number of instances (issue 15); what it still lacks is reported in the record
+EXTRA_DRAWS_FACTOR = 4
 
 
 def _count(c: Claim, instances: int | None) -> int:
@@ -35,8 +41,12 @@ def run_claim(c: Claim, seed=0, instances: int | None = None) -> dict:
     """Run one claim; return its JSON-able result record (the ``claims`` entries of ``verify --json``)."""
     t0 = time.perf_counter()
     rec = {"id": c.id, "source": str(c.source), "kind": c.kind, "expected": c.expected, "status": "error",
-           "instances": 0, "vacuous": 0, "detail": "", "evidence": {},
-           "float": {"instances": 0, "agree": 0, "disagree": 0, "examples": []}}
+           "instances": 0, "checked": 0, "vacuous": 0, "drawn": 0, "directions": None, "detail": "",
+           "evidence": {}, "float": {"instances": 0, "agree": 0, "disagree": 0, "skipped": 0, "examples": []}}
+    if c.erratum is not None:
+        rec["erratum_kind"] = c.erratum.kind or None
+    if c.directions is not None:
+        rec["directions"] = {d: 0 for d in DIRECTIONS}
     try:
         _run(c, seed, _count(c, instances), rec)
     except Exception as exc:  # a crash is a status, never hidden
@@ -54,6 +64,10 @@ def _float(c: Claim, inst, label, rec) -> None:
     if fo is None:
         return
     f = rec["float"]
+    if fo.skipped:
+        f["skipped"] += 1
+        f.setdefault("skipped_reason", fo.note)
+        return
     f["instances"] += 1
     if fo.agree:
         f["agree"] += 1
@@ -63,50 +77,86 @@ def _float(c: Claim, inst, label, rec) -> None:
             f["examples"].append({"instance": label, "note": fo.note})
 
 
+def _check_one(c: Claim, inst, rec) -> Outcome | None:
+    """Check one instance; None when it is vacuous (the claim's declared hypothesis fails there)."""
+    if c.hypothesis is not None and not c.hypothesis(inst):
+        rec["vacuous"] += 1
+        return None
+    out = c.check(inst)
+    if out.vacuous:
+        if c.hypothesis is not None:
+            raise RuntimeError("the check marked an instance vacuous on which the declared hypothesis holds")
+        rec["vacuous"] += 1
+        return None
+    rec["checked"] += 1
+    if out.direction is not None and rec["directions"] is not None:
+        rec["directions"][out.direction] += 1
+    return out
+
+
+def _enough(c: Claim, n: int, rec: dict, drawn: int) -> bool:
+    """At least n draws, at least half of them non-vacuous, and each direction's minimum met."""
+    if drawn < n:
+        return False
+    if rec["checked"] < (drawn + 1) // 2 and rec["checked"] < (n + 1) // 2:
+        return False
+    if c.directions is not None:
+        return all(rec["directions"][d] >= k for d, k in c.directions.items())
+    return True
+
+
 def _run(c: Claim, seed, n: int, rec: dict) -> None:
     evidence = {}
-    checked = 0
+    examples = 0
     for name, inst in c.examples.items():
         inst = inst() if callable(inst) else inst
-        out = c.check(inst)
-        checked += 1
+        out = _check_one(c, inst, rec)
+        examples += 1
         _float(c, inst, f"example {name}", rec)
+        if out is None:
+            continue
         if not out.ok:
-            rec.update(status="refuted", instances=checked,
+            rec.update(status="refuted", instances=examples,
                        detail=f"the paper's example {name!r} fails: {out.detail}",
                        evidence={"example": name, "instance": jsonable(inst), "outcome": jsonable(out.evidence)})
             return
         evidence.setdefault("examples", {})[name] = jsonable(out.evidence)
-    for i in range(n):
+    drawn, bound = 0, n * EXTRA_DRAWS_FACTOR
+    while drawn < bound and not _enough(c, n, rec, drawn):
+        i = drawn
         try:
             inst = c.generate(instance_source(seed, c.id, i))
         except GenerationFailed as exc:
             raise RuntimeError(f"instance {i}: {exc}") from exc
-        out = c.check(inst)
-        checked += 1
-        rec["vacuous"] += bool(out.vacuous)
+        drawn += 1
+        out = _check_one(c, inst, rec)
         _float(c, inst, f"instance {i}", rec)
+        if out is None:
+            continue
         if not out.ok:
-            rec.update(status="refuted", instances=checked,
+            rec.update(status="refuted", instances=examples + drawn, drawn=drawn,
                        detail=f"instance {i} (seed {seed}) is a counterexample: {out.detail}",
                        evidence={"instance_index": i, "counterexample": jsonable(inst),
                                  "outcome": jsonable(out.evidence)})
             return
-        if i == 0:
+        if "first_instance" not in evidence:
             evidence["first_instance"] = jsonable(out.evidence)
-    rec["instances"] = checked
+    rec["drawn"] = drawn
+    rec["instances"] = examples + drawn
+    checked = rec["checked"]
+    short = _shortfall(c, n, rec, drawn)
+    if short:
+        rec["shortfall"] = short
     if checked == 0 and c.erratum is None:
-        rec.update(status="error", detail="no instance was checked (--instances 0 and no paper example)",
-                   evidence=evidence)
-        return
-    if checked and rec["vacuous"] == checked:
-        rec.update(status="error", detail=f"all {checked} instances were vacuous (hypothesis never met)",
-                   evidence=evidence)
+        rec.update(status="error", detail="no instance was checked (--instances 0 and no paper example)"
+                   if rec["instances"] == 0 else f"all {rec['instances']} instances were vacuous (hypothesis "
+                   "never met)", evidence=evidence)
         return
     if c.erratum is not None:
-        ev = c.erratum.evidence()
+        ev = c.erratum.confirm()
         evidence["erratum"] = {"printed": c.erratum.printed, "corrected": c.erratum.corrected,
-                               "errata_entry": c.erratum.errata_id, "evidence": jsonable(ev.evidence)}
+                               "kind": c.erratum.kind, "errata_entry": c.erratum.errata_id,
+                               "evidence": jsonable(ev.evidence)}
         if ev.ok and not _documented(c.erratum.errata_id):
             rec.update(status="error", detail=f"erratum {c.erratum.errata_id!r} has no heading in ERRATA.md "
                                               "(an erratum is a documented finding)", evidence=evidence)
@@ -129,6 +179,20 @@ def _run(c: Claim, seed, n: int, rec: dict) -> None:
                        evidence=evidence)
         return
     rec.update(status="verified", detail=f"{checked} checks passed", evidence=evidence)
+
+
+def _shortfall(c: Claim, n: int, rec: dict, drawn: int) -> str:
+    """What the run still lacks after the bounded extra draws (empty when nothing)."""
+    if n == 0:
+        return ""
+    parts = []
+    if rec["checked"] < (n + 1) // 2 and c.generate is not None:
+        parts.append(f"only {rec['checked']} of {drawn} draws met the hypothesis (bound {n * EXTRA_DRAWS_FACTOR})")
+    if c.directions is not None:
+        for d, k in c.directions.items():
+            if rec["directions"][d] < k:
+                parts.append(f"direction {d!r}: {rec['directions'][d]} instances, {k} asked")
+    return "; ".join(parts)
 
 
 def _errata_headings() -> list:

@@ -10,7 +10,7 @@
   is full-dimensional iff ``K`` is pointed; then ``int K^* = relint K^* = {y : y^T u_i > 0 for all u_i != 0}``.
 * :meth:`Cone.strict_dual_contains` — the strict set ``{y : y^T u_i > 0 for all i}``.
 
-Relations (proved in :mod:`exactchiral.claims.cones_background` on instances): strict set ``⊆ int K^* ⊆ relint K^*``;
+Relations (proved in :mod:`exactchiral.claims.chiral_domain.section2` on instances): strict set ``⊆ int K^* ⊆ relint K^*``;
 ``strict = int`` unless ``K`` is pointed and has a zero generator; ``int = relint`` iff ``K`` is pointed.  The seed's
 formula ``int K_U^* = {y : y^T u_i > 0}`` for full-dimensional ``K_U^*`` therefore needs ``u_i != 0``.
 
@@ -66,7 +66,7 @@ def remark1_lp(A, W, d: int | None = None) -> Remark1Result:
     """Solve seed 000 Remark 1's LP exactly.  ``A``: rows spanning ``L`` (``L^perp = ker A``), ``W``: the
     generators ``w_j`` of the pointed part.  The optimum is positive iff ``{y : A y = 0, y^T w_j > 0 ∀j}`` is
     non-empty (then it is 1: scale ``y``).  Which "int" that set is: see the module docstring and
-    ``claims.cones_background``."""
+    ``claims.chiral_domain.section2``."""
     Wm = parse_matrix(W, "W", d)
     d = Wm.ncols() if d is None else d
     Am = parse_matrix(A, "A", d)

@@ -4,7 +4,7 @@ no error bounds (what ordinary floating-point code would say).  The conventions 
 the signed centre of Definition 4.8 (c_i = (-1)^i det P^(i)), w = (P x)_3, chi ≐ t det M / w, the sign
 normalisation of §4:7, the charts psi_k of P^n with eps_k = (-1)^(k+n+1).
 
-The claims of :mod:`exactchiral.claims.hartley_mundy_part4` call these in their float cross-checks.
+The claims of :mod:`exactchiral.claims.hartley_mundy.part4` call these in their float cross-checks.
 """
 
 from __future__ import annotations

@@ -22,9 +22,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
 
-from .claims.base import Outcome, jsonable
-from .generate import GenerationFailed
-from .numbers import Matrix, Vector
+from ..outcome import Outcome, jsonable
+from ..generate import GenerationFailed
+from ..numbers import Matrix, Vector
 
 __all__ = ["Target", "TARGETS", "target", "SearchResult", "search", "shrink_integer_instance", "write_hit",
            "recheck_file", "predicate_target", "shrink", "shrink_draws", "DrawSource"]
@@ -135,7 +135,7 @@ def _get(name: str) -> Target:
 def load_targets() -> None:
     import importlib
 
-    for mod in ("exactchiral.chirality.search_targets",):
+    for mod in ("exactchiral.search.targets",):
         importlib.import_module(mod)
 
 
@@ -344,7 +344,7 @@ def write_hit(tgt: Target, inst, out: Outcome, directory, stem: str) -> dict:
 
 def recheck_file(path) -> Outcome:
     """Re-verify a written counterexample from the file alone (its ``claim`` names the target)."""
-    from .io import load_instance
+    from ..io import load_instance
 
     inst_data = load_instance(path)
     tgt = _get(inst_data["claim"])

@@ -13,15 +13,15 @@ from itertools import combinations, product
 
 from flint import fmpq
 
-from ..geometry import Camera
-from ..numbers import Matrix, Vector
-from ..tensors import epipole, fundamental_matrix, is_generic, quadrifocal_tensor, trifocal_tensor
-from ..tensors.constraints import (epipolar, point_transfer, quadrilinear_triggs, reconstruction_matrix,
+from ...geometry import Camera
+from ...numbers import Matrix, Vector
+from ...tensors import epipole, fundamental_matrix, is_generic, quadrifocal_tensor, trifocal_tensor
+from ...tensors.constraints import (epipolar, point_transfer, quadrilinear_triggs, reconstruction_matrix,
                                    trilinear_529, trilinear_triggs)
-from ..tensors.estimation import design_fundamental, design_quadrifocal, design_trifocal
-from ..tensors.instances import draw_int, generic_cameras, images, world_point
-from ..tensors.matching import component_count
-from .base import Outcome, Source, claim, register
+from ...tensors.estimation import design_fundamental, design_quadrifocal, design_trifocal
+from ...tensors.instances import draw_int, generic_cameras, images, world_point
+from ...tensors.matching import component_count
+from ..base import Outcome, Source, claim, register
 
 BASIS = [Vector([1 if k == a else 0 for k in range(3)]) for a in range(3)]
 

@@ -18,11 +18,11 @@ from __future__ import annotations
 
 from flint import fmpq
 
-from ..numbers import Matrix, Vector
-from ..tensors import grassmann_identities as gi
-from ..tensors.joint_image import JointImage
-from .base import Erratum, Outcome, claim, register
-from .triggs_common import _src, rig
+from ...numbers import Matrix, Vector
+from ...tensors import grassmann_identities as gi
+from ...tensors.joint_image import JointImage
+from ..base import Erratum, Outcome, claim, register
+from ._common import _src, rig
 
 #: the catalogue's golden rig X1 (cameras 1-3)
 GOLDEN = [[[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]], [[1, 0, 0, 1], [0, 1, 0, 2], [0, 0, 1, 3]],
@@ -67,7 +67,7 @@ def make_check(name: str):
 
 def _corrected_proof(name: str) -> dict:
     """The symbolic proof of the corrected row (the runner does not run proofs of erratum claims itself)."""
-    from .proofs import run_proof
+    from ..proofs import run_proof
 
     pr = run_proof(f"triggs_table1_{name}")
     return {k: pr[k] for k in ("proof", "ok", "seconds", "identities")}
@@ -115,7 +115,7 @@ def _t14_terms(t):
 def t14_evidence() -> Outcome:
     """As printed (literal), T14 fails; with only the first term repaired it still fails; the null space of the
     five repaired terms (as 729-vectors, over two rigs) is spanned by (1, -1, +1, -1, +1)."""
-    from ..tensors.instances import generic_cameras
+    from ...tensors.instances import generic_cameras
     import random
 
     t = _golden_tensors()
@@ -284,7 +284,7 @@ def check_linear_G(inst) -> Outcome:
     scaling), the 54 equations of [112, 11333] (T8) and [112, 22333] (T12) are linear in G_{A1}^{A2A3}, have rank
     27 and their unique solution is G.  Hypothesis: a generic rig (the rank drops on special configurations)."""
     cams = inst["cameras"]
-    from ..tensors import is_generic
+    from ...tensors import is_generic
 
     if not is_generic(cams):
         return Outcome(True, "non-generic rig", {"kind": inst["kind"]}, vacuous=True)
@@ -303,7 +303,7 @@ def linear_G_evidence() -> Outcome:
     """The printed inputs (F12, F13 and the epipoles, no F23) do not determine G through these two relations: with
     F23 absent, T12 contains no G at all and the system (T8) has rank 18 < 27; T12's G-coefficients are exactly
     the entries of F_{A2A3}."""
-    from ..tensors.instances import generic_cameras
+    from ...tensors.instances import generic_cameras
     import random
 
     t = gi.TripleTensors.from_cameras(generic_cameras(random.Random(43), 3))

@@ -23,19 +23,19 @@ from __future__ import annotations
 
 from flint import fmpq
 
-from .. import generate as gen
-from ..chirality.cheiral import in_printed_S, make_chiral
-from ..chirality.domain import decide_definition_1
-from ..chirality.euclidean import (
+from ... import generate as gen
+from ...chirality.cheiral import in_printed_S, make_chiral
+from ...chirality.domain import decide_definition_1
+from ...chirality.euclidean import (
     admissible_choices, check_euclidean_answer, euclidean_signed_reconstruction, homography_inverse,
     is_euclidean, is_euclidean_camera, is_euclidean_up_to_positive_scale, is_quasi_euclidean,
     is_rotation, lemma_9_vector, make_euclidean_chiral, normalise, printed_choices, r_corrected, r_printed,
     sign_step, theorem_10_corrected, theorem_10_exactly_one, theorem_10_printed, theorem_11_condition)
-from ..chirality.reconstruction import Reconstruction
-from ..cones.cone import Cone
-from ..geometry import N_INF, Arrangement, Camera
-from ..numbers import Matrix, Vector, identity
-from .base import Erratum, Outcome, Source, claim, register
+from ...chirality.reconstruction import Reconstruction
+from ...cones.cone import Cone
+from ...geometry import N_INF, Arrangement, Camera
+from ...numbers import Matrix, Vector, identity
+from ..base import Erratum, Outcome, Source, claim, register
 
 S52 = "§5.2"
 S7 = "§7 (proofs from Section 5.2)"

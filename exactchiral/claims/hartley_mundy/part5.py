@@ -11,16 +11,16 @@ from math import comb
 
 from flint import fmpq
 
-from ..numbers import Matrix, Vector
-from ..tensors import epipole, fundamental_matrix, is_generic, quadrifocal_tensor, skew, trifocal_tensor
-from ..tensors.constraints import (epipolar, line, line_transfer, point, point_transfer, quadrilinear,
+from ...numbers import Matrix, Vector
+from ...tensors import epipole, fundamental_matrix, is_generic, quadrifocal_tensor, skew, trifocal_tensor
+from ...tensors.constraints import (epipolar, line, line_transfer, point, point_transfer, quadrilinear,
                                    reconstruction_matrix, trilinear, trilinear_529)
-from ..tensors.estimation import (cameras_from_trifocal, closed_form_512, design_quadrifocal, design_trifocal,
+from ...tensors.estimation import (cameras_from_trifocal, closed_form_512, design_quadrifocal, design_trifocal,
                                   epipoles_from_trifocal, projective_gauge)
-from ..tensors.instances import draw_int, generic_cameras, images, line_images, world_point
-from ..tensors.trifocal import trifocal_hm_528, trifocal_normal_form
-from ..geometry import Camera
-from .base import Erratum, FloatOutcome, Outcome, Source, claim, register
+from ...tensors.instances import draw_int, generic_cameras, images, line_images, world_point
+from ...tensors.trifocal import trifocal_hm_528, trifocal_normal_form
+from ...geometry import Camera
+from ..base import Erratum, FloatOutcome, Outcome, Source, claim, register
 
 
 def _src(section: str, number: str) -> Source:
@@ -264,7 +264,7 @@ def check_prop_5_5_six_corrected(inst) -> Outcome:
 
 
 def evidence_prop_5_5_six() -> Outcome:
-    from ..generate import RandomSource
+    from ...generate import RandomSource
 
     inst = gen_prop_5_5_six(RandomSource(seed=55))
     D = design_quadrifocal(inst["exact"][:6])
@@ -369,7 +369,7 @@ def check_retrieval(inst) -> Outcome:
     """§5:2.6: from T estimated linearly from 7 exact point triples, the epipoles are the common normals of the
     slices' null vectors, the cameras ([I|0], M', M'') solve (5.4) in the gauge a_j . a_4 = 0, the tensor
     recomputed from them by (5.30) equals T, and they equal the true cameras up to a world homography."""
-    from ..tensors.estimation import estimate_trifocal
+    from ...tensors.estimation import estimate_trifocal
 
     cams = inst["cameras"]
     est = estimate_trifocal(inst["points"])
@@ -417,7 +417,7 @@ def check_512_corrected(inst) -> Outcome:
 
 
 def evidence_512() -> Outcome:
-    from ..generate import RandomSource
+    from ...generate import RandomSource
 
     inst = gen_512(RandomSource(seed=512))
     a4, b4 = inst["a4"] * 7, inst["b4"] * 5
@@ -472,7 +472,7 @@ def float_5_18(inst):
     (numpy.linalg.det of the 6x6 matrix) and of u'^T F u with the float F of (5.19) against the exact sign."""
     import numpy as np
 
-    from ..floating import tensors as ft
+    from ...floating import tensors as ft
 
     A, B = inst["cameras"][:2]
     u, u1 = inst["points"][0], inst["points"][1]
@@ -495,7 +495,7 @@ def float_table_1(inst):
     """(5.29) at a non-matching triple (u'' + (1, -2, 3)): the signs of the 9 exact residual components against
     float64 (float T of (5.30), numpy contractions).  An exact zero component (possible: a component can vanish
     at a non-match) that float64 returns as a tiny nonzero counts as a disagreement: float cannot decide a zero."""
-    from ..floating import tensors as ft
+    from ...floating import tensors as ft
 
     cams, us = inst["cameras"], inst["points"]
     T = trifocal_tensor(*cams)
@@ -749,7 +749,7 @@ def check_5_23(inst) -> Outcome:
     line, and under the choice of the two points spanning each world line; a second, random 4-line configuration
     gives a different I (the invariant is not constant).  Completeness ('complete projective invariant', [25]) is
     not checked."""
-    from ..geometry import Camera
+    from ...geometry import Camera
 
     A, B = inst["cameras"]
     L = inst["lines3d"]

@@ -10,14 +10,14 @@ from __future__ import annotations
 
 from flint import fmpq
 
-from ..errors import PointError
-from ..numbers import Matrix, Vector
-from ..tensors import reconstruction_equations as rq
-from ..tensors.instances import generic_cameras
-from ..tensors.joint_image import JointImage
-from .base import Erratum, Outcome, claim, register
-from .triggs_common import _src, rig, scaled_images, vec, world_point
-from .triggs_table1 import ERRATUM_SIGN, GOLDEN
+from ...errors import PointError
+from ...numbers import Matrix, Vector
+from ...tensors import reconstruction_equations as rq
+from ...tensors.instances import generic_cameras
+from ...tensors.joint_image import JointImage
+from ..base import Erratum, Outcome, claim, register
+from ._common import _src, rig, scaled_images, vec, world_point
+from .table1 import ERRATUM_SIGN, GOLDEN
 
 GOLDEN4 = GOLDEN + [[[1, 1, 0, 0], [0, 1, 1, 1], [1, 0, 1, -2]]]
 GOLDEN5 = GOLDEN4 + [[[2, 0, 1, 0], [0, 1, 0, -1], [1, 1, 1, 1]]]
@@ -82,7 +82,7 @@ def _golden_match(k):
 
 def make_row_evidence(name: str):
     def evidence() -> Outcome:
-        from .proofs import run_proof
+        from ..proofs import run_proof
 
         k = rq.TABLE2_IMAGES[name]
         J, xs, s = _golden_match(k)

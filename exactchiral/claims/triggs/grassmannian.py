@@ -11,16 +11,16 @@ from math import comb, factorial
 
 from flint import fmpq
 
-from ..numbers import Matrix, Vector
-from ..tensors import all_matching_tensors, epipole, fundamental_matrix, quadrifocal_tensor, trifocal_tensor
-from ..tensors import exterior as ex
-from ..tensors.epsilon import levi_civita
-from ..tensors.instances import draw_int, generic_cameras
-from ..tensors.joint_image import (JointImage, component_pattern, degrees_of_freedom, grassmannian_from_tensors,
+from ...numbers import Matrix, Vector
+from ...tensors import all_matching_tensors, epipole, fundamental_matrix, quadrifocal_tensor, trifocal_tensor
+from ...tensors import exterior as ex
+from ...tensors.epsilon import levi_civita
+from ...tensors.instances import draw_int, generic_cameras
+from ...tensors.joint_image import (JointImage, component_pattern, degrees_of_freedom, grassmannian_from_tensors,
                                    jacobian_rank, linear_span_rank, tensors_from_grassmannian)
-from ..tensors.tensor import Tensor
-from .base import Outcome, claim, register
-from .triggs_common import _src, invertible, rational, rig, vec, world_point
+from ...tensors.tensor import Tensor
+from ..base import Outcome, claim, register
+from ._common import _src, invertible, rational, rig, vec, world_point
 
 PRIME = 2 ** 31 - 1
 
@@ -513,7 +513,7 @@ def check_linear_independence(inst) -> Outcome:
     bound for the rank over Q, reaches C(3m, 4)); hence no linear relation among the epipole, F, G, H components."""
     from itertools import combinations as _comb
 
-    from ..tensors.joint_image import _all_minors
+    from ...tensors.joint_image import _all_minors
 
     m = inst["m"]
     r = random.Random(inst["seed"])

@@ -5,11 +5,11 @@ from __future__ import annotations
 import numpy as np
 from flint import fmpq
 
-from .. import generate as gen
-from ..floating import geometry as fgeo
-from ..geometry import Camera, last_row
-from ..numbers import Matrix, Vector, sign
-from .base import FloatOutcome, Outcome, Source, claim, register
+from ... import generate as gen
+from ...floating import geometry as fgeo
+from ...geometry import Camera, last_row
+from ...numbers import Matrix, Vector, sign
+from ..base import FloatOutcome, Outcome, Source, checks
 
 SECTION = "§5.1 (proof in §7)"
 
@@ -28,16 +28,23 @@ def _instance(src) -> dict:
     else:
         H = gen.homography(src, height=5, det_sign=src.choice((1, -1)))
     kind = src.choice(("finite", "infinity", "on-principal-plane", "center"))
-    from ..geometry import Arrangement
+    from ...geometry import Arrangement
 
     q = gen.point(src, kind=kind, arrangement=Arrangement([A]), height=8)
     return {"A": A, "H": H, "q": q, "point_kind": kind}
+
+
+#: every part is proved symbolically and checked on the same instances
+COMMON = dict(generate=_instance, default_instances=40, expected="proved")
 
 
 def _transformed_matrix(A: Camera, H: Matrix) -> Matrix:
     return A.matrix @ H.inverse()
 
 
+@checks("chiral-domain/lemma-4/1", Source("000", SECTION, "Lemma 4 (1)"), "lemma",
+        "Under q -> H q, the plane h^T q = 0 (h the last row of H) maps to the plane at infinity.",
+        proof="chiral_domain_lemma_4_1", **COMMON)
 def check_part1(inst) -> Outcome:
     """(1) q -> H q sends the plane h^T q = 0 onto the plane at infinity: a basis of the plane maps into L_inf and
     spans it (rank 3), and a point off the plane maps to a finite point."""
@@ -53,22 +60,32 @@ def check_part1(inst) -> Outcome:
                    {"h": h, "images_of_plane_basis": images})
 
 
+@checks("chiral-domain/lemma-4/2", Source("000", SECTION, "Lemma 4 (2)"), "lemma",
+        "A H^{-1} is finite iff h^T c_A != 0, and then its centre is H c_A / (h^T c_A).",
+        proof="chiral_domain_lemma_4_2", directions={"if": 5, "only_if": 5}, **COMMON)
 def check_part2(inst) -> Outcome:
     """(2) A H^{-1} is finite iff h^T c_A != 0 (both directions), and then c_{AH^{-1}} = H c_A / (h^T c_A)."""
     A, H = inst["A"], inst["H"]
     h = last_row(H)
     hc = h.dot(A.center)
     AH = Camera(_transformed_matrix(A, H))
+    direction = "only_if" if AH.is_finite else "if"
     if AH.is_finite != (hc != 0):
-        return Outcome(False, f"A H^-1 finite = {AH.is_finite} but h^T c_A = {hc}", {"h_dot_cA": hc})
+        return Outcome(False, f"A H^-1 finite = {AH.is_finite} but h^T c_A = {hc}", {"h_dot_cA": hc},
+                       direction=direction)
     if not AH.is_finite:
-        return Outcome(True, "h^T c_A = 0 and A H^-1 is not finite", {"h_dot_cA": hc, "finite": False})
+        return Outcome(True, "h^T c_A = 0 and A H^-1 is not finite", {"h_dot_cA": hc, "finite": False},
+                       direction=direction)
     predicted = (H @ A.center) / hc
     ok = AH.center == predicted
     return Outcome(ok, "" if ok else f"centre {AH.center} != H c_A / h^T c_A = {predicted}",
-                   {"h_dot_cA": hc, "center": AH.center, "finite": True})
+                   {"h_dot_cA": hc, "center": AH.center, "finite": True}, direction=direction)
 
 
+@checks("chiral-domain/lemma-4/3", Source("000", SECTION, "Lemma 4 (3)"), "lemma",
+        "n_{AH^{-1}} = delta (h^T c_A) H^{-T} n_A with delta = det(H^{-1}), hence "
+        "n_{AH^{-1}}^T (H q) = delta (h^T c_A)(n_A^T q) for all q.",
+        proof="chiral_domain_lemma_4_3", float_check=lambda inst: float_part3(inst), **COMMON)
 def check_part3(inst) -> Outcome:
     """(3) n_{AH^{-1}} = delta (h^T c_A) H^{-T} n_A and n_{AH^{-1}}^T (H q) = delta (h^T c_A)(n_A^T q), with the
     principal ray n = det(G) A_{3,.}^T computed directly from A H^{-1} (zero when A H^{-1} is not finite)."""
@@ -94,23 +111,3 @@ def float_part3(inst) -> FloatOutcome:
     val = float(fgeo.principal_ray(fgeo.transformed(A.to_numpy(), Hf)) @ (Hf @ qf))
     fs = int(np.sign(val))
     return FloatOutcome(fs == sign(exact), f"float {val!r} vs exact {exact}")
-
-
-COMMON = dict(generate=_instance, default_instances=40)
-
-register(claim(
-    id="chiral-domain/lemma-4/1", source=Source("000", SECTION, "Lemma 4 (1)"), kind="lemma",
-    statement="Under q -> H q, the plane h^T q = 0 (h the last row of H) maps to the plane at infinity.",
-    check=check_part1, proof="chiral_domain_lemma_4_1", expected="proved", **COMMON))
-
-register(claim(
-    id="chiral-domain/lemma-4/2", source=Source("000", SECTION, "Lemma 4 (2)"), kind="lemma",
-    statement="A H^{-1} is finite iff h^T c_A != 0, and then its centre is H c_A / (h^T c_A).",
-    check=check_part2, proof="chiral_domain_lemma_4_2", expected="proved", **COMMON))
-
-register(claim(
-    id="chiral-domain/lemma-4/3", source=Source("000", SECTION, "Lemma 4 (3)"), kind="lemma",
-    statement="n_{AH^{-1}} = delta (h^T c_A) H^{-T} n_A with delta = det(H^{-1}), hence "
-              "n_{AH^{-1}}^T (H q) = delta (h^T c_A)(n_A^T q) for all q.",
-    check=check_part3, float_check=float_part3, proof="chiral_domain_lemma_4_3", expected="proved",
-    **COMMON))

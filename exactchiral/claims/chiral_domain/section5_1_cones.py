@@ -4,17 +4,17 @@ non-pointed cones K_{sigma C} (collinear centres with a middle camera of the opp
 
 from __future__ import annotations
 
-from ..chirality import certify
-from ..chirality.cheiral import make_chiral
-from ..chirality.cone_conditions import quasi_affine_def_21_3, theorem_7_condition, theorem_8_condition
-from ..chirality.reconstruction import sign_reconstruction
-from ..chirality.scenes import reconstruction_from_scene, signed_reconstruction
-from ..cones import feasible
-from ..cones.cone import Cone
-from ..generate import GenerationFailed
-from ..numbers import Vector
-from .base import Erratum, Outcome, Source, claim, register
-from .chiral_domain_section5_1 import example_3
+from ...chirality import certify
+from ...chirality.cheiral import make_chiral
+from ...chirality.cone_conditions import quasi_affine_def_21_3, theorem_7_condition, theorem_8_condition
+from ...chirality.reconstruction import sign_reconstruction
+from ...chirality.scenes import reconstruction_from_scene, signed_reconstruction
+from ...cones import feasible
+from ...cones.cone import Cone
+from ...generate import GenerationFailed
+from ...numbers import Vector
+from ..base import Erratum, Outcome, Source, claim, register
+from .section5_1 import example_3
 
 S51 = "§5.1"
 
@@ -87,7 +87,7 @@ def theorem_8_relint_evidence() -> Outcome:
     false: a signed three-camera reconstruction with collinear centres and the middle camera's sign flipped has
     an h in K_Q^* ∩ relint K*_{sigma C} (so H is quasi-affine w.r.t. Q and 'strictly quasi-affine' w.r.t.
     sigma C), but no chiral reconstruction (certified)."""
-    from ..generate import RandomSource
+    from ...generate import RandomSource
 
     for seed in range(200):
         src = RandomSource(f"theorem-8-relint|{seed}")
@@ -118,7 +118,7 @@ def check_hartley_21_3(inst) -> Outcome:
 
 
 def gen_21_3(src) -> dict:
-    from .. import generate as gen
+    from ... import generate as gen
 
     n = src.integer(1, 6)
     X = [Vector(list(gen.integer_vector(src, 3, 6, nonzero=False)) + [1]) for _ in range(n)]
@@ -190,7 +190,7 @@ def _sigma_n_meets(rec):
 def sigma_n_nonpointed_evidence() -> Outcome:
     """For m > 2 the argument needs K_{sigma C} pointed: with collinear centres and the middle sign flipped,
     K_{sigma N} can meet K*_{sigma C} while no chiral H exists (search over seeded draws)."""
-    from ..generate import RandomSource
+    from ...generate import RandomSource
 
     for seed in range(300):
         src = RandomSource(f"sigma-n|{seed}")

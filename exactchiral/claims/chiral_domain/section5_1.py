@@ -4,15 +4,15 @@ from __future__ import annotations
 
 from flint import fmpq
 
-from .. import generate as gen
-from ..chirality import certify
-from ..chirality.cheiral import check_reduction_at, complete_to_homography, in_printed_S, make_chiral
-from ..chirality.domain import _eps_for, decide_definition_1
-from ..chirality.reconstruction import Reconstruction, check_signing_certificate, sign_reconstruction
-from ..chirality.scenes import random_reconstruction, reconstruction_from_scene, signed_reconstruction
-from ..geometry import Arrangement, Camera
-from ..numbers import Matrix, Vector
-from .base import Erratum, Outcome, Source, claim, register
+from ... import generate as gen
+from ...chirality import certify
+from ...chirality.cheiral import check_reduction_at, complete_to_homography, in_printed_S, make_chiral
+from ...chirality.domain import _eps_for, decide_definition_1
+from ...chirality.reconstruction import Reconstruction, check_signing_certificate, sign_reconstruction
+from ...chirality.scenes import random_reconstruction, reconstruction_from_scene, signed_reconstruction
+from ...geometry import Arrangement, Camera
+from ...numbers import Matrix, Vector
+from ..base import Erratum, Outcome, Source, claim, register
 
 S51 = "§5.1"
 KINDS = ("generic", "generic", "collinear", "center-on-principal-plane", "parallel-principal-planes")
@@ -171,8 +171,8 @@ def check_strict_replacement(inst) -> Outcome:
     """Remark after Theorem 8: if h solves the non-strict systems (h on the boundary of K_Q^*), then
     h + eps sigma_1 n_1 solves the strict ones for an explicit eps > 0, giving a chiral reconstruction with all
     points finite and off every principal plane (verified from the instance)."""
-    from ..chirality.cheiral import theorem_6_systems
-    from ..cones import feasible
+    from ...chirality.cheiral import theorem_6_systems
+    from ...cones import feasible
 
     rec = inst["reconstruction"]
     sa = sign_reconstruction(rec)
@@ -318,7 +318,7 @@ def check_example_3_kernel_corrected(inst) -> Outcome:
     entries (h^T (±c_i)) strictly positive — y = h^T M^± would be nonzero with y^T v^± > 0 — i.e.
     K_Q^* ∩ int K*_{±C} = {} for the corrected cameras; the strict systems' infeasibility is re-derived by the
     exact solver (Motzkin certificates checked)."""
-    from ..cones import feasible
+    from ...cones import feasible
 
     P, M = Matrix(EX3_M_PLUS), Matrix(EX3_M_MINUS)
     ok = ((P @ Vector(EX3_V_PLUS)).is_zero() and (M @ Vector(EX3_V_MINUS)).is_zero()

@@ -5,12 +5,12 @@ from __future__ import annotations
 import numpy as np
 from flint import fmpq
 
-from .. import generate as gen
-from ..chirality import domain as dom
-from ..floating import geometry as fgeo
-from ..geometry import N_INF, Arrangement, Camera, camera_from_ray
-from ..numbers import Matrix, Vector
-from .base import Erratum, FloatOutcome, Outcome, Source, claim, register
+from ... import generate as gen
+from ...chirality import domain as dom
+from ...floating import geometry as fgeo
+from ...geometry import N_INF, Arrangement, Camera, camera_from_ray
+from ...numbers import Matrix, Vector
+from ..base import Erratum, FloatOutcome, Outcome, Source, claim, register
 
 S3 = "§3"
 
@@ -146,7 +146,7 @@ def check_remark_4_corrected(inst) -> Outcome:
     """Corrected Remark 4 (hypothesis D_A != {} restored): q in D_A iff q or -q is in
     Q = {q_4 >= 0, n_i^T q >= 0}; Q is full-dimensional and its V-description (generators) and its irredundant
     H-description (facets) describe the same set, checked at q."""
-    from ..cones.cone import Cone
+    from ...cones.cone import Cone
 
     arr, q = inst["arrangement"], inst["q"]
     m = dom.decide_definition_1(q, arr)

@@ -8,10 +8,10 @@ strict set ``{y : y^T u_i > 0}``.
 
 from __future__ import annotations
 
-from ..cones import certificates as cert
-from ..cones.cone import Cone, remark1_lp
-from ..numbers import to_fraction
-from .base import Erratum, Outcome, Source, claim, register
+from ...cones import certificates as cert
+from ...cones.cone import Cone, remark1_lp
+from ...numbers import to_fraction
+from ..base import Erratum, Outcome, Source, claim, register
 
 SECTION = "§2"
 

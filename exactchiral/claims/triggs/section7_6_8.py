@@ -8,17 +8,17 @@ from itertools import combinations, product
 
 from flint import fmpq
 
-from ..numbers import Matrix, Vector
-from ..tensors import linear_cameras as lc
-from ..tensors import minimal as mn
-from ..tensors import planar as pl
-from ..tensors import world_to_image as w2i
-from ..tensors.exterior import grassmann_coordinates, hodge_dual
-from ..tensors.instances import draw_int
-from ..tensors.joint_image import JointImage
-from ..tensors.lines import line_from_two_views
-from .base import Erratum, Outcome, claim, register
-from .triggs_common import _src, rig, vec, world_point
+from ...numbers import Matrix, Vector
+from ...tensors import linear_cameras as lc
+from ...tensors import minimal as mn
+from ...tensors import planar as pl
+from ...tensors import world_to_image as w2i
+from ...tensors.exterior import grassmann_coordinates, hodge_dual
+from ...tensors.instances import draw_int
+from ...tensors.joint_image import JointImage
+from ...tensors.lines import line_from_two_views
+from ..base import Erratum, Outcome, claim, register
+from ._common import _src, rig, vec, world_point
 
 
 # ---------------------------------------------------------------------------------------------------------------
@@ -154,7 +154,7 @@ def check_3d2d(inst) -> Outcome:
     ok = ok and wedge2
     xr = inst["x"]
     ok = ok and (w2i.point_residual(P, xr, X).is_zero() == (Matrix.from_rows([xr, x]).rank() == 1))
-    from ..tensors.epsilon import skew
+    from ...tensors.epsilon import skew
     ok = ok and (skew(x) @ P.matrix).rank() == 2 and (skew(P.matrix @ X)).rank() == 2
     y = P.matrix @ Y
     l = x.cross(y)
@@ -241,7 +241,7 @@ def minimal_evidence() -> Outcome:
     """The three-view formula as printed (last factor P^{C2}_d) never involves image 3's camera and, read literally,
     contracts the symmetric sum_{C2} (eps x_2)_{B2 C2} P^{C2}_c P^{C2}_d with eps^{abcd}: all 27 candidates are the
     zero vector at a match of the catalogue rig, while the corrected ones are nonzero and parallel to X."""
-    from .triggs_table1 import GOLDEN
+    from .table1 import GOLDEN
 
     X = Vector([1, 2, -1, 3])
     xs = [Matrix(P) @ X for P in GOLDEN]
@@ -277,7 +277,7 @@ def _line_forms(P, l) -> dict:
     """For a fixed image line l: the 4 x 6 coefficient matrices, in the Plücker coordinates (a < b), of the four
     contravariant equations l_A P^A_a l^{ab} (b free) and of the four covariant ones l_A P^A_a l_{bc} eps^{abcd}
     (d free)."""
-    from ..tensors.epsilon import levi_civita
+    from ...tensors.epsilon import levi_civita
 
     w = P.matrix.T @ l
     contra = [[fmpq(0)] * 6 for _ in range(4)]
@@ -341,7 +341,7 @@ def check_3d2d_lines(inst) -> Outcome:
 def evidence_3d2d_lines() -> Outcome:
     """The printed 'only two of which are linearly independent for any given image line': for the camera
     [I | 0] and the image line (0, 0, 1) the four equations l_A P^A_a l^{ab} = 0 have rank 3 in l^{ab}."""
-    from ..geometry import Camera
+    from ...geometry import Camera
 
     P = Camera(Matrix([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]]))
     f = _line_forms(P, Vector([0, 0, 1]))

@@ -9,14 +9,14 @@ from math import comb
 
 from flint import fmpq
 
-from ..numbers import Matrix, Vector
-from ..tensors import lines as ln
-from ..tensors.constraints import line_transfer_triggs, point_line_line_triggs, four_line_triggs
-from ..tensors.exterior import AntisymmetricTensor, grassmann_coordinates, hodge_dual
-from ..tensors.joint_image import JointImage
-from .base import Outcome, claim, register
-from ..tensors.instances import draw_int
-from .triggs_common import _src, rig, vec, world_point
+from ...numbers import Matrix, Vector
+from ...tensors import lines as ln
+from ...tensors.constraints import line_transfer_triggs, point_line_line_triggs, four_line_triggs
+from ...tensors.exterior import AntisymmetricTensor, grassmann_coordinates, hodge_dual
+from ...tensors.joint_image import JointImage
+from ..base import Outcome, claim, register
+from ...tensors.instances import draw_int
+from ._common import _src, rig, vec, world_point
 
 
 def gen_lines(src):

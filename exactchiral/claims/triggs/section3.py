@@ -6,12 +6,12 @@ from __future__ import annotations
 
 from flint import fmpq
 
-from ..numbers import Matrix, Vector
-from ..tensors import factorisation as fz
-from ..tensors import reconstruction_equations as rq
-from ..tensors.joint_image import JointImage
-from .base import Erratum, Outcome, claim, register
-from .triggs_common import _src, invertible, rational, rig, vec, world_point
+from ...numbers import Matrix, Vector
+from ...tensors import factorisation as fz
+from ...tensors import reconstruction_equations as rq
+from ...tensors.joint_image import JointImage
+from ..base import Erratum, Outcome, claim, register
+from ._common import _src, invertible, rational, rig, vec, world_point
 
 
 def gen_pair(src):

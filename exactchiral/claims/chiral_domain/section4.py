@@ -17,12 +17,12 @@ from itertools import permutations
 
 from flint import fmpq
 
-from .. import generate as gen
-from ..chirality import domain as dom
-from ..chirality import joint_image as ji
-from ..geometry import Arrangement, Camera, camera_from_ray
-from ..numbers import Matrix, Vector, projectively_equal, sign
-from .base import Erratum, Outcome, Source, claim, register
+from ... import generate as gen
+from ...chirality import domain as dom
+from ...chirality import joint_image as ji
+from ...geometry import Arrangement, Camera, camera_from_ray
+from ...numbers import Matrix, Vector, projectively_equal, sign
+from ..base import Erratum, Outcome, Source, claim, register
 
 S4, S7 = "§4", "§7"
 
@@ -672,7 +672,7 @@ def check_remark_7(inst) -> Outcome:
     iff lambda_1 p_1 = lambda_2 G p_2 + q_4 t with lambda_1 q_4, lambda_2 q_4, lambda_1 lambda_2 > 0; for
     A_1 = [G | t], A_2 = [I | 0] this is (25), and by Lemma 7 the three signs are those of (22)-(24), computed from
     the image data.  Compared: LP feasibility vs. the three signs of Lemma 7 (q off the baseline)."""
-    from ..cones import feasible
+    from ...cones import feasible
 
     G, t, q, lam = inst["G"], inst["t"], inst["q"], inst["lambdas"]
     arr = Arrangement([Camera(Matrix([list(G.row(r)) + [t[r]] for r in range(3)])),
@@ -1230,7 +1230,7 @@ def check_example_2(inst) -> Outcome:
     (preimage ray and Definition 1) up to the epipole e_21; for p_1 = (-4, 0, 1) the closure is the closed
     segment from e_21 = (1, 1, 1) to (-4, 0, 1) (the vanishing point of the ray), and with p_23 = 1 the three
     inequalities have degrees 2, 1, 1 in (p_21, p_22) ("one quadratic and two linear")."""
-    from ..chirality import epipolar_segment as es
+    from ...chirality import epipolar_segment as es
 
     arr = example_2()
     p1 = inst["p1"]

@@ -10,14 +10,14 @@
 from __future__ import annotations
 
 
-from ..claims.base import Outcome
+from ..outcome import Outcome
 from ..geometry import Arrangement, Camera
 from ..numbers import Matrix, Vector
-from ..search import Target, target
-from . import certify
-from .cheiral import make_chiral
-from .reconstruction import Reconstruction
-from .scenes import signed_reconstruction
+from . import Target, target
+from ..chirality import certify
+from ..chirality.cheiral import make_chiral
+from ..chirality.reconstruction import Reconstruction
+from ..chirality.scenes import signed_reconstruction
 
 
 def _refutes(rec: Reconstruction) -> Outcome:

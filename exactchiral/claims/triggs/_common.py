@@ -11,15 +11,15 @@ from fractions import Fraction
 
 from flint import fmpq
 
-from ..geometry import Camera
-from ..numbers import Matrix, Vector
-from ..tensors.instances import draw_int, generic_cameras, integer_camera
+from ...geometry import Camera
+from ...numbers import Matrix, Vector
+from ...tensors.instances import draw_int, generic_cameras, integer_camera
 
 RIG_KINDS = ("generic", "any", "collinear", "shared-centre", "scaled", "sparse")
 
 
 def _src(section: str, number: str):
-    from .base import Source
+    from ..base import Source
 
     return Source("001", section, number)
 

@@ -14,25 +14,25 @@ from __future__ import annotations
 
 from flint import fmpq
 
-from .. import generate as gen
-from ..floating import hartley as fl
-from ..chirality import certify
-from ..chirality import cheiral_sequences as cs
-from ..chirality import hartley as hm
-from ..chirality import realizations as rz
-from ..chirality.cheiral import theorem_6_systems
-from ..chirality.domain import decide_definition_1
-from ..chirality.hartley_scenes import (planar_scene, projective_frame, real_camera, true_scene,
+from ... import generate as gen
+from ...floating import hartley as fl
+from ...chirality import certify
+from ...chirality import cheiral_sequences as cs
+from ...chirality import hartley as hm
+from ...chirality import realizations as rz
+from ...chirality.cheiral import theorem_6_systems
+from ...chirality.domain import decide_definition_1
+from ...chirality.hartley_scenes import (planar_scene, projective_frame, real_camera, true_scene,
                                         weak_realization)
-from ..chirality.reconstruction import Reconstruction, sign_reconstruction
-from ..cones import feasible
-from ..cones.certificates import check_feasibility, check_lp
-from ..errors import PointError
-from ..geometry import Arrangement, Camera
-from ..numbers import Matrix, Vector, projectively_equal, sign
-from ..tensors import fundamental_matrix
-from ..tensors.estimation import EstimationError, estimate_fundamental
-from .base import Erratum, FloatOutcome, Outcome, Source, claim, register
+from ...chirality.reconstruction import Reconstruction, sign_reconstruction
+from ...cones import feasible
+from ...cones.certificates import check_feasibility, check_lp
+from ...errors import PointError
+from ...geometry import Arrangement, Camera
+from ...numbers import Matrix, Vector, projectively_equal, sign
+from ...tensors import fundamental_matrix
+from ...tensors.estimation import EstimationError, estimate_fundamental
+from ..base import Erratum, FloatOutcome, Outcome, Source, claim, register
 
 
 def _src(section: str, number: str) -> Source:
@@ -745,7 +745,7 @@ def gen_constructive(src) -> dict:
 def gen_step_two(src) -> dict:
     """A finite camera A (normalised) with points X in front of it, and a camera B whose centre is behind A
     (Fig. 4.5), in front of A (Fig. 4.6) or on A's principal plane (Fig. 4.7), with every point of X behind B."""
-    from ..chirality.scenes import point_in_front
+    from ...chirality.scenes import point_in_front
     case = src.choice(("fig-4.5", "fig-4.6", "fig-4.7"))
     for _ in range(gen.RETRIES):
         A = hm.normalized(gen.camera(src, 6))
@@ -1105,7 +1105,7 @@ def check_theorem_4_20(inst) -> Outcome:
     if res.feasible != both:
         return Outcome(False, f"separating plane {res.feasible}, both orientations {both}")
     if res.feasible:
-        from ..chirality.cheiral import complete_to_homography
+        from ...chirality.cheiral import complete_to_homography
         G = complete_to_homography(res.witness, fmpq(1))
         K = rz.DIAG_REVERSE @ G
         (A2, B2), zs = rz.transform(K, [A, B], ys)
@@ -1157,7 +1157,7 @@ def check_equation_4_4(inst) -> Outcome:
         Pn, P2n, xn = q["normalised"]
         if res.feasible:
             h = res.witness
-            from ..chirality.cheiral import complete_to_homography
+            from ...chirality.cheiral import complete_to_homography
             H = complete_to_homography(h, fmpq(d))  # det H^{-1} = d, so sign det H = d
             cams, ys = rz.transform(H, [Pn, P2n], xn)
             if rz.strong_violations(*cams, ys):
@@ -1191,7 +1191,7 @@ def check_printed_lp(inst) -> Outcome:
         if (dstar > 0) != fe:
             return Outcome(False, f"delta = {d}: d* = {dstar} but (4.4) feasible = {fe}")
         if dstar > 0:
-            from ..chirality.cheiral import complete_to_homography
+            from ...chirality.cheiral import complete_to_homography
             Pn, P2n, xn = q["normalised"]
             cams, ys = rz.transform(complete_to_homography(h, fmpq(d)), [Pn, P2n], xn)
             if rz.strong_violations(*cams, ys):
@@ -1788,7 +1788,7 @@ def check_link_definition_7(inst) -> Outcome:
     (Definition 7: h in int K*_X ∪ int K*_{-X}), decided by the cone machinery independently: Hartley q.a. iff
     {h : ...} ... i.e. iff the strict system {x^_i^T y > 0} or {-x^_i^T y > 0} holds at y = h (membership of h in the
     interior of the dual cone, via exactchiral.cones.cone.Cone.dual_interior_contains)."""
-    from ..cones.cone import Cone
+    from ...cones.cone import Cone
 
     H, pts = inst["H"], inst["points"]
     h = H.row(H.nrows - 1)
