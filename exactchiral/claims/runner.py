@@ -94,15 +94,22 @@ def _check_one(c: Claim, inst, rec) -> Outcome | None:
     return out
 
 
+def direction_minimums(c: Claim, n: int) -> dict:
+    """The minimum per direction for a run of n generated instances: the claim's stated minimum applies to its
+    default run and scales with the number asked (``--instances``), rounded down."""
+    if c.directions is None:
+        return {}
+    full = _count(c, None)
+    return {d: (k * n) // full if full else 0 for d, k in c.directions.items()}
+
+
 def _enough(c: Claim, n: int, rec: dict, drawn: int) -> bool:
     """At least n draws, at least half of them non-vacuous, and each direction's minimum met."""
     if drawn < n:
         return False
     if rec["checked"] < (drawn + 1) // 2 and rec["checked"] < (n + 1) // 2:
         return False
-    if c.directions is not None:
-        return all(rec["directions"][d] >= k for d, k in c.directions.items())
-    return True
+    return all(rec["directions"][d] >= k for d, k in direction_minimums(c, n).items())
 
 
 def _run(c: Claim, seed, n: int, rec: dict) -> None:
@@ -188,10 +195,9 @@ def _shortfall(c: Claim, n: int, rec: dict, drawn: int) -> str:
     parts = []
     if rec["checked"] < (n + 1) // 2 and c.generate is not None:
         parts.append(f"only {rec['checked']} of {drawn} draws met the hypothesis (bound {n * EXTRA_DRAWS_FACTOR})")
-    if c.directions is not None:
-        for d, k in c.directions.items():
-            if rec["directions"][d] < k:
-                parts.append(f"direction {d!r}: {rec['directions'][d]} instances, {k} asked")
+    for d, k in direction_minimums(c, n).items():
+        if rec["directions"][d] < k:
+            parts.append(f"direction {d!r}: {rec['directions'][d]} instances, {k} asked")
     return "; ".join(parts)
 
 
