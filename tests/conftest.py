@@ -1,6 +1,6 @@
 """Shared test configuration.
 
-* A modest hypothesis profile, loaded by default (``HYPOTHESIS_PROFILE=thorough python -m pytest`` runs every
+* A modest, derandomized hypothesis profile, loaded by default (``HYPOTHESIS_PROFILE=thorough python -m pytest`` runs every
   property test on many more examples).
 * The proof-result cache (``$XDG_CACHE_HOME/exactchiral``) points into a temporary directory for the whole
   session, inherited by the CLI subprocesses: tests neither read the user's recorded proofs nor write to them.
@@ -13,7 +13,9 @@ import tempfile
 import pytest
 from hypothesis import HealthCheck, settings
 
-settings.register_profile("ci", max_examples=50, deadline=None,
+# derandomize: the suite draws the same examples on every run, so a CI run is reproducible; the "thorough"
+# profile (outside CI) explores with fresh random draws
+settings.register_profile("ci", max_examples=50, deadline=None, derandomize=True,
                           suppress_health_check=[HealthCheck.too_slow])
 settings.register_profile("thorough", max_examples=1000, deadline=None,
                           suppress_health_check=[HealthCheck.too_slow])

@@ -61,8 +61,12 @@ def test_certificates_verify_and_tampering_is_caught(m, n, data):
             from exactchiral.cones.systems import Motzkin
             from exactchiral.numbers import Vector
 
+            # one multiplier raised by one: A^T y changes by that (nonzero) row, so the certificate is wrong
+            # (raising every multiplier by one is not a tampering: the all-ones vector can be a certificate)
             tampered = dict(ans.certificate)
-            tampered["T1"] = Motzkin(Vector([x + 1 for x in c.y_strict]), c.y_nonstrict, c.y_equal)
+            ys = list(c.y_strict)
+            ys[0] += 1
+            tampered["T1"] = Motzkin(Vector(ys), c.y_nonstrict, c.y_equal)
             assert not certify.check_no(rec.cameras, rec.points, tampered)
 
 
