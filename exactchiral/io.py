@@ -8,6 +8,11 @@ Schema ``exactchiral-instance/1`` (every key optional; each question says which 
      "image_points": [[3-vector per camera], ...],   # one list per correspondence
      "pair": [i, j],                                  # 0-based camera indices
      "p1": homogeneous 3-vector,
+     "F": 3x3 matrix,                                 # Hartley-Mundy convention u2^T F u1 = 0
+     "K": 3x3 matrix, or [3x3 matrix per camera],     # calibration matrices
+     "principal_points": [2-vector or homogeneous 3-vector per view],
+     "lines": [[4-vector, 4-vector], ...],            # 3-D lines, each through two points
+     "image_lines": [[3-vector per view], ...],       # one list per line correspondence
      "certificate": {...}}                            # written by `exactchiral search`; ignored on input
 
 Numbers: JSON integers; strings ``"p/q"``, ``"-3"``, decimal strings ``"0.1"`` (= 1/10), ``"1e-3"``; JSON number
@@ -31,8 +36,8 @@ SCHEMA = "exactchiral-instance/1"
 MAX_NUMBER_CHARS = 2000
 MAX_DEPTH = 16
 MAX_FILE_BYTES = 20_000_000
-KNOWN_KEYS = ("schema", "cameras", "points", "image_points", "pair", "p1", "certificate", "comment", "claim",
-              "question")
+KNOWN_KEYS = ("schema", "cameras", "points", "image_points", "pair", "p1", "F", "K", "principal_points", "lines",
+              "image_lines", "certificate", "comment", "claim", "question")
 
 
 class InstanceError(InputError):
@@ -107,6 +112,37 @@ def _matrix(M, r: int, c: int, field: str) -> Matrix:
     return Matrix([list(_vector(row, c, f"{field}[{i}]")) for i, row in enumerate(M)])
 
 
+def _list_of(v, field: str, item) -> list:
+    """A non-empty list, each element parsed by ``item(value, field_name)``."""
+    if not isinstance(v, list) or not v:
+        raise InstanceError(f"{field}: expected a non-empty list")
+    return [item(x, f"{field}[{i}]") for i, x in enumerate(v)]
+
+
+def _tuple_of(v, field: str, n: int | None, item) -> list:
+    """A list of exactly n elements (at least 2 when n is None), each parsed by ``item``."""
+    if not isinstance(v, list) or (n is not None and len(v) != n) or (n is None and len(v) < 2):
+        raise InstanceError(f"{field}: expected a list of {n if n is not None else 'two or more'} entries")
+    return [item(x, f"{field}[{i}]") for i, x in enumerate(v)]
+
+
+def _image_point(v, field: str) -> Vector:
+    """An image point as a 2-vector (x, y), read as (x, y, 1), or a homogeneous 3-vector."""
+    if isinstance(v, list) and len(v) == 2:
+        return Vector([_number(x, f"{field}[{i}]") for i, x in enumerate(v)] + [1])
+    return _vector(v, 3, field)
+
+
+def _calibration(v, m: int):
+    """One 3x3 matrix K (shared), or a list of one per camera (as many as ``cameras`` when both are given)."""
+    if isinstance(v, list) and v and isinstance(v[0], list) and v[0] and isinstance(v[0][0], list):
+        Ks = [_matrix(M, 3, 3, f"K[{i}]") for i, M in enumerate(v)]
+        if m and len(Ks) != m:
+            raise InstanceError(f"K: {len(Ks)} matrices for {m} cameras (give one per camera, or one shared)")
+        return Ks
+    return _matrix(v, 3, 3, "K")
+
+
 def _no_duplicates(pairs):
     keys = [k for k, _ in pairs]
     dup = sorted({k for k in keys if keys.count(k) > 1})
@@ -168,6 +204,18 @@ def parse_instance(text: str) -> dict:
         out["pair"] = tuple(pr)
     if "p1" in raw:
         out["p1"] = _vector(raw["p1"], 3, "p1")
+    if "F" in raw:
+        out["F"] = _matrix(raw["F"], 3, 3, "F")
+    if "K" in raw:
+        out["K"] = _calibration(raw["K"], len(out.get("cameras", [])))
+    if "principal_points" in raw:
+        out["principal_points"] = _list_of(raw["principal_points"], "principal_points", _image_point)
+    if "lines" in raw:
+        out["lines"] = _list_of(raw["lines"], "lines",
+                                lambda v, f: _tuple_of(v, f, 2, lambda x, g: _vector(x, 4, g)))
+    if "image_lines" in raw:
+        out["image_lines"] = _list_of(raw["image_lines"], "image_lines",
+                                      lambda v, f: _tuple_of(v, f, None, lambda x, g: _vector(x, 3, g)))
     for k in ("certificate", "comment", "claim", "question"):
         if k in raw:
             out[k] = raw[k]

@@ -1,63 +1,21 @@
-"""Answering chirality questions about a user's own instance (``exactchiral check FILE --question Q``).
-
-Every answer has the shape ``{"question", "answer", "witness", "certificate", "checked"}``; ``checked`` is True
-only when the independent checker re-verified the answer against the instance itself.  ``answer`` is a boolean
-for questions about the whole instance and a list of booleans (input order) for per-point questions.
-Questions register themselves in :data:`QUESTIONS` with the instance keys they need.
-"""
+"""Seed 000's questions: the chiral domain, signed and chiral reconstructions, the chiral joint image, the
+epipolar segment, Euclidean reconstructions."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Callable
-
-from .outcome import jsonable
-from .errors import InputError
-from .geometry import Arrangement, Camera
-
-__all__ = ["QUESTIONS", "Question", "ask", "question"]
-
-
-@dataclass
-class Question:
-    name: str
-    needs: tuple
-    description: str
-    run: Callable
-
-
-QUESTIONS: dict = {}
-
-
-def question(name: str, needs: tuple, description: str):
-    def deco(fn):
-        QUESTIONS[name] = Question(name, needs, description, fn)
-        return fn
-    return deco
+from ..geometry import Arrangement, Camera
+from . import question
 
 
 def _arrangement(inst) -> Arrangement:
     return Arrangement([Camera(M) for M in inst["cameras"]])
 
 
-def ask(inst: dict, name: str) -> dict:
-    """Answer question ``name`` on a parsed instance (see :func:`exactchiral.io.parse_instance`)."""
-    if name not in QUESTIONS:
-        raise InputError(f"unknown question {name!r}; questions: {', '.join(sorted(QUESTIONS))}")
-    q = QUESTIONS[name]
-    missing = [k for k in q.needs if k not in inst]
-    if missing:
-        raise InputError(f"question {name!r} needs the instance key(s) {missing}")
-    out = q.run(inst)
-    return {"question": name, **{k: jsonable(out.get(k)) for k in ("answer", "witness", "certificate")},
-            "checked": bool(out.get("checked")), **{k: jsonable(v) for k, v in out.get("extra", {}).items()}}
-
-
 @question("chiral-domain-nonempty", ("cameras",),
           "Is the chiral domain D_A nonempty? (seed 000 Theorem 2; witness: a finite point in front of every "
           "camera; certificate: Gordan y >= 0, N y = 0)")
 def _nonempty(inst):
-    from .chirality.domain import check_emptiness_answer, nonempty
+    from ..chirality.domain import check_emptiness_answer, nonempty
 
     arr = _arrangement(inst)
     ans = nonempty(arr)
@@ -69,7 +27,7 @@ def _nonempty(inst):
 @question("in-chiral-domain", ("cameras", "points"),
           "Is each point in the chiral domain D_A (seed 000 Definition 1, decided directly)?")
 def _in_domain(inst):
-    from .chirality.domain import check_membership_certificate, check_membership_witness, decide_definition_1
+    from ..chirality.domain import check_membership_certificate, check_membership_witness, decide_definition_1
 
     arr = _arrangement(inst)
     answers, witnesses, certs, checked = [], [], [], True
@@ -86,7 +44,7 @@ def _in_domain(inst):
 @question("signed", ("cameras", "points"),
           "Can the projective reconstruction be signed (seed 000 Definition 6 / Lemma 5)?")
 def _signed(inst):
-    from .chirality.reconstruction import Reconstruction, check_signing_certificate, sign_reconstruction
+    from ..chirality.reconstruction import Reconstruction, check_signing_certificate, sign_reconstruction
 
     rec = Reconstruction(_arrangement(inst), inst["points"])
     sa = sign_reconstruction(rec)
@@ -102,9 +60,9 @@ def _signed(inst):
           "Can the projective reconstruction be made chiral by a homography H, and by which? (seed 000 Theorem 6; "
           "witness.H with the transformed cameras and points; certificate: Motzkin vectors or unsignability)")
 def _chiral(inst):
-    from .chirality import certify
-    from .chirality.cheiral import make_chiral
-    from .chirality.reconstruction import Reconstruction
+    from ..chirality import certify
+    from ..chirality.cheiral import make_chiral
+    from ..chirality.reconstruction import Reconstruction
 
     rec = Reconstruction(_arrangement(inst), inst["points"])
     ans = make_chiral(rec)
@@ -123,7 +81,7 @@ def _chiral(inst):
           "closure(J_A) ∩ C_A? (seed 000 §4; the last two differ exactly on the E_A points and the exceptional "
           "points of ERRATA E10)")
 def _chiral_joint_image(inst):
-    from .chirality import joint_image as ji
+    from ..chirality import joint_image as ji
 
     arr = _arrangement(inst)
     answers, witnesses, certs, in_closure, in_jc, checked = [], [], [], [], [], True
@@ -147,7 +105,7 @@ def _chiral_joint_image(inst):
           "The exact part of the epipolar line of p1 in image j that can hold chiral matches, as arcs with exact "
           "endpoints (seed 000 Example 2, Figs. 6-7); `pair` selects (i, j), default (0, 1)")
 def _epipolar_segment(inst):
-    from .chirality.epipolar_segment import chiral_epipolar_segment
+    from ..chirality.epipolar_segment import chiral_epipolar_segment
 
     i, j = inst.get("pair", (0, 1))
     cams = [Camera(M) for M in inst["cameras"]]
@@ -162,8 +120,8 @@ def _epipolar_segment(inst):
           "Can this Euclidean reconstruction (cameras [R | t], R in SO(3)) be made chiral by a Euclidean-preserving "
           "homography, and by which (the twisted-pair / reflection choice)? (seed 000 §5.2)")
 def _euclidean(inst):
-    from .chirality.euclidean import check_euclidean_answer, make_euclidean_chiral, require_euclidean
-    from .chirality.reconstruction import Reconstruction
+    from ..chirality.euclidean import check_euclidean_answer, make_euclidean_chiral, require_euclidean
+    from ..chirality.reconstruction import Reconstruction
 
     rec = Reconstruction(_arrangement(inst), inst["points"])
     require_euclidean(rec.cameras)
@@ -182,9 +140,9 @@ def _check_euclidean_no(rec, ans) -> bool:
     """Rebuild every admissible choice (58)-(61) from the instance (signing, normalisation A_1 = [I | 0]) and
     re-check that choice's failing point with its Definition 1 certificate; Lemma 9 says no other
     Euclidean-preserving homography exists."""
-    from .chirality.domain import check_membership_certificate
-    from .chirality.euclidean import admissible_choices, normalise
-    from .chirality.reconstruction import check_signing_certificate, sign_reconstruction
+    from ..chirality.domain import check_membership_certificate
+    from ..chirality.euclidean import admissible_choices, normalise
+    from ..chirality.reconstruction import check_signing_certificate, sign_reconstruction
 
     cert = ans.certificate or {}
     if "unsignable" in cert:
