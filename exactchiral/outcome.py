@@ -52,6 +52,13 @@ class FloatOutcome:
     note: str = ""
     skipped: bool = False
 
+    @classmethod
+    def skipped_for(cls, package: str) -> "FloatOutcome":
+        """The float comparison could not run because ``package`` is missing (see :mod:`exactchiral.optional`)."""
+        from .optional import missing_message
+
+        return cls(agree=True, note=f"float check skipped: {missing_message(package)}", skipped=True)
+
 
 def jsonable(obj):
     """A JSON-able rendering of exact objects: rationals as int or "p/q" strings, vectors and matrices as

@@ -15,7 +15,7 @@ PKG = pathlib.Path(__file__).resolve().parents[1] / "exactchiral"
 #: rank of each top-level unit of the package: a unit imports only units of strictly lower rank (the README's
 #: "Layout and architecture" section states the same order)
 LAYERS = {
-    "errors": 0, "outcome": 0, "__version__": 0,
+    "errors": 0, "optional": 0, "outcome": 1, "__version__": 0,
     "numbers": 1, "polynomials": 1, "parse": 1,
     "cones": 2, "geometry": 2, "io": 2, "floating": 2, "predicates": 2,
     "tensors": 3, "generate": 3,

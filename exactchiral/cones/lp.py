@@ -303,11 +303,14 @@ def _initial_rows(A: fmpq_mat, b: list, c: list, hint: str | None, stats: dict) 
 
 def _highs_guess(A: fmpq_mat, b: list, c: list):
     """Rows that HiGHS (float) believes active at an optimum, or ``None``.  A hint only."""
-    try:
-        import numpy as np
-        from scipy.optimize import linprog
-    except ImportError:  # pragma: no cover - scipy is optional
+    import numpy as np
+
+    from ..optional import optional_module
+
+    opt = optional_module("scipy.optimize")
+    if opt is None:  # scipy is optional: no hint, the exact method still answers
         return None
+    linprog = opt.linprog
     m, n = A.nrows(), A.ncols()
     try:
         Af = np.array([float(v) for v in A.entries()], dtype=float).reshape(m, n)

@@ -109,8 +109,11 @@ def cheiral_inequalities(P, P2, xs, delta: int) -> np.ndarray:
 
 def cheiral_lp(P, P2, xs, delta: int, tol: float = 1e-9) -> tuple:
     """The report's LP (§4:7) with scipy's HiGHS on unit-normalised rows: maximise d with a^T h_4 >= d, box
-    -1 <= v_j <= 1.  Returns (d*, h_4, solvable) with solvable = d* > tol (a float decision needs a threshold)."""
-    from scipy.optimize import linprog
+    -1 <= v_j <= 1.  Returns (d*, h_4, solvable) with solvable = d* > tol (a float decision needs a threshold).
+    Needs scipy (the ``float`` extra): :class:`~exactchiral.optional.MissingOptional` otherwise."""
+    from ..optional import require
+
+    linprog = require("scipy.optimize").linprog
 
     A = cheiral_inequalities(P, P2, xs, delta)
     A = A / np.linalg.norm(A, axis=1, keepdims=True)

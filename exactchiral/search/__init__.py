@@ -174,7 +174,9 @@ def _map_in_order(fn, items, workers: int, scheduler: str | None):
     """Yield fn(item) in item order, computed serially, on local processes, or on a Dask cluster; stops early
     when the consumer stops (the remaining work is cancelled)."""
     if scheduler:
-        from dask.distributed import Client
+        from ..optional import require
+
+        Client = require("dask.distributed").Client
 
         with Client(scheduler) as client:
             futures = client.map(fn, items, pure=False)

@@ -32,6 +32,7 @@ from ...geometry import Arrangement, Camera
 from ...numbers import Matrix, Vector, projectively_equal, sign
 from ...tensors import fundamental_matrix
 from ...tensors.estimation import EstimationError, estimate_fundamental
+from ...optional import optional_module
 from ..base import Erratum, FloatOutcome, Outcome, Source, claim, register
 
 
@@ -1205,6 +1206,8 @@ def float_printed_lp(inst):
     P, P2, xs = inst["P"], inst["P2"], inst["xs"]
     if not rz.sign_condition(P, P2, xs):
         return None
+    if optional_module("scipy.optimize") is None:
+        return FloatOutcome.skipped_for("scipy")
     Pf, P2f, Xf = P.to_numpy(), P2.to_numpy(), [x.to_numpy() for x in xs]
     if not fl.sign_condition(Pf, P2f, Xf):
         return FloatOutcome(False, "float sign condition fails where the exact one holds")
