@@ -9,6 +9,8 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import textwrap
+import time
 
 from . import __version__
 
@@ -16,8 +18,17 @@ PAPERS = {
     "chiral-domain": "seed 000: Agarwal, Pryhuber, Sinn, Thomas, The chiral domain of a camera arrangement",
     "triggs": "seed 001: Triggs, The geometry of projective reconstruction I",
     "hartley-mundy": "seed 002: Hartley & Mundy, Invariant and calibration-free methods ...",
-    "cones": "seed 000 §2: polyhedral cones and their duals (background facts)",
 }
+#: the width the text output of ``verify`` fits (status column, id, counts; the detail is wrapped)
+WIDTH = 100
+
+
+class CLIError(Exception):
+    """A usage or input problem: one line on stderr (and a JSON object on stdout with --json), exit 2."""
+
+    def __init__(self, message: str, field: str | None = None):
+        super().__init__(message)
+        self.field = field
 
 
 class _Parser(argparse.ArgumentParser):
@@ -45,6 +56,8 @@ def _parser() -> argparse.ArgumentParser:
                    help="generated instances per claim (default: each claim's own default)")
     v.add_argument("--json", action="store_true", help="print the JSON report (documented in the README)")
     v.add_argument("--quiet", action="store_true", help="no progress output on stderr")
+    v.add_argument("--progress", action="store_true",
+                   help="progress on stderr even when it is not a terminal (default: only on a terminal)")
     v.add_argument("--report", metavar="FILE.md", help="also write a Markdown report (claims table, errata)")
 
     pr = sub.add_parser("prove", help="run the symbolic proofs in proofs/ (all, or those of the given claims)")
@@ -52,9 +65,10 @@ def _parser() -> argparse.ArgumentParser:
     pr.add_argument("--json", action="store_true")
     pr.add_argument("--no-cache", action="store_true", help="expand even if a result is recorded")
 
-    ck = sub.add_parser("check", help="answer a chirality question about your own instance file (JSON)")
-    ck.add_argument("file", help="instance file (schema exactchiral-instance/1, see the README)")
-    ck.add_argument("--question", "-q", required=True, help="the question (see `exactchiral check --list x`)")
+    ck = sub.add_parser("check", help="answer a question about your own instance file (JSON)")
+    ck.add_argument("file", nargs="?", help="instance file (schema exactchiral-instance/1, see the README)")
+    ck.add_argument("--question", "-q", help="the question (`exactchiral check --list` shows them)")
+    ck.add_argument("--list", action="store_true", help="list every question with the instance keys it needs")
     ck.add_argument("--json", action="store_true")
 
     se = sub.add_parser("search", help="search for counterexamples to a conjecture")
@@ -66,7 +80,10 @@ def _parser() -> argparse.ArgumentParser:
     se.add_argument("--scheduler", metavar="ADDRESS", help="a Dask distributed scheduler (extra 'dask')")
     se.add_argument("--out", default="counterexamples", help="directory for the instance files")
     se.add_argument("--no-shrink", action="store_true")
-    se.add_argument("--state", metavar="FILE", help="resume file (stop with Ctrl-C, rerun to resume)")
+    se.add_argument("--state", metavar="FILE", help="resume file (stop with Ctrl-C, rerun to resume); with "
+                    "--seeds K, one file per seed: FILE.S")
+    se.add_argument("--progress", action="store_true",
+                    help="progress on stderr even when it is not a terminal (default: only on a terminal)")
     se.add_argument("--json", action="store_true")
     return p
 
@@ -74,8 +91,8 @@ def _parser() -> argparse.ArgumentParser:
 def _select(claims, only=None, paper=None) -> list:
     if paper is not None:
         if paper not in {c.paper for c in claims}:
-            raise SystemExit(_usage(f"unknown paper {paper!r}; papers with claims: "
-                                    + ", ".join(sorted({c.paper for c in claims}))))
+            raise CLIError(f"unknown paper {paper!r}; papers with claims: "
+                           + ", ".join(sorted({c.paper for c in claims})), "--paper")
         claims = [c for c in claims if c.paper == paper]
     if only:
         ids = {c.id for c in claims}
@@ -86,16 +103,45 @@ def _select(claims, only=None, paper=None) -> list:
             else:
                 hits = [c for c in claims if c.id == pat]
             if not hits:
-                raise SystemExit(_usage(f"no claim matches {pat!r}" + ("" if pat in ids else
-                                        "; `exactchiral list` shows the ids")))
+                raise CLIError(f"no claim matches {pat!r}" + ("" if pat in ids else
+                               "; `exactchiral list` shows the ids"), "--only")
             chosen += [c for c in hits if c not in chosen]
         claims = chosen
     return claims
 
 
-def _usage(msg: str) -> int:
+def _fail(msg: str, field: str | None = None, as_json: bool = False) -> int:
+    """One line on stderr; with --json also ``{"error": ..., "field": ...}`` on stdout.  Exit code 2."""
     print(f"exactchiral: error: {msg}", file=sys.stderr)
+    if as_json:
+        print(json.dumps({"error": msg, "field": field}))
     return 2
+
+
+def _writable_file(path: str, option: str) -> None:
+    """Refuse, before any work, an output file that cannot be created: its directory must exist and be a
+    directory, and the path must not be a directory."""
+    from pathlib import Path
+
+    p = Path(path)
+    if p.is_dir():
+        raise CLIError(f"{option} {path}: is a directory", option)
+    if not p.parent.is_dir():
+        what = "is not a directory" if p.parent.exists() else "does not exist"
+        raise CLIError(f"{option} {path}: directory {str(p.parent)!r} {what}", option)
+
+
+def _writable_dir(path: str, option: str) -> None:
+    """Refuse an output directory that cannot be created: every existing ancestor must be a directory (tests run
+    as root, so permissions prove nothing; a path below a regular file is the case to catch)."""
+    from pathlib import Path
+
+    p = Path(path)
+    for a in [p, *p.parents]:
+        if a.exists():
+            if not a.is_dir():
+                raise CLIError(f"{option} {path}: {str(a)!r} is not a directory", option)
+            return
 
 
 def cmd_list(args) -> int:
@@ -137,10 +183,12 @@ def cmd_verify(args) -> int:
     from .claims.runner import exit_code, verify
 
     if args.instances is not None and args.instances < 0:
-        return _usage("--instances must be >= 0")
+        raise CLIError("--instances must be >= 0", "--instances")
+    if args.report:
+        _writable_file(args.report, "--report")
     claims = _select(all_claims(), only=args.only, paper=args.paper)
-    report = verify(claims, seed=_seed(args.seed), instances=args.instances,
-                    progress=_progress_printer(not args.quiet and not args.json and sys.stderr.isatty()))
+    show = args.progress or (not args.quiet and not args.json and sys.stderr.isatty())
+    report = verify(claims, seed=_seed(args.seed), instances=args.instances, progress=_progress_printer(show))
     if args.json:
         print(json.dumps(report, indent=1))
     else:
@@ -159,6 +207,11 @@ def cmd_prove(args) -> int:
 
     claims = [c for c in all_claims() if c.proof]
     if args.ids:
+        every = all_claims()
+        for pat in args.ids:
+            if not pat.endswith("*") and pat in {c.id for c in every} and pat not in {c.id for c in claims}:
+                raise CLIError(f"claim {pat!r} has no symbolic proof (its status comes from instance checks; "
+                               "`exactchiral verify --only` runs it)", "ids")
         claims = _select(claims, only=args.ids)
     results = []
     for c in claims:
@@ -177,19 +230,30 @@ def cmd_prove(args) -> int:
 
 def cmd_check(args) -> int:
     from .check import QUESTIONS, ask
-    from .errors import ExactChiralError
     from .io import load_instance
 
+    if args.list:
+        rows = [{"question": q.name, "needs": [k.replace("|", " or ") for k in q.needs],
+                 "optional": list(q.optional), "description": q.description} for q in QUESTIONS.values()]
+        rows.sort(key=lambda r: r["question"])
+        if args.json:
+            print(json.dumps(rows, indent=1))
+        else:
+            for r in rows:
+                opt = f"; optional: {', '.join(r['optional'])}" if r["optional"] else ""
+                print(f"{r['question']}\n    needs: {', '.join(r['needs'])}{opt}\n    {r['description']}")
+        return 0
+    if args.file is None or args.question is None:
+        raise CLIError("check needs an instance FILE and --question Q (`exactchiral check --list` shows the "
+                       "questions)", "file" if args.file is None else "--question")
+    if args.question not in QUESTIONS:
+        raise CLIError(f"unknown question {args.question!r}; questions: {', '.join(sorted(QUESTIONS))} "
+                       "(`exactchiral check --list` shows what each needs)", "--question")
     try:
         inst = load_instance(args.file)
-        out = ask(inst, args.question)
     except OSError as e:
-        return _usage(f"cannot read {args.file}: {e}")
-    except ExactChiralError as e:
-        print(f"exactchiral: error: {e}", file=sys.stderr)
-        if args.question not in QUESTIONS:
-            print("questions: " + ", ".join(sorted(QUESTIONS)), file=sys.stderr)
-        return 2
+        raise CLIError(f"cannot read {args.file}: {e.strerror or e}", "file") from None
+    out = ask(inst, args.question)
     if args.json:
         print(json.dumps(out, indent=1))
     else:
@@ -201,8 +265,16 @@ def cmd_check(args) -> int:
     return 0 if out["checked"] else 1
 
 
+def _search_checks(args) -> None:
+    """Every option of ``search`` checked before any try is drawn."""
+    for opt, v in (("--max-tries", args.max_tries), ("--workers", args.workers), ("--seeds", args.seeds)):
+        if v <= 0:
+            raise CLIError(f"{opt} must be a positive integer, got {v}", opt)
+    _writable_dir(args.out, "--out")
+
+
 def cmd_search(args) -> int:
-    from .search import TARGETS, load_targets, recheck_file, search, shrink, write_hit
+    from .search import TARGETS, load_targets, read_state, recheck_file, search, shrink, write_hit
 
     load_targets()
     if args.target == "list":
@@ -210,23 +282,49 @@ def cmd_search(args) -> int:
             print(f"{name}\n    {t.statement}")
         return 0
     if args.target not in TARGETS:
-        return _usage(f"unknown search target {args.target!r}; `exactchiral search list` shows them")
+        raise CLIError(f"unknown search target {args.target!r}; `exactchiral search list` shows them", "target")
+    _search_checks(args)
     tgt = TARGETS[args.target]
     base = _seed(args.seed)
     seeds = [base + k for k in range(args.seeds)] if isinstance(base, int) else [base]
+    states = {s: (f"{args.state}.{s}" if args.state and len(seeds) > 1 else args.state) for s in seeds}
+    for s in seeds:  # a bad state file is refused before any search runs
+        if states[s]:
+            read_state(states[s], args.target, s)
+    show = args.progress or (sys.stderr.isatty() and not args.json)
     summary = []
     for s in seeds:
-        prog = None
-        if sys.stderr.isatty() and not args.json:
-            def prog(done, total, s=s):
-                print(f"\rseed {s}: {done}/{total} tries", end="", file=sys.stderr, flush=True)
-        r = search(args.target, seed=s, max_tries=args.max_tries, workers=args.workers, scheduler=args.scheduler,
-                   progress=prog, state_file=(f"{args.state}.{s}" if args.state and len(seeds) > 1 else args.state))
-        if prog:
+        done = [0]
+
+        def prog(d, total, s=s):
+            done[0] = d
+            if show:
+                print(f"\rseed {s}: {d}/{total} tries", end="", file=sys.stderr, flush=True)
+        t0 = time.perf_counter()
+        try:
+            r = search(args.target, seed=s, max_tries=args.max_tries, workers=args.workers,
+                       scheduler=args.scheduler, progress=prog, state_file=states[s])
+        except KeyboardInterrupt:
+            if show:
+                print(file=sys.stderr)
+            tail = (f"; state saved in {states[s]}: rerun the same command to resume" if states[s]
+                    else "; rerun with --state FILE to make a search resumable")
+            raise CLIError(f"interrupted: seed {s}, {done[0]} tries done in {time.perf_counter() - t0:.1f}s"
+                           + tail, "search") from None
+        if show:
             print(file=sys.stderr)
         rec = {"seed": s, "hit": r.hit, "tries": r.tries, "seconds": round(r.seconds, 2)}
         if r.hit:
-            inst, out = (r.instance, r.outcome) if args.no_shrink else shrink(tgt, r)
+            t1 = time.perf_counter()
+
+            def sprog(stage, evals, size):
+                if show:
+                    print(f"\rshrinking ({stage}): {evals} evaluations, size {size}, "
+                          f"{time.perf_counter() - t1:.1f}s   ", end="", file=sys.stderr, flush=True)
+            inst, out = (r.instance, r.outcome) if args.no_shrink else shrink(tgt, r, progress=sprog)
+            if show and not args.no_shrink:
+                print(file=sys.stderr)
+            rec["shrink_seconds"] = round(time.perf_counter() - t1, 2)
             stem = f"{args.target.replace('/', '_')}_seed{s}"
             files = write_hit(tgt, inst, out, args.out, stem)
             re = recheck_file(files["json"])
@@ -237,9 +335,9 @@ def cmd_search(args) -> int:
             line = f"seed {s}: " + (f"hit after {r.tries} tries ({r.seconds:.1f}s)" if r.hit
                                     else f"no hit in {r.tries} tries ({r.seconds:.1f}s)")
             if r.hit:
-                line += f"; {'' if args.no_shrink else 'shrunk to '}max |entry| {rec['max_abs_entry']}; " \
-                        f"re-checked from file: " \
-                        f"{rec['rechecked_from_file']}; {rec['files']['json']}"
+                shrunk = "" if args.no_shrink else f"shrunk in {rec['shrink_seconds']:.1f}s to "
+                line += (f"; {shrunk}max |entry| {rec['max_abs_entry']}; re-checked from file: "
+                         f"{rec['rechecked_from_file']}; {rec['files']['json']}")
             print(line)
     if args.json:
         print(json.dumps({"target": args.target, "runs": summary}, indent=1))
@@ -247,14 +345,16 @@ def cmd_search(args) -> int:
 
 
 def _print_report(report: dict) -> None:
-    width = max((len(r["id"]) for r in report["claims"]), default=10)
+    # the id column is as wide as the longest id that still lets the line fit WIDTH columns
+    width = min(max((len(r["id"]) for r in report["claims"]), default=10), WIDTH - 46)
     for r in report["claims"]:
         f = r["float"]
         fl = f"  float {f['agree']}/{f['instances']} agree" if f["instances"] else ""
         vac = f" ({r['vacuous']} vacuous)" if r.get("vacuous") else ""
         print(f"{r['status']:<9} {r['id']:<{width}}  {r['instances']:>4} inst{vac}{fl}  ({r['seconds']:.2f}s)")
         if r["status"] not in ("proved", "verified"):
-            print(f"          {r['detail']}")
+            kind = f"[{r['erratum_kind']}] " if r.get("erratum_kind") else ""
+            print(textwrap.fill(kind + r["detail"], WIDTH, initial_indent=" " * 10, subsequent_indent=" " * 10))
     s = report["summary"]
     print(f"exactchiral {report['exactchiral']}, seed {report['seed']}: "
           + ", ".join(f"{v} {k}" for k, v in s.items() if v) + f" ({len(report['claims'])} claims)")
@@ -269,9 +369,22 @@ def main(argv=None) -> int:
     if args.command is None:
         parser.print_help()
         return 2
+    from .errors import ExactChiralError
+    from .optional import MissingOptional
+
+    as_json = bool(getattr(args, "json", False))
     try:
         return {"list": cmd_list, "verify": cmd_verify, "prove": cmd_prove, "check": cmd_check,
                 "search": cmd_search}[args.command](args)
+    except CLIError as e:
+        return _fail(str(e), e.field, as_json)
+    except (ExactChiralError, MissingOptional) as e:
+        return _fail(str(e), getattr(e, "field", None), as_json)
+    except OSError as e:  # a file the user named cannot be read or written
+        name = e.filename if e.filename is not None else ""
+        return _fail(f"{name}: {e.strerror or e}" if name else str(e), None, as_json)
+    except KeyboardInterrupt:
+        return _fail("interrupted", None, as_json)
     except SystemExit as e:
         return e.code if isinstance(e.code, int) else 2
     except BrokenPipeError:

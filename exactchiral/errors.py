@@ -41,3 +41,9 @@ class ArrangementError(InputError):
 class PointError(InputError):
     """A point of P^3 or P^2 is unusable for the question asked (the zero vector, at infinity where a finite point
     is required, a camera centre where the projection is undefined, ...)."""
+
+
+def field_name(key: str, index: int, symbol: str | None = None) -> str:
+    """How messages name the element ``index`` (0-based, as in the instance file) of the list ``key``, with the
+    paper's 1-based name beside it: ``field_name("cameras", 1, "A")`` is ``"cameras[1] (A_2)"``."""
+    return f"{key}[{index}]" + (f" ({symbol}_{index + 1})" if symbol else "")

@@ -35,7 +35,7 @@ __all__ = ["SCHEMA", "InstanceError", "parse_instance", "load_instance", "dump_i
 SCHEMA = "exactchiral-instance/1"
 MAX_NUMBER_CHARS = 2000
 MAX_DEPTH = 16
-MAX_FILE_BYTES = 20_000_000
+MAX_FILE_BYTES = 500_000_000
 KNOWN_KEYS = ("schema", "cameras", "points", "image_points", "pair", "p1", "F", "K", "principal_points", "lines",
               "image_lines", "certificate", "comment", "claim", "question")
 
@@ -223,8 +223,25 @@ def parse_instance(text: str) -> dict:
 
 
 def load_instance(path) -> dict:
-    with open(path, "r", encoding="utf-8") as f:
-        return parse_instance(f.read())
+    """Read and parse an instance file: a file that cannot be read raises the ``OSError``; one that is too
+    large, not UTF-8 or malformed an :class:`InstanceError` naming the file."""
+    import os
+
+    size = os.stat(path).st_size
+    if size > MAX_FILE_BYTES:
+        raise InstanceError(f"{path}: instance file of {size} bytes is larger than the limit of "
+                            f"{MAX_FILE_BYTES} bytes")
+    with open(path, "rb") as f:
+        data = f.read()
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise InstanceError(f"{path}: not UTF-8 text (byte 0x{data[e.start]:02x} at offset {e.start}); instance "
+                            "files are JSON in UTF-8") from None
+    try:
+        return parse_instance(text)
+    except InstanceError as e:
+        raise InstanceError(f"{path}: {e}") from None
 
 
 def _num_out(x):

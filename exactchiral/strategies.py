@@ -87,9 +87,13 @@ def arrangements(m: int | None = None, kind: str | None = None, min_m: int = 1, 
     ``center-on-principal-plane``, ``parallel-principal-planes``); None draws a kind too.  ``m`` fixes the
     number of cameras, otherwise it is drawn from [min_m, max_m].
     """
+    least = 2 if kind == "center-on-principal-plane" else 1  # that kind needs a second camera
+    if m is not None and m < least:
+        raise ValueError(f"kind {kind!r} needs m >= {least}")
+
     @st.composite
     def strategy(draw):
-        mm = m if m is not None else draw(st.integers(min_m, max_m))
+        mm = m if m is not None else draw(st.integers(max(min_m, least), max(max_m, least)))
         kinds = [kind] if kind is not None else [k for k in gen.ARRANGEMENT_KINDS
                                                  if not (k == "center-on-principal-plane" and mm < 2)]
         k = draw(st.sampled_from(kinds))

@@ -158,9 +158,9 @@ def test_an_instance_that_is_not_a_reconstruction_is_a_clear_error():
     # train_track.json's second point (1, 0, 0, 0) lies on the principal plane of camera 1
     inst = load_instance(EXAMPLES / "train_track.json")
     for q in ("signed", "chiral-reconstruction"):
-        with pytest.raises(ExactChiralError, match="principal plane of camera 1"):
+        with pytest.raises(ExactChiralError, match=r"points\[1\] \(q_2\) lies on the principal plane of cameras\[0\] \(A_1\)"):
             ask(inst, q)
-    with pytest.raises(ExactChiralError):  # a singular "camera"
+    with pytest.raises(ExactChiralError, match=r"cameras\[0\] \(A_1\): .*rank 2"):  # a singular "camera"
         ask(instance(cameras=[[[1, 0, 0, 0], [1, 0, 0, 0], [0, 0, 1, 0]]]), "chiral-domain-nonempty")
 
 

@@ -456,7 +456,7 @@ def test_arrangement_input_errors():
     A1, A2 = Camera(A1_FIG4), Camera(A2_FIG4)
     with pytest.raises(ArrangementError, match="at least one"):
         Arrangement([])
-    with pytest.raises(ArrangementError, match="cameras 1 and 3 have the same centre"):
+    with pytest.raises(ArrangementError, match=r"cameras\[0\] \(A_1\) and cameras\[2\] \(A_3\) have the same centre"):
         Arrangement([A1, A2, A1.scaled(-2)])
     other = Camera([[0, 1, 0, 0], [1, 0, 0, 0], [1, 1, 1, 0]])  # a different camera with centre (0, 0, 0, 1)
     assert other != A1 and other.center == A1.center

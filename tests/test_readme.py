@@ -33,6 +33,8 @@ TOUR_VALUES = {
     "A2.principal_ray": Vector([0, 0, -1, 0]),                 # det(G) A_3 = (0, 0, -1, 0)
     "A2.depth_sign([0, 0, 1, 1])": -1,                         # n^T q = -1, q_4 = 1
     "A2.depth_expr([1, 2, 3, 1])": sympy.Integer(-3),          # -3 / (1 * 1 * 1)
+    # A_3: G = [[1,0,0],[0,1,0],[0,1,1]], det G = 1, w = A_3,. q = 2 + 3 + 1 = 6, |G_3,.| = sqrt 2: 6 / sqrt 2
+    "A3.depth_expr([1, 2, 3, 1])": 3 * sympy.sqrt(2),
     "arr.N": Matrix([[0, 0, 0], [0, 0, 0], [1, -1, 0], [0, 0, 1]]),
     "to_rational(0.1)": fmpq(3602879701896397, 36028797018963968),
     'to_rational("0.1")': fmpq(1, 10),

@@ -257,7 +257,10 @@ def test_check_errors_exit_2_with_a_clear_message(tmp_path, content, question, w
     f = tmp_path / "bad.json"
     f.write_text(content)
     p = run("check", f, "-q", question, "--json")
-    assert p.returncode == 2 and p.stdout == ""
+    # issue 16: with --json the error is also one JSON object on stdout, the same message as the stderr line
+    err = json.loads(p.stdout)
+    assert p.returncode == 2 and set(err) == {"error", "field"}
+    assert p.stderr == f"exactchiral: error: {err['error']}\n"
     assert re.search(words, p.stderr), p.stderr
     no_traceback(p)
     if question == "frobnicate":

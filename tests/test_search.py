@@ -7,6 +7,8 @@ import runpy
 from pathlib import Path
 
 import pytest
+
+from exactchiral.errors import InputError
 import sympy as sp
 
 from exactchiral import search as S
@@ -192,10 +194,13 @@ def test_stop_and_resume(tmp_path, monkeypatch):
     again = S.search(COLLINEAR, seed=4, max_tries=200, state_file=str(state))
     assert (again.index, data(COLLINEAR, again.instance)) == (full.index, data(COLLINEAR, full.instance))
 
-    # a state file of another seed or target is not used
+    # a state file of another seed or target is refused, naming what it was written for (issue 16)
     tried.clear()
-    other = S.search(COLLINEAR, seed=0, max_tries=200, state_file=str(state))
-    assert tried[0] == 0 and other.index == S.search(COLLINEAR, seed=0, max_tries=200).index
+    with pytest.raises(InputError, match="written for seed 4"):
+        S.search(COLLINEAR, seed=0, max_tries=200, state_file=str(state))
+    with pytest.raises(InputError, match=f"written for target {COLLINEAR!r}"):
+        S.search(TWO_VIEW, seed=4, max_tries=200, state_file=str(state))
+    assert tried == []
 
 
 def test_a_finished_search_without_hit_resumes_past_its_end(tmp_path):

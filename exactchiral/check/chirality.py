@@ -3,12 +3,25 @@ epipolar segment, Euclidean reconstructions."""
 
 from __future__ import annotations
 
+from ..errors import ExactChiralError, field_name
 from ..geometry import Arrangement, Camera
 from . import question
 
 
+def cameras_of(inst) -> list:
+    """The instance's cameras; a matrix that is not a camera is refused naming its field (``cameras[2] (A_3)
+    has rank 2 ...``)."""
+    cams = []
+    for i, M in enumerate(inst["cameras"]):
+        try:
+            cams.append(Camera(M))
+        except ExactChiralError as e:
+            raise type(e)(f"{field_name('cameras', i, 'A')}: {e}") from None
+    return cams
+
+
 def _arrangement(inst) -> Arrangement:
-    return Arrangement([Camera(M) for M in inst["cameras"]])
+    return Arrangement(cameras_of(inst))
 
 
 @question("chiral-domain-nonempty", ("cameras",),
@@ -108,7 +121,7 @@ def _epipolar_segment(inst):
     from ..chirality.epipolar_segment import chiral_epipolar_segment
 
     i, j = inst.get("pair", (0, 1))
-    cams = [Camera(M) for M in inst["cameras"]]
+    cams = cameras_of(inst)
     seg = chiral_epipolar_segment(cams[i], cams[j], inst["p1"])
     data = seg.to_json()
     return {"answer": data["closure"], "witness": {"matches": data["matches"], "open": data["open"],

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..errors import PointError
+from ..errors import PointError, field_name
 from ..geometry import Arrangement, as_point
 from ..numbers import Vector, sign
 from .domain import decide_definition_1
@@ -30,8 +30,9 @@ class Reconstruction:
         for k, q in enumerate(self.points):
             for i, A in enumerate(self.cameras):
                 if A.principal_plane.dot(q) == 0:
-                    raise PointError(f"point {k + 1} lies on the principal plane of camera {i + 1}: A_i q_k has "
-                                     "no affine image (w_ik = 0), so this is not a projective reconstruction "
+                    raise PointError(f"{field_name('points', k, 'q')} lies on the principal plane of "
+                                     f"{field_name('cameras', i, 'A')}: A_i q_k has no affine image (w_ik = 0), "
+                                     "so this is not a projective reconstruction of finite image points "
                                      "(seed 000 §5.1)")
 
     @property

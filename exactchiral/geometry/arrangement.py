@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ..errors import ArrangementError
+from ..errors import ArrangementError, field_name
 from ..numbers import Matrix, Vector, projectively_equal
 from .camera import N_INF, Camera, as_camera, as_point
 
@@ -33,12 +33,13 @@ class Arrangement:
             raise ArrangementError("an arrangement has at least one camera")
         for i, A in enumerate(cams):
             if not A.is_finite:
-                raise ArrangementError(f"camera {i + 1} is not finite (det G = 0); seed 000 assumes finite cameras")
+                raise ArrangementError(f"{field_name('cameras', i, 'A')} is not finite (det G = 0); seed 000 assumes "
+                                       "finite cameras")
         for i in range(len(cams)):
             for j in range(i):
                 if projectively_equal(cams[i].center, cams[j].center):
-                    raise ArrangementError(f"cameras {j + 1} and {i + 1} have the same centre; seed 000 §2 "
-                                           "assumes distinct centres")
+                    raise ArrangementError(f"{field_name('cameras', j, 'A')} and {field_name('cameras', i, 'A')} "
+                                           "have the same centre; seed 000 §2 assumes distinct centres")
         self.cameras = tuple(cams)
 
     def __len__(self) -> int:

@@ -144,11 +144,7 @@ def search(name: str, seed=0, max_tries: int = 100_000, workers: int = 1, schedu
     """Search target ``name`` for the counterexample of smallest try index below ``max_tries``."""
     tgt = _get(name)
     t0 = time.perf_counter()
-    start = 0
-    if state_file and Path(state_file).exists():
-        st = json.loads(Path(state_file).read_text())
-        if st.get("target") == name and st.get("seed") == seed:
-            start = int(st["next"])
+    start = read_state(state_file, name, seed) if state_file else 0
     chunks = [(name, seed, a, min(a + CHUNK, max_tries)) for a in range(start, max_tries, CHUNK)]
     hit_index = None
     done = start
@@ -170,6 +166,37 @@ def search(name: str, seed=0, max_tries: int = 100_000, workers: int = 1, schedu
     return res
 
 
+def read_state(state_file, name: str, seed) -> int:
+    """The try index a resumed search starts from: 0 when the file does not exist yet; an
+    :class:`~exactchiral.errors.InputError` naming the file when its directory is missing, it is not valid JSON,
+    or it was written for another target or seed."""
+    from ..errors import InputError
+
+    path = Path(state_file)
+    if not path.parent.is_dir():
+        raise InputError(f"--state {state_file}: directory {str(path.parent)!r} does not exist")
+    if path.is_dir():
+        raise InputError(f"--state {state_file}: is a directory")
+    if not path.exists():
+        return 0
+    try:
+        st = json.loads(path.read_text(encoding="utf-8"))
+    except (ValueError, OSError) as e:
+        raise InputError(f"--state {state_file}: not a search state file ({e})") from None
+    if not isinstance(st, dict) or not {"target", "seed", "next"} <= set(st) or not isinstance(st["next"], int) \
+            or isinstance(st["next"], bool) or st["next"] < 0:
+        raise InputError(f"--state {state_file}: not a search state file (expected keys target, seed, next)")
+    if st["target"] != name:
+        raise InputError(f"--state {state_file}: written for target {st['target']!r}, not {name!r}")
+    if st["seed"] != seed:
+        raise InputError(f"--state {state_file}: written for seed {st['seed']!r}, not {seed!r}")
+    return st["next"]
+
+
+#: seconds to wait for a Dask scheduler to answer before giving up (``--scheduler``)
+SCHEDULER_TIMEOUT = 5
+
+
 def _map_in_order(fn, items, workers: int, scheduler: str | None):
     """Yield fn(item) in item order, computed serially, on local processes, or on a Dask cluster; stops early
     when the consumer stops (the remaining work is cancelled)."""
@@ -177,8 +204,14 @@ def _map_in_order(fn, items, workers: int, scheduler: str | None):
         from ..optional import require
 
         Client = require("dask.distributed").Client
+        try:
+            client = Client(scheduler, timeout=SCHEDULER_TIMEOUT)
+        except (OSError, TimeoutError, ValueError) as e:
+            from ..errors import InputError
 
-        with Client(scheduler) as client:
+            raise InputError(f"--scheduler {scheduler}: no Dask scheduler answered within {SCHEDULER_TIMEOUT} s "
+                             f"({type(e).__name__})") from None
+        with client:
             futures = client.map(fn, items, pure=False)
             try:
                 for f in futures:
@@ -219,10 +252,10 @@ def _candidates(v: int) -> list:
     return sorted(out, key=lambda c: (abs(c), -c))
 
 
-def shrink_draws(tgt: Target, draws: list, max_rounds: int = 30, max_evals: int = 3000):
+def shrink_draws(tgt: Target, draws: list, max_rounds: int = 30, max_evals: int = 3000, progress=None):
     """Shrink the generator's draw list towards 0 (entry by entry, as hypothesis shrinks) while the regenerated
     instance stays a verified counterexample, with at most ``max_evals`` regenerations.  Returns
-    (instance, outcome, draws)."""
+    (instance, outcome, draws).  ``progress(stage, evaluations, size)`` is called after each round."""
     evals = [0]
 
     def regen(ds):
@@ -259,16 +292,19 @@ def shrink_draws(tgt: Target, draws: list, max_rounds: int = 30, max_evals: int 
                     best, cur, changed = r, list(r[2]), True
                     break
             k += 1
+        if progress is not None:
+            progress("draw list", evals[0], sum(abs(v) for v in cur))
         if not changed:
             break
     return best
 
 
-def shrink(tgt: Target, result: "SearchResult"):
-    """Draw-list shrinking, then entry-wise shrinking of the instance itself.  Returns (instance, outcome)."""
-    inst, out, _ = shrink_draws(tgt, result.draws)
+def shrink(tgt: Target, result: "SearchResult", progress=None):
+    """Draw-list shrinking, then entry-wise shrinking of the instance itself.  Returns (instance, outcome).
+    ``progress(stage, evaluations, size)`` reports each round (size: the sum of |draws|, or the largest |entry|)."""
+    inst, out, _ = shrink_draws(tgt, result.draws, progress=progress)
     if tgt.entries is not None:
-        inst, out = shrink_integer_instance(tgt, inst)
+        inst, out = shrink_integer_instance(tgt, inst, progress=progress)
     if tgt.reduce is not None and tgt.entries is not None:
         size = max(abs(e) for e in tgt.entries(inst))
         for _ in range(8):  # alternate equivalence-preserving reduction and entry shrinking while it helps
@@ -276,7 +312,7 @@ def shrink(tgt: Target, result: "SearchResult"):
             o = tgt.refutes(red)
             if not o.ok:  # the reduction must keep a verified counterexample
                 break
-            red, o = shrink_integer_instance(tgt, red, max_evals=1000)
+            red, o = shrink_integer_instance(tgt, red, max_evals=1000, progress=progress)
             new = max(abs(e) for e in tgt.entries(red))
             if new >= size:
                 break
@@ -284,7 +320,7 @@ def shrink(tgt: Target, result: "SearchResult"):
     return inst, out
 
 
-def shrink_integer_instance(tgt: Target, inst, max_rounds: int = 50, max_evals: int = 3000):
+def shrink_integer_instance(tgt: Target, inst, max_rounds: int = 50, max_evals: int = 3000, progress=None):
     """Greedy shrinking: replace integer entries by smaller ones (towards 0) while the instance remains a
     verified counterexample, with at most ``max_evals`` checks.  Returns (instance, outcome)."""
     out = tgt.refutes(inst)
@@ -308,6 +344,8 @@ def shrink_integer_instance(tgt: Target, inst, max_rounds: int = 50, max_evals: 
                 if o.ok:
                     inst, out, ents, changed = cand, o, trial, True
                     break
+        if progress is not None:
+            progress("entries", evals, max((abs(e) for e in ents), default=0))
         if not changed:
             break
     return inst, out
