@@ -57,7 +57,6 @@ def test_main_prints_the_command(cf):
 
 def test_committed_output_header():
     out = PATH.with_name("chiral_fraction_output.txt")
-    if not out.exists():
-        pytest.skip("the full table has not been generated")
+    assert out.exists(), "the committed table examples/chiral_fraction_output.txt is missing"
     first = out.read_text().splitlines()[0]
     assert first.startswith("# command: python examples/chiral_fraction.py")

@@ -92,7 +92,7 @@ def scipy_status(q):
 
 
 def test_float_cross_check_against_highs_on_random_problems():
-    pytest.importorskip("scipy")
+    import scipy  # noqa: F401  (in the test extra)
     import random
 
     rng = random.Random(7)
@@ -115,7 +115,7 @@ def test_float_cross_check_against_highs_on_random_problems():
 
 def test_nearly_degenerate_example_where_float_is_wrong():
     """x >= 10^-9 and x <= 0: empty.  HiGHS's primal feasibility tolerance (1e-7) accepts x = 0."""
-    pytest.importorskip("scipy")
+    import scipy  # noqa: F401  (in the test extra)
     q = dict(c=[1], A_ub=[[-1], [1]], b_ub=[Fraction(-1, 10**9), 0], A_eq=None, b_eq=None, bounds=None,
              maximize=True)
     r = solve_lp(**q)

@@ -163,7 +163,7 @@ def _cheiral_rows(rng, m, d, noisy):
 def test_float_cross_check_against_highs_on_cheiral_shaped_systems():
     """The same strict homogeneous systems to the exact solver and to HiGHS: report the agreement; every
     disagreement must be one where HiGHS's optimum is inside its own tolerance (|t*| < 1e-6)."""
-    pytest.importorskip("scipy")
+    import scipy  # noqa: F401  (in the test extra)
     rng = random.Random(5)
     agree = total = feas = 0
     for k in range(80):
@@ -188,7 +188,7 @@ def test_nearly_degenerate_sliver_where_highs_is_wrong():
     """{x : x_1 > 0, 10^-9 x_2 - x_1 > 0} is a cone of angular width ~10^-9 (x = (1/(2 10^9), 1) is in it).
     HiGHS's optimum of max t (S x >= t, |x| <= 1) is 5e-10, below its 1e-7 feasibility tolerance: it reports
     t* = 0, i.e. "infeasible"; the exact answer is feasible with a checked witness."""
-    pytest.importorskip("scipy")
+    import scipy  # noqa: F401  (in the test extra)
     from fractions import Fraction
 
     S = [[1, 0], [-1, Fraction(1, 10**9)]]

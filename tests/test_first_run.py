@@ -97,7 +97,7 @@ def _free_port() -> int:
 
 
 def test_search_scheduler_where_nothing_listens():
-    pytest.importorskip("distributed")
+    import distributed  # noqa: F401  (in the test extra)
     t0 = time.perf_counter()
     p = run("search", COLLINEAR, "--scheduler", f"tcp://127.0.0.1:{_free_port()}", "--max-tries", "10")
     one_line_error(p, "--scheduler", "no Dask scheduler answered within 5 s")

@@ -355,7 +355,7 @@ def test_search_command_shrinks_the_hit(tmp_path, capsys):
 
 
 def test_search_command_on_a_dask_scheduler(tmp_path, capsys, monkeypatch):
-    distributed = pytest.importorskip("dask.distributed")
+    import dask.distributed as distributed  # in the test extra
     from exactchiral import search as S
 
     monkeypatch.setattr(S, "CHUNK", 3)  # several chunks on the cluster at once

@@ -145,7 +145,7 @@ def test_serial_equals_parallel(monkeypatch):
 
 
 def test_dask_localcluster_equals_serial(monkeypatch):
-    distributed = pytest.importorskip("dask.distributed")
+    import dask.distributed as distributed  # in the test extra
     monkeypatch.setattr(S, "CHUNK", 2)
     serial = S.search(COLLINEAR, seed=4, max_tries=60)
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=False,

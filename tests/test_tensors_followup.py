@@ -108,7 +108,7 @@ def test_float_hooks_report_sign_agreement():
 
 
 def test_crosscheck_fundamental_opencv():
-    pytest.importorskip("cv2")
+    import cv2  # noqa: F401  (the test extra installs OpenCV: this cross-check must run, not skip)
     import sys
     from pathlib import Path
 
