@@ -119,3 +119,25 @@ def test_chirality_block_runs_and_its_stated_values_hold():
         else:
             exec(compile(ast.Module([node], []), "<README chirality>", "exec"), ns)
     assert seen == set(expected)
+
+
+def test_the_worked_claim_example_registers_and_runs():
+    """The architecture guide's example claim: the block registers a claim, which the runner verifies."""
+    from exactchiral.claims import base, runner
+
+    block = block_containing("@checks(")
+    cid = "chiral-domain/example/depth-sign-scale"
+    base.all_claims()
+    try:
+        exec(compile(block, "<README claim example>", "exec"), {})
+        c = base.REGISTRY[cid]
+        rec = runner.run_claim(c, instances=20)
+        assert rec["status"] == "verified" and rec["checked"] >= 10, rec
+        # and it can fail: the same check with the sign flipped is refuted
+        flipped = base.claim(id="x/flipped", source=c.source, kind=c.kind, statement="flipped",
+                             generate=c.generate, hypothesis=c.hypothesis,
+                             check=lambda inst: base.Outcome(inst["A"].scaled(-3).depth_sign(inst["q"])
+                                                             == -inst["A"].depth_sign(inst["q"])))
+        assert runner.run_claim(flipped, instances=5)["status"] == "refuted"
+    finally:
+        base.REGISTRY.pop(cid, None)
