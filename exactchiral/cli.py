@@ -8,9 +8,11 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 import sys
 import textwrap
 import time
+from pathlib import Path
 
 from . import __version__
 
@@ -71,8 +73,9 @@ def _parser() -> argparse.ArgumentParser:
     ck.add_argument("--list", action="store_true", help="list every question with the instance keys it needs")
     ck.add_argument("--json", action="store_true")
 
-    se = sub.add_parser("search", help="search for counterexamples to a conjecture")
-    se.add_argument("target", help="a search target (`exactchiral search list` shows them)")
+    se = sub.add_parser("search", help="search for counterexamples to a target, a claim, or your own conjecture")
+    se.add_argument("target", help="a built-in target, a claim id, or FILE.py:NAME (a conjecture function); "
+                    "`exactchiral search list` shows the targets and the claims")
     se.add_argument("--seed", default="0")
     se.add_argument("--seeds", type=int, default=1, metavar="K", help="run K seeds: seed, seed+1, ...")
     se.add_argument("--max-tries", type=int, default=100_000)
@@ -80,6 +83,8 @@ def _parser() -> argparse.ArgumentParser:
     se.add_argument("--scheduler", metavar="ADDRESS", help="a Dask distributed scheduler (extra 'dask')")
     se.add_argument("--out", default="counterexamples", help="directory for the instance files")
     se.add_argument("--no-shrink", action="store_true")
+    se.add_argument("--try-timeout", type=float, metavar="SECONDS",
+                    help="skip a try that runs longer (reported, never a hit)")
     se.add_argument("--state", metavar="FILE", help="resume file (stop with Ctrl-C, rerun to resume); with "
                     "--seeds K, one file per seed: FILE.S")
     se.add_argument("--progress", action="store_true",
@@ -270,21 +275,54 @@ def _search_checks(args) -> None:
     for opt, v in (("--max-tries", args.max_tries), ("--workers", args.workers), ("--seeds", args.seeds)):
         if v <= 0:
             raise CLIError(f"{opt} must be a positive integer, got {v}", opt)
+    if args.try_timeout is not None and not args.try_timeout > 0:
+        raise CLIError(f"--try-timeout must be a positive number of seconds, got {args.try_timeout}",
+                       "--try-timeout")
     _writable_dir(args.out, "--out")
 
 
+def _search_list(as_json: bool) -> int:
+    from .search import TARGETS
+    from .search.claims import searchable_claims
+
+    rows = [{"target": n, "kind": "target", "statement": t.statement} for n, t in sorted(TARGETS.items())]
+    rows += [{"target": c.id, "kind": "claim-erratum" if c.erratum else "claim",
+              "statement": ("as printed: " + " ".join(c.erratum.printed.split())) if c.erratum else c.summary()}
+             for c in searchable_claims()]
+    if as_json:
+        print(json.dumps(rows, indent=1))
+        return 0
+    for r in rows:
+        tag = {"target": "", "claim": "  [claim]", "claim-erratum": "  [claim, printed form: refutable]"}[r["kind"]]
+        print(f"{r['target']}{tag}\n    {r['statement']}")
+    print(f"{len(rows)} targets ({sum(r['kind'] == 'target' for r in rows)} built in, "
+          f"{sum(r['kind'] != 'target' for r in rows)} claims); a conjecture of your own: FILE.py:NAME")
+    return 0
+
+
+def _resolve_target(name: str):
+    """The target object for a name, or a one-line reason why there is none."""
+    from .search import _get
+
+    try:
+        return _get(name)
+    except KeyError:
+        from .claims.base import all_claims
+
+        if name in {c.id for c in all_claims()}:
+            raise
+        raise CLIError(f"unknown search target {name!r}; `exactchiral search list` shows the targets and claims",
+                       "target") from None
+
+
 def cmd_search(args) -> int:
-    from .search import TARGETS, load_targets, read_state, recheck_file, search, shrink, write_hit
+    from .search import load_targets, read_state, recheck_file, search, shrink, write_hit
 
     load_targets()
     if args.target == "list":
-        for name, t in sorted(TARGETS.items()):
-            print(f"{name}\n    {t.statement}")
-        return 0
-    if args.target not in TARGETS:
-        raise CLIError(f"unknown search target {args.target!r}; `exactchiral search list` shows them", "target")
+        return _search_list(args.json)
+    tgt = _resolve_target(args.target)
     _search_checks(args)
-    tgt = TARGETS[args.target]
     base = _seed(args.seed)
     seeds = [base + k for k in range(args.seeds)] if isinstance(base, int) else [base]
     states = {s: (f"{args.state}.{s}" if args.state and len(seeds) > 1 else args.state) for s in seeds}
@@ -295,15 +333,17 @@ def cmd_search(args) -> int:
     summary = []
     for s in seeds:
         done = [0]
+        t0 = time.perf_counter()
 
         def prog(d, total, s=s):
             done[0] = d
             if show:
-                print(f"\rseed {s}: {d}/{total} tries", end="", file=sys.stderr, flush=True)
-        t0 = time.perf_counter()
+                rate = d / max(time.perf_counter() - t0, 1e-9)
+                print(f"\rseed {s}: {d}/{total} tries, {rate:.0f} tries/s, no hit yet", end="", file=sys.stderr,
+                      flush=True)
         try:
             r = search(args.target, seed=s, max_tries=args.max_tries, workers=args.workers,
-                       scheduler=args.scheduler, progress=prog, state_file=states[s])
+                       scheduler=args.scheduler, progress=prog, state_file=states[s], try_timeout=args.try_timeout)
         except KeyboardInterrupt:
             if show:
                 print(file=sys.stderr)
@@ -313,7 +353,8 @@ def cmd_search(args) -> int:
                            + tail, "search") from None
         if show:
             print(file=sys.stderr)
-        rec = {"seed": s, "hit": r.hit, "tries": r.tries, "seconds": round(r.seconds, 2)}
+        rec = {"seed": s, "hit": r.hit, "tries": r.tries, "seconds": round(r.seconds, 2),
+               "timeouts": list(r.timeouts)}
         if r.hit:
             t1 = time.perf_counter()
 
@@ -321,23 +362,33 @@ def cmd_search(args) -> int:
                 if show:
                     print(f"\rshrinking ({stage}): {evals} evaluations, size {size}, "
                           f"{time.perf_counter() - t1:.1f}s   ", end="", file=sys.stderr, flush=True)
-            inst, out = (r.instance, r.outcome) if args.no_shrink else shrink(tgt, r, progress=sprog)
+            inst, out = (r.instance, r.outcome) if args.no_shrink else shrink(tgt, r, progress=sprog, timeout=args.try_timeout)
             if show and not args.no_shrink:
                 print(file=sys.stderr)
             rec["shrink_seconds"] = round(time.perf_counter() - t1, 2)
-            stem = f"{args.target.replace('/', '_')}_seed{s}"
-            files = write_hit(tgt, inst, out, args.out, stem)
-            re = recheck_file(files["json"])
+            label = args.target if tgt.kind != "conjecture" else "_".join(
+                (Path(args.target.rsplit(":", 1)[0]).stem, args.target.rsplit(":", 1)[1]))
+            stem = re.sub(r"[^A-Za-z0-9.-]+", "_", label) + f"_seed{s}"
+            files = write_hit(tgt, inst, out, args.out, stem, draws=r.draws)
+            chk = recheck_file(files["json"])
             ents = tgt.entries(inst) if tgt.entries else []
-            rec.update(files=files, rechecked_from_file=re.ok, max_abs_entry=max((abs(e) for e in ents), default=None))
+            rec.update(files=files, rechecked_from_file=chk.ok, max_abs_entry=max((abs(e) for e in ents), default=None))
+            if tgt.kind == "claim":
+                rec["new_erratum_candidate"] = True
         summary.append(rec)
         if not args.json:
             line = f"seed {s}: " + (f"hit after {r.tries} tries ({r.seconds:.1f}s)" if r.hit
                                     else f"no hit in {r.tries} tries ({r.seconds:.1f}s)")
             if r.hit:
-                shrunk = "" if args.no_shrink else f"shrunk in {rec['shrink_seconds']:.1f}s to "
-                line += (f"; {shrunk}max |entry| {rec['max_abs_entry']}; re-checked from file: "
-                         f"{rec['rechecked_from_file']}; {rec['files']['json']}")
+                size = f"max |entry| {rec['max_abs_entry']}" if rec["max_abs_entry"] is not None else ""
+                first = size if args.no_shrink else f"shrunk in {rec['shrink_seconds']:.1f}s" + (
+                    f" to {size}" if size else "")
+                parts = [first, f"re-checked from file: {rec['rechecked_from_file']}", rec["files"]["json"]]
+                line += "; " + "; ".join(p for p in parts if p)
+                if tgt.kind == "claim":
+                    line += "\n  a verified claim fails here: a new erratum candidate — please report it"
+            if r.timeouts:
+                line += f"\n  {len(r.timeouts)} tries exceeded --try-timeout and were skipped: {r.timeouts[:10]}"
             print(line)
     if args.json:
         print(json.dumps({"target": args.target, "runs": summary}, indent=1))

@@ -13,7 +13,9 @@ Schema ``exactchiral-instance/1`` (every key optional; each question says which 
      "principal_points": [2-vector or homogeneous 3-vector per view],
      "lines": [[4-vector, 4-vector], ...],            # 3-D lines, each through two points
      "image_lines": [[3-vector per view], ...],       # one list per line correspondence
-     "certificate": {...}}                            # written by `exactchiral search`; ignored on input
+     "certificate": {...},                            # written by `exactchiral search`; ignored on input
+     "instance": {...}, "data": {...}, "draws": [...]} # search hit files: the typed instance, a claim's own
+                                                      # keys, the generator's draw list (kept as data)
 
 Numbers: JSON integers; strings ``"p/q"``, ``"-3"``, decimal strings ``"0.1"`` (= 1/10), ``"1e-3"``; JSON number
 literals are read as the decimal they spell (``0.1`` is 1/10, not the binary double nearest to it); the exact
@@ -37,7 +39,7 @@ MAX_NUMBER_CHARS = 2000
 MAX_DEPTH = 16
 MAX_FILE_BYTES = 500_000_000
 KNOWN_KEYS = ("schema", "cameras", "points", "image_points", "pair", "p1", "F", "K", "principal_points", "lines",
-              "image_lines", "certificate", "comment", "claim", "question")
+              "image_lines", "certificate", "comment", "claim", "question", "instance", "data", "draws")
 
 
 class InstanceError(InputError):
@@ -216,8 +218,8 @@ def parse_instance(text: str) -> dict:
     if "image_lines" in raw:
         out["image_lines"] = _list_of(raw["image_lines"], "image_lines",
                                       lambda v, f: _tuple_of(v, f, None, lambda x, g: _vector(x, 3, g)))
-    for k in ("certificate", "comment", "claim", "question"):
-        if k in raw:
+    for k in ("certificate", "comment", "claim", "question", "instance", "data", "draws"):
+        if k in raw:  # kept as data: hit files of `exactchiral search` (decoded by exactchiral.search)
             out[k] = raw[k]
     return out
 

@@ -19,7 +19,7 @@ from . import generate as gen
 
 __all__ = ["rationals", "cameras", "cameras_with_center", "rotations", "euclidean_cameras", "arrangements",
            "facing_arrangements", "reconstructions",
-           "points", "homographies", "HypothesisSource"]
+           "points", "homographies", "HypothesisSource", "conjectures"]
 
 
 class HypothesisSource:
@@ -155,3 +155,19 @@ def reconstructions(family: str = "scene", m: int = 3, n: int = 4, kind: str = "
     fn = {"scene": scenes.reconstruction_from_scene, "signed": scenes.signed_reconstruction,
           "random": scenes.random_reconstruction}[family]
     return _from_generator(fn, m=m, n=n, kind=kind, height=height)
+
+
+def conjectures(fn):
+    """A conjecture function ``fn(src) -> (instance, holds)`` (see :mod:`exactchiral.search.conjecture`) run on a
+    hypothesis-backed draw source: the strategy yields ``(instance, holds)``, so the same function runs as a
+    property test — ``@given(conjectures(fn))`` with ``assert holds`` — whose failures shrink as hypothesis
+    shrinks, and as a seeded search with ``exactchiral search FILE.py:NAME``."""
+    @st.composite
+    def strategy(draw):
+        try:
+            return fn(HypothesisSource(draw))
+        except gen.GenerationFailed:
+            from hypothesis import reject
+
+            reject()
+    return strategy()

@@ -47,6 +47,10 @@ class Target:
     with_entries: Callable | None = None
     #: an optional map to an equivalent counterexample with smaller entries (e.g. a change of projective frame)
     reduce: Callable | None = None
+    #: "target" (built in), "claim", "claim-erratum" (a claim's printed form) or "conjecture" (a user's file)
+    kind: str = "target"
+    #: what a worker needs to rebuild the target when it is not registered there (a conjecture's source text)
+    payload: object = None
 
 
 TARGETS: dict = {}
@@ -68,6 +72,10 @@ class SearchResult:
     outcome: Outcome | None = None
     seconds: float = 0.0
     files: dict = field(default_factory=dict)
+    #: the generator's draw list of the hit (a replay re-creates it)
+    draws: list | None = None
+    #: indices of the tries that exceeded the per-try timeout (skipped, never hits)
+    timeouts: list = field(default_factory=list)
 
 
 class DrawSource:
@@ -115,21 +123,70 @@ def _try(tgt: Target, seed, i: int):
     return (inst, out, src.log) if out.ok else None
 
 
+class TryTimeout(Exception):
+    """A try ran longer than the search's per-try timeout."""
+
+
+def _timed(fn, timeout: float | None):
+    """fn() with a wall-clock limit (SIGALRM; only in a process's main thread, e.g. serial searches and local
+    worker processes): raises :class:`TryTimeout`.  Elsewhere (threads of a Dask worker) the try runs to its end
+    and is reported as timed out afterwards when it took longer."""
+    import signal
+    import threading
+
+    if not timeout:
+        return fn()
+    if threading.current_thread() is not threading.main_thread() or not hasattr(signal, "setitimer"):
+        t0 = time.perf_counter()
+        r = fn()
+        if time.perf_counter() - t0 > timeout:
+            raise TryTimeout
+        return r
+
+    def alarm(signum, frame):
+        raise TryTimeout
+    old = signal.signal(signal.SIGALRM, alarm)
+    signal.setitimer(signal.ITIMER_REAL, timeout)
+    try:
+        return fn()
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, old)
+
+
 def _chunk(args):
-    name, seed, start, stop = args
-    tgt = _get(name)
+    """Tries start..stop-1: (index of the first hit or None, indices of the tries that timed out)."""
+    name, seed, start, stop = args[:4]
+    timeout = args[4] if len(args) > 4 else None
+    payload = args[5] if len(args) > 5 else None
+    tgt = _get(name, payload)
+    timeouts = []
     for i in range(start, stop):
-        r = _try(tgt, seed, i)
+        try:
+            r = _timed(lambda: _try(tgt, seed, i), timeout)
+        except TryTimeout:
+            timeouts.append(i)
+            continue
         if r is not None:
-            return i
-    return None
+            return i, timeouts
+    return None, timeouts
 
 
-def _get(name: str) -> Target:
+def _get(name: str, payload=None) -> Target:
+    """The target ``name``: a built-in target, a claim id (the claim's statement, as printed for an erratum), or
+    a user's conjecture ``FILE.py:NAME`` (``payload``: the file's text, for workers that do not have the file)."""
     load_targets()
-    if name not in TARGETS:
-        raise KeyError(f"unknown search target {name!r}; targets: {', '.join(sorted(TARGETS))}")
-    return TARGETS[name]
+    if name in TARGETS:
+        return TARGETS[name]
+    if ":" in name and name.rsplit(":", 1)[0].endswith(".py"):
+        from .conjecture import conjecture_target
+
+        return conjecture_target(name, source=payload)
+    from .claims import claim_target, is_claim
+
+    if is_claim(name):
+        return claim_target(name)
+    raise KeyError(f"unknown search target {name!r}; `exactchiral search list` shows the targets and claims")
 
 
 def load_targets() -> None:
@@ -140,15 +197,21 @@ def load_targets() -> None:
 
 
 def search(name: str, seed=0, max_tries: int = 100_000, workers: int = 1, scheduler: str | None = None,
-           progress: Callable | None = None, state_file: str | None = None) -> SearchResult:
-    """Search target ``name`` for the counterexample of smallest try index below ``max_tries``."""
+           progress: Callable | None = None, state_file: str | None = None,
+           try_timeout: float | None = None) -> SearchResult:
+    """Search target ``name`` for the counterexample of smallest try index below ``max_tries``.  A try that
+    exceeds ``try_timeout`` seconds is skipped and reported in ``SearchResult.timeouts`` (never a hit)."""
     tgt = _get(name)
     t0 = time.perf_counter()
     start = read_state(state_file, name, seed) if state_file else 0
-    chunks = [(name, seed, a, min(a + CHUNK, max_tries)) for a in range(start, max_tries, CHUNK)]
+    payload = getattr(tgt, "payload", None)
+    chunks = [(name, seed, a, min(a + CHUNK, max_tries), try_timeout, payload)
+              for a in range(start, max_tries, CHUNK)]
     hit_index = None
     done = start
-    for idx in _map_in_order(_chunk, chunks, workers, scheduler):
+    timeouts = []
+    for idx, tos in _map_in_order(_chunk, chunks, workers, scheduler):
+        timeouts += tos
         done = min(done + CHUNK, max_tries)
         if progress is not None:
             progress(done, max_tries)
@@ -159,10 +222,13 @@ def search(name: str, seed=0, max_tries: int = 100_000, workers: int = 1, schedu
             hit_index = idx
             break
     if hit_index is None:
-        return SearchResult(name, seed, False, done, seconds=time.perf_counter() - t0)
+        res = SearchResult(name, seed, False, done, seconds=time.perf_counter() - t0)
+        res.timeouts = timeouts
+        return res
     inst, out, draws = _try(tgt, seed, hit_index)
     res = SearchResult(name, seed, True, hit_index + 1, hit_index, inst, out, time.perf_counter() - t0)
     res.draws = draws
+    res.timeouts = timeouts
     return res
 
 
@@ -252,23 +318,30 @@ def _candidates(v: int) -> list:
     return sorted(out, key=lambda c: (abs(c), -c))
 
 
-def shrink_draws(tgt: Target, draws: list, max_rounds: int = 30, max_evals: int = 3000, progress=None):
+def shrink_draws(tgt: Target, draws: list, max_rounds: int = 30, max_evals: int = 3000, progress=None,
+                 timeout: float | None = None):
     """Shrink the generator's draw list towards 0 (entry by entry, as hypothesis shrinks) while the regenerated
-    instance stays a verified counterexample, with at most ``max_evals`` regenerations.  Returns
-    (instance, outcome, draws).  ``progress(stage, evaluations, size)`` is called after each round."""
+    instance stays a verified counterexample, with at most ``max_evals`` regenerations, each within the per-try
+    ``timeout`` (a candidate that exceeds it is rejected).  Returns (instance, outcome, draws).
+    ``progress(stage, evaluations, size)`` is called after each round."""
     evals = [0]
+
+    def attempt(ds):
+        src = DrawSource(replay=ds)
+        inst = tgt.generate(src)
+        return inst, tgt.refutes(inst), src.log
 
     def regen(ds):
         evals[0] += 1
         if evals[0] > max_evals:
             return None
-        src = DrawSource(replay=ds)
         try:
-            inst = tgt.generate(src)
-            out = tgt.refutes(inst)
+            inst, out, log = _timed(lambda: attempt(ds), timeout)
+        except TryTimeout:
+            return None
         except Exception:
             return None
-        return (inst, out, src.log) if out.ok else None
+        return (inst, out, log) if out.ok else None
 
     best = regen(draws)
     assert best is not None, "the draws do not reproduce a counterexample"
@@ -299,11 +372,13 @@ def shrink_draws(tgt: Target, draws: list, max_rounds: int = 30, max_evals: int 
     return best
 
 
-def shrink(tgt: Target, result: "SearchResult", progress=None):
-    """Draw-list shrinking, then entry-wise shrinking of the instance itself.  Returns (instance, outcome).
+def shrink(tgt: Target, result: "SearchResult", progress=None, timeout: float | None = None):
+    """Draw-list shrinking, then entry-wise shrinking of the instance itself.  Returns (instance, outcome) and
+    sets ``result.draws`` to the shrunk draw list (None when entry shrinking moved the instance away from it).
     ``progress(stage, evaluations, size)`` reports each round (size: the sum of |draws|, or the largest |entry|)."""
-    inst, out, _ = shrink_draws(tgt, result.draws, progress=progress)
+    inst, out, result.draws = shrink_draws(tgt, result.draws, progress=progress, timeout=timeout)
     if tgt.entries is not None:
+        result.draws = None
         inst, out = shrink_integer_instance(tgt, inst, progress=progress)
     if tgt.reduce is not None and tgt.entries is not None:
         size = max(abs(e) for e in tgt.entries(inst))
@@ -358,20 +433,32 @@ def _latex(M: Matrix) -> str:
     return "\\begin{bmatrix} " + " \\\\ ".join(rows) + " \\end{bmatrix}"
 
 
-def write_hit(tgt: Target, inst, out: Outcome, directory, stem: str) -> dict:
-    """Write the instance file (with its certificate), a Python snippet and a LaTeX rendering."""
+def write_hit(tgt: Target, inst, out: Outcome, directory, stem: str, draws: list | None = None) -> dict:
+    """Write the instance file (with its certificate and, when given, the generator's draw list), a Python
+    snippet and a LaTeX rendering of its cameras and points."""
     d = Path(directory)
     d.mkdir(parents=True, exist_ok=True)
-    data = {"schema": "exactchiral-instance/1", "claim": tgt.name, **jsonable(tgt.to_data(inst)),
+    keys = tgt.to_data(inst)
+    data = {"schema": "exactchiral-instance/1", "claim": tgt.name, **jsonable(keys),
             "certificate": jsonable(out.evidence)}
+    if draws is not None:
+        data["draws"] = list(draws)
     jpath = d / f"{stem}.json"
     jpath.write_text(json.dumps(data, indent=1))
-    cams = tgt.to_data(inst).get("cameras", [])
-    pts = tgt.to_data(inst).get("points", [])
-    py = ["# counterexample to: " + tgt.statement, "from exactchiral import Camera",
-          "from exactchiral.chirality.reconstruction import Reconstruction",
-          "cameras = [Camera(M) for M in " + json.dumps(jsonable(cams)) + "]",
-          "points = " + json.dumps(jsonable(pts)), "reconstruction = Reconstruction(cameras, points)"]
+    cams = keys.get("cameras", [])
+    pts = keys.get("points", [])
+    py = ["# counterexample to: " + tgt.statement, f"# re-check: exactchiral.search.recheck_file('{jpath.name}')",
+          "from exactchiral import Camera"]
+    if cams:
+        py.append("cameras = [Camera(M) for M in " + json.dumps(jsonable(cams)) + "]")
+    if pts:
+        py.append("points = " + json.dumps(jsonable(pts)))
+    if cams and pts:
+        py += ["from exactchiral.chirality.reconstruction import Reconstruction",
+               "reconstruction = Reconstruction(cameras, points)"]
+    if "instance" in keys:
+        py += ["from exactchiral.search.codec import decode",
+               "instance = decode(" + json.dumps(keys["instance"]) + ")"]
     (d / f"{stem}.py").write_text("\n".join(py) + "\n")
     tex = [f"% counterexample to: {tgt.statement}"]
     for i, A in enumerate(cams):
@@ -382,12 +469,27 @@ def write_hit(tgt: Target, inst, out: Outcome, directory, stem: str) -> dict:
     return {"json": str(jpath), "python": str(d / f"{stem}.py"), "latex": str(d / f"{stem}.tex")}
 
 
-def recheck_file(path) -> Outcome:
-    """Re-verify a written counterexample from the file alone (its ``claim`` names the target)."""
+def replay(tgt: Target, draws: list):
+    """The instance the target's generator draws from ``draws`` (exactly the recorded list)."""
+    src = DrawSource(replay=list(draws))
+    return tgt.generate(src)
+
+
+def recheck_file(path, target: Target | None = None) -> Outcome:
+    """Re-verify a written counterexample from the file alone (its ``claim`` names the target): from the encoded
+    instance where the file has one, otherwise by replaying its draw list through the target's generator."""
     from ..io import load_instance
 
     inst_data = load_instance(path)
-    tgt = _get(inst_data["claim"])
+    tgt = target if target is not None else _get(inst_data["claim"])
+    if "draws" in inst_data and (tgt.kind == "conjecture" or not ({"instance", "data"} & set(inst_data))
+                                 and tgt.kind != "target"):
+        draws = inst_data["draws"]
+        if not isinstance(draws, list) or not all(isinstance(x, int) and not isinstance(x, bool) for x in draws):
+            from ..errors import InputError
+
+            raise InputError(f"{path}: draws must be a list of integers")
+        return tgt.refutes(replay(tgt, draws))
     return tgt.refutes(tgt.from_data(inst_data))
 
 
