@@ -369,7 +369,7 @@ def cmd_search(args) -> int:
             label = args.target if tgt.kind != "conjecture" else "_".join(
                 (Path(args.target.rsplit(":", 1)[0]).stem, args.target.rsplit(":", 1)[1]))
             stem = re.sub(r"[^A-Za-z0-9.-]+", "_", label) + f"_seed{s}"
-            files = write_hit(tgt, inst, out, args.out, stem, draws=r.draws)
+            files = write_hit(tgt, inst, out, args.out, stem, draws=r.draws if args.no_shrink else r.shrunk_draws)
             chk = recheck_file(files["json"])
             ents = tgt.entries(inst) if tgt.entries else []
             rec.update(files=files, rechecked_from_file=chk.ok, max_abs_entry=max((abs(e) for e in ents), default=None))

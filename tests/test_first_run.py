@@ -203,7 +203,7 @@ def test_search_shrinking_reports_its_progress_and_time(tmp_path, monkeypatch, c
                              with_entries=lambda inst, e: {"points": [Vector(list(e) + [1])]})
     monkeypatch.setitem(S.TARGETS, toy.name, toy)
     monkeypatch.setattr(S, "load_targets", lambda: None)
-    monkeypatch.setattr(S, "_get", lambda name: S.TARGETS[name])
+    monkeypatch.setattr(S, "_get", lambda name, payload=None: S.TARGETS[name])
     code = cli.main(["search", toy.name, "--out", str(tmp_path), "--max-tries", "50", "--progress"])
     out, err = capsys.readouterr()
     assert code == 0, err

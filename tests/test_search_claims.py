@@ -89,7 +89,7 @@ def test_a_claim_hit_is_written_and_rechecked_from_the_file(tmp_path, monkeypatc
         r = S.search(toy.id, seed=0, max_tries=50)
         assert r.hit and tgt.kind == "claim-erratum"
         inst, out = S.shrink(tgt, r)
-        files = S.write_hit(tgt, inst, out, tmp_path, "toy", draws=r.draws)
+        files = S.write_hit(tgt, inst, out, tmp_path, "toy", draws=r.shrunk_draws)
         data = json.loads(Path(files["json"]).read_text())
         assert data["claim"] == toy.id and "instance" in data and isinstance(data["draws"], list)
         assert S.recheck_file(files["json"]).ok

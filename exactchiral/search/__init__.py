@@ -76,6 +76,8 @@ class SearchResult:
     draws: list | None = None
     #: indices of the tries that exceeded the per-try timeout (skipped, never hits)
     timeouts: list = field(default_factory=list)
+    #: the draw list of the shrunk hit (set by :func:`shrink`; None when it is not a replay of the generator)
+    shrunk_draws: list | None = None
 
 
 class DrawSource:
@@ -374,11 +376,12 @@ def shrink_draws(tgt: Target, draws: list, max_rounds: int = 30, max_evals: int 
 
 def shrink(tgt: Target, result: "SearchResult", progress=None, timeout: float | None = None):
     """Draw-list shrinking, then entry-wise shrinking of the instance itself.  Returns (instance, outcome) and
-    sets ``result.draws`` to the shrunk draw list (None when entry shrinking moved the instance away from it).
+    sets ``result.shrunk_draws`` to the shrunk draw list (None when entry shrinking moved the instance away from
+    it); ``result.draws`` stays the hit's own.
     ``progress(stage, evaluations, size)`` reports each round (size: the sum of |draws|, or the largest |entry|)."""
-    inst, out, result.draws = shrink_draws(tgt, result.draws, progress=progress, timeout=timeout)
+    inst, out, result.shrunk_draws = shrink_draws(tgt, result.draws, progress=progress, timeout=timeout)
     if tgt.entries is not None:
-        result.draws = None
+        result.shrunk_draws = None
         inst, out = shrink_integer_instance(tgt, inst, progress=progress)
     if tgt.reduce is not None and tgt.entries is not None:
         size = max(abs(e) for e in tgt.entries(inst))
