@@ -7,7 +7,7 @@ from hypothesis import strategies as st
 
 from exactchiral.chirality import domain as dom
 from exactchiral.chirality import joint_image as ji
-from exactchiral.claims.chiral_domain import section4 as c4
+from exactchiral.claims.chiral_domain import _joint_image as c4
 from exactchiral.errors import PointError, ShapeError
 from exactchiral.generate import GenerationFailed, RandomSource
 from exactchiral.numbers import Vector

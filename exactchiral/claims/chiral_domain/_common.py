@@ -60,15 +60,23 @@ def in_front(x, arr: Arrangement) -> bool:
     return x[3] != 0 and all(A.depth_sign(x) == 1 for A in arr)
 
 
+#: the last reconstruction answered by :func:`certified_make_chiral` and its answer (a declared hypothesis and
+#: the check that follows it ask about the same instance object; reconstructions are not mutated)
+_LAST_ANSWER: list = [None, None]
+
+
 def certified_make_chiral(rec):
     """The cheiral solver's answer (Theorem 6) for a reconstruction, re-checked from the instance: the chiral H
     by the independent checker, or the certificate that none exists.  Raises when it does not verify (a failure
-    of the check, never hidden)."""
+    of the check, never hidden).  The answer for the same object asked twice in a row is reused."""
+    if _LAST_ANSWER[0] is rec:
+        return _LAST_ANSWER[1]
     ans = make_chiral(rec)
     ok = (certify.check_yes(rec.cameras, rec.points, ans.H) if ans.possible
           else certify.check_no(rec.cameras, rec.points, ans.certificate))
     if not ok:
         raise AssertionError("the cheiral solver's answer does not verify")
+    _LAST_ANSWER[:] = [rec, ans]
     return ans
 
 
