@@ -10,13 +10,13 @@ from flint import fmpq
 
 from ...chirality import domain as dom
 from ...chirality import joint_image as ji
-from ...numbers import Matrix, Vector, projectively_equal
+from ...numbers import Matrix, Vector
 from ..base import Erratum, Outcome, checks
 from ._common import is_point, printed_holds, sources
 from ._joint_image import (ARR_KINDS, _rescale, any_arrangement, arrangement_empty_nonneg_centre,
                            arrangement_lemma_1_family, collinear_e_outside, e0_mixed, e_point, example_2,
-                           gen_point_instance, image_of_point, lemma_1_counterexample, lemma_1_counterexample_e0,
-                           planar_array, stereo_pair, train_track_plus)
+                           image_of_point, lemma_1_counterexample, lemma_1_counterexample_e0, planar_array,
+                           stereo_pair, train_track_plus)
 
 source = sources("§4")
 
@@ -637,7 +637,8 @@ def check_theorem_5_eq9(inst) -> Outcome:
     """Corrected (9) (hypothesis D_A != {}, E^0 != {}, centres not collinear): p in (closure(J) ∩ C_A) \\ B_A iff
     p in X_A ∪ E^+ iff p in closure(X_A) ∪ E^0, all decided independently."""
     s = _theorem_5_sides(inst)
-    return _theorem_5_outcome(s, s["lhs"] and not s["in_B"], (s["X"] or s["in_plus"], s["closure_X"] or s["in_zero"]))
+    rhs = (s["X"] or s["in_plus"], s["closure_X"] or s["in_zero"])
+    return _theorem_5_outcome(s, s["lhs"] and not s["in_B"], rhs)
 
 
 @checks("chiral-domain/theorem-5/eq-10", source("Theorem 5 (10)"), "theorem",
