@@ -293,6 +293,24 @@ def e_point(src, arr, j=None):
     return _rescale(src, ji.E_point(arr, j, pj)), j
 
 
+def e_instance(src, arr, j=None) -> dict:
+    """{"arrangement", "p", "j"}: a point p of E_j of any kind (j drawn when None)."""
+    p, j = e_point(src, arr, j)
+    return {"arrangement": arr, "p": p, "j": j}
+
+
+def e_instance_in(src, kinds, which: str, fallback, fallback_j: int) -> dict:
+    """A point of E_j with j in the index set ``which`` of :func:`~exactchiral.chirality.joint_image.e_sets`
+    ("plusplus", "zero", ...) of an arrangement of the given kinds (at most 40 draws), else a point of
+    E_{fallback_j} of the arrangement ``fallback()``."""
+    for _ in range(40):
+        arr = any_arrangement(src, kinds)
+        js = getattr(ji.e_sets(arr), which)
+        if js:
+            return e_instance(src, arr, src.choice(js))
+    return e_instance(src, fallback(), fallback_j)
+
+
 def any_point(src, arr):
     """(p, label): an image of a point of P^3, a point of some E_j, e, a point on the epipolar lines only (m = 3),
     or a random point."""

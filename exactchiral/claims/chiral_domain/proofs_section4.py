@@ -15,7 +15,7 @@ from ...geometry import Arrangement, Camera
 from ...numbers import Matrix, Vector, projectively_equal, sign
 from ..base import Erratum, Outcome, checks
 from ._common import iff, on_line, printed_holds, sources
-from ._joint_image import _q_kinds, any_arrangement, e_point, example_2, gen_arr, image_of_point
+from ._joint_image import _q_kinds, any_arrangement, e_instance, example_2, gen_arr, image_of_point
 from .section4 import baseline_directions_ok
 
 source = sources("§7")
@@ -337,9 +337,7 @@ def check_eq_38_40(inst) -> Outcome:
 def gen_lemma_8(src):
     arr = any_arrangement(src, ("generic", "facing-generic", "center-on-principal-plane", "e0", "planar", "named"),
                           m=2)
-    arr = Arrangement(list(arr)[:2])
-    p, j = e_point(src, arr)
-    return {"arrangement": arr, "p": p, "j": j}
+    return e_instance(src, Arrangement(list(arr)[:2]))
 
 
 @checks("chiral-domain/lemma-8", source("Lemma 8"), "lemma",

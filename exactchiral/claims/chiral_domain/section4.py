@@ -20,7 +20,7 @@ from ...geometry import Arrangement
 from ...numbers import Matrix, Vector, projectively_equal
 from ..base import Outcome, checks
 from ._common import sources
-from ._joint_image import (any_arrangement, any_point, e_point, example_2, gen_arr, gen_point_instance,
+from ._joint_image import (any_arrangement, any_point, e_instance, example_2, gen_arr, gen_point_instance,
                            image_of_point)
 
 __all__ = ["example_2"]  # the printed arrangement of Example 2 (examples/figures_6_7.py imports it from here)
@@ -56,9 +56,7 @@ def check_definition_2(inst) -> Outcome:
 
 
 def gen_definition_3(src):
-    arr = any_arrangement(src)
-    p, j = e_point(src, arr)
-    return {"arrangement": arr, "p": p, "j": j}
+    return e_instance(src, any_arrangement(src))
 
 
 @checks("chiral-domain/definition-3", source("Definition 3"), "definition",

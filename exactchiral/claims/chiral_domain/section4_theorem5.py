@@ -14,7 +14,8 @@ from ...numbers import Matrix, Vector
 from ..base import Erratum, Outcome, checks
 from ._common import is_point, printed_holds, sources
 from ._joint_image import (ARR_KINDS, _rescale, any_arrangement, arrangement_empty_nonneg_centre,
-                           arrangement_lemma_1_family, collinear_e_outside, e0_mixed, e_point, example_2,
+                           arrangement_lemma_1_family, collinear_e_outside, e0_mixed, e_instance, e_instance_in,
+                           e_point, example_2,
                            image_of_point, lemma_1_counterexample, lemma_1_counterexample_e0, planar_array,
                            stereo_pair, train_track_plus)
 
@@ -171,12 +172,8 @@ def gen_lemma_2(src):
     """A point of some E_j for an arrangement of any kind; in a quarter of the draws D_A = {} with c_1 of
     nonnegative depth in every camera and j = 1 (where the printed form, which lacks D_A != {}, fails)."""
     if src.integer(0, 3) == 0:
-        arr = arrangement_empty_nonneg_centre(src)
-        p, j = e_point(src, arr, 0)
-    else:
-        arr = any_arrangement(src, ARR_KINDS)
-        p, j = e_point(src, arr)
-    return {"arrangement": arr, "p": p, "j": j}
+        return e_instance(src, arrangement_empty_nonneg_centre(src), 0)
+    return e_instance(src, any_arrangement(src, ARR_KINDS))
 
 
 def lemma_2_printed(inst) -> Outcome:
@@ -239,14 +236,9 @@ def _in_E_plusplus(inst) -> bool:
 
 
 def gen_lemma_3(src):
-    for _ in range(40):
-        arr = any_arrangement(src, ("facing-generic", "facing-collinear", "e0", "named", "facing-center-on-plane"))
-        es = ji.e_sets(arr)
-        if es.plusplus:
-            j = src.choice(es.plusplus)
-            return {"arrangement": arr, "p": e_point(src, arr, j)[0], "j": j}
-    arr = example_2()
-    return {"arrangement": arr, "p": e_point(src, arr, 0)[0], "j": 0}
+    """A point of E_j with j in E^{++} of a facing, E^0 or named arrangement (Example 2's E_1 as a fallback)."""
+    return e_instance_in(src, ("facing-generic", "facing-collinear", "e0", "named", "facing-center-on-plane"),
+                         "plusplus", example_2, 0)
 
 
 @checks("chiral-domain/lemma-3", source("Lemma 3"), "lemma", "E_A^{++} is contained in the closure of X_A.",
@@ -288,14 +280,9 @@ def _in_E_zero(inst) -> bool:
 
 
 def gen_e0_points(src):
-    for _ in range(40):
-        arr = any_arrangement(src, ("e0", "planar", "named"))
-        es = ji.e_sets(arr)
-        if es.zero:
-            j = src.choice(es.zero)
-            return {"arrangement": arr, "p": e_point(src, arr, j)[0], "j": j}
-    arr = stereo_pair()
-    return {"arrangement": arr, "p": e_point(src, arr, 1)[0], "j": 1}
+    """A point of E_j with j in E^0 of an E^0, planar or named arrangement (the stereo pair's E_2 as a
+    fallback)."""
+    return e_instance_in(src, ("e0", "planar", "named"), "zero", stereo_pair, 1)
 
 
 @checks("chiral-domain/section-4/E0-in-C", source("text before Theorem 5"), "text claim",
@@ -327,10 +314,7 @@ def _mixed_sign_point(arr, j, fs):
 
 def gen_e0_refined(src):
     inst = gen_e0_points(src)
-    if src.integer(0, 2) == 0:
-        arr = e0_mixed()
-        inst = {"arrangement": arr, "p": e_point(src, arr, 1)[0], "j": 1}
-    return inst
+    return e_instance(src, e0_mixed(), 1) if src.integer(0, 2) == 0 else inst
 
 
 def e0_closure_printed(inst) -> Outcome:

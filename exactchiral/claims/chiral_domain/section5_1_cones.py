@@ -78,21 +78,26 @@ def theorem_8_printed(inst) -> Outcome:
                          {"h": c8.get("h"), "chiral": ans.possible, "certificate": ans.certificate})
 
 
-@lru_cache(maxsize=1)
-def _theorem_8_relint_counterexample():
-    """The first seeded draw of the E7 family (three collinear centres, sigma = (1, -1, 1)) on which the
-    relative-interior condition holds but no chiral reconstruction exists (certified), with its seed; None if
-    none of 200 draws is one."""
-    for seed in range(200):
-        src = RandomSource(f"theorem-8-relint|{seed}")
+def _first_collinear_mixed(label: str, seeds: int, points: int, wanted):
+    """(seed, reconstruction) of the first seeded draw of three collinear centres with sigma = (1, -1, 1)
+    (K_{sigma C} not pointed) on which ``wanted(rec)`` holds, or None after ``seeds`` draws."""
+    for seed in range(seeds):
         try:
-            rec = signed_reconstruction(src, m=3, n=3, kind="collinear", sigma=[1, -1, 1])
+            rec = signed_reconstruction(RandomSource(f"{label}|{seed}"), m=3, n=points, kind="collinear",
+                                        sigma=[1, -1, 1])
         except GenerationFailed:
             continue
-        c8 = theorem_8_condition(rec, "relative-interior")
-        if c8["holds"] and not make_chiral(rec).possible:
-            return seed, rec, c8["h"]
+        if wanted(rec):
+            return seed, rec
     return None
+
+
+@lru_cache(maxsize=1)
+def _theorem_8_relint_counterexample():
+    """The E7 instance: the relative-interior condition holds, no chiral reconstruction exists (checked
+    with a certificate by the evidence)."""
+    return _first_collinear_mixed("theorem-8-relint", 200, 3, lambda rec: theorem_8_condition(
+        rec, "relative-interior")["holds"] and not make_chiral(rec).possible)
 
 
 def theorem_8_relint_evidence() -> Outcome:
@@ -103,7 +108,8 @@ def theorem_8_relint_evidence() -> Outcome:
     found = _theorem_8_relint_counterexample()
     if found is None:
         return Outcome(False, "no counterexample found in 200 draws")
-    seed, rec, h = found
+    seed, rec = found
+    h = theorem_8_condition(rec, "relative-interior")["h"]
     ans = certified_make_chiral(rec)
     zero_centres = [i for i, c in enumerate(rec.cameras.centers) if h.dot(c) == 0]
     return Outcome(not ans.possible, f"seed {seed}: h in K_Q^* ∩ relint K*_(±sigma C) but no chiral H",
@@ -247,17 +253,9 @@ def sigma_n_printed(inst) -> Outcome:
 
 @lru_cache(maxsize=1)
 def _sigma_n_nonpointed_counterexample():
-    """The first seeded draw of the E8 family (collinear centres, sigma = (1, -1, 1)) where K_{sigma N} meets
-    K*_{sigma C} but no chiral H exists; None if none of 300 draws is one."""
-    for seed in range(300):
-        src = RandomSource(f"sigma-n|{seed}")
-        try:
-            rec = signed_reconstruction(src, m=3, n=2, kind="collinear", sigma=[1, -1, 1])
-        except GenerationFailed:
-            continue
-        if _sigma_n_meets(rec) is not None and not make_chiral(rec).possible:
-            return seed, rec
-    return None
+    """The E8 instance: K_{sigma N} meets K*_{sigma C}, no chiral H exists (certified by the evidence)."""
+    return _first_collinear_mixed("sigma-n", 300, 2, lambda rec: _sigma_n_meets(rec) is not None
+                                  and not make_chiral(rec).possible)
 
 
 def sigma_n_nonpointed_evidence() -> Outcome:
