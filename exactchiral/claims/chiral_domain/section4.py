@@ -23,8 +23,6 @@ from ._common import sources
 from ._joint_image import (any_arrangement, any_point, e_instance, example_2, gen_arr, gen_point_instance,
                            image_of_point)
 
-__all__ = ["example_2"]  # the printed arrangement of Example 2 (examples/figures_6_7.py imports it from here)
-
 source = sources("§4")
 
 
@@ -303,21 +301,21 @@ def gen_example_2(src):
 def check_example_2(inst) -> Outcome:
     """Example 2 / Figs. 6-7 (printed cameras): for p_1 on the documented line (u, 0, 1) and random p_1, the
     epipolar segment computed from Definition 4's inequalities (sympy roots) equals the one computed from D_A
-    (preimage ray and Definition 1) up to the epipole e_21; for p_1 = (-4, 0, 1) the closure is the closed
-    segment from e_21 = (1, 1, 1) to (-4, 0, 1) (the vanishing point of the ray), and with p_23 = 1 the three
-    inequalities have degrees 2, 1, 1 in (p_21, p_22) ("one quadratic and two linear")."""
+    (preimage ray and Definition 1) up to the epipole e_21, and with p_1 fixed and p_23 = 1 the three
+    inequalities have degrees 2, 1, 1 in (p_21, p_22) ("one quadratic and two linear", said of any fixed p_1);
+    for p_1 = (-4, 0, 1) the closure is the closed segment from e_21 = (1, 1, 1) to (-4, 0, 1) (the vanishing
+    point of the ray)."""
     from ...chirality import epipolar_segment as es
 
     arr = example_2()
     p1 = inst["p1"]
     seg = es.chiral_epipolar_segment(arr[0], arr[1], p1)
-    ok = seg.consistent
-    ev = {"p1": p1, "closure": seg.to_json()["closure"]}
+    degrees = es.degrees_on_chart(arr[0], arr[1], p1)
+    ok = seg.consistent and degrees == [2, 1, 1]
+    ev = {"p1": p1, "closure": seg.to_json()["closure"], "degrees_on_p23=1": degrees}
     if list(p1) == [-4, 0, 1]:
         arcs = seg.closure
         ok = ok and len(arcs) == 1 and arcs[0].closed == (True, True)
         ends = {tuple(arcs[0].start.point_list()), tuple(arcs[0].end.point_list())}
         ok = ok and ends == {(1, 1, 1), (-4, 0, 1)}
-        ok = ok and es.degrees_on_chart(arr[0], arr[1], p1) == [2, 1, 1]
-        ev["degrees_on_p23=1"] = es.degrees_on_chart(arr[0], arr[1], p1)
     return Outcome(ok, "" if ok else "C_A route and D_A route disagree / printed picture not reproduced", ev)

@@ -24,8 +24,6 @@ from ._common import iff, printed_holds, sources
 from ._euclidean import (CAM_FACING, CAM_SAME, DELTAS, I34, _decide, brute_force, gen_multi, gen_two_views,
                          two_view)
 
-__all__ = ["brute_force", "THEOREM_10_COUNTEREXAMPLES", "EXACTLY_ONE_COUNTEREXAMPLES", "NO_FINITE_EXAMPLES"]
-
 source = sources("§5.2")
 
 
