@@ -431,6 +431,13 @@ def t5_hypothesis(case):
     return hypothesis
 
 
+def theorem_5_part(case, instances: int = 24) -> dict:
+    """The declaration shared by the parts of Theorem 5: the generator and the hypothesis of the case, and the
+    instance count (each instance costs two closure decisions, hence weight 1/2)."""
+    return dict(generate=gen_theorem_5(case), hypothesis=t5_hypothesis(case), default_instances=instances,
+                weight=0.5)
+
+
 def _theorem_5_sides(inst) -> dict:
     """Both sides of Theorem 5 on one point, each decided independently: closure(J_A) ∩ C_A (rank of M(p) and
     Definition 4), closure(X_A) (with its witness or certificate re-checked: ``certified``), X_A, and membership in
@@ -522,7 +529,7 @@ def _lemma_1_point(arr) -> dict:
 
 @checks("chiral-domain/theorem-5/eq-8", source("Theorem 5 (8)"), "theorem",
         "D_A nonempty, E^0_A empty (and the centres not collinear): closure(J_A) ∩ C_A = closure(X_A).",
-        generate=gen_theorem_5(8), hypothesis=t5_hypothesis(8), default_instances=24, weight=0.5,
+        **theorem_5_part(8),
         erratum=Erratum(
             printed="If the camera centres are in general position, i.e. E^0_A = {}, then closure(J_A) ∩ C_A = "
                     "closure(X_A) (8).",
@@ -559,8 +566,7 @@ def theorem_5_eq8_collinear_evidence() -> Outcome:
 @checks("chiral-domain/theorem-5/eq-8/collinear", source("Theorem 5 (8), collinear centres"), "theorem",
         "D_A nonempty, E^0_A empty and the centres collinear (for instance two cameras): closure(J_A) ∩ C_A = "
         "closure(X_A) ∪ {e}.",
-        generate=gen_theorem_5("8-collinear"), hypothesis=t5_hypothesis("8-collinear"), default_instances=16,
-        weight=0.5,
+        **theorem_5_part("8-collinear", 16),
         erratum=Erratum(
             printed="If the camera centres are in general position, i.e. E^0_A = {}, then closure(J_A) ∩ C_A = "
                     "closure(X_A) (8) — read for collinear centres too (nothing in (8) excludes them; any two "
@@ -609,7 +615,7 @@ def theorem_5_eq9_evidence() -> Outcome:
 @checks("chiral-domain/theorem-5/eq-9", source("Theorem 5 (9)"), "theorem",
         "D_A nonempty, E^0_A nonempty, centres not collinear: closure(J_A) ∩ C_A = X_A ∪ E^+_A = "
         "closure(X_A) ∪ E^0_A.",
-        generate=gen_theorem_5(9), hypothesis=t5_hypothesis(9), default_instances=24, weight=0.5,
+        **theorem_5_part(9),
         erratum=Erratum(
             printed="closure(J_A) ∩ C_A = X_A ∪ E_A^+ = closure(X_A) ∪ E_A^0 (9).",
             corrected="(closure(J_A) ∩ C_A) \\ B_A = X_A ∪ E_A^+ = closure(X_A) ∪ E_A^0 (the second equality holds "
@@ -627,7 +633,7 @@ def check_theorem_5_eq9(inst) -> Outcome:
 
 @checks("chiral-domain/theorem-5/eq-10", source("Theorem 5 (10)"), "theorem",
         "D_A nonempty, centres collinear: closure(J_A) ∩ C_A = X_A ∪ E^+_A ∪ {e} = closure(X_A) ∪ E^0_A ∪ {e}.",
-        generate=gen_theorem_5(10), hypothesis=t5_hypothesis(10), default_instances=24, weight=0.5)
+        **theorem_5_part(10))
 def check_theorem_5_eq10(inst) -> Outcome:
     """(10) as printed (hypothesis D_A != {}, centres collinear): p in closure(J) ∩ C_A iff p in X_A ∪ E^+ ∪ {e}
     iff p in closure(X_A) ∪ E^0 ∪ {e}, all decided independently."""

@@ -38,6 +38,13 @@ def _decided(rec) -> tuple:
 
 # --- Theorem 10 ---------------------------------------------------------------------------------------------------
 
+def theorem_10_part(instances: int) -> dict:
+    """The declaration shared by the two sentences of Theorem 10: signed two-view instances, each decided by the
+    brute force, and a quarter of the run asked of each direction of the "iff"."""
+    return dict(generate=gen_two_views, default_instances=instances,
+                directions={"if": instances // 4, "only_if": instances // 4})
+
+
 THEOREM_10_COUNTEREXAMPLES = {
     "E-a1 sigma_1 != sigma_2, printed r misses a chiral reconstruction":
         (CAM_FACING, [(0, 0, 1, 1), (-1, 0, 1, -1)], False, True),
@@ -92,7 +99,7 @@ def _counterexample(name: str) -> dict:
 @checks("chiral-domain/theorem-10", source("Theorem 10"), "theorem",
         "A signed two-view Euclidean reconstruction (A_1 = [I | 0], distinct centres) can be made chiral "
         "Euclidean iff n_inf in K_Q^* ∪ K_{-Q}^* or r = [-2 R^T t/||t||^2; 1] in K_Q^* ∪ K_{-Q}^*.",
-        generate=gen_two_views, default_instances=12, directions={"if": 3, "only_if": 3},
+        **theorem_10_part(12),
         erratum=Erratum(
             printed="There exists a chiral Euclidean reconstruction iff n_inf in K_Q^* ∪ K_{-Q}^* or "
                     "r := [-2/||t||^2 R^T t; 1] in K_Q^* ∪ K_{-Q}^*.",
@@ -152,7 +159,7 @@ def exactly_one_evidence() -> Outcome:
 @checks("chiral-domain/theorem-10/equivalently", source("Theorem 10, second sentence"), "theorem",
         "Equivalently, a chiral Euclidean reconstruction exists iff exactly one of 'q_i4 >= 0 for all i', "
         "'q_i4 <= 0 for all i', 'r^T q_i >= 0 for all i', 'r^T q_i <= 0 for all i' holds.",
-        generate=gen_two_views, default_instances=10, directions={"if": 2, "only_if": 2},
+        **theorem_10_part(10),
         erratum=Erratum(
             printed="Equivalently, if exactly one of the following holds for all q_i: q_i4 >= 0 or q_i4 <= 0 or "
                     "r^T q_i >= 0 or r^T q_i <= 0.",
