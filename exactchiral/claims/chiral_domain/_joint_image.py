@@ -130,32 +130,27 @@ def arrangement_e0(src, m=None) -> Arrangement:
 
 
 def _arrangement_e0_once(src, m):
-    for _ in range(1):
-        x = _hom(_finite(src))
-        c1 = _finite(src)
-        n1 = _plane_through(src, c1, x)
-        c2 = gen._finite_point_on_plane(src, n1, 5)
-        if c2 is None or projectively_equal(c2, _hom(c1)):
-            continue
-        c2t = c2[0:3]
-        n2 = _plane_through(src, c2t, x)
-        rays, cents = [n1, n2], [c1, c2t]
-        ok = True
-        for _k in range(m - 2):
-            ck = _finite(src)
-            nk = _plane_through(src, ck, x)
-            if nk.dot(c2) <= 0 or any(ck == c for c in cents):
-                ok = False
-                break
-            rays.append(nk)
-            cents.append(ck)
-        if not ok:
-            continue
-        try:
-            return Arrangement([_camera(src, n, c) for n, c in zip(rays, cents)])
-        except Exception:
-            continue
-    raise gen.GenerationFailed("no E^0 arrangement (attempt)")
+    """One attempt of :func:`arrangement_e0` (raises GenerationFailed when the draw does not fit)."""
+    failed = gen.GenerationFailed("no E^0 arrangement (attempt)")
+    x = _hom(_finite(src))
+    c1 = _finite(src)
+    n1 = _plane_through(src, c1, x)
+    c2 = gen._finite_point_on_plane(src, n1, 5)
+    if c2 is None or projectively_equal(c2, _hom(c1)):
+        raise failed
+    c2t = c2[0:3]
+    rays, cents = [n1, _plane_through(src, c2t, x)], [c1, c2t]
+    for _k in range(m - 2):
+        ck = _finite(src)
+        nk = _plane_through(src, ck, x)
+        if nk.dot(c2) <= 0 or any(ck == c for c in cents):
+            raise failed
+        rays.append(nk)
+        cents.append(ck)
+    try:
+        return Arrangement([_camera(src, n, c) for n, c in zip(rays, cents)])
+    except Exception as exc:
+        raise failed from exc
 
 
 def arrangement_planar(src, m=None) -> Arrangement:
