@@ -15,9 +15,8 @@ from ..base import Erratum, Outcome, checks
 from ._common import is_point, printed_holds, sources
 from ._joint_image import (ARR_KINDS, _rescale, any_arrangement, arrangement_empty_nonneg_centre,
                            arrangement_lemma_1_family, collinear_e_outside, e0_mixed, e_instance, e_instance_in,
-                           e_point, example_2,
-                           image_of_point, lemma_1_counterexample, lemma_1_counterexample_e0, planar_array,
-                           stereo_pair, train_track_plus)
+                           e_point, example_2, image_of_point, lemma_1_counterexample, lemma_1_counterexample_e0,
+                           planar_array, stereo_pair, train_track_plus)
 
 source = sources("§4")
 
