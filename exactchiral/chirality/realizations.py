@@ -216,11 +216,15 @@ def make_centres_finite(cams) -> Matrix:
     every P_j H'^{-1} has a finite centre (its c_4 = det(H'^{-1}) (v^T, 1) c_j, (4.2)); the identity if they
     already are finite."""
     cs = [signed_centre(A) for A in cams]
-    for v in ([0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 2, 3], [3, -1, 2], [5, 7, -3]):
+    # the fixed candidates first (their results are recorded elsewhere), then v_k = (k, k^2, k^3): each centre
+    # c != 0 excludes at most 3 values of k (c_4 + c_1 k + c_2 k^2 + c_3 k^3 is a nonzero polynomial), so the
+    # search ends for any number of cameras (three centres can lie on all seven fixed planes)
+    fixed = ([0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 2, 3], [3, -1, 2], [5, 7, -3])
+    for v in list(fixed) + [[k, k * k, k ** 3] for k in range(1, 3 * len(cs) + 2)]:
         h = Vector(v + [1])
         if all(h.dot(c) != 0 for c in cs):
             return Matrix([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], v + [1]])
-    raise AssertionError("unreachable for two or three centres")
+    raise AssertionError("unreachable: each centre excludes at most three v_k")  # pragma: no cover
 
 
 @dataclass
