@@ -33,7 +33,7 @@ from ..tensors import epipole, fundamental_matrix, skew
 from ..tensors.reconstruction_equations import reconstruct
 
 __all__ = ["oriented_sign", "left_epipole", "camera_kappa", "KAPPA", "OrientedCorrespondence",
-           "oriented_relative_to_reference", "oriented_with_cameras"]
+           "oriented_relative_to_reference", "relative_to_reference", "oriented_with_cameras"]
 
 #: the constant of ``F P = kappa [P' c_P]_x P'`` for F of (5.19) and the Cramer centre c_P
 KAPPA = -1
@@ -96,9 +96,17 @@ def oriented_relative_to_reference(F, correspondences) -> dict:
     for k, (u, u2) in enumerate(correspondences):
         u, u2 = as_vector(u), as_vector(u2)
         rows.append(OrientedCorrespondence(oriented_sign(F, e2, u, u2), u2.dot(F @ u)))
+    ref, same = relative_to_reference(rows)
+    return {"epipole": e2, "rows": rows, "reference": ref, "same_as_reference": same}
+
+
+def relative_to_reference(rows) -> tuple:
+    """``(reference, same)``: the index of the first correspondence with zero residual and ``s != 0`` (None if
+    there is none), and per correspondence whether its s equals the reference's (None where s = 0 or the residual
+    is nonzero)."""
     ref = next((k for k, r in enumerate(rows) if r.residual == 0 and r.s != 0), None)
     same = [None if (ref is None or r.residual != 0 or r.s == 0) else r.s == rows[ref].s for r in rows]
-    return {"epipole": e2, "rows": rows, "reference": ref, "same_as_reference": same}
+    return ref, same
 
 
 def _chi(P, x, w):
