@@ -57,7 +57,9 @@ def _point3(src, height=9, z_nonzero=True):
 def gen_projection(src) -> dict:
     """f != 0 of either sign, a principal point, and a point x with z of either sign (behind the centre too);
     z = 0 (the plane of the centre, where (1.1) is undefined) in about one draw in eight."""
-    x = _point3(src, z_nonzero=False) if src.integer(0, 7) == 0 else _point3(src)
+    x = _point3(src)
+    if src.integer(0, 7) == 0:
+        x = Vector([x[0], x[1], 0])
     return {"f": _nonzero_rational(src), "p": Vector([gen.rational(src), gen.rational(src)]), "x": x,
             "t": src.choice(SCALES_NONZERO)}
 
