@@ -231,3 +231,33 @@ def test_a_wrong_hierarchy_check_is_refuted():
     skewed = cm.camera_from_krc(cm.calibration_matrix(2, 3, 0, 0, 1), identity(3), [0, 0, 0])
     assert not c.check({"P": skewed, "level": "zero-skew"}).ok
     assert c.check({"P": skewed, "level": "finite"}).ok
+
+
+def test_readme_block_runs_and_its_stated_values_hold():
+    """The README's seed-002 Part I / §2:2 block: each expression line's stated value, worked out by hand:
+    -M = [[2, 0, -1], [0, 3, -2], [0, 0, 1]] is already K R with R = I (zero skew, k_u = 2 != k_v = 3)."""
+    import ast
+    import re
+    from pathlib import Path
+
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+    blocks = [b for b in re.findall(r"```python\n(.*?)```", readme, re.S) if "kr_decomposition" in b]
+    assert len(blocks) == 1
+    expected = {"cm.camera_class(P)": "zero-skew", "d.sigma": -1,
+                "d.K()": sp.Matrix([[2, 0, -1], [0, 3, -2], [0, 0, 1]]), "t": Vector([2, 3, 1])}
+    ns, seen = {}, set()
+    for node in ast.parse(blocks[0]).body:
+        src = ast.get_source_segment(blocks[0], node)
+        if isinstance(node, ast.Expr):
+            value = eval(compile(ast.Expression(node.value), "<README>", "eval"), ns)
+            key = next((k for k in expected if src == k), None)
+            if key is None:
+                assert value == 11  # the tangent-dimension line
+            else:
+                assert value == expected[key], src
+            seen.add(src)
+        else:
+            exec(compile(ast.Module([node], []), "<README>", "exec"), ns)
+    assert set(expected) <= seen
+    from exactchiral.tensors import skew
+    assert skew(ns["t"]) @ ns["M"] == ns["F"] and ns["M"].det() != 0

@@ -60,6 +60,15 @@ def _ratio(A, B):
     return a[k] / b[k]
 
 
+#: the second camera of the errata witnesses (with P = [I | 0]; det M = 5, centre (-9, -3, 13, 5))
+WITNESS_CAMERA = [[1, 2, 0, 3], [0, 1, 1, -2], [2, 0, 1, 1]]
+
+
+def _witness_pair(**extra) -> dict:
+    return {"P": Camera(ft.I0), "Q": Camera(WITNESS_CAMERA), "X": Vector([1, 2, 3, 5]), "point_kind": "finite",
+            "coincident": False, **extra}
+
+
 def _distinct_centres(inst) -> bool:
     return Matrix.from_rows([inst["P"].cramer_center, inst["Q"].cramer_center]).rank() == 2
 
@@ -145,7 +154,7 @@ def _printed_215(inst) -> Outcome:
                       "diag(1, 1, 1, k) about the centre of P_0, which must be fixed separately (e.g. one more "
                       "point coordinate)",
             errata_id="E66 seed 002 §2:1.5", kind="error", printed_check=_printed_215,
-            witness=lambda: {"cameras": [Camera(ft.I0), Camera([[1, 2, 0, 3], [0, 1, 1, -2], [2, 0, 1, 1]])],
+            witness=lambda: {"cameras": [Camera(ft.I0), Camera(WITNESS_CAMERA)],
                              "points": [Vector(v) for v in ([1, 2, 3], [2, -1, 1], [0, 1, 4], [3, 3, 1],
                                                             [-1, 2, 2], [1, -3, 5], [2, 2, -1], [4, 0, 3])]}))
 def check_free_parameters(inst) -> Outcome:
@@ -449,8 +458,7 @@ def _printed_prop_214(inst) -> Outcome:
             printed="If p and p' are the two epipoles, then p^T F = F p = 0.",
             corrected="F p = 0 and p'^T F = 0 (p the epipole of image 1, p' that of image 2)",
             errata_id="E63 seed 002 Proposition 2.1 (4) and (6)", kind="typo", printed_check=_printed_prop_214,
-            witness=lambda: {"P": Camera(ft.I0), "Q": Camera([[1, 2, 0, 3], [0, 1, 1, -2], [2, 0, 1, 1]]),
-                             "X": Vector([1, 2, 3, 5]), "point_kind": "finite", "coincident": False}))
+            witness=lambda: _witness_pair()))
 def check_prop_2_1_4(inst) -> Outcome:
     P, Q = inst["P"], inst["Q"]
     F = _F(P, Q)
@@ -494,8 +502,7 @@ def _printed_prop_216(inst) -> Outcome:
             printed="F factors as a product F = p^T x M, where M is non-singular.",
             corrected="F = p' x M with p' the epipole of the second image (the left kernel of F) and M non-singular",
             errata_id="E63 seed 002 Proposition 2.1 (4) and (6)", kind="typo", printed_check=_printed_prop_216,
-            witness=lambda: {"P": Camera(ft.I0), "Q": Camera([[1, 2, 0, 3], [0, 1, 1, -2], [2, 0, 1, 1]]),
-                             "X": Vector([1, 2, 3, 5]), "point_kind": "finite", "coincident": False}))
+            witness=lambda: _witness_pair()))
 def check_prop_2_1_6(inst) -> Outcome:
     """:func:`~exactchiral.estimation.fundamental_theory.factor_into_cameras` gives F = [t]_x M exactly with M
     non-singular and t proportional to p'."""
@@ -628,9 +635,7 @@ def _printed_ambiguity(inst) -> Outcome:
             printed="This shows that (P, P') and (P'H, PH) are both realizations of the matrix F.",
             corrected="(P, P') and (PH, P'H) are both realisations of F",
             errata_id="E64 seed 002 §2:2.2 (P'H, PH)", kind="typo", printed_check=_printed_ambiguity,
-            witness=lambda: {"P": Camera(ft.I0), "Q": Camera([[1, 2, 0, 3], [0, 1, 1, -2], [2, 0, 1, 1]]),
-                             "X": Vector([1, 2, 3, 5]), "point_kind": "finite", "coincident": False,
-                             "H": identity(4)}))
+            witness=lambda: _witness_pair(H=identity(4))))
 def check_realisation_ambiguity(inst) -> Outcome:
     P, Q, H = inst["P"], inst["Q"], inst["H"]
     F = _F(P, Q)
@@ -982,7 +987,7 @@ def check_point_reconstruction(inst) -> Outcome:
 
 
 def _baseline_witness() -> dict:
-    P, Q = Camera(ft.I0), Camera([[1, 2, 0, 3], [0, 1, 1, -2], [2, 0, 1, 1]])
+    P, Q = Camera(ft.I0), Camera(WITNESS_CAMERA)
     t, M = ft.factor_into_cameras(ft.fundamental_from_cameras(P, Q))
     X = P.cramer_center * 2 + Q.cramer_center
     return {"P": P, "Q": Q, "X": X, "point_kind": "baseline", "coincident": False, "t": t, "M": M}
