@@ -261,3 +261,23 @@ def test_readme_block_runs_and_its_stated_values_hold():
     assert set(expected) <= seen
     from exactchiral.tensors import skew
     assert skew(ns["t"]) @ ns["M"] == ns["F"] and ns["M"].det() != 0
+
+
+def test_kr_against_opencv():
+    """A float peer nobody here wrote: OpenCV's decomposeProjectionMatrix (RQ) gives the exact K (normalised to
+    K_33 = 1) for det M > 0; for det M < 0 it returns a rotation of det -1 or a negative diagonal, which is the
+    sign issue of ERRATA E61, so the comparison is made on -P there, as the exact decomposition does."""
+    from exactchiral.optional import optional_module
+
+    cv2 = optional_module("cv2")
+    if cv2 is None:
+        pytest.skip("cv2 (opencv-python-headless) not installed")
+    for seed in range(4):
+        P = gen.camera(RandomSource(40 + seed), 6, det_sign=(-1) ** seed)
+        d = kr_decomposition(P)
+        Pf = P.to_numpy() * d.sigma
+        K, R, C = cv2.decomposeProjectionMatrix(Pf)[:3]
+        K = K / K[2, 2]
+        assert np.allclose(K, np.array(d.K().evalf(), dtype=float), rtol=1e-9, atol=1e-9)
+        assert np.allclose(R, np.array(d.R().evalf(), dtype=float), atol=1e-9)
+        assert np.allclose((C[:3] / C[3]).ravel(), [float(x) for x in d.c])

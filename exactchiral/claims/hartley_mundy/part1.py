@@ -103,7 +103,17 @@ def check_equation_1_2(inst) -> Outcome:
     ok = ok and u == Vector([f * x[0], f * x[1], x[2]])
     ok = ok and Vector([u[0] / u[2], u[1] / u[2]]) == cm.basic_pinhole(f, x)
     ok = ok and projectively_equal(Pm @ (xh * t), u)
-    return Outcome(ok, "" if ok else f"image {u}", {"u": u})
+    return Outcome(ok, "" if ok else f"image {u}", {"u": u, "printed_rows_read_literally": _printed_12(f, xh)})
+
+
+def _printed_12(f, xh) -> dict:
+    """The extraction's rows [f 0; f 0; 0 1 0] padded with zeros to 3x4, left- and right-aligned, and their
+    images of x (neither is (f x, f y, z): the dropped entries are blanks of the original, read as zeros at the
+    positions that diag(f, f, 1)[I | 0] names)."""
+    rows = ([f, 0], [f, 0], [0, 1, 0])
+    left = Matrix([list(r) + [0] * (4 - len(r)) for r in rows])
+    right = Matrix([[0] * (4 - len(r)) + list(r) for r in rows])
+    return {"left_aligned_image": left @ xh, "right_aligned_image": right @ xh}
 
 
 def _printed_13(inst) -> Outcome:
