@@ -17,7 +17,6 @@ import pytest
 import sympy as sp
 from flint import fmpq
 
-from exactchiral import cli
 from exactchiral import generate as gen
 from exactchiral.check import ask
 from exactchiral.chirality import realizations as rz
@@ -33,7 +32,7 @@ from exactchiral.estimation import oriented_epipolar as oe
 from exactchiral.floating import fundamental_theory as ffl
 from exactchiral.generate import RandomSource
 from exactchiral.geometry import Camera
-from exactchiral.io import load_instance, parse_instance
+from exactchiral.io import load_instance
 from exactchiral.numbers import Matrix, Vector, hstack, identity, projectively_equal
 from exactchiral.tensors import fundamental_matrix, skew
 
@@ -431,3 +430,15 @@ def test_printed_forms_hold_where_they_should():
     pr = get_claim("hartley-mundy/section-2.2.3/point-reconstruction").erratum.printed_check
     w = part2_2._baseline_witness()
     assert not pr(w).ok and pr({**w, "X": Vector([2, -1, 3, 5])}).ok
+
+
+PRINTED = sorted(ERRATA) + ["hartley-mundy/equation-1.3", "hartley-mundy/section-1.3/finite-camera-kr"]
+
+
+@pytest.mark.parametrize("cid", PRINTED)
+def test_printed_checks_run_on_generated_instances(cid):
+    """Each printed-form predicate works on its claim's own generator (a counterexample search runs it there) and
+    never crashes there."""
+    c = get_claim(cid)
+    outs = [c.erratum.printed_check(c.generate(instance_source(9, cid, i))) for i in range(6)]
+    assert all(isinstance(o.ok, bool) for o in outs)

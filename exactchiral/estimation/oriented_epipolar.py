@@ -28,7 +28,7 @@ from dataclasses import dataclass
 
 from ..errors import InputError
 from ..geometry import as_camera
-from ..numbers import Matrix, Vector, as_matrix, as_vector, sign
+from ..numbers import Vector, as_matrix, as_vector, sign
 from ..tensors import epipole, fundamental_matrix, skew
 from ..tensors.reconstruction_equations import reconstruct
 

@@ -20,7 +20,6 @@ import numpy as np
 from flint import fmpq
 
 from ... import generate as gen
-from ...errors import CameraError
 from ...estimation import camera_model as cm
 from ...estimation.kr import kr_decomposition
 from ...floating import kr as fkr
@@ -120,6 +119,8 @@ def _printed_13(inst) -> Outcome:
     """(1.3) as printed: the middle vector (f x + p_u, f y + p_v, z) equals the matrix times (x, y, z, 1),
     projectively, and dehomogenises to (f x/z + p_u, f y/z + p_v)."""
     f, p, x = inst["f"], inst["p"], inst["x"]
+    if x[2] == 0:
+        return Outcome(True, "z = 0: (1.3) is undefined there", vacuous=True)
     printed = Vector([f * x[0] + p[0], f * x[1] + p[1], x[2]])
     matrix_image = cm.principal_offset_matrix(f, p[0], p[1]) @ Vector(list(x) + [1])
     inhom = Vector([printed[0] / printed[2], printed[1] / printed[2]])

@@ -28,7 +28,7 @@ from flint import fmpq
 
 from ... import generate as gen
 from ...chirality import realizations as rz
-from ...errors import InputError, PointError
+from ...errors import PointError
 from ...estimation import fundamental_theory as ft
 from ...estimation import gauge
 from ...estimation import oriented_epipolar as oe
@@ -37,7 +37,7 @@ from ...floating import geometry as fgeo
 from ...floating import tensors as ftens
 from ...geometry import Camera
 from ...numbers import Matrix, Vector, hstack, identity, projectively_equal, sign
-from ...tensors import epipole, fundamental_matrix, skew
+from ...tensors import fundamental_matrix, skew
 from ...tensors.estimation import EstimationError, estimate_fundamental
 from ...tensors.reconstruction_equations import basic_reconstruction_matrix
 from ..base import Erratum, FloatOutcome, Outcome, Source, checks
