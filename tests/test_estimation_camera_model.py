@@ -193,7 +193,8 @@ def test_float_rq(seed):
 # ---------------------------------------------------------------------------------------------------------------
 
 PART1 = ["hartley-mundy/equation-1.1", "hartley-mundy/equation-1.2", "hartley-mundy/equation-1.3",
-         "hartley-mundy/section-1.3/world-to-camera", "hartley-mundy/equation-1.4", "hartley-mundy/equation-1.6",
+         "hartley-mundy/section-1.3/world-to-camera", "hartley-mundy/equation-1.4", "hartley-mundy/equation-1.5",
+         "hartley-mundy/equation-1.6",
          "hartley-mundy/equation-1.7", "hartley-mundy/equation-1.8", "hartley-mundy/section-1.3/finite-camera-kr",
          "hartley-mundy/equation-1.9", "hartley-mundy/section-1.3/hierarchy"]
 ERRATA = {"hartley-mundy/equation-1.3": "typo", "hartley-mundy/section-1.3/finite-camera-kr": "reading"}

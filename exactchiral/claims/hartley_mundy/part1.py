@@ -199,7 +199,21 @@ def check_equation_1_4(inst) -> Outcome:
     return Outcome(ok, "" if ok else f"K R [I | -c] x = {u}, (1.3) of R (x - c) = {want}", {"u": u})
 
 
-def _dof_check(model: str, expected: int, point: dict, P=None) -> Outcome:
+@checks("hartley-mundy/equation-1.5", _src("(1.5)"), "definition",
+        "With K = [[f, 0, p_u], [0, f, p_v], [0, 0, 1]] (1.5), the matrix of (1.3) is K [I | 0] and the mapping (1.4) "
+        "is x -> K R [I | -c] x, i.e. K R [I | -c] = (K [I | 0]) [[R, -R c], [0, 1]].",
+        generate=gen_pinhole, default_instances=10)
+def check_equation_1_5(inst) -> Outcome:
+    f, p, c = inst["f"], inst["p"], inst["c"]
+    R = cm.cayley_rotation(inst["w"])
+    K = cm.pinhole_calibration(f, p[0], p[1])
+    KI = K @ Matrix([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]])
+    ok = KI == cm.principal_offset_matrix(f, p[0], p[1])
+    ok = ok and cm.camera_from_krc(K, R, c).matrix == KI @ cm.world_to_camera(R, c)
+    return Outcome(ok, "" if ok else f"K = {K}", {"K": K})
+
+
+def _dof_check(model: str, expected: int, point: dict) -> Outcome:
     d = cm.tangent_dimension(model, point)
     ok = d["dimension"] == expected == d["parameters"] - (model in ("finite", "general"))
     return Outcome(ok, "" if ok else f"{model}: tangent dimension {d['dimension']}, expected {expected}",
