@@ -7,7 +7,7 @@ rank 3), and cameras rescaled by rationals of either sign.
 
 from __future__ import annotations
 
-from fractions import Fraction
+from math import gcd
 
 from flint import fmpq
 
@@ -16,6 +16,11 @@ from ...numbers import Matrix, Vector
 from ...tensors.instances import draw_int, generic_cameras, integer_camera
 
 RIG_KINDS = ("generic", "any", "collinear", "shared-centre", "scaled", "sparse")
+
+#: the catalogue's golden rig X1 (cameras 1-3), and two more cameras for Table 2's four- and five-image rows
+GOLDEN = [[[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]], [[1, 0, 0, 1], [0, 1, 0, 2], [0, 0, 1, 3]],
+          [[0, 1, 0, 1], [0, 0, 1, -1], [1, 0, 0, 2]]]
+GOLDEN5 = GOLDEN + [[[1, 1, 0, 0], [0, 1, 1, 1], [1, 0, 1, -2]], [[2, 0, 1, 0], [0, 1, 0, -1], [1, 1, 1, 1]]]
 
 
 def _src(section: str, number: str):
@@ -57,8 +62,15 @@ def camera_with_centre(src, c: Vector) -> Camera:
         M = K @ Matrix.from_rows(basis)
         d = 1
         for x in M.entries():
-            d = d * int(x.q) // __import__("math").gcd(d, int(x.q))
+            d = d * int(x.q) // gcd(d, int(x.q))
         return Camera(M * d)
+
+
+def distinct_centres(inst) -> bool:
+    """The hypothesis "at least two centres are distinct": the joint projection P^alpha has rank 4 (§4)."""
+    from ...tensors.joint_image import JointImage
+
+    return JointImage(inst["cameras"]).rank() == 4
 
 
 def rig(src, m: int, kind: str | None = None) -> dict:
@@ -101,8 +113,3 @@ def scaled_images(src, cams, X) -> tuple:
     s = [rational(src) for _ in cams]
     xs = [(P.matrix @ X) / si for P, si in zip(cams, s)]
     return xs, s
-
-
-def as_fraction_str(x) -> str:
-    f = Fraction(int(x.p), int(x.q))
-    return str(f)

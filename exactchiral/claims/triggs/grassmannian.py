@@ -15,12 +15,13 @@ from ...numbers import Matrix, Vector
 from ...tensors import all_matching_tensors, epipole, fundamental_matrix, quadrifocal_tensor, trifocal_tensor
 from ...tensors import exterior as ex
 from ...tensors.epsilon import levi_civita
-from ...tensors.instances import draw_int, generic_cameras
+from ...tensors.instances import draw_int
 from ...tensors.joint_image import (JointImage, component_pattern, degrees_of_freedom, grassmannian_from_tensors,
-                                   jacobian_rank, linear_span_rank, tensors_from_grassmannian)
+                                   jacobian_rank, tensors_from_grassmannian)
 from ...tensors.tensor import Tensor
-from ..base import Outcome, claim, register
-from ._common import _src, invertible, rational, rig, vec, world_point
+from .._shapes import Parts, direction
+from ..base import Outcome, checks
+from ._common import _src, distinct_centres, invertible, rational, rig, vec
 
 PRIME = 2 ** 31 - 1
 
@@ -41,6 +42,11 @@ def gen_small(src):
             "L": invertible(src, n), "alt": ex.random_antisymmetric(src, n, k)}
 
 
+@checks("triggs/appendix-a/antisymmetrisation", _src("§2, App. A.1", "D3"), "definition",
+        "T^{[a b .. c]} is the average over all permutations with the sign of odd ones: T^{[ab]} = (T^{ab} - "
+        "T^{ba})/2, T^{[abc]} = (1/3!)(T^{abc} - T^{bac} + T^{bca} - T^{cba} + T^{cab} - T^{acb}); "
+        "(...) the same with all signs +.",
+        generate=gen_small, default_instances=6)
 def check_antisym(inst) -> Outcome:
     """D3: T^{[ab]} = (T^{ab} - T^{ba})/2; the printed six-term expansion of T^{[abc]} (with 1/3!); antisymmetrising
     twice changes nothing; over more indices (3) than the dimension (2) it vanishes; symmetrisation likewise."""
@@ -62,6 +68,10 @@ def _sq(src):
     return {"M": Matrix([[draw_int(src, -5, 5) for _ in range(n)] for _ in range(n)]), "L": invertible(src, n)}
 
 
+@checks("triggs/appendix-a/determinant", _src("App. A.1", "D4"), "definition",
+        "Det(T) = (1/n!) eps_{a_1..a_n} T^{a_1}_{b_1} .. T^{a_n}_{b_n} eps^{b_1..b_n}; the epsilon components "
+        "rescale by the determinant under a change of basis.",
+        generate=lambda src: _sq(src), default_instances=6)
 def check_det_eps(inst) -> Outcome:
     """D4 (App. A.1): Det(T) = (1/n!) eps_{a_1..a_n} T^{a_1}_{b_1} .. T^{a_n}_{b_n} eps^{b_1..b_n}, summed
     literally; and eps_{a..} L^a_{b_1} .. L^a_{b_n} = Det(L) eps_{b..} (the components rescale by the determinant)."""
@@ -88,6 +98,11 @@ def check_det_eps(inst) -> Outcome:
     return Outcome(ok, "" if ok else f"(1/n!) eps T..T eps = {acc / factorial(n)} != {M.det()}", {"n": n})
 
 
+@checks("triggs/section-2/duality", _src("§2, App. A.1", "D5"), "definition",
+        "An antisymmetric k+1 index contravariant tensor dualises to (*T)_{a_{k+1}..a_d} = (1/(k+1)!) "
+        "eps_{a_{k+1}..a_d b_0..b_k} T^{b_0..b_k}, and T^{a_0..a_k} = (1/(d-k)!) (*T)_{b_{k+1}..b_d} "
+        "eps^{b_{k+1}..b_d a_0..a_k}, without losing information.",
+        generate=gen_small, default_instances=8)
 def check_duality(inst) -> Outcome:
     """D5 (§2, App. A.1): (*T)_{a_{k+1}..a_d} = (1/(k+1)!) eps_{a_{k+1}..a_d b_0..b_k} T^{b_0..b_k} and
     T = (1/(d-k)!) (*T)_{b..} eps^{b.. a..}, summed literally over full tensors, agree with hodge_dual /
@@ -117,28 +132,6 @@ def check_duality(inst) -> Outcome:
     return Outcome(ok, "" if ok else "round trip failed", {"n": n, "k": k})
 
 
-register(claim(
-    id="triggs/appendix-a/antisymmetrisation", source=_src("§2, App. A.1", "D3"), kind="definition",
-    statement="T^{[a b .. c]} is the average over all permutations with the sign of odd ones: T^{[ab]} = (T^{ab} - "
-              "T^{ba})/2, T^{[abc]} = (1/3!)(T^{abc} - T^{bac} + T^{bca} - T^{cba} + T^{cab} - T^{acb}); "
-              "(...) the same with all signs +.",
-    check=check_antisym, generate=gen_small, default_instances=6))
-
-register(claim(
-    id="triggs/appendix-a/determinant", source=_src("App. A.1", "D4"), kind="definition",
-    statement="Det(T) = (1/n!) eps_{a_1..a_n} T^{a_1}_{b_1} .. T^{a_n}_{b_n} eps^{b_1..b_n}; the epsilon components "
-              "rescale by the determinant under a change of basis.",
-    check=check_det_eps, generate=lambda src: _sq(src),
-    default_instances=6))
-
-register(claim(
-    id="triggs/section-2/duality", source=_src("§2, App. A.1", "D5"), kind="definition",
-    statement="An antisymmetric k+1 index contravariant tensor dualises to (*T)_{a_{k+1}..a_d} = (1/(k+1)!) "
-              "eps_{a_{k+1}..a_d b_0..b_k} T^{b_0..b_k}, and T^{a_0..a_k} = (1/(d-k)!) (*T)_{b_{k+1}..b_d} "
-              "eps^{b_{k+1}..b_d a_0..a_k}, without losing information.",
-    check=check_duality, generate=gen_small, default_instances=8))
-
-
 # ---------------------------------------------------------------------------------------------------------------
 # Grassmann coordinates (§5, App. A.2)
 # ---------------------------------------------------------------------------------------------------------------
@@ -150,39 +143,52 @@ def gen_span(src):
         vs = [vec(src, n, 5) for _ in range(k)]
         if Matrix.from_rows(vs).rank() == k:
             break
-    coeff = [draw_int(src, -4, 4) for _ in range(k)]
-    inside = sum((v * c for v, c in zip(vs, coeff)), Vector([0] * n))
-    return {"vectors": vs, "L": invertible(src, k), "inside": inside, "outside": vec(src, n, 5),
+    inside = _combination(src, vs)
+    # the test vector y of "y lies in the span iff ...": in the span in half the draws, random otherwise
+    test = _combination(src, vs) if src.boolean() else vec(src, n, 5)
+    return {"vectors": vs, "L": invertible(src, k), "inside": inside, "test": test,
             "other": [vec(src, n, 5) for _ in range(k)]}
 
 
+def _combination(src, vs) -> Vector:
+    """A random integer combination of the vectors vs (the zero vector is possible: it lies in every span)."""
+    return sum((v * draw_int(src, -4, 4) for v in vs), Vector([0] * len(vs[0])))
+
+
+@checks("triggs/section-5/grassmann-coordinates", _src("§5, App. A.2", "D6"), "definition",
+        "x^{a_0..a_k} = x_0^{[a_0} .. x_k^{a_k]} characterises the span: its components are, up to a constant, "
+        "the (k+1)x(k+1) minors; a basis change rescales it by Det(Lambda); y lies in the span iff "
+        "x^{[a_0..a_k} y^{a_{k+1}]} = 0; the space of k-subspaces has dimension k(d-k).",
+        generate=gen_span, default_instances=10, directions={"if": 2, "only_if": 2})
 def check_grassmann_coords(inst) -> Outcome:
     """D6 (§5, App. A.2): the components of x_0^{[a_0} .. x_k^{a_k]} (antisymmetrised literally, full tensor) are the
     (k+1)-minors divided by (k+1)!; a basis change x_i -> L_i^j x_j multiplies the tensor by Det(L); y is in the
-    span iff x^{[a_0..a_k} y^{b]} = 0 (both directions); distinct subspaces have non-proportional tensors; the
+    span iff x^{[a_0..a_k} y^{b]} = 0 (both directions: the test vector y is in the span, decided by rank, in
+    about half the draws); distinct subspaces have non-proportional tensors; the
     space of k-subspaces of an n-space has dimension k(n - k) (App. A.2 prints a garbled "k binom(d-k)(k)"):
     Jacobian rank of the Plucker map = k(n - k) + 1."""
     vs, L = inst["vectors"], inst["L"]
     n, k = len(vs[0]), len(vs)
     G = ex.grassmann_coordinates(vs)
     minors = ex.grassmann_coordinates(vs, normalised=False)
-    ok = all(G[I] * factorial(k) == minors[I] for I in combinations(range(n), k))
+    parts = Parts({"n": n, "k": k})
+    parts.add("components = minors / k!", all(G[I] * factorial(k) == minors[I] for I in combinations(range(n), k)))
     if n <= 4:
         prod_t = Tensor.from_function((n,) * k, lambda *ix: _prod(vs[j][ix[j]] for j in range(k)))
-        ok = ok and ex.AntisymmetricTensor.from_tensor(ex.antisymmetrize(prod_t)) == G
+        parts.add("the literal antisymmetrisation", ex.AntisymmetricTensor.from_tensor(ex.antisymmetrize(prod_t)) == G)
     ws = [sum((vs[j] * L[i, j] for j in range(k)), Vector([0] * n)) for i in range(k)]
-    ok = ok and ex.grassmann_coordinates(ws) == G * L.det()
-    inside_ok = ex.in_span(G, inst["inside"])
-    out = inst["outside"]
-    out_in = Matrix.from_rows(vs + [out]).rank() == k
-    ok = ok and inside_ok and ex.in_span(G, out) == out_in
+    parts.add("a basis change multiplies by Det(L)", ex.grassmann_coordinates(ws) == G * L.det())
+    parts.add("a combination of the basis is in the span", ex.in_span(G, inst["inside"]))
+    y = inst["test"]
+    y_in = Matrix.from_rows(vs + [y]).rank() == k
+    parts.add("y in the span iff x^{[a..} y^{b]} = 0", ex.in_span(G, y) == y_in)
     other = inst["other"]
     same = Matrix.from_rows(vs + other).rank() == k and Matrix.from_rows(other).rank() == k
-    Go = ex.grassmann_coordinates(other)
-    ok = ok and (G.projectively_equal(Go) == same)
+    parts.add("proportional tensors iff the same subspace",
+              G.projectively_equal(ex.grassmann_coordinates(other)) == same)
     dim = ex.plucker_jacobian_rank(vs) - 1
-    ok = ok and dim == ex.grassmannian_manifold_dimension(k, n) == k * (n - k)
-    return Outcome(ok, "" if ok else "a Grassmann-coordinate property failed", {"n": n, "k": k, "dimension": dim})
+    parts.add("dimension k(n - k)", dim == ex.grassmannian_manifold_dimension(k, n) == k * (n - k))
+    return parts.outcome(direction(y_in), dimension=dim, y_in_span=y_in)
 
 
 def _prod(it):
@@ -192,75 +198,82 @@ def _prod(it):
     return out
 
 
-register(claim(
-    id="triggs/section-5/grassmann-coordinates", source=_src("§5, App. A.2", "D6"), kind="definition",
-    statement="x^{a_0..a_k} = x_0^{[a_0} .. x_k^{a_k]} characterises the span: its components are, up to a constant, "
-              "the (k+1)x(k+1) minors; a basis change rescales it by Det(Lambda); y lies in the span iff "
-              "x^{[a_0..a_k} y^{a_{k+1}]} = 0; the space of k-subspaces has dimension k(d-k).",
-    check=check_grassmann_coords, generate=gen_span, default_instances=10))
-
-
 def gen_relations(src):
+    """A rig (m = 2, 3 of several kinds), a wedge of random vectors, and a test tensor: a random antisymmetric
+    tensor (almost never simple) or, in half the draws, another wedge of random vectors."""
     r = rig(src, 2 + src.integer(0, 1), ["generic", "scaled", "collinear", "any"][src.integer(0, 3)])
     n, k = [(6, 3), (6, 4), (5, 2), (7, 3)][src.integer(0, 3)]
-    return {"cameras": r["cameras"], "kind": r["kind"], "random": ex.random_antisymmetric(src, n, k),
-            "simple": ex.grassmann_coordinates([vec(src, n, 4) for _ in range(k)])}
+    wedge = lambda: ex.grassmann_coordinates([vec(src, n, 4) for _ in range(k)])  # noqa: E731
+    test = wedge() if src.boolean() else ex.random_antisymmetric(src, n, k)
+    return {"cameras": r["cameras"], "kind": r["kind"], "test": test, "simple": wedge()}
 
 
+def _joint_image_nonzero(inst) -> bool:
+    return not JointImage(inst["cameras"]).I.is_zero()
+
+
+@checks("triggs/section-9/grassmann-relations", _src("§5, §9, App. A.2", "C12, N27"), "text claim",
+        "The joint image Grassmannian satisfies the quadratic Grassmann simplicity relations 0 = "
+        "I^{alpha_0..alpha_{d-1}[beta_0} I^{beta_1..beta_{d+1}]} = (1/(d+2)) sum_a (-1)^a "
+        "I^{alpha_0..alpha_{d-1} beta_a} I^{beta_0..^beta_a..beta_{d+1}}; antisymmetric tensors satisfy them "
+        "iff they are simple (dually: Sigma_{a_{k+1}..a_{d-1} c} Sigma^{c b_2..b_k} = 0).",
+        generate=gen_relations, hypothesis=_joint_image_nonzero, proof="triggs_grassmann_relations",
+        expected="proved", default_instances=4, directions={"if": 1, "only_if": 1})
 def check_relations(inst) -> Outcome:
     """C12 (§5, §9, App. A.2): the joint image Grassmannian satisfies every Grassmann relation exactly (all of them
-    for m = 2, those with alphas in images 1-2 for m = 3); a random antisymmetric tensor violates one (certificate:
-    the indices and the nonzero value, re-evaluated here) while a wedge of vectors satisfies all: simple iff the
-    relations hold, and the dual form (*T)_{A c} T^{c B} = 0 agrees."""
+    for m = 2, those with alphas in images 1-2 for m = 3) and is simple; a wedge of vectors satisfies all of them;
+    and, both directions, the test tensor satisfies every relation iff it is simple, simplicity decided apart from
+    the relations (by :func:`exactchiral.tensors.exterior.simple_factors`: the Grassmann coordinates of vectors
+    read off one nonzero component are proportional to it); when it is not simple, the violated relation of its
+    certificate is re-evaluated, and the dual form (*T)_{A c} T^{c B} = 0 agrees."""
     J = JointImage(inst["cameras"])
     I = J.I
-    if I.is_zero():
-        return Outcome(True, "rank-deficient joint projection: I = 0", {"kind": inst["kind"]}, vacuous=True)
+    parts = Parts({"kind": inst["kind"]})
     alphas = range(J.n) if J.m == 2 else range(6)
-    for al, be, v in ex.grassmann_relations(I, alphas_from=alphas):
-        if v != 0:
-            return Outcome(False, f"relation {al} {be} = {v}", {})
-    if not ex.is_simple(I):
-        return Outcome(False, "the joint image is not simple", {})
-    R = inst["random"]
-    cert = ex.simplicity_certificate(R)
-    if cert.simple:
-        return Outcome(True, "the random tensor happened to be simple", {}, vacuous=False)
-    al, be, v = cert.relation
-    ok = ex.grassmann_relation(R, al, be) == v != 0
+    bad = next(((al, be, v) for al, be, v in ex.grassmann_relations(I, alphas_from=alphas) if v != 0), None)
+    parts.add(f"I satisfies the Grassmann relations{'' if bad is None else f' (relation {bad})'}", bad is None)
+    parts.add("I is simple", ex.is_simple(I))
     S = inst["simple"]
-    ok = ok and ex.is_simple(S) and all(v == 0 for _, _, v in ex.grassmann_relations(S))
-    n, k = R.n, R.k
-    dual_R = [ex.dual_grassmann_relation(R, A, B) for A in combinations(range(n), n - k - 1)
-              for B in combinations(range(n), k - 1)]
-    dual_S = [ex.dual_grassmann_relation(S, A, B) for A in combinations(range(n), n - k - 1)
-              for B in combinations(range(n), k - 1)]
-    dual_I = [ex.dual_grassmann_relation(I, A, B) for A in combinations(range(J.n), J.n - 5)
-              for B in combinations(range(J.n), 3)] if J.m == 2 else [0]
-    ok = ok and any(x != 0 for x in dual_R) and all(x == 0 for x in dual_S) and all(x == 0 for x in dual_I)
-    return Outcome(ok, "" if ok else "simplicity / dual relation mismatch", {
-        "kind": inst["kind"], "violated_relation": {"alphas": list(al), "betas": list(be), "value": v}})
-
-
-register(claim(
-    id="triggs/section-9/grassmann-relations", source=_src("§5, §9, App. A.2", "C12, N27"), kind="text claim",
-    statement="The joint image Grassmannian satisfies the quadratic Grassmann simplicity relations 0 = "
-              "I^{alpha_0..alpha_{d-1}[beta_0} I^{beta_1..beta_{d+1}]} = (1/(d+2)) sum_a (-1)^a "
-              "I^{alpha_0..alpha_{d-1} beta_a} I^{beta_0..^beta_a..beta_{d+1}}; antisymmetric tensors satisfy them "
-              "iff they are simple (dually: Sigma_{a_{k+1}..a_{d-1} c} Sigma^{c b_2..b_k} = 0).",
-    check=check_relations, generate=gen_relations, proof="triggs_grassmann_relations", expected="proved",
-    default_instances=4))
+    parts.add("a wedge satisfies every relation", ex.is_simple(S) and all(v == 0 for _, _, v in ex.grassmann_relations(S)))
+    T = inst["test"]
+    n, k = T.n, T.k
+    simple = ex.simple_factors(T) is not None
+    relations_hold = all(v == 0 for _, _, v in ex.grassmann_relations(T))
+    parts.add("the test tensor satisfies the relations iff it is simple", relations_hold == simple)
+    if not simple:
+        cert = ex.simplicity_certificate(T)
+        parts.add("the certificate's relation is violated", cert.relation is not None
+                  and ex.grassmann_relation(T, *cert.relation[:2]) == cert.relation[2] != 0)
+        parts.evidence["violated_relation"] = {"alphas": list(cert.relation[0]), "betas": list(cert.relation[1]),
+                                               "value": cert.relation[2]} if cert.relation else None
+    dual = [ex.dual_grassmann_relation(T, A, B) for A in combinations(range(n), n - k - 1)
+            for B in combinations(range(n), k - 1)]
+    parts.add("the dual relations vanish iff simple", all(x == 0 for x in dual) == simple)
+    parts.add("the dual relations of the wedge vanish", all(ex.dual_grassmann_relation(S, A, B) == 0
+                                                            for A in combinations(range(n), n - k - 1)
+                                                            for B in combinations(range(n), k - 1)))
+    if J.m == 2:
+        parts.add("the dual relations of I vanish", all(ex.dual_grassmann_relation(I, A, B) == 0
+                                                        for A in combinations(range(J.n), J.n - 5)
+                                                        for B in combinations(range(J.n), 3)))
+    return parts.outcome(direction(simple), test_simple=simple)
 
 
 def gen_join_meet(src):
+    """Four independent vectors of Q^5 and a fifth completing them to a basis (so that span(v0, v1, v2) and
+    span(v0, v3, v4) meet minimally, in span(v0))."""
     n = 5
     while True:
-        vs = [vec(src, n, 4) for _ in range(4)]
-        if Matrix.from_rows(vs).rank() == 4:
-            break
-    return {"vectors": vs}
+        vs = [vec(src, n, 4) for _ in range(5)]
+        if Matrix.from_rows(vs).rank() == 5:
+            return {"vectors": vs[:4], "extra": vs[4]}
 
 
+@checks("triggs/appendix-a/union-intersection", _src("App. A.2", "D6 (union, intersection)"), "text claim",
+        "The union of two independent subspaces is Sigma^{[a_1..a_k} Gamma^{b_1..b_l]} and the intersection of "
+        "two minimally intersecting subspaces is Sigma_{[a_1..a_k} Gamma_{b_1..b_l]} (the extraction garbles "
+        "the brackets).",
+        generate=gen_join_meet, default_instances=8)
 def check_join_meet(inst) -> Outcome:
     """App. A.2: the union of independent subspaces is Sigma^{[a..} Gamma^{b..]} (proportional to the Grassmann
     coordinates of the joined bases); the intersection of minimally intersecting subspaces is
@@ -268,30 +281,24 @@ def check_join_meet(inst) -> Outcome:
     v = inst["vectors"]
     S, T = ex.grassmann_coordinates(v[:2]), ex.grassmann_coordinates(v[2:3])
     ok = ex.join(S, T).projectively_equal(ex.grassmann_coordinates(v[:3]))
-    # in 5D: span(v0, v1, v2) meets span(v0, v3, v4?) -- use spans of dims 3 and 3 meeting in span(v0) (3+3-5 = 1)
-    extra = Vector([1, -2, 3, 0, 1])
-    if Matrix.from_rows(v + [extra]).rank() < 5:
-        return Outcome(True, "degenerate draw", {}, vacuous=True)
+    # in 5D: span(v0, v1, v2) and span(v0, v3, v4) (dimensions 3 + 3 - 5 = 1) meet in span(v0)
+    extra = inst["extra"]
     A = ex.grassmann_coordinates([v[0], v[1], v[2]])
     B = ex.grassmann_coordinates([v[0], v[3], extra])
     ok = ok and ex.meet(A, B).projectively_equal(ex.grassmann_coordinates([v[0]]))
     return Outcome(ok, "" if ok else "join or meet is not the expected subspace", {})
 
 
-register(claim(
-    id="triggs/appendix-a/union-intersection", source=_src("App. A.2", "D6 (union, intersection)"),
-    kind="text claim",
-    statement="The union of two independent subspaces is Sigma^{[a_1..a_k} Gamma^{b_1..b_l]} and the intersection of "
-              "two minimally intersecting subspaces is Sigma_{[a_1..a_k} Gamma_{b_1..b_l]} (the extraction garbles "
-              "the brackets).",
-    check=check_join_meet, generate=gen_join_meet, default_instances=8))
-
-
 def gen_lines(src):
-    pts = [vec(src, 4, 6) for _ in range(4)]
-    meet_pt = vec(src, 4, 6)
-    return {"pts": pts, "p": vec(src, 4, 6), "u": vec(src, 3, 6), "v": vec(src, 3, 6), "m": meet_pt,
-            "q": vec(src, 4, 6)}
+    """Four independent points P0..P3 of P^3, a test pair of lines P0P1 and P2Q with Q = P3 (skew lines) or, in
+    half the draws, Q a combination of P0, P1, P2 (coplanar lines, which meet), a point m, a plane p and two
+    lines u, v of P^2."""
+    while True:
+        pts = [vec(src, 4, 6) for _ in range(4)]
+        if Matrix.from_rows(pts).rank() == 4:
+            break
+    q = pts[3] if src.boolean() else sum((p * draw_int(src, 1, 4) for p in pts[:3]), Vector([0] * 4))
+    return {"pts": pts, "q": q, "p": vec(src, 4, 6), "u": vec(src, 3, 6), "v": vec(src, 3, 6), "m": vec(src, 4, 6)}
 
 
 def _covariant_line(X, Y):
@@ -299,41 +306,39 @@ def _covariant_line(X, Y):
     return ex.hodge_dual(ex.grassmann_coordinates([X, Y]))
 
 
+@checks("triggs/appendix-a/projective-subspaces", _src("App. A.3, §7.1, §7.6", "D7"), "text claim",
+        "Lines, planes and points as Grassmann tensors: lines x_{[ab]}, y_{[ab]} meet iff x_{ab} y_{cd} "
+        "eps^{abcd} = 0; a plane meets a line at p_a L_{bc} eps^{abcd}; in 2D x^a = u_b v_c eps^{abc} is the "
+        "intersection of the lines u and v.",
+        generate=gen_lines, default_instances=10, directions={"if": 2, "only_if": 2})
 def check_projective(inst) -> Outcome:
     """D7 (App. A.3, §7.1, §7.6): two 3D lines x_{[ab]}, y_{[ab]} meet iff x_{ab} y_{cd} eps^{abcd} = 0 (both
-    directions: lines through a common point, and random lines); a plane p and a (covariant) line L meet at
-    X^d ~ p_a L_{bc} eps^{abcd}; in 2D the lines u, v meet at x^a = u_b v_c eps^{abc} = u x v."""
-    P = inst["pts"]
-    if Matrix.from_rows(P).rank() < 4:
-        return Outcome(True, "coplanar draw", {}, vacuous=True)
+    directions: the test pair P0P1, P2Q meets, decided by the rank of its four points, in about half the draws;
+    and two lines through the point m meet); a plane p and a (covariant) line L meet at X^d ~ p_a L_{bc} eps^{abcd};
+    in 2D the lines u, v meet at x^a = u_b v_c eps^{abc} = u x v."""
+    P, Q = inst["pts"], inst["q"]
 
     def meet_test(L1, L2):
         return sum((L1[a, b] * L2[c, d] * levi_civita(a, b, c, d) for a, b, c, d in permutations(range(4))),
                    fmpq(0))
-    skew_val = meet_test(_covariant_line(P[0], P[1]), _covariant_line(P[2], P[3]))
+    meet = Matrix.from_rows([P[0], P[1], P[2], Q]).rank() < 4
+    value = meet_test(_covariant_line(P[0], P[1]), _covariant_line(P[2], Q))
+    parts = Parts({"test_pair_meets": meet, "test_value": value})
+    parts.add("the test lines meet iff x_{ab} y_{cd} eps^{abcd} = 0", meet == (value == 0))
     M = inst["m"]
-    meet_val = meet_test(_covariant_line(M, P[0]), _covariant_line(M, P[2]))
-    ok = skew_val != 0 and meet_val == 0
+    parts.add("two lines through m meet", meet_test(_covariant_line(M, P[0]), _covariant_line(M, P[2])) == 0)
     p = inst["p"]
     L = _covariant_line(P[0], P[1])
     Xd = Vector([sum((p[a] * L[b, c] * levi_civita(a, b, c, d) for a, b, c in permutations([x for x in range(4)
                                                                                            if x != d], 3)),
                      fmpq(0)) for d in range(4)])
-    on_line = Matrix.from_rows([P[0], P[1], Xd]).rank() == 2 if not Xd.is_zero() else False
-    ok = ok and on_line and p.dot(Xd) == 0
+    parts.add("p_a L_{bc} eps^{abcd} is a point of the line and of the plane", not Xd.is_zero()
+              and Matrix.from_rows([P[0], P[1], Xd]).rank() == 2 and p.dot(Xd) == 0)
     u, v = inst["u"], inst["v"]
     x = Vector([sum((u[b] * v[c] * levi_civita(a, b, c) for b in range(3) for c in range(3)), fmpq(0))
                 for a in range(3)])
-    ok = ok and x == u.cross(v)
-    return Outcome(ok, "" if ok else f"skew {skew_val}, meeting {meet_val}, plane-line point {Xd}", {})
-
-
-register(claim(
-    id="triggs/appendix-a/projective-subspaces", source=_src("App. A.3, §7.1, §7.6", "D7"), kind="text claim",
-    statement="Lines, planes and points as Grassmann tensors: lines x_{[ab]}, y_{[ab]} meet iff x_{ab} y_{cd} "
-              "eps^{abcd} = 0; a plane meets a line at p_a L_{bc} eps^{abcd}; in 2D x^a = u_b v_c eps^{abc} is the "
-              "intersection of the lines u and v.",
-    check=check_projective, generate=gen_lines, default_instances=10))
+    parts.add("u_b v_c eps^{abc} = u x v", x == u.cross(v))
+    return parts.outcome(direction(meet))
 
 
 # ---------------------------------------------------------------------------------------------------------------
@@ -341,11 +346,16 @@ register(claim(
 # ---------------------------------------------------------------------------------------------------------------
 
 def gen_rank(src):
-    kind = ["generic", "shared-centre", "same-centre", "collinear", "scaled"][src.integer(0, 4)]
+    kind = ["generic", "shared-centre", "same-centre", "same-centre", "collinear", "scaled"][src.integer(0, 5)]
     r = rig(src, 2 + src.integer(0, 2), kind)
     return {"cameras": r["cameras"], "kind": kind, "X": vec(src, 4, 6)}
 
 
+@checks("triggs/section-4/joint-image-dimension", _src("§3, §4, §6", "C2, C6"), "text claim",
+        "If P^alpha has rank d+1 the homogeneous joint image is (d+1)-dimensional and P^alpha a bijection "
+        "onto it; for 2D images of 3D space the rank is 4 as soon as two centres are distinct; the projection "
+        "of the joint image to each image deletes coordinates.",
+        generate=gen_rank, default_instances=12, directions={"if": 3, "only_if": 3})
 def check_rank(inst) -> Outcome:
     """C2, C6 (§3, §4, §6): rank P^alpha = 4 iff at least two centres are distinct (each camera rank 3), and then
     P^alpha is injective (a bijection onto the 4-dimensional joint image), I != 0, and the projection of I^alpha to
@@ -356,39 +366,38 @@ def check_rank(inst) -> Outcome:
     centres = [P.cramer_center for P in cams]
     distinct = Matrix.from_rows(centres).rank() >= 2
     rank = J.rank()
-    ok = (rank == 4) == distinct and (J.I.is_zero() == (rank < 4))
+    parts = Parts({"kind": inst["kind"], "rank": rank, "distinct_centres": distinct})
+    parts.add("rank P^alpha = 4 iff two centres are distinct", (rank == 4) == distinct)
+    parts.add("I = 0 iff rank P^alpha < 4", J.I.is_zero() == (rank < 4))
     if rank == 4:
-        ok = ok and not (J.P @ inst["X"]).is_zero() and len(J.P.nullspace()) == 0
         x = J.P @ inst["X"]
-        ok = ok and J.contains(x) and all(Vector(list(x)[3 * i:3 * i + 3]) == cams[i].matrix @ inst["X"]
-                                          for i in range(len(cams)))
-    return Outcome(ok, "" if ok else f"rank {rank}, distinct centres {distinct}", {"kind": inst["kind"],
-                                                                                   "rank": rank})
-
-
-register(claim(
-    id="triggs/section-4/joint-image-dimension", source=_src("§3, §4, §6", "C2, C6"), kind="text claim",
-    statement="If P^alpha has rank d+1 the homogeneous joint image is (d+1)-dimensional and P^alpha a bijection "
-              "onto it; for 2D images of 3D space the rank is 4 as soon as two centres are distinct; the projection "
-              "of the joint image to each image deletes coordinates.",
-    check=check_rank, generate=gen_rank, default_instances=12))
+        parts.add("P^alpha is injective", not x.is_zero() and len(J.P.nullspace()) == 0)
+        parts.add("the projection to each image deletes coordinates", J.contains(x) and all(
+            Vector(list(x)[3 * i:3 * i + 3]) == cams[i].matrix @ inst["X"] for i in range(len(cams))))
+    return parts.outcome(direction(distinct))
 
 
 def gen_def(src):
     r = rig(src, 2 + src.integer(0, 1), ["generic", "scaled", "any"][src.integer(0, 2)])
-    return {"cameras": r["cameras"], "kind": r["kind"], "X": vec(src, 4, 6), "y": vec(src, 3 * len(r["cameras"]), 5),
-            "L": invertible(src, 4)}
+    m = len(r["cameras"])
+    # the test point y of "x is in the joint image iff ...": P^alpha X' in half the draws, random otherwise
+    y = JointImage(r["cameras"]).P @ vec(src, 4, 6) if src.boolean() else vec(src, 3 * m, 5)
+    return {"cameras": r["cameras"], "kind": r["kind"], "X": vec(src, 4, 6), "y": y, "L": invertible(src, 4)}
 
 
+@checks("triggs/section-5/joint-image-grassmannian", _src("§5", "D10, D11, N4"), "definition",
+        "I^{alpha_0..alpha_d} = (1/(d+1)!) P^{alpha_0}_{a_0} .. P^{alpha_d}_{a_d} eps^{a_0..a_d} ~ "
+        "P_0^{[alpha_0} .. P_d^{alpha_d]}: an intrinsic, antisymmetric tensor with C(D+m, d+1) components "
+        "characterising the joint image; the columns of P^alpha and their sum form a projective basis of it.",
+        generate=gen_def, hypothesis=distinct_centres, default_instances=8, directions={"if": 2, "only_if": 2})
 def check_definition(inst) -> Outcome:
     """D11 (§5): I^{alpha_0..alpha_3} = (1/4!) P P P P eps (summed literally) equals P_0^{[alpha_0} .. P_3^{alpha_3]}
     (equal, not only proportional); C(3m, 4) independent components; x is in the joint image iff
-    I^{[alpha_0..alpha_3} x^{beta]} = 0 (both directions); I depends only on the span (P Lambda gives
+    I^{[alpha_0..alpha_3} x^{beta]} = 0 (both directions: the test point y is in the joint image, decided by
+    rank, in about half the draws); I depends only on the span (P Lambda gives
     Det(Lambda) I); the columns and their sum are a projective basis of PI^alpha (every 4 of the 5 independent)."""
     cams = inst["cameras"]
     J = JointImage(cams)
-    if J.rank() < 4:
-        return Outcome(True, "rank-deficient joint projection", {}, vacuous=True)
     P = J.P
     if J.m == 2:
         for al in combinations(range(J.n), 4):
@@ -400,24 +409,19 @@ def check_definition(inst) -> Outcome:
                 s += t
             if s / 24 != J.I[al]:
                 return Outcome(False, f"component {al}: literal {s / 24} vs {J.I[al]}", {})
-    ok = J.I == ex.grassmann_coordinates(P.cols()) and len(J.I.independent_components()) == comb(3 * J.m, 4)
-    x_in = P @ inst["X"]
+    parts = Parts({"m": J.m, "kind": inst["kind"]})
+    parts.add("I = P_0^{[alpha_0} .. P_3^{alpha_3]} with C(3m, 4) components", J.I == ex.grassmann_coordinates(
+        P.cols()) and len(J.I.independent_components()) == comb(3 * J.m, 4))
+    parts.add("P^alpha X is in the joint image", J.contains(P @ inst["X"]))
     y = inst["y"]
     y_in = Matrix.from_columns(P.cols() + [y]).rank() == 4
-    ok = ok and J.contains(x_in) and J.contains(y) == y_in
+    parts.add("y is in the joint image iff I^{[alpha..} y^{beta]} = 0", J.contains(y) == y_in)
     L = inst["L"]
-    ok = ok and JointImage([M @ L for M in J.cameras]).I == J.I * L.det()
+    parts.add("P Lambda gives Det(Lambda) I", JointImage([M @ L for M in J.cameras]).I == J.I * L.det())
     cols = P.cols() + [sum(P.cols(), Vector([0] * J.n))]
-    ok = ok and all(Matrix.from_columns([cols[i] for i in S]).rank() == 4 for S in combinations(range(5), 4))
-    return Outcome(ok, "" if ok else "a defining property of I failed", {"m": J.m, "kind": inst["kind"]})
-
-
-register(claim(
-    id="triggs/section-5/joint-image-grassmannian", source=_src("§5", "D10, D11, N4"), kind="definition",
-    statement="I^{alpha_0..alpha_d} = (1/(d+1)!) P^{alpha_0}_{a_0} .. P^{alpha_d}_{a_d} eps^{a_0..a_d} ~ "
-              "P_0^{[alpha_0} .. P_d^{alpha_d]}: an intrinsic, antisymmetric tensor with C(D+m, d+1) components "
-              "characterising the joint image; the columns of P^alpha and their sum form a projective basis of it.",
-    check=check_definition, generate=gen_def, default_instances=8))
+    parts.add("the columns and their sum are a projective basis",
+              all(Matrix.from_columns([cols[i] for i in S]).rank() == 4 for S in combinations(range(5), 4)))
+    return parts.outcome(direction(y_in), y_in_joint_image=y_in)
 
 
 def gen_cov(src):
@@ -426,6 +430,11 @@ def gen_cov(src):
             "T": [invertible(src, 3) for _ in range(3)], "s": [rational(src) for _ in range(3)]}
 
 
+@checks("triggs/section-5/covariance", _src("§4, §5", "C7, C8, C9"), "text claim",
+        "Under a world basis change P -> P Lambda the joint image does not move and I -> Det(Lambda) I; "
+        "rescaling the projections P_i -> lambda_i P_i moves the joint image bodily (I scales by the product "
+        "of the lambdas of its indices); image coordinate changes act tensorially.",
+        generate=gen_cov, default_instances=8)
 def check_covariance(inst) -> Outcome:
     """C7-C9 (§4, §5): P -> P Lambda multiplies I and every matching tensor by Det(Lambda); P_i -> s_i P_i
     multiplies I^{alpha_0..alpha_3} by prod s_{image(alpha_t)}, hence F^{(ij)} by s_i^2 s_j^2, G^{(i;j,k)} by
@@ -456,14 +465,6 @@ def check_covariance(inst) -> Outcome:
     return Outcome(ok, "" if ok else "a covariance rule failed", {"kind": inst["kind"]})
 
 
-register(claim(
-    id="triggs/section-5/covariance", source=_src("§4, §5", "C7, C8, C9"), kind="text claim",
-    statement="Under a world basis change P -> P Lambda the joint image does not move and I -> Det(Lambda) I; "
-              "rescaling the projections P_i -> lambda_i P_i moves the joint image bodily (I scales by the product "
-              "of the lambdas of its indices); image coordinate changes act tensorially.",
-    check=check_covariance, generate=gen_cov, default_instances=8))
-
-
 _DOF_CASES = [("2D images of 3D", 3, 3, [2, 3, 4]), ("planar (d = 2)", 3, 2, [2, 3]),
               ("1D cameras in 2D", 2, 2, [3, 4]), ("1D cameras in 3D", 2, 3, [4, 5])]
 
@@ -477,11 +478,23 @@ def gen_dof(src):
             return {"case": label, "cameras": cams, "d": d}
 
 
+def _generic_jacobian(inst) -> bool:
+    """The rig lies in the open set where the Jacobian of P -> I has (at least) its generic rank."""
+    f = degrees_of_freedom([C.nrows for C in inst["cameras"]], inst["d"])
+    return jacobian_rank(inst["cameras"]) >= f["grassmannian"] + 1
+
+
+@checks("triggs/section-5/degrees-of-freedom", _src("§5", "C10, N5, N6"), "text claim",
+        "The projective geometry of m cameras has sum_i ((D_i+1)(d+1)-1) - ((d+1)^2-1) = (D+m-d-1)(d+1) - m + 1 "
+        "degrees of freedom (11m - 15 for 2D cameras in 3D): the dimension (D+m-d-1)(d+1) of the space of "
+        "joint image locations minus the m - 1 relative image scales.",
+        generate=gen_dof, hypothesis=_generic_jacobian, default_instances=8)
 def check_dof(inst) -> Outcome:
     """C10 (§5): sum_i ((D_i+1)(d+1) - 1) - ((d+1)^2 - 1) = (D+m-d-1)(d+1) - m + 1 (11m - 15 for 2D images of 3D
     space); the exact Jacobian rank of P -> I is the Grassmannian dimension (D+m-d-1)(d+1) plus 1 (overall
     scale), and subtracting the m image scalings (inside the span) leaves the physical count.  Hypothesis: the
-    rig is generic enough (the Jacobian rank is maximal on an open set; a lower rank is counted vacuous)."""
+    rig is generic enough, i.e. the Jacobian rank is at least the generic value (it is maximal on an open set);
+    the check then finds it is not larger."""
     cams, d = inst["cameras"], inst["d"]
     blocks = [C.nrows for C in cams]
     f = degrees_of_freedom(blocks, d)
@@ -489,24 +502,17 @@ def check_dof(inst) -> Outcome:
     ev = {"case": inst["case"], "m": len(cams), "jacobian_rank": rank, **f}
     if f["by_cameras"] != f["closed_form"]:
         return Outcome(False, "the two counts differ", ev)
-    if rank < f["grassmannian"] + 1:
-        return Outcome(True, "non-generic draw (Jacobian rank below its generic value)", ev, vacuous=True)
     ok = rank == f["grassmannian"] + 1 and rank - len(cams) == f["closed_form"]
     if blocks == [3] * len(cams) and d == 3:
         ok = ok and f["closed_form"] == 11 * len(cams) - 15
     return Outcome(ok, "" if ok else f"Jacobian rank {rank}", ev)
 
 
-register(claim(
-    id="triggs/section-5/degrees-of-freedom", source=_src("§5", "C10, N5, N6"), kind="text claim",
-    statement="The projective geometry of m cameras has sum_i ((D_i+1)(d+1)-1) - ((d+1)^2-1) = (D+m-d-1)(d+1) - m + 1 "
-              "degrees of freedom (11m - 15 for 2D cameras in 3D): the dimension (D+m-d-1)(d+1) of the space of "
-              "joint image locations minus the m - 1 relative image scales.",
-    check=check_dof, generate=gen_dof, default_instances=8))
-
-
-
-
+@checks("triggs/section-5/linear-independence", _src("§5, §7.2, §7.9", "C11, C22"), "text claim",
+        "The antisymmetric Grassmann tensor I^{alpha_0..alpha_d} has C(D+m, d+1) linearly independent "
+        "components (the quadratic Grassmann relations cut the algebraically independent ones down).",
+        examples={"m = 2": {"m": 2, "seed": 11}, "m = 3": {"m": 3, "seed": 12},
+                   "m = 4": {"m": 4, "seed": 13}})
 def check_linear_independence(inst) -> Outcome:
     """C11, C22 (§5, §7.2): I has C(3m, 4) linearly independent components, i.e. no linear relation holds on
     every rig: the vectors I(P) of C(3m,4) + 5 random rigs span the whole space (rank over GF(2^31 - 1), a lower
@@ -534,14 +540,6 @@ def check_linear_independence(inst) -> Outcome:
                                                                          "components": N})
 
 
-register(claim(
-    id="triggs/section-5/linear-independence", source=_src("§5, §7.2, §7.9", "C11, C22"), kind="text claim",
-    statement="The antisymmetric Grassmann tensor I^{alpha_0..alpha_d} has C(D+m, d+1) linearly independent "
-              "components (the quadratic Grassmann relations cut the algebraically independent ones down).",
-    check=check_linear_independence, examples={"m = 2": {"m": 2, "seed": 11}, "m = 3": {"m": 3, "seed": 12},
-                                                "m = 4": {"m": 4, "seed": 13}}))
-
-
 # ---------------------------------------------------------------------------------------------------------------
 # §7.9: epipoles and the linear bijection
 # ---------------------------------------------------------------------------------------------------------------
@@ -551,6 +549,11 @@ def gen_epi(src):
     return {"cameras": r["cameras"], "kind": r["kind"]}
 
 
+@checks("triggs/section-7.9/epipoles", _src("§7.9, §3", "D8, C35"), "definition",
+        "e_i^{A_j} = (1/d!) eps_{A_i B_i .. C_i} I^{A_j A_i B_i .. C_i}, I^{A_j A_i B_i .. C_i} = e_i^{A_j} "
+        "eps^{A_i B_i .. C_i}; the centre is the vector of d x d minors; the joint image meets {x^{A_i} = 0} at "
+        "the joint image epipole (e_i^{A_1}, .., 0, .., e_i^{A_m}).",
+        generate=gen_epi, default_instances=6)
 def check_epipoles(inst) -> Outcome:
     """C35 (§7.9, §3): e_i^{A_j} = (1/3!) eps I^{A_j A_i B_i C_i} (summed literally) = I^{A_j 0_i 1_i 2_i}
     = P_j c_i / 24 with c_i^a = eps^{abcd} P^0_b P^1_c P^2_d (the §7.9 centre eps P P P eps equals 3! c_i);
@@ -589,14 +592,11 @@ def check_epipoles(inst) -> Outcome:
     return Outcome(ok, "" if ok else "F does not annihilate the epipoles", {"kind": inst["kind"]})
 
 
-register(claim(
-    id="triggs/section-7.9/epipoles", source=_src("§7.9, §3", "D8, C35"), kind="definition",
-    statement="e_i^{A_j} = (1/d!) eps_{A_i B_i .. C_i} I^{A_j A_i B_i .. C_i}, I^{A_j A_i B_i .. C_i} = e_i^{A_j} "
-              "eps^{A_i B_i .. C_i}; the centre is the vector of d x d minors; the joint image meets {x^{A_i} = 0} at "
-              "the joint image epipole (e_i^{A_1}, .., 0, .., e_i^{A_m}).",
-    check=check_epipoles, generate=gen_epi, default_instances=6))
-
-
+@checks("triggs/section-7.9/grassmannian-tensor-bijection", _src("§7.9, §5", "C36, N20"), "text claim",
+        "C(3m,4) = 81 C(m,4) + 27*3 C(m,3) + 9 C(m,2) + 3 m(m-1): the quadrilinear, trilinear, bilinear and "
+        "epipole components are linearly equivalent to the components of I, so the joint image Grassmannian is "
+        "reconstructed linearly from the (appropriately scaled) matching tensors, and they from it.",
+        generate=gen_epi, default_instances=6)
 def check_bijection(inst) -> Outcome:
     """C36 (§7.9): the components of I split by image pattern into epipoles (3,1), F (2,2), G (2,1,1), H (1,1,1,1),
     3m(m-1) + 9 C(m,2) + 81 C(m,3) + 81 C(m,4) = C(3m, 4); the tensors read off I equal those of the tensors layer
@@ -629,9 +629,3 @@ def check_bijection(inst) -> Outcome:
         ",".join(map(str, k)): v for k, v in pats.items()}})
 
 
-register(claim(
-    id="triggs/section-7.9/grassmannian-tensor-bijection", source=_src("§7.9, §5", "C36, N20"), kind="text claim",
-    statement="C(3m,4) = 81 C(m,4) + 27*3 C(m,3) + 9 C(m,2) + 3 m(m-1): the quadrilinear, trilinear, bilinear and "
-              "epipole components are linearly equivalent to the components of I, so the joint image Grassmannian is "
-              "reconstructed linearly from the (appropriately scaled) matching tensors, and they from it.",
-    check=check_bijection, generate=gen_epi, default_instances=6))

@@ -16,20 +16,25 @@ coefficient vector making the five terms cancel is (1, -1, +1, -1, +1).
 
 from __future__ import annotations
 
+import random
+from itertools import product
+
 from flint import fmpq
 
 from ...numbers import Matrix, Vector
 from ...tensors import grassmann_identities as gi
+from ...tensors import is_generic
+from ...tensors.instances import generic_cameras
 from ...tensors.joint_image import JointImage
-from ..base import Erratum, Outcome, claim, register
-from ._common import _src, rig
-
-#: the catalogue's golden rig X1 (cameras 1-3)
-GOLDEN = [[[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]], [[1, 0, 0, 1], [0, 1, 0, 2], [0, 0, 1, 3]],
-          [[0, 1, 0, 1], [0, 0, 1, -1], [1, 0, 0, 2]]]
+from .._shapes import nonzero, proof_evidence, residual_outcome
+from ..base import Erratum, Outcome, checks
+from ._common import GOLDEN, _src, rig
 
 ERRATUM_SIGN = "E16 seed 001 Tables 1-2: the epipole sign is opposite to the definition of §7.9"
 ERRATUM_T14 = "E17 seed 001 Table 1 T14: garbled first term and wrong sign of the third term"
+
+#: the witness of the printed rows: the catalogue's golden rig X1
+GOLDEN_RIG = {"cameras": GOLDEN, "kind": "golden (catalogue X1)"}
 
 
 def _tensors(cams):
@@ -46,63 +51,42 @@ def gen_triple(src):
     return rig(src, 3)
 
 
-def _nonzero(res: dict):
-    return [(k, v) for k, v in res.items() if v != 0]
+def _row_outcome(name: str, which: str, inst) -> Outcome:
+    """Row ``name`` of Table 1, as printed (stated epipole, T14 literal) or corrected, on the instance's rig."""
+    t, how = _tensors(inst["cameras"])
+    res = (gi.printed if which == "printed" else gi.corrected)(name, t)
+    return residual_outcome(f"{name} ({which})", res, {"kind": inst["kind"], "tensors_from": how})
 
 
 def make_check(name: str):
+    """The corrected row vanishes; for the rows whose truth does not depend on the epipole's sign (T1, T2, T4,
+    T5, T8) the printed row is the same statement and is checked too."""
     def check(inst) -> Outcome:
-        t, how = _tensors(inst["cameras"])
-        bad = _nonzero(gi.corrected(name, t))
-        ev = {"kind": inst["kind"], "tensors_from": how, "components": len(gi.corrected(name, t))}
-        if bad:
-            return Outcome(False, f"{name} (corrected) has {len(bad)} nonzero components, e.g. {bad[0]}", ev)
-        if name not in gi.E_DEPENDENT and name != "T14":
-            badp = _nonzero(gi.printed(name, t))
-            if badp:
-                return Outcome(False, f"{name} as printed fails at {badp[0]}", ev)
-        return Outcome(True, "", ev)
+        out = _row_outcome(name, "corrected", inst)
+        if out.ok and name not in gi.E_DEPENDENT and name != "T14":
+            printed = _row_outcome(name, "printed", inst)
+            if not printed.ok:
+                return printed
+        return out
+    check.__name__ = f"check_{name}"
+    check.__doc__ = f"Table 1 {name}: the corrected row vanishes on the rig (and the printed row, if sign-free)."
     return check
 
 
-def _corrected_proof(name: str) -> dict:
-    """The symbolic proof of the corrected row (the runner does not run proofs of erratum claims itself)."""
-    from ..proofs import run_proof
-
-    pr = run_proof(f"triggs_table1_{name}")
-    return {k: pr[k] for k in ("proof", "ok", "seconds", "identities")}
-
-
-def _golden_tensors():
-    return gi.TripleTensors.from_cameras(GOLDEN)
-
-
-def make_sign_evidence(name: str):
-    def evidence() -> Outcome:
-        t = _golden_tensors()
-        bad = _nonzero(gi.printed(name, t))
-        good = not _nonzero(gi.corrected(name, t))
-        pr = _corrected_proof(name)
-        ev = {"rig": "catalogue X1 (cameras 1-3)", "printed_nonzero_components": len(bad),
-              "first_counterexample": {"index": list(bad[0][0]), "value": bad[0][1]} if bad else None,
-              "corrected_holds_on_rig": good, "corrected_form_proof": pr}
-        return Outcome(bool(bad) and good and pr["ok"], f"{len(bad)} components of the printed row are nonzero with the stated "
-                                           f"epipole" if bad else "the printed row holds", ev)
-    return evidence
+def make_printed_check(name: str):
+    def printed_check(inst) -> Outcome:
+        """The row as printed (epipole as defined in §7.9; T14 read literally) vanishes on the rig."""
+        return _row_outcome(name, "printed", inst)
+    return printed_check
 
 
 def _t14_terms(t):
-    """The five terms of corrected T14, separately (as coefficient -> tensor), to show the sign pattern is forced."""
-    out = []
-    for k in range(5):
-        coeff = [0] * 5
-        coeff[k] = 1
-        out.append(coeff)
+    """The five terms of corrected T14, separately, as 729-vectors (the free index tuples in product order), to
+    show that the sign pattern is forced."""
     R3 = range(3)
     G1, G2, G3, F = t.G[0, 1, 2], t.G[1, 0, 2], t.G[2, 0, 1], t.F[0, 1]
     EPS = gi.EPS
     terms = [[], [], [], [], []]
-    from itertools import product
     for A1, A2, B1, B2, A3, B3 in product(R3, R3, R3, R3, R3, R3):
         terms[0].append(G2[A2][B1][A3] * G1[A1][B2][B3])
         terms[1].append(G2[A2][B1][B3] * G1[A1][B2][A3])
@@ -113,30 +97,24 @@ def _t14_terms(t):
 
 
 def t14_evidence() -> Outcome:
-    """As printed (literal), T14 fails; with only the first term repaired it still fails; the null space of the
-    five repaired terms (as 729-vectors, over two rigs) is spanned by (1, -1, +1, -1, +1)."""
-    from ...tensors.instances import generic_cameras
-    import random
-
-    t = _golden_tensors()
-    lit = _nonzero(gi.printed("T14", t))
-    half = _nonzero(gi.t14_first_term_fixed(t, t.e))
-    cols = _t14_terms(t)
-    t2 = gi.TripleTensors.from_cameras(generic_cameras(random.Random(14), 3))
-    cols2 = _t14_terms(t2)
+    """Beyond the literal row (the witness): with only its first term repaired T14 still fails on the golden rig;
+    the null space of the five repaired terms (as 729-vectors, over two rigs) is spanned by (1, -1, +1, -1, +1);
+    and the corrected row is proved symbolically."""
+    t = gi.TripleTensors.from_cameras(GOLDEN)
+    half = nonzero(gi.t14_first_term_fixed(t, t.e))
+    cols, cols2 = _t14_terms(t), _t14_terms(gi.TripleTensors.from_cameras(generic_cameras(random.Random(14), 3)))
     M = Matrix([[cols[k][r] for k in range(5)] for r in range(729)] +
                [[cols2[k][r] for k in range(5)] for r in range(729)])
     null = M.nullspace()
     ok_null = len(null) == 1 and Matrix.from_rows([null[0], Vector([1, -1, 1, -1, 1])]).rank() == 1
-    pr = _corrected_proof("T14")
-    ok = bool(lit) and bool(half) and ok_null and not _nonzero(gi.corrected("T14", t)) and pr["ok"]
-    return Outcome(ok, "the printed T14 fails read literally and with its first term repaired; the sign pattern "
-                       "(1,-1,+1,-1,+1) is the only one", {
-                           "literal_nonzero": len(lit), "literal_example": list(lit[0][0]) if lit else None,
+    pr = proof_evidence("triggs_table1_T14")()
+    ok = bool(half) and ok_null and pr.ok
+    return Outcome(ok, "T14 with its first term repaired still fails; the sign pattern (1,-1,+1,-1,+1) is the only "
+                       "one; the corrected row is proved", dict(pr.evidence, **{
                            "first_term_fixed_nonzero": len(half),
                            "first_term_fixed_example": {"index": list(half[0][0]), "value": half[0][1]}
                            if half else None,
-                           "coefficient_null_space": [list(v) for v in null], "corrected_form_proof": pr})
+                           "coefficient_null_space": [list(v) for v in null]}))
 
 
 _PRINTED_TEXT = {
@@ -162,28 +140,31 @@ _PRINTED_TEXT = {
            "eps^{C3A3B3} - delta^{B2}_{A2} G_{C2}^{B1A3} G_{A1}^{C2B3} + delta^{B1}_{A1} G_{A2}^{C1B3} G_{C1}^{B2A3}",
 }
 
-for _name in gi.row_names():
-    _label = gi.LABELS[_name]
-    _stmt = (f"Table 1 {_name} {_label}: {_PRINTED_TEXT[_name]} (images 1, 2, 3; F, G normalised as in §7.1-7.2, "
-             f"e as in §7.9), for the tensors of any rig with one choice of scales.")
-    _err = None
-    if _name in gi.E_DEPENDENT:
-        _err = Erratum(
-            printed=_PRINTED_TEXT[_name] + "  (with e_i^{A_j} = (1/3!) eps_{A_iB_iC_i} I^{A_j A_i B_i C_i}, §7.9)",
-            corrected=_PRINTED_TEXT[_name] + "  with e replaced by hat e = -e = (1/3!) eps_{A_iB_iC_i} "
+def _row_erratum(name: str):
+    if name in gi.E_DEPENDENT:
+        return Erratum(
+            printed=_PRINTED_TEXT[name] + "  (with e_i^{A_j} = (1/3!) eps_{A_iB_iC_i} I^{A_j A_i B_i C_i}, §7.9)",
+            corrected=_PRINTED_TEXT[name] + "  with e replaced by hat e = -e = (1/3!) eps_{A_iB_iC_i} "
                       "I^{A_i B_i C_i A_j} (equivalently: flip the sign of the terms with an odd number of e's)",
-            evidence=make_sign_evidence(_name), errata_id=ERRATUM_SIGN)
-    elif _name == "T14":
-        _err = Erratum(
+            errata_id=ERRATUM_SIGN, kind="error", printed_check=make_printed_check(name), witness=GOLDEN_RIG,
+            evidence=proof_evidence(f"triggs_table1_{name}"))
+    if name == "T14":
+        return Erratum(
             printed=_PRINTED_TEXT["T14"],
             corrected="0_{A1A2}^{B1B2A3B3} = G_{A2}^{B1A3} G_{A1}^{B2B3} - G_{A2}^{B1B3} G_{A1}^{B2A3} + F_{A1A2} "
                       "G_{C3}^{B1B2} eps^{C3A3B3} - delta^{B2}_{A2} G_{C2}^{B1A3} G_{A1}^{C2B3} + delta^{B1}_{A1} "
                       "G_{A2}^{C1B3} G_{C1}^{B2A3}",
-            evidence=t14_evidence, errata_id=ERRATUM_T14)
-    register(claim(
-        id=f"triggs/table-1/{_name}", source=_src("§9, Table 1", f"{_name} {_label}"), kind="table",
-        statement=_stmt, check=make_check(_name), generate=gen_triple, proof=f"triggs_table1_{_name}",
-        erratum=_err, expected="proved", default_instances=12))
+            errata_id=ERRATUM_T14, kind="error", printed_check=make_printed_check("T14"), witness=GOLDEN_RIG,
+            evidence=t14_evidence)
+    return None
+
+
+for _name in gi.row_names():
+    checks(f"triggs/table-1/{_name}", _src("§9, Table 1", f"{_name} {gi.LABELS[_name]}"), "table",
+           f"Table 1 {_name} {gi.LABELS[_name]}: {_PRINTED_TEXT[_name]} (images 1, 2, 3; F, G normalised as in "
+           "§7.1-7.2, e as in §7.9), for the tensors of any rig with one choice of scales.",
+           generate=gen_triple, proof=f"triggs_table1_{_name}", erratum=_row_erratum(_name), expected="proved",
+           default_instances=12)(make_check(_name))
 
 
 # ---------------------------------------------------------------------------------------------------------------
@@ -193,70 +174,61 @@ for _name in gi.row_names():
 def _trace(t, e):
     """F_{A2A3} G_{A1}^{A2A3} - 2 F_{A1A2} e_3^{A2} (a covector over A1)."""
     F23, F12, G = t.F[1, 2], t.F[0, 1], t.G[0, 1, 2]
-    out = []
+    out = {}
     for A1 in range(3):
         a = sum((F23[A2][A3] * G[A1][A2][A3] for A2 in range(3) for A3 in range(3)), fmpq(0))
         b = sum((F12[A1][A2] * e[2, 1][A2] for A2 in range(3)), fmpq(0))
-        out.append(a - 2 * b)
+        out[(A1,)] = a - 2 * b
     return out
 
 
+def printed_trace(inst) -> Outcome:
+    """As printed: F_{A2A3} G_{A1}^{A2A3} = 2 F_{A1A2} e_3^{A2} with the stated e (the printed label
+    [112, 22233] is T11, whose free indices A1 A3 (lower) and A2 (upper) have no image-2 lower index to trace)."""
+    t, how = _tensors(inst["cameras"])
+    return residual_outcome("the printed trace identity", _trace(t, t.e),
+                            {"kind": inst["kind"], "T11_free": gi.FREE["T11"]})
+
+
+@checks("triggs/section-9/trace-identity", _src("§9 text", "C41"), "text claim",
+        "F_{A2A3} G_{A1}^{A2A3} = 2 F_{A1A2} e_3^{A2}, which follows by tracing [112, 22233].",
+        generate=gen_triple, default_instances=10, erratum=Erratum(
+            printed="F_{A2A3} G_{A1}^{A2A3} = 2 F_{A1A2} e_3^{A2} follows from tracing [112, 22233] (e as in §7.9)",
+            corrected="F_{A2A3} G_{A1}^{A2A3} = 2 F_{A1A2} hat e_3^{A2} = -2 F_{A1A2} e_3^{A2}: the trace B2 = A2 "
+                      "of T12 [112, 22333]",
+            errata_id=ERRATUM_SIGN, kind="error", printed_check=printed_trace, witness=GOLDEN_RIG))
 def check_trace(inst) -> Outcome:
     """Corrected: F_{A2A3} G_{A1}^{A2A3} = 2 F_{A1A2} hat e_3^{A2}, and it is the trace B2 = A2 of T12
     [112, 22333] (checked: the trace of the T12 residual is this residual)."""
     t, how = _tensors(inst["cameras"])
     r = _trace(t, t.ehat)
     R12 = gi.corrected("T12", t)
-    tr = [sum((R12[A1, A2, A2] for A2 in range(3)), fmpq(0)) for A1 in range(3)]
-    ok = all(x == 0 for x in r) and tr == [x for x in r]
-    return Outcome(ok, "" if ok else f"residual {r}, trace of T12 {tr}", {"kind": inst["kind"]})
+    tr = {(A1,): sum((R12[A1, A2, A2] for A2 in range(3)), fmpq(0)) for A1 in range(3)}
+    out = residual_outcome("the corrected trace identity", r, {"kind": inst["kind"]})
+    if out.ok and tr != r:
+        return Outcome(False, f"the trace of the T12 residual {tr} is not the trace identity's {r}", out.evidence)
+    return out
 
 
-def trace_evidence() -> Outcome:
-    t = _golden_tensors()
-    r = _trace(t, t.e)
-    # the printed label: T11 [112, 22233] has free A1 A3 (lower) and A2 (upper): no image-2 pair to trace
-    ok = any(x != 0 for x in r)
-    return Outcome(ok, "with the stated e the printed trace identity fails; [112, 22233] (T11) has no "
-                       "image-2 lower index to trace against A2", {"residual_on_X1": r, "T11_free": gi.FREE["T11"]})
+def _symmetrised_T8(t) -> dict:
+    F13, G = t.F[0, 2], t.G[0, 1, 2]
+    return {(A1, B1, A2): sum((F13[A1][A3] * G[B1][A2][A3] + F13[B1][A3] * G[A1][A2][A3] for A3 in range(3)),
+                              fmpq(0)) for A1, B1, A2 in product(range(3), repeat=3)}
 
 
-register(claim(
-    id="triggs/section-9/trace-identity", source=_src("§9 text", "C41"), kind="text claim",
-    statement="F_{A2A3} G_{A1}^{A2A3} = 2 F_{A1A2} e_3^{A2}, which follows by tracing [112, 22233].",
-    check=check_trace, generate=gen_triple, default_instances=10, erratum=Erratum(
-        printed="F_{A2A3} G_{A1}^{A2A3} = 2 F_{A1A2} e_3^{A2} follows from tracing [112, 22233] (e as in §7.9)",
-        corrected="F_{A2A3} G_{A1}^{A2A3} = 2 F_{A1A2} hat e_3^{A2} = -2 F_{A1A2} e_3^{A2}: the trace B2 = A2 of "
-                  "T12 [112, 22333]",
-        evidence=trace_evidence, errata_id=ERRATUM_SIGN)))
-
-
+@checks("triggs/section-9/symmetrised-T8", _src("§9 text", "C42"), "text claim",
+        "F_{A3(A1} G_{B1)}^{A2A3} = 0, from symmetrising [112, 11333].",
+        generate=gen_triple, default_instances=10)
 def check_symmetrised(inst) -> Outcome:
     """F_{A3(A1} G_{B1)}^{A2A3} = 0: the symmetrisation over A1 B1 of T8 [112, 11333] (the epsilon term is
     antisymmetric); independent of the epipole sign."""
     t, _ = _tensors(inst["cameras"])
-    F13, G = t.F[0, 2], t.G[0, 1, 2]
-    bad = []
-    for A1 in range(3):
-        for B1 in range(3):
-            for A2 in range(3):
-                v = sum((F13[A1][A3] * G[B1][A2][A3] + F13[B1][A3] * G[A1][A2][A3] for A3 in range(3)), fmpq(0))
-                if v != 0:
-                    bad.append(((A1, B1, A2), v))
-    return Outcome(not bad, "" if not bad else f"nonzero at {bad[0]}", {"kind": inst["kind"]})
-
-
-register(claim(
-    id="triggs/section-9/symmetrised-T8", source=_src("§9 text", "C42"), kind="text claim",
-    statement="F_{A3(A1} G_{B1)}^{A2A3} = 0, from symmetrising [112, 11333].",
-    check=check_symmetrised, generate=gen_triple, default_instances=10))
+    return residual_outcome("F_{A3(A1} G_{B1)}^{A2A3}", _symmetrised_T8(t), {"kind": inst["kind"]})
 
 
 def _linear_system_for_G(t, use_F23: bool):
     """The equations of T8 and T12 (corrected) as linear equations in the 27 unknowns G_{A1}^{A2A3}:
     rows = components, columns = G entries, plus the constant column."""
-    from itertools import product
-
     rows = []
     R3 = range(3)
     F13, F12 = t.F[0, 2], t.F[0, 1]
@@ -279,50 +251,49 @@ def _linear_system_for_G(t, use_F23: bool):
     return Matrix(rows)
 
 
+def _G_ranks(t, use_F23: bool) -> tuple:
+    """(rank of the 54 equations in the 27 G unknowns, rank of the T8 block alone, the equations and their
+    right-hand side)."""
+    M = _linear_system_for_G(t, use_F23)
+    A = Matrix([[M[r, c] for c in range(27)] for r in range(M.nrows)])
+    b = Vector([-M[r, 27] for r in range(M.nrows)])
+    rT8 = Matrix([[M[r, c] for c in range(27)] for r in range(27)]).rank()
+    return A.rank(), rT8, A, b
+
+
+def _generic_rig(inst) -> bool:
+    return is_generic(inst["cameras"])
+
+
+def printed_linear_G(inst) -> Outcome:
+    """As printed: F_12, F_13 and the epipoles (no F_23) determine G through [112, 11333] and [112, 22333]: the 54
+    equations have rank 27 in the G entries (with F_23 absent T12 contains no G at all; its G coefficients are
+    exactly the entries of F_{A2A3})."""
+    t, _ = _tensors(inst["cameras"])
+    rank, rT8, _, _ = _G_ranks(t, False)
+    return Outcome(rank == 27, f"rank {rank} without F_23 (T8 alone {rT8})" + ("" if rank == 27 else " < 27"),
+                   {"rank_without_F23": rank, "rank_T8": rT8})
+
+
+@checks("triggs/section-9/G-from-F-and-epipoles", _src("§9 text", "C43"), "text claim",
+        "G_{A1}^{A2A3} follows linearly from F_{A1A2}, F_{A1A3} and the epipoles e_1^{A2}, e_3^{A1}, e_3^{A2} "
+        "by applying [112, 11333] and [112, 22333].",
+        generate=lambda src: rig(src, 3, "generic"), hypothesis=_generic_rig, default_instances=6,
+        erratum=Erratum(
+            printed="G_{A1}^{A2A3} follows linearly from F_{A1A2}, F_{A1A3} and the corresponding epipoles "
+                    "e_1^{A2}, e_3^{A1} and e_3^{A2} by applying [112, 11333] and [112, 22333]",
+            corrected="the relation [112, 22333] (T12) has F_{A2A3} as the coefficients of G, so the inputs are "
+                      "F_12, F_13, F_23 and hat e_3^{A1}, hat e_1^{A2}, hat e_3^{A2}; the 54 equations then have "
+                      "rank 27 and determine G",
+            errata_id="E18 seed 001 §9: G from F's and epipoles needs F_23", kind="error",
+            printed_check=printed_linear_G,
+            witness=lambda: {"cameras": generic_cameras(random.Random(43), 3), "kind": "generic"}))
 def check_linear_G(inst) -> Outcome:
     """Corrected statement: with F_12, F_13, F_23 and hat e_3^{(1)}, hat e_1^{(2)}, hat e_3^{(2)} (one coherent
     scaling), the 54 equations of [112, 11333] (T8) and [112, 22333] (T12) are linear in G_{A1}^{A2A3}, have rank
     27 and their unique solution is G.  Hypothesis: a generic rig (the rank drops on special configurations)."""
-    cams = inst["cameras"]
-    from ...tensors import is_generic
-
-    if not is_generic(cams):
-        return Outcome(True, "non-generic rig", {"kind": inst["kind"]}, vacuous=True)
-    t, _ = _tensors(cams)
-    M = _linear_system_for_G(t, True)
-    A = Matrix([[M[r, c] for c in range(27)] for r in range(M.nrows)])
-    b = Vector([-M[r, 27] for r in range(M.nrows)])
-    rT8 = Matrix([[M[r, c] for c in range(27)] for r in range(27)]).rank()
-    rank = A.rank()
+    t, _ = _tensors(inst["cameras"])
+    rank, rT8, A, b = _G_ranks(t, True)
     G = Vector([t.G[0, 1, 2][a][bb][c] for a in range(3) for bb in range(3) for c in range(3)])
     ok = rank == 27 and (A @ G) == b and rT8 == 18
     return Outcome(ok, "" if ok else f"rank {rank} (T8 alone {rT8})", {"rank": rank, "rank_T8": rT8})
-
-
-def linear_G_evidence() -> Outcome:
-    """The printed inputs (F12, F13 and the epipoles, no F23) do not determine G through these two relations: with
-    F23 absent, T12 contains no G at all and the system (T8) has rank 18 < 27; T12's G-coefficients are exactly
-    the entries of F_{A2A3}."""
-    from ...tensors.instances import generic_cameras
-    import random
-
-    t = gi.TripleTensors.from_cameras(generic_cameras(random.Random(43), 3))
-    M = _linear_system_for_G(t, False)
-    A = Matrix([[M[r, c] for c in range(27)] for r in range(M.nrows)])
-    rank = A.rank()
-    full = Matrix([[x for x in _linear_system_for_G(t, True).row(r)][:27] for r in range(54)]).rank()
-    return Outcome(rank < 27 and full == 27, f"rank {rank} without F23, {full} with it",
-                   {"rank_without_F23": rank, "rank_with_F23": full})
-
-
-register(claim(
-    id="triggs/section-9/G-from-F-and-epipoles", source=_src("§9 text", "C43"), kind="text claim",
-    statement="G_{A1}^{A2A3} follows linearly from F_{A1A2}, F_{A1A3} and the epipoles e_1^{A2}, e_3^{A1}, e_3^{A2} "
-              "by applying [112, 11333] and [112, 22333].",
-    check=check_linear_G, generate=lambda src: rig(src, 3, "generic"), default_instances=6, erratum=Erratum(
-        printed="G_{A1}^{A2A3} follows linearly from F_{A1A2}, F_{A1A3} and the corresponding epipoles e_1^{A2}, "
-                "e_3^{A1} and e_3^{A2} by applying [112, 11333] and [112, 22333]",
-        corrected="the relation [112, 22333] (T12) has F_{A2A3} as the coefficients of G, so the inputs are F_12, F_13, "
-                  "F_23 and hat e_3^{A1}, hat e_1^{A2}, hat e_3^{A2}; the 54 equations then have rank 27 and "
-                  "determine G",
-        evidence=linear_G_evidence, errata_id="E18 seed 001 §9: G from F's and epipoles needs F_23")))
