@@ -14,67 +14,91 @@ from ...tensors import lines as ln
 from ...tensors.constraints import line_transfer_triggs, point_line_line_triggs, four_line_triggs
 from ...tensors.exterior import AntisymmetricTensor, grassmann_coordinates, hodge_dual
 from ...tensors.joint_image import JointImage
-from ..base import Outcome, claim, register
 from ...tensors.instances import draw_int
-from ._common import _src, rig, vec, world_point
+from .._shapes import Parts, direction
+from ..base import Outcome, checks
+from ._common import _src, distinct_centres, rig, vec, world_point
 
 
-def gen_lines(src):
-    r = rig(src, 4, ["generic", "scaled", "collinear"][src.integer(0, 2)])
-    cams = r["cameras"]
+def _line_images(src, cams) -> tuple:
+    """A random world line XY (X, Y no centres) whose images are all lines, and those images."""
     while True:
         X, Y = world_point(src, cams), world_point(src, cams)
         ls = [(P.matrix @ X).cross(P.matrix @ Y) for P in cams]
         if Matrix.from_rows([X, Y]).rank() == 2 and all(not l.is_zero() for l in ls):
-            break
-    return {"cameras": cams, "kind": r["kind"], "X": X, "Y": Y, "lines": ls, "random": [vec(src) for _ in cams]}
+            return X, Y, ls
 
 
+def gen_lines(src):
+    """Four cameras (generic, rescaled or with collinear centres), the images of a world line, random vectors,
+    and four test lines: the images of a second world line or, in half the draws, random lines."""
+    r = rig(src, 4, ["generic", "scaled", "collinear"][src.integer(0, 2)])
+    cams = r["cameras"]
+    X, Y, ls = _line_images(src, cams)
+    test = _line_images(src, cams)[2] if src.boolean() else [vec(src) for _ in cams]
+    return {"cameras": cams, "kind": r["kind"], "X": X, "Y": Y, "lines": ls, "random": [vec(src) for _ in cams],
+            "test": test}
+
+
+def _correspond_by_transfer(cams, ls) -> bool:
+    """Whether the lines come from one world line, decided apart from the plane matrix: the line reconstructed
+    from views 1 and 2, projected into views 3 and 4 (§8, :func:`exactchiral.tensors.lines.projected_line_transfer`),
+    is the given line there."""
+    t = [ln.projected_line_transfer(cams[0], ls[0], cams[1], ls[1], cams[k]) for k in (2, 3)]
+    return all(not v.is_zero() and v.cross(ls[k]).is_zero() for v, k in zip(t, (2, 3)))
+
+
+@checks("triggs/section-7.4/line-constraints", _src("§7.4, §8", "C29, C30, C39, D18"), "text claim",
+        "Two image lines always come from a unique 3D line l_{ab} = l_{A1} l_{A2} P^{A1}_{[a} P^{A2}_{b]}; m "
+        "lines correspond iff the m x 4 pulled-back plane matrix has rank 2, i.e. l_{A1} l_{A2} l_{A3} "
+        "I^{alpha A1 A2 A3} = 0 for all alpha; line transfer l_{A1} ~ l_{A2} l_{A3} G_{A1}^{A2A3}.",
+        generate=gen_lines, hypothesis=distinct_centres, default_instances=6, directions={"if": 1, "only_if": 1})
 def check_lines(inst) -> Outcome:
-    """C29-C31, C39 (§7.4, §8): the images of a 3D line XY have a rank-2 plane matrix, random lines rank 4 (if
-    independent); two views never constrain: l_{ab} = l l P_{[a} P_{b]} is the (covariant) line, and its
+    """C29-C31, C39 (§7.4, §8): the images of a 3D line XY have a rank-2 plane matrix; both directions on the four
+    test lines (the images of a world line, or random lines): they correspond, decided by reconstructing the line
+    from views 1-2 and projecting it into views 3-4, iff their plane matrix has rank 2 iff every Grassmannian line
+    constraint l l l I^{alpha A1 A2 A3} vanishes; two views never constrain: l_{ab} = l l P_{[a} P_{b]} is the (covariant) line, and its
     contravariant form l^{ab} = l l P_c P_d eps^{abcd} is proportional to X^{[a} Y^{b]}; the Grassmannian line
     constraints l l l I^{alpha A1 A2 A3} vanish for every alpha (all 3m) and span at most 4 dimensions over many
     line triples; line transfer l_1 ~ l_2 l_3 G_{A1}^{A2A3}, and into image 3 by the image-3 tensor and by
     projecting and dualising the two-view line; the point-line-line and four-line constraints."""
     cams, ls, X, Y = inst["cameras"], inst["lines"], inst["X"], inst["Y"]
     J = JointImage(cams)
-    if J.rank() < 4:
-        return Outcome(True, "rank-deficient rig", {}, vacuous=True)
-    ok = ln.lines_correspond(cams, ls)
-    rnd = ln.line_plane_matrix(cams, inst["random"]).rank()
-    ok = ok and (rnd >= 3)
+    parts = Parts({"kind": inst["kind"]})
+    parts.add("the images of a world line correspond", ln.lines_correspond(cams, ls))
+    test = inst["test"]
+    corr = _correspond_by_transfer(cams, test)
+    parts.add("the test lines correspond iff their plane matrix has rank 2", ln.lines_correspond(cams, test) == corr)
+    parts.add("... iff every Grassmannian line constraint vanishes", corr == all(
+        ln.line_constraints(J, tri, [test[i] for i in tri]).is_zero() for tri in combinations(range(4), 3)))
     L2 = ln.line_from_two_views(cams[0], ls[0], cams[1], ls[1], covariant=False)
     XY = grassmann_coordinates([X, Y])
-    ok = ok and (L2.projectively_equal(XY) or L2.is_zero())
+    parts.add("l^{ab} ~ X^{[a} Y^{b]}", L2.projectively_equal(XY) or L2.is_zero())
     Lc = ln.line_from_two_views(cams[0], ls[0], cams[1], ls[1])
-    ok = ok and (Lc.projectively_equal(hodge_dual(XY)) or Lc.is_zero())
-    for tri in combinations(range(4), 3):
-        if not ln.line_constraints(J, tri, [ls[i] for i in tri]).is_zero():
-            return Outcome(False, f"line constraint nonzero for images {tri}", {})
+    parts.add("l_{ab} ~ the dual of X^{[a} Y^{b]}", Lc.projectively_equal(hodge_dual(XY)) or Lc.is_zero())
+    parts.add("the line constraints of the world line vanish", all(
+        ln.line_constraints(J, tri, [ls[i] for i in tri]).is_zero() for tri in combinations(range(4), 3)))
     G1 = J.trifocal(0, 1, 2)
-    ok = ok and line_transfer_triggs(G1, ls[1], ls[2]).cross(ls[0]).is_zero()
+    parts.add("line transfer l_1 ~ l_2 l_3 G_1", line_transfer_triggs(G1, ls[1], ls[2]).cross(ls[0]).is_zero())
     G3 = J.trifocal(2, 0, 1)
     t3 = line_transfer_triggs(G3, ls[0], ls[1])
     pt3 = ln.projected_line_transfer(cams[0], ls[0], cams[1], ls[1], cams[2])
-    ok = ok and t3.cross(ls[2]).is_zero() and pt3.cross(ls[2]).is_zero() and not t3.is_zero()
+    parts.add("transfer into image 3, by G_3 and by projecting the two-view line",
+              t3.cross(ls[2]).is_zero() and pt3.cross(ls[2]).is_zero() and not t3.is_zero())
     x1, x2, x3 = (cams[k].matrix @ X for k in range(3))
     l2 = x2.cross(inst["random"][0])
     l3 = x3.cross(inst["random"][1])
     if not l2.is_zero() and not l3.is_zero():
-        ok = ok and point_line_line_triggs(G1, x1, l2, l3) == 0
-    ok = ok and four_line_triggs(J.quadrifocal(0, 1, 2, 3), *ls) == 0
-    return Outcome(ok, "" if ok else "a line statement failed", {"kind": inst["kind"], "random_rank": rnd})
+        parts.add("the point-line-line constraint", point_line_line_triggs(G1, x1, l2, l3) == 0)
+    parts.add("the four-line constraint", four_line_triggs(J.quadrifocal(0, 1, 2, 3), *ls) == 0)
+    return parts.outcome(direction(corr), test_lines_correspond=corr,
+                         test_plane_rank=ln.line_plane_matrix(cams, test).rank())
 
 
-register(claim(
-    id="triggs/section-7.4/line-constraints", source=_src("§7.4, §8", "C29, C30, C39, D18"), kind="text claim",
-    statement="Two image lines always come from a unique 3D line l_{ab} = l_{A1} l_{A2} P^{A1}_{[a} P^{A2}_{b]}; m "
-              "lines correspond iff the m x 4 pulled-back plane matrix has rank 2, i.e. l_{A1} l_{A2} l_{A3} "
-              "I^{alpha A1 A2 A3} = 0 for all alpha; line transfer l_{A1} ~ l_{A2} l_{A3} G_{A1}^{A2A3}.",
-    check=check_lines, generate=gen_lines, default_instances=6))
-
-
+@checks("triggs/section-7.4/line-constraint-counts", _src("§7.4", "C31, N19"), "text claim",
+        "For each triple of lines the naive 3m trilinear constraints contain at most 4 linearly independent "
+        "ones; only 2m - 4 are algebraically independent.",
+        generate=gen_lines, default_instances=3, weight=0.7)
 def check_line_counts(inst) -> Outcome:
     """C31 (§7.4): for each line triple the 3m constraints l l l I^{alpha ...} are contractions of 4 world
     constraints, so over many (random) triples they span at most 4 dimensions (exactly 4 generically); the
@@ -88,7 +112,6 @@ def check_line_counts(inst) -> Outcome:
     for _ in range(12):
         tri = [Vector([r.randint(-5, 5) for _ in range(3)]) for _ in range(3)]
         rows.append(list(ln.line_constraints(J, (0, 1, 2), tri)))
-    M = Matrix(rows)
     # the constraint vectors live in the 12-dim alpha space; their span is at most 4
     span = Matrix(rows).rank()
     ls = inst["lines"]
@@ -113,13 +136,11 @@ def check_line_counts(inst) -> Outcome:
     return Outcome(ok, "" if ok else f"span {span}, Jacobian ranks {ranks}", {"span": span, "jacobian": ranks})
 
 
-register(claim(
-    id="triggs/section-7.4/line-constraint-counts", source=_src("§7.4", "C31, N19"), kind="text claim",
-    statement="For each triple of lines the naive 3m trilinear constraints contain at most 4 linearly independent "
-              "ones; only 2m - 4 are algebraically independent.",
-    check=check_line_counts, generate=gen_lines, default_instances=3, weight=0.7))
-
-
+@checks("triggs/section-7.5/k-subspace-constraints", _src("§7.5, §8", "D19"), "text claim",
+        "Matching constraints for k-subspaces: contract d + 1 - k covariant indices of the image Grassmann "
+        "tensors with I, leaving k free indices; dropping one index gives the reconstruction of the subspace in "
+        "another image.",
+        generate=gen_lines, default_instances=3, weight=0.7)
 def check_k_subspaces(inst) -> Outcome:
     """D19 (§7.5, §8): the covariant k-subspace constraint for k = 0 (points as x_{AB} = eps_{ABC} x^C, any choice
     of d + 1 = 4 contracted indices from 2 or 3 images) and k = 1 (lines, 3 contracted indices, 1 free alpha)
@@ -166,14 +187,6 @@ def check_k_subspaces(inst) -> Outcome:
     return Outcome(ok, "" if ok else "a k-subspace constraint failed", {"kind": inst["kind"], "k=2": planes_ok})
 
 
-register(claim(
-    id="triggs/section-7.5/k-subspace-constraints", source=_src("§7.5, §8", "D19"), kind="text claim",
-    statement="Matching constraints for k-subspaces: contract d + 1 - k covariant indices of the image Grassmann "
-              "tensors with I, leaving k free indices; dropping one index gives the reconstruction of the subspace in "
-              "another image.",
-    check=check_k_subspaces, generate=gen_lines, default_instances=3, weight=0.7))
-
-
 # ---------------------------------------------------------------------------------------------------------------
 # §7.4: the 4 C(m,3) count over m images (issue 10 follow-up)
 # ---------------------------------------------------------------------------------------------------------------
@@ -216,25 +229,20 @@ def gen_line_total(src):
     return {"cameras": r["cameras"], "m": m, "kind": r["kind"]}
 
 
+@checks("triggs/section-7.4/line-constraint-total", _src("§7.4", "C31, N19 (4 C(m,3))"), "text claim",
+        "For m matching images of lines there are 4 C(m,3) linearly independent trilinear line constraints "
+        "(the 3m naive constraints of each triple are contractions of its 4 underlying world constraints).",
+        generate=gen_line_total, hypothesis=distinct_centres, default_instances=3, weight=0.7)
 def check_line_total(inst) -> Outcome:
     """§7.4: over m images the trilinear line constraints (all 3m alpha for every triple) span exactly 4 C(m,3)
     dimensions as polynomials in the lines, the same span as the 4 C(m,3) minors of the plane matrix, which are
     linearly independent (m = 3..5 by default, 6 in the tests)."""
     cams = inst["cameras"]
     m = len(cams)
-    if JointImage(cams).rank() < 4:
-        return Outcome(True, "rank-deficient rig", {}, vacuous=True)
     r = line_form_rank(cams)
     want = 4 * comb(m, 3)
     ok = r["rank_grassmannian"] == want and r["rank_minors"] == want and r["rank_union"] == want
     return Outcome(ok, "" if ok else f"ranks {r}, expected {want}", dict(r, expected=want, m=m))
-
-
-register(claim(
-    id="triggs/section-7.4/line-constraint-total", source=_src("§7.4", "C31, N19 (4 C(m,3))"), kind="text claim",
-    statement="For m matching images of lines there are 4 C(m,3) linearly independent trilinear line constraints "
-              "(the 3m naive constraints of each triple are contractions of its 4 underlying world constraints).",
-    check=check_line_total, generate=gen_line_total, default_instances=3, weight=0.7))
 
 
 # ---------------------------------------------------------------------------------------------------------------
@@ -242,6 +250,8 @@ register(claim(
 # ---------------------------------------------------------------------------------------------------------------
 
 def gen_epipolar_line(src):
+    """A world line in an epipolar plane of images 1, 2 (through both centres' line): in a random such plane (not
+    the trifocal plane: redrawn), in the trifocal plane, or with all four centres collinear."""
     kind = ("epipolar-plane", "trifocal-plane", "collinear")[src.integer(0, 2)]
     r = rig(src, 4, "collinear" if kind == "collinear" else "generic")
     cams = r["cameras"]
@@ -252,11 +262,19 @@ def gen_epipolar_line(src):
         X = c[0] * a[0] + c[1] * a[1] + Z * a[2]
         Y = c[0] * a[3] + c[1] * a[4] + Z * a[5]
         ls = [(P.matrix @ X).cross(P.matrix @ Y) for P in cams]
-        if Matrix.from_rows([X, Y]).rank() == 2 and all(not l.is_zero() for l in ls):
+        in_trifocal_plane = Matrix.from_rows([X, Y] + c[:3]).rank() <= 3
+        if Matrix.from_rows([X, Y]).rank() == 2 and all(not l.is_zero() for l in ls) and \
+                (kind != "epipolar-plane" or not in_trifocal_plane):
             break
     return {"cameras": cams, "kind": kind, "X": X, "Y": Y, "lines": ls}
 
 
+@checks("triggs/section-11.1/lines-in-epipolar-plane", _src("§11.1", "X6"), "text claim",
+        "For lines lying in an epipolar plane of two images the constraints mediated by trivalent tensors are "
+        "vacuous (there is still enough information to reconstruct the 3D line unless it lies in the trifocal "
+        "plane or the optical centres are aligned) and those mediated by quadrivalent tensors are rank "
+        "deficient.",
+        generate=gen_epipolar_line, default_instances=6)
 def check_epipolar_line(inst) -> Outcome:
     """§11.1 (X6): a line in an epipolar plane of images 1, 2: the trivalent-tensor constraints of the triple
     (1, 2, 3) (alpha in images 1-3), as linear forms in l_3, are all zero (vacuous: rank 0; rank 2 for a line in no
@@ -281,8 +299,6 @@ def check_epipolar_line(inst) -> Outcome:
     ok = ev["trivalent_123"] == 0 and ev["quadrivalent_123"] == 0 and ev["transfer_into_3"].is_zero()
     ok = ok and ev["plane_rank_12"] == 1
     if inst["kind"] == "epipolar-plane":
-        if Matrix.from_rows([X, Y] + [P.cramer_center for P in cams[:3]]).rank() <= 3:
-            return Outcome(True, "the random plane is the trifocal plane", ev, vacuous=True)
         ev["trivalent_134"] = rank_in_third((0, 2, 3), [0, 1, 2, 6, 7, 8, 9, 10, 11])
         kernel = Pm.nullspace()
         ok = ok and ev["plane_rank_123"] == 2 and ev["trivalent_134"] == 2
@@ -292,10 +308,3 @@ def check_epipolar_line(inst) -> Outcome:
     return Outcome(ok, "" if ok else f"{ev}", ev)
 
 
-register(claim(
-    id="triggs/section-11.1/lines-in-epipolar-plane", source=_src("§11.1", "X6"), kind="text claim",
-    statement="For lines lying in an epipolar plane of two images the constraints mediated by trivalent tensors are "
-              "vacuous (there is still enough information to reconstruct the 3D line unless it lies in the trifocal "
-              "plane or the optical centres are aligned) and those mediated by quadrivalent tensors are rank "
-              "deficient.",
-    check=check_epipolar_line, generate=gen_epipolar_line, default_instances=6))

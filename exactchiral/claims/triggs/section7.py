@@ -21,7 +21,8 @@ from ...tensors.constraints import (epipolar, point_transfer, quadrilinear_trigg
 from ...tensors.estimation import design_fundamental, design_quadrifocal, design_trifocal
 from ...tensors.instances import draw_int, generic_cameras, images, world_point
 from ...tensors.matching import component_count
-from ..base import Outcome, Source, claim, register
+from .._shapes import Parts, direction
+from ..base import Outcome, Source, checks
 
 BASIS = [Vector([1 if k == a else 0 for k in range(3)]) for a in range(3)]
 
@@ -52,6 +53,11 @@ def gen_rig(m: int):
 # C16: minors = 24 x the bilinear / trilinear / quadrilinear forms, with signs
 # ---------------------------------------------------------------------------------------------------------------
 
+@checks("triggs/section-7/minor-constants", _src("§7, §7.1-7.3", "C16"), "text claim",
+        "The maximal minors of the basic reconstruction system are the matching constraints: "
+        "det(6x6) = 24 F x x; 7x7 = -24 (-1)^{C2+C3} [eps eps G x x x]_{C2C3}; "
+        "8x8 = 24 (-1)^{C1+..+C4} [eps^4 x^4 H]_{C1..C4} (constants with I = det/24).",
+        generate=gen_rig(4), default_instances=2, weight=0.5)
 def check_minor_constants(inst) -> Outcome:
     """Polynomial identities for the fixed cameras (checked on all basis-vector tuples; the minors are linear in
     each image point): det(6x6) = 24 F_{A1A2} x^{A1} x^{A2}; the 7x7 minor (all of image 1, image 2 without row
@@ -102,6 +108,11 @@ def gen_three_types(src):
     return {"cameras": cams, "points": [_vec(src) for _ in range(4)], "match": images(cams, X)}
 
 
+@checks("triggs/section-7/three-types", _src("§7", "C17"), "theorem",
+        "Every minor needs a row from each image and factorises if it takes one row from an image, so the "
+        "irreducible constraints are bilinear (3,3), trilinear (3,2,2) and quadrilinear (2,2,2,2); none for "
+        "more than 4 images.",
+        generate=gen_three_types, default_instances=2, weight=0.5)
 def check_three_types(inst) -> Outcome:
     """Combinatorics for m = 2..8: the irreducible patterns are (3,3), (3,2,2), (2,2,2,2) and none for m >= 5.
     Numerics (m = 4, all 495 8x8 minors at random image points): a minor with an image missing vanishes, and a
@@ -204,6 +215,11 @@ def gen_counts(src):
     return {"cameras": cams, "match": images(cams, X), "generic": is_generic(cams)}
 
 
+@checks("triggs/section-7/constraint-counts", _src("§7, §7.2, §7.3", "C15, C19, C23, C26, C27"), "text claim",
+        "1 / 4 / 16 linearly independent bilinear / trilinear / quadrilinear equations per correspondence; "
+        "for m = 3, 12 trilinear + 3 bilinear = 15 linearly independent, 2m - 3 = 3 algebraically; for "
+        "m = 4, 16 + 48 + 6 = 70 linearly independent, 5 algebraically.",
+        generate=gen_counts, default_instances=1, weight=0.3)
 def check_counts(inst) -> Outcome:
     """Per correspondence: F, G, H equations of rank 1, 4, 16 in the tensor entries.  As linear forms on the
     Grassmann coordinates at a matching tuple: m = 3, 27 trilinear forms of rank 12, with the 3 bilinear ones 15;
@@ -238,6 +254,10 @@ def gen_estimation(src):
             "generic": is_generic(cams)}
 
 
+@checks("triggs/section-11.1/linear-estimation", _src("§11.1", "C47"), "text claim",
+        "Linear estimation needs at least 8 point pairs for F, 7 triples for each trilinear tensor and 6 "
+        "quadruples for the quadrilinear tensor.",
+        generate=gen_estimation, default_instances=3, weight=0.5)
 def check_estimation(inst) -> Outcome:
     """F from 8 pairs (rank 8 of 9; 7 give 7), each G from 7 triples (26 of 27; 6 give 24), H from 6 quadruples
     (80 of 81; 5 give only 70): these are the minimal numbers, and the null space is the true tensor."""
@@ -255,6 +275,10 @@ def gen_component(src):
     return {"m": draw_int(src, 2, 8)}
 
 
+@checks("triggs/section-7.9/component-count", _src("§7.9", "C36"), "text claim",
+        "C(3m,4) = 81 C(m,4) + 27*3 C(m,3) + 9 C(m,2) + 3 m(m-1): the Grassmann coordinates are exactly the "
+        "quadrilinear, trilinear, bilinear and epipole components.",
+        generate=gen_component, default_instances=7)
 def check_component(inst) -> Outcome:
     """C(3m, 4) = 81 C(m,4) + 27*3 C(m,3) + 9 C(m,2) + 3 m(m-1), the Grassmann coordinates split by row pattern
     (1,1,1,1) / (2,1,1) / (2,2) / (3,1) into quadrifocal / trifocal / fundamental / epipole components."""
@@ -289,6 +313,10 @@ def gen_trifocal_plane(src):
             return {"cameras": cams, "world_points": Ys, "points": xs}
 
 
+@checks("triggs/section-7.2/trifocal-plane", _src("§7.2", "X2"), "text claim",
+        "If three image points satisfy the three epipolar constraints but their rays do not meet in one point, "
+        "the rays lie in the trifocal plane: there the epipolar constraints hold and the trilinear ones do not.",
+        generate=gen_trifocal_plane, default_instances=20)
 def check_trifocal_plane(inst) -> Outcome:
     """Images of three points of the trifocal plane whose rays do not meet in one point (basic system of rank 7,
     the hypothesis, ensured by the generator): all three epipolar constraints hold, the trilinear constraints
@@ -309,6 +337,10 @@ def gen_centre_stratum(src):
     return {"cameras": cams, "x2": _vec(src)}
 
 
+@checks("triggs/section-7/centre-stratum", _src("§4, §7.2", "X3"), "text claim",
+        "Triples (e_2^{(1)}, x_2, e_2^{(3)}) satisfy every bilinear and trilinear constraint for any x_2; they "
+        "are points of the lower stratum (centre 2 with lambda_2 = 0), not projections of a world point.",
+        generate=gen_centre_stratum, default_instances=20)
 def check_centre_stratum(inst) -> Outcome:
     """(e_2^{(1)}, x_2, e_2^{(3)}) with x_2 arbitrary satisfies all three epipolar and all 27 trilinear
     constraints, yet it is not the projection of a world point: the basic system has rank 6 and its null vector
@@ -362,6 +394,10 @@ def _trilinear_transfer_ok(cams, xs) -> bool:
     return bool(good) and all(t.cross(xs[2]).is_zero() for t in good)
 
 
+@checks("triggs/section-11.1/collinear-centres", _src("§11.1", "C48 / X5"), "text claim",
+        "Bilinear (epipolar) transfer breaks down when the optical centres are aligned; trilinear transfer "
+        "continues to work.",
+        generate=gen_collinear, default_instances=20)
 def check_collinear(inst) -> Outcome:
     """§11.1 (Faugeras-Mourrain): with collinear centres the epipolar transfer (F13 x1) x (F23 x2) is the zero
     vector, while trilinear transfer (5.9) still returns x3."""
@@ -381,6 +417,10 @@ def gen_plane_point(src):
             return {"cameras": cams, "X": Y, "points": xs}
 
 
+@checks("triggs/section-11.1/trifocal-plane-transfer", _src("§11.1", "C48"), "text claim",
+        "Bilinear transfer breaks down when the 3D point lies in the trifocal plane; trilinear transfer "
+        "continues to work.",
+        generate=gen_plane_point, default_instances=20)
 def check_plane_point(inst) -> Outcome:
     """§11.1: for a world point in the trifocal plane the epipolar transfer is the zero vector, trilinear
     transfer returns x3."""
@@ -391,91 +431,51 @@ def check_plane_point(inst) -> Outcome:
 
 
 def gen_implication(src):
+    """Three generic cameras, a match (x1, x2, x3) and a test point x2' for image 2: the true x2 rescaled, a random
+    point of the epipolar line of x1 (its ray meets x1's ray elsewhere), or a point off that line."""
     cams = generic_cameras(src, 3)
     X = world_point(src, cams)
-    return {"cameras": cams, "match": images(cams, X), "x2_bad": _vec(src)}
+    match = images(cams, X)
+    F = fundamental_matrix(cams[0], cams[1])
+    line = F.T @ match[0]           # the epipolar line of x1 in image 2: x2^T (F^T x1) = 0
+    kind = ("true", "epipolar-line", "off-line")[src.integer(0, 2)]
+    while True:
+        if kind == "true":
+            x2 = match[1] * draw_int(src, 1, 5)
+        elif kind == "epipolar-line":
+            x2 = line.cross(_vec(src))
+        else:
+            x2 = _vec(src)
+        if not x2.is_zero() and (kind != "off-line" or line.dot(x2) != 0):
+            return {"cameras": cams, "X": X, "match": match, "x2_test": x2, "test_kind": kind}
 
 
 def _system_in_x3(G, x1, x2) -> Matrix:
+    """The 9 equations of the image-1 trilinear constraint at (x1, x2) as a 9 x 3 matrix acting on x3."""
     cols = [list(trilinear_triggs(G, x1, x2, e).entries()) for e in BASIS]
     return Matrix([[cols[c][r] for c in range(3)] for r in range(9)])
 
 
+@checks("triggs/section-7.2/trilinear-implies-matching", _src("§7.2", "C24"), "text claim",
+        "The image-1 trilinear constraint alone implies that the three rays meet: for fixed (x1, x2) its "
+        "equations in x3 have rank 2 (solution P3 X) at a match and rank 3 otherwise.",
+        generate=gen_implication, default_instances=20, directions={"if": 5, "only_if": 5})
 def check_implication(inst) -> Outcome:
-    """§7.2: the image-1 trilinear constraint alone forces matching: for a matching (x1, x2) its 9 equations,
-    linear in x3, have rank 2 with solution P3 X; for a non-matching x2 they have rank 3 (only x3 = 0)."""
-    cams, (x1, x2, x3) = inst["cameras"], inst["match"]
+    """§7.2: the image-1 trilinear constraint alone forces matching, both directions on the test pair (x1, x2'):
+    when the rays of x1 and x2' meet (x2' on the epipolar line of x1, decided by F), the 9 equations, linear in x3,
+    have rank 2 and their solution is the image in view 3 of the point where the rays meet (reconstructed from the
+    basic system of views 1-2); otherwise they have rank 3 (only x3 = 0)."""
+    cams, x1, x2 = inst["cameras"], inst["match"][0], inst["x2_test"]
     G = trifocal_tensor(*cams, convention="triggs")
     S = _system_in_x3(G, x1, x2)
-    sol = S.nullspace()
-    bad = _system_in_x3(G, x1, inst["x2_bad"])
-    ok = S.rank() == 2 and len(sol) == 1 and sol[0].cross(x3).is_zero() and bad.rank() == 3
-    if epipolar(fundamental_matrix(cams[0], cams[1]), x1, inst["x2_bad"]) == 0:
-        ok = True  # the random x2 happened to satisfy the epipolar constraint: not a non-match test
-    return Outcome(ok, "" if ok else f"ranks {S.rank()}, {bad.rank()}", {"rank_match": S.rank(),
-                                                                          "rank_nonmatch": bad.rank()})
-
-
-register(claim(
-    id="triggs/section-7/minor-constants", source=_src("§7, §7.1-7.3", "C16"), kind="text claim",
-    statement="The maximal minors of the basic reconstruction system are the matching constraints: "
-              "det(6x6) = 24 F x x; 7x7 = -24 (-1)^{C2+C3} [eps eps G x x x]_{C2C3}; "
-              "8x8 = 24 (-1)^{C1+..+C4} [eps^4 x^4 H]_{C1..C4} (constants with I = det/24).",
-    check=check_minor_constants, generate=gen_rig(4), default_instances=2, weight=0.5))
-
-register(claim(
-    id="triggs/section-7/three-types", source=_src("§7", "C17"), kind="theorem",
-    statement="Every minor needs a row from each image and factorises if it takes one row from an image, so the "
-              "irreducible constraints are bilinear (3,3), trilinear (3,2,2) and quadrilinear (2,2,2,2); none for "
-              "more than 4 images.",
-    check=check_three_types, generate=gen_three_types, default_instances=2, weight=0.5))
-
-register(claim(
-    id="triggs/section-7/constraint-counts", source=_src("§7, §7.2, §7.3", "C15, C19, C23, C26, C27"),
-    kind="text claim",
-    statement="1 / 4 / 16 linearly independent bilinear / trilinear / quadrilinear equations per correspondence; "
-              "for m = 3, 12 trilinear + 3 bilinear = 15 linearly independent, 2m - 3 = 3 algebraically; for "
-              "m = 4, 16 + 48 + 6 = 70 linearly independent, 5 algebraically.",
-    check=check_counts, generate=gen_counts, default_instances=1, weight=0.3))
-
-register(claim(
-    id="triggs/section-11.1/linear-estimation", source=_src("§11.1", "C47"), kind="text claim",
-    statement="Linear estimation needs at least 8 point pairs for F, 7 triples for each trilinear tensor and 6 "
-              "quadruples for the quadrilinear tensor.",
-    check=check_estimation, generate=gen_estimation, default_instances=3, weight=0.5))
-
-register(claim(
-    id="triggs/section-7.9/component-count", source=_src("§7.9", "C36"), kind="text claim",
-    statement="C(3m,4) = 81 C(m,4) + 27*3 C(m,3) + 9 C(m,2) + 3 m(m-1): the Grassmann coordinates are exactly the "
-              "quadrilinear, trilinear, bilinear and epipole components.",
-    check=check_component, generate=gen_component, default_instances=7))
-
-register(claim(
-    id="triggs/section-7.2/trifocal-plane", source=_src("§7.2", "X2"), kind="text claim",
-    statement="If three image points satisfy the three epipolar constraints but their rays do not meet in one point, "
-              "the rays lie in the trifocal plane: there the epipolar constraints hold and the trilinear ones do not.",
-    check=check_trifocal_plane, generate=gen_trifocal_plane, default_instances=20))
-
-register(claim(
-    id="triggs/section-7.2/trilinear-implies-matching", source=_src("§7.2", "C24"), kind="text claim",
-    statement="The image-1 trilinear constraint alone implies that the three rays meet: for fixed (x1, x2) its "
-              "equations in x3 have rank 2 (solution P3 X) at a match and rank 3 otherwise.",
-    check=check_implication, generate=gen_implication, default_instances=20))
-
-register(claim(
-    id="triggs/section-7/centre-stratum", source=_src("§4, §7.2", "X3"), kind="text claim",
-    statement="Triples (e_2^{(1)}, x_2, e_2^{(3)}) satisfy every bilinear and trilinear constraint for any x_2; they "
-              "are points of the lower stratum (centre 2 with lambda_2 = 0), not projections of a world point.",
-    check=check_centre_stratum, generate=gen_centre_stratum, default_instances=20))
-
-register(claim(
-    id="triggs/section-11.1/collinear-centres", source=_src("§11.1", "C48 / X5"), kind="text claim",
-    statement="Bilinear (epipolar) transfer breaks down when the optical centres are aligned; trilinear transfer "
-              "continues to work.",
-    check=check_collinear, generate=gen_collinear, default_instances=20))
-
-register(claim(
-    id="triggs/section-11.1/trifocal-plane-transfer", source=_src("§11.1", "C48"), kind="text claim",
-    statement="Bilinear transfer breaks down when the 3D point lies in the trifocal plane; trilinear transfer "
-              "continues to work.",
-    check=check_plane_point, generate=gen_plane_point, default_instances=20))
+    meet = epipolar(fundamental_matrix(cams[0], cams[1]), x1, x2) == 0
+    parts = Parts({"rank": S.rank(), "test_kind": inst["test_kind"]})
+    if meet:
+        Y = Matrix.from_rows([r[:4] for r in reconstruction_matrix(cams[:2], [x1, x2]).nullspace()])
+        sol = S.nullspace()
+        parts.add("rank 2 where the rays meet", S.rank() == 2 and len(sol) == 1)
+        parts.add("the solution is the third image of the meeting point", len(sol) == 1 and Y.nrows == 1
+                  and sol[0].cross(cams[2].matrix @ Y.row(0)).is_zero())
+    else:
+        parts.add("rank 3 where the rays do not meet", S.rank() == 3)
+    return parts.outcome(direction(meet), rays_meet=meet)

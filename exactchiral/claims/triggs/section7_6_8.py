@@ -15,10 +15,11 @@ from ...tensors import planar as pl
 from ...tensors import world_to_image as w2i
 from ...tensors.exterior import grassmann_coordinates, hodge_dual
 from ...tensors.instances import draw_int
+from ...tensors.epsilon import skew
 from ...tensors.joint_image import JointImage
-from ...tensors.lines import line_from_two_views
-from ..base import Erratum, Outcome, claim, register
-from ._common import _src, rig, vec, world_point
+from .._shapes import Parts, direction
+from ..base import Erratum, Outcome, checks
+from ._common import GOLDEN, _src, invertible, rig, vec, world_point
 
 
 # ---------------------------------------------------------------------------------------------------------------
@@ -39,6 +40,12 @@ def gen_plane(src):
     return {"cameras": cams, "p": p, "Y": Y, "off": off, "kind": r["kind"]}
 
 
+@checks("triggs/section-7.6/plane-homographies", _src("§7.6", "C32, D20, D11 (plane)"), "text claim",
+        "For 2D images of a plane p_a x^a = 0: I^{alpha beta gamma} = (1/3!) P_A P_B P_C eps^{ABC} ~ (1/4!) p_a "
+        "P_b P_c P_d eps^{abcd}; bilinear and trilinear planar constraints; the homography H_{A1}^{A2} = p_a "
+        "eps_{A1B1C1} P^{B1}_b P^{C1}_c P^{A2}_d eps^{abcd} maps x_1 to x_2, and H_{A2}^{A1} H_{A3}^{A2} ~ "
+        "H_{A3}^{A1}.",
+        generate=gen_plane, default_instances=6)
 def check_plane(inst) -> Outcome:
     """C32 (§7.6): the plane Grassmannian (1/3!) P_A P_B P_C eps^{ABC} is proportional to (1/4!) p_a P P P eps^{abcd}
     with one constant for all components; x_2 ~ H_{A1}^{A2} x_1 for points of the plane; the planar bilinear
@@ -64,15 +71,6 @@ def check_plane(inst) -> Outcome:
     return Outcome(ok, "" if ok else "a planar statement failed", {"kind": inst["kind"], "constant": ratio})
 
 
-register(claim(
-    id="triggs/section-7.6/plane-homographies", source=_src("§7.6", "C32, D20, D11 (plane)"), kind="text claim",
-    statement="For 2D images of a plane p_a x^a = 0: I^{alpha beta gamma} = (1/3!) P_A P_B P_C eps^{ABC} ~ (1/4!) p_a "
-              "P_b P_c P_d eps^{abcd}; bilinear and trilinear planar constraints; the homography H_{A1}^{A2} = p_a "
-              "eps_{A1B1C1} P^{B1}_b P^{C1}_c P^{A2}_d eps^{abcd} maps x_1 to x_2, and H_{A2}^{A1} H_{A3}^{A2} ~ "
-              "H_{A3}^{A1}.",
-    check=check_plane, generate=gen_plane, default_instances=6))
-
-
 # ---------------------------------------------------------------------------------------------------------------
 # §7.7 1D cameras
 # ---------------------------------------------------------------------------------------------------------------
@@ -85,13 +83,24 @@ def _cam(src, rows, cols=4):
 
 
 def gen_1d(src):
+    """Four 1D cameras, a 2D camera with two 1D cameras, a world point X that is no centre of any of them, and
+    random image points for both rigs."""
     cams = [_cam(src, 2) for _ in range(4)]
     mixed = [_cam(src, 3), _cam(src, 2), _cam(src, 2)]
-    X = vec(src, 4, 6)
+    while True:
+        X = vec(src, 4, 6)
+        if all(not (M @ X).is_zero() for M in cams + mixed):
+            break
     return {"cameras": cams, "mixed": mixed, "X": X, "random": [vec(src, 2, 6) for _ in range(4)],
             "random_mixed": [vec(src, 3, 6), vec(src, 2, 6), vec(src, 2, 6)]}
 
 
+@checks("triggs/section-7.7/1d-cameras", _src("§7.7", "C33, D21, N25"), "text claim",
+        "With 1D cameras, constraints needing three rows of a 1D image disappear: for all-1D rigs the only "
+        "irreducible constraint is the scalar quadrilinear 0 = H_{A1A2A3A4} x x x x = (eps x P)(eps x P)"
+        "(eps x P)(eps x P) eps^{abcd} (the four pulled-back planes meet); a 2D and two 1D cameras give a "
+        "scalar trilinear constraint.",
+        generate=gen_1d, default_instances=8)
 def check_1d(inst) -> Outcome:
     """C33 (§7.7): four 1D cameras: the four pulled-back planes of matching points are dependent (the scalar
     quadrilinear vanishes) and random points give a nonzero value; with the natural H_{A1..A4} = eps..eps I (the
@@ -100,8 +109,6 @@ def check_1d(inst) -> Outcome:
     (2m = m + 4), so m <= 3 1D cameras give no constraint."""
     cams, X = inst["cameras"], inst["X"]
     xs = [M @ X for M in cams]
-    if any(x.is_zero() for x in xs):
-        return Outcome(True, "X is a centre", {}, vacuous=True)
     ok = lc.quadrilinear_1d_planes(cams, xs) == 0
     rnd = lc.quadrilinear_1d_planes(cams, inst["random"])
     H = lc.quadrilinear_1d_tensor(cams)
@@ -117,17 +124,17 @@ def check_1d(inst) -> Outcome:
     ok = ok and all((len(v) > 0) == (m == 4) for m, v in pats.items())
     ok = ok and (rnd != 0 or Matrix.from_rows([lc.pulled_back_plane_1d(M, x) for M, x in zip(cams, inst["random"])]
                                               ).rank() < 4)
+    ok = ok and (rndm != 0) == (not _mixed_match(mixed, inst["random_mixed"]))
     return Outcome(ok, "" if ok else "a 1D statement failed", {"random_quadrilinear": rnd,
                                                               "random_mixed_trilinear": rndm})
 
 
-register(claim(
-    id="triggs/section-7.7/1d-cameras", source=_src("§7.7", "C33, D21, N25"), kind="text claim",
-    statement="With 1D cameras, constraints needing three rows of a 1D image disappear: for all-1D rigs the only "
-              "irreducible constraint is the scalar quadrilinear 0 = H_{A1A2A3A4} x x x x = (eps x P)(eps x P)"
-              "(eps x P)(eps x P) eps^{abcd} (the four pulled-back planes meet); a 2D and two 1D cameras give a "
-              "scalar trilinear constraint.",
-    check=check_1d, generate=gen_1d, default_instances=8))
+def _mixed_match(cams, pts) -> bool:
+    """Whether the ray of the 2D point and the planes of the two 1D points meet in a world point, decided apart
+    from the 7x7 determinant: the planes restricted to the ray (a 2-dimensional null space) have rank < 2."""
+    ray = (skew(pts[0]) @ cams[0]).nullspace()
+    planes = [lc.pulled_back_plane_1d(M, x) for M, x in zip(cams[1:], pts[1:])]
+    return Matrix([[p.dot(r) for r in ray] for p in planes]).rank() < len(ray)
 
 
 # ---------------------------------------------------------------------------------------------------------------
@@ -135,12 +142,26 @@ register(claim(
 # ---------------------------------------------------------------------------------------------------------------
 
 def gen_3d2d(src):
+    """A camera, two world points X, Y with distinct images, a test image point x (P X rescaled, or random) and a
+    test image line l (the image of the line XY rescaled, or random), each case in about half the draws."""
     r = rig(src, 1, ["generic", "any"][src.integer(0, 1)])
     P = r["cameras"][0]
-    X, Y = world_point(src, [P]), world_point(src, [P])
-    return {"P": P, "X": X, "Y": Y, "x": vec(src), "l": vec(src), "Z": vec(src, 4, 6)}
+    while True:
+        X, Y = world_point(src, [P]), world_point(src, [P])
+        line = (P.matrix @ X).cross(P.matrix @ Y)
+        if not line.is_zero():
+            break
+    x = P.matrix @ X * draw_int(src, 1, 5) if src.boolean() else vec(src)
+    l = line * draw_int(src, 1, 5) if src.boolean() else vec(src)
+    return {"P": P, "X": X, "Y": Y, "x": x, "l": l}
 
 
+@checks("triggs/section-7.8/3d-to-2d", _src("§7.8", "C34, D22, N23"), "text claim",
+        "x^{[A} P^{B]}_a x^a = 0 <=> eps_{ABC} x^A P^B_a x^a = 0 (three bilinear equations, two independent); a "
+        "world line and a corresponding image line satisfy l_A P^A_{[a} l_{bc]} = 0 <=> l_A P^A_a l_{bc} "
+        "eps^{abcd} = 0, or dually l_A P^A_a l^{ab} = 0 (four equations, two linearly independent); for "
+        "l^{ab} ~ x^{[a} y^{b]} they reduce to l_A P^A_a x^a = l_A P^A_a y^a = 0.",
+        generate=gen_3d2d, default_instances=10, directions={"if": 2, "only_if": 2})
 def check_3d2d(inst) -> Outcome:
     """C34 (§7.8): x^{[A} P^{B]} X = 0 iff eps_{ABC} x^A P^B X = 0 iff x ~ P X (both directions); its three
     equations have rank 2 (as linear forms in X, and in x); an image line l through the images of X and Y and the
@@ -149,38 +170,34 @@ def check_3d2d(inst) -> Outcome:
     through the images fails."""
     P, X, Y = inst["P"], inst["X"], inst["Y"]
     x = P.matrix @ X
-    ok = w2i.point_residual(P, x, X).is_zero()
-    wedge2 = all(x[A] * P.matrix.row(B).dot(X) == x[B] * P.matrix.row(A).dot(X) for A in range(3) for B in range(3))
-    ok = ok and wedge2
+    parts = Parts()
+    parts.add("eps_{ABC} x^A P^B X = 0 at x = P X", w2i.point_residual(P, x, X).is_zero())
+    parts.add("x^{[A} P^{B]} X = 0 at x = P X", _wedge_zero(x, P.matrix @ X))
     xr = inst["x"]
-    ok = ok and (w2i.point_residual(P, xr, X).is_zero() == (Matrix.from_rows([xr, x]).rank() == 1))
-    from ...tensors.epsilon import skew
-    ok = ok and (skew(x) @ P.matrix).rank() == 2 and (skew(P.matrix @ X)).rank() == 2
-    y = P.matrix @ Y
-    l = x.cross(y)
-    if l.is_zero():
-        return Outcome(True, "X and Y project to the same point", {}, vacuous=True)
+    on = Matrix.from_rows([xr, x]).rank() == 1
+    parts.add("the test point: eps form = 0 iff x ~ P X", w2i.point_residual(P, xr, X).is_zero() == on)
+    parts.add("the test point: wedge form = 0 iff x ~ P X", _wedge_zero(xr, P.matrix @ X) == on)
+    parts.add("three equations of rank 2 (in X and in x)", (skew(x) @ P.matrix).rank() == 2
+              and skew(P.matrix @ X).rank() == 2)
+    l = x.cross(P.matrix @ Y)
     Lup = grassmann_coordinates([X, Y])
     Llow = hodge_dual(Lup)
-    ok = ok and w2i.line_residual_contravariant(P, l, Lup).is_zero() and w2i.line_residual_covariant(P, l, Llow).is_zero()
+    parts.add("l_A P^A_a l^{ab} = 0 and l_A P^A_a l_{bc} eps^{abcd} = 0 for the image line",
+              w2i.line_residual_contravariant(P, l, Lup).is_zero() and w2i.line_residual_covariant(P, l, Llow).is_zero())
     pi = P.matrix.T @ l
-    ok = ok and pi.dot(X) == 0 and pi.dot(Y) == 0
+    parts.add("l P x = l P y = 0", pi.dot(X) == 0 and pi.dot(Y) == 0)
     # four equations as linear forms in l_A: the 4x3 matrix (P^A_a L^{ab}) over (b, A) has rank 2
     M = Matrix([[sum((P.matrix[A, a] * Lup[a, b] for a in range(4)), fmpq(0)) for A in range(3)] for b in range(4)])
-    ok = ok and M.rank() == 2
+    parts.add("rank 2 as forms in l_A", M.rank() == 2)
     lr = inst["l"]
-    fails = not w2i.line_residual_contravariant(P, lr, Lup).is_zero()
-    ok = ok and (fails or lr.cross(l).is_zero())
-    return Outcome(ok, "" if ok else "a 3D-to-2D statement failed", {"line_forms_rank": M.rank()})
+    parts.add("the test line satisfies them iff it is the image line",
+              w2i.line_residual_contravariant(P, lr, Lup).is_zero() == lr.cross(l).is_zero())
+    return parts.outcome(direction(on), line_forms_rank=M.rank(), test_point_is_image=on)
 
 
-register(claim(
-    id="triggs/section-7.8/3d-to-2d", source=_src("§7.8", "C34, D22, N23"), kind="text claim",
-    statement="x^{[A} P^{B]}_a x^a = 0 <=> eps_{ABC} x^A P^B_a x^a = 0 (three bilinear equations, two independent); a "
-              "world line and a corresponding image line satisfy l_A P^A_{[a} l_{bc]} = 0 <=> l_A P^A_a l_{bc} "
-              "eps^{abcd} = 0, or dually l_A P^A_a l^{ab} = 0 (four equations, two linearly independent); for "
-              "l^{ab} ~ x^{[a} y^{b]} they reduce to l_A P^A_a x^a = l_A P^A_a y^a = 0.",
-    check=check_3d2d, generate=gen_3d2d, default_instances=10))
+def _wedge_zero(x, y) -> bool:
+    """x^{[A} y^{B]} = 0 for every pair (A, B)."""
+    return all(x[A] * y[B] == x[B] * y[A] for A in range(3) for B in range(3))
 
 
 # ---------------------------------------------------------------------------------------------------------------
@@ -188,14 +205,57 @@ register(claim(
 # ---------------------------------------------------------------------------------------------------------------
 
 def gen_minimal(src):
+    """Three cameras, a world point, a point x2' of image 2 off the epipolar line of x1 (a non-match), a random
+    3 x 4 system of rank 3 and a random extra row."""
     r = rig(src, 3, ["generic", "scaled"][src.integer(0, 1)])
     cams = r["cameras"]
     X = world_point(src, cams)
-    return {"cameras": cams, "X": X, "x2_bad": vec(src), "A": Matrix([[draw_int(src, -5, 5) for _ in range(4)]
-                                                                      for _ in range(3)]),
-            "extra": vec(src, 4, 5), "kind": r["kind"]}
+    F = JointImage(cams).fundamental(0, 1)
+    while True:
+        bad = vec(src)
+        if (cams[0].matrix @ X).dot(F @ bad) != 0:
+            break
+    while True:
+        A = Matrix([[draw_int(src, -5, 5) for _ in range(4)] for _ in range(3)])
+        if A.rank() == 3:
+            break
+    return {"cameras": cams, "X": X, "x2_bad": bad, "A": A, "extra": vec(src, 4, 5), "kind": r["kind"]}
 
 
+def _parallel_candidates(cands: dict, X) -> tuple:
+    """(the nonzero candidate vectors, whether there is one and all are parallel to X)."""
+    nz = [c for c in cands.values() if not c.is_zero()]
+    return nz, bool(nz) and all(Matrix.from_rows([c, X]).rank() == 1 for c in nz)
+
+
+def printed_minimal(inst) -> Outcome:
+    """As printed (last factor eps_{A3B3C3} x^{A3} P_d^{C2}, read literally): at the match of the instance some
+    three-view candidate is nonzero and every nonzero one is parallel to X.  Read literally the formula never
+    involves image 3's camera and contracts the symmetric sum_{C2} (eps x_2)_{B2 C2} P^{C2}_c P^{C2}_d with
+    eps^{abcd}."""
+    cams, X = inst["cameras"], inst["X"]
+    xs = [Matrix(P.matrix if hasattr(P, "matrix") else P) @ X for P in cams]
+    lit = mn.three_view_candidates(cams[0], xs[0], cams[1], xs[1], cams[2], xs[2], printed=True)
+    nz, ok = _parallel_candidates(lit, X)
+    return Outcome(ok, f"{len(nz)} of {len(lit)} printed candidates nonzero" + ("" if ok else ": no reconstruction"),
+                   {"printed_nonzero": len(nz)})
+
+
+MINIMAL_WITNESS = {"cameras": GOLDEN, "X": Vector([1, 2, -1, 3]), "kind": "golden (catalogue X1)"}
+
+
+@checks("triggs/section-8/minimal-reconstruction", _src("§8, Note 3", "C37, C38, D23"), "text claim",
+        "A rank-k k x (k+1) system has the minor vector as unique solution; minimal reconstructions "
+        "x^a ~ P^{a[B_i..]} x^{A_i}..: for 2D images of 3D, x^a ~ (eps x_1 P P)(eps x_2 P^{C2}_d) eps^{abcd} "
+        "and x^a ~ (eps x_1 P^{C1}_b)(eps x_2 P^{C2}_c)(eps x_3 P^{C2}_d) eps^{abcd}; for matching points "
+        "every value of the free indices gives a vector parallel to x^a.",
+        generate=gen_minimal, default_instances=6,
+        erratum=Erratum(
+            printed="x^a ~ (eps_{A1B1C1} x^{A1} P_b^{C1})(eps_{A2B2C2} x^{A2} P_c^{C2})(eps_{A3B3C3} x^{A3} "
+                    "P_d^{C2}) eps^{abcd}",
+            corrected="the last factor is eps_{A3B3C3} x^{A3} P_d^{C3} (a constraint plane of image 3)",
+            errata_id="E21 seed 001 §8: the three-view minimal reconstruction's last factor", kind="typo",
+            printed_check=printed_minimal, witness=MINIMAL_WITNESS))
 def check_minimal(inst) -> Outcome:
     """C37, C38 (§8, Note 3): the signed-minor vector of a rank-k k x (k+1) system solves it (det[r; A] = r.v), an
     extra row keeps a solution iff it is orthogonal to the minor vector; every nonzero two-view (free B_2) and
@@ -204,66 +264,32 @@ def check_minimal(inst) -> Outcome:
     rows is the point where the three row planes meet; the projected candidate P^{C_l} x^a is proportional to
     x^{C_l} only at a match."""
     A, cams, X = inst["A"], inst["cameras"], inst["X"]
-    if A.rank() == 3:
-        v = mn.minor_vector(A)
-        ok = (A @ v).is_zero() and not v.is_zero()
-        e = inst["extra"]
-        ok = ok and Matrix.from_rows([e] + list(A.rows())).det() == e.dot(v)
-        ok = ok and mn.solvable_by_minors(Matrix.from_rows(list(A.rows()) + [A.row(0) * 2 + A.row(1)]))
-        ok = ok and (mn.solvable_by_minors(Matrix.from_rows(list(A.rows()) + [e])) == (e.dot(v) == 0))
-    else:
-        ok = True
+    parts = Parts({"kind": inst["kind"]})
+    v = mn.minor_vector(A)
+    parts.add("the minor vector solves the rank-3 system", (A @ v).is_zero() and not v.is_zero())
+    e = inst["extra"]
+    parts.add("det[r; A] = r.v", Matrix.from_rows([e] + list(A.rows())).det() == e.dot(v))
+    parts.add("a dependent extra row keeps a solution",
+              mn.solvable_by_minors(Matrix.from_rows(list(A.rows()) + [A.row(0) * 2 + A.row(1)])))
+    parts.add("an extra row keeps a solution iff it is orthogonal to the minor vector",
+              mn.solvable_by_minors(Matrix.from_rows(list(A.rows()) + [e])) == (e.dot(v) == 0))
     xs = [P.matrix @ X for P in cams]
-    two = mn.two_view_candidates(cams[0], xs[0], cams[1], xs[1])
-    nz2 = [c for c in two.values() if not c.is_zero()]
-    ok = ok and bool(nz2) and all(Matrix.from_rows([c, X]).rank() == 1 for c in nz2)
-    three = mn.three_view_candidates(cams[0], xs[0], cams[1], xs[1], cams[2], xs[2])
-    nz3 = [c for c in three.values() if not c.is_zero()]
-    ok = ok and bool(nz3) and all(Matrix.from_rows([c, X]).rank() == 1 for c in nz3)
+    nz2, ok2 = _parallel_candidates(mn.two_view_candidates(cams[0], xs[0], cams[1], xs[1]), X)
+    parts.add("the two-view candidates are parallel to X", ok2)
+    nz3, ok3 = _parallel_candidates(mn.three_view_candidates(cams[0], xs[0], cams[1], xs[1], cams[2], xs[2]), X)
+    parts.add("the three-view candidates are parallel to X", ok3)
     bad = mn.two_view_candidates(cams[0], xs[0], cams[1], inst["x2_bad"])
     nzb = [c for c in bad.values() if not c.is_zero()]
-    J = JointImage(cams)
-    F = J.fundamental(0, 1)
-    if xs[0].dot(F @ inst["x2_bad"]) == 0:
-        return Outcome(True, "the random x2 happens to match", {}, vacuous=True)
-    ok = ok and Matrix.from_rows(nzb).rank() >= 2
+    parts.add("at a non-match the two-view candidates are not all parallel", bool(nzb)
+              and Matrix.from_rows(nzb).rank() >= 2)
     rows = [cams[0].matrix.row(0), cams[1].matrix.row(1), cams[2].matrix.row(2)]
     pt = mn.minimal_tensor(rows)
-    ok = ok and all(r.dot(pt) == 0 for r in rows) and not pt.is_zero()
-    proj = cams[2].matrix @ nz2[0]
-    ok = ok and proj.cross(xs[2]).is_zero()
-    return Outcome(ok, "" if ok else "a minimal-reconstruction statement failed", {
-        "kind": inst["kind"], "nonzero_two_view": len(nz2), "nonzero_three_view": len(nz3),
-        "nonmatch_candidate_rank": Matrix.from_rows(nzb).rank()})
-
-
-def minimal_evidence() -> Outcome:
-    """The three-view formula as printed (last factor P^{C2}_d) never involves image 3's camera and, read literally,
-    contracts the symmetric sum_{C2} (eps x_2)_{B2 C2} P^{C2}_c P^{C2}_d with eps^{abcd}: all 27 candidates are the
-    zero vector at a match of the catalogue rig, while the corrected ones are nonzero and parallel to X."""
-    from .table1 import GOLDEN
-
-    X = Vector([1, 2, -1, 3])
-    xs = [Matrix(P) @ X for P in GOLDEN]
-    lit = mn.three_view_candidates(GOLDEN[0], xs[0], GOLDEN[1], xs[1], GOLDEN[2], xs[2], printed=True)
-    fixed = mn.three_view_candidates(GOLDEN[0], xs[0], GOLDEN[1], xs[1], GOLDEN[2], xs[2])
-    nz = [v for v in fixed.values() if not v.is_zero()]
-    ok = all(v.is_zero() for v in lit.values()) and nz and all(Matrix.from_rows([v, X]).rank() == 1 for v in nz)
-    return Outcome(bool(ok), "every literal printed candidate is the zero vector (no reconstruction)",
-                   {"literal_nonzero": sum(1 for v in lit.values() if not v.is_zero()), "corrected_nonzero": len(nz)})
-
-
-register(claim(
-    id="triggs/section-8/minimal-reconstruction", source=_src("§8, Note 3", "C37, C38, D23"), kind="text claim",
-    statement="A rank-k k x (k+1) system has the minor vector as unique solution; minimal reconstructions "
-              "x^a ~ P^{a[B_i..]} x^{A_i}..: for 2D images of 3D, x^a ~ (eps x_1 P P)(eps x_2 P^{C2}_d) eps^{abcd} "
-              "and x^a ~ (eps x_1 P^{C1}_b)(eps x_2 P^{C2}_c)(eps x_3 P^{C2}_d) eps^{abcd}; for matching points "
-              "every value of the free indices gives a vector parallel to x^a.",
-    check=check_minimal, generate=gen_minimal, default_instances=6, erratum=Erratum(
-        printed="x^a ~ (eps_{A1B1C1} x^{A1} P_b^{C1})(eps_{A2B2C2} x^{A2} P_c^{C2})(eps_{A3B3C3} x^{A3} P_d^{C2}) "
-                "eps^{abcd}",
-        corrected="the last factor is eps_{A3B3C3} x^{A3} P_d^{C3} (a constraint plane of image 3)",
-        evidence=minimal_evidence, errata_id="E21 seed 001 §8: the three-view minimal reconstruction's last factor")))
+    parts.add("P^{a[alpha_1 alpha_2 alpha_3]} is the meet of the three row planes",
+              all(r.dot(pt) == 0 for r in rows) and not pt.is_zero())
+    parts.add("the projected candidate is proportional to x_3", bool(nz2) and (cams[2].matrix @ nz2[0]).cross(
+        xs[2]).is_zero())
+    return parts.outcome(nonzero_two_view=len(nz2), nonzero_three_view=len(nz3),
+                         nonmatch_candidate_rank=Matrix.from_rows(nzb).rank() if nzb else 0)
 
 
 # ---------------------------------------------------------------------------------------------------------------
@@ -304,6 +330,44 @@ def gen_3d2d_lines(src):
             return {"P": P, "X": X, "Y": Y, "l": l}
 
 
+def printed_3d2d_lines(inst) -> Outcome:
+    """As printed: for the instance's image line each form's four equations have rank 2 (only two linearly
+    independent) as linear forms in the line coordinates l^{ab} / l_{ab}."""
+    f = _line_forms(inst["P"], inst["l"])
+    r1, r2 = f["contravariant"].rank(), f["covariant"].rank()
+    return Outcome(r1 == r2 == 2, f"ranks {r1} (contravariant) and {r2} (covariant)",
+                   {"contravariant": f["contravariant"], "covariant": f["covariant"]})
+
+
+def line_count_witness() -> dict:
+    """The camera [I | 0] and the image line (0, 0, 1) of the world line through (1, 0, 0, 1) and (0, 1, 0, 1)."""
+    from ...geometry import Camera
+
+    P = Camera(Matrix([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]]))
+    X, Y = Vector([1, 0, 0, 1]), Vector([0, 1, 0, 1])
+    return {"P": P, "X": X, "Y": Y, "l": (P.matrix @ X).cross(P.matrix @ Y)}
+
+
+def evidence_3d2d_lines() -> Outcome:
+    """The printed 'only two of which are linearly independent for any given image line' fails on the witness:
+    for the camera [I | 0] and the image line (0, 0, 1) the four equations have rank 3, not 2."""
+    out = printed_3d2d_lines(line_count_witness())
+    return Outcome(not out.ok, out.detail + ", not 2", out.evidence)
+
+
+@checks("triggs/section-7.8/line-equation-count", _src("§7.8", "D22, N23"), "text claim",
+        "Each form (l_A P^A_a l_{bc} eps^{abcd} = 0, or l_A P^A_a l^{ab} = 0) contains four bilinear "
+        "equations, only two of which are linearly independent for any given image line.",
+        generate=gen_3d2d_lines, default_instances=10,
+        erratum=Erratum(
+            printed="Each form contains four bilinear equations, only two of which are linearly independent for any "
+                    "given image line.",
+            corrected="For a given image line the four equations have rank 3 as linear forms in the Plücker "
+                      "coordinates (they say that the line lies in the plane l_A P^A_a); they impose two independent "
+                      "conditions on a line (rank 2 on the tangent space of the Klein quadric), and for a given world "
+                      "line they have rank 2 as linear forms in l_A.",
+            errata_id="E50 seed 001 §7.8: three of the four line equations are linearly independent, not two",
+            kind="reading", printed_check=printed_3d2d_lines, witness=line_count_witness))
 def check_3d2d_lines(inst) -> Outcome:
     """Corrected §7.8 count: for a given image line l the four equations (either form) have rank 3 as linear forms
     in the six Plücker coordinates; their common zeros are exactly the Plücker vectors of the lines in the
@@ -338,34 +402,6 @@ def check_3d2d_lines(inst) -> Outcome:
     return Outcome(ok, "" if ok else f"ranks {ev}", ev)
 
 
-def evidence_3d2d_lines() -> Outcome:
-    """The printed 'only two of which are linearly independent for any given image line': for the camera
-    [I | 0] and the image line (0, 0, 1) the four equations l_A P^A_a l^{ab} = 0 have rank 3 in l^{ab}."""
-    from ...geometry import Camera
-
-    P = Camera(Matrix([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]]))
-    f = _line_forms(P, Vector([0, 0, 1]))
-    r1, r2 = f["contravariant"].rank(), f["covariant"].rank()
-    return Outcome(r1 == 3 and r2 == 3, f"ranks {r1} (contravariant) and {r2} (covariant), not 2",
-                   {"contravariant": f["contravariant"], "covariant": f["covariant"]})
-
-
-register(claim(
-    id="triggs/section-7.8/line-equation-count", source=_src("§7.8", "D22, N23"), kind="text claim",
-    statement="Each form (l_A P^A_a l_{bc} eps^{abcd} = 0, or l_A P^A_a l^{ab} = 0) contains four bilinear "
-              "equations, only two of which are linearly independent for any given image line.",
-    check=check_3d2d_lines, generate=gen_3d2d_lines, default_instances=10,
-    erratum=Erratum(
-        printed="Each form contains four bilinear equations, only two of which are linearly independent for any "
-                "given image line.",
-        corrected="For a given image line the four equations have rank 3 as linear forms in the Plücker "
-                  "coordinates (they say that the line lies in the plane l_A P^A_a); they impose two independent "
-                  "conditions on a line (rank 2 on the tangent space of the Klein quadric), and for a given world "
-                  "line they have rank 2 as linear forms in l_A.",
-        evidence=evidence_3d2d_lines,
-        errata_id="E50 seed 001 §7.8: three of the four line equations are linearly independent, not two")))
-
-
 # ---------------------------------------------------------------------------------------------------------------
 # §7.6 / §7.7: which constraint types exist (planar scenes, 1D cameras)
 # ---------------------------------------------------------------------------------------------------------------
@@ -377,30 +413,31 @@ def irreducible_patterns(rows_per_image, m: int, columns: int) -> list:
 
 
 def gen_types(src):
-    return {"seed": src.integer(0, 10 ** 6)}
+    """Three nonsingular planar cameras (3 x 3), a point of the plane and three random image points."""
+    return {"planar_cameras": [invertible(src, 3, 6) for _ in range(3)], "plane_point": vec(src, 3, 6),
+            "random": [vec(src, 3, 6) for _ in range(3)]}
 
 
+@checks("triggs/section-7.6/constraint-types", _src("§7.6, §7.7", "N24, N25"), "text claim",
+        "For 2D images of a planar scene there are only bilinear and trilinear matching constraints; with all "
+        "cameras 1D the only irreducible constraint is the scalar quadrilinear; one 2D and two 1D cameras "
+        "give a scalar trilinear constraint.",
+        generate=gen_types, default_instances=6)
 def check_types(inst) -> Outcome:
     """§7.6: 2D images of a plane (3 columns, 3 rows per image): irreducible minors exist for m = 2 (bilinear) and
     m = 3 (trilinear) only, m = 2..8; §7.7: all-1D cameras in 3D (4 columns, 2 rows): only m = 4 (the scalar
     quadrilinear, one minor); a 2D camera with two 1D cameras: one scalar 7 x 7 minor; and the constraints that
     exist are nontrivial: for a planar rig the 5 x 5 minors of the 6 x 5 two-view system and the (2,2,2) 6 x 6
     minors of the three-view system vanish at a match and not at random points."""
-    import random
-
     planar = {m: irreducible_patterns(3, m, 3) for m in range(2, 9)}
     oned = {m: irreducible_patterns(2, m, 4) for m in range(2, 9)}
     mixed = [r for r in product([3], [0, 1, 2], [0, 1, 2]) if sum(r) == 7 and min(r) >= 2]
     ok = all((len(v) > 0) == (m in (2, 3)) for m, v in planar.items())
     ok = ok and all((len(v) > 0) == (m == 4) for m, v in oned.items()) and oned[4] == [(2, 2, 2, 2)]
     ok = ok and mixed == [(3, 2, 2)]
-    r = random.Random(inst["seed"])
-    Ps = [Matrix([[r.randint(-6, 6) for _ in range(3)] for _ in range(3)]) for _ in range(3)]
-    if any(P.det() == 0 for P in Ps):
-        return Outcome(True, "singular planar camera drawn", {}, vacuous=True)
-    Xp = Vector([r.randint(-6, 6) for _ in range(3)])
-    xs = [P @ Xp for P in Ps]
-    rnd = [Vector([r.randint(-6, 6) for _ in range(3)]) for _ in range(3)]
+    Ps = inst["planar_cameras"]
+    xs = [P @ inst["plane_point"] for P in Ps]
+    rnd = inst["random"]
 
     def system(pts, m):
         rows = []
@@ -424,9 +461,3 @@ def check_types(inst) -> Outcome:
         "1d_patterns": {m: [list(p) for p in v] for m, v in oned.items() if v}, "mixed": [list(p) for p in mixed]})
 
 
-register(claim(
-    id="triggs/section-7.6/constraint-types", source=_src("§7.6, §7.7", "N24, N25"), kind="text claim",
-    statement="For 2D images of a planar scene there are only bilinear and trilinear matching constraints; with all "
-              "cameras 1D the only irreducible constraint is the scalar quadrilinear; one 2D and two 1D cameras "
-              "give a scalar trilinear constraint.",
-    check=check_types, generate=gen_types, default_instances=6))
