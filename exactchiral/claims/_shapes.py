@@ -9,14 +9,20 @@
 * :func:`proof_evidence` — the bespoke evidence of an erratum whose corrected form is proved symbolically (the
   runner does not run the proof of an erratum claim itself);
 * :func:`unmet` — what a check returns when it is called directly (tests, search) on an instance outside the
-  hypothesis its claim declares (the runner never calls it there).
+  hypothesis its claim declares (the runner never calls it there);
+* :func:`checks_under` — :func:`exactchiral.claims.base.checks` for a claim with a declared hypothesis: the check
+  it registers answers :func:`unmet` outside the hypothesis, which is evaluated once per instance
+  (:func:`per_instance`).
 """
 
 from __future__ import annotations
 
+import functools
+
 from ..outcome import Outcome
 
-__all__ = ["direction", "iff", "Parts", "nonzero", "residual_outcome", "proof_evidence", "unmet"]
+__all__ = ["direction", "iff", "Parts", "nonzero", "residual_outcome", "proof_evidence", "unmet", "per_instance",
+           "checks_under"]
 
 
 def direction(left: bool) -> str:
@@ -89,3 +95,38 @@ def proof_evidence(proof: str):
 def unmet(reason: str) -> Outcome:
     """A vacuous outcome, for a check called directly on an instance outside its claim's declared hypothesis."""
     return Outcome(True, f"outside the hypothesis: {reason}", {}, vacuous=True)
+
+
+def per_instance(fn):
+    """Memoise ``fn(inst)`` for the instance last seen (by identity): a claim's hypothesis and its check often need
+    the same costly answer (an exact LP) on the same instance, which the runner passes to both in turn."""
+    last = [None, None]
+
+    @functools.wraps(fn)
+    def wrapped(inst):
+        if last[0] is not inst:
+            last[0], last[1] = inst, fn(inst)
+        return last[1]
+    return wrapped
+
+
+def checks_under(claim_id: str, source, kind: str, statement: str, *, hypothesis, **kw):
+    """Decorator: :func:`exactchiral.claims.base.checks` with the declared ``hypothesis``; the registered check
+    (returned, so it stays importable by name) first tests the hypothesis and answers :func:`unmet` where it fails,
+    so that a direct call outside the hypothesis never claims ok.  The runner tests the hypothesis before calling
+    the check; both share one evaluation per instance."""
+    from .base import REGISTRY, checks
+
+    hyp = per_instance(hypothesis)
+    reason = (hypothesis.__doc__ or hypothesis.__name__).strip().split("\n")[0]
+
+    def deco(fn):
+        @functools.wraps(fn)
+        def check(inst):
+            if not hyp(inst):
+                return unmet(reason)
+            return fn(inst)
+        checks(claim_id, source, kind, statement, hypothesis=hyp, **kw)(check)
+        REGISTRY[claim_id].module = fn.__module__   # the module that declares it, not this helper's
+        return check
+    return deco

@@ -19,7 +19,7 @@ from ...tensors.instances import draw_int
 from ...tensors.joint_image import (JointImage, component_pattern, degrees_of_freedom, grassmannian_from_tensors,
                                    jacobian_rank, tensors_from_grassmannian)
 from ...tensors.tensor import Tensor
-from .._shapes import Parts, direction
+from .._shapes import Parts, checks_under, direction
 from ..base import Outcome, checks
 from ._common import _src, distinct_centres, invertible, rational, rig, vec
 
@@ -38,7 +38,8 @@ def gen_small(src):
     n = 2 + src.integer(0, 3)
     k = 1 + src.integer(0, n - 1)
     return {"n": n, "k": k, "T2": _rand_tensor(src, 3, 2), "T3": _rand_tensor(src, 3, 3),
-            "T3_in_2": _rand_tensor(src, 2, 3), "M": Matrix([[draw_int(src, -5, 5) for _ in range(n)] for _ in range(n)]),
+            "T3_in_2": _rand_tensor(src, 2, 3),
+            "M": Matrix([[draw_int(src, -5, 5) for _ in range(n)] for _ in range(n)]),
             "L": invertible(src, n), "alt": ex.random_antisymmetric(src, n, k)}
 
 
@@ -212,13 +213,13 @@ def _joint_image_nonzero(inst) -> bool:
     return not JointImage(inst["cameras"]).I.is_zero()
 
 
-@checks("triggs/section-9/grassmann-relations", _src("§5, §9, App. A.2", "C12, N27"), "text claim",
-        "The joint image Grassmannian satisfies the quadratic Grassmann simplicity relations 0 = "
-        "I^{alpha_0..alpha_{d-1}[beta_0} I^{beta_1..beta_{d+1}]} = (1/(d+2)) sum_a (-1)^a "
-        "I^{alpha_0..alpha_{d-1} beta_a} I^{beta_0..^beta_a..beta_{d+1}}; antisymmetric tensors satisfy them "
-        "iff they are simple (dually: Sigma_{a_{k+1}..a_{d-1} c} Sigma^{c b_2..b_k} = 0).",
-        generate=gen_relations, hypothesis=_joint_image_nonzero, proof="triggs_grassmann_relations",
-        expected="proved", default_instances=4, directions={"if": 1, "only_if": 1})
+@checks_under("triggs/section-9/grassmann-relations", _src("§5, §9, App. A.2", "C12, N27"), "text claim",
+              "The joint image Grassmannian satisfies the quadratic Grassmann simplicity relations 0 = "
+              "I^{alpha_0..alpha_{d-1}[beta_0} I^{beta_1..beta_{d+1}]} = (1/(d+2)) sum_a (-1)^a "
+              "I^{alpha_0..alpha_{d-1} beta_a} I^{beta_0..^beta_a..beta_{d+1}}; antisymmetric tensors satisfy them "
+              "iff they are simple (dually: Sigma_{a_{k+1}..a_{d-1} c} Sigma^{c b_2..b_k} = 0).",
+              generate=gen_relations, hypothesis=_joint_image_nonzero, proof="triggs_grassmann_relations",
+              expected="proved", default_instances=4, directions={"if": 1, "only_if": 1})
 def check_relations(inst) -> Outcome:
     """C12 (§5, §9, App. A.2): the joint image Grassmannian satisfies every Grassmann relation exactly (all of them
     for m = 2, those with alphas in images 1-2 for m = 3) and is simple; a wedge of vectors satisfies all of them;
@@ -234,7 +235,8 @@ def check_relations(inst) -> Outcome:
     parts.add(f"I satisfies the Grassmann relations{'' if bad is None else f' (relation {bad})'}", bad is None)
     parts.add("I is simple", ex.is_simple(I))
     S = inst["simple"]
-    parts.add("a wedge satisfies every relation", ex.is_simple(S) and all(v == 0 for _, _, v in ex.grassmann_relations(S)))
+    parts.add("a wedge satisfies every relation",
+              ex.is_simple(S) and all(v == 0 for _, _, v in ex.grassmann_relations(S)))
     T = inst["test"]
     n, k = T.n, T.k
     simple = ex.simple_factors(T) is not None
@@ -385,11 +387,11 @@ def gen_def(src):
     return {"cameras": r["cameras"], "kind": r["kind"], "X": vec(src, 4, 6), "y": y, "L": invertible(src, 4)}
 
 
-@checks("triggs/section-5/joint-image-grassmannian", _src("§5", "D10, D11, N4"), "definition",
-        "I^{alpha_0..alpha_d} = (1/(d+1)!) P^{alpha_0}_{a_0} .. P^{alpha_d}_{a_d} eps^{a_0..a_d} ~ "
-        "P_0^{[alpha_0} .. P_d^{alpha_d]}: an intrinsic, antisymmetric tensor with C(D+m, d+1) components "
-        "characterising the joint image; the columns of P^alpha and their sum form a projective basis of it.",
-        generate=gen_def, hypothesis=distinct_centres, default_instances=8, directions={"if": 2, "only_if": 2})
+@checks_under("triggs/section-5/joint-image-grassmannian", _src("§5", "D10, D11, N4"), "definition",
+              "I^{alpha_0..alpha_d} = (1/(d+1)!) P^{alpha_0}_{a_0} .. P^{alpha_d}_{a_d} eps^{a_0..a_d} ~ "
+              "P_0^{[alpha_0} .. P_d^{alpha_d]}: an intrinsic, antisymmetric tensor with C(D+m, d+1) components "
+              "characterising the joint image; the columns of P^alpha and their sum form a projective basis of it.",
+              generate=gen_def, hypothesis=distinct_centres, default_instances=8, directions={"if": 2, "only_if": 2})
 def check_definition(inst) -> Outcome:
     """D11 (§5): I^{alpha_0..alpha_3} = (1/4!) P P P P eps (summed literally) equals P_0^{[alpha_0} .. P_3^{alpha_3]}
     (equal, not only proportional); C(3m, 4) independent components; x is in the joint image iff
@@ -484,11 +486,11 @@ def _generic_jacobian(inst) -> bool:
     return jacobian_rank(inst["cameras"]) >= f["grassmannian"] + 1
 
 
-@checks("triggs/section-5/degrees-of-freedom", _src("§5", "C10, N5, N6"), "text claim",
-        "The projective geometry of m cameras has sum_i ((D_i+1)(d+1)-1) - ((d+1)^2-1) = (D+m-d-1)(d+1) - m + 1 "
-        "degrees of freedom (11m - 15 for 2D cameras in 3D): the dimension (D+m-d-1)(d+1) of the space of "
-        "joint image locations minus the m - 1 relative image scales.",
-        generate=gen_dof, hypothesis=_generic_jacobian, default_instances=8)
+@checks_under("triggs/section-5/degrees-of-freedom", _src("§5", "C10, N5, N6"), "text claim",
+              "The projective geometry of m cameras has sum_i ((D_i+1)(d+1)-1) - ((d+1)^2-1) = (D+m-d-1)(d+1) - m + 1 "
+              "degrees of freedom (11m - 15 for 2D cameras in 3D): the dimension (D+m-d-1)(d+1) of the space of "
+              "joint image locations minus the m - 1 relative image scales.",
+              generate=gen_dof, hypothesis=_generic_jacobian, default_instances=8)
 def check_dof(inst) -> Outcome:
     """C10 (§5): sum_i ((D_i+1)(d+1) - 1) - ((d+1)^2 - 1) = (D+m-d-1)(d+1) - m + 1 (11m - 15 for 2D images of 3D
     space); the exact Jacobian rank of P -> I is the Grassmannian dimension (D+m-d-1)(d+1) plus 1 (overall

@@ -15,7 +15,7 @@ from ...tensors.constraints import line_transfer_triggs, point_line_line_triggs,
 from ...tensors.exterior import AntisymmetricTensor, grassmann_coordinates, hodge_dual
 from ...tensors.joint_image import JointImage
 from ...tensors.instances import draw_int
-from .._shapes import Parts, direction
+from .._shapes import Parts, checks_under, direction
 from ..base import Outcome, checks
 from ._common import _src, distinct_centres, rig, vec, world_point
 
@@ -48,20 +48,20 @@ def _correspond_by_transfer(cams, ls) -> bool:
     return all(not v.is_zero() and v.cross(ls[k]).is_zero() for v, k in zip(t, (2, 3)))
 
 
-@checks("triggs/section-7.4/line-constraints", _src("§7.4, §8", "C29, C30, C39, D18"), "text claim",
-        "Two image lines always come from a unique 3D line l_{ab} = l_{A1} l_{A2} P^{A1}_{[a} P^{A2}_{b]}; m "
-        "lines correspond iff the m x 4 pulled-back plane matrix has rank 2, i.e. l_{A1} l_{A2} l_{A3} "
-        "I^{alpha A1 A2 A3} = 0 for all alpha; line transfer l_{A1} ~ l_{A2} l_{A3} G_{A1}^{A2A3}.",
-        generate=gen_lines, hypothesis=distinct_centres, default_instances=6, directions={"if": 1, "only_if": 1})
+@checks_under("triggs/section-7.4/line-constraints", _src("§7.4, §8", "C29, C30, C39, D18"), "text claim",
+              "Two image lines always come from a unique 3D line l_{ab} = l_{A1} l_{A2} P^{A1}_{[a} P^{A2}_{b]}; m "
+              "lines correspond iff the m x 4 pulled-back plane matrix has rank 2, i.e. l_{A1} l_{A2} l_{A3} "
+              "I^{alpha A1 A2 A3} = 0 for all alpha; line transfer l_{A1} ~ l_{A2} l_{A3} G_{A1}^{A2A3}.",
+              generate=gen_lines, hypothesis=distinct_centres, default_instances=6, directions={"if": 1, "only_if": 1})
 def check_lines(inst) -> Outcome:
-    """C29-C31, C39 (§7.4, §8): the images of a 3D line XY have a rank-2 plane matrix; both directions on the four
-    test lines (the images of a world line, or random lines): they correspond, decided by reconstructing the line
-    from views 1-2 and projecting it into views 3-4, iff their plane matrix has rank 2 iff every Grassmannian line
-    constraint l l l I^{alpha A1 A2 A3} vanishes; two views never constrain: l_{ab} = l l P_{[a} P_{b]} is the (covariant) line, and its
+    """C29-C31, C39 (§7.4, §8): the images of a 3D line XY have a rank-2 plane matrix; both directions on the four test
+    lines (the images of a world line, or random lines): they correspond, decided by reconstructing the line from views
+    1-2 and projecting it into views 3-4, iff their plane matrix has rank 2 iff every Grassmannian line constraint l l l
+    I^{alpha A1 A2 A3} vanishes; two views never constrain: l_{ab} = l l P_{[a} P_{b]} is the (covariant) line, and its
     contravariant form l^{ab} = l l P_c P_d eps^{abcd} is proportional to X^{[a} Y^{b]}; the Grassmannian line
-    constraints l l l I^{alpha A1 A2 A3} vanish for every alpha (all 3m) and span at most 4 dimensions over many
-    line triples; line transfer l_1 ~ l_2 l_3 G_{A1}^{A2A3}, and into image 3 by the image-3 tensor and by
-    projecting and dualising the two-view line; the point-line-line and four-line constraints."""
+    constraints l l l I^{alpha A1 A2 A3} vanish for every alpha (all 3m) and span at most 4 dimensions over many line
+    triples; line transfer l_1 ~ l_2 l_3 G_{A1}^{A2A3}, and into image 3 by the image-3 tensor and by projecting and
+    dualising the two-view line; the point-line-line and four-line constraints."""
     cams, ls, X, Y = inst["cameras"], inst["lines"], inst["X"], inst["Y"]
     J = JointImage(cams)
     parts = Parts({"kind": inst["kind"]})
@@ -229,10 +229,10 @@ def gen_line_total(src):
     return {"cameras": r["cameras"], "m": m, "kind": r["kind"]}
 
 
-@checks("triggs/section-7.4/line-constraint-total", _src("§7.4", "C31, N19 (4 C(m,3))"), "text claim",
-        "For m matching images of lines there are 4 C(m,3) linearly independent trilinear line constraints "
-        "(the 3m naive constraints of each triple are contractions of its 4 underlying world constraints).",
-        generate=gen_line_total, hypothesis=distinct_centres, default_instances=3, weight=0.7)
+@checks_under("triggs/section-7.4/line-constraint-total", _src("§7.4", "C31, N19 (4 C(m,3))"), "text claim",
+              "For m matching images of lines there are 4 C(m,3) linearly independent trilinear line constraints "
+              "(the 3m naive constraints of each triple are contractions of its 4 underlying world constraints).",
+              generate=gen_line_total, hypothesis=distinct_centres, default_instances=3, weight=0.7)
 def check_line_total(inst) -> Outcome:
     """§7.4: over m images the trilinear line constraints (all 3m alpha for every triple) span exactly 4 C(m,3)
     dimensions as polynomials in the lines, the same span as the 4 C(m,3) minors of the plane matrix, which are

@@ -8,8 +8,8 @@ from ...numbers import Matrix, Vector
 from ...tensors import factorisation as fz
 from ...tensors import reconstruction_equations as rq
 from ...tensors.joint_image import JointImage
-from .._shapes import Parts, direction, iff
-from ..base import Erratum, Outcome, checks
+from .._shapes import Parts, checks_under, direction, iff
+from ..base import Erratum, Outcome
 from ._common import GOLDEN, _src, distinct_centres, invertible, rational, rig, vec, world_point
 
 PAIR_KINDS = ("match", "epipolar", "random", "random", "epipole", "both-epipoles")
@@ -79,19 +79,20 @@ EPIPOLE_WITNESS = {"cameras": GOLDEN[:2], "kind": "golden (catalogue X1)", "X": 
                    "pair": [JointImage(GOLDEN[:2]).epipole(1, 0), Vector([1, 0, 0])]}
 
 
-@checks("triggs/section-3/epipolar-geometry", _src("§3", "C1"), "text claim",
-        "With distinct centres F_{AA'} is 3x3 of rank 2, l_{A'} ~ F_{AA'} x^A is the epipolar line, "
-        "F_{AA'} e^A = F_{AA'} e^{A'} = 0, and two image points correspond (could be the projections of one world "
-        "point) iff F_{AA'} x^A x^{A'} = 0.",
-        generate=gen_pair, hypothesis=distinct_centres, default_instances=12, directions={"if": 3, "only_if": 3},
-        erratum=Erratum(
-            printed="Two image points correspond in the sense that they could be the projections of a single world "
-                    "point if and only if each lies on the epipolar line of the other: F_{AA'} x^A x^{A'} = 0",
-            corrected="the 'if' needs the points not to be epipoles (or both to be): x = e^A satisfies F x x' = 0 "
-                      "for every x', but only x' = e^{A'} corresponds to it (its ray is the baseline; the centre it "
-                      "meets projects to nothing in its own image, a lower stratum of FP^alpha, §4)",
-            errata_id="E20 seed 001 §3: the epipolar 'iff' fails at the epipoles", kind="error",
-            printed_check=printed_epipolar, witness=EPIPOLE_WITNESS))
+@checks_under("triggs/section-3/epipolar-geometry", _src("§3", "C1"), "text claim",
+              "With distinct centres F_{AA'} is 3x3 of rank 2, l_{A'} ~ F_{AA'} x^A is the epipolar line, F_{AA'} e^A "
+              "= F_{AA'} e^{A'} = 0, and two image points correspond (could be the projections of one world point) iff "
+              "F_{AA'} x^A x^{A'} = 0.",
+              generate=gen_pair, hypothesis=distinct_centres, default_instances=12, directions={"if": 3, "only_if": 3},
+              erratum=Erratum(
+                  printed="Two image points correspond in the sense that they could be the projections of a single "
+                          "world point if and only if each lies on the epipolar line of the other: F_{AA'} x^A x^{A'} "
+                          "= 0",
+                  corrected="the 'if' needs the points not to be epipoles (or both to be): x = e^A satisfies F x x' = "
+                            "0 for every x', but only x' = e^{A'} corresponds to it (its ray is the baseline; the "
+                            "centre it meets projects to nothing in its own image, a lower stratum of FP^alpha, §4)",
+                  errata_id="E20 seed 001 §3: the epipolar 'iff' fails at the epipoles", kind="error",
+                  printed_check=printed_epipolar, witness=EPIPOLE_WITNESS))
 def check_epipolar(inst) -> Outcome:
     """C1 (§3): with distinct centres F is rank 2; F_{AA'} e^A = 0 and F_{AA'} e^{A'} = 0 (e^A the image of the
     second centre in image 1); projections satisfy F x x' = 0; the epipolar line l_{A'} = F_{AA'} x^A passes through
@@ -104,7 +105,8 @@ def check_epipolar(inst) -> Outcome:
     parts = Parts({"kind": inst["kind"], "pair_kind": inst["pair_kind"]})
     parts.add("rank F = 2", F.rank() == 2 and F.det() == 0)
     parts.add("F annihilates the epipoles", (F.T @ eA).is_zero() and (F @ eAp).is_zero())
-    parts.add("the projections of X satisfy F x x' = 0 and correspond", x1.dot(F @ x2) == 0 and _correspond(cams, x1, x2))
+    parts.add("the projections of X satisfy F x x' = 0 and correspond",
+              x1.dot(F @ x2) == 0 and _correspond(cams, x1, x2))
     parts.add("the epipolar line passes through the epipole", (F.T @ inst["x"]).dot(eAp) == 0)
     x, xp = inst["pair"]
     at_epipole = [_proportional(x, eA), _proportional(xp, eAp)]
@@ -133,12 +135,13 @@ def gen_factor(src):
             "bad": vec(src, 4, 5)}
 
 
-@checks("triggs/section-3/factorised-joint-image", _src("§3, App. B (2)", "C3"), "text claim",
-        "A factorisation F_{AA'} = u_A v_{A'} - v_A u_{A'} defines a 4D I^alpha by u.x + u'.x' = v.x + v'.x' = 0; "
-        "its points satisfy the epipolar constraint, a pair can be rescaled into it iff F x x' = 0, and for "
-        "compatible nonsingular projections a constant rescaling (lambda P, lambda' P') makes the two joint images "
-        "coincide (the symmetric part of F P P' vanishes).",
-        generate=gen_factor, hypothesis=distinct_centres, default_instances=10, directions={"if": 2, "only_if": 2})
+@checks_under("triggs/section-3/factorised-joint-image", _src("§3, App. B (2)", "C3"), "text claim",
+              "A factorisation F_{AA'} = u_A v_{A'} - v_A u_{A'} defines a 4D I^alpha by u.x + u'.x' = v.x + v'.x' = "
+              "0; its points satisfy the epipolar constraint, a pair can be rescaled into it iff F x x' = 0, and for "
+              "compatible nonsingular projections a constant rescaling (lambda P, lambda' P') makes the two joint "
+              "images coincide (the symmetric part of F P P' vanishes).",
+              generate=gen_factor, hypothesis=distinct_centres, default_instances=10,
+              directions={"if": 2, "only_if": 2})
 def check_factor(inst) -> Outcome:
     """C3 (§3, App. B (2)): for a factorisation F = u v' - v u' the covectors cut a 4-dimensional I^alpha whose
     points satisfy F x x' = 0; (lambda x, lambda' x') can be put in I^alpha with (lambda, lambda') != 0 iff
@@ -196,12 +199,12 @@ def _independent_factorisation(kF: Matrix, N: Matrix):
     return None
 
 
-@checks("triggs/appendix-b/refactorisation", _src("§3, App. B (1)", "C4"), "theorem",
-        "The most general redefinition of the u's and v's leaving F unchanged up to scale is "
-        "Lambda [[u_A, u_A'], [v_A, v_A']] diag(1/lambda, 1/lambda'); Lambda mixes the constraints without moving "
-        "I^alpha, lambda and lambda' rescale the images; Lambda = -Det(Lambda) J Lambda^{-T} J.",
-        generate=gen_factor, hypothesis=distinct_centres, proof="triggs_appendix_b", expected="proved",
-        default_instances=10)
+@checks_under("triggs/appendix-b/refactorisation", _src("§3, App. B (1)", "C4"), "theorem",
+              "The most general redefinition of the u's and v's leaving F unchanged up to scale is Lambda [[u_A, "
+              "u_A'], [v_A, v_A']] diag(1/lambda, 1/lambda'); Lambda mixes the constraints without moving I^alpha, "
+              "lambda and lambda' rescale the images; Lambda = -Det(Lambda) J Lambda^{-T} J.",
+              generate=gen_factor, hypothesis=distinct_centres, proof="triggs_appendix_b", expected="proved",
+              default_instances=10)
 def check_refactor(inst) -> Outcome:
     """C4 (App. B (1)): Lambda [[u, u'], [v, v']] diag(1/lambda, 1/lambda') leaves I^alpha's location unchanged
     for lambda = lambda' and gives F_new = Det(Lambda)/(lambda lambda') F; an independently obtained factorisation of
@@ -211,7 +214,8 @@ def check_refactor(inst) -> Outcome:
     a = fz.factor_fundamental(F)
     L, (lam, lamp) = inst["L"], inst["s"]
     parts = Parts({"kind": inst["kind"]})
-    parts.add("F_new = Det(Lambda)/(lambda lambda') F", fz.refactor(a, L, lam, lamp).F() == F * (L.det() / (lam * lamp)))
+    parts.add("F_new = Det(Lambda)/(lambda lambda') F",
+              fz.refactor(a, L, lam, lamp).F() == F * (L.det() / (lam * lamp)))
     same = fz.refactor(a, L, 1, 1)
     parts.add("Lambda does not move I^alpha", Matrix.from_rows(fz.joint_image_constraints(same).nullspace()).rank() == 4
               and all(v == 0 for v in (fz.joint_image_constraints(a) @ Matrix.from_columns(
@@ -226,10 +230,10 @@ def check_refactor(inst) -> Outcome:
     return parts.outcome(independent_factorisation=c is not None)
 
 
-@checks("triggs/note-1/epipolar-line-pairs", _src("§3, Note 1", "C5"), "text claim",
-        "In F = u v' - v u', u_A and v_A are epipolar lines (u.e = v.e = 0, from F e = 0 and the independence of "
-        "u', v'), and u <-> u', v <-> v' are pairs of corresponding epipolar lines.",
-        generate=gen_factor, hypothesis=distinct_centres, default_instances=10)
+@checks_under("triggs/note-1/epipolar-line-pairs", _src("§3, Note 1", "C5"), "text claim",
+              "In F = u v' - v u', u_A and v_A are epipolar lines (u.e = v.e = 0, from F e = 0 and the independence of "
+              "u', v'), and u <-> u', v <-> v' are pairs of corresponding epipolar lines.",
+              generate=gen_factor, hypothesis=distinct_centres, default_instances=10)
 def check_note1(inst) -> Outcome:
     """C5 (Note 1): u_A e^A = v_A e^A = 0 (u, v are epipolar lines), and for x on u, F_{AA'} x^A =
     -(v.x) u_{A'} ~ u_{A'}: u and u' correspond."""

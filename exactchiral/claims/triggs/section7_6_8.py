@@ -183,7 +183,8 @@ def check_3d2d(inst) -> Outcome:
     Lup = grassmann_coordinates([X, Y])
     Llow = hodge_dual(Lup)
     parts.add("l_A P^A_a l^{ab} = 0 and l_A P^A_a l_{bc} eps^{abcd} = 0 for the image line",
-              w2i.line_residual_contravariant(P, l, Lup).is_zero() and w2i.line_residual_covariant(P, l, Llow).is_zero())
+              w2i.line_residual_contravariant(P, l, Lup).is_zero()
+              and w2i.line_residual_covariant(P, l, Llow).is_zero())
     pi = P.matrix.T @ l
     parts.add("l P x = l P y = 0", pi.dot(X) == 0 and pi.dot(Y) == 0)
     # four equations as linear forms in l_A: the 4x3 matrix (P^A_a L^{ab}) over (b, A) has rank 2

@@ -26,7 +26,7 @@ from ...tensors import grassmann_identities as gi
 from ...tensors import is_generic
 from ...tensors.instances import generic_cameras
 from ...tensors.joint_image import JointImage
-from .._shapes import nonzero, proof_evidence, residual_outcome
+from .._shapes import checks_under, nonzero, proof_evidence, residual_outcome
 from ..base import Erratum, Outcome, checks
 from ._common import GOLDEN, _src, rig
 
@@ -275,19 +275,19 @@ def printed_linear_G(inst) -> Outcome:
                    {"rank_without_F23": rank, "rank_T8": rT8})
 
 
-@checks("triggs/section-9/G-from-F-and-epipoles", _src("§9 text", "C43"), "text claim",
-        "G_{A1}^{A2A3} follows linearly from F_{A1A2}, F_{A1A3} and the epipoles e_1^{A2}, e_3^{A1}, e_3^{A2} "
-        "by applying [112, 11333] and [112, 22333].",
-        generate=lambda src: rig(src, 3, "generic"), hypothesis=_generic_rig, default_instances=6,
-        erratum=Erratum(
-            printed="G_{A1}^{A2A3} follows linearly from F_{A1A2}, F_{A1A3} and the corresponding epipoles "
-                    "e_1^{A2}, e_3^{A1} and e_3^{A2} by applying [112, 11333] and [112, 22333]",
-            corrected="the relation [112, 22333] (T12) has F_{A2A3} as the coefficients of G, so the inputs are "
-                      "F_12, F_13, F_23 and hat e_3^{A1}, hat e_1^{A2}, hat e_3^{A2}; the 54 equations then have "
-                      "rank 27 and determine G",
-            errata_id="E18 seed 001 §9: G from F's and epipoles needs F_23", kind="error",
-            printed_check=printed_linear_G,
-            witness=lambda: {"cameras": generic_cameras(random.Random(43), 3), "kind": "generic"}))
+@checks_under("triggs/section-9/G-from-F-and-epipoles", _src("§9 text", "C43"), "text claim",
+              "G_{A1}^{A2A3} follows linearly from F_{A1A2}, F_{A1A3} and the epipoles e_1^{A2}, e_3^{A1}, e_3^{A2} "
+              "by applying [112, 11333] and [112, 22333].",
+              generate=lambda src: rig(src, 3, "generic"), hypothesis=_generic_rig, default_instances=6,
+              erratum=Erratum(
+                  printed="G_{A1}^{A2A3} follows linearly from F_{A1A2}, F_{A1A3} and the corresponding epipoles "
+                          "e_1^{A2}, e_3^{A1} and e_3^{A2} by applying [112, 11333] and [112, 22333]",
+                  corrected="the relation [112, 22333] (T12) has F_{A2A3} as the coefficients of G, so the inputs are "
+                            "F_12, F_13, F_23 and hat e_3^{A1}, hat e_1^{A2}, hat e_3^{A2}; the 54 equations then have "
+                            "rank 27 and determine G",
+                  errata_id="E18 seed 001 §9: G from F's and epipoles needs F_23", kind="error",
+                  printed_check=printed_linear_G,
+                  witness=lambda: {"cameras": generic_cameras(random.Random(43), 3), "kind": "generic"}))
 def check_linear_G(inst) -> Outcome:
     """Corrected statement: with F_12, F_13, F_23 and hat e_3^{(1)}, hat e_1^{(2)}, hat e_3^{(2)} (one coherent
     scaling), the 54 equations of [112, 11333] (T8) and [112, 22333] (T12) are linear in G_{A1}^{A2A3}, have rank

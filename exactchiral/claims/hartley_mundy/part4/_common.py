@@ -25,6 +25,7 @@ from ....floating import hartley as fl
 from ....geometry import Camera
 from ....numbers import Matrix, Vector, projectively_equal
 from ....tensors import fundamental_matrix
+from ..._shapes import per_instance
 from ...base import FloatOutcome, Source
 
 
@@ -173,19 +174,6 @@ def gen_feasible_two_view(src) -> dict:
 
 def _feasible_truth(inst) -> bool:
     return all(p == (1, 1) for p in inst["scene"]["patterns"])
-
-
-def per_instance(fn):
-    """Memoise ``fn(inst)`` for the instance last seen (by identity): a claim's hypothesis and its check often need
-    the same costly answer (an exact LP) on the same instance, which the runner passes to both in turn."""
-    last = [None, None]
-
-    def wrapped(inst):
-        if last[0] is not inst:
-            last[0], last[1] = inst, fn(inst)
-        return last[1]
-    wrapped.__name__, wrapped.__doc__ = fn.__name__, fn.__doc__
-    return wrapped
 
 
 @per_instance

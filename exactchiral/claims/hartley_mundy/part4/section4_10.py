@@ -17,7 +17,7 @@ from ....floating import hartley as fl
 from ....numbers import Matrix, Vector, projectively_equal, sign
 from ....tensors import fundamental_matrix
 from ....tensors.estimation import EstimationError, estimate_fundamental
-from ..._shapes import direction, iff, unmet
+from ..._shapes import checks_under, direction, iff
 from ...base import FloatOutcome, Outcome, checks
 from ._common import per_instance
 from ._common import _src, _certified, gen_composition, S410, S4101, S4102, S4103
@@ -37,10 +37,10 @@ def quasi_affine_off_plane(inst) -> bool:
     return len(pts) == 2 and hm.is_quasi_affine(H, pts) and all(v.dot(hm.hat(p)) != 0 for p in pts)
 
 
-@checks("hartley-mundy/proposition-4.23", _src(S410, "Proposition 4.23"), "proposition",
-        "Quasi-affine maps preserve the separation of two points by a plane.",
-        generate=gen_prop_4_23, hypothesis=quasi_affine_off_plane, default_instances=30,
-        directions={"if": 7, "only_if": 7})
+@checks_under("hartley-mundy/proposition-4.23", _src(S410, "Proposition 4.23"), "proposition",
+              "Quasi-affine maps preserve the separation of two points by a plane.",
+              generate=gen_prop_4_23, hypothesis=quasi_affine_off_plane, default_instances=30,
+              directions={"if": 7, "only_if": 7})
 def check_proposition_4_23(inst) -> Outcome:
     """Prop. 4.23 (both directions): for H q.a. w.r.t. {x0, x1} and a plane v through neither point, x0 and x1 are
     on the same side of v iff x0', x1' are on the same side of v' = H^{-T} v; the proof's identity
@@ -119,16 +119,15 @@ def eta_nonzero(inst) -> bool:
     return all(e != 0 for e in cs.cheiral_sequence(inst["points"]).eta)
 
 
-@checks("hartley-mundy/theorem-4.24", _src(S4101, "Theorem 4.24"), "theorem",
-        "With all eta_i != 0, h is quasi-affine iff eta_i ≐ eps eta'_i for one eps = ±1.",
-        generate=lambda src: gen_sequence(src, zero_eta=False), hypothesis=eta_nonzero, float_check=float_sequence,
-        default_instances=40, directions={"if": 10, "only_if": 10})
+@checks_under("hartley-mundy/theorem-4.24", _src(S4101, "Theorem 4.24"), "theorem",
+              "With all eta_i != 0, h is quasi-affine iff eta_i ≐ eps eta'_i for one eps = ±1.",
+              generate=lambda src: gen_sequence(src, zero_eta=False), hypothesis=eta_nonzero,
+              float_check=float_sequence,
+              default_instances=40, directions={"if": 10, "only_if": 10})
 def check_theorem_4_24(inst) -> Outcome:
     """Thm 4.24 (both directions): with all eta_i != 0, h is q.a. (Def. 4.4 and Thm 4.5 agree) iff the cheiral
     sequences of {x_i} and {h(x_i)} agree up to one global sign; the proof's identity eta_i = eta'_i w_i with
     G = G' H.  Also (4.5): the value is invariant under q.a. maps."""
-    if not eta_nonzero(inst):
-        return unmet("some eta_i = 0 (see theorem-4.24/eta-zero)")
     pts, H = inst["points"], inst["H"]
     s, s2 = _sequences(inst)
     qa = hm.is_quasi_affine(H, pts)
@@ -166,18 +165,16 @@ def some_eta_zero(inst) -> bool:
     return bool(inst.get("e5")) or not eta_nonzero(inst)
 
 
-@checks("hartley-mundy/theorem-4.24/eta-zero", _src(S4101, "text after Theorem 4.24"), "text claim",
-        "Theorem 4.24 is not true without the assumption eta_i != 0.",
-        generate=lambda src: gen_sequence(src, zero_eta=True), hypothesis=some_eta_zero,
-        examples={"E5": {"e5": True}}, default_instances=40)
+@checks_under("hartley-mundy/theorem-4.24/eta-zero", _src(S4101, "text after Theorem 4.24"), "text claim",
+              "Theorem 4.24 is not true without the assumption eta_i != 0.",
+              generate=lambda src: gen_sequence(src, zero_eta=True), hypothesis=some_eta_zero,
+              examples={"E5": {"e5": True}}, default_instances=40)
 def check_eta_zero(inst) -> Outcome:
     """Without eta_i != 0: on the example E5 the converse fails (same sequence, not q.a.); on generated instances
     with some eta_i = 0 the forward direction survives (q.a. => same sequence up to sign, zeros included, since
     eta_i = eta'_i w_i) and the zeros are common to both sequences."""
     if inst.get("e5"):
         return e5_evidence()
-    if not some_eta_zero(inst):
-        return unmet("all eta_i != 0 (see theorem-4.24)")
     pts, H = inst["points"], inst["H"]
     s, s2 = _sequences(inst)
     zeros = [e == 0 for e in s.eta] == [e == 0 for e in s2.eta]
@@ -374,6 +371,15 @@ def sequences_from_views(inst, pairs) -> list:
     return out
 
 
+def sequences_agree(inst, results, names) -> Outcome:
+    """ok iff the two sequences of every non-degenerate set agree (``results`` from :func:`sequences_from_views`)."""
+    for idx, r in zip(inst["sets"], results):
+        if r is not None and r[0] != r[1]:
+            return Outcome(False, f"set {idx}: {names[0]} give {r[0]}, {names[1]} give {r[1]}")
+    done = sum(1 for r in results if r is not None)
+    return Outcome(True, "", {"sets": done, "degenerate_sets": len(results) - done})
+
+
 @per_instance
 def _truth_and_views_12(inst) -> list:
     return sequences_from_views(inst, (None, (0, 1)))
@@ -384,19 +390,12 @@ def some_set_nondegenerate(inst) -> bool:
     return any(r is not None for r in _truth_and_views_12(inst))
 
 
-@checks("hartley-mundy/section-4.10.3/algorithm", _src(S4103, "four steps"), "algorithm",
-        "Projective reconstruction with P = [I | 0], swap to a quasi-affine reconstruction, map to the "
-        "basis, eta: the cheiral sequence of a point set from two views.",
-        generate=gen_experiment, hypothesis=some_set_nondegenerate, default_instances=6)
+@checks_under("hartley-mundy/section-4.10.3/algorithm", _src(S4103, "four steps"), "algorithm",
+              "Projective reconstruction with P = [I | 0], swap to a quasi-affine reconstruction, map to the "
+              "basis, eta: the cheiral sequence of a point set from two views.",
+              generate=gen_experiment, hypothesis=some_set_nondegenerate, default_instances=6)
 def check_algorithm(inst) -> Outcome:
     """§4:10.3's four steps (projective reconstruction with P = [I | 0] from F estimated linearly from the image
     matches, quasi-affine reconstruction by the swap, map to the basis, eta) give the cheiral sequence of the true
     points (Thm 4.24: the reconstruction is q.a. equivalent to the truth), on every non-degenerate set."""
-    if not some_set_nondegenerate(inst):
-        return unmet("every 6-point set is degenerate")
-    results = _truth_and_views_12(inst)
-    for idx, r in zip(inst["sets"], results):
-        if r is not None and r[0] != r[1]:
-            return Outcome(False, f"set {idx}: from views {r[1]}, truth {r[0]}")
-    done = sum(1 for r in results if r is not None)
-    return Outcome(True, "", {"sets": done, "degenerate_sets": len(results) - done})
+    return sequences_agree(inst, _truth_and_views_12(inst), ("the true points", "views 1-2"))

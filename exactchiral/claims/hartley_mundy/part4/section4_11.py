@@ -3,11 +3,11 @@ of views agree (on synthetic three-view scenes: the report's images are not avai
 
 from __future__ import annotations
 
-from ..._shapes import unmet
-from ...base import Outcome, checks
+from ..._shapes import checks_under
+from ...base import Outcome
 from ._common import S411, _src
 from ._common import per_instance
-from .section4_10 import gen_experiment, sequences_from_views
+from .section4_10 import gen_experiment, sequences_agree, sequences_from_views
 
 
 @per_instance
@@ -20,18 +20,11 @@ def some_set_nondegenerate(inst) -> bool:
     return any(r is not None for r in _views_12_and_23(inst))
 
 
-@checks("hartley-mundy/section-4.11/view-pairs-agree", _src(S411, "experimental results"), "text claim",
-        "The cheiral sequences computed from the first and from the second pair of views agree.",
-        generate=gen_experiment, hypothesis=some_set_nondegenerate, default_instances=6)
+@checks_under("hartley-mundy/section-4.11/view-pairs-agree", _src(S411, "experimental results"), "text claim",
+              "The cheiral sequences computed from the first and from the second pair of views agree.",
+              generate=gen_experiment, hypothesis=some_set_nondegenerate, default_instances=6)
 def check_view_pairs(inst) -> Outcome:
     """§4:11: 'these invariant values were the same whether computed using the first pair of views or the second
     pair' (Thm 4.13 + Thm 4.24), on a synthetic three-view scene (the report's images are not available), for every
     non-degenerate 6-point set."""
-    if not some_set_nondegenerate(inst):
-        return unmet("every 6-point set is degenerate")
-    results = _views_12_and_23(inst)
-    for idx, r in zip(inst["sets"], results):
-        if r is not None and r[0] != r[1]:
-            return Outcome(False, f"set {idx}: views 1-2 give {r[0]}, views 2-3 give {r[1]}")
-    done = sum(1 for r in results if r is not None)
-    return Outcome(True, "", {"sets": done, "degenerate_sets": len(results) - done})
+    return sequences_agree(inst, _views_12_and_23(inst), ("views 1-2", "views 2-3"))

@@ -9,7 +9,7 @@ from ....errors import PointError
 from ....floating import hartley as fl
 from ....geometry import Camera
 from ....numbers import sign
-from ..._shapes import direction
+from ..._shapes import checks_under, direction
 from ...base import FloatOutcome, Outcome, checks
 from ._common import _src, gen_camera_point, S42
 
@@ -19,13 +19,14 @@ def finite_camera_and_point(inst) -> bool:
     return inst["P"].det_G != 0 and inst["x"][3] != 0
 
 
-@checks("hartley-mundy/definition-4.1", _src(S42, "Definition 4.1"), "definition",
-        "P = [M | v] is normalised iff det M > 0; then x is in front iff P x^ = w u^ with w > 0; any P is "
-        "normalised by multiplying by -1; [I | 0] sees points with z > 0 in front.",
-        generate=gen_camera_point, hypothesis=finite_camera_and_point, default_instances=30)
+@checks_under("hartley-mundy/definition-4.1", _src(S42, "Definition 4.1"), "definition",
+              "P = [M | v] is normalised iff det M > 0; then x is in front iff P x^ = w u^ with w > 0; any P is "
+              "normalised by multiplying by -1; [I | 0] sees points with z > 0 in front.",
+              generate=gen_camera_point, hypothesis=finite_camera_and_point, default_instances=30)
 def check_definition_4_1(inst) -> Outcome:
-    """Definition 4.1 (for a finite camera and point): P normalised iff det M > 0; -P is normalised when det M < 0; with the convention, [I | 0]
-    sees points with z > 0 in front; and 'in front' (w > 0 for normalised P, x^) agrees with seed 000's depth."""
+    """Definition 4.1 (for a finite camera and point): P normalised iff det M > 0; -P is normalised when det M < 0; with
+    the convention, [I | 0] sees points with z > 0 in front; and 'in front' (w > 0 for normalised P, x^) agrees with
+    seed 000's depth."""
     P, x = inst["P"], inst["x"]
     Pn = hm.normalized(P)
     ok = hm.is_normalized(P) == (P.det_G > 0)
@@ -65,10 +66,10 @@ def check_definition_4_2(inst) -> Outcome:
     return Outcome(ok, "", {"chi_cubed": c3})
 
 
-@checks("hartley-mundy/proposition-4.3", _src(S42, "Proposition 4.3"), "proposition",
-        "x lies in front of P iff chi(x; P) > 0 (chi infinite on the principal plane).",
-        generate=gen_camera_point, hypothesis=finite_camera_and_point, default_instances=30,
-        directions={"if": 7, "only_if": 7})
+@checks_under("hartley-mundy/proposition-4.3", _src(S42, "Proposition 4.3"), "proposition",
+              "x lies in front of P iff chi(x; P) > 0 (chi infinite on the principal plane).",
+              generate=gen_camera_point, hypothesis=finite_camera_and_point, default_instances=30,
+              directions={"if": 7, "only_if": 7})
 def check_proposition_4_3(inst) -> Outcome:
     """Prop. 4.3: x (finite, camera finite) lies in front of P (Definition 4.1, decided on the normalised camera)
     iff chi(x; P) > 0 (both directions: points in front and behind); on the principal plane chi is infinite (an

@@ -11,7 +11,7 @@ from ....chirality import hartley as hm
 from ....chirality.hartley_scenes import planar_scene
 from ....floating import hartley as fl
 from ....numbers import Matrix, Vector, projectively_equal
-from ..._shapes import direction, iff
+from ..._shapes import checks_under, direction, iff
 from ...base import FloatOutcome, Outcome, checks
 from ._common import _src, _certified, gen_quasi_affine, gen_composition, S43
 
@@ -47,7 +47,8 @@ def check_theorem_4_5(inst) -> Outcome:
         return Outcome(False, f"Definition 4.4 says {a.quasi_affine}, Theorem 4.5 says {b.quasi_affine}",
                        {"w": b.w}, direction=direction(a.quasi_affine))
     return Outcome(True, "" if hyp else "a point on pi_inf: both say not quasi-affine",
-                   {"quasi_affine": a.quasi_affine, "w": b.w, "mode": inst["mode"]}, direction=direction(a.quasi_affine))
+                   {"quasi_affine": a.quasi_affine, "w": b.w, "mode": inst["mode"]},
+                   direction=direction(a.quasi_affine))
 
 
 def quasi_affine_h(inst) -> bool:
@@ -55,10 +56,10 @@ def quasi_affine_h(inst) -> bool:
     return hm.is_quasi_affine(inst["H"], inst["points"])
 
 
-@checks("hartley-mundy/section-4.3/inverse-and-composition", _src(S43, "text after Definition 4.4"), "text claim",
-        "If h is q.a. w.r.t. B then h^{-1} is q.a. w.r.t. h(B); if g is q.a. w.r.t. h(B) then g o h is q.a. "
-        "w.r.t. B; q.a. maps w.r.t. a fixed B do not form a group.",
-        generate=gen_composition, hypothesis=quasi_affine_h, default_instances=30)
+@checks_under("hartley-mundy/section-4.3/inverse-and-composition", _src(S43, "text after Definition 4.4"), "text claim",
+              "If h is q.a. w.r.t. B then h^{-1} is q.a. w.r.t. h(B); if g is q.a. w.r.t. h(B) then g o h is q.a. "
+              "w.r.t. B; q.a. maps w.r.t. a fixed B do not form a group.",
+              generate=gen_composition, hypothesis=quasi_affine_h, default_instances=30)
 def check_composition_inverse(inst) -> Outcome:
     """§4:3: if h is q.a. w.r.t. B then h^{-1} is q.a. w.r.t. h(B); if moreover g is q.a. w.r.t. h(B) then g o h is
     q.a. w.r.t. B (decided by Def. 4.4 and Thm 4.5)."""
@@ -112,17 +113,23 @@ def gen_planar(src) -> dict:
     sc = planar_scene(src, n=src.integer(3, 7))
     want_front = src.integer(0, 2) > 0
     for k in range(200):
-        P = gen.camera(src, 6)
-        if P.principal_plane.dot(sc["x"][0]) == 0:
+        P = _camera_facing(src, sc["x"][0])
+        if P is None:
             continue
-        if P.depth_sign(sc["x"][0]) < 0:
-            P = gen.mirrored(P)
         A = P.matrix @ sc["E"]
         if A.det() != 0 and all(P.principal_plane.dot(x) != 0 for x in sc["x"]):
             if not want_front or all(P.depth_sign(x) > 0 for x in sc["x"]) or k == 199:
                 break
     sc["P"] = P
     return sc
+
+
+def _camera_facing(src, x):
+    """A random camera with x in front of it (mirrored if needed), or None when x falls on its principal plane."""
+    P = gen.camera(src, 6)
+    if P.principal_plane.dot(x) == 0:
+        return None
+    return gen.mirrored(P) if P.depth_sign(x) < 0 else P
 
 
 @checks("hartley-mundy/theorem-4.6", _src(S43, "Theorem 4.6"), "theorem",
@@ -158,12 +165,8 @@ def gen_two_planar(src) -> dict:
         cams = []
         for _ in range(2):
             for _ in range(100):
-                P = gen.camera(src, 6)
-                if P.principal_plane.dot(sc["x"][0]) == 0:
-                    continue
-                if P.depth_sign(sc["x"][0]) < 0:
-                    P = gen.mirrored(P)
-                if (P.matrix @ sc["E"]).det() != 0:
+                P = _camera_facing(src, sc["x"][0])
+                if P is not None and (P.matrix @ sc["E"]).det() != 0:
                     cams.append(P)
                     break
         keep = [k for k, x in enumerate(sc["x"]) if all(A.principal_plane.dot(x) != 0 and A.depth_sign(x) > 0
@@ -192,9 +195,9 @@ def visible_in_general_position(inst) -> bool:
                for i, j, k in ((0, 1, 2), (0, 1, 3), (0, 2, 3), (1, 2, 3)))
 
 
-@checks("hartley-mundy/proposition-4.7", _src(S43, "Proposition 4.7"), "proposition",
-        "For two views of planar points there is H with H u^_i = w_i u^'_i and all w_i of one sign.",
-        generate=gen_two_planar, hypothesis=visible_in_general_position, default_instances=15)
+@checks_under("hartley-mundy/proposition-4.7", _src(S43, "Proposition 4.7"), "proposition",
+              "For two views of planar points there is H with H u^_i = w_i u^'_i and all w_i of one sign.",
+              generate=gen_two_planar, hypothesis=visible_in_general_position, default_instances=15)
 def check_proposition_4_7(inst) -> Outcome:
     """Prop. 4.7: for two views of planar points (visible in both), the H computed from four image correspondences
     maps every u^_i to w_i u^'_i with all w_i of one sign."""

@@ -15,7 +15,7 @@ from ....chirality.hartley_scenes import projective_frame, true_scene, weak_real
 from ....geometry import Arrangement, Camera
 from ....numbers import Vector, sign
 from ....tensors import fundamental_matrix
-from ..._shapes import direction, iff
+from ..._shapes import checks_under, direction, iff
 from ...base import Erratum, Outcome, checks
 from ._common import (S44, S441, S442, FRAME_MODES, _feasible_truth, _map_between, _src, _strong_frames,
                       feasible_configuration, float_sign_condition, gen_camera_point, gen_signed_centre, gen_two_view,
@@ -91,12 +91,12 @@ def finite_camera(inst) -> bool:
     return inst["P"].det_G != 0
 
 
-@checks("hartley-mundy/equation-4.2/agrees-with-chiral-domain-lemma-4",
-        _src(S441, "(4.2) = seed 000 Lemma 4"), "text claim",
-        "For finite cameras (4.2) is seed 000 Lemma 4 (2): A H^{-1} is finite iff h^T c_A != 0 and its "
-        "normalised centre is H c_A / (h^T c_A).",
-        generate=gen_lemma_4_link, hypothesis=finite_camera, default_instances=30,
-        directions={"if": 7, "only_if": 7})
+@checks_under("hartley-mundy/equation-4.2/agrees-with-chiral-domain-lemma-4",
+              _src(S441, "(4.2) = seed 000 Lemma 4"), "text claim",
+              "For finite cameras (4.2) is seed 000 Lemma 4 (2): A H^{-1} is finite iff h^T c_A != 0 and its "
+              "normalised centre is H c_A / (h^T c_A).",
+              generate=gen_lemma_4_link, hypothesis=finite_camera, default_instances=30,
+              directions={"if": 7, "only_if": 7})
 def check_equation_4_2_link(inst) -> Outcome:
     """Link: (4.2) is seed 000 Lemma 4 (2) for finite cameras: with c_A the normalised centre and c_P = det(M) c_A,
     the normalised centre of A H^{-1} is H c_A / (h^T c_A), and A H^{-1} is finite iff h^T c_A != 0 (both
@@ -212,11 +212,11 @@ def off_pi_inf(inst) -> bool:
     return h.dot(hm.hat(inst["x"])) != 0 and h.dot(hm.hat(hm.signed_centre(inst["P"]))) != 0
 
 
-@checks("hartley-mundy/proposition-4.10", _src(S441, "Proposition 4.10"), "proposition",
-        "For det H > 0 the cheirality of x is preserved iff x lies on the same side of pi_inf as the camera "
-        "centre.",
-        generate=lambda src: gen_affine_or_projective(src, False), hypothesis=off_pi_inf, default_instances=40,
-        directions={"if": 10, "only_if": 10})
+@checks_under("hartley-mundy/proposition-4.10", _src(S441, "Proposition 4.10"), "proposition",
+              "For det H > 0 the cheirality of x is preserved iff x lies on the same side of pi_inf as the camera "
+              "centre.",
+              generate=lambda src: gen_affine_or_projective(src, False), hypothesis=off_pi_inf, default_instances=40,
+              directions={"if": 10, "only_if": 10})
 def check_proposition_4_10(inst) -> Outcome:
     """Prop. 4.10: det H > 0, x and the centre finite and off pi_inf: cheirality preserved iff x and c lie on the
     same side of pi_inf (h_4^T x^ ≐ h_4^T c^)."""
@@ -235,11 +235,11 @@ def two_strong_realizations(inst) -> bool:
     return len(inst["xs"]) >= 5 and general_position(inst["xs"]) and feasible_configuration(inst)
 
 
-@checks("hartley-mundy/theorem-4.11", _src(S442, "Theorem 4.11"), "theorem",
-        "Two strong realizations of one epipolar configuration are related by a projectivity q.a. w.r.t. the "
-        "points.",
-        generate=lambda src: gen_two_view(src, ((), ((-1, -1),)), (5, 7)), hypothesis=two_strong_realizations,
-        default_instances=12)
+@checks_under("hartley-mundy/theorem-4.11", _src(S442, "Theorem 4.11"), "theorem",
+              "Two strong realizations of one epipolar configuration are related by a projectivity q.a. w.r.t. the "
+              "points.",
+              generate=lambda src: gen_two_view(src, ((), ((-1, -1),)), (5, 7)), hypothesis=two_strong_realizations,
+              default_instances=12)
 def check_theorem_4_11(inst) -> Outcome:
     """Thm 4.11: two strong realizations of one epipolar configuration are related by a projectivity that is q.a.
     w.r.t. the points (the map is recomputed from five point pairs; q.a. decided by Def. 4.4 and Thm 4.5)."""
@@ -259,10 +259,10 @@ def check_theorem_4_11(inst) -> Outcome:
     return Outcome(True, "", {"realizations": len(sets)})
 
 
-@checks("hartley-mundy/corollary-4.12", _src(S442, "Corollary 4.12"), "corollary",
-        "If the true points are in front of both true cameras, any strong realization is related to the "
-        "truth by a quasi-affine map.",
-        generate=gen_two_view, hypothesis=_feasible_truth, default_instances=15)
+@checks_under("hartley-mundy/corollary-4.12", _src(S442, "Corollary 4.12"), "corollary",
+              "If the true points are in front of both true cameras, any strong realization is related to the "
+              "truth by a quasi-affine map.",
+              generate=gen_two_view, hypothesis=_feasible_truth, default_instances=15)
 def check_corollary_4_12(inst) -> Outcome:
     """Cor. 4.12: if the true points are in front of both true cameras, every strong realization (each feasible
     delta, and the constructive one) is related to the truth by a q.a. map (the composite H H0 is known; its q.a.
@@ -297,9 +297,9 @@ def _no_point_at_an_epipole(inst) -> bool:
     return general_position(pts)
 
 
-@checks("hartley-mundy/theorem-4.13", _src(S442, "Theorem 4.13"), "theorem",
-        "Strong realizations from different image pairs of one point set are related by a q.a. map.",
-        generate=gen_three_view, hypothesis=_no_point_at_an_epipole, default_instances=8)
+@checks_under("hartley-mundy/theorem-4.13", _src(S442, "Theorem 4.13"), "theorem",
+              "Strong realizations from different image pairs of one point set are related by a q.a. map.",
+              generate=gen_three_view, hypothesis=_no_point_at_an_epipole, default_instances=8)
 def check_theorem_4_13(inst) -> Outcome:
     """Thm 4.13: strong realizations computed from two different image pairs (views 1-2 and 2-3, each from the
     images through F and the normal form) are related by a q.a. map of the points."""
@@ -348,12 +348,12 @@ def some_finite_frame(inst) -> bool:
     return bool(_finite_frames(inst))
 
 
-@checks("hartley-mundy/section-4.4/strong-realization-is-finite-chiral-reconstruction",
-        _src(S44, "strong realization = seed 000 §5.1 finite chiral reconstruction"), "definition",
-        "Hartley's strong realization is seed 000's finite chiral reconstruction (every point finite and in "
-        "the chiral domain D_A, Definitions 1 and 5).",
-        generate=gen_strong_link, hypothesis=some_finite_frame, default_instances=20,
-        directions={"if": 5, "only_if": 5})
+@checks_under("hartley-mundy/section-4.4/strong-realization-is-finite-chiral-reconstruction",
+              _src(S44, "strong realization = seed 000 §5.1 finite chiral reconstruction"), "definition",
+              "Hartley's strong realization is seed 000's finite chiral reconstruction (every point finite and in "
+              "the chiral domain D_A, Definitions 1 and 5).",
+              generate=gen_strong_link, hypothesis=some_finite_frame, default_instances=20,
+              directions={"if": 5, "only_if": 5})
 def check_link_strong_is_chiral(inst) -> Outcome:
     """Hartley's strong realization = seed 000's finite chiral reconstruction (Definition 5 with finite points):
     for finite cameras, chi(x_i; P) > 0 and chi(x_i; P') > 0 for all i iff every x_i is finite and in D_A

@@ -13,15 +13,15 @@ from ....cones import feasible
 from ....geometry import Arrangement, Camera
 from ....numbers import Vector, projectively_equal, sign
 from ....tensors import fundamental_matrix
-from ..._shapes import direction
+from ..._shapes import checks_under, direction
 from ...base import Outcome, checks
 from ._common import (S45, E2_P2, E3_P2, _certified, _example, _src, _strong_frames, feasible_configuration,
                       finite_cameras, float_sign_condition, gen_two_view, sign_condition, strong_answer)
 
 
-@checks("hartley-mundy/proposition-4.14", _src(S45, "Proposition 4.14"), "proposition",
-        "In a realization of a feasible epipolar configuration w_i w'_i has the same sign for all i.",
-        generate=gen_two_view, hypothesis=feasible_configuration, default_instances=15)
+@checks_under("hartley-mundy/proposition-4.14", _src(S45, "Proposition 4.14"), "proposition",
+              "In a realization of a feasible epipolar configuration w_i w'_i has the same sign for all i.",
+              generate=gen_two_view, hypothesis=feasible_configuration, default_instances=15)
 def check_proposition_4_14(inst) -> Outcome:
     """Prop. 4.14: a realization of a feasible configuration has w_i w'_i of one sign (in every frame: the
     given weak realization, the normal form, and the strong realizations found)."""
@@ -76,12 +76,13 @@ def gen_constructive(src) -> dict:
     return gen_two_view(src, extra_choices=((), (), ((-1, -1),)))
 
 
-@checks("hartley-mundy/theorem-4.16/constructive-proof", _src(S45, "proof of Theorem 4.16, Figs 4.4-4.7"), "text claim",
-        "The two-step construction (pi_inf through the line of the principal planes; then a plane separating "
-        "the centres but not X, or diag(-1,-1,-1,1)) turns any weak realization satisfying the sign "
-        "condition into a strong one.",
-        generate=gen_constructive, hypothesis=sign_condition, default_instances=30,
-        examples={"E2": _example(E2_P2), "E3": _example(E3_P2)})
+@checks_under("hartley-mundy/theorem-4.16/constructive-proof", _src(S45, "proof of Theorem 4.16, Figs 4.4-4.7"),
+              "text claim",
+              "The two-step construction (pi_inf through the line of the principal planes; then a plane separating "
+              "the centres but not X, or diag(-1,-1,-1,1)) turns any weak realization satisfying the sign "
+              "condition into a strong one.",
+              generate=gen_constructive, hypothesis=sign_condition, default_instances=30,
+              examples={"E2": _example(E2_P2), "E3": _example(E3_P2)})
 def check_constructive_proof(inst) -> Outcome:
     """The proof of Thm 4.16 (§4:5, Figs 4.4-4.7) carried out exactly: step 1 puts X on one side of each camera,
     step 2 (case by the position of the second centre) ends with a strong realization (verified by chi and the
@@ -265,10 +266,10 @@ def check_condition_4_15(inst) -> Outcome:
                               "points_at_infinity": sum(1 for x in xs if x[3] == 0)})
 
 
-@checks("hartley-mundy/theorem-4.16/agrees-with-chiral-domain-theorem-9",
-        _src(S45, "Theorem 4.16 = seed 000 Theorem 9"), "theorem",
-        "Hartley's Theorem 4.16 and seed 000's Theorem 9 give the same verdicts on the same instances.",
-        generate=gen_two_view, hypothesis=finite_cameras, default_instances=20)
+@checks_under("hartley-mundy/theorem-4.16/agrees-with-chiral-domain-theorem-9",
+              _src(S45, "Theorem 4.16 = seed 000 Theorem 9"), "theorem",
+              "Hartley's Theorem 4.16 and seed 000's Theorem 9 give the same verdicts on the same instances.",
+              generate=gen_two_view, hypothesis=finite_cameras, default_instances=20)
 def check_link_theorem_9(inst) -> Outcome:
     """Hartley's Thm 4.16 and seed 000's Thm 9 give the same verdict on the same instance (finite cameras): the
     sign of w_i w'_i is constant iff (n_1^T q_k)(n_2^T q_k) is (n_i^T q = det(G_i) w_i), and both agree with the

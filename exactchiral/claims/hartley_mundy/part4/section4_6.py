@@ -12,7 +12,7 @@ from ....chirality.cheiral import complete_to_homography
 from ....chirality.hartley_scenes import real_camera
 from ....floating import hartley as fl
 from ....numbers import Matrix, Vector, sign
-from ..._shapes import direction
+from ..._shapes import checks_under, direction
 from ...base import FloatOutcome, Outcome, checks
 from ._common import (S46, E2_P2, E3_P2, _certified, _example, _src, feasible_configuration, gen_feasible_two_view,
                       strong_answer)
@@ -290,18 +290,18 @@ def sympy_rational(q):
     return sympy.Rational(int(q.p), int(q.q))
 
 
-@checks("hartley-mundy/theorem-4.20", _src(S46, "Theorem 4.20"), "theorem",
-        "An oppositely oriented strong realization exists iff some plane has both centres on one side and "
-        "all points on the other.",
-        generate=gen_feasible_two_view, hypothesis=feasible_configuration, default_instances=20,
-        directions={"if": 5, "only_if": 5},
-        examples={"E2 (both orientations)": _example(E2_P2), "E3 (unique)": _example(E3_P2)})
+@checks_under("hartley-mundy/theorem-4.20", _src(S46, "Theorem 4.20"), "theorem",
+              "An oppositely oriented strong realization exists iff some plane has both centres on one side and "
+              "all points on the other.",
+              generate=gen_feasible_two_view, hypothesis=feasible_configuration, default_instances=20,
+              directions={"if": 5, "only_if": 5},
+              examples={"E2 (both orientations)": _example(E2_P2), "E3 (unique)": _example(E3_P2)})
 def check_theorem_4_20(inst) -> Outcome:
-    """Thm 4.20 (both directions: configurations with one orientation and with two): given a strong realization, an oppositely oriented one exists iff some plane has
-    both centres on one side and all points on the other (decided by exact LP in the strong realization,
-    certified); equivalently both delta are feasible in (4.4).  For '<=' the proof's H = A G (G sends the
-    separating plane to infinity, det G > 0, det A < 0 affine) is built and verified strong with det < 0; for
-    '=>' the plane sent to infinity by the map between the two realizations separates."""
+    """Thm 4.20 (both directions: configurations with one orientation and with two): given a strong realization, an
+    oppositely oriented one exists iff some plane has both centres on one side and all points on the other (decided by
+    exact LP in the strong realization, certified); equivalently both delta are feasible in (4.4).  For '<=' the proof's
+    H = A G (G sends the separating plane to infinity, det G > 0, det A < 0 affine) is built and verified strong with
+    det < 0; for '=>' the plane sent to infinity by the map between the two realizations separates."""
     P, P2, xs = inst["P"], inst["P2"], inst["xs"]
     ans = strong_answer(inst)
     d0, H = next(iter(ans.H.items()))

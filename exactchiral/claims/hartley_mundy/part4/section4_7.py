@@ -15,18 +15,18 @@ from ....errors import PointError
 from ....floating import hartley as fl
 from ....numbers import Matrix, Vector, projectively_equal, sign
 from ....optional import optional_module
-from ..._shapes import direction
-from ...base import FloatOutcome, Outcome, checks
+from ..._shapes import checks_under, direction
+from ...base import FloatOutcome, Outcome
 from ._common import (S47, S471, E2_P2, E3_P2, _certified, _example, _feasible_truth, _map_between, _src,
                       finite_cameras, gen_feasible_two_view, gen_two_view, general_position, per_instance,
                       sign_condition, strong_answer)
 
 
-@checks("hartley-mundy/equation-4.4", _src(S47, "(4.4)"), "text claim",
-        "A weak realization (normalised w_i, w'_i > 0) becomes strong under H (last row h_4, sign det H = "
-        "delta) iff x_i^T h_4 > 0, delta c^T h_4 > 0, delta c'^T h_4 > 0; solve for delta = +1 and -1.",
-        generate=gen_feasible_two_view, hypothesis=sign_condition, default_instances=20,
-        directions={"if": 5, "only_if": 5}, examples={"E2": _example(E2_P2), "E3": _example(E3_P2)})
+@checks_under("hartley-mundy/equation-4.4", _src(S47, "(4.4)"), "text claim",
+              "A weak realization (normalised w_i, w'_i > 0) becomes strong under H (last row h_4, sign det H = "
+              "delta) iff x_i^T h_4 > 0, delta c^T h_4 > 0, delta c'^T h_4 > 0; solve for delta = +1 and -1.",
+              generate=gen_feasible_two_view, hypothesis=sign_condition, default_instances=20,
+              directions={"if": 5, "only_if": 5}, examples={"E2": _example(E2_P2), "E3": _example(E3_P2)})
 def check_equation_4_4(inst) -> Outcome:
     """(4.4) for delta = +1 and -1, as printed (after w_i, w'_i > 0): a solution h_4 completed to H with last row
     h_4 and sign det H = delta gives a strong realization (chi > 0 in both cameras), and a strong realization's H
@@ -83,11 +83,12 @@ def float_printed_lp(inst):
     return FloatOutcome(agree, "; ".join(notes))
 
 
-@checks("hartley-mundy/section-4.7/linear-program", _src(S47, "Solving the Cheiral Inequalities"), "algorithm",
-        "Maximise d subject to a^T h_4 >= d for the rows a of (4.4) and -1 <= v_i <= 1; a solution with "
-        "d > 0 is a desired solution.",
-        generate=gen_feasible_two_view, hypothesis=sign_condition, float_check=float_printed_lp, default_instances=15,
-        directions={"if": 4, "only_if": 4}, examples={"E2": _example(E2_P2), "E3": _example(E3_P2)})
+@checks_under("hartley-mundy/section-4.7/linear-program", _src(S47, "Solving the Cheiral Inequalities"), "algorithm",
+              "Maximise d subject to a^T h_4 >= d for the rows a of (4.4) and -1 <= v_i <= 1; a solution with "
+              "d > 0 is a desired solution.",
+              generate=gen_feasible_two_view, hypothesis=sign_condition, float_check=float_printed_lp,
+              default_instances=15,
+              directions={"if": 4, "only_if": 4}, examples={"E2": _example(E2_P2), "E3": _example(E3_P2)})
 def check_printed_lp(inst) -> Outcome:
     """§4:7 'Solving the cheiral inequalities': maximise d with a^T h_4 >= d (a the rows of (4.4)) in the box
     -1 <= v_i <= 1; 'if a solution is found for which d > 0 then this will be a desired solution' — and d* > 0 iff
@@ -113,9 +114,9 @@ def check_printed_lp(inst) -> Outcome:
     return Outcome(True, "", {"d_star": out}, direction=direction(all(v > 0 for v in out.values())))
 
 
-@checks("hartley-mundy/section-4.7/simple-form", _src(S47, "text after (4.4)"), "text claim",
-        "If the last component of h_4 is nonzero, H can be chosen with first three rows ±[I | 0].",
-        generate=gen_feasible_two_view, hypothesis=sign_condition, default_instances=15)
+@checks_under("hartley-mundy/section-4.7/simple-form", _src(S47, "text after (4.4)"), "text claim",
+              "If the last component of h_4 is nonzero, H can be chosen with first three rows ±[I | 0].",
+              generate=gen_feasible_two_view, hypothesis=sign_condition, default_instances=15)
 def check_simple_form(inst) -> Outcome:
     """§4:7: 'If the last component of h_4 is non-zero, then H can be chosen ... first three rows ±[I | 0]': with
     s = delta sign(v_4), H = [s [I | 0]; h_4^T] has det H = s v_4 ≐ delta and gives the strong realization.  For each
@@ -158,10 +159,11 @@ def finite_with_sign_condition(inst) -> bool:
     return finite_cameras(inst) and sign_condition(inst)
 
 
-@checks("hartley-mundy/equation-4.4/is-chiral-domain-theorem-7", _src(S47, "(4.4) = seed 000 Theorem 7"), "text claim",
-        "The cheiral inequalities (4.4) for delta = +1 / -1 are seed 000's cone conditions (Theorem 7) with "
-        "K_Q^* replaced by its interior: the strict systems T_1 / T_2 of the signed reconstruction.",
-        generate=gen_feasible_two_view, hypothesis=finite_with_sign_condition, default_instances=20)
+@checks_under("hartley-mundy/equation-4.4/is-chiral-domain-theorem-7", _src(S47, "(4.4) = seed 000 Theorem 7"),
+              "text claim",
+              "The cheiral inequalities (4.4) for delta = +1 / -1 are seed 000's cone conditions (Theorem 7) with "
+              "K_Q^* replaced by its interior: the strict systems T_1 / T_2 of the signed reconstruction.",
+              generate=gen_feasible_two_view, hypothesis=finite_with_sign_condition, default_instances=20)
 def check_equation_4_4_link(inst) -> Outcome:
     """Link to seed 000 Theorem 7: for finite cameras, (4.4) with delta = +1 (-1) is the strict system T_1 (T_2)
     of cheiral.py (rows sigma_i c_i and ±q_k of the signed reconstruction): every printed row is a positive
@@ -195,11 +197,11 @@ def gen_qa_reconstruction(src) -> dict:
     return inst
 
 
-@checks("hartley-mundy/section-4.7.1/quasi-affine-reconstruction", _src(S471, "§4:7.1"), "text claim",
-        "Solving only x_i^T h_4 > 0 (e.g. h_4 = alpha p_3 + (1 - alpha) p'_3) gives a quasi-affine "
-        "reconstruction; all points then lie on one side of each camera (behind the first if "
-        "delta c^T h_4 < 0).",
-        generate=gen_qa_reconstruction, hypothesis=_feasible_truth, default_instances=20)
+@checks_under("hartley-mundy/section-4.7.1/quasi-affine-reconstruction", _src(S471, "§4:7.1"), "text claim",
+              "Solving only x_i^T h_4 > 0 (e.g. h_4 = alpha p_3 + (1 - alpha) p'_3) gives a quasi-affine "
+              "reconstruction; all points then lie on one side of each camera (behind the first if "
+              "delta c^T h_4 < 0).",
+              generate=gen_qa_reconstruction, hypothesis=_feasible_truth, default_instances=20)
 def check_quasi_affine_reconstruction(inst) -> Outcome:
     """§4:7.1: solving only x_i^T h_4 > 0 — h_4 = alpha p_3 + (1 - alpha) p'_3, 0 <= alpha <= 1 — gives a
     reconstruction related to the truth by a q.a. map (both decisions); all points then lie on one side of each
@@ -249,10 +251,10 @@ def swap_hypothesis(inst) -> bool:
     return _feasible_truth(inst) and len(pts) >= 5 and general_position(pts) and _normal_form(inst) is not None
 
 
-@checks("hartley-mundy/section-4.7.1/swap", _src(S471, "the algorithm for P = [I | 0]"), "algorithm",
-        "For a projective reconstruction with P = [I | 0], swapping the last two coordinates of every point "
-        "and the last two columns of every camera gives a quasi-affine reconstruction.",
-        generate=lambda src: gen_two_view(src, ((),), (5, 8)), hypothesis=swap_hypothesis, default_instances=15)
+@checks_under("hartley-mundy/section-4.7.1/swap", _src(S471, "the algorithm for P = [I | 0]"), "algorithm",
+              "For a projective reconstruction with P = [I | 0], swapping the last two coordinates of every point "
+              "and the last two columns of every camera gives a quasi-affine reconstruction.",
+              generate=lambda src: gen_two_view(src, ((),), (5, 8)), hypothesis=swap_hypothesis, default_instances=15)
 def check_swap(inst) -> Outcome:
     """§4:7.1 algorithm: for a projective reconstruction with P = [I | 0] (the normal form computed from F and the
     images), swapping the last two coordinates of the points and the last two columns of the cameras gives a q.a.

@@ -10,6 +10,7 @@ from ....chirality import hartley as hm
 from ....chirality import realizations as rz
 from ....geometry import Camera
 from ....numbers import Vector, sign
+from ..._shapes import checks_under
 from ...base import Outcome, checks
 from ._common import _src, gen_two_view, _feasible_truth, S49
 
@@ -71,11 +72,13 @@ def no_separating_plane(inst) -> bool:
     return not res.feasible
 
 
-@checks("hartley-mundy/section-4.9/orientation-determined", _src(S49, "text after Proposition 4.22"), "text claim",
-        "Unless a plane separates the camera centres from the points, the orientation of a projective "
-        "reconstruction (the sign of det of its map to the truth) is determined, by the LPs of §4:7.",
-        generate=lambda src: gen_two_view(src, ((),), (3, 7), kind=src.choice(("surrounding", "surrounding", None))),
-        hypothesis=no_separating_plane, default_instances=20)
+@checks_under("hartley-mundy/section-4.9/orientation-determined", _src(S49, "text after Proposition 4.22"),
+              "text claim",
+              "Unless a plane separates the camera centres from the points, the orientation of a projective "
+              "reconstruction (the sign of det of its map to the truth) is determined, by the LPs of §4:7.",
+              generate=lambda src: gen_two_view(src, ((),), (3, 7),
+                                                kind=src.choice(("surrounding", "surrounding", None))),
+              hypothesis=no_separating_plane, default_instances=20)
 def check_orientation_determined(inst) -> Outcome:
     """§4:9 (text after Prop. 4.22): when no plane separates the centres from the points (decided in the true
     frame), the orientation of the frame is determined: exactly one delta is feasible in (4.4), and the map from

@@ -40,6 +40,15 @@ def gen_table(m: int):
     return gen
 
 
+def gen_correspondence(m: int):
+    """A generator of m generic cameras and the images ("points") of one world point."""
+    def gen(src):
+        inst = _rig(src, m)
+        inst["points"] = images(inst["cameras"], world_point(src, inst["cameras"]))
+        return inst
+    return gen
+
+
 def generic_rig(inst) -> bool:
     """The hypothesis "generic cameras": every 4x4 minor of the stacked camera matrices is nonzero."""
     return is_generic(inst["cameras"])

@@ -14,6 +14,7 @@ from ....tensors.constraints import line_transfer, point_transfer
 from ....tensors.estimation import cameras_from_trifocal, closed_form_512, epipoles_from_trifocal, projective_gauge
 from ....tensors.instances import draw_int, images, world_point
 from ....tensors.trifocal import trifocal_normal_form
+from ..._shapes import checks_under
 from ...base import Erratum, Outcome, checks
 from ._common import _rig, _src, _vec, gen_table
 
@@ -231,16 +232,16 @@ def evidence_5_7() -> Outcome:
     return Outcome(not out.ok, out.detail, out.evidence)
 
 
-@checks("hartley-mundy/equation-5.7", _src("§5:2.4", "(5.7)"), "text claim",
-        "For M = [I | 0] and x = (u; t): t = u^k (u'^i a^j_k - u'^j a^i_k) / (u'^j a^i_4 - u'^i a^j_4), one "
-        "estimate per pair i != j, and x ~ ((u'^j a^i_4 - u'^i a^j_4) u ; u^k (u'^i a^j_k - u'^j a^i_k)).",
-        generate=gen_5_7, hypothesis=_has_estimate, default_instances=30,
-        erratum=Erratum(
-            printed="t = u^k (u'^i a^j_k - u'^j a^i_k) / (u'^j a^j_4 - u'^i a^j_4)   (5.7)",
-            corrected="t = u^k (u'^i a^j_k - u'^j a^i_k) / (u'^j a^i_4 - u'^i a^j_4), as in the display after (5.7); "
-                      "a pair whose denominator vanishes gives no estimate (its equation is 0 = 0)",
-            errata_id="E51 seed 002 (5.7): the denominator of t", kind="typo", printed_check=printed_5_7,
-            witness=witness_5_7))
+@checks_under("hartley-mundy/equation-5.7", _src("§5:2.4", "(5.7)"), "text claim",
+              "For M = [I | 0] and x = (u; t): t = u^k (u'^i a^j_k - u'^j a^i_k) / (u'^j a^i_4 - u'^i a^j_4), one "
+              "estimate per pair i != j, and x ~ ((u'^j a^i_4 - u'^i a^j_4) u ; u^k (u'^i a^j_k - u'^j a^i_k)).",
+              generate=gen_5_7, hypothesis=_has_estimate, default_instances=30,
+              erratum=Erratum(
+                  printed="t = u^k (u'^i a^j_k - u'^j a^i_k) / (u'^j a^j_4 - u'^i a^j_4)   (5.7)",
+                  corrected="t = u^k (u'^i a^j_k - u'^j a^i_k) / (u'^j a^i_4 - u'^i a^j_4), as in the display after "
+                            "(5.7); a pair whose denominator vanishes gives no estimate (its equation is 0 = 0)",
+                  errata_id="E51 seed 002 (5.7): the denominator of t", kind="typo", printed_check=printed_5_7,
+                  witness=witness_5_7))
 def check_5_7(inst) -> Outcome:
     """§5:2.4 corrected (5.7): for each pair i != j with u'^j a^i_4 - u'^i a^j_4 != 0, t = u^k (u'^i a^j_k -
     u'^j a^i_k) / (u'^j a^i_4 - u'^i a^j_4) is the 4th coordinate of x = (u; t) (all pairs agree: 'three separate
@@ -282,18 +283,18 @@ def printed_projection(inst) -> Outcome:
                    {"printed_projection": v, "u_prime": u1, "sum_u": s, "t": inst["t"]})
 
 
-@checks("hartley-mundy/section-5.2.4/projection-into-view-2", _src("§5:2.4", "display before (5.7)"),
-        "text claim",
-        "Projecting x = (u; t) into the second image by u'^i ~ a^i_j x_j gives u'^i ~ a^i_k u^k + a^i_4 t; "
-        "eliminating the scale, u'^i (a^j_k u^k + a^j_4 t) = u'^j (a^i_k u^k + a^i_4 t) for each choice of i, j, "
-        "and of the three resulting equations only two are independent.",
-        generate=gen_5_7, hypothesis=_seen, default_instances=20,
-        erratum=Erratum(
-            printed="u'^i ~ a^i_k u^k + a^i_4 u^k   (the display before (5.7))",
-            corrected="u'^i ~ a^i_k u^k + a^i_4 t, as the next display (u'^i (a^j_k u^k + a^j_4 t) = u'^j (a^i_k "
-                      "u^k + a^i_4 t)) and x = (u; t) require",
-            errata_id="E140 seed 002 §5:2.4: the display before (5.7) has a^i_4 u^k for a^i_4 t", kind="typo",
-            printed_check=printed_projection, witness=witness_5_7))
+@checks_under("hartley-mundy/section-5.2.4/projection-into-view-2", _src("§5:2.4", "display before (5.7)"),
+              "text claim",
+              "Projecting x = (u; t) into the second image by u'^i ~ a^i_j x_j gives u'^i ~ a^i_k u^k + a^i_4 t; "
+              "eliminating the scale, u'^i (a^j_k u^k + a^j_4 t) = u'^j (a^i_k u^k + a^i_4 t) for each choice of i, j, "
+              "and of the three resulting equations only two are independent.",
+              generate=gen_5_7, hypothesis=_seen, default_instances=20,
+              erratum=Erratum(
+                  printed="u'^i ~ a^i_k u^k + a^i_4 u^k   (the display before (5.7))",
+                  corrected="u'^i ~ a^i_k u^k + a^i_4 t, as the next display (u'^i (a^j_k u^k + a^j_4 t) = u'^j (a^i_k "
+                            "u^k + a^i_4 t)) and x = (u; t) require",
+                  errata_id="E140 seed 002 §5:2.4: the display before (5.7) has a^i_4 u^k for a^i_4 t", kind="typo",
+                  printed_check=printed_projection, witness=witness_5_7))
 def check_projection(inst) -> Outcome:
     """The corrected display before (5.7): M' (u; t) = a^i_k u^k + a^i_4 t is a nonzero multiple of u'; the
     eliminated equations u'^i (a^j_k u^k + a^j_4 t) = u'^j (a^i_k u^k + a^i_4 t) hold for every i, j; and the three

@@ -20,8 +20,9 @@ from ....tensors.constraints import (epipolar, line, point, quadrilinear, recons
 from ....tensors.estimation import design_quadrifocal, design_trifocal
 from ....tensors.instances import draw_int, images, world_point
 from ....tensors.trifocal import trifocal_hm_528, trifocal_normal_form
+from ..._shapes import checks_under
 from ...base import Erratum, FloatOutcome, Outcome, checks
-from ._common import _rig, _src, _vec, gen_table, generic_rig
+from ._common import _rig, _src, _vec, gen_correspondence, gen_table, generic_rig
 
 
 # ---------------------------------------------------------------------------------------------------------------
@@ -86,10 +87,10 @@ TABLE_2 = (("4 points", 4, 16), ("3 points, 1 line", 3, 8), ("2 points, 2 lines"
 
 
 
-@checks("hartley-mundy/table-5.1", _src("§5:3.2", "Table 1 (Trilinear Relations)"), "table",
-        "Three points / two points and a line / a point and two lines / three lines give 4 / 2 / 1 / 2 "
-        "linearly independent equations in the entries of T_i^{qr}.",
-        hypothesis=generic_rig, generate=gen_table(3), float_check=float_table_1, default_instances=20)
+@checks_under("hartley-mundy/table-5.1", _src("§5:3.2", "Table 1 (Trilinear Relations)"), "table",
+              "Three points / two points and a line / a point and two lines / three lines give 4 / 2 / 1 / 2 "
+              "linearly independent equations in the entries of T_i^{qr}.",
+              generate=gen_table(3), hypothesis=generic_rig, float_check=float_table_1, default_instances=20)
 def check_table_1(inst) -> Outcome:
     """Each row: the relation vanishes on the true T at a correspondence of that type (point on the 3-D line whose
     images are the lines), and its equations have exactly the printed rank in the 27 entries of T."""
@@ -108,10 +109,10 @@ def check_table_1(inst) -> Outcome:
     return Outcome(True, "all four rows: relation holds, rank as printed", {"ranks": ranks})
 
 
-@checks("hartley-mundy/table-5.2", _src("§5:3.3", "Table 2 (Quadrilinear Relations)"), "table",
-        "4 points / 3 points, 1 line / 2 points, 2 lines / 1 point, 3 lines / 4 lines give 16 / 8 / 4 / 2 / 1 "
-        "linearly independent equations in the entries of Q^{pqrs}.",
-        hypothesis=generic_rig, generate=gen_table(4), default_instances=10)
+@checks_under("hartley-mundy/table-5.2", _src("§5:3.3", "Table 2 (Quadrilinear Relations)"), "table",
+              "4 points / 3 points, 1 line / 2 points, 2 lines / 1 point, 3 lines / 4 lines give 16 / 8 / 4 / 2 / 1 "
+              "linearly independent equations in the entries of Q^{pqrs}.",
+              generate=gen_table(4), hypothesis=generic_rig, default_instances=10)
 def check_table_2(inst) -> Outcome:
     """Each row of Table 2 (points in the first views, lines in the rest): the relation vanishes on the true Q and
     has the printed rank in the 81 entries of Q."""
@@ -162,16 +163,10 @@ def _equal_singular_values(A: Matrix, rank: int, c) -> tuple:
     return A.rank() == rank and AAt @ AAt == AAt * c, A.rank()
 
 
-def gen_prop_5_3(src):
-    inst = _rig(src, 4)
-    inst["points"] = images(inst["cameras"], world_point(src, inst["cameras"]))
-    return inst
-
-
-@checks("hartley-mundy/proposition-5.3", _src("§5:3.4", "Proposition 5.3"), "proposition",
-        "One point correspondence in four views gives 81 equations (5.39) in Q of rank 16, whose 16 non-zero "
-        "singular values are equal.",
-        hypothesis=generic_rig, generate=gen_prop_5_3, default_instances=5, weight=0.5)
+@checks_under("hartley-mundy/proposition-5.3", _src("§5:3.4", "Proposition 5.3"), "proposition",
+              "One point correspondence in four views gives 81 equations (5.39) in Q of rank 16, whose 16 non-zero "
+              "singular values are equal.",
+              generate=gen_correspondence(4), hypothesis=generic_rig, default_instances=5, weight=0.5)
 def check_prop_5_3(inst) -> Outcome:
     """The 81x81 matrix of (5.39) at one correspondence has rank 16 and (A A^T)^2 = c A A^T with
     c = |u|^2 |u'|^2 |u''|^2 |u'''|^2: its 16 nonzero singular values all equal |u||u'||u''||u'''|."""
@@ -185,16 +180,10 @@ def check_prop_5_3(inst) -> Outcome:
     return Outcome(ok, "" if ok else f"rank {r}", {"rank": r, "singular_value_squared": c})
 
 
-def gen_prop_5_6(src):
-    inst = _rig(src, 3)
-    inst["points"] = images(inst["cameras"], world_point(src, inst["cameras"]))
-    return inst
-
-
-@checks("hartley-mundy/proposition-5.6", _src("§5:3.4", "Proposition 5.6"), "proposition",
-        "One point correspondence in three views gives 9 equations (5.29) in T of rank 4, with 4 equal "
-        "non-zero singular values.",
-        hypothesis=generic_rig, generate=gen_prop_5_6, default_instances=20)
+@checks_under("hartley-mundy/proposition-5.6", _src("§5:3.4", "Proposition 5.6"), "proposition",
+              "One point correspondence in three views gives 9 equations (5.29) in T of rank 4, with 4 equal "
+              "non-zero singular values.",
+              generate=gen_correspondence(3), hypothesis=generic_rig, default_instances=20)
 def check_prop_5_6(inst) -> Outcome:
     """The 9x27 matrix (5.48) has rank 4 and (A A^T)^2 = |u|^2 |u'|^2 |u''|^2 A A^T (4 equal singular values)."""
     us = inst["points"]
@@ -224,10 +213,10 @@ def _quads(pts):
     return combinations(pts, 4)
 
 
-@checks("hartley-mundy/proposition-5.2", _src("§5:3.4", "Proposition 5.2"), "proposition",
-        "It is not possible to determine the positions of 4 (or any number of) cameras from the images of "
-        "5 points (each camera's 10 DLT equations leave a 1-parameter family).",
-        hypothesis=generic_rig, generate=gen_prop_5_2, default_instances=10)
+@checks_under("hartley-mundy/proposition-5.2", _src("§5:3.4", "Proposition 5.2"), "proposition",
+              "It is not possible to determine the positions of 4 (or any number of) cameras from the images of "
+              "5 points (each camera's 10 DLT equations leave a 1-parameter family).",
+              generate=gen_prop_5_2, hypothesis=generic_rig, default_instances=10)
 def check_prop_5_2(inst) -> Outcome:
     """For 5 world points with no 4 coplanar, each camera's 10x12 DLT system (2 equations per point) has a
     2-dimensional null space containing a rank-3 camera not proportional to the true one: the cameras are not
@@ -277,10 +266,10 @@ def gen_prop_5_5(src):
     return inst
 
 
-@checks("hartley-mundy/proposition-5.5", _src("§5:3.4", "Proposition 5.5"), "proposition",
-        "The equations (5.39) from n general point correspondences across four views have rank "
-        "16n - C(n, 2) for n <= 5.",
-        hypothesis=generic_rig, generate=gen_prop_5_5, default_instances=3, weight=0.3)
+@checks_under("hartley-mundy/proposition-5.5", _src("§5:3.4", "Proposition 5.5"), "proposition",
+              "The equations (5.39) from n general point correspondences across four views have rank "
+              "16n - C(n, 2) for n <= 5.",
+              generate=gen_prop_5_5, hypothesis=generic_rig, default_instances=3, weight=0.3)
 def check_prop_5_5(inst) -> Outcome:
     """For n = 1..5 (the whole range stated), the equations (5.39) of n general correspondences have rank
     16n - C(n, 2): for exact correspondences and for arbitrary (inconsistent) image points."""
@@ -315,18 +304,18 @@ def witness_prop_5_5_six() -> dict:
     return gen_prop_5_5_six(RandomSource(seed=55))
 
 
-@checks("hartley-mundy/proposition-5.5/six-points", _src("§5:3.4", "text after Proposition 5.5"), "text claim",
-        "For n = 6 exact correspondences the rank is 80 (Q is determined up to scale), not "
-        "16n - C(n, 2) = 81; it stays 80 for n = 7, 8.",
-        hypothesis=generic_rig, generate=gen_prop_5_5_six, default_instances=2, weight=0.2,
-        erratum=Erratum(
-            printed="For n = 6 points, 16n - C(n, 2) = 81, and we have enough equations to solve for the 81 entries of "
-                    "Q^{pqrs}.",
-            corrected="For n >= 6 exact correspondences the rank is 80 = 81 - 1 (Q spans the null space), so 6 points "
-                      "determine Q up to scale; the count 16n - C(n, 2) is not the rank beyond n = 5 (it is 81 only "
-                      "for inconsistent, e.g. noisy, image points).",
-            errata_id="E5 seed 002 §5:3.4 text after Proposition 5.5: rank 80, not 81", kind="error",
-            printed_check=printed_prop_5_5_six, witness=witness_prop_5_5_six))
+@checks_under("hartley-mundy/proposition-5.5/six-points", _src("§5:3.4", "text after Proposition 5.5"), "text claim",
+              "For n = 6 exact correspondences the rank is 80 (Q is determined up to scale), not "
+              "16n - C(n, 2) = 81; it stays 80 for n = 7, 8.",
+              generate=gen_prop_5_5_six, hypothesis=generic_rig, default_instances=2, weight=0.2,
+              erratum=Erratum(
+                  printed="For n = 6 points, 16n - C(n, 2) = 81, and we have enough equations to solve for the 81 "
+                          "entries of Q^{pqrs}.",
+                  corrected="For n >= 6 exact correspondences the rank is 80 = 81 - 1 (Q spans the null space), so 6 "
+                            "points determine Q up to scale; the count 16n - C(n, 2) is not the rank beyond n = 5 (it "
+                            "is 81 only for inconsistent, e.g. noisy, image points).",
+                  errata_id="E5 seed 002 §5:3.4 text after Proposition 5.5: rank 80, not 81", kind="error",
+                  printed_check=printed_prop_5_5_six, witness=witness_prop_5_5_six))
 def check_prop_5_5_six_corrected(inst) -> Outcome:
     """Corrected text after Prop. 5.5: for n = 6, 7, 8 exact correspondences the rank is 80 (Q spans the null
     space), not 16n - C(n, 2) = 81, 91, 100."""
@@ -345,12 +334,6 @@ def check_prop_5_5_six_corrected(inst) -> Outcome:
 # ---------------------------------------------------------------------------------------------------------------
 
 _TRIPLES = ((0, 1, 2), (1, 2, 0), (2, 0, 1))
-
-
-def gen_27(src):
-    inst = _rig(src, 3)
-    inst["points"] = images(inst["cameras"], world_point(src, inst["cameras"]))
-    return inst
 
 
 def _polynomial_span(cams) -> dict:
@@ -378,12 +361,12 @@ def _polynomial_span(cams) -> dict:
             "bilinear_products": Matrix(rows_bil).rank(), "trilinear_and_bilinear": Matrix(rows_all + rows_bil).rank()}
 
 
-@checks("hartley-mundy/section-5.3.2/27-trilinear-relations",
-        _src("§5:3.2", "27 relations, 12 independent"), "text claim",
-        "There are 27 trilinear relations (3 choices of the camera giving 3 rows x 9 choices of rows omitted), "
-        "of which 12 are linearly independent (4 per trifocal tensor) - as linear equations in the tensor "
-        "entries at a given correspondence.",
-        hypothesis=generic_rig, generate=gen_27, default_instances=5, weight=0.5)
+@checks_under("hartley-mundy/section-5.3.2/27-trilinear-relations",
+              _src("§5:3.2", "27 relations, 12 independent"), "text claim",
+              "There are 27 trilinear relations (3 choices of the camera giving 3 rows x 9 choices of rows omitted), "
+              "of which 12 are linearly independent (4 per trifocal tensor) - as linear equations in the tensor "
+              "entries at a given correspondence.",
+              generate=gen_correspondence(3), hypothesis=generic_rig, default_instances=5, weight=0.5)
 def check_27(inst) -> Outcome:
     """At a fixed generic correspondence, the 27 relations (3 distinguished views x 9 choices of omitted rows) are
     linear equations in the 81 entries of the three trifocal tensors with rank 12 (4 per tensor).  The evidence also
@@ -495,10 +478,10 @@ def gen_5_23(src):
     return inst
 
 
-@checks("hartley-mundy/equation-5.23", _src("§5:3.1", "(5.22), (5.23)"), "text claim",
-        "I_ij = det[A^T l_i, A^T l_j, B^T l'_i, B^T l'_j] = (l'_i x l'_j)^T F (l_i x l_j), and "
-        "I = (I_12 I_34, I_13 I_24, I_14 I_23) is a projective invariant of the four world lines (Carlsson).",
-        generate=gen_5_23, hypothesis=_invariant_defined, default_instances=10)
+@checks_under("hartley-mundy/equation-5.23", _src("§5:3.1", "(5.22), (5.23)"), "text claim",
+              "I_ij = det[A^T l_i, A^T l_j, B^T l'_i, B^T l'_j] = (l'_i x l'_j)^T F (l_i x l_j), and "
+              "I = (I_12 I_34, I_13 I_24, I_14 I_23) is a projective invariant of the four world lines (Carlsson).",
+              generate=gen_5_23, hypothesis=_invariant_defined, default_instances=10)
 def check_5_23(inst) -> Outcome:
     """(5.22) exactly: (l'_i x l'_j)^T F (l_i x l_j) = det[A^T l_i, A^T l_j, B^T l'_i, B^T l'_j] for the printed F
     (5.19); (5.23) I = (I_12 I_34, I_13 I_24, I_14 I_23) is unchanged as a homogeneous vector (compared
