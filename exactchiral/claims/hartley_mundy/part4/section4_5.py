@@ -269,15 +269,17 @@ def check_condition_4_15(inst) -> Outcome:
 @checks_under("hartley-mundy/theorem-4.16/agrees-with-chiral-domain-theorem-9",
               _src(S45, "Theorem 4.16 = seed 000 Theorem 9"), "theorem",
               "Hartley's Theorem 4.16 and seed 000's Theorem 9 give the same verdicts on the same instances.",
-              generate=gen_two_view, hypothesis=finite_cameras, default_instances=20)
+              generate=gen_two_view, hypothesis=finite_cameras, default_instances=20,
+              directions={"if": 5, "only_if": 5})
 def check_link_theorem_9(inst) -> Outcome:
     """Hartley's Thm 4.16 and seed 000's Thm 9 give the same verdict on the same instance (finite cameras): the
     sign of w_i w'_i is constant iff (n_1^T q_k)(n_2^T q_k) is (n_i^T q = det(G_i) w_i), and both agree with the
-    solver."""
+    solver; on feasible and on infeasible configurations (the direction is the solver's verdict)."""
     P, P2, xs = inst["P"], inst["P2"], inst["xs"]
     h = rz.sign_condition(P, P2, xs)
     prods = {(P.principal_ray.dot(q) * P2.principal_ray.dot(q) > 0) for q in xs}
     t9 = len(prods) == 1
     solver = strong_answer(inst).feasible
     ok = h == t9 == solver
-    return Outcome(ok, "" if ok else f"Thm 4.16 {h}, Thm 9 {t9}, solver {solver}", {"verdict": h})
+    return Outcome(ok, "" if ok else f"Thm 4.16 {h}, Thm 9 {t9}, solver {solver}", {"verdict": h},
+                   direction=direction(solver))

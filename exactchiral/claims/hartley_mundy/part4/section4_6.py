@@ -200,7 +200,7 @@ def float_orientation(inst):
         "different: its analogous transition Jacobians (-1)^(k+l)/w^3 take both signs on every overlap "
         "whatever the chart signs, and det J = det(H)/w^3 changes sign with w (Prop. 4.18).",
         generate=gen_orientation, float_check=float_orientation, proof="hartley_mundy_section_4_6_orientable",
-        expected="proved", default_instances=6)
+        expected="proved", default_instances=6, directions={"if": 1, "only_if": 1})
 def check_p3_orientable(inst) -> Outcome:
     """§4:6 after Prop. 4.17 (both directions) and the P^2 contrast, on instances (the proof covers all points):
     (i) transition maps of the oriented atlas (eps_k = (-1)^k) have det = 1 / w^4 > 0, w = x_l / x_k, at points of
