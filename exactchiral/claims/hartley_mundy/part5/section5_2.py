@@ -15,7 +15,7 @@ from ....tensors.estimation import cameras_from_trifocal, closed_form_512, epipo
 from ....tensors.instances import draw_int, images, world_point
 from ....tensors.trifocal import trifocal_normal_form
 from ..._shapes import checks_under
-from ...base import Erratum, Outcome, checks
+from ...base import Erratum, Outcome, checks, jsonable
 from ._common import _rig, _src, _vec, gen_table
 
 
@@ -279,7 +279,9 @@ def printed_projection(inst) -> Outcome:
     s = sum(u, fmpq(0))
     v = Vector([sum((B[i, k] * u[k] for k in range(3)), fmpq(0)) + B[i, 3] * s for i in range(3)])
     ok = not v.is_zero() and v.cross(u1).is_zero()
-    return Outcome(ok, f"a^i_k u^k + a^i_4 u^k = {v} is " + ("" if ok else "not ") + f"proportional to u' = {u1}",
+    show = lambda w: "(" + ", ".join(str(x) for x in jsonable(w)) + ")"  # noqa: E731
+    return Outcome(ok, f"a^i_k u^k + a^i_4 u^k = {show(v)} is " + ("" if ok else "not ")
+                   + f"proportional to u' = {show(u1)}",
                    {"printed_projection": v, "u_prime": u1, "sum_u": s, "t": inst["t"]})
 
 
