@@ -19,7 +19,7 @@ from ...tensors.instances import draw_int
 from ...tensors.joint_image import (JointImage, component_pattern, degrees_of_freedom, grassmannian_from_tensors,
                                    jacobian_rank, tensors_from_grassmannian)
 from ...tensors.tensor import Tensor
-from .._shapes import Parts, checks_under, direction
+from .._shapes import Parts, checks_under, direction, per_instance
 from ..base import Outcome, checks
 from ._common import _src, distinct_centres, invertible, rational, rig, vec
 
@@ -480,10 +480,15 @@ def gen_dof(src):
             return {"case": label, "cameras": cams, "d": d}
 
 
+@per_instance
+def _jacobian_rank(inst) -> int:
+    return jacobian_rank(inst["cameras"])
+
+
 def _generic_jacobian(inst) -> bool:
     """The rig lies in the open set where the Jacobian of P -> I has (at least) its generic rank."""
     f = degrees_of_freedom([C.nrows for C in inst["cameras"]], inst["d"])
-    return jacobian_rank(inst["cameras"]) >= f["grassmannian"] + 1
+    return _jacobian_rank(inst) >= f["grassmannian"] + 1
 
 
 @checks_under("triggs/section-5/degrees-of-freedom", _src("§5", "C10, N5, N6"), "text claim",
@@ -500,7 +505,7 @@ def check_dof(inst) -> Outcome:
     cams, d = inst["cameras"], inst["d"]
     blocks = [C.nrows for C in cams]
     f = degrees_of_freedom(blocks, d)
-    rank = jacobian_rank(cams)
+    rank = _jacobian_rank(inst)
     ev = {"case": inst["case"], "m": len(cams), "jacobian_rank": rank, **f}
     if f["by_cameras"] != f["closed_form"]:
         return Outcome(False, "the two counts differ", ev)
