@@ -87,6 +87,20 @@ TABLE_2 = (("4 points", 4, 16), ("3 points, 1 line", 3, 8), ("2 points, 2 lines"
 
 
 
+def _rows_as_printed(rows) -> Outcome:
+    """A table of relations against its printed ranks: ``rows`` yields (row name, the relation's value at a true
+    correspondence, the rank of its equations, the printed rank); ok iff every relation vanishes and every rank is
+    the printed one (the first row that differs is the counterexample)."""
+    ranks = {}
+    for name, res, rank, printed in rows:
+        zero = (res == 0) if isinstance(res, fmpq) else res.is_zero()
+        ranks[name] = rank
+        if not zero or rank != printed:
+            return Outcome(False, f"row {name!r}: relation zero = {zero}, rank {rank}, printed {printed}",
+                           {"ranks": ranks})
+    return Outcome(True, f"all {len(ranks)} rows: relation holds, rank as printed", {"ranks": ranks})
+
+
 @checks_under("hartley-mundy/table-5.1", _src("§5:3.2", "Table 1 (Trilinear Relations)"), "table",
               "Three points / two points and a line / a point and two lines / three lines give 4 / 2 / 1 / 2 "
               "linearly independent equations in the entries of T_i^{qr}.",
@@ -96,17 +110,12 @@ def check_table_1(inst) -> Outcome:
     images are the lines), and its equations have exactly the printed rank in the 27 entries of T."""
     cams, us, ls = inst["cameras"], inst["points"], inst["lines"]
     T = trifocal_tensor(*cams)
-    ranks = {}
-    for name, kinds, printed in TABLE_1:
-        items = [point(u) if k == "point" else line(l) for k, u, l in zip(kinds, us, ls)]
-        res = trilinear(T, *items)
-        zero = (res == 0) if isinstance(res, fmpq) else res.is_zero()
-        rank = design_trifocal([items]).rank()
-        ranks[name] = rank
-        if not zero or rank != printed:
-            return Outcome(False, f"row {name!r}: relation zero = {zero}, rank {rank}, printed {printed}",
-                           {"ranks": ranks})
-    return Outcome(True, "all four rows: relation holds, rank as printed", {"ranks": ranks})
+
+    def rows():
+        for name, kinds, printed in TABLE_1:
+            items = [point(u) if k == "point" else line(l) for k, u, l in zip(kinds, us, ls)]
+            yield name, trilinear(T, *items), design_trifocal([items]).rank(), printed
+    return _rows_as_printed(rows())
 
 
 @checks_under("hartley-mundy/table-5.2", _src("§5:3.3", "Table 2 (Quadrilinear Relations)"), "table",
@@ -118,17 +127,12 @@ def check_table_2(inst) -> Outcome:
     has the printed rank in the 81 entries of Q."""
     cams, us, ls = inst["cameras"], inst["points"], inst["lines"]
     Q = quadrifocal_tensor(*cams)
-    ranks = {}
-    for name, npts, printed in TABLE_2:
-        items = [point(u) for u in us[:npts]] + [line(l) for l in ls[npts:]]
-        res = quadrilinear(Q, items)
-        zero = (res == 0) if isinstance(res, fmpq) else res.is_zero()
-        rank = design_quadrifocal([items]).rank()
-        ranks[name] = rank
-        if not zero or rank != printed:
-            return Outcome(False, f"row {name!r}: relation zero = {zero}, rank {rank}, printed {printed}",
-                           {"ranks": ranks})
-    return Outcome(True, "all five rows: relation holds, rank as printed", {"ranks": ranks})
+
+    def rows():
+        for name, npts, printed in TABLE_2:
+            items = [point(u) for u in us[:npts]] + [line(l) for l in ls[npts:]]
+            yield name, quadrilinear(Q, items), design_quadrifocal([items]).rank(), printed
+    return _rows_as_printed(rows())
 
 
 
