@@ -1,6 +1,10 @@
 """Seed 002 (Hartley & Mundy) Part V §5:2: the trifocal tensor from the normalised cameras M = [I | 0], M', M'':
 line transfer (5.5), the point x = (u; t) seen from view 1 and its depth (5.7), point transfer (5.9), and the
 retrieval of the cameras from T (§5:2.6, (5.12)).
+
+Extraction garbles (not errata): the text extraction prints the projection "by the usual formula" as
+u'^i ≈ a_i^i x_j, meaning a^i_j x_j; the errata of the section are the denominator of (5.7) (E51) and the a^i_4 u^k
+of the display before it (E140).
 """
 
 from __future__ import annotations
