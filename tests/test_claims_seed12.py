@@ -17,9 +17,27 @@ ROOT = Path(__file__).resolve().parents[1]
 PACKAGES = [ROOT / "exactchiral" / "claims" / "triggs", ROOT / "exactchiral" / "claims" / "hartley_mundy"]
 SEEDS = ("triggs/", "hartley-mundy/")
 
-#: the kind of each erratum of seeds 001 / 002 (the referee's classification, issue 15; E140 is new)
-KINDS = {"E5": "error", "E6": "reading", "E16": "error", "E17": "error", "E18": "error", "E19": "error",
-         "E20": "error", "E21": "typo", "E22": "typo", "E50": "reading", "E51": "typo", "E140": "typo"}
+#: the referee's classification of the seed 001 / 002 errata that existed then (issue 15)
+REFEREE = {"E5": "error", "E6": "reading", "E16": "error", "E17": "error", "E18": "error", "E19": "error",
+           "E20": "error", "E21": "typo", "E22": "typo", "E50": "reading", "E51": "typo"}
+
+
+def _entry_kinds() -> dict:
+    """The ``* Kind:`` bullet of every seed 001 / 002 entry of ERRATA.md."""
+    text = (ROOT / "ERRATA.md").read_text()
+    out = {}
+    for m in re.finditer(r"^## (E\d+) seed 00[12].*?\n(.*?)(?=^## |\Z)", text, re.M | re.S):
+        k = re.search(r"^\* Kind: (\w+)", m.group(2), re.M)
+        out[m.group(1)] = k.group(1) if k else None
+    return out
+
+
+#: the kind of each erratum of seeds 001 / 002, as its entry states it (the referee's list must agree)
+KINDS = _entry_kinds()
+
+
+def test_the_entries_agree_with_the_referee():
+    assert {k: KINDS.get(k) for k in REFEREE} == REFEREE
 
 
 def seed12_claims():

@@ -22,7 +22,7 @@ from exactchiral.check import ask
 from exactchiral.chirality import realizations as rz
 from exactchiral.claims.base import get_claim
 from exactchiral.claims.hartley_mundy import _cameras as cams
-from exactchiral.claims.hartley_mundy import part2_2
+from exactchiral.claims.hartley_mundy import _part2_common, part2_2, part2_2_2
 from exactchiral.claims.proofs import expand_proof, load_proof
 from exactchiral.claims.runner import instance_source, run_claim
 from exactchiral.errors import InputError, PointError
@@ -231,7 +231,7 @@ def test_stabiliser_dimensions():
 
 @pytest.mark.parametrize("m", [2, 3])
 def test_ba_nullity_is_four_plus_scales(m):
-    inst = part2_2._reconstruction(RandomSource(m), m)
+    inst = _part2_common._reconstruction(RandomSource(m), m)
     nz = gauge.ba_nullity(inst["cameras"], inst["points"])
     assert nz["projective_freedom"] == 4 and nz["gauge_spans_null_space"]
     J = gauge.ba_jacobian(inst["cameras"], inst["points"])
@@ -409,14 +409,14 @@ def test_section_22_claim_status(cid):
 def test_generators_reach_the_edge_cases():
     kinds, coincident, infinite, negative = set(), False, False, False
     for i in range(60):
-        inst = part2_2.gen_general_pair(instance_source(0, "g", i))
+        inst = _part2_common.gen_general_pair(instance_source(0, "g", i))
         kinds.add(inst["point_kind"])
         coincident |= inst["coincident"]
         infinite |= not inst["P"].is_finite or not inst["Q"].is_finite
         negative |= inst["P"].det_G < 0
     assert kinds == {"finite", "infinity", "baseline", "behind"} and coincident and infinite and negative
-    assert any(part2_2.gen_theorem_28(instance_source(0, "t", i))["baseline"] for i in range(8))
-    assert any(part2_2.gen_cameras_24(instance_source(0, "c", i))["adversarial"] for i in range(12))
+    assert any(part2_2_2.gen_theorem_28(instance_source(0, "t", i))["baseline"] for i in range(8))
+    assert any(part2_2_2.gen_cameras_24(instance_source(0, "c", i))["adversarial"] for i in range(12))
 
 
 def test_printed_forms_hold_where_they_should():
@@ -428,7 +428,7 @@ def test_printed_forms_hold_where_they_should():
     gh = get_claim("hartley-mundy/section-2.2.2/general-form-of-H").erratum.printed_check
     assert gh({"v": Vector([1, 2, 3]), "k": fmpq(1)}).ok and not gh({"v": Vector([1, 2, 3]), "k": fmpq(3)}).ok
     pr = get_claim("hartley-mundy/section-2.2.3/point-reconstruction").erratum.printed_check
-    w = part2_2._baseline_witness()
+    w = part2_2_2._baseline_witness()
     assert not pr(w).ok and pr({**w, "X": Vector([2, -1, 3, 5])}).ok
 
 

@@ -25,6 +25,7 @@ from ...estimation.kr import kr_decomposition
 from ...floating import kr as fkr
 from ...geometry import Camera
 from ...numbers import Matrix, Vector, identity, projectively_equal, sign
+from .._shapes import unmet
 from ..base import Erratum, FloatOutcome, Outcome, Source, checks
 from . import _cameras as cams
 
@@ -120,7 +121,7 @@ def _printed_13(inst) -> Outcome:
     projectively, and dehomogenises to (f x/z + p_u, f y/z + p_v)."""
     f, p, x = inst["f"], inst["p"], inst["x"]
     if x[2] == 0:
-        return Outcome(True, "z = 0: (1.3) is undefined there", vacuous=True)
+        return unmet("z = 0: (1.3) is undefined there")
     printed = Vector([f * x[0] + p[0], f * x[1] + p[1], x[2]])
     matrix_image = cm.principal_offset_matrix(f, p[0], p[1]) @ Vector(list(x) + [1])
     inhom = Vector([printed[0] / printed[2], printed[1] / printed[2]])
