@@ -29,7 +29,8 @@ from .degenerate import DegenerateConfiguration, coincident, collinear_triple, c
 
 __all__ = ["frame_failure", "frame_matrix", "frame_coordinates", "normalise_first_nonzero", "pencil_key",
            "pencil_cross_ratio", "pencil_cross_ratios", "pencil_cross_ratio_via_line", "planar_pencil_cross_ratio",
-           "planar_pencil_cross_ratios", "as_points", "frame_point_list"]
+           "planar_pencil_cross_ratios", "as_points", "frame_point_list", "bracket_table",
+           "pencil_cross_ratios_from"]
 
 
 def as_points(points, dim: int) -> list:
@@ -103,17 +104,47 @@ def pencil_cross_ratio(points, i: int, j: int, ks):
     return cross_ratio(b(k1, k2), b(k3, k4), b(k1, k3), b(k2, k4))
 
 
+def _perm_sign(idx) -> int:
+    s = 1
+    idx = list(idx)
+    for a in range(len(idx)):
+        for b in range(a + 1, len(idx)):
+            if idx[a] > idx[b]:
+                s = -s
+    return s
+
+
+def bracket_table(points) -> dict:
+    """{sorted index tuple: bracket} for every (n+1)-subset of the points (the only brackets the pencil cross
+    ratios use: 15 for six points of P^3, 10 for five points of P^2)."""
+    n1 = len(points[0])
+    return {t: bracket(*[points[k] for k in t]) for t in combinations(range(len(points)), n1)}
+
+
+def _signed(table: dict, idx) -> object:
+    return table[tuple(sorted(idx))] * _perm_sign(idx)
+
+
+def pencil_cross_ratios_from(points, table: dict | None = None) -> list:
+    """The 15 pencil cross ratios in the order of :func:`pencil_cross_ratios`, from the bracket table (works
+    over any ring with + - * /, e.g. dual numbers)."""
+    t = table if table is not None else bracket_table(points)
+    out = []
+    for i, j in combinations(range(6), 2):
+        k1, k2, k3, k4 = [k for k in range(6) if k not in (i, j)]
+        b = lambda p, q: _signed(t, (i, j, p, q))  # noqa: E731
+        out.append(cross_ratio(b(k1, k2), b(k3, k4), b(k1, k3), b(k2, k4)))
+    return out
+
+
 def pencil_cross_ratios(points) -> dict:
     """All 15 pencil cross ratios of six points of P^3, keyed ``"ij|klmn"`` (1-based; the four other points in
     increasing order)."""
     pts = as_points(points, 4)
     if len(pts) != 6:
         raise DegenerateConfiguration(f"six points are needed, got {len(pts)}")
-    out = {}
-    for i, j in combinations(range(6), 2):
-        ks = [k for k in range(6) if k not in (i, j)]
-        out[pencil_key(i, j, ks)] = pencil_cross_ratio(pts, i, j, ks)
-    return out
+    keys = [pencil_key(i, j, [k for k in range(6) if k not in (i, j)]) for i, j in combinations(range(6), 2)]
+    return dict(zip(keys, pencil_cross_ratios_from(pts)))
 
 
 def pencil_cross_ratio_via_line(points, i: int, j: int, ks, line):
