@@ -25,7 +25,7 @@ from ..numbers import Matrix, Vector, as_vector
 from .brackets import det2
 from .dual import Dual
 
-__all__ = ["lower_bound", "SEED_TABLE", "minimal_configurations", "orbit_jacobian", "orbit_rank",
+__all__ = ["lower_bound", "SEED_TABLE", "minimal_configurations", "orbit_jacobian", "orbit_jacobian_dual", "orbit_rank",
            "invariant_count", "configuration_dimension"]
 
 #: the configurations of (3.1)'s text: "6 points, 4 points + a line, 3 points + 2 lines, 2 points + 3 lines or
@@ -76,7 +76,52 @@ def _apply(H, v) -> list:
 
 def orbit_jacobian(points=(), lines=(), n: int = 3) -> Matrix:
     """The Jacobian of g -> g . configuration at g = I: one column per E_rc (r, c = 0..n), rows the chart
-    coordinates of the points, then of the lines."""
+    coordinates of the points, then of the lines.  Closed forms of the derivatives along E_rc (x -> x + eps x_c e_r):
+    a point's chart x_i / x_k moves by (delta_ir x_k - delta_kr x_i) x_c / x_k^2; a line's chart N = S^{-1} M
+    (S the pivot columns of M = [a; b]) moves by S^{-1} (dM - dS N) with dM = [a_c e_r; b_c e_r].
+    :func:`orbit_jacobian_dual` computes the same matrix with dual numbers."""
+    pts = [as_vector(x) for x in points]
+    lns = [(as_vector(a), as_vector(b)) for a, b in lines]
+    N1 = n + 1
+    zero = fmpq(0)
+    cols = []
+    charts = []
+    for a, b in lns:
+        p, q = _line_pivots(a, b)
+        d = det2(a[p], a[q], b[p], b[q])
+        Si = ((b[q] / d, -a[q] / d), (-b[p] / d, a[p] / d))
+        Nm = [[Si[r][0] * a[c] + Si[r][1] * b[c] for c in range(N1)] for r in range(2)]
+        charts.append(((p, q), Si, Nm, [c for c in range(N1) if c not in (p, q)]))
+    pk = [next(i for i, c in enumerate(x) if c != 0) for x in pts]
+    for r in range(N1):
+        for c in range(N1):
+            col = []
+            for x, k in zip(pts, pk):
+                xk2 = x[k] * x[k]
+                for i in range(N1):
+                    if i != k:
+                        v = (x[k] if i == r else zero) - (x[i] if k == r else zero)
+                        col.append(v * x[c] / xk2 if v != 0 else zero)
+            for (a, b), ((p, q), Si, Nm, rest) in zip(lns, charts):
+                # dM has a single nonzero column r: (a_c, b_c); dS = its entries in the pivot columns
+                dm = (a[c], b[c])
+                for rr in range(2):
+                    for cc in rest:
+                        acc = zero
+                        for t in range(2):
+                            e = (dm[t] if cc == r else zero)
+                            if r == p:
+                                e -= dm[t] * Nm[0][cc]
+                            elif r == q:
+                                e -= dm[t] * Nm[1][cc]
+                            acc += Si[rr][t] * e
+                        col.append(acc)
+            cols.append(Vector._raw(tuple(col)))
+    return Matrix.from_columns(cols)
+
+
+def orbit_jacobian_dual(points=(), lines=(), n: int = 3) -> Matrix:
+    """:func:`orbit_jacobian` by dual numbers (one evaluation of the charts per E_rc; slower, for cross-checks)."""
     pts = [as_vector(x) for x in points]
     lns = [(as_vector(a), as_vector(b)) for a, b in lines]
     pk = [next(i for i, c in enumerate(x) if c != 0) for x in pts]

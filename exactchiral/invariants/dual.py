@@ -28,44 +28,51 @@ class Dual:
         self.b = b if not isinstance(b, int) else fmpq(b)
 
     @staticmethod
-    def _of(x) -> "Dual":
-        return x if isinstance(x, Dual) else Dual(x, 0)
+    def _mk(a, b) -> "Dual":
+        d = object.__new__(Dual)
+        d.a, d.b = a, b
+        return d
 
     def __add__(self, o):
-        o = Dual._of(o)
-        return Dual(self.a + o.a, self.b + o.b)
+        if type(o) is Dual:
+            return Dual._mk(self.a + o.a, self.b + o.b)
+        return Dual._mk(self.a + o, self.b)
 
     __radd__ = __add__
 
     def __sub__(self, o):
-        o = Dual._of(o)
-        return Dual(self.a - o.a, self.b - o.b)
+        if type(o) is Dual:
+            return Dual._mk(self.a - o.a, self.b - o.b)
+        return Dual._mk(self.a - o, self.b)
 
     def __rsub__(self, o):
-        return Dual._of(o) - self
+        return Dual._mk(o - self.a, -self.b)
 
     def __neg__(self):
-        return Dual(-self.a, -self.b)
+        return Dual._mk(-self.a, -self.b)
 
     def __mul__(self, o):
-        o = Dual._of(o)
-        return Dual(self.a * o.a, self.a * o.b + self.b * o.a)
+        if type(o) is Dual:
+            return Dual._mk(self.a * o.a, self.a * o.b + self.b * o.a)
+        return Dual._mk(self.a * o, self.b * o)
 
     __rmul__ = __mul__
 
     def __truediv__(self, o):
-        o = Dual._of(o)
+        if type(o) is not Dual:
+            if o == 0:
+                raise ZeroDivisionError("division of a dual number by zero")
+            return Dual._mk(self.a / o, self.b / o)
         if o.a == 0:
             raise ZeroDivisionError("division by a dual number with zero value")
-        return Dual(self.a / o.a, (self.b * o.a - self.a * o.b) / (o.a * o.a))
+        return Dual._mk(self.a / o.a, (self.b * o.a - self.a * o.b) / (o.a * o.a))
 
     def __rtruediv__(self, o):
-        return Dual._of(o) / self
+        return Dual._mk(o, self.b * 0) / self
 
     def __eq__(self, o):
         """Equality of values (what ``== 0`` tests in the shared bracket code mean: a vanishing value)."""
-        o = Dual._of(o)
-        return self.a == o.a
+        return self.a == (o.a if type(o) is Dual else o)
 
     def __ne__(self, o):
         return not self.__eq__(o)
@@ -74,6 +81,10 @@ class Dual:
 
     def __repr__(self) -> str:
         return f"Dual({self.a}, {self.b})"
+
+    @staticmethod
+    def _of(x) -> "Dual":
+        return x if type(x) is Dual else Dual._mk(x, x * 0)
 
 
 def lift(x: list, v: list) -> list:

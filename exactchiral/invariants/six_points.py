@@ -30,7 +30,7 @@ from .degenerate import DegenerateConfiguration, coincident, collinear_triple, c
 __all__ = ["frame_failure", "frame_matrix", "frame_coordinates", "normalise_first_nonzero", "pencil_key",
            "pencil_cross_ratio", "pencil_cross_ratios", "pencil_cross_ratio_via_line", "planar_pencil_cross_ratio",
            "planar_pencil_cross_ratios", "as_points", "frame_point_list", "bracket_table",
-           "pencil_cross_ratios_from"]
+           "pencil_cross_ratios_from", "signed_bracket"]
 
 
 def as_points(points, dim: int) -> list:
@@ -121,7 +121,8 @@ def bracket_table(points) -> dict:
     return {t: bracket(*[points[k] for k in t]) for t in combinations(range(len(points)), n1)}
 
 
-def _signed(table: dict, idx) -> object:
+def signed_bracket(table: dict, idx) -> object:
+    """The bracket of the points idx (any order) from :func:`bracket_table`."""
     return table[tuple(sorted(idx))] * _perm_sign(idx)
 
 
@@ -132,7 +133,7 @@ def pencil_cross_ratios_from(points, table: dict | None = None) -> list:
     out = []
     for i, j in combinations(range(6), 2):
         k1, k2, k3, k4 = [k for k in range(6) if k not in (i, j)]
-        b = lambda p, q: _signed(t, (i, j, p, q))  # noqa: E731
+        b = lambda p, q: signed_bracket(t, (i, j, p, q))  # noqa: E731
         out.append(cross_ratio(b(k1, k2), b(k3, k4), b(k1, k3), b(k2, k4)))
     return out
 
