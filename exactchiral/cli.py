@@ -53,8 +53,9 @@ def _parser() -> argparse.ArgumentParser:
     pr.add_argument("--no-cache", action="store_true", help="expand even if a result is recorded")
 
     ck = sub.add_parser("check", help="answer a chirality question about your own instance file (JSON)")
-    ck.add_argument("file", help="instance file (schema exactchiral-instance/1, see the README)")
-    ck.add_argument("--question", "-q", required=True, help="the question (see `exactchiral check --list x`)")
+    ck.add_argument("file", nargs="?", help="instance file (schema exactchiral-instance/1, see the README)")
+    ck.add_argument("--question", "-q", help="the question (see `exactchiral check --list`)")
+    ck.add_argument("--list", action="store_true", help="list the questions and the instance keys each needs")
     ck.add_argument("--json", action="store_true")
 
     se = sub.add_parser("search", help="search for counterexamples to a conjecture")
@@ -180,6 +181,14 @@ def cmd_check(args) -> int:
     from .errors import ExactChiralError
     from .io import load_instance
 
+    if args.list:
+        for q in QUESTIONS.values():
+            needs = ", ".join(k.replace("|", " or ") for k in q.needs)
+            opt = f" (optional: {', '.join(q.optional)})" if q.optional else ""
+            print(f"{q.name}\n  needs: {needs}{opt}\n  {q.description}")
+        return 0
+    if not args.file or not args.question:
+        return _usage("check needs an instance FILE and --question Q (`exactchiral check --list` shows the questions)")
     try:
         inst = load_instance(args.file)
         out = ask(inst, args.question)

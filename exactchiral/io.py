@@ -12,6 +12,7 @@ Schema ``exactchiral-instance/1`` (every key optional; each question says which 
      "K": 3x3 matrix, or [3x3 matrix per camera],     # calibration matrices
      "principal_points": [2-vector or homogeneous 3-vector per view],
      "lines": [[4-vector, 4-vector], ...],            # 3-D lines, each through two points
+     "line_planes": [[4-vector, 4-vector], ...],      # 3-D lines, each the meet of two planes
      "image_lines": [[3-vector per view], ...],       # one list per line correspondence
      "certificate": {...}}                            # written by `exactchiral search`; ignored on input
 
@@ -37,7 +38,7 @@ MAX_NUMBER_CHARS = 2000
 MAX_DEPTH = 16
 MAX_FILE_BYTES = 20_000_000
 KNOWN_KEYS = ("schema", "cameras", "points", "image_points", "pair", "p1", "F", "K", "principal_points", "lines",
-              "image_lines", "certificate", "comment", "claim", "question")
+              "line_planes", "image_lines", "certificate", "comment", "claim", "question")
 
 
 class InstanceError(InputError):
@@ -213,6 +214,9 @@ def parse_instance(text: str) -> dict:
     if "lines" in raw:
         out["lines"] = _list_of(raw["lines"], "lines",
                                 lambda v, f: _tuple_of(v, f, 2, lambda x, g: _vector(x, 4, g)))
+    if "line_planes" in raw:
+        out["line_planes"] = _list_of(raw["line_planes"], "line_planes",
+                                      lambda v, f: _tuple_of(v, f, 2, lambda x, g: _vector(x, 4, g)))
     if "image_lines" in raw:
         out["image_lines"] = _list_of(raw["image_lines"], "image_lines",
                                       lambda v, f: _tuple_of(v, f, None, lambda x, g: _vector(x, 3, g)))

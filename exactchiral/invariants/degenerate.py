@@ -19,7 +19,7 @@ from ..errors import PointError
 from ..numbers import Matrix, Vector, as_vector
 
 __all__ = ["DegenerateConfiguration", "rank_of", "coincident", "collinear_triple", "coplanar_quadruple",
-           "general_position_failure", "names"]
+           "general_position_failure", "names", "dependent_subset"]
 
 
 class DegenerateConfiguration(PointError):
@@ -64,6 +64,19 @@ def coplanar_quadruple(points) -> tuple | None:
     return None
 
 
+def dependent_subset(points) -> tuple | None:
+    """The first subset of k points spanning less than k dimensions (k = 2, 3, and 4 in P^3), as (indices, k),
+    or None: the witness behind :func:`general_position_failure` (re-checkable by one rank)."""
+    pts = [Vector(p) for p in points]
+    for find, k in ((coincident, 2), (collinear_triple, 3), (coplanar_quadruple, 4)):
+        if k == 4 and len(pts[0]) != 4:
+            break
+        s = find(pts)
+        if s is not None:
+            return s, k
+    return None
+
+
 def general_position_failure(points) -> str | None:
     """Why the points (of P^2 or P^3) are not in general position, or None: coincident points first, then three
     collinear points (footnote 5), then (in P^3) four coplanar points."""
@@ -71,14 +84,9 @@ def general_position_failure(points) -> str | None:
     if any(p.is_zero() for p in pts):
         k = next(i for i, p in enumerate(pts) if p.is_zero())
         return f"point {k + 1} is the zero vector (not a point)"
-    c = coincident(pts)
-    if c is not None:
-        return f"{names(c)} coincide"
-    t = collinear_triple(pts)
-    if t is not None:
-        return f"{names(t)} are collinear (seed 002 footnote 5)"
-    if len(pts[0]) == 4:
-        q = coplanar_quadruple(pts)
-        if q is not None:
-            return f"{names(q)} are coplanar"
-    return None
+    d = dependent_subset(pts)
+    if d is None:
+        return None
+    idx, k = d
+    return {2: f"{names(idx)} coincide", 3: f"{names(idx)} are collinear (seed 002 footnote 5)",
+            4: f"{names(idx)} are coplanar"}[k]
