@@ -171,9 +171,36 @@ def line_in_plane(src, basis3) -> tuple:
 PATTERNS = ("generic", "coplanar-triple", "concurrent-triple", "star", "one-meets-two", "two-pairs", "path")
 
 
+#: the degree sequence of each pattern's meeting graph (which lines meet which)
+PATTERN_DEGREES = {"generic": (0, 0, 0, 0), "coplanar-triple": (0, 2, 2, 2), "concurrent-triple": (0, 2, 2, 2),
+                   "star": (1, 1, 1, 3), "one-meets-two": (0, 1, 1, 2), "two-pairs": (1, 1, 1, 1),
+                   "path": (1, 1, 2, 2)}
+
+
 def patterned_lines(src, pattern: str, relabel: bool = True) -> list:
-    """Four lines with a prescribed meeting pattern (the rest generic), relabelled at random unless
-    ``relabel=False`` (then: the triple is lines 1-3, the star's centre and the line meeting two is line 1)."""
+    """Four lines with a prescribed meeting pattern and no other incidence (checked: the meeting graph has the
+    pattern's degree sequence), relabelled at random unless ``relabel=False`` (then: the triple is lines 1-3,
+    the star's centre and the line meeting two is line 1)."""
+    from ...invariants.four_lines import meeting_pairs
+
+    def draw():
+        ls = _patterned(src, pattern)
+        deg = [0] * 4
+        for i, j in meeting_pairs(ls):
+            deg[i] += 1
+            deg[j] += 1
+        return ls if tuple(sorted(deg)) == PATTERN_DEGREES[pattern] else None
+    ls = gen._retry(draw, f"four lines with the pattern {pattern}", src)
+    if not relabel:
+        return ls
+    perm = list(range(4))
+    for k in range(3, 0, -1):  # relabel the lines at random
+        j = src.integer(0, k)
+        perm[k], perm[j] = perm[j], perm[k]
+    return [ls[k] for k in perm]
+
+
+def _patterned(src, pattern: str) -> list:
     if pattern == "generic":
         return skew_lines(src, 4)
     if pattern == "coplanar-triple":
@@ -200,13 +227,7 @@ def patterned_lines(src, pattern: str, relabel: bool = True) -> list:
         ls = [l0, l1, l2, l3]
     else:
         raise ValueError(pattern)
-    if not relabel:
-        return ls
-    perm = list(range(4))
-    for k in range(3, 0, -1):  # relabel the lines at random
-        j = src.integer(0, k)
-        perm[k], perm[j] = perm[j], perm[k]
-    return [ls[k] for k in perm]
+    return ls
 
 
 def images_of_line(cams, l) -> list:
