@@ -49,6 +49,7 @@ def det4(r0, r1, r2, r3):
 def bracket(*vs):
     """[v_1 .. v_n] = det of the n x n matrix with rows v_i (n = 2, 3, 4)."""
     n = len(vs)
+    vs = [getattr(v, "_e", v) for v in vs]  # exact Vectors: index their tuple directly (speed)
     if any(len(v) != n for v in vs):
         raise ValueError(f"a bracket of {n} vectors needs vectors of length {n}")
     if n == 2:

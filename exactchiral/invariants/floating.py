@@ -35,26 +35,51 @@ def frame_coordinates(points) -> np.ndarray:
     return y / _first_significant(y)
 
 
-def _det(*rows) -> float:
-    return float(np.linalg.det(np.array(rows, dtype=float)))
+_QUADS = list(combinations(range(6), 4))
+_QIDX = {q: n for n, q in enumerate(_QUADS)}
+
+
+def _sign(idx) -> int:
+    s = 1
+    for a in range(len(idx)):
+        for b in range(a + 1, len(idx)):
+            if idx[a] > idx[b]:
+                s = -s
+    return s
+
+
+def _plan() -> list:
+    out = []
+    for i, j in combinations(range(6), 2):
+        k = [m for m in range(6) if m not in (i, j)]
+        quad = [(i, j, k[0], k[1]), (i, j, k[2], k[3]), (i, j, k[0], k[2]), (i, j, k[1], k[3])]
+        key = f"{i + 1}{j + 1}|" + "".join(str(m + 1) for m in k)
+        out.append((key, [(_QIDX[tuple(sorted(q))], _sign(q)) for q in quad]))
+    return out
+
+
+_PLAN = _plan()
 
 
 def pencil_cross_ratios(points) -> dict:
+    """The 15 brackets once (one batched determinant call), then the 15 cross ratios."""
     X = np.asarray(points, dtype=float)
+    dets = np.linalg.det(X[np.array(_QUADS)])
     out = {}
     with np.errstate(divide="ignore", invalid="ignore"):
-        for i, j in combinations(range(6), 2):
-            k = [m for m in range(6) if m not in (i, j)]
-            b = lambda p, q: _det(X[i], X[j], X[p], X[q])  # noqa: E731
-            num = b(k[0], k[1]) * b(k[2], k[3])
-            den = b(k[0], k[2]) * b(k[1], k[3])
-            out[f"{i + 1}{j + 1}|" + "".join(str(m + 1) for m in k)] = np.float64(num) / np.float64(den)
+        for key, quad in _PLAN:
+            b12, b34, b13, b24 = (dets[n] * s for n, s in quad)
+            out[key] = np.float64(b12 * b34) / np.float64(b13 * b24)
     return out
+
+
+_PAIRS = list(combinations(range(4), 2))
 
 
 def line_brackets(lines) -> dict:
     L = np.asarray(lines, dtype=float)
-    return {(i, j): _det(L[i, 0], L[i, 1], L[j, 0], L[j, 1]) for i, j in combinations(range(4), 2)}
+    M = np.array([[L[i, 0], L[i, 1], L[j, 0], L[j, 1]] for i, j in _PAIRS])
+    return dict(zip(_PAIRS, np.linalg.det(M)))
 
 
 def invariant_vector(lines) -> np.ndarray:

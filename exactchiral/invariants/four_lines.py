@@ -22,7 +22,7 @@ from __future__ import annotations
 from itertools import combinations
 
 from ..numbers import Matrix, Vector, as_vector
-from .brackets import bracket
+from .brackets import bracket, det4
 from .degenerate import DegenerateConfiguration, rank_of
 
 __all__ = ["as_line", "as_lines", "line_bracket", "bracket_table", "invariant_vector", "I1", "I2", "I3",
@@ -66,7 +66,8 @@ def bracket_table(lines) -> dict:
 
 def invariant_vector(lines) -> Vector:
     """(3.7) I = (|12||34|, |13||24|, |14||23|)."""
-    t = bracket_table(lines)
+    rows = [(getattr(a, "_e", a), getattr(b, "_e", b)) for a, b in lines]
+    t = {(i, j): det4(rows[i][0], rows[i][1], rows[j][0], rows[j][1]) for i, j in combinations(range(4), 2)}
     return Vector([t[p] * t[q] for p, q in PAIRINGS])
 
 

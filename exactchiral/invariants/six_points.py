@@ -70,12 +70,15 @@ def frame_failure(points) -> str | None:
 
 def frame_matrix(points) -> Matrix:
     """B with B e_i ≈ x_i (i <= n+1) and B (1, .., 1) ≈ x_{n+2}: the frame of the first n+2 points
-    (:func:`exactchiral.chirality.hartley.standard_frame`).  The frame coordinates of x are ``B^{-1} x``."""
+    (:func:`exactchiral.chirality.hartley.standard_frame`).  The frame coordinates of x are ``B^{-1} x``.
+    The frame exists iff det[x_1 .. x_{n+1}] != 0 and x_{n+2} has no zero coordinate in that basis; only when
+    it does not is :func:`frame_failure` asked for the reason."""
     pts = [as_vector(p) for p in points]
-    why = frame_failure(pts)
-    if why is not None:
-        raise DegenerateConfiguration(why)
-    return standard_frame(pts[:len(pts[0]) + 1])
+    n1 = len(pts[0])
+    X = Matrix.from_columns(pts[:n1])
+    if X.det() != 0 and all(c != 0 for c in X.solve(pts[n1])):
+        return standard_frame(pts[:n1 + 1])
+    raise DegenerateConfiguration(frame_failure(pts) or "the first points are not a projective frame")
 
 
 def frame_coordinates(points) -> Vector:
@@ -126,15 +129,28 @@ def signed_bracket(table: dict, idx) -> object:
     return table[tuple(sorted(idx))] * _perm_sign(idx)
 
 
+def _pencil_plan() -> list:
+    """For each base pair (i, j) and the other points k1 < k2 < k3 < k4, the four brackets
+    [ijk1k2], [ijk3k4], [ijk1k3], [ijk2k4] as (sorted index tuple, sign) pairs (computed once)."""
+    plan = []
+    for i, j in combinations(range(6), 2):
+        k1, k2, k3, k4 = [k for k in range(6) if k not in (i, j)]
+        plan.append([(tuple(sorted(idx)), _perm_sign(idx)) for idx in
+                     ((i, j, k1, k2), (i, j, k3, k4), (i, j, k1, k3), (i, j, k2, k4))])
+    return plan
+
+
+_PLAN = _pencil_plan()
+
+
 def pencil_cross_ratios_from(points, table: dict | None = None) -> list:
     """The 15 pencil cross ratios in the order of :func:`pencil_cross_ratios`, from the bracket table (works
     over any ring with + - * /, e.g. dual numbers)."""
     t = table if table is not None else bracket_table(points)
     out = []
-    for i, j in combinations(range(6), 2):
-        k1, k2, k3, k4 = [k for k in range(6) if k not in (i, j)]
-        b = lambda p, q: signed_bracket(t, (i, j, p, q))  # noqa: E731
-        out.append(cross_ratio(b(k1, k2), b(k3, k4), b(k1, k3), b(k2, k4)))
+    for quad in _PLAN:
+        b12, b34, b13, b24 = (t[idx] if sg > 0 else -t[idx] for idx, sg in quad)
+        out.append(cross_ratio(b12, b34, b13, b24))
     return out
 
 
