@@ -132,3 +132,40 @@ def test_random_two_view_scenes():
         Fk = fundamental_matrix(A, B)
         rec = reconstruct(Fk, [A.matrix @ x for x in pts], [B.matrix @ x for x in pts])
         assert sp.frame_coordinates(rec.points) == sp.frame_coordinates(pts)
+
+
+def test_readme_invariants_block_runs_and_its_stated_values_hold():
+    """The README's invariants example, run line by line; each expression's value is the one its comment states
+    (checked here against values worked out independently above: frame, Carlsson, brackets)."""
+    import ast
+    import re
+    from pathlib import Path
+
+    from flint import fmpq
+
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+    block = next(b for b in re.findall(r"```python\n(.*?)```", readme, re.S) if "exactchiral.invariants" in b)
+    expected = {
+        "frame_coordinates(X)": Vector([1, fmpq(35, 31), fmpq(770, 713), fmpq(65, 62)]),
+        'pencil_cross_ratios(X)["12|3456"]': fmpq(9, 308),
+        "normalised(invariant_vector(L))": Vector([1, fmpq(20, 21), fmpq(-10, 7)]),
+        "invariant_quadratic(invariant_vector(L)).coefficients": (-40, 142, -42),
+        "transversals(L).kind": "real",
+        "degeneracy(L)": None,
+    }
+    ns, seen = {}, set()
+    for node in ast.parse(block).body:
+        src = ast.get_source_segment(block, node)
+        if isinstance(node, ast.Expr):
+            assert eval(compile(ast.Expression(node.value), "<README>", "eval"), ns) == expected[src], src
+            seen.add(src)
+        else:
+            exec(compile(ast.Module([node], []), "<README>", "exec"), ns)
+    assert seen == set(expected)
+    # the stated transversal cross ratios 71/40 -+ sqrt(3361)/40 are the roots of the stated quadratic
+    from exactchiral.invariants.quadratic_field import QuadraticField
+
+    K = QuadraticField(3361)
+    for sgn in (1, -1):
+        z = K(fmpq(71, 40), fmpq(sgn, 40))
+        assert -40 * z * z + 142 * z - 42 == 0
