@@ -47,9 +47,22 @@ def _correspondences(inst, key: str, count: int) -> tuple:
     return [it[0] for it in items], [it[1] for it in items]
 
 
+def _each(fn, firsts, seconds) -> tuple:
+    """[fn(k, x_k, y_k)] with None where the configuration is degenerate, and the first such reason."""
+    from ..invariants.degenerate import DegenerateConfiguration
+
+    out, why = [], None
+    for k, (x, y) in enumerate(zip(firsts, seconds)):
+        try:
+            out.append(fn(k, x, y))
+        except DegenerateConfiguration as e:
+            why = why or e.reason
+            out.append(None)
+    return out, why
+
+
 def _six_from(inst) -> dict:
     """The six points: given, or reconstructed from F and the correspondences."""
-    from ..invariants.degenerate import DegenerateConfiguration
     from ..invariants.two_views import check_correspondences, realization, triangulate
 
     if "points" in inst:
@@ -63,13 +76,7 @@ def _six_from(inst) -> dict:
     us, vs = _correspondences(inst, "image_points", 6)
     F = check_correspondences(inst["F"], us, vs, "image_points")
     P, P2 = realization(F)
-    pts, why = [], None
-    for k, (u, v) in enumerate(zip(us, vs)):
-        try:
-            pts.append(triangulate(P, P2, u, v, k))
-        except DegenerateConfiguration as e:
-            why = why or e.reason
-            pts.append(None)
+    pts, why = _each(lambda k, u, v: triangulate(P, P2, u, v, k), us, vs)
     return {"points": pts, "source": "F", "F": F, "P": P, "P2": P2, "us": us, "vs": vs, "undetermined": why}
 
 
@@ -167,7 +174,7 @@ def _six_point_invariants(inst):
 # --- four lines ----------------------------------------------------------------------------------------------------
 
 def _lines_from(inst) -> dict:
-    from ..invariants.degenerate import DegenerateConfiguration, rank_of
+    from ..invariants.degenerate import rank_of
     from ..invariants.two_views import line_from_two_views, realization
 
     for key, kind in (("lines", "points"), ("line_planes", "planes")):
@@ -184,13 +191,7 @@ def _lines_from(inst) -> dict:
     if F.rank() != 2:
         raise InputError(f"F: a fundamental matrix has rank 2, this one has rank {F.rank()}")
     P, P2 = realization(F)
-    out, why = [], None
-    for k, (a, b) in enumerate(zip(l1, l2)):
-        try:
-            out.append(line_from_two_views(P, a, P2, b, k))
-        except DegenerateConfiguration as e:
-            why = why or e.reason
-            out.append(None)
+    out, why = _each(lambda k, a, b: line_from_two_views(P, a, P2, b, k), l1, l2)
     return {"lines": out, "kind": "planes", "F": F, "P": P, "P2": P2, "l1": l1, "l2": l2, "undetermined": why}
 
 

@@ -5,6 +5,7 @@ Everything here uses only ``+``, ``-``, ``*`` (and ``/`` for a ratio), so the sa
 :mod:`.quadratic_field` (transversals with irrational or complex coordinates).
 
 * ``bracket(v_1, .., v_n)`` = det[v_1; ..; v_n] (the vectors as rows), n = 2, 3, 4;
+* ``meet_line_plane(line, pi)``: the point where a line meets a plane;
 * ``plane_through(a, b, x)`` (3.8): the plane p with ``(-1)^j p_j`` = the 3x3 minor of ``[a; b; x]`` without
   column j (j = 1..4), so that ``p . y = det[a; b; x; y]`` for every y and ``p . x = 0`` (3.9);
 * ``cross_ratio_pair(b12, b34, b13, b24)`` = ``(b12 b34, b13 b24)`` — **the cross-ratio convention of this
@@ -21,7 +22,7 @@ from __future__ import annotations
 from itertools import combinations
 
 __all__ = ["det2", "det3", "det4", "bracket", "plane_through", "dot", "cross", "cross_ratio_pair", "cross_ratio",
-           "line_coordinate_pair", "line_bracket_on", "collinear_cross_ratio", "PAIRS4"]
+           "line_coordinate_pair", "line_bracket_on", "collinear_cross_ratio", "PAIRS4", "meet_line_plane"]
 
 #: the six coordinate pairs (r, s), r < s, of P^3 in the order (01, 02, 03, 12, 13, 23)
 PAIRS4 = tuple(combinations(range(4), 2))
@@ -83,6 +84,14 @@ def plane_through(a, b, x) -> tuple:
         m = det3(*[[r[c] for c in cols] for r in rows])
         out.append(m if (j + 1) % 2 == 0 else -m)
     return tuple(out)
+
+
+def meet_line_plane(line, plane) -> list:
+    """The point where the line (a, b) meets the plane pi: (pi . b) a - (pi . a) b (the zero vector when the line
+    lies in the plane)."""
+    a, b = line
+    pb, pa = dot(plane, b), dot(plane, a)
+    return [x * pb - y * pa for x, y in zip(a, b)]
 
 
 def cross_ratio_pair(b12, b34, b13, b24) -> tuple:

@@ -19,7 +19,7 @@ import random
 
 from flint import fmpq
 
-from ..numbers import Matrix, Vector, as_vector, projectively_equal
+from ..numbers import Matrix, as_vector, projectively_equal
 from .four_lines import dual_line
 
 __all__ = ["collineation_space", "find_collineation", "maps_configuration", "stabilizer_dimension",

@@ -25,7 +25,7 @@ from itertools import combinations
 
 from ..chirality.hartley import planar_homography
 from ..numbers import Matrix, Vector, as_vector
-from .brackets import collinear_cross_ratio, cross_ratio, det4, dot, plane_through
+from .brackets import collinear_cross_ratio, cross_ratio, det4, meet_line_plane, plane_through
 from .degenerate import DegenerateConfiguration, rank_of
 
 __all__ = ["plane_transfer", "coplanarity_test", "CoplanarityTest", "transfer_line", "line_meets_plane_image",
@@ -116,9 +116,7 @@ def six_points_via_line(us, vs, p, pp) -> tuple:
 
 def plane_line_meet(plane_points, line) -> Vector:
     """The point where the line (a, b) meets the plane through three points: (pi . b) a - (pi . a) b."""
-    pi = plane_through(*plane_points)
-    a, b = (as_vector(v) for v in line)
-    return a * dot(pi, b) - b * dot(pi, a)
+    return Vector(meet_line_plane([as_vector(v) for v in line], plane_through(*plane_points)))
 
 
 def planar_invariants_3d(points5, off_plane) -> dict:

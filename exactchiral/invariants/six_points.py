@@ -24,7 +24,7 @@ from flint import fmpq
 
 from ..chirality.hartley import standard_frame
 from ..numbers import Matrix, Vector, as_vector
-from .brackets import bracket, collinear_cross_ratio, cross_ratio, dot, plane_through
+from .brackets import bracket, collinear_cross_ratio, cross_ratio, meet_line_plane, plane_through
 from .degenerate import DegenerateConfiguration, coincident, collinear_triple, coplanar_quadruple, names
 
 __all__ = ["frame_failure", "frame_matrix", "frame_coordinates", "normalise_first_nonzero", "pencil_key",
@@ -171,8 +171,7 @@ def pencil_cross_ratio_via_line(points, i: int, j: int, ks, line):
     c, d = (as_vector(v) for v in line)
     meets = []
     for k in ks:
-        pi = plane_through(points[i], points[j], points[k])
-        p = c * dot(pi, d) - d * dot(pi, c)
+        p = Vector(meet_line_plane((c, d), plane_through(points[i], points[j], points[k])))
         if p.is_zero():
             return None
         meets.append(p)

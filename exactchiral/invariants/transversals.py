@@ -26,14 +26,13 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from itertools import combinations
 
 from flint import fmpq, fmpq_mpoly_ctx
 
 from ..numbers import Matrix, Vector, as_vector
-from .brackets import PAIRS4, collinear_cross_ratio, det2, det3, det4, dot, plane_through
+from .brackets import PAIRS4, collinear_cross_ratio, det3, det4, meet_line_plane, plane_through
 from .degenerate import DegenerateConfiguration
-from .four_lines import as_lines, invariant_vector
+from .four_lines import as_lines
 from .quadratic_field import QuadraticRoots, binary_quadratic_roots, isolating_intervals
 
 __all__ = ["plucker", "reciprocal", "quadric_matrix_from_coefficients", "quadric_through_lines",
@@ -191,12 +190,6 @@ def _add(u, v):
     return [x + y for x, y in zip(u, v)]
 
 
-def _meet_line_plane(line, plane):
-    """l ∩ pi = (pi . b) a - (pi . a) b (zero if the line lies in the plane)."""
-    a, b = line
-    return _add(_scale(list(a), dot(plane, b)), _scale(list(b), -dot(plane, a)))
-
-
 def _is_zero(v) -> bool:
     return all(c == 0 for c in v)
 
@@ -246,11 +239,11 @@ def transversals(lines) -> Transversals:
         p2 = plane_through(L[1][0], L[1][1], x)
         if _is_zero(p1) or _is_zero(p2):
             raise DegenerateConfiguration("a point where a transversal meets line 4 lies on line 1 or line 2")
-        q1 = _meet_line_plane(L[0], p2)
-        q2 = _meet_line_plane(L[1], p1)
-        q3 = _meet_line_plane(L[2], p1)
+        q1 = meet_line_plane(L[0], p2)
+        q2 = meet_line_plane(L[1], p1)
+        q3 = meet_line_plane(L[2], p1)
         if _is_zero(q3):
-            q3 = _meet_line_plane(L[2], p2)
+            q3 = meet_line_plane(L[2], p2)
         pts = [q1, q2, q3, x]
         if any(_is_zero(p) for p in pts):
             raise DegenerateConfiguration("a transversal lies in the plane of two of the lines")

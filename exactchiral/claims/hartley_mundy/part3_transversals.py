@@ -18,7 +18,7 @@ from flint import fmpq
 
 from ...invariants import four_lines as fl
 from ...invariants import transversals as tr
-from ...invariants.brackets import collinear_cross_ratio, det4
+from ...invariants.brackets import collinear_cross_ratio, det4, meet_line_plane
 from ...invariants.counting import orbit_rank
 from ...invariants.degenerate import DegenerateConfiguration, rank_of
 from ...invariants.equivalence import collineation_space, find_collineation, maps_configuration
@@ -234,8 +234,7 @@ def check_degenerate_transversals(inst) -> Outcome:
 
 
 def _meet(line, plane) -> Vector:
-    a, b = line
-    return a * plane.dot(b) - b * plane.dot(a)
+    return Vector(meet_line_plane(line, plane))
 
 
 # --- independence, completeness, isotropy ---------------------------------------------------------------------------
