@@ -169,3 +169,25 @@ def test_readme_invariants_block_runs_and_its_stated_values_hold():
     for sgn in (1, -1):
         z = K(fmpq(71, 40), fmpq(sgn, 40))
         assert -40 * z * z + 142 * z - 42 == 0
+
+
+def test_the_synthetic_experiments_sets_are_what_its_docstring_says():
+    """§3:4's synthetic scene: the six-point sets are in general position, five line sets are pairwise skew and
+    set 4 has exactly three coplanar lines (exact arithmetic on the rational scene); at zero noise the invariants
+    from images 1-2 and 2-3 agree (diagonal 0) except for the indeterminate set."""
+    from fractions import Fraction
+
+    from exactchiral.invariants import experiment as ex
+    from exactchiral.invariants.degenerate import general_position_failure
+
+    V = [Vector([Fraction(x).limit_denominator(10) for x in v] + [1]) for v in ex.VERTICES]
+    assert all(general_position_failure([V[k - 1] for k in S]) is None for S in ex.SIX_POINT_SETS)
+    for k, S in enumerate(ex.FOUR_LINE_SETS):
+        ls = [(V[ex.EDGES[n][0]], V[ex.EDGES[n][1]]) for n in S]
+        if k == ex.COPLANAR_LINE_SET:
+            assert "one plane" in fl.degeneracy(ls)
+        else:
+            assert fl.meeting_pairs(ls) == []
+    T6, T4 = ex.tables(ex.trial(np.random.default_rng(0), 0.0, 0.0))
+    assert np.allclose(np.diag(T6), 0, atol=1e-6)
+    assert np.allclose([T4[k, k] for k in range(6) if k != ex.COPLANAR_LINE_SET], 0, atol=1e-6)

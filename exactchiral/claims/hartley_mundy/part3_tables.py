@@ -17,7 +17,7 @@ from __future__ import annotations
 from fractions import Fraction
 
 from ...invariants import four_lines as fl
-from ...numbers import projectively_equal
+from ...numbers import Vector, projectively_equal
 from ..base import Erratum, FloatOutcome, Outcome, Source, checks
 from . import _part3_instances as gi
 
@@ -186,3 +186,65 @@ def float_coplanar(inst) -> FloatOutcome:
     return FloatOutcome(rel < 1e-12, f"|I| / scale = {rel:.2e}")
 
 
+
+
+# --- the experiment, reproduced in distribution on synthetic data ----------------------------------------------------
+
+#: the thresholds of the synthetic-experiment check (stated here, not tuned per run)
+SYN = {"six_argmin": 0.9, "six_diag": 0.05, "six_off": 0.3, "six_asym": 0.1, "four_argmin": 0.8, "four_diag": 0.1,
+       "coplanar_diag": 0.1}
+
+
+def gen_synthetic(src) -> dict:
+    return {"seed": src.integer(0, 2 ** 31 - 1), "trials": 15}
+
+
+def synthetic_statistics(seed: int, trials: int) -> dict:
+    """Statistics of ``trials`` synthetic experiments (:mod:`exactchiral.invariants.experiment`)."""
+    import numpy as np
+
+    from ...invariants import experiment as ex
+
+    rng = np.random.default_rng(seed)
+    T6s, T4s = zip(*(ex.tables(ex.trial(rng)) for _ in range(trials)))
+    T6s, T4s = np.array(T6s), np.array(T4s)
+    n = T6s.shape[1]
+    off = ~np.eye(n, dtype=bool)
+    skew = [k for k in range(n) if k != ex.COPLANAR_LINE_SET]
+    d4 = np.median(np.array([np.diag(T) for T in T4s]), axis=0)
+    return {
+        "six_argmin": float(np.mean(np.argmin(T6s, axis=2) == np.arange(n))),
+        "six_diag": float(np.median([np.diag(T) for T in T6s])),
+        "six_off": float(np.median(T6s[:, off])),
+        "six_asym": float(np.median(np.abs(T6s - np.transpose(T6s, (0, 2, 1)))[:, off])),
+        "four_argmin": float(np.mean((np.argmin(T4s, axis=2) == np.arange(n))[:, skew])),
+        "four_diag": float(np.median(d4[skew])),
+        "coplanar_diag": float(d4[ex.COPLANAR_LINE_SET]),
+        "coplanar_is_worst": bool(np.argmax(d4) == ex.COPLANAR_LINE_SET),
+    }
+
+
+@checks("hartley-mundy/section-3.4/synthetic-experiment", Source("002", "§3:4", "tables (3.18), (3.19), in "
+                                                             "distribution"), "table",
+        "Reproduced on synthetic data built to §3:4's description (two block houses, three views, F from the "
+        "point matches): the six-point and four-line invariants from images 1-2 and 2-3 match (the diagonal of "
+        "the (3.17) tables is close to 0 and the row minimum), discriminate between different sets (off-diagonal "
+        "entries are not close to 0), the six-point table is approximately symmetric, and a set of four lines with "
+        "three coplanar lines gives the bad entry (its invariant is indeterminate).",
+        generate=gen_synthetic, default_instances=2)
+def check_synthetic(inst) -> Outcome:
+    """Over 15 seeded trials: six points — the row minimum is on the diagonal in >= 90% of rows, the median
+    diagonal entry <= 0.05, the median off-diagonal entry >= 0.3, the median asymmetry <= 0.1; four lines (the
+    five sets without coplanar lines) — the row minimum on the diagonal in >= 80% of rows, median diagonal <= 0.1;
+    the coplanar set — median diagonal entry >= 0.1 and the largest; exactly, that set's I is (0, 0, 0)."""
+    from ...invariants import experiment as ex
+
+    st = synthetic_statistics(inst["seed"], inst["trials"])
+    V = [Vector([Fraction(x).limit_denominator(10) for x in v] + [1]) for v in ex.VERTICES]
+    cop = [(V[ex.EDGES[n][0]], V[ex.EDGES[n][1]]) for n in ex.FOUR_LINE_SETS[ex.COPLANAR_LINE_SET]]
+    exact_zero = fl.invariant_vector(cop).is_zero()
+    fails = [k for k, lim in SYN.items() if (st[k] < lim if k in ("six_argmin", "six_off", "four_argmin",
+                                                                   "coplanar_diag") else st[k] > lim)]
+    ok = not fails and st["coplanar_is_worst"] and exact_zero
+    return Outcome(ok, "" if ok else f"thresholds missed: {fails}; coplanar worst {st['coplanar_is_worst']}, exact "
+                   f"I = 0 {exact_zero}; statistics {st}", {"statistics": st, "thresholds": SYN})
