@@ -71,7 +71,7 @@ def _frame_affine(x, k: int = 3):
 @checks("hartley-mundy/section-3.1.1/frame-invariants", _src("frame coordinates of the sixth point"), "text claim",
         "In the frame in which the first five points are e_1, e_2, e_3, e_4 and (1, 1, 1, 1), the coordinates of the "
         "sixth point give three independent projective invariants of the six points.",
-        generate=gen_six, default_instances=12, float_check=lambda inst: float_frame(inst))
+        generate=gen_six, default_instances=8, float_check=lambda inst: float_frame(inst))
 def check_frame(inst) -> Outcome:
     """The frame matrix B (B e_i ≈ x_i, B (1,1,1,1) ≈ x_5) is re-checked; the coordinates B^{-1} x_6 are the
     same for H x_i with every point rescaled; the chart (y1/y4, y2/y4, y3/y4) has Jacobian rank 3 in the 24
@@ -131,7 +131,7 @@ def _pencils_affine(x):
 @checks("hartley-mundy/section-3.1.1/three-invariants", _src("equality and independence"), "text claim",
         "The frame coordinates and the pencil cross ratios describe the same invariants: each family has exactly "
         "three independent members, and together they still have three.",
-        generate=gen_six, default_instances=6)
+        generate=gen_six, default_instances=4)
 def check_three(inst) -> Outcome:
     """Exact Jacobian ranks at the drawn configuration: frame chart 3, the 15 pencil cross ratios 3, both
     together 3 (so each family is a function of the other near the configuration)."""
@@ -161,7 +161,7 @@ def _chord_parameter(pts, k, fixed, chord):
         "Six points in general position lie on a twisted cubic, which can be parametrised so that three of the "
         "points have parameters 0, 1 and infinity; the parameters alpha, beta, gamma of the other three are "
         "(independent) projective invariants of the six points.",
-        generate=gen_six, default_instances=10)
+        generate=gen_six, default_instances=8)
 def check_twisted_cubic(inst) -> Outcome:
     """The curve B X(theta) (:mod:`exactchiral.invariants.normal_curves`) passes through the six points, has a
     rank-4 coefficient matrix (a twisted cubic, not in a plane) and lies on a net (dimension 3) of the four

@@ -142,7 +142,8 @@ def check_theorem_3_3(inst) -> Outcome:
     same_class = (D == 0) == (Dp == 0) and (D == 0 or rational_sqrt(D / Dp) is not None)
     meets = [m.meets_all(inst["lines"]) for m in T.members]
     on_S = [_on_quadric(T.quadric, m.points) for m in T.members]
-    distinct = rank_of_lines(T) if T.roots.field is None else True
+    # distinct transversals when D != 0 (over Q(sqrt D) distinctness is D != 0 itself); a double one is allowed
+    distinct = D == 0 or T.roots.field is not None or rank_of_lines(T)
     conj = True
     if T.roots.field is not None:
         a1, a2 = T.members[0].cross_ratio, T.members[1].cross_ratio
