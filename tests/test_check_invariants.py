@@ -167,3 +167,29 @@ def test_six_points_from_a_random_two_view_scene():
         [(A.matrix @ x).to_strings(), (B.matrix @ x).to_strings()] for x in pts]}))
     out = asked(inst, "six-point-invariants")
     assert out["checked"] and out["answer"]["frame_coordinates"] == sp.frame_coordinates(pts).to_strings()
+
+
+def test_from_cameras_and_image_data():
+    """The third input: cameras with the image points / image lines (three views here), triangulated exactly."""
+    src = RandomSource("check-cams")
+    cams = [gi.camera(src) for _ in range(3)]
+    pts = gi.points(src, 6)
+    lines = gi.skew_lines(src, 4)
+    data = {"cameras": [P.matrix.to_strings() for P in cams],
+            "image_points": [[(P.matrix @ x).to_strings() for P in cams] for x in pts],
+            "image_lines": [[((P.matrix @ a).cross(P.matrix @ b)).to_strings() for P in cams] for a, b in lines]}
+    inst = parse_instance(json.dumps(data))
+    six = asked(inst, "six-point-invariants")
+    assert six["checked"] and six["answer"]["frame_coordinates"] == sp.frame_coordinates(pts).to_strings()
+    four = asked(inst, "four-line-invariants")
+    assert four["checked"] and four["answer"]["I"] == fl.normalised(fl.invariant_vector(lines)).to_strings()
+    bad = dict(data)
+    bad["image_points"] = [list(c) for c in data["image_points"]]
+    bad["image_points"][1] = [data["image_points"][1][0], data["image_points"][2][1], data["image_points"][1][2]]
+    with pytest.raises(InputError, match=r"image_points\[1\]: no point of P\^3 projects"):
+        ask(parse_instance(json.dumps(bad)), "six-point-invariants")
+    bad = dict(data)
+    bad["image_lines"] = [list(c) for c in data["image_lines"]]
+    bad["image_lines"][2] = [data["image_lines"][2][0], data["image_lines"][3][1], data["image_lines"][2][2]]
+    with pytest.raises(InputError, match=r"image_lines\[2\]: the back-projected planes"):
+        ask(parse_instance(json.dumps(bad)), "four-line-invariants")

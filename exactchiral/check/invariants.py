@@ -2,9 +2,11 @@
 configuration or from two views and F (:mod:`exactchiral.invariants`).
 
 * ``six-point-invariants`` — ``points`` (six homogeneous 4-vectors), or ``F`` and ``image_points`` (six
-  correspondences [u1, u2] with u2^T F u1 = 0 exactly; the points are then reconstructed, §3:1's strategy);
+  correspondences [u1, u2] with u2^T F u1 = 0 exactly; the points are then reconstructed, §3:1's strategy), or
+  ``cameras`` (two or more) and ``image_points`` (triangulated exactly in those cameras);
 * ``four-line-invariants`` — ``lines`` (each by two points), ``line_planes`` (each by two planes), or ``F`` and
-  ``image_lines`` (four lines, each [l1, l2] in the two views).
+  ``image_lines`` (four lines, each [l1, l2] in the two views), or ``cameras`` and ``image_lines`` (one image
+  line per camera; the back-projected planes P_i^T l_i must meet in a line).
 
 Degenerate configurations get an answer whose ``degenerate`` field names the failure; malformed input (a wrong
 count, dependent vectors, a correspondence violating the epipolar constraint) is an InputError naming the field.
@@ -32,19 +34,50 @@ LINE_CONVENTION = ("I = (|12||34|, |13||24|, |14||23|) (3.7), |ij| = det[a_i; b_
 
 # --- six points ----------------------------------------------------------------------------------------------------
 
-def _correspondences(inst, key: str, count: int) -> tuple:
+def _correspondences(inst, key: str, count: int, views: int = 2, with_what: str = "F") -> list:
+    """The ``count`` entries of ``key``, each a list of ``views`` nonzero 3-vectors (InputError naming the field)."""
     if key not in inst:
-        raise InputError(f"{key}: needed with F ({count} correspondences, each [view-1 vector, view-2 vector])")
+        raise InputError(f"{key}: needed with {with_what} ({count} entries, each one 3-vector per view)")
     items = inst[key]
     if len(items) != count:
         raise InputError(f"{key}: expected {count} entries, got {len(items)}")
     for k, it in enumerate(items):
-        if len(it) != 2:
-            raise InputError(f"{key}[{k}]: expected two 3-vectors (view 1, view 2), got {len(it)}")
+        if len(it) != views:
+            raise InputError(f"{key}[{k}]: expected {'two' if views == 2 else views} 3-vectors (one per view), got "
+                             f"{len(it)}")
         for v, vec in enumerate(it):
             if vec.is_zero():
                 raise InputError(f"{key}[{k}][{v}]: the zero vector is not an image {'point' if 'point' in key else 'line'}")
+    return items
+
+
+def _pairs(items) -> tuple:
     return [it[0] for it in items], [it[1] for it in items]
+
+
+def _cameras(inst) -> list:
+    cams = inst["cameras"]
+    if len(cams) < 2:
+        raise InputError(f"cameras: two or more views are needed, got {len(cams)}")
+    for k, M in enumerate(cams):
+        if M.rank() != 3:
+            raise InputError(f"cameras[{k}]: a camera has rank 3, this one has rank {M.rank()}")
+    return cams
+
+
+def _triangulate_all(cams, us, k: int) -> Vector:
+    """The point seen as us[i] by cams[i]: the nullspace of the stacked [u_i]_x P_i."""
+    from ..invariants.degenerate import DegenerateConfiguration
+    from ..tensors import skew
+
+    A = Matrix.from_rows([r for P, u in zip(cams, us) for r in (skew(u) @ P).rows()])
+    ker = A.nullspace()
+    if not ker:
+        raise InputError(f"image_points[{k}]: no point of P^3 projects to these image points in the given cameras")
+    if len(ker) > 1:
+        raise DegenerateConfiguration(f"correspondence {k + 1}: its rays coincide (a point on the baseline), so the "
+                                      "views do not determine it")
+    return ker[0]
 
 
 def _each(fn, firsts, seconds) -> tuple:
@@ -73,7 +106,12 @@ def _six_from(inst) -> dict:
             if p.is_zero():
                 raise InputError(f"points[{k}]: the zero vector is not a point")
         return {"points": pts, "source": "points"}
-    us, vs = _correspondences(inst, "image_points", 6)
+    if "F" not in inst:
+        cams = _cameras(inst)
+        items = _correspondences(inst, "image_points", 6, len(cams), "cameras")
+        pts, why = _each(lambda k, us, _: _triangulate_all(cams, us, k), items, items)
+        return {"points": pts, "source": "cameras", "cameras": cams, "images": items, "undetermined": why}
+    us, vs = _pairs(_correspondences(inst, "image_points", 6))
     F = check_correspondences(inst["F"], us, vs, "image_points")
     P, P2 = realization(F)
     pts, why = _each(lambda k, u, v: triangulate(P, P2, u, v, k), us, vs)
@@ -114,10 +152,11 @@ def _frame_recheck(pts, B, y) -> bool:
     return B.det() != 0 and all(projectively_equal(B @ v, p) for v, p in zip(e, pts))
 
 
-@question("six-point-invariants", ("points|F",),
+@question("six-point-invariants", ("points|F|cameras",),
           "Projective invariants of six points of P^3 (seed 002 §3:1.1): the sixth point's frame coordinates, the 15 "
           "pencil-of-planes cross ratios and the twisted-cubic parameters; from `points`, or from `F` and six "
-          "`image_points` correspondences (reconstructed exactly); degenerate configurations are named",
+          "`image_points` correspondences (reconstructed exactly), or from `cameras` and six `image_points`; "
+          "degenerate configurations are named",
           optional=("image_points",))
 def _six_point_invariants(inst):
     from ..invariants.degenerate import dependent_subset, general_position_failure, rank_of
@@ -127,7 +166,7 @@ def _six_point_invariants(inst):
 
     data = _six_from(inst)
     pts = data["points"]
-    witness = {"points": pts if data["source"] == "F" else None}
+    witness = {"points": pts if data["source"] != "points" else None}
     if data["source"] == "F":
         witness["cameras"] = [data["P"], data["P2"]]
     if data.get("undetermined"):
@@ -166,6 +205,9 @@ def _six_point_invariants(inst):
         checked = checked and projectively_equal(Vector(Fr.entries()), Vector(data["F"].entries())) and all(
             projectively_equal(data["P"] @ x, u) and projectively_equal(data["P2"] @ x, v)
             for x, u, v in zip(pts, data["us"], data["vs"]))
+    if data["source"] == "cameras":
+        checked = checked and all(projectively_equal(P @ x, u) for x, us in zip(pts, data["images"])
+                                  for P, u in zip(data["cameras"], us))
     ans = {"frame_coordinates": y, "cross_ratios": crs, "twisted_cubic_parameters": tc, "degenerate": degenerate,
            "convention": SIX_CONVENTION}
     return {"answer": ans, "witness": witness, "checked": bool(checked)}
@@ -186,13 +228,35 @@ def _lines_from(inst) -> dict:
                 if rank_of([a, b]) < 2:
                     raise InputError(f"{key}[{k}]: its two vectors are dependent, so they span no line")
             return {"lines": [tuple(l) for l in ls], "kind": kind}
-    l1, l2 = _correspondences(inst, "image_lines", 4)
+    if "F" not in inst:
+        cams = _cameras(inst)
+        items = _correspondences(inst, "image_lines", 4, len(cams), "cameras")
+        out, why = _each(lambda k, ls, _: _line_from_views(cams, ls, k), items, items)
+        return {"lines": out, "kind": "planes", "cameras": cams, "undetermined": why}
+    l1, l2 = _pairs(_correspondences(inst, "image_lines", 4))
     F = inst["F"]
     if F.rank() != 2:
         raise InputError(f"F: a fundamental matrix has rank 2, this one has rank {F.rank()}")
     P, P2 = realization(F)
     out, why = _each(lambda k, a, b: line_from_two_views(P, a, P2, b, k), l1, l2)
     return {"lines": out, "kind": "planes", "F": F, "P": P, "P2": P2, "l1": l1, "l2": l2, "undetermined": why}
+
+
+def _line_from_views(cams, ls, k: int) -> tuple:
+    """Lemma 3.1 in every view: the planes P_i^T l_i meet in the 3-D line (rank 2); two of them represent it."""
+    from ..invariants.degenerate import DegenerateConfiguration, rank_of
+
+    planes = [P.T @ l for P, l in zip(cams, ls)]
+    r = rank_of(planes)
+    if r > 2:
+        raise InputError(f"image_lines[{k}]: the back-projected planes P_i^T l_i do not meet in a line (rank {r}): "
+                         "the image lines do not correspond")
+    if r < 2:
+        raise DegenerateConfiguration(f"line {k + 1}: its back-projected planes coincide (the line lies in a plane "
+                                      "through the camera centres), so the views do not determine it")
+    a = planes[0]
+    b = next(p for p in planes[1:] if rank_of([a, p]) == 2)
+    return a, b
 
 
 def _plucker_I(point_lines) -> Vector:
@@ -226,11 +290,11 @@ def _transversal_answer(In) -> dict:
     return rj, Q
 
 
-@question("four-line-invariants", ("lines|line_planes|F",),
+@question("four-line-invariants", ("lines|line_planes|F|cameras",),
           "Invariants of four lines of P^3 (seed 002 §3:1.2): the vector I of (3.7) normalised, I1, I2, I3, the "
           "meeting pairs, the degenerate case (I = 0) named, and the quadratic whose roots are the transversal "
           "cross ratios (exact roots, a + b sqrt(D) forms, isolating intervals); from `lines` (point pairs), "
-          "`line_planes` (plane pairs) or `F` with four `image_lines` [l1, l2]",
+          "`line_planes` (plane pairs), `F` with four `image_lines` [l1, l2], or `cameras` with four `image_lines`",
           optional=("image_lines",))
 def _four_line_invariants(inst):
     from ..invariants import four_lines as fl
@@ -240,7 +304,7 @@ def _four_line_invariants(inst):
     data = _lines_from(inst)
     if data.get("undetermined"):
         ans = {"I": None, "degenerate": data["undetermined"], "convention": LINE_CONVENTION}
-        return {"answer": ans, "witness": {"cameras": [data["P"], data["P2"]]}, "checked": False}
+        return {"answer": ans, "witness": None, "checked": False}
     ls = data["lines"]
     point_lines = ls if data["kind"] == "points" else [fl.dual_line(l) for l in ls]
     I = fl.invariant_vector(ls)
