@@ -183,7 +183,8 @@ def test_progress_only_on_a_terminal_unless_forced():
     quiet = run("verify", "--only", "chiral-domain/lemma-4/1", "--instances", "2")
     assert quiet.stderr == ""  # stderr is a pipe here: no progress
     forced = run("verify", "--only", "chiral-domain/lemma-4/1", "--instances", "2", "--progress")
-    assert "[1/1] chiral-domain/lemma-4/1" in forced.stderr and forced.stdout == quiet.stdout
+    untimed = lambda out: re.sub(r"\(\d+\.\d+s\)", "", out)  # noqa: E731
+    assert "[1/1] chiral-domain/lemma-4/1" in forced.stderr and untimed(forced.stdout) == untimed(quiet.stdout)
 
 
 def test_search_shrinking_reports_its_progress_and_time(tmp_path, monkeypatch, capsys):
