@@ -9,17 +9,24 @@ the same parameterisation) is computed over Q once.  Then, vectorised over the c
    operation is done in round-to-nearest (error <= 1/2 ulp, gradual underflow included) and widened by at least
    one ulp on each side (Rump's successor and predecessor, :data:`PHI`), so the exact value always lies inside.  Elementwise numpy operations only
    (no BLAS, no fused multiply-add).  The coefficients of N_k, D_k and of the critical sextic g are enclosed.
-2. **Rigorous root inclusion (Smith's theorem).**  Approximate roots z_1..z_6 of the midpoint sextic come from
+2. **Known factors.**  The pencil alone fixes the formal degree of g (6; 5 when the line at t = oo of one image
+   is the line at infinity, i.e. D_k is constant; 1 when both are) and the finite poles (t where a line of the
+   pair is the line at infinity: rational double roots of D_k, point-independent), each a simple root of g; the
+   vanishing top coefficients are dropped and g is divided by (t - t0) for each pole, exactly in interval form.
+   What remains, q of degree d, has the genuine critical points as its real roots.
+3. **Rigorous root inclusion (Smith's theorem).**  Approximate roots z_1..z_d of the midpoint of q come from
    batched companion-matrix eigenvalues, with one Newton step; near-real ones are put on the real axis.  For
-   every sextic in the coefficient box, all roots lie in the union of the discs |z - z_i| <= 6 |g(z_i)| /
-   (|a_6| prod_{j != i} |z_i - z_j|), and a connected component of k discs holds exactly k roots (B. T. Smith,
+   every polynomial q of the coefficient box, all roots lie in the union of the discs |z - z_i| <= d |q(z_i)| /
+   (|a_d| prod_{j != i} |z_i - z_j|), and a connected component of k discs holds exactly k roots (B. T. Smith,
    "Error bounds for zeros of a polynomial based upon Gerschgorin's theorems", J. ACM 17 (1970)).  Upper bounds
-   of |g(z_i)| (complex interval Horner) and lower bounds of |a_6| and of the products make the radii rigorous.
+   of |q(z_i)| (complex interval Horner) and lower bounds of |a_d| and of the products make the radii rigorous.
    A real-centred disc disjoint from all others holds exactly one root, and it is real (its conjugate lies in the
    same disc); a disc that misses the real axis holds only non-real roots.  When every disc is one of these two
    kinds, the real critical points are exactly the real-centred discs, each isolated by a real interval.
-3. **Certified comparison.**  s is enclosed on each real root interval (and at t = oo) by interval arithmetic;
-   the argmin is certified when its upper bound is below every other candidate's lower bound.
+4. **Certified comparison.**  s is enclosed on each real root interval (and at t = oo unless it is a pole) by
+   interval arithmetic, intersected with the mean-value form s(z) + s'(T)[-rho, rho] (s' = g / (D1 D2)^2, so
+   the width is O(rho^2) at a critical point); the argmin is certified when its upper bound is below every other
+   candidate's lower bound.
 
 Everything that fails a step (a leading coefficient not bounded away from 0, overlapping discs, a disc touching
 the real axis off-centre, a pole, a denominator interval containing 0, two candidate costs too close, a
@@ -194,10 +201,10 @@ class BatchCorrection:
 
 
 def _newton(c, z):
-    """One Newton step of the sextics c (n, 7) at z (n, 6) (complex)."""
+    """One Newton step of the polynomials c (n, d + 1) at z (n, d) (complex)."""
     p = np.zeros_like(z)
     dp = np.zeros_like(z)
-    for k in range(6, -1, -1):
+    for k in range(c.shape[1] - 1, -1, -1):
         dp = dp * z + p
         p = p * z + c[:, k:k + 1]
     with np.errstate(all="ignore"):
@@ -214,9 +221,80 @@ def _feet(l0, l1, t, pts, at_inf):
     return pts - k[:, None] * l[:, :2]
 
 
+def _structure(pen) -> tuple:
+    """(formal degree of g, finite poles) of the pencil, exactly.  D_k = l1(t)^2 + l2(t)^2 has degree 2, or is a
+    constant when the line at t = oo is the line at infinity (then A_k = N_k' D_k has degree 1); so deg g <= 6, 5
+    (one such D_k) or 1 (both), and those bounds are identities.  The finite poles are the real (double, rational)
+    roots of D1 and D2: there g = (t - t0) q with q(t0) != 0 unless both lines are at infinity at once."""
+    from .triangulation import line_cost_terms
+    from ..numbers import Vector
+    from .real_roots import real_roots
+
+    ds = []
+    poles = []
+    for A0, A1 in ((pen.L0, pen.L1), (pen.M0, pen.M1)):
+        _, D = line_cost_terms(A0, A1, Vector([0, 0, 1]))
+        ds.append(D.degree())
+        if D.degree() == 2:
+            for r, _ in real_roots(D):
+                if r.value not in poles:
+                    poles.append(r.value)
+    deg = {(2, 2): 6, (0, 2): 5, (2, 0): 5, (0, 0): 1}[tuple(ds)]
+    return deg, poles
+
+
+def _deflate(c: list, t0: I) -> list:
+    """The quotient of c (coefficients lowest first) by (t - t0), the remainder (known to be 0) dropped."""
+    d = len(c) - 1
+    out = [None] * d
+    acc = c[d]
+    out[d - 1] = acc
+    for k in range(d - 1, 0, -1):
+        acc = c[k] + acc * t0
+        out[k - 1] = acc
+    return out
+
+
+def _isolate(qlo, qhi, fail) -> tuple:
+    """Approximate roots (companion eigenvalues and a Newton step) of the midpoint polynomials and Smith's radii
+    valid for every polynomial of the coefficient box: (zr, zi, rho), each (n, d); fail is updated in place."""
+    n, d = qlo.shape[0], qlo.shape[1] - 1
+    if d == 0:
+        return np.zeros((n, 0)), np.zeros((n, 0)), np.zeros((n, 0))
+    qmid = (qlo + qhi) / 2
+    fail |= (qlo[:, d] <= 0) & (qhi[:, d] >= 0)
+    lead_lo = np.minimum(np.abs(qlo[:, d]), np.abs(qhi[:, d]))
+    lead = np.where(fail, 1.0, qmid[:, d])
+    comp = np.zeros((n, d, d))
+    if d > 1:
+        comp[:, 1:, :d - 1] = np.eye(d - 1)
+    comp[:, :, d - 1] = -(np.where(fail[:, None], 0.0, qmid[:, :d]) / lead[:, None])
+    with np.errstate(all="ignore"):
+        z = np.linalg.eigvals(comp)
+        z = _newton(np.where(fail[:, None], 0.0, qmid), z)
+    near_real = np.abs(z.imag) <= SNAP_IMAG * np.maximum(1.0, np.abs(z))
+    zr = z.real.copy()
+    zi = np.where(near_real, 0.0, z.imag)
+    fail |= ~np.all(np.isfinite(zr) & np.isfinite(zi), axis=1)
+    zr, zi = np.where(fail[:, None], 0.0, zr), np.where(fail[:, None], 0.0, zi)
+    qabs = _abs_upper([I(qlo[:, k:k + 1], qhi[:, k:k + 1]) for k in range(d + 1)], zr, zi)
+    prod = np.ones((n, d))
+    for j in range(d):  # prod_i = prod_{j != i} |z_i - z_j|, rounded down
+        dj = _abs_lower_diff(zr, zi, zr[:, j:j + 1], zi[:, j:j + 1])
+        prod = np.where(np.arange(d)[None, :] == j, prod, _dn(prod * dj))
+    with np.errstate(all="ignore"):
+        rho = (float(d) * qabs) / (lead_lo[:, None] * prod) * (1 + 2.0 ** -48)
+    return zr, zi, rho
+
+
 def certified_argmin(F, pts1, pts2) -> BatchCorrection:
     """The certified global minimizer of (2.22) for each correspondence (module docstring).  ``F``: a 3x3 array
     or exact matrix (read exactly), ``pts1``, ``pts2``: (n, 2) float64 image points."""
+    with np.errstate(all="ignore"):  # non-finite intermediate values only mark rows for the exact path
+        return _certified_argmin(F, pts1, pts2)
+
+
+def _certified_argmin(F, pts1, pts2) -> BatchCorrection:
     Fq = Matrix([[to_rational(x) for x in row] for row in (F.rows() if isinstance(F, Matrix) else np.asarray(F))])
     pen = epipolar_pencil(Fq)
     P1, P2 = np.asarray(pts1, dtype=float), np.asarray(pts2, dtype=float)
@@ -242,41 +320,26 @@ def certified_argmin(F, pts1, pts2) -> BatchCorrection:
         return [N[1] * D[0] - N[0] * D[1], (N[2] * D[0] - N[0] * D[2]) * 2.0, N[2] * D[1] - N[1] * D[2]]
 
     g = _poly_add(_poly_mul(A(N1, D1), _poly_mul(D2, D2)), _poly_mul(A(N2, D2), _poly_mul(D1, D1)))
-    glo = np.stack([c.lo for c in g], axis=1)
-    ghi = np.stack([c.hi for c in g], axis=1)
-    gmid = (glo + ghi) / 2
-    fail = ~(np.all(np.isfinite(glo), axis=1) & np.all(np.isfinite(ghi), axis=1))
-    lead_lo = np.minimum(np.abs(glo[:, 6]), np.abs(ghi[:, 6]))
-    fail |= (glo[:, 6] <= 0) & (ghi[:, 6] >= 0)
-    # approximate roots of the midpoint sextics
-    lead = np.where(fail, 1.0, gmid[:, 6])
-    comp = np.zeros((n, 6, 6))
-    comp[:, 1:, :5] = np.eye(5)
-    comp[:, :, 5] = -(np.where(fail[:, None], 0.0, gmid[:, :6]) / lead[:, None])
-    with np.errstate(all="ignore"):
-        z = np.linalg.eigvals(comp)
-        z = _newton(np.where(fail[:, None], 0.0, gmid), z)
-    near_real = np.abs(z.imag) <= SNAP_IMAG * np.maximum(1.0, np.abs(z))
-    zr = z.real.copy()
-    zi = np.where(near_real, 0.0, z.imag)
-    fail |= ~np.all(np.isfinite(zr) & np.isfinite(zi), axis=1)
-    zr, zi = np.where(fail[:, None], 0.0, zr), np.where(fail[:, None], 0.0, zi)
-    # Smith radii
-    gabs = _abs_upper([I(glo[:, k:k + 1], ghi[:, k:k + 1]) for k in range(7)], zr, zi)
-    prod = np.ones((n, 6))
-    for j in range(6):  # prod_i = prod_{j != i} |z_i - z_j|, rounded down
-        d = _abs_lower_diff(zr, zi, zr[:, j:j + 1], zi[:, j:j + 1])
-        prod = np.where(np.arange(6)[None, :] == j, prod, _dn(prod * d))
-    with np.errstate(all="ignore"):
-        rho = (6.0 * gabs) / (lead_lo[:, None] * prod) * (1 + 2.0 ** -48)
+    deg, poles = _structure(pen)
+    g = g[:deg + 1]  # the coefficients above the formal degree vanish identically (module docstring)
+    q = g
+    for t0 in poles:  # g = (t - t0) q at every pole t0 (a line at infinity): deflate exactly known factors
+        q = _deflate(q, I(*_enclose_rational(t0)))
+    d = len(q) - 1
+    qlo = np.stack([c.lo * np.ones(n) for c in q], axis=1)
+    qhi = np.stack([c.hi * np.ones(n) for c in q], axis=1)
+    fail = ~(np.all(np.isfinite(qlo), axis=1) & np.all(np.isfinite(qhi), axis=1))
+    zr, zi, rho = _isolate(qlo, qhi, fail)
     fail |= ~np.all(np.isfinite(rho), axis=1)
     real = zi == 0
     # disjointness of each real-centred disc from all others; the other discs must miss the real axis
-    dist = _abs_lower_diff(zr[:, :, None], zi[:, :, None], zr[:, None, :], zi[:, None, :])  # (n, 6, 6)
+    dist = _abs_lower_diff(zr[:, :, None], zi[:, :, None], zr[:, None, :], zi[:, None, :])  # (n, d, d)
     apart = dist > _up(rho[:, :, None] + rho[:, None, :])
-    apart |= np.eye(6, dtype=bool)[None, :, :]
+    apart |= np.eye(d, dtype=bool)[None, :, :]
     fail |= np.any(real & ~np.all(apart, axis=2), axis=1)
     fail |= np.any(~real & ~(np.abs(zi) > rho), axis=1)
+    glo = np.stack([c.lo * np.ones(n) for c in g], axis=1)
+    ghi = np.stack([c.hi * np.ones(n) for c in g], axis=1)
     # costs on the real root intervals, and at oo
     t_lo, t_hi = _dn(zr - rho), _up(zr + rho)
     T = I(np.where(real, t_lo, 0.0), np.where(real, t_hi, 0.0))
@@ -293,7 +356,7 @@ def certified_argmin(F, pts1, pts2) -> BatchCorrection:
 
     S = s_on(T)
     # the mean-value form s(T) in s(m) + s'(T) [-rho, rho], s' = g / (D1 D2)^2: width O(rho^2) at a root of g
-    gc = [I(glo[:, k:k + 1], ghi[:, k:k + 1]) for k in range(7)]
+    gc = [I(glo[:, k:k + 1], ghi[:, k:k + 1]) for k in range(glo.shape[1])]
     DD = (_poly_eval([I(c.lo[ex], c.hi[ex]) for c in D1], T) * _poly_eval([I(c.lo[ex], c.hi[ex]) for c in D2], T))
     slope = _poly_eval(gc, T).div_positive(DD.sqr())
     mv = s_on(I(np.where(real, zr, 0.0))) + slope * I(-rho, rho)
@@ -316,8 +379,8 @@ def certified_argmin(F, pts1, pts2) -> BatchCorrection:
     others[rows, k] = _INF
     fail |= ~(best_hi < np.min(others, axis=1))
     fail |= ~np.isfinite(best_hi)
-    at_inf = k == 6
-    kk = np.minimum(k, 5)
+    at_inf = k == d
+    kk = np.minimum(k, max(d - 1, 0))
     out_tlo = np.where(at_inf, _INF, t_lo[rows, kk])
     out_thi = np.where(at_inf, _INF, t_hi[rows, kk])
     cost_lo, cost_hi = s_lo[rows, k], s_hi[rows, k]
