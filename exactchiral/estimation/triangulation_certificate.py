@@ -13,8 +13,10 @@ documented rule, the cost s(t) = N/D and the critical polynomial g, and then re-
 3. the cost at every non-pole critical point is re-evaluated by a Taylor-form interval enclosure of N/D over the
    isolating interval (bisected with exact signs of h when the enclosure is too wide) and must lie inside the
    reported interval;
-4. the global minimizers' cost intervals lie strictly below every other local minimum's (ties are re-verified
-   only between rational values); the reported cost interval contains the minimum and is as narrow as asked;
+4. the global minimizers' cost intervals lie strictly below every other local minimum's; a tie between global
+   minimizers is re-verified exactly (both costs are roots of the squarefree part W of the resultant
+   prod_{h(a) = 0} (N(a) - v D(a)); they are equal once the hull of their enclosures holds exactly one root of W,
+   by a Sturm count); the reported cost interval contains the minimum and is as narrow as asked;
 5. the reported t is the minimizer's interval, and the corrected points' coordinates are re-enclosed from it.
 
 :func:`check_answer` returns ``(ok, reason)``; ``ok`` is False with the first failed step named.
@@ -275,6 +277,78 @@ def _inside(num, den, root: _Root, target):
     raise _Reject("the enclosure could not be narrowed into the reported interval")
 
 
+def _resultant(p, q):
+    """Res(p, q) by the Euclidean recursion Res(p, q) = (-1)^{mn} lc(q)^{m-k} Res(q, p mod q)."""
+    p, q = _trim(p), _trim(q)
+    if not p or not q:
+        return Fraction(0)
+    m, n = len(p) - 1, len(q) - 1
+    if n == 0:
+        return q[0] ** m
+    if m == 0:
+        return p[0] ** n
+    r = _divmod(p, q)[1]
+    if not r:
+        return Fraction(0)
+    k = len(r) - 1
+    return (-1) ** (m * n) * q[-1] ** (m - k) * _resultant(q, r)
+
+
+def _value_polynomial(h, N, D):
+    """Pi(v) = prod over the roots a of h of (N(a) - v D(a)) = Res(h, N - v D) / lc(h)^deg(N - v D), by
+    interpolation at v = 0, ..., deg h."""
+    n = len(h) - 1
+    xs = [Fraction(k) for k in range(n + 1)]
+    ys = []
+    for v in xs:
+        q = _add(N, _neg(_mul(D, [v])))
+        ys.append(_resultant(h, q) / h[-1] ** (len(q) - 1) if q else Fraction(0))
+    out = []
+    for k, (xk, yk) in enumerate(zip(xs, ys)):
+        term = [yk]
+        for j, xj in enumerate(xs):
+            if j != k:
+                term = _mul(term, [-xj / (xk - xj), 1 / (xk - xj)])
+        out = _add(out, term)
+    return out
+
+
+def _equal_costs(pts, i, j, roots, finite, h, N, D, s_at, v_inf) -> bool:
+    """s at critical point i == s at critical point j, exactly: both values are roots of the squarefree part W of
+    Pi(v); they are equal once the hull of their enclosures holds exactly one root of W (Sturm count)."""
+    def value_or_root(k):
+        if pts[k]["t"] == "inf":
+            return v_inf, None
+        r = roots[finite.index(pts[k])]
+        return (s_at(r.lo), None) if r.lo == r.hi else (None, r)
+
+    (a, ra), (b, rb) = value_or_root(i), value_or_root(j)
+    if ra is None and rb is None:
+        return a == b
+    W = _value_polynomial(h, N, D)
+    W = _divmod(W, _gcd(W, _deriv(W)))[0]
+    seq = _sturm(W)
+    for _ in range(MAX_BISECTIONS):
+        encl = []
+        for v, r in ((a, ra), (b, rb)):
+            e = (v, v) if r is None else _ratio(N, D, r.lo, r.hi)
+            if e is None:
+                break
+            encl.append(e)
+        if len(encl) == 2:
+            if encl[0][1] < encl[1][0] or encl[1][1] < encl[0][0]:
+                return False  # disjoint enclosures: the values differ
+            lo, hi = min(encl[0][0], encl[1][0]), max(encl[0][1], encl[1][1])
+            if lo == hi:
+                return True
+            if _ev(W, lo) != 0 and _ev(W, hi) != 0 and _V(seq, lo) - _V(seq, hi) == 1:
+                return True
+        for r in (ra, rb):
+            if r is not None:
+                r.bisect()
+    return False
+
+
 def _kind(left, right):
     if left < 0 < right:
         return "min"
@@ -390,18 +464,11 @@ def _check(F, u1, u2, entry, cert, rel_width):
         for j in chosen:
             if not intervals[j][1] < intervals[i][0]:
                 raise _Reject(f"critical point {i} is not shown to cost more than the reported minimizer {j}")
-    if len(chosen) > 1:
-        vals = []
-        for j in chosen:
-            if pts[j]["t"] == "inf":
-                vals.append(v_inf)
-            else:
-                lo, hi = _interval(pts[j]["t"])
-                if lo != hi:
-                    raise _Reject("a tie between irrational costs is not re-verified by this checker")
-                vals.append(s_at(lo))
-        if len(set(vals)) != 1:
-            raise _Reject("the tied minimizers do not have equal costs")
+    if len(chosen) > 1:  # a tie: every tied cost equals the first one, exactly
+        first = chosen[0]
+        for j in chosen[1:]:
+            if not _equal_costs(pts, first, j, roots, finite, h, N, D, s_at, v_inf):
+                raise _Reject(f"the tied minimizers {first} and {j} are not shown to have equal costs")
     # the reported cost contains the minimum, narrow enough
     j = chosen[0]
     if pts[j]["t"] == "inf":
