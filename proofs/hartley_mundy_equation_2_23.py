@@ -25,10 +25,10 @@ def identities():
     names = [f"{v}{i}" for v in "emwx" for i in range(1, 4)]
     _, g = scalars(*names)
     e, m, w, x = ([g[f"{v}{i}"] for i in range(1, 4)] for v in "emwx")
-    lhs = [det3(e, m, w) * x[k] - det3(x, m, w) * e[k] - det3(e, x, w) * m[k] - det3(e, m, x) * w[k]
-           for k in range(3)]
     for k in range(3):
-        yield (f"(a) basis expansion, component {k + 1}", lhs[k], terms(lhs[k]))
+        lhs = det3(e, m, w) * x[k]
+        rhs = det3(x, m, w) * e[k] + det3(e, x, w) * m[k] + det3(e, m, x) * w[k]
+        yield (f"(a) basis expansion, component {k + 1}", lhs - rhs, terms(lhs, rhs))
     names = [f"{v}{i}" for v in "abcd" for i in range(1, 4)]
     _, g = scalars(*names)
     a, b, c, d = ([g[f"{v}{i}"] for i in range(1, 4)] for v in "abcd")
@@ -36,16 +36,19 @@ def identities():
     e1 = cross(b, d)
     for i in range(3):
         p = dot(F[i], e1)
-        yield (f"(b) (a b^T + c d^T)(b x d), component {i + 1}", p, terms(p))
+        parts = [F[i][j] * e1[j] for j in range(3)]
+        yield (f"(b) (a b^T + c d^T)(b x d), component {i + 1}", p, terms(*parts))
     _, g = scalars("l1", "l2", "l3", "x", "y", "s")
     l1, l2, l3, xx, yy, s = (g[k] for k in ("l1", "l2", "l3", "x", "y", "s"))
     X, Y, W = foot([l1, l2, l3], xx, yy)
     on = l1 * X + l2 * Y + l3 * W
-    yield ("(c) l . x^ = 0", on, terms(on))
+    yield ("(c) l . x^ = 0", on, terms(l1 * X, l2 * Y, l3 * W))
     # z = x^/W + s (-l2, l1): (u W - X - s W (-l2)), (v W - Y - s W l1)
     dz = [xx * W - X + s * W * l2, yy * W - Y - s * W * l1]
     d0 = [xx * W - X, yy * W - Y]
-    pyth = dz[0] ** 2 + dz[1] ** 2 - d0[0] ** 2 - d0[1] ** 2 - s * s * W * W * (l1 * l1 + l2 * l2)
-    yield ("(d) |u - z|^2 - |u - x^|^2 - |z - x^|^2 = 0 (times W^2)", pyth, terms(pyth))
-    dist = d0[0] ** 2 + d0[1] ** 2 - W * (l1 * xx + l2 * yy + l3) ** 2
-    yield ("(e) |u - x^|^2 W^2 = W (l . u)^2", dist, terms(dist))
+    lhs = dz[0] ** 2 + dz[1] ** 2
+    rhs = d0[0] ** 2 + d0[1] ** 2 + s * s * W * W * (l1 * l1 + l2 * l2)
+    yield ("(d) |u - z|^2 = |u - x^|^2 + |z - x^|^2 (times W^2)", lhs - rhs, terms(lhs, rhs))
+    lhs = d0[0] ** 2 + d0[1] ** 2
+    rhs = W * (l1 * xx + l2 * yy + l3) ** 2
+    yield ("(e) |u - x^|^2 W^2 = W (l . u)^2", lhs - rhs, terms(lhs, rhs))

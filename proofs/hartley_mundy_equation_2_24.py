@@ -33,8 +33,8 @@ def identities():
     combos = {(0, 0): Fe[0] - f * epF[2], (0, 1): epF[1], (0, 2): epF[2], (1, 0): Fe[1], (2, 0): Fe[2]}
     for i in range(3):
         for j in range(3):
-            p = F[i][j] - S[i][j] - combos.get((i, j), zero)
-            yield (f"(a) F{i + 1}{j + 1} - S{i + 1}{j + 1} in (F e, e'^T F)", p, terms(p))
+            lhs, rhs = F[i][j] - S[i][j], combos.get((i, j), zero)
+            yield (f"(a) F{i + 1}{j + 1} - S{i + 1}{j + 1} in (F e, e'^T F)", lhs - rhs, terms(lhs, rhs))
     _, G = scalars("a", "b", "c", "d", "f", "g", "t")
     a, b, c, d, f, fp, t = (G[k] for k in "abcdfgt")
     one, zero = a ** 0, a * 0
@@ -42,17 +42,16 @@ def identities():
     Se = matvec(S, [one, zero, f])
     eS = [dot([one, zero, fp], [S[i][j] for i in range(3)]) for j in range(3)]
     for k in range(3):
-        yield (f"(b) S e, component {k + 1}", Se[k], terms(Se[k]))
-        yield (f"(b) e'^T S, component {k + 1}", eS[k], terms(eS[k]))
+        yield (f"(b) S e, component {k + 1}", Se[k], terms(S[k][0], S[k][2] * f))
+        yield (f"(b) e'^T S, component {k + 1}", eS[k], terms(S[0][k], S[2][k] * fp))
     lam = cross([zero, t, one], [one, zero, f])
     for k, want in enumerate([t * f, one, -t]):
-        yield (f"(c) lambda(t), component {k + 1}", lam[k] - want, terms(lam[k]))
+        yield (f"(c) lambda(t), component {k + 1}", lam[k] - want, terms(lam[k], want))
     lam2 = matvec(S, [zero, t, one])
     for k, want in enumerate([-fp * (c * t + d), a * t + b, c * t + d]):
-        yield (f"(d) S (0, t, 1)^T, component {k + 1}", lam2[k] - want, terms(lam2[k]))
-    n1 = lam[2] ** 2 - t * t
-    d1 = lam[0] ** 2 + lam[1] ** 2 - (1 + f * f * t * t)
-    n2 = lam2[2] ** 2 - (c * t + d) ** 2
-    d2 = lam2[0] ** 2 + lam2[1] ** 2 - ((a * t + b) ** 2 + fp * fp * (c * t + d) ** 2)
-    for name, p in (("numerator 1", n1), ("denominator 1", d1), ("numerator 2", n2), ("denominator 2", d2)):
-        yield (f"(e) {name} of (2.24)", p, terms(p))
+        yield (f"(d) S (0, t, 1)^T, component {k + 1}", lam2[k] - want, terms(lam2[k], want))
+    pairs = (("numerator 1", lam[2] ** 2, t * t), ("denominator 1", lam[0] ** 2 + lam[1] ** 2, 1 + f * f * t * t),
+             ("numerator 2", lam2[2] ** 2, (c * t + d) ** 2),
+             ("denominator 2", lam2[0] ** 2 + lam2[1] ** 2, (a * t + b) ** 2 + fp * fp * (c * t + d) ** 2))
+    for name, lhs, rhs in pairs:
+        yield (f"(e) {name} of (2.24)", lhs - rhs, terms(lhs, rhs))

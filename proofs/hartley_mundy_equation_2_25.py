@@ -20,7 +20,7 @@ def identities():
     N1 = t * t
     Q2 = (a * t + b) ** 2 + fp * fp * (c * t + d) ** 2
     N2 = (c * t + d) ** 2
-    p1 = N1.derivative("t") * Q1 - N1 * Q1.derivative("t") - 2 * t
-    p2 = N2.derivative("t") * Q2 - N2 * Q2.derivative("t") + 2 * (a * d - b * c) * (a * t + b) * (c * t + d)
-    yield ("(a) quotient rule, first term", p1, terms(p1))
-    yield ("(b) quotient rule, second term", p2, terms(p2))
+    l1, r1 = N1.derivative("t") * Q1 - N1 * Q1.derivative("t"), 2 * t
+    l2, r2 = N2.derivative("t") * Q2 - N2 * Q2.derivative("t"), -2 * (a * d - b * c) * (a * t + b) * (c * t + d)
+    yield ("(a) quotient rule, first term", l1 - r1, terms(l1, r1))
+    yield ("(b) quotient rule, second term", l2 - r2, terms(l2, r2))

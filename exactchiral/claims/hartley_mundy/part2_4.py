@@ -531,18 +531,27 @@ def _three_minima_example() -> dict:
             "witness_of_three": True}
 
 
+def _landscape_of(inst):
+    if "_land" not in inst:
+        inst["_land"] = tri.landscape(_cost_instance(inst))
+    return inst["_land"]
+
+
+def _not_constant(inst) -> bool:
+    return not _landscape_of(inst).constant
+
+
 @checks("hartley-mundy/section-2.4.3/at-most-three-minima", _src(S3, "Local Minima, first sentence"),
         "text claim",
         "Since f(t) has degree 6, s(t) has at most 6 real critical points, hence at most three minima (and three "
         "maxima); three minima do occur.",
-        generate=gen_correspondence, default_instances=25, examples={"three minima": _three_minima_example})
+        generate=gen_correspondence, default_instances=25, examples={"three minima": _three_minima_example},
+        hypothesis=_not_constant)
 def check_three_minima(inst) -> Outcome:
     """Over the projective line (t = oo included, poles counted as maxima) the number of local minima is <= 3
     and equals the number of maxima (they alternate around the circle); on the example with three minima it is
-    exactly 3."""
-    land = tri.landscape(_cost_instance(inst))
-    if land.constant:
-        return Outcome(True, "s is constant (no strict extrema)", {"constant": True})
+    exactly 3.  (A constant s, e.g. both points at the epipoles, has no strict extrema: outside the hypothesis.)"""
+    land = _landscape_of(inst)
     nmin, nmax = _count(land)
     ok = 1 <= nmin <= 3 and nmin == nmax
     if inst.get("witness_of_three"):
