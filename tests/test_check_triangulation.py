@@ -71,11 +71,9 @@ def test_answer_with_cameras_gives_the_point_and_its_chirality():
     assert a["cost"] == [0, 0] and a["point"] == [[1, 1], [2, 2], [5, 5], [1, 1]] and a["in_front"] == [True, True]
     # u1 = u2 under a pure translation: parallel rays, the point at infinity (1, 2, 5, 0); chirality undefined
     assert b["cost"] == [0, 0] and b["point"] == [[1, 1], [2, 2], [5, 5], [0, 0]] and b["in_front"] == [None, None]
-    # F given too: it must agree with the cameras up to scale
-    F = [[0, 0, 0], [0, 0, -1], [0, 1, 0]]
+    # F given too: it must agree with the cameras up to scale (a mismatch is an input error: BAD below)
     assert asked(cameras=[P1, P2], F=[[0, 0, 0], [0, 0, -3], [0, 3, 0]], image_points=[[[0, 0, 1], [0, 0, 1]]])[
         "checked"]
-    assert F  # (documented below: a mismatch is an input error)
 
 
 def test_degenerate_and_infinity_answers_are_checked():

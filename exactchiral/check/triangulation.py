@@ -13,7 +13,7 @@ __all__ = ["answer_entry", "instance_fundamental"]
 def instance_fundamental(inst) -> tuple:
     """(F, cameras or None) of an instance: F from ``F`` (u2^T F u1 = 0), or from two ``cameras`` (seed 002
     (5.19)); both given: they must agree up to scale."""
-    from ..estimation.triangulation import TriangulationError, _check_F
+    from ..estimation.triangulation import _check_F
     from ..tensors import fundamental_matrix
 
     cams = None
@@ -28,10 +28,7 @@ def instance_fundamental(inst) -> tuple:
         if "F" in inst and not projectively_equal(inst["F"].entries(), Fc.entries()):
             raise InputError("F: does not match the F of the two cameras (seed 002 (5.19)) up to scale")
         return _check_F(Fc), cams
-    try:
-        return _check_F(inst["F"]), None
-    except TriangulationError:
-        raise
+    return _check_F(inst["F"]), None
 
 
 def _iv(pair) -> list:
@@ -90,8 +87,9 @@ def answer_entry(oc, cameras=None) -> tuple:
           "triangulated point and its chirality; checked by an independent Fraction-only re-evaluation",
           optional=("cameras", "F"))
 def _optimal_triangulation(inst):
-    from ..estimation.triangulation import TriangulationError, epipolar_pencil, image_point, optimal_correction
+    from ..estimation.triangulation import epipolar_pencil, image_point, optimal_correction
     from ..estimation.triangulation_certificate import check_answer
+    from ..outcome import jsonable
 
     F, cams = instance_fundamental(inst)
     answers, certs, failures = [], [], []
@@ -100,14 +98,9 @@ def _optimal_triangulation(inst):
         if len(corr) != 2:
             raise InputError(f"image_points[{k}]: a correspondence of two views has two image points, got "
                              f"{len(corr)}")
-        try:
-            u1, u2 = (image_point(corr[i], f"image_points[{k}][{i}]") for i in range(2))
-        except TriangulationError:
-            raise
+        u1, u2 = (image_point(corr[i], f"image_points[{k}][{i}]") for i in range(2))
         oc = optimal_correction(F, u1, u2)
         entry, cert = answer_entry(oc, cams)
-        from ..outcome import jsonable
-
         ok, reason = check_answer(jsonable(F), jsonable(u1), jsonable(u2), jsonable(entry), jsonable(cert))
         if not ok:
             failures.append({"correspondence": k, "reason": reason})
