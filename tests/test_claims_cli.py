@@ -167,12 +167,23 @@ def test_crashing_claim_is_error_never_hidden():
 
 
 def test_all_vacuous_is_error():
-    rec = runner.run_claim(toy(check=lambda inst: Outcome(True, "", {}, vacuous=True)), instances=4)
+    rec = runner.run_claim(toy(hypothesis=lambda inst: False), instances=4)
     # issue 15: a mostly vacuous claim draws more, up to EXTRA_DRAWS_FACTOR times the instances asked
     assert rec["status"] == "error" and rec["vacuous"] == 4 * runner.EXTRA_DRAWS_FACTOR and "vacuous" in rec["detail"]
     assert rec["checked"] == 0 and "met the hypothesis" in rec["shortfall"]
-    rec = runner.run_claim(toy(check=lambda inst: Outcome(True, "", {}, vacuous=inst["x"] > 4)), instances=30)
-    assert rec["status"] == "verified" and 0 < rec["vacuous"] < 30
+    rec = runner.run_claim(toy(hypothesis=lambda inst: inst["x"] <= 4), instances=30)
+    assert rec["status"] == "verified" and 0 < rec["vacuous"] < rec["instances"]
+
+
+def test_vacuity_is_declared_not_guessed():
+    """A check that marks an instance vacuous itself, with no declared hypothesis, is an error; a declared
+    hypothesis guards the registered check, so a direct call outside it answers vacuous, never ok."""
+    rec = runner.run_claim(toy(check=lambda inst: Outcome(True, "", {}, vacuous=True)), instances=3)
+    assert rec["status"] == "error" and "declares no hypothesis" in rec["detail"]
+    c = toy(hypothesis=lambda inst: inst["x"] > 0, check=lambda inst: Outcome(True, "holds", {}))
+    assert c.check({"x": 1}).ok and not c.check({"x": 1}).vacuous
+    out = c.check({"x": -1})
+    assert out.vacuous and "outside the claim's hypothesis" in out.detail
 
 
 @pytest.fixture(autouse=True)

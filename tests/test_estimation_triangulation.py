@@ -11,7 +11,7 @@ from flint import fmpq, fmpq_poly, fmpz_poly
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from exactchiral.claims.hartley_mundy import part2_4 as claims
+from exactchiral.claims.hartley_mundy import _part2_4_common as claims
 from exactchiral.estimation import real_roots as rr
 from exactchiral.estimation import triangulation as tri
 from exactchiral.estimation import triangulation_batch as tb

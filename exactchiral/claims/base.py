@@ -34,6 +34,7 @@ statement, its kind, a per-instance predicate ``printed_check`` for the printed 
 
 from __future__ import annotations
 
+import functools
 import importlib
 import pkgutil
 import sys
@@ -169,10 +170,46 @@ def claim(*, id: str, source: Source, kind: str, statement: str, check: Callable
     dirs = kw.get("directions")
     if dirs is not None and (not set(dirs) <= set(DIRECTIONS) or any(int(v) < 0 for v in dirs.values())):
         raise ValueError(f"claim {id}: directions must map {DIRECTIONS} to minimum counts, got {dirs!r}")
+    if kw.get("hypothesis") is not None:
+        kw["hypothesis"] = _last_instance_memo(kw["hypothesis"])
+        check = _guarded(check, kw["hypothesis"])
     c = Claim(id=id, source=source, kind=kind, statement=statement, check=check, **kw)
     if c.generate is None and not c.examples and c.erratum is None:
         raise ValueError(f"claim {id}: a claim needs a generator, examples or an erratum to check")
     return c
+
+
+def _last_instance_memo(fn):
+    """fn(inst), remembered for the instance last seen (by identity): the runner and the guarded check ask the same
+    hypothesis of the same instance in turn, and some hypotheses cost an exact LP."""
+    if getattr(fn, "_memoised", False):
+        return fn
+    last = [None, None]
+
+    @functools.wraps(fn)
+    def memo(inst):
+        if last[0] is not inst:
+            last[0], last[1] = inst, fn(inst)
+        return last[1]
+    memo._memoised = True
+    return memo
+
+
+def _guarded(check, hypothesis):
+    """The registered check of a claim with a declared hypothesis: outside the hypothesis it answers vacuous
+    (never ok), so a direct call — by the search, a test, a user — cannot mistake an instance the statement says
+    nothing about for a confirmation (issue 15)."""
+    if getattr(check, "_guarded", False):
+        return check
+
+    @functools.wraps(check)
+    def guarded(inst):
+        if not hypothesis(inst):
+            return Outcome(True, "outside the claim's hypothesis: the statement says nothing here", {},
+                           vacuous=True)
+        return check(inst)
+    guarded._guarded = True
+    return guarded
 
 
 def checks(id: str, source: Source, kind: str, statement: str, **kw):

@@ -83,11 +83,10 @@ def _check_one(c: Claim, inst, rec) -> Outcome | None:
         rec["vacuous"] += 1
         return None
     out = c.check(inst)
-    if out.vacuous:
-        if c.hypothesis is not None:
-            raise RuntimeError("the check marked an instance vacuous on which the declared hypothesis holds")
-        rec["vacuous"] += 1
-        return None
+    if out.vacuous:  # vacuity is declared (Claim.hypothesis), never guessed by the check (issue 15)
+        raise RuntimeError("the check marked an instance vacuous " + (
+            "on which the declared hypothesis holds" if c.hypothesis is not None else
+            "but the claim declares no hypothesis: declare it (Claim.hypothesis)"))
     rec["checked"] += 1
     if out.direction is not None and rec["directions"] is not None:
         rec["directions"][out.direction] += 1

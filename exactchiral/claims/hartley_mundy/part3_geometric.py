@@ -52,6 +52,21 @@ def _hypothesis(inst) -> bool:
     return pts_ok and all(not l.is_zero() for l in im["l1"] + im["l2"])
 
 
+def _hypothesis_transfer(inst) -> bool:
+    """As :func:`_hypothesis`, and the plane transfer T (u_i -> u'_i for the first three points, p -> p') is
+    unique: no three of u_1, u_2, u_3, p collinear, nor of u'_1, u'_2, u'_3, p' (the first three world points not
+    in an epipolar plane, nor collinear) — the general position that Figs. 3.1-3.3 and §3:2 draw."""
+    from itertools import combinations
+
+    if not _hypothesis(inst):
+        return False
+    im = _images(inst)
+    for pts in (im["us"][:3] + [im["p"]], im["vs"][:3] + [im["pp"]]):
+        if any(rank_of(list(c)) < 3 for c in combinations(pts, 3)):
+            return False
+    return True
+
+
 def gen_coplanarity(src) -> dict:
     return _views(src, 4, coplanar4=src.boolean())
 
@@ -67,7 +82,7 @@ def check_prop_3_4(inst) -> Outcome:
     try:
         test = gq.coplanarity_test(im["us"], im["vs"], im["p"], im["pp"])
     except DegenerateConfiguration as e:
-        return Outcome(True, str(e), vacuous=True)
+        return Outcome(False, "degenerate although the declared hypothesis holds: " + str(e))
     coplanar = rank_of(inst["X"]) < 4
     ok = test.coplanar == coplanar
     return Outcome(ok, "" if ok else f"test says {test.coplanar}, points coplanar {coplanar}",
@@ -81,14 +96,14 @@ def gen_fig31(src) -> dict:
 @checks("hartley-mundy/figure-3.1", _src("Fig. 3.1"), "figure",
         "With T the transfer u_i -> u'_i, p -> p' of three points, the intersection of lambda' with the "
         "transferred line T lambda is the image in view 2 of the point where L meets the plane of the three points.",
-        generate=gen_fig31, default_instances=10, hypothesis=_hypothesis)
+        generate=gen_fig31, default_instances=10, hypothesis=_hypothesis_transfer)
 def check_fig_3_1(inst) -> Outcome:
     """lambda' x T^{-T} lambda ≈ P' (L ∩ plane(x_1, x_2, x_3)), the latter computed in P^3."""
     im = _images(inst)
     try:
         q = gq.line_meets_plane_image(im["us"], im["vs"], im["p"], im["pp"], im["l1"][0], im["l2"][0])
     except DegenerateConfiguration as e:
-        return Outcome(True, str(e), vacuous=True)
+        return Outcome(False, "degenerate although the declared hypothesis holds: " + str(e))
     X3 = gq.plane_line_meet(inst["X"][:3], inst["L"][0])
     truth = inst["P2"].matrix @ X3
     ok = projectively_equal(q, truth)
@@ -103,7 +118,7 @@ def gen_fig32(src) -> dict:
         "For three points and two lines: u'_1, u'_2, u'_3, A' ∩ A'' and B' ∩ B'' (A'', B'' the lines A, B "
         "transferred by H) are the images of five coplanar points, and their two 2D projective invariants are "
         "invariants of the three points and two lines.",
-        generate=gen_fig32, default_instances=10, hypothesis=_hypothesis)
+        generate=gen_fig32, default_instances=10, hypothesis=_hypothesis_transfer)
 def check_fig_3_2(inst) -> Outcome:
     """The five image points are the images of x_1, x_2, x_3, A ∩ pi, B ∩ pi (pi the plane of x_1, x_2, x_3);
     their five planar pencil cross ratios equal those of the five coplanar points of P^3 (brackets
@@ -112,7 +127,7 @@ def check_fig_3_2(inst) -> Outcome:
     try:
         five, inv = gq.three_points_two_lines(im["us"], im["vs"], im["p"], im["pp"], im["l1"], im["l2"])
     except DegenerateConfiguration as e:
-        return Outcome(True, str(e), vacuous=True)
+        return Outcome(False, "degenerate although the declared hypothesis holds: " + str(e))
     X = inst["X"]
     five3 = X[:3] + [gq.plane_line_meet(X[:3], l) for l in inst["L"]]
     images = all(projectively_equal(u, inst["P2"].matrix @ x) for u, x in zip(five, five3))
@@ -129,7 +144,7 @@ def gen_fig33(src) -> dict:
         "For four points and a line: mapping A by the transfers H_j (p -> p', u_i -> u'_i for i != j) gives lines "
         "A''_j whose intersections with A' have a cross ratio that is an invariant of the four points and the line: "
         "the cross ratio of the points where the line meets the four planes of three of the points.",
-        generate=gen_fig33, default_instances=10, hypothesis=_hypothesis)
+        generate=gen_fig33, default_instances=10, hypothesis=_hypothesis_transfer)
 def check_fig_3_3(inst) -> Outcome:
     """q_j = A' x H_j^{-T} A ≈ P' Q_j with Q_j = L ∩ plane(x_i, i != j); cr(q_1, q_2; q_3, q_4) equals the 3-D
     cr(Q_1, Q_2; Q_3, Q_4)."""
@@ -137,7 +152,7 @@ def check_fig_3_3(inst) -> Outcome:
     try:
         qs, cr = gq.four_points_one_line(im["us"], im["vs"], im["p"], im["pp"], im["l1"][0], im["l2"][0])
     except DegenerateConfiguration as e:
-        return Outcome(True, str(e), vacuous=True)
+        return Outcome(False, "degenerate although the declared hypothesis holds: " + str(e))
     Qs, cr3 = gq.line_plane_cross_ratio_3d(inst["X"], inst["L"][0])
     images = all(projectively_equal(q, inst["P2"].matrix @ Q) for q, Q in zip(qs, Qs))
     ok = images and cr == cr3
@@ -167,7 +182,7 @@ def _six_line_affine(x):
 @checks("hartley-mundy/section-3.2/six-points", _src("Six Points"), "text claim",
         "For six points, the line through two of them reduces to four points and one line; with the two points "
         "defining the line this gives six points on A', from which three independent cross ratios are extracted.",
-        generate=gen_six, default_instances=8, hypothesis=_hypothesis)
+        generate=gen_six, default_instances=8, hypothesis=_hypothesis_transfer)
 def check_six_points(inst) -> Outcome:
     """The six points q_1..q_4, u'_5, u'_6 on A' (A = u_5 x u_6): the cross ratios cr(u'_5, u'_6; q_j, q_k) equal
     their 3-D counterparts on the line x_5 x_6, and three of them have Jacobian rank 3 in the 24 point
@@ -176,14 +191,14 @@ def check_six_points(inst) -> Outcome:
     try:
         six, crs = gq.six_points_via_line(im["us"], im["vs"], im["p"], im["pp"])
     except DegenerateConfiguration as e:
-        return Outcome(True, str(e), vacuous=True)
+        return Outcome(False, "degenerate although the declared hypothesis holds: " + str(e))
     on_line = all(v.dot(im["vs"][4].cross(im["vs"][5])) == 0 for v in six)
     crs3 = gq.six_point_line_3d(inst["X"])
     x = [c for p in inst["X"] for c in p]
     try:
         r = jacobian(_six_line_affine, x).rank()
     except ZeroDivisionError:
-        return Outcome(True, "a cross ratio is undefined at this configuration", vacuous=True)
+        return Outcome(False, "degenerate although the declared hypothesis holds: " "a cross ratio is undefined at this configuration")
     ok = on_line and crs == crs3 and r == 3
     return Outcome(ok, "" if ok else f"on A' {on_line}, cross ratios equal {crs == crs3}, rank {r}",
                    {"cross_ratios": crs, "jacobian_rank": r})

@@ -46,7 +46,7 @@ def check_lemma_3_1(inst) -> Outcome:
     l = (P.matrix @ a).cross(P.matrix @ b)
     lp = (P2.matrix @ a).cross(P2.matrix @ b)
     if l.is_zero() or lp.is_zero():
-        return Outcome(True, "the line passes through a centre", vacuous=True)
+        return Outcome(False, "degenerate although the declared hypothesis holds: " "the line passes through a centre")
     pi = back_projected_plane(P.matrix, l)
     x = inst["x"]
     if inst["x_on_plane"]:
@@ -58,7 +58,7 @@ def check_lemma_3_1(inst) -> Outcome:
     try:
         pa, pb = line_from_two_views(P.matrix, l, P2.matrix, lp)
     except Exception as e:  # the line lies in an epipolar plane
-        return Outcome(True, str(e), vacuous=True)
+        return Outcome(False, "degenerate although the declared hypothesis holds: " + str(e))
     points = fl.dual_line((pa, pb))
     same_line = rank_of([a, b, points[0], points[1]]) == 2
     ok = contains and image_on_l == on_plane and same_line
@@ -322,7 +322,7 @@ def check_one_meets_two(inst) -> Outcome:
 
     a, b = inst["lines"], inst["other"]
     if set(fl.meeting_pairs(a)) != {(0, 1), (0, 2)} or set(fl.meeting_pairs(b)) != {(0, 1), (0, 2)}:
-        return Outcome(True, "another pair meets too", vacuous=True)
+        return Outcome(False, "degenerate although the declared hypothesis holds: " "another pair meets too")
     Ia, Ib = fl.normalised(fl.invariant_vector(a)), fl.normalised(fl.invariant_vector(b))
     H = find_collineation(a, b)
     ok = Ia == Vector([0, 0, 1]) == Ib and H is not None and maps_configuration(H, a, b)

@@ -138,7 +138,7 @@ def check_three(inst) -> Outcome:
     x = _flat(inst["points"])
     y = sp.frame_coordinates(inst["points"])
     if y[3] == 0 or any(v is None for v in sp.pencil_cross_ratios(inst["points"]).values()):
-        return Outcome(True, "a chart or a cross ratio is undefined here", vacuous=True)
+        return Outcome(False, "degenerate although the declared hypothesis holds: " "a chart or a cross ratio is undefined here")
     J_frame, J_pencil = jacobian(_frame_affine, x), jacobian(_pencils_affine, x)
     r_frame, r_pencil = J_frame.rank(), J_pencil.rank()
     r_both = Matrix.from_rows(J_frame.rows() + J_pencil.rows()).rank()
@@ -172,7 +172,7 @@ def check_twisted_cubic(inst) -> Outcome:
     try:
         curve = rational_normal_curve(pts)
     except DegenerateConfiguration as e:
-        return Outcome(True, str(e), vacuous=True)
+        return Outcome(False, "degenerate although the declared hypothesis holds: " + str(e))
     on = curve.on_curve()
     rank = curve.coefficients().rank()
     qs = quadrics_through(pts)
@@ -248,7 +248,7 @@ def check_conic(inst) -> Outcome:
     try:
         curve = rational_normal_curve(pts)
     except DegenerateConfiguration as e:
-        return Outcome(True, str(e), vacuous=True)
+        return Outcome(False, "degenerate although the declared hypothesis holds: " + str(e))
     conics = quadrics_through(pts)
     on_conic = len(conics) == 1 and all(quadric_value(conics[0], curve(k, 1)) == 0 for k in range(5))
     params = curve.parameters()
