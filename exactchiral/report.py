@@ -33,7 +33,7 @@ def markdown_report(report: dict) -> str:
         lines.append("None in this run.")
     for r in errata:
         e = by_id[r["id"]].erratum
-        lines += [f"### {e.errata_id}", "", f"* Claim: `{r['id']}` ({r['source']})",
+        lines += [f"### {e.errata_id}", "", f"* Claim: `{r['id']}` ({r['source']})", f"* Kind: {e.kind}",
                   f"* Printed: {e.printed}", f"* Evidence: {r['detail']}", f"* Corrected: {e.corrected}", ""]
     bad = [r for r in report["claims"] if r["status"] in ("refuted", "error")]
     if bad:

@@ -79,6 +79,7 @@ def test_verify_report_sections(tmp_path):
         e = get_claim(r["id"]).erratum
         block = errata.split(f"### {e.errata_id}\n", 1)[1].split("\n### ", 1)[0]
         assert f"* Claim: `{r['id']}` ({r['source']})" in block
+        assert f"* Kind: {e.kind}" in block and e.kind in ("error", "typo", "reading")
         assert f"* Printed: {e.printed}" in block
         assert f"* Evidence: {r['detail']}" in block
         assert f"* Corrected: {e.corrected}" in block
