@@ -158,7 +158,8 @@ def test_factor_into_cameras_and_lemma_26(seed):
     F = fundamental_matrix(P, Q)
     t, M = ft.factor_into_cameras(F)
     assert skew(t) @ M == F and M.det() != 0
-    t2, M2 = rz.factor_fundamental(F)
+    t1, M1 = ft.factor_into_cameras(F, a=[1, -2, 3])
+    t2, M2 = t1 * 3, M1 / 3  # another factorisation of the same F
     k, a = ft.lemma_26_relation(t, M, t2, M2)
     assert t2 == t * k and M2 == (M + t.column() @ a.row()) / k
     ts, Ms = ft.factor_into_cameras(F, a=[0, 0, 0])  # M_0 itself: rank 2, a camera at infinity

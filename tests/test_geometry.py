@@ -259,8 +259,8 @@ def test_epipoles_are_images_of_normalised_centres(arr):
                 continue
             e = arr.epipole(i, j)
             assert e == arr[i].matrix @ arr[j].center == arr[i].project(arr[j].center)
-            assert epipole(arr[i], arr[j].scaled(-3)) == e          # scale-free in A_j
-            assert epipole(arr[i].scaled(-3), arr[j]) == e * -3     # scales with A_i
+            assert epipole(image=arr[i], of=arr[j].scaled(-3)) == e          # scale-free in A_j
+            assert epipole(image=arr[i].scaled(-3), of=arr[j]) == e * -3     # scales with A_i
 
 
 @given(xst.arrangements(min_m=1, max_m=4), finite_points)
@@ -468,7 +468,7 @@ def test_arrangement_input_errors():
     with pytest.raises(CameraError, match="rank 3"):
         Arrangement([A1, [[1, 0, 0, 0], [1, 0, 0, 0], [0, 0, 1, 0]]])
     with pytest.raises(ArrangementError, match="same centre"):
-        epipole(A1, other)
+        epipole(image=A1, of=other)
     with pytest.raises(ArrangementError, match="not finite"):  # a homography can make a camera infinite
         Arrangement([A1, A2]).transformed([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 0, 1], [0, 0, 1, 0]])
     cams = [A1, A2, A1]
@@ -522,7 +522,7 @@ def test_float_backend_matches_exact_on_arrangements(arr):
     for i in range(arr.m):
         for j in range(arr.m):
             if i != j:
-                close(fgeo.epipole(mats[i], mats[j]), arr.epipole(i, j).to_numpy())
+                close(fgeo.epipole(image=mats[i], of=mats[j]), arr.epipole(i, j).to_numpy())
 
 
 def test_float_backend_shape_errors():

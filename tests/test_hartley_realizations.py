@@ -4,6 +4,9 @@
 planes at infinity through / near a point or through a centre)."""
 
 import pytest
+
+from exactchiral.errors import InputError
+from exactchiral.tensors.factorisation import factor_fundamental
 from flint import fmpq
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -113,7 +116,8 @@ def test_normal_form_realization(seed):
     F = fundamental_matrix(A, B) * src.choice((-3, 1, fmpq(1, 2)))
     us = [A.matrix @ x * src.choice((-1, 2)) for x in sc["points"]]
     vs = [B.matrix @ x for x in sc["points"]]
-    t, M = rz.factor_fundamental(F)
+    fac = factor_fundamental(F)
+    t, M = fac.t, fac.M
     assert skew(t) @ M == F and M.det() != 0
     try:
         P, P2, xs, betas = rz.normal_form_realization(F, us, vs)
@@ -126,8 +130,8 @@ def test_normal_form_realization(seed):
 
 
 def test_bad_input():
-    with pytest.raises(ShapeError):
-        rz.factor_fundamental([[1, 0, 0], [0, 1, 0], [0, 0, 1]])
+    with pytest.raises(InputError, match="has rank 2"):
+        factor_fundamental([[1, 0, 0], [0, 1, 0], [0, 0, 1]])
     with pytest.raises(PointError):
         rz.image_points([[1, 2, 0]])  # Condition 4.15 (1)
     with pytest.raises(ValueError):
@@ -172,3 +176,16 @@ def test_quasi_affine_reconstruction_and_swap():
 def test_float_cross_checks_are_counted(cid):
     rec = run_claim(get_claim(cid), instances=4)
     assert rec["status"] == "verified" and rec["float"]["instances"] > 0
+
+
+def test_one_factorisation_of_F_in_both_forms():
+    """Issue 18: one factor_fundamental (tensors.factorisation) gives Triggs' u v'^T - v u'^T and Hartley–Mundy's
+    [t]_x M of the same F; the chirality layer has no second one."""
+    assert not hasattr(rz, "factor_fundamental")
+    for seed in range(6):
+        src = gen.RandomSource(seed)
+        sc = true_scene(src, m=2, n=1)
+        F = fundamental_matrix(*sc["cameras"])
+        fac = factor_fundamental(F)
+        assert fac.F() == F and skew(fac.t) @ fac.M == F and fac.M.det() != 0
+        assert (F.T @ fac.t).is_zero() and fac.t == fac.t.primitive()

@@ -119,7 +119,7 @@ def test_epipoles_and_camera_retrieval(seed):
     A, B, C = cams
     T = estimate_trifocal(correspondences(rng, cams, 7)).tensor      # exact, arbitrary scale
     e2, e3 = epipoles_from_trifocal(T)
-    assert e2.cross(epipole(A, B)).is_zero() and e3.cross(epipole(A, C)).is_zero()
+    assert e2.cross(epipole(image=B, of=A)).is_zero() and e3.cross(epipole(image=C, of=A)).is_zero()
     H, Cm = retrieval_system(e2, e3)
     assert H.rank() == 15 and Cm.rank() == 3                          # gauge freedom of (5.4)
     M1, M2, M3 = cameras_from_trifocal(T)

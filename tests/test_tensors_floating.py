@@ -52,7 +52,7 @@ def test_float_constraints_and_estimation():
     Te, s = ft.estimate_trifocal([m[:3] for m in mf[:7]])
     assert close_up_to_scale(Te, T)
     e2, e3 = ft.epipoles_from_trifocal(T)
-    assert close_up_to_scale(e2, ft.epipole(P[0], P[1])) and close_up_to_scale(e3, ft.epipole(P[0], P[2]))
+    assert close_up_to_scale(e2, ft.epipole(image=P[1], of=P[0])) and close_up_to_scale(e3, ft.epipole(image=P[2], of=P[0]))
     Qe, s = ft.estimate_quadrifocal([m for m in mf[:6]])
     assert close_up_to_scale(Qe, Q)
     with pytest.raises(ValueError):

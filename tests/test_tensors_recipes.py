@@ -59,7 +59,7 @@ def test_fundamental_recipes_agree(seed):
 def test_fundamental_epipoles_and_factorisation(seed):
     A, B = rig(seed, 2)
     F = fundamental_matrix(A, B)
-    e_in_A, e_in_B = epipole(B, A), epipole(A, B)
+    e_in_A, e_in_B = epipole(image=A, of=B), epipole(image=B, of=A)
     assert (F @ e_in_A).is_zero() and (F.T @ e_in_B).is_zero()
     # F ~ [e']_x B A^+  with A^+ = A^T (A A^T)^{-1} (catalogue D11)
     Ap = A.matrix.T @ (A.matrix @ A.matrix.T).inverse()
@@ -73,16 +73,16 @@ def test_fundamental_epipoles_and_factorisation(seed):
 
 def test_epipole_conventions():
     A, B = rig(7, 2)
-    e = epipole(A, B)
+    e = epipole(image=B, of=A)
     assert e == B.matrix @ A.cramer_center
-    assert epipole(A, B, "triggs") == -e / 24 == convert_epipole(e, "hartley-mundy", "triggs")
-    assert epipole(A, B, "triggs-table") == e / 24
+    assert epipole(image=B, of=A, convention="triggs") == -e / 24 == convert_epipole(e, "hartley-mundy", "triggs")
+    assert epipole(image=B, of=A, convention="triggs-table") == e / 24
     I = Camera([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]])
-    assert epipole(I, B) == B.matrix.col(3)                                # a_4 of seed 002 §5:2.2
+    assert epipole(image=B, of=I) == B.matrix.col(3)                                # a_4 of seed 002 §5:2.2
     with pytest.raises(CameraError):
-        epipole(A, Camera(Matrix([[2, 0, 1], [0, 1, 0], [1, 1, 1]]) @ A.matrix))
+        epipole(image=Camera(Matrix([[2, 0, 1], [0, 1, 0], [1, 1, 1]]) @ A.matrix), of=A)
     with pytest.raises(ConventionError):
-        epipole(A, B, "hz")
+        epipole(image=B, of=A, convention="hz")
 
 
 @pytest.mark.parametrize("seed", SEEDS)
@@ -144,7 +144,7 @@ def test_covariance_world_image_and_scale(seed):
     assert fundamental_matrix(*sP[:2]) == F * (s[0] ** 2 * s[1] ** 2)
     assert trifocal_tensor(*sP[:3]) == T * (s[0] ** 2 * s[1] * s[2])
     assert quadrifocal_tensor(*sP) == Q * (s[0] * s[1] * s[2] * s[3])
-    assert epipole(*sP[:2]) == epipole(A, B) * (s[0] ** 3 * s[1])
+    assert epipole(image=sP[1], of=sP[0]) == epipole(image=B, of=A) * (s[0] ** 3 * s[1])
 
 
 @pytest.mark.parametrize("convention", ["hartley-mundy", "triggs"])
@@ -152,7 +152,7 @@ def test_all_matching_tensors_agree_with_recipes(convention):
     cams = rig(11, 5)
     allt = all_matching_tensors(cams, convention)
     for i, j in permutations(range(5), 2):
-        assert allt["e", i, j] == epipole(cams[i], cams[j], convention)
+        assert allt["e", i, j] == epipole(image=cams[j], of=cams[i], convention=convention)
     for i, j in combinations(range(5), 2):
         assert allt["F", i, j] == fundamental_matrix(cams[i], cams[j], convention)
     for i in range(5):
@@ -210,3 +210,20 @@ def test_coincident_centres_give_zero_tensors():
     # Grassmann coordinate with two rows of A and two of B2 vanishes
     I = joint_image_grassmannian([A, B2])
     assert all(v == 0 for ix, v in I.items() if sorted(x // 3 for x in ix) == [0, 0, 1, 1])
+
+
+def test_the_two_epipoles_pinned_to_the_vgg_convention():
+    """One convention per name (issue 18): both epipole functions take (image=, of=); the tensors one in the
+    Hartley–Mundy convention is the geometry one with the Cramer centre — VGG's e_2 = P_2 C_1 — and the geometry
+    default is seed 000's normalised e_ij = A_i c_j."""
+    from exactchiral.geometry import epipole as g_epipole
+
+    P1 = Camera([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]])
+    P2 = Camera([[2, 1, 0, 3], [0, -1, 1, -2], [1, 0, 2, 1]])
+    C1 = P1.cramer_center
+    assert epipole(image=P2, of=P1) == P2.matrix @ C1 == g_epipole(image=P2, of=P1, centre="cramer")
+    assert g_epipole(image=P2, of=P1) == P2.matrix @ P1.center
+    S = P1.scaled(-2)  # the Cramer centre scales with the cube of the factor; the normalised one not at all
+    assert epipole(image=P2, of=S) == P2.matrix @ C1 * (-8) and g_epipole(image=P2, of=S) == g_epipole(image=P2, of=P1)
+    with pytest.raises(TypeError):
+        epipole(P1, P2)  # positional calls (whose order differed between the two) are refused

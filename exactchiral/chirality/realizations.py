@@ -25,12 +25,13 @@ from ..errors import CameraError, PointError, ShapeError
 from ..geometry import Camera
 from ..numbers import Matrix, Vector, as_matrix, as_vector, projectively_equal, sign
 from ..tensors import fundamental_matrix, skew
+from ..tensors.factorisation import factor_fundamental
 from .cheiral import complete_to_homography, theorem_6_systems
 from .hartley import (as_hartley_camera, camera_w, chi_cubed, chi_sign, hat, normalized, signed_centre)
 from .reconstruction import Reconstruction, sign_reconstruction
 
 __all__ = ["EpipolarCheck", "check_epipolar_configuration", "image_points", "is_weak_realization",
-           "is_strong_realization", "strong_violations", "factor_fundamental", "normal_form_realization",
+           "is_strong_realization", "strong_violations", "normal_form_realization",
            "depth_products", "sign_condition", "normalise_weak_realization", "cheiral_inequalities", "cheiral_lp",
            "make_centres_finite", "transform", "StrongRealizationAnswer", "strong_realization",
            "ConstructiveAnswer", "constructive_strong_realization", "separating_step", "orientations_available",
@@ -113,28 +114,12 @@ def is_strong_realization(F, us, vs, P, P2, xs) -> tuple:
 
 # --- normal form (Part II, needed by §4:7.1) -----------------------------------------------------------------------
 
-def factor_fundamental(F) -> tuple:
-    """(t, M) with F = [t]_x M and M invertible (Prop. 2.5, Lemma 2.6): t spans the left kernel of F and
-    M = -[t]_x F / |t|^2 + t a^T for the first a in e_1, e_2, e_3, e_1+e_2+e_3 making M invertible."""
-    F = as_matrix(F, shape=(3, 3))
-    if F.rank() != 2:
-        raise ShapeError(f"a fundamental matrix has rank 2, got rank {F.rank()}")
-    ker = F.T.nullspace()
-    t = ker[0].primitive()
-    M0 = -(skew(t) @ F) / t.dot(t)
-    for a in ([1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 1], [1, 2, 3]):
-        M = M0 + Matrix([[ti * ai for ai in a] for ti in t])
-        if M.det() != 0:
-            assert skew(t) @ M == F
-            return t, M
-    raise AssertionError("unreachable: M0 has rank 2 and t is not in its column space's complement")
-
-
 def normal_form_realization(F, us, vs) -> tuple:
     """(P, P', xs, betas): P = [I | 0], P' = [M | t], and for each match M u^ = beta u^' - alpha t, x = (u^; alpha),
     so P x = u^ (w = 1) and P' x = beta u^' (w' = beta).  An error if u^' is the epipole t (triangulation
     undetermined)."""
-    t, M = factor_fundamental(F)
+    fac = factor_fundamental(F)  # F = [t]_x M, M non-singular (seed 002 Prop. 2.5, Lemma 2.6)
+    t, M = fac.t, fac.M
     P = Camera([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]])
     P2 = Camera([list(M.row(i)) + [t[i]] for i in range(3)])
     xs, betas = [], []

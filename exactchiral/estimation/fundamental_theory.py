@@ -273,27 +273,12 @@ def svd_factorisation(U, r, s, V, alpha) -> tuple:
 
 
 def factor_into_cameras(F, a=None) -> tuple:
-    """``(t, M)`` with ``F = [t]_x M`` exactly and M non-singular (so ``P' = [M | t]`` has a finite centre):
-    ``F^T = u v'^T - v u'^T`` by :func:`exactchiral.tensors.factorisation.factor_fundamental` (Triggs' layout,
-    rows image 1), so ``F = v' u^T - u' v^T``; ``t = u' x v'`` spans the left kernel and, by
-    ``(u' x v') x w = v'(u'.w) - u'(v'.w)``, ``M_0 = B [u^T; v^T]`` with ``[u'^T; v'^T] B = I_2`` gives
-    ``[t]_x M_0 = F``; ``M = M_0 + t a^T`` (Lemma 2.6) for the given a, else the first of e_1, e_2, e_3 making M
-    non-singular (``det M = |..| a . n``, n spanning the kernel of M_0, so one of them does)."""
-    F = as_matrix(F, shape=(3, 3))
-    fac = factor_fundamental(F.T)
-    N = Matrix([list(fac.up), list(fac.vp)])
-    B = N.T @ (N @ N.T).inverse()
-    M0 = B @ Matrix([list(fac.u), list(fac.v)])
-    t = fac.up.cross(fac.vp)
-    choices = [a] if a is not None else ([1, 0, 0], [0, 1, 0], [0, 0, 1])
-    for av in choices:
-        av = as_vector(av)
-        M = M0 + t.column() @ av.row()
-        if a is not None or M.det() != 0:
-            if skew(t) @ M != F:  # the identity above, re-checked exactly
-                raise AssertionError("factorisation identity failed")  # pragma: no cover
-            return t, M
-    raise AssertionError("unreachable: one of e_1, e_2, e_3 meets the kernel of M_0")  # pragma: no cover
+    """``(t, M)`` with ``F = [t]_x M`` exactly (Proposition 2.5): the Hartley–Mundy form of the package's one
+    factorisation, :func:`exactchiral.tensors.factorisation.factor_fundamental` (t primitive, spanning the left
+    kernel; M non-singular, so ``P' = [M | t]`` has a finite centre).  With ``a``, ``M = M_0 + t a^T``,
+    ``M_0 = -[t]_x F / |t|^2``: every M for this t (Lemma 2.6); it may be singular (a camera at infinity)."""
+    fac = factor_fundamental(as_matrix(F, shape=(3, 3)))
+    return (fac.t, fac.M) if a is None else (fac.t, fac.hartley_matrix(a))
 
 
 def lemma_26_relation(t, M, t2, M2):

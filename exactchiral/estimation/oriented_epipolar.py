@@ -59,7 +59,7 @@ def camera_kappa(P, P2):
     and verified entry by entry (a CameraError if the centres coincide; an AssertionError if no scalar works)."""
     P, P2 = as_camera(P), as_camera(P2)
     F = fundamental_matrix(P, P2)
-    e2 = epipole(P, P2)
+    e2 = epipole(image=P2, of=P)
     L, R = F @ P.matrix, skew(e2) @ P2.matrix
     k = next(L[i, j] / R[i, j] for i in range(3) for j in range(4) if R[i, j] != 0)
     if L != R * k:

@@ -63,8 +63,9 @@ def depth_sign(A, q) -> int:
     return int(np.sign(principal_ray(A) @ q) * np.sign(q[3]))
 
 
-def epipole(A_i, A_j) -> np.ndarray:
-    return _cam(A_i) @ center(A_j)
+def epipole(*, image, of) -> np.ndarray:
+    """The float :func:`exactchiral.geometry.epipole` (normalised centre): ``image`` times the centre of ``of``."""
+    return _cam(image) @ center(of)
 
 
 def N(cameras) -> np.ndarray:

@@ -75,9 +75,10 @@ def _cramer(A) -> np.ndarray:
     return np.array([(-1) ** (i + 1) * np.linalg.det(np.delete(A, i, 1)) for i in range(4)])
 
 
-def epipole(A, B, convention: str = "hartley-mundy") -> np.ndarray:
-    """B c_A (Cramer centre); Triggs: -B c_A / 24; "triggs-table": B c_A / 24."""
-    e = _cam(B) @ _cramer(_cam(A))
+def epipole(*, image, of, convention: str = "hartley-mundy") -> np.ndarray:
+    """The epipole in the image of ``image`` = B of the centre of ``of`` = A: B c_A (Cramer centre); Triggs:
+    -B c_A / 24; "triggs-table": B c_A / 24 (the exact :func:`exactchiral.tensors.epipole`)."""
+    e = _cam(image) @ _cramer(_cam(of))
     return {"hartley-mundy": e, "triggs": -e / 24, "triggs-table": e / 24}[convention]
 
 
@@ -168,7 +169,7 @@ def all_matching_tensors(cameras, convention: str = "hartley-mundy") -> dict:
     for a in range(m):
         for b in range(m):
             if a != b:
-                out["e", a, b] = epipole(cams[a], cams[b], convention)
+                out["e", a, b] = epipole(image=cams[b], of=cams[a], convention=convention)
     for a, b in combinations(range(m), 2):
         out["F", a, b] = fundamental_matrix(cams[a], cams[b], convention)
     for a in range(m):

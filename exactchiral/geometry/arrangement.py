@@ -9,11 +9,20 @@ from .camera import N_INF, Camera, as_camera, as_point
 __all__ = ["Arrangement", "epipole"]
 
 
-def epipole(A_i, A_j) -> Vector:
-    """e_ij = A_i c_j, the image of the centre of A_j in A_i, with c_j the *normalised* centre of A_j
-    (seed 000 §2).  Scaling A_j does not change it; scaling A_i scales it.  An error if the centres coincide."""
-    A_i, A_j = as_camera(A_i), as_camera(A_j)
-    e = A_i.matrix @ A_j.center
+#: the two centre representatives an epipole can be built from (DESIGN.md: each formula names its own)
+CENTRES = ("normalised", "cramer")
+
+
+def epipole(*, image, of, centre: str = "normalised") -> Vector:
+    """The epipole in the image of camera ``image``: the image ``image.matrix @ c`` of the centre c of camera
+    ``of``.  ``centre="normalised"``: c = [-G^{-1} t; 1], seed 000 §2's e_ij = A_i c_j (scaling ``of`` does not
+    change it; scaling ``image`` scales it); ``centre="cramer"``: c = the Cramer's-rule centre (c_4 = det G), the
+    VGG / Hartley–Mundy convention e_2 = P_2 C_1 (it also scales with ``of``, cubed).  Keyword-only, so the call
+    says which image and which centre.  An error if the centres coincide."""
+    if centre not in CENTRES:
+        raise ValueError(f"centre must be one of {CENTRES}, got {centre!r}")
+    image, of = as_camera(image), as_camera(of)
+    e = image.matrix @ (of.center if centre == "normalised" else of.cramer_center)
     if e.is_zero():
         raise ArrangementError("the two cameras have the same centre, so the epipole is undefined")
     return e
@@ -72,7 +81,7 @@ class Arrangement:
 
     def epipole(self, i: int, j: int) -> Vector:
         """e_ij = A_i c_j (0-based indices)."""
-        return epipole(self.cameras[i], self.cameras[j])
+        return epipole(image=self.cameras[i], of=self.cameras[j])
 
     def project(self, q) -> list:
         """phi_A(q) = (A_1 q, ..., A_m q) (seed 000 eq. (4)); an error at a centre."""

@@ -4,7 +4,7 @@ correspondences, then the invariants of the reconstruction in P^3.
 * :func:`check_correspondences` — every ``u2^T F u1`` must vanish exactly; the first that does not is an
   :class:`~exactchiral.errors.InputError` naming it (F must have rank 2);
 * :func:`realization` — cameras realizing F: P = [I | 0], P' = [M | t] with F = [t]_x M (Prop. 2.5, by
-  :func:`exactchiral.chirality.realizations.factor_fundamental`); another realization differs by a collineation;
+  :func:`exactchiral.tensors.factorisation.factor_fundamental`); another realization differs by a collineation;
 * :func:`triangulate` — the exact point: the one-dimensional nullspace of the stacked equations
   ``[u]_x P x = 0``, ``[u']_x P' x = 0`` (6 x 4); a correspondence whose nullspace is larger (both image points
   are the epipoles: the point is on the baseline) is reported, not guessed;
@@ -50,9 +50,10 @@ def check_correspondences(F, us, vs, what: str = "image_points") -> Matrix:
 
 def realization(F) -> tuple:
     """(P, P') = ([I | 0], [M | t]) with F = [t]_x M (u'^T F u = 0 for u = P x, u' = P' x)."""
-    from ..chirality.realizations import factor_fundamental
+    from ..tensors.factorisation import factor_fundamental
 
-    t, M = factor_fundamental(F)
+    fac = factor_fundamental(F)
+    t, M = fac.t, fac.M
     P = Matrix([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]])
     P2 = Matrix([list(M.row(i)) + [t[i]] for i in range(3)])
     return P, P2

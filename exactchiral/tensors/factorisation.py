@@ -29,12 +29,29 @@ J2 = Matrix([[0, 1], [-1, 0]])
 
 @dataclass
 class Factorisation:
-    """``F = u v'^T - v u'^T``: u, v covectors of image 1, u', v' of image 2 (``up``, ``vp``)."""
+    """One rank-2 F in both factored forms of the seeds:
+
+    * Triggs (seed 001 §3): ``F = u v'^T - v u'^T``, u, v covectors of image 1, u', v' of image 2 (``up``, ``vp``);
+    * Hartley–Mundy (seed 002 Proposition 2.5, Lemma 2.6): ``F = [t]_x M`` with t spanning the left kernel of F
+      and M non-singular, so ``([I | 0], [M | t])`` realises F (``t``, ``M``; None for a factorisation built from
+      Triggs covectors alone, e.g. by :func:`refactor`).
+    """
 
     u: Vector
     v: Vector
     up: Vector
     vp: Vector
+    t: Vector | None = None
+    M: Matrix | None = None
+
+    def hartley_matrix(self, a) -> Matrix:
+        """``M_0 + t a^T`` with ``M_0 = -[t]_x F / |t|^2`` (so ``[t]_x M_0 = F``): every M with ``[t]_x M = F``
+        for this t (Lemma 2.6); singular for some a."""
+        from .epsilon import skew
+
+        t = self.t
+        M0 = -(skew(t) @ self.F()) / t.dot(t)
+        return M0 + t.column() @ as_vector(a).row()
 
     def F(self) -> Matrix:
         return self.u.column() @ self.vp.row() - self.v.column() @ self.up.row()
@@ -45,31 +62,33 @@ class Factorisation:
 
 
 def factor_fundamental(F) -> Factorisation:
-    """A rational factorisation of a rank-2 F: with F = C R (C = two independent columns, R their coefficients),
-    ``u = C_0, v' = R_0, v = C_1, u' = -R_1``."""
+    """The rational factorisation of a rank-2 F, in both forms (one function for both seeds).
+
+    Hartley–Mundy: t spans the left kernel of F (primitive integers), ``M = M_0 + t a^T`` with
+    ``M_0 = -[t]_x F / |t|^2`` for the first a in e_1, e_2, e_3, e_1 + e_2 + e_3, (1, 2, 3) making M non-singular
+    (``[t]_x M = F`` since ``[t]_x [t]_x = t t^T - |t|^2 I`` and ``t^T F = 0``).
+    Triggs: with ``a ⊥ t`` (the first nonzero ``t x e_k``) and ``b = (t x a) / |a|^2`` (so ``a x b = t``),
+    ``[t]_x = b a^T - a b^T``, hence ``F = b (M^T a)^T - a (M^T b)^T``: ``u = b, v' = M^T a, v = a, u' = M^T b``.
+    Both identities are re-checked exactly."""
+    from .epsilon import skew
+
     F = as_matrix(F, shape=(3, 3))
     if F.rank() != 2:
-        raise InputError(f"the fundamental matrix must have rank 2 (seed 001 §3), got rank {F.rank()}")
-    cols = F.cols()
-    piv = []
-    for j, c in enumerate(cols):
-        if Matrix.from_columns([cols[k] for k in piv] + [c]).rank() == len(piv) + 1:
-            piv.append(j)
-        if len(piv) == 2:
+        raise InputError(f"a fundamental matrix has rank 2 (seed 001 §3, seed 002 §2:2), got rank {F.rank()}")
+    t = F.T.nullspace()[0].primitive()
+    M0 = -(skew(t) @ F) / t.dot(t)
+    for av in ([1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 1], [1, 2, 3]):
+        M = M0 + t.column() @ Vector(av).row()
+        if M.det() != 0:
             break
-    C = Matrix.from_columns([cols[k] for k in piv])
-    # solve C R = F for R (2x3): least-squares-free exact solve on two independent rows of C
-    rows = [r for r in range(3)]
-    for a in range(3):
-        for b in range(a + 1, 3):
-            sub = Matrix([list(C.row(a)), list(C.row(b))])
-            if sub.det() != 0:
-                inv = sub.inverse()
-                R = inv @ Matrix([list(F.row(a)), list(F.row(b))])
-                fac = Factorisation(C.col(0), C.col(1), -R.row(1), R.row(0))
-                assert fac.F() == F
-                return fac
-    raise AssertionError("unreachable: C has rank 2")  # pragma: no cover
+    else:  # pragma: no cover - M_0 has rank 2 and its kernel n has t . n != 0, so one of these a works
+        raise AssertionError("unreachable: no a made M non-singular")
+    a = next(w for w in (t.cross(Vector(e)) for e in ([1, 0, 0], [0, 1, 0], [0, 0, 1])) if not w.is_zero())
+    b = t.cross(a) / a.dot(a)
+    fac = Factorisation(u=b, v=a, up=M.T @ b, vp=M.T @ a, t=t, M=M)
+    if skew(t) @ M != F or fac.F() != F:  # pragma: no cover - the identities in the docstring
+        raise AssertionError("factorisation identity failed")
+    return fac
 
 
 def joint_image_constraints(fac: Factorisation) -> Matrix:

@@ -8,7 +8,7 @@
 * ``"triggs"`` — seed 001 §7.1: ``F[A1, A2] = (1/4) eps_{A1 B1 C1} eps_{A2 B2 C2} I^{B1 C1 B2 C2}`` with
   ``I = det / 24`` (§5).  Rows index image 1 (A), columns image 2 (B): ``x_1^T F x_2 = 0``.
 
-``epipole(A, B, convention)`` is the image in B of the centre of A (see :mod:`.conventions` for the signs).
+``epipole(image=B, of=A, convention)`` is the image in B of the centre of A (see :mod:`.conventions` for the signs).
 """
 
 from __future__ import annotations
@@ -88,10 +88,12 @@ def fundamental_matrix(A, B, convention: str = HARTLEY_MUNDY) -> Matrix:
     return fundamental_hm_519(A, B) if convention == HARTLEY_MUNDY else fundamental_triggs(A, B)
 
 
-def epipole(A, B, convention: str = HARTLEY_MUNDY) -> Vector:
-    """The image in camera B of the centre of camera A.
+def epipole(*, image, of, convention: str = HARTLEY_MUNDY) -> Vector:
+    """The epipole in the image of camera ``image`` = B: the image of the centre of camera ``of`` = A, in the
+    tensor conventions (keyword-only, as :func:`exactchiral.geometry.epipole`, which this extends).
 
-    * ``"hartley-mundy"``: ``B c_A`` with ``c_A`` the Cramer's-rule centre (``c_4 = det G_A``); for
+    * ``"hartley-mundy"``: ``B c_A`` with ``c_A`` the Cramer's-rule centre (``c_4 = det G_A``) — exactly
+      ``geometry.epipole(image=B, of=A, centre="cramer")``, the VGG convention e_2 = P_2 C_1; for
       ``A = [I | 0]`` it is the 4th column of B, the ``a_4`` of seed 002 §5:2.2.
     * ``"triggs"``: ``e_A^{(B)} = (1/3!) eps_{ABC} I^{A_B A B C} = det[B^{row}; A] / 24`` (seed 001 §7.9, the
       stated sign), which is ``-B c_A / 24``.
@@ -100,7 +102,7 @@ def epipole(A, B, convention: str = HARTLEY_MUNDY) -> Vector:
     Raises :class:`~exactchiral.errors.CameraError` if the centres coincide (the epipole is then 0).
     """
     check_convention(convention, (HARTLEY_MUNDY, TRIGGS, TRIGGS_TABLE))
-    A, B = as_camera(A), as_camera(B)
+    A, B = as_camera(of), as_camera(image)
     if convention == TRIGGS:
         rows = list(camera_rows(B)) + list(camera_rows(A))
         acc = []

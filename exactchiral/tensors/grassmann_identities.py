@@ -91,7 +91,7 @@ class TripleTensors:
         for a, b, c in ((0, 1, 2), (1, 0, 2), (2, 0, 1)):
             T = trifocal_triggs(P[a], P[b], P[c])
             G[a, b, c] = [[[T[A, B, C] for C in R3] for B in R3] for A in R3]
-        e = {(a, b): list(epipole(P[a], P[b], "triggs")) for a in range(3) for b in range(3) if a != b}
+        e = {(a, b): list(epipole(image=P[b], of=P[a], convention="triggs")) for a in range(3) for b in range(3) if a != b}
         from flint import fmpq
         return cls(F, G, e, fmpq(0))
 

@@ -26,6 +26,7 @@ from ...tensors import fundamental_matrix, skew
 from ...tensors.estimation import EstimationError, estimate_fundamental
 from ...tensors.reconstruction_equations import basic_reconstruction_matrix
 from ..base import Erratum, FloatOutcome, Outcome, Source, checks
+from ...tensors.factorisation import factor_fundamental
 from . import _cameras as cams
 from ._part2_common import (WITNESS_CAMERA, _F, _distinct_centres, _epipoles, _image, _pair_with_point, _ratio,
     _reconstruction, _src, _witness_pair, gen_ba, gen_finite_pair, gen_general_pair, gen_identity, proportional)
@@ -286,18 +287,21 @@ def gen_rank2_F(src) -> dict:
 @checks("hartley-mundy/section-2.2.2/factorisation/rational", _src("§2:2.2", "factorisation of the fundamental matrix"),
         "text claim",
         "Conversely, every fundamental matrix (rank 2) factors as F = t x M with M non-singular, and "
-        "P = [I | 0], P' = [M | t] realise it (Proposition 2.5); a rational factorisation built on "
-        "tensors.factorisation.factor_fundamental, related by Lemma 2.6 to the one of chirality.realizations.",
+        "P = [I | 0], P' = [M | t] realise it (Proposition 2.5): the package's rational factorisation "
+        "(tensors.factorisation.factor_fundamental), and every other M for the same F is related by Lemma 2.6.",
         generate=gen_rank2_F, default_instances=15)
 def check_rational_factorisation(inst) -> Outcome:
-    """[t]_x M = F exactly, M non-singular, t the left kernel, ([I | 0], [M | t]) a realisation of F; the other
-    factorisation function of the package (chirality.realizations.factor_fundamental) gives (t2, M2) with
-    t2 = k t, M2 = (M + t a^T) / k (Lemma 2.6), found exactly."""
+    """[t]_x M = F exactly, M non-singular, t the left kernel, ([I | 0], [M | t]) a realisation of F; its Triggs
+    form u v'^T - v u'^T is the same F; another factorisation (t2, M2) = (2 t, (M_0 + t a^T) / 2) for a fixed
+    a gives t2 = k t, M2 = (M + t a^T) / k (Lemma 2.6), found exactly."""
     F = inst["F"]
     t, M = ft.factor_into_cameras(F)
     ok = skew(t) @ M == F and M.det() != 0 and (F.T @ t).is_zero()
     ok = ok and ft.is_realisation(F, Camera(ft.I0), Camera(hstack([M, t])))
-    t2, M2 = rz.factor_fundamental(F)
+    fac = factor_fundamental(F)
+    ok = ok and fac.F() == F and (fac.t, fac.M) == (t, M)
+    t1, M1 = ft.factor_into_cameras(F, a=[1, -2, 3])
+    t2, M2 = t1 * 2, M1 / 2
     rel = ft.lemma_26_relation(t, M, t2, M2)
     ok = ok and rel is not None
     return Outcome(ok, "" if ok else "factorisation failed", {"t": t, "lemma_2_6": rel})

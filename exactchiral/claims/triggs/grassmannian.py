@@ -624,7 +624,7 @@ def check_bijection(inst) -> Outcome:
     # spot-check against the per-tensor reference recipes
     ok = ok and T["F", 0, 1] == fundamental_matrix(cams[0], cams[1], "triggs")
     ok = ok and T["T", 1, 0, 2] == trifocal_tensor(cams[1], cams[0], cams[2], "triggs")
-    ok = ok and T["e", 2, 0] == epipole(cams[2], cams[0], "triggs")
+    ok = ok and T["e", 2, 0] == epipole(image=cams[0], of=cams[2], convention="triggs")
     if m >= 4:
         ok = ok and T["Q", 0, 1, 2, 3] == quadrifocal_tensor(*cams[:4], convention="triggs")
     back = grassmannian_from_tensors(ref, m)

@@ -325,7 +325,7 @@ def check_trifocal_plane(inst) -> Outcome:
     epi = [epipolar(fundamental_matrix(cams[a], cams[b]), xs[a], xs[b]) for a, b in ((0, 1), (0, 2), (1, 2))]
     tri = trilinear_529(trifocal_tensor(*cams), *xs)
     rank = reconstruction_matrix(cams, xs).rank()
-    on_lines = all(epipole(cams[j], cams[i]).cross(epipole(cams[k], cams[i])).dot(xs[i]) == 0
+    on_lines = all(epipole(image=cams[i], of=cams[j]).cross(epipole(image=cams[i], of=cams[k])).dot(xs[i]) == 0
                    for i, j, k in ((0, 1, 2), (1, 0, 2), (2, 0, 1)))
     ok = all(e == 0 for e in epi) and not tri.is_zero() and rank == 7 and on_lines
     return Outcome(ok, "" if ok else f"epipolar {epi}, trilinear zero {tri.is_zero()}, rank {rank}",
@@ -346,7 +346,7 @@ def check_centre_stratum(inst) -> Outcome:
     constraints, yet it is not the projection of a world point: the basic system has rank 6 and its null vector
     is (c_2; lambda_1, 0, lambda_3), the centre of camera 2 with lambda_2 = 0 (a lower stratum of FPI)."""
     A, B, C = inst["cameras"]
-    xs = [epipole(B, A), inst["x2"], epipole(B, C)]
+    xs = [epipole(image=A, of=B), inst["x2"], epipole(image=C, of=B)]
     cams = [A, B, C]
     epi = [epipolar(fundamental_matrix(cams[a], cams[b]), xs[a], xs[b]) for a, b in ((0, 1), (0, 2), (1, 2))]
     tri = [trilinear_529(trifocal_tensor(cams[i], cams[j], cams[k]), xs[i], xs[j], xs[k]).is_zero()

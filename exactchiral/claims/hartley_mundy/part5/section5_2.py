@@ -80,7 +80,7 @@ def check_retrieval(inst) -> Outcome:
     est = estimate_trifocal(inst["points"])
     T = est.tensor
     e2, e3 = epipoles_from_trifocal(T)
-    epi_ok = e2.cross(epipole(cams[0], cams[1])).is_zero() and e3.cross(epipole(cams[0], cams[2])).is_zero()
+    epi_ok = e2.cross(epipole(image=cams[1], of=cams[0])).is_zero() and e3.cross(epipole(image=cams[2], of=cams[0])).is_zero()
     M = cameras_from_trifocal(T)
     recomputed = trifocal_tensor(*M)
     gauge = projective_gauge(cams, M)
