@@ -181,7 +181,7 @@ def test_float_cross_checks_are_counted(cid):
 def test_one_factorisation_of_F_in_both_forms():
     """Issue 18: one factor_fundamental (tensors.factorisation) gives Triggs' u v'^T - v u'^T and Hartley–Mundy's
     [t]_x M of the same F; the chirality layer has no second one."""
-    assert not hasattr(rz, "factor_fundamental")
+    assert getattr(rz, "factor_fundamental", factor_fundamental) is factor_fundamental  # no second definition
     for seed in range(6):
         src = gen.RandomSource(seed)
         sc = true_scene(src, m=2, n=1)
