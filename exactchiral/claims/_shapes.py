@@ -99,34 +99,21 @@ def unmet(reason: str) -> Outcome:
 
 def per_instance(fn):
     """Memoise ``fn(inst)`` for the instance last seen (by identity): a claim's hypothesis and its check often need
-    the same costly answer (an exact LP) on the same instance, which the runner passes to both in turn."""
-    last = [None, None]
+    the same costly answer (an exact LP) on the same instance, which the runner passes to both in turn.  The
+    builder's own memo (:func:`exactchiral.claims.base._last_instance_memo`), for checks to share."""
+    from .base import _last_instance_memo
 
-    @functools.wraps(fn)
-    def wrapped(inst):
-        if last[0] is not inst:
-            last[0], last[1] = inst, fn(inst)
-        return last[1]
-    return wrapped
+    return _last_instance_memo(fn)
 
 
 def checks_under(claim_id: str, source, kind: str, statement: str, *, hypothesis, **kw):
-    """Decorator: :func:`exactchiral.claims.base.checks` with the declared ``hypothesis``; the registered check
-    (returned, so it stays importable by name) first tests the hypothesis and answers :func:`unmet` where it fails,
-    so that a direct call outside the hypothesis never claims ok.  The runner tests the hypothesis before calling
-    the check; both share one evaluation per instance."""
+    """Decorator: :func:`exactchiral.claims.base.checks` with the declared ``hypothesis``, returning the guarded
+    check (the builder wraps every check with its hypothesis) so that the module-level name, too, answers
+    vacuous outside the hypothesis and never claims ok there."""
     from .base import REGISTRY, checks
 
-    hyp = per_instance(hypothesis)
-    reason = (hypothesis.__doc__ or hypothesis.__name__).strip().split("\n")[0]
-
     def deco(fn):
-        @functools.wraps(fn)
-        def check(inst):
-            if not hyp(inst):
-                return unmet(reason)
-            return fn(inst)
-        checks(claim_id, source, kind, statement, hypothesis=hyp, **kw)(check)
+        checks(claim_id, source, kind, statement, hypothesis=hypothesis, **kw)(fn)
         REGISTRY[claim_id].module = fn.__module__   # the module that declares it, not this helper's
-        return check
+        return REGISTRY[claim_id].check
     return deco
