@@ -1,0 +1,167 @@
+"""The linear system A f = 0 of the 8-point algorithm (seed 002 (2.17)) solved exactly, with certificates, and its
+degenerate configurations named.
+
+:func:`solve_linear` returns the rank of A, a basis of its null space (as 3x3 matrices, Hartley-Mundy convention
+``u'^T F u = 0``, row-major), and a certificate of the rank: the row and column indices of a nonzero r x r minor
+(rank >= r) together with the null basis (9 - r independent vectors with A f = 0: rank <= r).  It works on
+integer rows (each row scaled by the lcm of its denominators, which changes neither rank nor null space) and on
+``A^T A`` (9 x 9), whose rank and null space over Q are those of A, so 10^4 correspondences cost little more than
+8.
+
+:func:`degeneracy` names why the null space is larger than the 8-point algorithm needs (§2:3.1: "except for
+exceptional configurations the matrix A will have rank exactly 8"): too few or repeated correspondences,
+collinear image points, all matches related by one homography (coplanar scene points, or coincident centres), or,
+when none of these explains it, a critical configuration (e.g. scene points and both centres on a ruled quadric).
+Each named configuration comes with its witness (the line, the homography).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from flint import fmpq, fmpq_mat, fmpz_mat
+
+from ..errors import InputError
+from ..numbers import Matrix, Vector, as_vector, projectively_equal
+
+__all__ = ["LinearSolution", "integer_rows", "solve_linear", "independent_rows", "Degeneracy", "degeneracy",
+           "homography_relating", "normalised_first_nonzero"]
+
+
+@dataclass(frozen=True)
+class LinearSolution:
+    """rank of A (N x 9), the null space basis as 3x3 matrices, and the rank certificate ``(rows, cols)`` of a
+    nonzero rank x rank minor of A."""
+
+    rank: int
+    basis: tuple
+    minor_rows: tuple
+    minor_cols: tuple
+    n: int
+
+
+def _point(u, what: str) -> Vector:
+    v = as_vector(u)
+    if len(v) != 3:
+        raise InputError(f"{what}: an image point is a homogeneous 3-vector, got {len(v)} entries")
+    if v.is_zero():
+        raise InputError(f"{what}: the zero vector is not an image point")
+    return v
+
+
+def integer_rows(pairs) -> fmpz_mat:
+    """The design rows ``kron(u', u)``, each scaled by the lcm of its denominators to an integer row (N x 9
+    ``fmpz_mat``)."""
+    ents = []
+    for k, (u, u2) in enumerate(pairs):
+        a, b = _point(u, f"correspondence {k}, image 1"), _point(u2, f"correspondence {k}, image 2")
+        row = [y * x for y in b for x in a]
+        m = math.lcm(*(int(x.q) for x in row))
+        ents.extend(int((x * m).p) for x in row)
+    if not ents:
+        raise InputError("no correspondences")
+    return fmpz_mat(len(ents) // 9, 9, ents)
+
+
+def independent_rows(Z: fmpz_mat, r: int) -> tuple:
+    """Indices of r linearly independent rows of Z (rank r), trying the leading rows first."""
+    n = Z.nrows()
+    for size in (min(n, 4 * Z.ncols()), n):
+        sub = Matrix._wrap(fmpq_mat(fmpz_mat([[Z[i, j] for j in range(Z.ncols())] for i in range(size)])))
+        _, piv = sub.T.rref()
+        if len(piv) == r:
+            return tuple(piv)
+    raise ArithmeticError("rank inconsistency")  # pragma: no cover - rank(Z) = r by construction
+
+
+def solve_linear(pairs) -> LinearSolution:
+    """Rank, null space and rank certificate of the 8-point equation matrix of ``pairs`` (module doc)."""
+    pairs = list(pairs)
+    Z = integer_rows(pairs)
+    X = Z.transpose() * Z
+    Xq = Matrix._wrap(fmpq_mat(X))
+    basis = Xq.nullspace()
+    r = 9 - len(basis)
+    rows = independent_rows(Z, r) if r else ()
+    sub = Matrix._wrap(fmpq_mat(fmpz_mat([[Z[i, j] for j in range(9)] for i in rows]))) if r else None
+    cols = sub.rref()[1] if r else ()
+    mats = tuple(Matrix._wrap(fmpq_mat(3, 3, list(normalised_first_nonzero(v)))) for v in basis)
+    return LinearSolution(r, mats, tuple(rows), tuple(cols), len(pairs))
+
+
+def normalised_first_nonzero(v) -> Vector:
+    """v scaled so that its first nonzero entry is 1 (vectors, or matrices through their entries)."""
+    if isinstance(v, Matrix):
+        ent = v.flint.entries()
+        s = next(x for x in ent if x != 0)
+        return Matrix._wrap(fmpq_mat(v.nrows, v.ncols, [x / s for x in ent]))
+    v = as_vector(v)
+    s = next(x for x in v if x != 0)
+    return v / s
+
+
+@dataclass(frozen=True)
+class Degeneracy:
+    """Why A has rank below 8 (or below 7 for seven matches): a short ``kind``, a sentence ``reason`` and the
+    ``witness`` (a line, a homography, indices) where there is one."""
+
+    kind: str
+    reason: str
+    witness: object = None
+
+
+def homography_relating(pairs):
+    """A 3x3 H with ``u'_i x (H u_i) = 0`` for every match (u'_i ~ H u_i, or H u_i = 0), or None: the null space of
+    the stacked ``[u'_i]_x (u_i^T kron I)`` rows."""
+    rows = []
+    for u, u2 in pairs:
+        u, u2 = as_vector(u), as_vector(u2)
+        # (H u)_j = sum_k H[j, k] u_k; row-major vec(H): the coefficient of H[j, k] in (u' x H u)_i
+        for i in range(3):
+            j1, j2 = (i + 1) % 3, (i + 2) % 3
+            row = [fmpq(0)] * 9
+            for k in range(3):
+                row[3 * j2 + k] += u2[j1] * u[k]
+                row[3 * j1 + k] -= u2[j2] * u[k]
+            rows.append(row)
+    basis = Matrix(rows).nullspace()
+    return Matrix._wrap(fmpq_mat(3, 3, list(basis[0]))) if basis else None
+
+
+def _line_through_all(points):
+    """A line l with l . p = 0 for every point, or None."""
+    basis = Matrix([list(p) for p in points]).nullspace()
+    return basis[0] if basis else None
+
+
+def degeneracy(pairs, rank: int) -> Degeneracy | None:
+    """The configuration that makes ``rank`` < 8 (N >= 8), < 7 (N = 7) or that leaves fewer than 7 matches; None
+    when the rank is the generic one (8 for N >= 8, 7 for N = 7)."""
+    pairs = [(as_vector(u), as_vector(v)) for u, v in pairs]
+    n = len(pairs)
+    need = 8 if n >= 8 else 7
+    if n >= 7 and rank >= need:
+        return None
+    if n < 7:
+        return Degeneracy("too-few", f"only {n} correspondences: the 8-point algorithm needs 8 (7 with the "
+                                     "singularity constraint)", n)
+    distinct = []
+    for p in pairs:
+        if not any(projectively_equal(p[0], q[0]) and projectively_equal(p[1], q[1]) for q in distinct):
+            distinct.append(p)
+    if len(distinct) < need:
+        return Degeneracy("repeated", f"only {len(distinct)} of the {n} correspondences are distinct",
+                          len(distinct))
+    for view in (0, 1):
+        l = _line_through_all([p[view] for p in pairs])
+        if l is not None:
+            return Degeneracy("collinear", f"the points of image {view + 1} are collinear (on the line l): every "
+                              "F = v l^T" + ("" if view == 0 else " transposed") + " satisfies them", l)
+    H = homography_relating(pairs)
+    if H is not None:
+        return Degeneracy("homography", "all correspondences are related by one homography u' ~ H u (coplanar "
+                          "scene points, or coinciding camera centres): F = [e']_x H fits for every e'", H)
+    return Degeneracy("critical", f"A has rank {rank} although no homography or collinear image points explain it: a "
+                      "critical configuration (e.g. the scene points and both camera centres on a ruled quadric, "
+                      "seed 002 §2:3.1 ref. [45])")
