@@ -35,8 +35,8 @@ def det_pencil(F1, F2) -> fmpq_poly:
 
 @dataclass(frozen=True)
 class PencilSolution:
-    """``F1``, ``F2`` (the null space basis), ``cubic`` = det(F1 + x F2) up to a positive factor (the primitive
-    integer coefficients, low degree first), its
+    """``F1``, ``F2`` (the null space basis), ``cubic`` = c det(F1 + x F2) for some c > 0 (primitive integer
+    coefficients, low degree first), its
     distinct real ``roots`` (:class:`~.real_roots.RealRoot`), ``at_infinity`` (F2 is singular: degree < 3), ``all_singular``
     (the cubic is 0)."""
 
@@ -58,14 +58,14 @@ class PencilSolution:
 
 
 def _primitive(p: fmpq_poly) -> tuple:
-    """The coefficients (low degree first, 4 of them) of the primitive integer multiple of p with positive leading
-    coefficient: the same roots, short numbers."""
+    """The coefficients (low degree first, 4 of them) of the primitive integer polynomial c p, c > 0 (the same
+    roots and the same signs, shorter numbers)."""
     c = [fmpq(x) for x in p.coeffs()]
     if not c:
         return (fmpq(0),) * 4
     den = math.lcm(*(int(x.q) for x in c))
     ints = [int((x * den).p) for x in c]
-    g = math.gcd(*ints) * (1 if ints[-1] > 0 else -1)
+    g = math.gcd(*ints)
     return tuple(fmpq(x // g) for x in ints) + (fmpq(0),) * (4 - len(ints))
 
 
