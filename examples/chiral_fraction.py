@@ -36,7 +36,6 @@ from __future__ import annotations
 
 import argparse
 import hashlib
-import math
 import random
 import sys
 import time
@@ -48,6 +47,8 @@ from exactchiral.chirality import certify
 from exactchiral.chirality.cheiral import make_chiral
 from exactchiral.chirality.reconstruction import Reconstruction
 from exactchiral.cones import feasible
+from exactchiral.floating.chirality import chiral_decision
+from exactchiral.floating.statistics import wilson
 from exactchiral.numbers import Vector
 
 CAMERA_HEIGHT = 10
@@ -55,18 +56,6 @@ POINT_HEIGHT = 20
 BUDGET = 2 ** 20
 BATCH = 2 ** 14
 MARGIN = 1e-9
-Z95 = 1.959963984540054
-
-
-def wilson(k: int, N: int, z: float = Z95) -> tuple:
-    """The Wilson score interval for k successes in N trials."""
-    if N == 0:
-        return (0.0, 1.0)
-    p = k / N
-    den = 1 + z * z / N
-    centre = (p + z * z / (2 * N)) / den
-    half = z * math.sqrt(p * (1 - p) / N + z * z / (4 * N * N)) / den
-    return (max(0.0, centre - half), min(1.0, centre + half))
 
 
 def _rngs(seed, m: int, n: int):
@@ -104,27 +93,10 @@ def sample_signed(src, rng, m: int, n: int, stats: dict) -> Reconstruction:
 
 
 def float_decision(rec: Reconstruction) -> bool:
-    """The same question in float64: for delta = ±1, maximise d subject to sigma_i c_i^T h >= d,
-    ±q_k^T h >= d (unit-normalised rows), -1 <= h <= 1, d <= 1 (scipy linprog, HiGHS); "possible" iff some
-    optimum d* > MARGIN.  Centres [-G^{-1} t; 1] by numpy.linalg.solve."""
-    from scipy.optimize import linprog
-
-    cams = [A.matrix.to_numpy().astype(float) for A in rec.cameras]
-    cs = []
-    for M in cams:
-        c = np.linalg.solve(M[:, :3], -M[:, 3])
-        cs.append(np.append(c, 1.0))
-    sig = [np.sign(np.linalg.det(M[:, :3]) * M[2] @ rec.points[0].to_numpy().astype(float)) for M in cams]
-    qs = [q.to_numpy().astype(float) for q in rec.points]
-    for sgn in (1.0, -1.0):
-        rows = [s * c for s, c in zip(sig, cs)] + [sgn * q for q in qs]
-        rows = [r / np.linalg.norm(r) for r in rows]
-        A_ub = np.array([np.append(-r, 1.0) for r in rows])  # -r.h + d <= 0
-        res = linprog(c=[0, 0, 0, 0, -1.0], A_ub=A_ub, b_ub=np.zeros(len(rows)),
-                      bounds=[(-1, 1)] * 4 + [(None, 1)], method="highs")
-        if res.status == 0 and -res.fun > MARGIN:
-            return True
-    return False
+    """The same question in float64 (:func:`exactchiral.floating.chirality.chiral_decision`: scipy linprog, HiGHS,
+    unit-normalised rows, margin MARGIN)."""
+    return chiral_decision([A.matrix.to_numpy().astype(float) for A in rec.cameras],
+                           [q.to_numpy().astype(float) for q in rec.points], MARGIN)
 
 
 def run_cell(seed, m: int, n: int, samples: int) -> dict:

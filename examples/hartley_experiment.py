@@ -25,6 +25,8 @@ from flint import fmpq
 from exactchiral.chirality import cheiral_sequences as cs
 from exactchiral.chirality import hartley as hm
 from exactchiral.chirality import realizations as rz
+from exactchiral.floating import eight_point as ep
+from exactchiral.floating import hartley as fh
 from exactchiral.geometry import Camera
 from exactchiral.numbers import Matrix, Vector
 from exactchiral.tensors.estimation import estimate_fundamental
@@ -85,42 +87,14 @@ def exact_sequences(cams, pts) -> dict:
 
 # --- float pipeline ---------------------------------------------------------------------------------------------
 
-def _eight_point(u, v):
-    def norm(p):
-        c = p[:, :2].mean(0)
-        s = math.sqrt(2) / np.mean(np.linalg.norm(p[:, :2] - c, axis=1))
-        T = np.array([[s, 0, -s * c[0]], [0, s, -s * c[1]], [0, 0, 1]])
-        return (T @ p.T).T, T
-    un, T1 = norm(u)
-    vn, T2 = norm(v)
-    A = np.array([np.kron(b, a) for a, b in zip(un, vn)])  # v^T F u = sum_ij v_i F_ij u_j
-    F = np.linalg.svd(A)[2][-1].reshape(3, 3)
-    U, S, Vt = np.linalg.svd(F)
-    F = U @ np.diag([S[0], S[1], 0]) @ Vt
-    return T2.T @ F @ T1
-
-
-def _skew(t):
-    return np.array([[0, -t[2], t[1]], [t[2], 0, -t[0]], [-t[1], t[0], 0]])
-
-
 def float_sequence(u, v, idx0):
-    F = _eight_point(u, v)
-    t = np.linalg.svd(F.T)[2][-1]
-    M = -_skew(t) @ F / (t @ t) + np.outer(t, [1, 1, 1])
-    xs = []
-    for a, b in zip(u, v):
-        A = np.stack([b, -t], axis=1)
-        beta, alpha = np.linalg.lstsq(A, M @ a, rcond=None)[0]
-        xs.append(np.array([a[0], a[1], alpha, a[2]]))  # swapped: (u^; alpha) -> (u1, u2, alpha, 1)
-    X = np.array(xs)
+    """The float pipeline (library functions): normalised 8-point F, the normal-form realization and the swap of
+    §4:7.1, then the signs of eta_i = (G x_i)_4 for the basis map G of the set's first five points."""
+    F = ep.eight_point(u, v, "isotropic", scale=False)
+    _, _, xs = fh.normal_form_realization(F, u, v)
+    X = fh.swap_points(xs)
     X = X / X[:, 3:4]
-    B = X[idx0[:4]].T
-    lam = np.linalg.solve(B, X[idx0[4]])
-    E = np.array([[0, 0, 0, 1], [1, 0, 0, 1], [0, 1, 0, 1], [0, 0, 1, 1], [1, 1, 1, 1]], float)
-    Be = E[:4].T
-    mu = np.linalg.solve(Be, E[4])
-    G = (Be * mu) @ np.linalg.inv(B * lam)
+    G = fh.projective_basis_map(X[idx0[:5]], fh.canonical_basis(3))
     return np.sign(np.array([(G @ X[i])[3] for i in idx0]))
 
 

@@ -135,8 +135,8 @@ def unit(F) -> np.ndarray:
     return F if F.flat[k] > 0 else -F
 
 
-def eight_point(u1, u2, normalisation: str | None = "isotropic", stages: tuple = (1, 2), enforce: bool = True
-                ) -> np.ndarray:
+def eight_point(u1, u2, normalisation: str | None = "isotropic", stages: tuple = (1, 2), enforce: bool = True,
+                scale: bool = True) -> np.ndarray:
     """The 8-point algorithm with normalisation in the given stages (Graph 2 of §2:3.6):
 
     * ``stages=()`` (method 0): Solution, Constraint enforcement;
@@ -146,7 +146,8 @@ def eight_point(u1, u2, normalisation: str | None = "isotropic", stages: tuple =
       Denormalization.
 
     ``normalisation=None`` is the basic algorithm (method 0).  ``enforce=False`` skips Constraint enforcement.
-    Returns F with unit Frobenius norm (:func:`unit`)."""
+    Returns F with unit Frobenius norm (:func:`unit`), or as computed (the denormalised matrix, its scale and sign
+    those of the SVD) with ``scale=False``."""
     stages = tuple(stages) if normalisation is not None else ()
     if not set(stages) <= {1, 2}:
         raise ValueError(f"stages are a subset of (1, 2), got {stages!r}")
@@ -165,7 +166,7 @@ def eight_point(u1, u2, normalisation: str | None = "isotropic", stages: tuple =
         F = closest_singular(F)
     if 2 in stages:
         F = denormalise(F, T1, T2)
-    return unit(F)
+    return unit(F) if scale else F
 
 
 def epipolar_lines(F, u1, u2) -> tuple:

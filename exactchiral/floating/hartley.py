@@ -12,7 +12,8 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = ["signed_centre", "camera_w", "chi_sign", "w_values", "quasi_affine_by_signs", "depth_products",
-           "sign_condition", "normalise_weak_realization", "cheiral_inequalities", "cheiral_lp", "standard_frame",
+           "sign_condition", "normalise_weak_realization", "cheiral_inequalities", "cheiral_lp", "factor_fundamental",
+           "normal_form_realization", "swap_points", "standard_frame",
            "projective_basis_map", "canonical_basis", "cheiral_sequence", "jacobian_det", "chart_orientation",
            "chart", "chart_inverse", "chart_map_jacobian_det"]
 
@@ -122,6 +123,35 @@ def cheiral_lp(P, P2, xs, delta: int, tol: float = 1e-9) -> tuple:
     if res.status != 0:
         return float("nan"), np.full(4, np.nan), False
     return float(-res.fun), np.asarray(res.x[:4]), bool(-res.fun > tol)
+
+
+def factor_fundamental(F, a=(1.0, 1.0, 1.0)) -> tuple:
+    """(t, M) with F = [t]_x M (Prop. 2.5, Lemma 2.6): t the least left singular vector of F (its sign is the
+    SVD's) and M = -[t]_x F / |t|^2 + t a^T (the exact function picks the first a of a list making M invertible;
+    here a is given, (1, 1, 1) by default)."""
+    from .tensors import skew
+
+    F = _arr(F, (3, 3))
+    t = np.linalg.svd(F.T)[2][-1]
+    return t, -skew(t) @ F / (t @ t) + np.outer(t, a)
+
+
+def normal_form_realization(F, us, vs) -> tuple:
+    """(P, P', xs): P = [I | 0], P' = [M | t] (:func:`factor_fundamental`) and x_i = (u^_i; alpha_i) with
+    M u^ = beta u^' - alpha t solved in least squares (image points with last coordinate 1, rows of us, vs)."""
+    t, M = factor_fundamental(F)
+    xs = []
+    for a, b in zip(np.atleast_2d(_arr(us)), np.atleast_2d(_arr(vs))):
+        A = np.stack([b, -t], axis=1)
+        beta, alpha = np.linalg.lstsq(A, M @ a, rcond=None)[0]
+        xs.append(np.array([a[0], a[1], a[2], alpha]))
+    P = np.hstack([np.eye(3), np.zeros((3, 1))])
+    return P, np.hstack([M, t[:, None]]), np.array(xs)
+
+
+def swap_points(xs) -> np.ndarray:
+    """§4:7.1's swap of the last two coordinates of every point (rows)."""
+    return np.atleast_2d(_arr(xs))[:, [0, 1, 3, 2]]
 
 
 # --- cheiral sequences -------------------------------------------------------------------------------------------
