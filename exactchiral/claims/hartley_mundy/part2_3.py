@@ -769,3 +769,120 @@ def float_bz_weight(inst) -> FloatOutcome:
     eps = abs(float((u2 @ F @ u.T)[0, 0]))
     got, want = w * eps, np.hypot(d2[0], d1[0])
     return FloatOutcome(bool(abs(got - want) <= 1e-9 * max(1.0, want)), f"w |eps| = {got:.6g}, sqrt(d1^2+d2^2) = {want:.6g}")
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# §2:3.4 and §2:3.6: the normalised 8-point algorithm; N = 8
+# ---------------------------------------------------------------------------------------------------------------
+
+def gen_exact_matches(src) -> dict:
+    """Two generic integer cameras and N in 8..30 exact matches (generic world points)."""
+    cams = generic_cameras(src, 2, height=6)
+    return {"cameras": cams, "pairs": _matches(src, cams, draw_int(src, 8, 30), "generic")}
+
+
+def _float_pairs(pairs):
+    import numpy as np
+
+    a = np.array([[float(x) for x in (u / u[2])] for u, _ in pairs])
+    b = np.array([[float(x) for x in (v / v[2])] for _, v in pairs])
+    return a, b
+
+
+@checks("hartley-mundy/section-2.3.4/normalised-8-point", _src(S34, "the normalized 8-point algorithm"), "algorithm",
+        "The normalized 8-point algorithm (Normalization, Solution, Constraint enforcement, Denormalization) "
+        "returns a rank-2 matrix, and from exact matches of a scene it returns the scene's fundamental matrix.",
+        generate=gen_exact_matches, default_instances=12, hypothesis=lambda inst: all(
+            u[2] != 0 and v[2] != 0 for u, v in inst["pairs"]),
+        float_check=lambda inst: float_opencv(inst))
+def check_normalised_8_point(inst) -> Outcome:
+    """The float algorithm (:func:`~exactchiral.floating.eight_point.eight_point`, isotropic, both stages) on the
+    exact matches converted to float: its F is within 1e-8 (projective distance of unit-norm matrices) of the
+    exact F of (5.19), and its smallest singular value is below 1e-12 of the largest."""
+    import numpy as np
+
+    from ...floating import eight_point as ep
+
+    a, b = _float_pairs(inst["pairs"])
+    F = ep.eight_point(a, b, "isotropic")
+    d = ep.projective_distance(F, _fl(fundamental_matrix(*inst["cameras"])))
+    s = np.linalg.svd(F, compute_uv=False)
+    ok = d < 1e-8 and s[2] < 1e-12 * s[0]
+    return Outcome(ok, "" if ok else f"distance from the exact F {d:.3g}, s3/s1 {s[2] / s[0]:.3g}",
+                   {"distance_from_exact": d})
+
+
+#: agreement asked of OpenCV's FM_8POINT with ours (unit-norm matrices, up to sign).  OpenCV normalises the same
+#: way (centroid to the origin, mean distance sqrt 2), takes the least eigenvector from an eigen decomposition of
+#: the 9 x 9 normal matrix A^T A, enforces rank 2 by the SVD and scales F so that F_33 = 1; and it converts the
+#: points to float32 first.  On the float32-rounded points ours and OpenCV's agree to ~1e-16; on the float64 points
+#: they differ by the effect of that rounding (1e-10 .. 1e-6 here), which the check reports beside.
+OPENCV_TOLERANCE = 1e-9
+
+
+def float_opencv(inst) -> FloatOutcome | None:
+    """Cross-check: ``cv2.findFundamentalMat(points1, points2, cv2.FM_8POINT)`` (x2^T F x1 = 0, our convention) on
+    the matches with Gaussian noise of 0.5 (seeded), against ours on the same points rounded to float32 (as
+    OpenCV reads them), to :data:`OPENCV_TOLERANCE`."""
+    import numpy as np
+
+    from ...floating import eight_point as ep
+    from ...optional import optional_module
+
+    cv2 = optional_module("cv2")
+    if cv2 is None:
+        return FloatOutcome.skipped_for("cv2")
+    a, b = _float_pairs(inst["pairs"])
+    rng = np.random.default_rng(len(a))
+    a2, b2 = a[:, :2] + rng.normal(0, 0.5, (len(a), 2)), b[:, :2] + rng.normal(0, 0.5, (len(a), 2))
+    Fcv, _ = cv2.findFundamentalMat(a2, b2, cv2.FM_8POINT)
+    if Fcv is None:
+        return FloatOutcome(False, "OpenCV returned no F")
+    a32, b32 = a2.astype(np.float32).astype(float), b2.astype(np.float32).astype(float)
+    d = ep.projective_distance(Fcv[:3, :3], ep.eight_point(a32, b32, "isotropic"))
+    d64 = ep.projective_distance(Fcv[:3, :3], ep.eight_point(a2, b2, "isotropic"))
+    return FloatOutcome(bool(d < OPENCV_TOLERANCE), f"OpenCV {cv2.__version__}: distance {d:.1e} on float32 points "
+                        f"({d64:.1e} against ours on the float64 points)")
+
+
+def gen_eight_noisy(src) -> dict:
+    """Eight noisy matches of a scene (A of rank 8) and two rational affine normalising maps T, T' (a translation by
+    minus the centroid and a rational scale)."""
+    cams = generic_cameras(src, 2, height=6)
+    pairs = _matches(src, cams, 8, "noisy")
+    out = {"cameras": cams, "pairs": pairs}
+    for key, view in (("T", 0), ("T2", 1)):
+        pts = [p[view] / p[view][2] for p in pairs]
+        c = sum(pts, Vector([0, 0, 0])) / 8
+        s = fmpq(draw_int(src, 1, 9), draw_int(src, 1, 9))
+        out[key] = Matrix([[s, 0, -s * c[0]], [0, s, -s * c[1]], [0, 0, 1]])
+    return out
+
+
+@checks("hartley-mundy/section-2.3.6/graph-2/n-8", _src(S36, "Graph 2, N = 8"), "text claim",
+        "For N = 8 normalization has no effect on stage 1 (the equations are solved, not a least-squares "
+        "problem): the unnormalised and stage-1-normalised algorithms give the same F, and so do the stage-2 and "
+        "both-stage ones.",
+        generate=gen_eight_noisy, default_instances=10, hypothesis=lambda inst: solve_linear(inst["pairs"]).rank == 8,
+        float_check=lambda inst: float_n_8(inst))
+def check_graph_2_n_8(inst) -> Outcome:
+    """Exactly: A has rank 8, so its null vector f is unique, and the null vector of A S (the transformed equations,
+    S from T, T') is S^{-1} f: denormalising the transformed solution, T'^T F^ T, gives F up to scale — the
+    Solution step commutes with the normalisation.  (The float methods then differ only in Constraint
+    enforcement: methods 0 = 1 and 2 = 3.)"""
+    pairs, T, T2 = inst["pairs"], inst["T"], inst["T2"]
+    F = solve_linear(pairs).basis[0]
+    Fh = solve_linear([(T @ u, T2 @ u2) for u, u2 in pairs]).basis[0]
+    back = e8.denormalise(Fh, T, T2)
+    ok = projectively_equal(list(back.flint.entries()), list(F.flint.entries()))
+    return Outcome(ok, "" if ok else "T'^T F^ T is not the untransformed solution", {"F": F})
+
+
+def float_n_8(inst) -> FloatOutcome:
+    """Float methods 0 and 1, and 2 and 3, on the eight matches: equal to 1e-7 (projective distance)."""
+    from ...floating import eight_point as ep
+
+    a, b = _float_pairs(inst["pairs"])
+    m = {k: ep.eight_point(a, b, "isotropic", stages=st) for k, st in ep.METHODS.items()}
+    d01, d23 = ep.projective_distance(m[0], m[1]), ep.projective_distance(m[2], m[3])
+    return FloatOutcome(bool(d01 < 1e-7 and d23 < 1e-7), f"methods 0/1 differ by {d01:.1e}, 2/3 by {d23:.1e}")
