@@ -365,8 +365,8 @@ def check_answer(inst, out: dict, pairs) -> bool:
         return False
     if r == 9:
         F = _mat(ans["F"])
-        return ans["residual"]["sum_of_squares_exact"] == sum((_residual(F, u1, u2) ** 2 for u1, u2 in pairs),
-                                                              Fraction(0))
+        return _fr(ans["residual"]["sum_of_squares_exact"]) == sum((_residual(F, u1, u2) ** 2 for u1, u2 in pairs),
+                                                                   Fraction(0))
     if r == 8:
         F = [[x for x in row] for row in _mat(ans["F"])]
         if _rank([[F[a][b] for a in range(3) for b in range(3)], flat[0]]) != 1:
