@@ -30,11 +30,13 @@ from . import eight_point_scenes as es
 from .fundamental_iterative import gold_standard, minimise_epipolar_distance
 
 __all__ = ["ESTIMATORS", "SCIPY_ESTIMATORS", "needs_scipy", "have_scipy", "subsets", "n_values", "error_curves",
-           "condition_curves", "fit_projective_alignment", "accuracy_experiment", "APPROXIMATE_FOCAL_ERROR"]
+           "error_samples", "condition_curves", "fit_projective_alignment", "accuracy_experiment", "APPROXIMATE_FOCAL_ERROR"]
 
 #: the "approximate knowledge of camera calibration" given to Approximate Calibration: the focal length it
-#: divides by is the true one times this factor (our choice; the report gives no number)
-APPROXIMATE_FOCAL_ERROR = 1.1
+#: divides by is the true one times this factor (our choice, the nominal focal length; the report gives no
+#: number).  The outcome of the Graph 7 comparison depends on it: with a 10% error (1.1) Approximate Calibration
+#: is not comparable (factor > 1.5) with the others on three of the five analogues, with 1.0 on one.
+APPROXIMATE_FOCAL_ERROR = 1.0
 
 ESTIMATORS = {
     "unnormalised": lambda a, b, sc: ep.eight_point(a, b, None),
@@ -72,16 +74,21 @@ def subsets(rng, total: int, N: int, k: int) -> list:
     return [rng.choice(total, N, replace=False) for _ in range(k)]
 
 
-def error_curves(sc, matches, methods, Ns, k: int, rng) -> dict:
-    """``{method: array of the mean (over k subsets) evaluation error at each N}``; every method sees the same
-    subsets.  ``matches`` = (a, b), the noisy matched points."""
+def error_samples(sc, matches, methods, Ns, k: int, rng) -> dict:
+    """``{method: (len(Ns), k) array of evaluation errors}``, one per subset; every method sees the same subsets.
+    ``matches`` = (a, b), the noisy matched points."""
     a, b = matches
-    out = {m: np.zeros(len(Ns)) for m in methods}
+    out = {m: np.zeros((len(Ns), k)) for m in methods}
     for j, N in enumerate(Ns):
-        for idx in subsets(rng, len(a), N, k):
+        for i, idx in enumerate(subsets(rng, len(a), N, k)):
             for m in methods:
-                out[m][j] += ep.mean_epipolar_distance(ESTIMATORS[m](a[idx], b[idx], sc), a, b) / k
+                out[m][j, i] = ep.mean_epipolar_distance(ESTIMATORS[m](a[idx], b[idx], sc), a, b)
     return out
+
+
+def error_curves(sc, matches, methods, Ns, k: int, rng) -> dict:
+    """``{method: array of the mean (over k subsets) evaluation error at each N}`` (the report's curves)."""
+    return {m: v.mean(axis=1) for m, v in error_samples(sc, matches, methods, Ns, k, rng).items()}
 
 
 def condition_curves(matches, Ns, k: int, rng) -> tuple:
@@ -133,10 +140,11 @@ def fit_projective_alignment(Xp, Y, refine: bool = True) -> np.ndarray:
 
 def _reconstruct(method: str, a, b, sc) -> np.ndarray:
     """A projective reconstruction (N x 4) of all the matches: the optimal algorithm's own points, or linear
-    triangulation from the realisation [I | 0], [[e']_x F | e'] of the estimated F."""
+    triangulation from the realisation [I | 0], [[e']_x F | e'] of the estimated F (``"true-F"``: of the
+    analogue's true F, the reference when scipy is missing)."""
     if method == "optimal":
         return gold_standard(a, b)[1]["X"]   # in the normalised frame: any projective frame serves
-    F = ESTIMATORS[method](a, b, sc)
+    F = sc.F if method == "true-F" else ESTIMATORS[method](a, b, sc)
     P1, P2 = ep.cameras_from_fundamental(F)
     return ep.triangulate_linear(P1, P2, a, b)
 

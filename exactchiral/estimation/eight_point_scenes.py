@@ -151,7 +151,7 @@ def _geometry(name: str, rng, n: int) -> tuple:
         return np.c_[x, y, z], (0, 0, 0), (0, 0, 10), (0.15, 0.05, 1.5), (0.12, 0.05, 11.5)
     if name == "calibration":
         cube = calibration_cube() - (4.0, 4.0, 4.0)
-        return cube, (-10.0, -8.0, -26.0), (-4, -3, -4), (-22.0, -8.0, -17.0), (-4, -3, -4)
+        return cube, (-9.0, -7.0, -22.0), (-2, 0, -2), (-20.0, -7.0, -14.0), (-2, 0, -2)
     raise ValueError(f"unknown scene {name!r}; scenes: {', '.join(SCENES)}")
 
 

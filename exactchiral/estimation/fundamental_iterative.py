@@ -11,8 +11,9 @@
   and one ratio: 7 parameters).
 
 Both run in the isotropically normalised frame (§2:3.4) for conditioning, with residuals measured in pixels, and
-start from the normalised 8-point estimate.  The optimiser is ``scipy.optimize.least_squares`` (trust region
-reflective, sparse Jacobian for the gold standard); scipy is optional (:func:`exactchiral.optional.require`).
+start from the normalised 8-point estimate.  The optimiser is ``scipy.optimize.least_squares`` with the analytic
+Jacobian (the gold standard: MINPACK's Levenberg-Marquardt for few matches, the trust region reflective method with
+the sparse Jacobian for more); scipy is optional (:func:`exactchiral.optional.require`).
 """
 
 from __future__ import annotations
@@ -23,7 +24,11 @@ from ..floating import eight_point as ep
 from ..floating.tensors import skew
 from ..optional import require
 
-__all__ = ["gold_standard", "minimise_epipolar_distance", "rotation_from_vector"]
+__all__ = ["gold_standard", "minimise_epipolar_distance", "rotation_from_vector", "LM_LIMIT"]
+
+#: the gold standard uses MINPACK's Levenberg-Marquardt (dense) for 12..LM_LIMIT matches, the sparse trust region
+#: reflective method otherwise (measured: the faster of the two in each range)
+LM_LIMIT = 30
 
 
 def rotation_from_vector(w) -> np.ndarray:
@@ -64,12 +69,20 @@ def gold_standard(u1, u2, F0=None, max_nfev: int = 200) -> tuple:
         y = Xh @ M.T
         return np.concatenate([((Xh[:, :2] / Xh[:, 2:3] - a) / s1).ravel(), ((y[:, :2] / y[:, 2:3] - b) / s2).ravel()])
 
+    # MINPACK's Levenberg-Marquardt on the dense Jacobian is the faster of scipy's methods for few matches (it
+    # needs at least as many residuals as parameters: 4 N >= 12 + 3 N); beyond LM_LIMIT the sparse trust region
+    dense = 12 <= n <= LM_LIMIT
+
     def jacobian(p):
         M, Xh = p[:12].reshape(3, 4), np.hstack([p[12:].reshape(n, 3), np.ones((n, 1))])
-        return sparse.csr_matrix((_jacobian_values(M, Xh, s1, s2), (rows, cols)), shape=(4 * n, 12 + 3 * n))
+        J = sparse.csr_matrix((_jacobian_values(M, Xh, s1, s2), (rows, cols)), shape=(4 * n, 12 + 3 * n))
+        return J.toarray() if dense else J
 
-    res = least_squares(residuals, np.concatenate([P2.ravel(), X.ravel()]), jac=jacobian, method="trf",
-                        x_scale="jac", max_nfev=max_nfev)
+    x0 = np.concatenate([P2.ravel(), X.ravel()])
+    if dense:
+        res = least_squares(residuals, x0, jac=jacobian, method="lm", max_nfev=max_nfev)
+    else:
+        res = least_squares(residuals, x0, jac=jacobian, method="trf", x_scale="jac", max_nfev=max_nfev)
     M = res.x[:12].reshape(3, 4)
     F = ep.unit(ep.denormalise(skew(M[:, 3]) @ M[:, :3], T1, T2))
     r = res.fun

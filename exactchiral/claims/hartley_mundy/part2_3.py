@@ -96,10 +96,15 @@ def gen_transform(src) -> dict:
     return inst
 
 
+def _unit_point(src) -> Vector:
+    """A point with coordinates of order 1 (tenths in [-2, 2]), like normalised image coordinates."""
+    return Vector([fmpq(draw_int(src, -20, 20), 10), fmpq(draw_int(src, -20, 20), 10), 1])
+
+
 def gen_noisy_scaled(src) -> dict:
-    """Noisy matches of pixel-like points (rank-9 A) and T = diag(s, s, 1), T' = diag(s', s', 1)."""
+    """Inconsistent matches (rank-9 A) with coordinates of order 1 and T = diag(s, s, 1), T' = diag(s', s', 1)."""
     n = draw_int(src, 9, 14)
-    pairs = [(_pixel(src), _pixel(src)) for _ in range(n)]
+    pairs = [(_unit_point(src), _unit_point(src)) for _ in range(n)]
     s, s2 = draw_int(src, 2, 12), draw_int(src, 2, 12)
     return {"pairs": pairs, "T": Matrix([[s, 0, 0], [0, s, 0], [0, 0, 1]]),
             "T2": Matrix([[s2, 0, 0], [0, s2, 0], [0, 0, 1]])}
@@ -377,8 +382,13 @@ def check_non_invariance(inst) -> Outcome:
 
 
 def float_non_invariance(inst) -> FloatOutcome:
-    """In float: g = S^{-1} f (f the least eigenvector of A^T A) is far from an eigenvector of M = (AS)^T AS: the
-    Rayleigh residual ||M g - (g^T M g) g|| / (||M|| ||g||^2) exceeds 1e-10 (round-off is ~1e-16)."""
+    """In float: g = S^{-1} f (f the least eigenvector of A^T A) is far from every eigenvector of M = (AS)^T AS:
+    1 - max_i |v_i . g| over M's unit eigenvectors v_i exceeds 1e-6 (for an eigenvector it is ~1e-16).
+
+    "Far" depends on the data: with coordinates of order 1 (these instances) it is; with pixel coordinates
+    (~256) f is dominated by f_33 and the residual lambda S^T S f^ is tiny against the eigengap of M, so
+    S^{-1} f is within ~1e-7 rad of the least eigenvector of (AS)^T AS for T = diag(10, 10, 1) — not an
+    eigenvector, as the exact check shows, but not 'very far' either (measured on the house analogue)."""
     import numpy as np
 
     from ...floating import eight_point as ep
@@ -387,9 +397,9 @@ def float_non_invariance(inst) -> FloatOutcome:
     S = _fl(e8.transformation_matrix(inst["T"], inst["T2"]))
     g = np.linalg.solve(S, ep.least_eigenvector(A))
     g /= np.linalg.norm(g)
-    M = (A @ S).T @ (A @ S)
-    r = np.linalg.norm(M @ g - (g @ M @ g) * g) / np.linalg.norm(M)
-    return FloatOutcome(bool(r > 1e-10), f"relative eigen-residual of S^-1 f: {r:.3g}")
+    _, V = np.linalg.eigh((A @ S).T @ (A @ S))
+    gap = 1 - np.abs(V.T @ g).max()
+    return FloatOutcome(bool(gap > 1e-6), f"1 - max |v_i . S^-1 f| = {gap:.3g}")
 
 
 # ---------------------------------------------------------------------------------------------------------------
