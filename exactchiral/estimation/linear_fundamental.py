@@ -50,15 +50,30 @@ def _point(u, what: str) -> Vector:
     return v
 
 
+def _integer_point(u, what: str) -> list:
+    """The point scaled by the lcm of its denominators: integers (Python ints), the same projective point."""
+    e = u._e if isinstance(u, Vector) else tuple(_point(u, what))
+    if len(e) != 3:
+        _point(u, what)  # raises the shape error
+    a, b, c = e
+    if a.q == 1 and b.q == 1 and c.q == 1:
+        out = [int(a.p), int(b.p), int(c.p)]
+    else:
+        m = math.lcm(int(a.q), int(b.q), int(c.q))
+        out = [int(x.p) * (m // int(x.q)) for x in e]
+    if not (out[0] or out[1] or out[2]):
+        _point(u, what)  # raises: the zero vector
+    return out
+
+
 def integer_rows(pairs) -> fmpz_mat:
-    """The design rows ``kron(u', u)``, each scaled by the lcm of its denominators to an integer row (N x 9
-    ``fmpz_mat``)."""
+    """The design rows ``kron(u', u)`` of the points scaled to integer vectors (N x 9 ``fmpz_mat``; a row scaled
+    by a nonzero factor changes neither the rank nor the null space)."""
     ents = []
     for k, (u, u2) in enumerate(pairs):
-        a, b = _point(u, f"correspondence {k}, image 1"), _point(u2, f"correspondence {k}, image 2")
-        row = [y * x for y in b for x in a]
-        m = math.lcm(*(int(x.q) for x in row))
-        ents.extend(int((x * m).p) for x in row)
+        a = _integer_point(u, f"correspondence {k}, image 1")
+        b = _integer_point(u2, f"correspondence {k}, image 2")
+        ents.extend(y * x for y in b for x in a)
     if not ents:
         raise InputError("no correspondences")
     return fmpz_mat(len(ents) // 9, 9, ents)

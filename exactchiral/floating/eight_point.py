@@ -45,6 +45,9 @@ def homogeneous(p) -> np.ndarray:
 
 def pixels(p) -> np.ndarray:
     """``(N, 2)`` inhomogeneous coordinates (an error for points at infinity)."""
+    p = np.atleast_2d(np.asarray(p, dtype=float))
+    if p.shape[1] == 2:
+        return p
     h = homogeneous(p)
     if np.any(h[:, 2] == 0):
         raise ValueError("a point at infinity has no pixel coordinates")
@@ -64,17 +67,31 @@ def design_matrix(u1, u2, order: str = "row-major") -> np.ndarray:
     raise ValueError(f"order is 'row-major' or 'column-major', not {order!r}")
 
 
-def least_eigenvector(A) -> np.ndarray:
-    """The unit eigenvector of ``A^T A`` of least eigenvalue (§2:3.1), as the last right singular vector of A."""
+#: above this many rows of a *normalised* equation matrix the least eigenvector is taken from A^T A (as OpenCV
+#: does): its condition number is then ~1e6-1e8, so the normal equations lose nothing that matters, and they cost a
+#: 9 x 9 product instead of an N x 9 factorisation.  Unnormalised matrices always go through the SVD.
+NORMAL_EQUATIONS_ABOVE = 1000
+
+
+def least_eigenvector(A, normalised: bool = False) -> np.ndarray:
+    """The unit eigenvector of ``A^T A`` of least eigenvalue (§2:3.1): the last right singular vector of A; for a
+    tall A (more than 4 rows per column) that of its QR factor R (A = Q R has the same right singular vectors, and
+    both are backward stable); with ``normalised=True`` and more than :data:`NORMAL_EQUATIONS_ABOVE` rows, the
+    eigenvector of A^T A itself (``numpy.linalg.eigh``)."""
     A = np.asarray(A, dtype=float)
     if A.shape[0] < A.shape[1]:
         A = np.vstack([A, np.zeros((A.shape[1] - A.shape[0], A.shape[1]))])
+    if normalised and A.shape[0] > NORMAL_EQUATIONS_ABOVE:
+        return np.linalg.eigh(A.T @ A)[1][:, 0]
+    if A.shape[0] > 4 * A.shape[1]:
+        A = np.linalg.qr(A, mode="r")
     return np.linalg.svd(A, full_matrices=False)[2][-1]
 
 
-def linear_solution(u1, u2) -> np.ndarray:
-    """**Solution** (§2:3.1): F (3x3, unit Frobenius norm (2.18)) minimising ||A f|| over ||f|| = 1."""
-    return least_eigenvector(design_matrix(u1, u2)).reshape(3, 3)
+def linear_solution(u1, u2, normalised: bool = False) -> np.ndarray:
+    """**Solution** (§2:3.1): F (3x3, unit Frobenius norm (2.18)) minimising ||A f|| over ||f|| = 1
+    (``normalised``: the points are normalised, see :func:`least_eigenvector`)."""
+    return least_eigenvector(design_matrix(u1, u2), normalised).reshape(3, 3)
 
 
 def closest_singular(F) -> np.ndarray:
@@ -89,7 +106,7 @@ def isotropic_transform(p) -> np.ndarray:
     distance from the origin is sqrt 2."""
     x = pixels(p)
     c = x.mean(axis=0)
-    mean_dist = np.mean(np.linalg.norm(x - c, axis=1))
+    mean_dist = np.mean(np.hypot(x[:, 0] - c[0], x[:, 1] - c[1]))
     if mean_dist == 0:
         raise ValueError("all points coincide: isotropic scaling is undefined")
     s = np.sqrt(2.0) / mean_dist
@@ -145,17 +162,19 @@ def eight_point(u1, u2, normalisation: str | None = "isotropic", stages: tuple =
     * ``(1, 2)`` (method 3, the *normalized 8-point algorithm*): Normalization, Solution, Constraint enforcement,
       Denormalization.
 
+    The points are used as pixel coordinates (homogeneous rows are first scaled to w = 1).
     ``normalisation=None`` is the basic algorithm (method 0).  ``enforce=False`` skips Constraint enforcement.
     Returns F with unit Frobenius norm (:func:`unit`), or as computed (the denormalised matrix, its scale and sign
     those of the SVD) with ``scale=False``."""
     stages = tuple(stages) if normalisation is not None else ()
     if not set(stages) <= {1, 2}:
         raise ValueError(f"stages are a subset of (1, 2), got {stages!r}")
-    u1, u2 = homogeneous(u1), homogeneous(u2)
+    p1, p2 = pixels(u1), pixels(u2)
+    u1, u2 = homogeneous(p1), homogeneous(p2)
     if stages:
-        T1, T2 = normalising_transform(u1, normalisation), normalising_transform(u2, normalisation)
+        T1, T2 = normalising_transform(p1, normalisation), normalising_transform(p2, normalisation)
     if 1 in stages:
-        F = linear_solution(u1 @ T1.T, u2 @ T2.T)          # in the normalised frame
+        F = linear_solution(u1 @ T1.T, u2 @ T2.T, True)    # in the normalised frame
         if 2 not in stages:
             F = denormalise(F, T1, T2)
     else:

@@ -1,0 +1,146 @@
+"""Benchmark (issue 23): the fundamental matrix, exact and float.
+
+1. **Exact F from N exact correspondences** (N = 8, 100, 10^4; random integer cameras and world points, the exact
+   images): exactchiral's :func:`exactchiral.estimation.linear_fundamental.solve_linear` (rank, null space and rank
+   certificate of the 8-point equation matrix, over Q) against sympy (``Matrix.nullspace`` of the same N x 9
+   rational matrix, in a subprocess with a time cap as in ``benchmarks/lp.py``; timed from the correspondences as
+   sympy Rationals, building the rows included, as exactchiral's is timed from its exact vectors; sympy uses
+   python-flint for its domain matrices when it is installed, as here).  Both answers are checked: the
+   null space is one-dimensional and spanned by the F of the cameras (5.19).  Target: exactchiral >= 50x faster.
+2. **Float normalised 8-point on 10^4 noisy correspondences** (the statue analogue's geometry, 10^4 random scene
+   points, Gaussian noise 0.5 px): :func:`exactchiral.floating.eight_point.eight_point` (isotropic) against
+   ``cv2.findFundamentalMat(..., cv2.FM_8POINT)``, best of ``--repeat`` runs each; the two estimates agree (the
+   difference is OpenCV's float32 reading of the points).  Target: within 3x of OpenCV.
+
+    python benchmarks/fundamental.py [--sizes 8 100 10000] [--sympy-cap 60] [--repeat 5]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import random
+import subprocess
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
+
+import numpy as np  # noqa: E402
+
+from exactchiral.estimation import eight_point_scenes as es  # noqa: E402
+from exactchiral.estimation.linear_fundamental import solve_linear  # noqa: E402
+from exactchiral.floating import eight_point as ep  # noqa: E402
+from exactchiral.numbers import projectively_equal  # noqa: E402
+from exactchiral.optional import optional_module  # noqa: E402
+from exactchiral.tensors import fundamental_matrix  # noqa: E402
+from exactchiral.tensors.instances import generic_cameras, images, world_point  # noqa: E402
+
+
+def exact_instance(n: int, seed: int):
+    r = random.Random(seed)
+    A, B = generic_cameras(r, 2, height=20)
+    pairs = [tuple(images([A, B], world_point(r, [A, B], height=50))) for _ in range(n)]
+    return (A, B), pairs
+
+
+SYMPY_CODE = r"""
+import json, sys, time
+import sympy as sp
+pairs = [[[sp.Rational(x) for x in u] for u in p] for p in json.load(open(sys.argv[1]))]
+t0 = time.perf_counter()   # from the correspondences as sympy Rationals, as ours starts from exact Vectors
+rows = [[b[r] * a[c] for r in range(3) for c in range(3)] for a, b in pairs]
+ns = sp.Matrix(rows).nullspace()
+print(json.dumps({"time": time.perf_counter() - t0, "null": [[str(x) for x in v] for v in ns]}))
+"""
+
+
+def run_sympy(pairs, cap: float, ground_types: str):
+    """sympy in a subprocess (``SYMPY_GROUND_TYPES=ground_types``: "flint" uses python-flint underneath, "python"
+    is sympy's own arithmetic); None on timeout."""
+    data = [[[str(x) for x in u], [str(x) for x in v]] for u, v in pairs]
+    with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as f:
+        json.dump(data, f)
+    env = dict(os.environ, SYMPY_GROUND_TYPES=ground_types)
+    try:
+        p = subprocess.run([sys.executable, "-c", SYMPY_CODE, f.name], capture_output=True, text=True, timeout=cap,
+                           env=env)
+        return json.loads(p.stdout.strip().splitlines()[-1])
+    except subprocess.TimeoutExpired:
+        return None
+    finally:
+        os.unlink(f.name)
+
+
+def bench_exact(sizes, cap: float, repeat: int) -> None:
+    print("1. exact F from N exact correspondences: exactchiral solve_linear vs sympy Matrix.nullspace "
+          f"(cap {cap:g} s)")
+    print(f"{'N':>7} {'exactchiral s':>14} {'sympy(flint) s':>15} {'ratio':>7} {'sympy(python) s':>16} {'ratio':>7}"
+          "  checks")
+    for n in sizes:
+        cams, pairs = exact_instance(n, seed=n)
+        F = fundamental_matrix(*cams)
+        te = min(_timed(lambda: solve_linear(pairs)) for _ in range(repeat))
+        sol = solve_linear(pairs)
+        ours_ok = sol.rank == 8 and projectively_equal(list(sol.basis[0].flint.entries()), list(F.flint.entries()))
+        cells, notes = [], [f"ours rank 8 and = F(5.19): {ours_ok}"]
+        for gt in ("flint", "python"):
+            sy = run_sympy(pairs, cap, gt)
+            if sy is None:
+                cells.append(f"{'>' + format(cap, 'g'):>15} {'>' + format(cap / te, '.0f'):>7}")
+                notes.append(f"sympy({gt}) timed out")
+                continue
+            ok = len(sy["null"]) == 1 and projectively_equal(sy["null"][0], list(F.flint.entries()))
+            cells.append(f"{sy['time']:>15.3f} {sy['time'] / te:>7.0f}")
+            notes.append(f"sympy({gt}) null space = F: {ok}")
+        print(f"{n:>7} {te:>14.4f} {cells[0]} {cells[1]:>24}  " + "; ".join(notes), flush=True)
+
+
+def _timed(fn) -> float:
+    t = time.perf_counter()
+    fn()
+    return time.perf_counter() - t
+
+
+def bench_float(n: int, repeat: int) -> None:
+    cv2 = optional_module("cv2")
+    print(f"\n2. float normalised 8-point on {n} noisy correspondences vs OpenCV FM_8POINT (best of {repeat})")
+    rng = np.random.default_rng(1)
+    sc = es.scene("statue", rng)
+    X = np.hstack([rng.normal(size=(n, 3)) * (2.0, 1.5, 1.0) + (0.0, 0.0, 12.0), np.ones((n, 1))])
+    u1, _ = es.project(sc.P1, X)
+    u2, _ = es.project(sc.P2, X)
+    a, b = u1 + rng.normal(0, 0.5, u1.shape), u2 + rng.normal(0, 0.5, u2.shape)
+    ours = min(_timed(lambda: ep.eight_point(a, b)) for _ in range(repeat))
+    F = ep.eight_point(a, b)
+    print(f"   exactchiral floating.eight_point: {1000 * ours:8.2f} ms   error {ep.mean_epipolar_distance(F, a, b):.3f} px")
+    if cv2 is None:
+        print("   OpenCV not installed (pip install -e '.[crosscheck]'): no ratio")
+        return
+    theirs = min(_timed(lambda: cv2.findFundamentalMat(a, b, cv2.FM_8POINT)) for _ in range(repeat))
+    Fcv, _ = cv2.findFundamentalMat(a, b, cv2.FM_8POINT)
+    a32, b32 = a.astype(np.float32).astype(float), b.astype(np.float32).astype(float)
+    print(f"   OpenCV {cv2.__version__} FM_8POINT:        {1000 * theirs:8.2f} ms   error "
+          f"{ep.mean_epipolar_distance(Fcv, a, b):.3f} px")
+    print(f"   ratio ours / OpenCV: {ours / theirs:.2f} (target <= 3); agreement: {ep.projective_distance(Fcv, F):.1e} "
+          f"(float64 points), {ep.projective_distance(Fcv, ep.eight_point(a32, b32)):.1e} (the float32 points "
+          "OpenCV reads)")
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--sizes", type=int, nargs="+", default=[8, 100, 10000])
+    ap.add_argument("--sympy-cap", type=float, default=60.0, help="seconds per sympy problem")
+    ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--float-n", type=int, default=10000)
+    args = ap.parse_args(argv)
+    solve_linear(exact_instance(8, 0)[1])  # warm-up imports
+    bench_exact(args.sizes, args.sympy_cap, args.repeat)
+    bench_float(args.float_n, args.repeat)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
