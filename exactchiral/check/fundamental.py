@@ -219,42 +219,35 @@ def _mat(M) -> list:
     return [[_fr(x) for x in row] for row in (M.to_strings() if hasattr(M, "to_strings") else M)]
 
 
-def _rank(rows: list) -> int:
-    """Rank by Gaussian elimination over Fraction."""
+def _eliminate(rows: list) -> tuple:
+    """Gaussian elimination over Fraction: (rank, the product of the pivots with the sign of the row swaps)."""
     M = [list(r) for r in rows]
-    rank, col, ncols = 0, 0, len(M[0]) if M else 0
+    rank, col, ncols, det = 0, 0, len(M[0]) if M else 0, Fraction(1)
     while rank < len(M) and col < ncols:
         piv = next((i for i in range(rank, len(M)) if M[i][col] != 0), None)
         if piv is None:
             col += 1
             continue
-        M[rank], M[piv] = M[piv], M[rank]
+        if piv != rank:
+            M[rank], M[piv] = M[piv], M[rank]
+            det = -det
+        det *= M[rank][col]
         for i in range(rank + 1, len(M)):
             f = M[i][col] / M[rank][col]
             if f:
                 M[i] = [x - f * y for x, y in zip(M[i], M[rank])]
         rank += 1
         col += 1
-    return rank
+    return rank, det
+
+
+def _rank(rows: list) -> int:
+    return _eliminate(rows)[0]
 
 
 def _det(M: list) -> Fraction:
-    n = len(M)
-    return Fraction(0) if _rank(M) < n else _det_nonsingular([list(r) for r in M])
-
-
-def _det_nonsingular(M: list) -> Fraction:
-    d, n = Fraction(1), len(M)
-    for c in range(n):
-        piv = next(i for i in range(c, n) if M[i][c] != 0)
-        if piv != c:
-            M[c], M[piv] = M[piv], M[c]
-            d = -d
-        d *= M[c][c]
-        for i in range(c + 1, n):
-            f = M[i][c] / M[c][c]
-            M[i] = [x - f * y for x, y in zip(M[i], M[c])]
-    return d
+    rank, det = _eliminate(M)
+    return det if rank == len(M) else Fraction(0)
 
 
 def _row(u1, u2) -> list:

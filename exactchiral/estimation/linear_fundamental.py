@@ -23,6 +23,7 @@ from dataclasses import dataclass
 from flint import fmpq, fmpq_mat, fmpz_mat
 
 from ..errors import InputError
+from ..geometry import as_point
 from ..numbers import Matrix, Vector, as_vector, projectively_equal
 
 __all__ = ["LinearSolution", "integer_rows", "solve_linear", "independent_rows", "Degeneracy", "degeneracy",
@@ -42,12 +43,10 @@ class LinearSolution:
 
 
 def _point(u, what: str) -> Vector:
-    v = as_vector(u)
-    if len(v) != 3:
-        raise InputError(f"{what}: an image point is a homogeneous 3-vector, got {len(v)} entries")
-    if v.is_zero():
-        raise InputError(f"{what}: the zero vector is not an image point")
-    return v
+    try:
+        return as_point(u, 3, "image point")
+    except InputError as e:
+        raise InputError(f"{what}: {e}") from None
 
 
 def _integer_point(u, what: str) -> list:
