@@ -371,3 +371,37 @@ def test_projective_alignment_recovers_a_known_homography():
     G = ex.fit_projective_alignment(Xp, Y, refine=False)
     Z = Xp @ G.T
     assert np.abs(Z[:, :3] / Z[:, 3:] - Y).max() < 1e-8
+
+
+def test_readme_eight_point_block_runs_and_says_what_it_prints():
+    import re
+    from pathlib import Path
+
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+    block = next(b for b in re.findall(r"```python\n(.*?)```", readme, re.S) if "ep.eight_point(" in b)
+    ns: dict = {}
+    exec(block, ns)
+    err = ep.mean_epipolar_distance(ns["F"], ns["u1"], ns["u2"])
+    raw = ep.mean_epipolar_distance(ep.eight_point(ns["u1"], ns["u2"], None), ns["u1"], ns["u2"])
+    assert 0.3 < err < 0.7 and 1.5 < raw < 6
+
+
+def test_experiment_claims_fail_when_normalisation_does_nothing(monkeypatch):
+    """The statistics can fail: with the 'normalised' estimator replaced by the unnormalised one, Graphs 2, 3 and 5
+    and the conclusions are refuted on the same seed on which they hold."""
+    from exactchiral.claims.hartley_mundy import part2_3_experiments as pe
+
+    inst = {"seed": 0}
+    checks = (pe.check_graph_2, pe.check_graph_3, pe.check_graph_5, pe.check_conclusions)
+    assert all(c(inst).ok for c in checks)
+    monkeypatch.setitem(ex.ESTIMATORS, "normalised", ex.ESTIMATORS["unnormalised"])
+    assert not any(c(inst).ok for c in checks)
+
+
+def test_experiment_claims_without_scipy_compare_with_the_true_F(monkeypatch):
+    from exactchiral.claims.hartley_mundy import part2_3_experiments as pe
+
+    monkeypatch.setattr(ex, "have_scipy", lambda: False)
+    out = pe.check_graph_4({"seed": 1})
+    assert out.ok and out.evidence["reference"].startswith("true F")
+    assert all("true-F" in c for c in out.evidence["curves"].values())
