@@ -139,7 +139,8 @@ def jl(x) -> list:
 def test_the_documented_questions_exist():
     assert DOCUMENTED <= set(QUESTIONS)
     for q in QUESTIONS.values():
-        assert q.description and "cameras" in q.needs
+        # every question needs cameras, possibly as one of alternative keys ("image_points|cameras")
+        assert q.description and any("cameras" in k.split("|") for k in q.needs)
 
 
 def test_unknown_question_and_missing_keys():
