@@ -115,7 +115,8 @@ def bench_float(n: int, repeat: int) -> None:
     a, b = u1 + rng.normal(0, 0.5, u1.shape), u2 + rng.normal(0, 0.5, u2.shape)
     ours = min(_timed(lambda: ep.eight_point(a, b)) for _ in range(repeat))
     F = ep.eight_point(a, b)
-    print(f"   exactchiral floating.eight_point: {1000 * ours:8.2f} ms   error {ep.mean_epipolar_distance(F, a, b):.3f} px")
+    err = ep.mean_epipolar_distance(F, a, b)
+    print(f"   exactchiral floating.eight_point: {1000 * ours:8.2f} ms   error {err:.3f} px")
     if cv2 is None:
         print("   OpenCV not installed (pip install -e '.[crosscheck]'): no ratio")
         return

@@ -95,7 +95,8 @@ def test_rank_8_from_cameras_and_points_agrees_with_the_cameras(tmp_path):
     pts = [world_point(r, [A, B]).to_strings() for _ in range(9)]
     cams = [A.matrix.to_strings(), B.matrix.to_strings()]
     out = ask_json(write(tmp_path, "cp", {"cameras": cams, "points": pts}))
-    assert out["checked"] and out["answer"]["agrees_with_cameras"] is True and out["answer"]["source"] == "cameras+points"
+    a = out["answer"]
+    assert out["checked"] and a["agrees_with_cameras"] is True and a["source"] == "cameras+points"
     assert proportional([[Q(x) for x in row] for row in out["answer"]["F"]], sympy_F(cams))
 
 

@@ -23,7 +23,7 @@ from exactchiral.floating import eight_point as ep
 from exactchiral.numbers import Matrix, Vector, projectively_equal
 from exactchiral.optional import optional_module
 from exactchiral.tensors import fundamental_matrix
-from exactchiral.tensors.instances import generic_cameras, images, world_point
+from exactchiral.tensors.instances import generic_cameras, world_point
 
 scipy_missing = pytest.mark.skipif(optional_module("scipy.optimize") is None, reason="scipy not installed")
 

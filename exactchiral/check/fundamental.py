@@ -26,7 +26,7 @@ from __future__ import annotations
 from fractions import Fraction
 
 from ..errors import InputError
-from ..numbers import Matrix, Vector, as_vector
+from ..numbers import Matrix, as_vector
 from . import question
 
 __all__ = ["fundamental_matrix_answer", "check_answer"]
@@ -136,7 +136,8 @@ def _least_squares(pairs) -> dict:
 
 def _epsilon(F, u1, u2) -> Fraction:
     f = [[Fraction(str(x)) for x in row] for row in F.to_strings()]
-    a, b = [Fraction(str(x)) for x in as_vector(u1).to_strings()], [Fraction(str(x)) for x in as_vector(u2).to_strings()]
+    a = [Fraction(str(x)) for x in as_vector(u1).to_strings()]
+    b = [Fraction(str(x)) for x in as_vector(u2).to_strings()]
     return sum(b[r] * f[r][c] * a[c] for r in range(3) for c in range(3))
 
 

@@ -30,7 +30,8 @@ from . import eight_point_scenes as es
 from .fundamental_iterative import gold_standard, minimise_epipolar_distance
 
 __all__ = ["ESTIMATORS", "SCIPY_ESTIMATORS", "needs_scipy", "have_scipy", "subsets", "n_values", "error_curves",
-           "error_samples", "condition_curves", "fit_projective_alignment", "accuracy_experiment", "APPROXIMATE_FOCAL_ERROR"]
+           "error_samples", "condition_curves", "fit_projective_alignment", "accuracy_experiment",
+           "APPROXIMATE_FOCAL_ERROR"]
 
 #: the "approximate knowledge of camera calibration" given to Approximate Calibration: the focal length it
 #: divides by is the true one times this factor (our choice, the nominal focal length; the report gives no

@@ -37,8 +37,8 @@ def det_pencil(F1, F2) -> fmpq_poly:
 class PencilSolution:
     """``F1``, ``F2`` (the null space basis), ``cubic`` = c det(F1 + x F2) for some c > 0 (primitive integer
     coefficients, low degree first), its
-    distinct real ``roots`` (:class:`~.real_roots.RealRoot`), ``at_infinity`` (F2 is singular: degree < 3), ``all_singular``
-    (the cubic is 0)."""
+    distinct real ``roots`` (:class:`~.real_roots.RealRoot`), ``at_infinity`` (F2 is singular: degree < 3),
+    ``all_singular`` (the cubic is 0)."""
 
     F1: Matrix
     F2: Matrix

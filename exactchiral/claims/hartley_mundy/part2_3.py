@@ -338,7 +338,8 @@ def check_example_diag_10(inst) -> Outcome:
         diag_ok = all(S[i, j] == (PRINTED_S[i] if i == j else 0) for i in range(9) for j in range(9))
         sts_ok = all(StS[i, j] == (PRINTED_STS[i] if i == j else 0) for i in range(9) for j in range(9))
         if not (diag_ok and sts_ok):
-            return Outcome(False, f"{order}: S diagonal {[S[i, i] for i in range(9)]}, S^T S {[StS[i, i] for i in range(9)]}")
+            return Outcome(False, f"{order}: S diagonal {[S[i, i] for i in range(9)]}, "
+                                  f"S^T S {[StS[i, i] for i in range(9)]}")
         res[order] = [S[i, i] for i in range(9)]
     return Outcome(True, "", {"S_diagonal": res})
 
@@ -778,7 +779,8 @@ def float_bz_weight(inst) -> FloatOutcome:
     d2, d1 = ep.epipolar_distances(F, u, u2)
     eps = abs(float((u2 @ F @ u.T)[0, 0]))
     got, want = w * eps, np.hypot(d2[0], d1[0])
-    return FloatOutcome(bool(abs(got - want) <= 1e-9 * max(1.0, want)), f"w |eps| = {got:.6g}, sqrt(d1^2+d2^2) = {want:.6g}")
+    return FloatOutcome(bool(abs(got - want) <= 1e-9 * max(1.0, want)),
+                        f"w |eps| = {got:.6g}, sqrt(d1^2+d2^2) = {want:.6g}")
 
 
 # ---------------------------------------------------------------------------------------------------------------

@@ -229,14 +229,15 @@ def check_graph_5(inst) -> Outcome:
         "less well'); with 8 points only the optimal algorithm performs well.",
         generate=gen_seed, default_instances=1)
 def check_graph_6(inst) -> Outcome:
-    """House analogue (the report's Graphs 1-2 pair), N in {12, 20, 30} with 1 run each (the report: one run per
-    N) and N = 8 with 7 runs: for N > 8 the normalised 8-point performs almost as well as the optimal algorithm (as
-    in graph-4: on average within 50%); the epipolar-distance minimiser does not beat the optimal algorithm by more than 2%; at N = 8 the
-    optimal algorithm's mean error is below the normalised 8-point's.
+    """House analogue (the report's Graphs 1-2 pair), N in {12, 20, 30} with one run each (the report: one run
+    per N) and N = 8 with 7 runs: for N > 8 the normalised 8-point performs almost as well as the optimal algorithm
+    (as in graph-4: on average within 50%); the epipolar-distance minimiser does not beat the optimal algorithm by
+    more than 2%; at N = 8 the optimal algorithm's error is below the normalised 8-point's in at least 4 of the 7
+    runs (errors at N = 8 are heavy-tailed; over 15 runs the optimal algorithm wins 80-100% of them).
 
-    Not reproduced: "slightly less well" — here the epipolar-distance minimiser equals the optimal algorithm
-    (within 1% for N >= 10; at N = 8 it is sometimes better, sometimes worse), so only "no better" is checked.
-    Without scipy: only the normalised-vs-true-F part."""
+    Not reproduced: "slightly less well" — here the epipolar-distance minimiser equals the optimal algorithm (within
+    1% for N >= 10; at N = 8 it is sometimes better, sometimes worse), so only "no better" is checked.  Without
+    scipy: only the normalised 8-point against the true F."""
     ref, label = _reference_methods()
     sc, m, rng = _scene(inst, "house")
     methods = ["unnormalised", "normalised", ref] + (["epipolar-distance"] if ref == "optimal" else [])
