@@ -646,6 +646,58 @@ def check_permutation(inst) -> Outcome:
     return Outcome(ok, "" if ok else "F of the permuted cameras is not P' F P^T", {"p": inst["p"], "p2": inst["p2"]})
 
 
+@checks("hartley-mundy/section-2.3.5/most-important-entries", _src(S35, "the undesirable condition"), "text claim",
+        "The most important entries in the fundamental matrix are precisely those that are subject to the largest "
+        "relative perturbation when enforcing the singularity constraint without prior normalization; after "
+        "normalization no entry is more important than another in computing epipolar lines.",
+        generate=lambda src: {"seed": src.integer(0, 2 ** 31 - 1)}, default_instances=2)
+def check_most_important_entries(inst) -> Outcome:
+    """Float, on the house analogue (512 x 512, coordinates ~(256, 256, 1)), 8 subsets of 30 matches, the linear
+    solution F (unit norm) and its closest singular matrix F': (1) the median relative change |F'_ij - F_ij| /
+    |F_ij| of each top-left 2 x 2 entry (the entries multiplied by the largest coordinates) is at least 100 times the
+    largest median relative change of the other five; (2) those four entries carry at least 99% of the change of the
+    epipolar lines (sum over entries of |F'_ij - F_ij| mean|u_j|, the sensitivity of F u to F_ij being u_j);
+    (3) after the isotropic normalisation the mean |u_j| of the three coordinates are within a factor 3 of each
+    other (raw: more than 100; the house analogue's points are spread wider than high, which one isotropic scale
+    cannot undo: measured 2.0-2.4), so every entry has about the same influence on F u."""
+    import hashlib
+
+    import numpy as np
+
+    from ...estimation import eight_point_scenes as es
+    from ...floating import eight_point as ep
+
+    h = hashlib.sha256(f"{inst['seed']}|most-important".encode()).digest()
+    rng = np.random.default_rng(int.from_bytes(h[:8], "little"))
+    sc = es.scene("house", rng)
+    a, b = es.observe(sc, rng)
+    rel, contrib, balance = [], [], []
+    for _ in range(8):
+        idx = rng.choice(len(a), 30, replace=False)
+        x, y = ep.homogeneous(a[idx]), ep.homogeneous(b[idx])
+        F = ep.linear_solution(x, y)
+        dF = np.abs(ep.closest_singular(F) - F)
+        rel.append(dF / np.abs(F))
+        contrib.append(dF * np.abs(x).mean(axis=0)[None, :])
+        T = ep.isotropic_transform(x)
+        m_raw, m_norm = np.abs(x).mean(axis=0), np.abs(x @ T.T).mean(axis=0)
+        balance.append((m_raw.max() / m_raw.min(), m_norm.max() / m_norm.min()))
+    med = np.median(rel, axis=0)
+    block = np.zeros((3, 3), bool)
+    block[:2, :2] = True
+    ratio = med[block].min() / med[~block].max()
+    share = float(np.mean([c[block].sum() / c.sum() for c in contrib]))
+    raw_bal, norm_bal = np.max(balance, axis=0)
+    tests = {"block perturbed most (relative)": bool(ratio >= 100), "block carries the line change": share >= 0.99,
+             "normalised coordinates balanced": bool(norm_bal <= 3 and raw_bal > 100)}
+    ok = all(tests.values())
+    return Outcome(ok, "" if ok else f"fails: {[k for k, v in tests.items() if not v]}",
+                   {"median_relative_change": med.round(6).tolist(), "block_over_others": float(ratio),
+                    "block_share_of_line_change": share, "coordinate_balance_raw_normalised": [float(raw_bal),
+                                                                                             float(norm_bal)],
+                    "tests": tests})
+
+
 PRINTED_220 = [["-9.796e-08", "1.473e-06", "-6.660e-04"], ["-6.346e-07", "1.049e-08", "7.536e-03"],
                ["8.107e-04", "-7.739e-03", "-2.364e-02"]]
 
