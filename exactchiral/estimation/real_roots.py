@@ -18,17 +18,24 @@ proving exactly (``gcd``) that the polynomial does not vanish at the root; :func
 ``N(r)/D(r) == N(r')/D(r')`` for two roots through the polynomial ``prod_{p(a)=0} (N(a) - v D(a))`` (a resultant,
 computed by evaluation at integers and interpolation), whose roots are the values at all the conjugates.
 
+Counting (for the 8-point analysis): :func:`roots_above` counts, with multiplicity, the roots above t of a
+real-rooted polynomial (Descartes' rule on ``p(x + t)``, exact then); :func:`sturm_count` the distinct real roots in
+(a, b] (Sturm's theorem).  :func:`isolate_real_roots` gives the distinct real roots refined to a requested width as
+:class:`IsolatedRoot` records (interval, exact value when rational, minimal polynomial) for JSON answers.
+
 No tolerance: Arb balls are rigorous enclosures, endpoints are exact rationals, every decision is exact.
 """
 
 from __future__ import annotations
 
 from contextlib import contextmanager
+from dataclasses import dataclass
 
 from flint import arb, ctx, fmpq, fmpq_poly, fmpz_poly
 
 __all__ = ["RealRoot", "real_roots", "separators", "sign_at", "enclose", "values_equal", "value_polynomial",
-           "working_precision", "arb_to_interval", "as_fmpq_poly"]
+           "working_precision", "arb_to_interval", "as_fmpq_poly", "IsolatedRoot", "isolate_real_roots",
+           "sign_variations", "roots_above", "sturm_sequence", "sturm_count", "cauchy_bound"]
 
 
 @contextmanager
@@ -320,3 +327,81 @@ def values_equal(r1: RealRoot, r2: RealRoot, num, den) -> bool:
                 wroots[k][0].refine(bits)
             bits *= 2
     return which[0] == which[1]
+
+
+# --- counting and width-bounded isolation (seed 002 §2:3: the condition analysis, the 7-point cubic) -------------
+
+@dataclass(frozen=True)
+class IsolatedRoot:
+    """One real root as an answer record: ``exact`` (a rational) when the root is rational, else None;
+    ``interval`` (lo, hi) holds it (lo == hi == exact for a rational root); ``factor``: its minimal polynomial over
+    Q (the irreducible factor it is a root of)."""
+
+    interval: tuple
+    exact: fmpq | None
+    factor: fmpq_poly
+
+    def to_strings(self) -> dict:
+        def s(x):
+            return str(x.p) if x.q == 1 else f"{x.p}/{x.q}"
+        coeffs = [s(c) for c in self.factor.coeffs()]
+        return {"interval": [s(self.interval[0]), s(self.interval[1])],
+                "exact": None if self.exact is None else s(self.exact), "minimal_polynomial": coeffs}
+
+
+def isolate_real_roots(p, width=fmpq(1, 2 ** 20)) -> list:
+    """Every distinct real root of ``p`` (nonzero), in increasing order, as :class:`IsolatedRoot`: the roots of
+    :func:`real_roots`, each irrational one bisected (exact signs) until its interval is at most ``width`` wide; the
+    intervals stay pairwise disjoint."""
+    width = fmpq(width)
+    out = []
+    for r, _ in real_roots(as_fmpq_poly(p)):
+        while r.width > width:
+            r.bisect()
+        out.append(IsolatedRoot((r.lo, r.hi), r.value, fmpq_poly(r.poly)))
+    return out
+
+
+def sign_variations(coeffs) -> int:
+    """The number of sign changes in a coefficient sequence (zeros skipped)."""
+    signs = [1 if c > 0 else -1 for c in coeffs if c != 0]
+    return sum(1 for a, b in zip(signs, signs[1:]) if a != b)
+
+
+def roots_above(p, t) -> int:
+    """The number of roots of ``p`` greater than ``t``, counted with multiplicity, **for a polynomial whose roots
+    are all real** (Descartes' rule of signs is exact then): the sign variations of ``p(x + t)``."""
+    p = as_fmpq_poly(p)
+    return sign_variations(p(fmpq_poly([fmpq(t), 1])).coeffs())
+
+
+def sturm_sequence(p) -> list:
+    """p, p', and the negated remainders down to a constant."""
+    p = as_fmpq_poly(p)
+    seq = [p, p.derivative()]
+    while not seq[-1].is_zero() and seq[-1].degree() > 0:
+        r = divmod(seq[-2], seq[-1])[1]
+        if r.is_zero():
+            break
+        seq.append(-r)
+    return seq
+
+
+def sturm_count(p, a, b, seq=None) -> int:
+    """The number of distinct real roots of ``p`` in (a, b] (Sturm's theorem; a < b rationals)."""
+    seq = sturm_sequence(p) if seq is None else seq
+
+    def variations(x):
+        return sign_variations([q(fmpq(x)) for q in seq])
+    return variations(a) - variations(b)
+
+
+def cauchy_bound(p) -> fmpq:
+    """A power of two B with every root of p in (-B, B): B >= 1 + max |a_i / a_n| (Cauchy's bound)."""
+    c = as_fmpq_poly(p).coeffs()
+    lead = abs(c[-1])
+    b = 1 + max((abs(x) / lead for x in c[:-1]), default=fmpq(0))
+    k = 0
+    while fmpq(2) ** k < b:
+        k += 1
+    return fmpq(2) ** k
