@@ -12,6 +12,9 @@ import re
 from pathlib import Path
 
 import pytest
+from flint import fmpq
+
+from exactchiral.numbers import Matrix
 import sympy as sp
 
 from exactchiral import generate as gen
@@ -115,7 +118,8 @@ def instance(**kw) -> dict:
 
 def asked(inst: dict, q: str) -> dict:
     out = ask(inst, q)
-    extra = {"in_closure", "in_joint_image_closure_and_C"} if q == "chiral-joint-image" else set()
+    extra = {"chiral-joint-image": {"in_closure", "in_joint_image_closure_and_C"},
+             "euclidean-chiral-reconstruction": {"camera_scales", "euclidean_cameras"}}.get(q, set())
     assert set(out) == {"question", "answer", "witness", "certificate", "checked"} | extra
     assert out["question"] == q and isinstance(out["checked"], bool)
     text = json.dumps(out)  # JSON-serialisable ...
@@ -441,6 +445,37 @@ def test_euclidean_chiral_reconstruction():
                 assert proportional(H * vec(q), vec(p))
                 assert definition_1(new_cams, vec(p)) in (True, None)
     assert answers == {True, False}
+
+
+def test_euclidean_question_accepts_calibrated_and_scaled_cameras():
+    """Issue 17: lambda [R | t] (either sign) and lambda K [R | t] with the key K give the answer of [R | t]; the
+    scales come back; K must be upper triangular with positive diagonal and R exactly a rotation."""
+    from exactchiral.chirality.euclidean import euclidean_signed_reconstruction
+    from exactchiral.errors import CameraError
+
+    K = [[2, 1, 3], [0, 3, -1], [0, 0, 1]]
+    Km = Matrix(K)
+    for s in range(6):
+        rec = euclidean_signed_reconstruction(RandomSource(f"eucl-K-{s}"), m=2, n=3)
+        plain = ask(instance(cameras=rec.cameras, points=rec.points), "euclidean-chiral-reconstruction")
+        lams = [fmpq(-4), fmpq(3, 2)]
+        scaled = [A.matrix * l for A, l in zip(rec.cameras, lams)]
+        out = ask(instance(cameras=scaled, points=rec.points), "euclidean-chiral-reconstruction")
+        calib = [Km @ A.matrix * l for A, l in zip(rec.cameras, lams)]
+        inst = instance(cameras=calib, points=rec.points)
+        inst["K"] = Km
+        out_k = ask(inst, "euclidean-chiral-reconstruction")
+        for o in (out, out_k):
+            assert (o["answer"], o["checked"]) == (plain["answer"], plain["checked"]) and o["checked"]
+            assert o["camera_scales"] == [-4, "3/2"] and o["euclidean_cameras"] == plain["euclidean_cameras"]
+    bad = instance(cameras=[A.matrix for A in rec.cameras], points=rec.points)
+    bad["K"] = Matrix([[2, 0, 0], [1, 3, 0], [0, 0, 1]])
+    with pytest.raises(CameraError, match="upper triangular"):
+        ask(bad, "euclidean-chiral-reconstruction")
+    skew = instance(cameras=[Matrix([[1, 1, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]]), rec.cameras[1].matrix],
+                    points=rec.points)
+    with pytest.raises(CameraError, match=r"cameras\[0\] \(A_1\)"):
+        ask(skew, "euclidean-chiral-reconstruction")
 
 
 # ---------------------------------------------------------------------------------------------------------------

@@ -129,24 +129,81 @@ def _epipolar_segment(inst):
             "checked": bool(seg.consistent)}
 
 
+def _rational_sqrt(x):
+    """The positive rational square root of x, or None when x is not the square of a rational."""
+    from flint import fmpq
+
+    x = fmpq(x)
+    if x <= 0 or not (x.p.is_square() and x.q.is_square()):
+        return None
+    return fmpq(x.p.isqrt(), x.q.isqrt())
+
+
+def euclidean_cameras(inst) -> tuple:
+    """The instance's cameras as [R | t] with R in SO(3) exactly, and the scale of each (issue 17).
+
+    A camera may be given as ``lambda [R | t]`` for any rational lambda != 0, or — with the instance key ``"K"``
+    (one 3x3 matrix shared by every camera, or one per camera; upper triangular with positive diagonal) — as
+    ``lambda K [R | t]``.  K^{-1} A = lambda [R | t] gives lambda^2 = (G G^T)_11 and sign(lambda) = sign(det G).
+    The sign is part of the data: seed 000's chirality of a point, sign(n_A^T q) with n_A = det(G) A_3, is the
+    same for A and lambda A (n_{lambda A} = lambda^4 n_A), and K has det K > 0 and third row (0, 0, k_33 > 0),
+    so every answer for lambda K [R | t] is the answer for [R | t]; the scales are returned with the answer
+    (``camera_scales``), and a matrix that is no such multiple is an error naming its field."""
+    from ..chirality.euclidean import is_rotation
+    from ..errors import CameraError
+    from ..numbers import Matrix
+
+    mats = inst["cameras"]
+    Ks = inst.get("K")
+    if Ks is not None and not isinstance(Ks, list):
+        Ks = [Ks] * len(mats)
+    out, scales = [], []
+    for i, M in enumerate(mats):
+        name = field_name("cameras", i, "A")
+        if Ks is not None:
+            K = Ks[i]
+            kname = "K" if not isinstance(inst["K"], list) else f"K[{i}]"
+            if any(K[r, c] != 0 for r in range(3) for c in range(r)) or any(K[d, d] <= 0 for d in range(3)):
+                raise CameraError(f"{kname}: a calibration matrix is upper triangular with a positive diagonal")
+            M = K.inverse() @ M
+        G = Matrix([[M[r, c] for c in range(3)] for r in range(3)])
+        lam = _rational_sqrt((G @ G.T)[0, 0])
+        if lam is None or G.det() == 0:
+            raise CameraError(f"{name}: not a rational multiple of [R | t] with R in SO(3)"
+                              + (" after K^-1" if Ks is not None else ""))
+        if G.det() < 0:
+            lam = -lam
+        R = G / lam
+        if not is_rotation(R):
+            raise CameraError(f"{name}: {'K^-1 A' if Ks is not None else 'A'} = lambda [R | t] needs R R^T = I and "
+                              "det R = 1 exactly (seed 000 §5.2)")
+        out.append(Camera(M / lam))
+        scales.append(lam)
+    return out, scales
+
+
 @question("euclidean-chiral-reconstruction", ("cameras", "points"),
-          "Can this Euclidean reconstruction (cameras [R | t], R in SO(3)) be made chiral by a Euclidean-preserving "
-          "homography, and by which (the twisted-pair / reflection choice)? (seed 000 §5.2)")
+          "Can this Euclidean reconstruction (cameras lambda [R | t], or lambda K [R | t] with the key K; R in SO(3) "
+          "exactly) be made chiral by a Euclidean-preserving homography, and by which (the twisted-pair / reflection "
+          "choice)? (seed 000 §5.2)", optional=("K",))
 def _euclidean(inst):
     from ..chirality.euclidean import check_euclidean_answer, make_euclidean_chiral, require_euclidean
     from ..chirality.reconstruction import Reconstruction
 
-    rec = Reconstruction(_arrangement(inst), inst["points"])
+    cams, scales = euclidean_cameras(inst)
+    rec = Reconstruction(Arrangement(cams), inst["points"])
     require_euclidean(rec.cameras)
     ans = make_euclidean_chiral(rec)
+    extra = {"camera_scales": scales, "euclidean_cameras": [A.matrix for A in cams]}
     if ans.possible:
         return {"answer": True, "witness": {"choice": ans.choice, "description": ans.description, "H": ans.H,
                                             "camera_signs": ans.camera_signs,
                                             "cameras": [A.matrix for A in ans.transformed.cameras],
                                             "points": ans.transformed.points},
-                "checked": check_euclidean_answer(rec, ans)}
+                "checked": check_euclidean_answer(rec, ans), "extra": extra}
     # a "no": every admissible choice fails at a point with a Definition 1 certificate (re-checked there)
-    return {"answer": False, "certificate": ans.certificate, "checked": _check_euclidean_no(rec, ans)}
+    return {"answer": False, "certificate": ans.certificate, "checked": _check_euclidean_no(rec, ans),
+            "extra": extra}
 
 
 def _check_euclidean_no(rec, ans) -> bool:
