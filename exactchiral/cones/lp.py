@@ -47,6 +47,7 @@ from flint import fmpq, fmpq_mat, fmpz, fmpz_mat
 
 from ..errors import InputError, ShapeError
 from ..numbers import Vector, to_rational
+from . import lowdim
 from ._linalg import ONE, ZERO, dot, from_rows, matvec, nullspace, parse_matrix, parse_vector, pivots_of, rows, \
     solve_any, vec, vecmat
 
@@ -491,6 +492,12 @@ def solve_lp(c, A_ub=None, b_ub=None, A_eq=None, b_eq=None, bounds=None, maximiz
     n = len(cq)
     if n == 0:
         raise ShapeError("c is empty: the LP needs at least one variable")
+    if lowdim.applicable(A_ub, A_eq, n):  # many rows, few variables, small integers: the large-m path
+        lo, hi = _parse_bounds(bounds, n)
+        R = lowdim.integer_rows(A_ub, b_ub, lo, hi, n)
+        if R is not None:
+            h = _resolve_hint(hint, R.m)
+            return _solve_lowdim(R, cq, lo, hi, maximize, h, {})
     Aub = parse_matrix(A_ub, "A_ub", n)
     Aeq = parse_matrix(A_eq, "A_eq", n)
     bub = parse_vector(b_ub, "b_ub", Aub.nrows(), default_zero=A_ub is None)
@@ -503,7 +510,36 @@ def solve_lp(c, A_ub=None, b_ub=None, A_eq=None, b_eq=None, bounds=None, maximiz
     sgn = ONE if maximize else -ONE
     stats: dict = {}
     raw = _solve_general(Aub, bub, Aeq, beq, lo, hi, [sgn * v for v in cq], hint, stats)
-    return _package(raw, cq, Aub, bub, Aeq, beq, lo, hi, maximize, stats)
+    return _package(raw, cq, Aub.nrows(), maximize, stats)
+
+
+def _solve_lowdim(R, c: list, lo: list, hi: list, maximize: bool, hint, stats: dict) -> LPResult:
+    """The large-m path (:mod:`.lowdim`): same certificates, packaged as :func:`_solve_general`'s."""
+    n = len(c)
+    sgn = ONE if maximize else -ONE
+    m_ub = R.m - len(R.fixed)
+    brow = _bound_rows(lo, hi, n)
+    res = lowdim.solve_rows(R, [sgn * v for v in c], stats, hint)
+    if res[0] == "infeasible":
+        raw = {"status": "infeasible", "y": lowdim.lift_multipliers(R, res[1]), "y_eq": [], "brow": brow}
+    elif res[0] == "unbounded":
+        raw = {"status": "unbounded", "x": list(res[1]), "ray": list(res[2]), "brow": brow}
+    else:
+        raw = {"status": "optimal", "x": list(res[1]), "y": lowdim.lift_multipliers(R, res[2]), "y_eq": [],
+               "brow": brow}
+    return _package(raw, c, m_ub, maximize, stats)
+
+
+def _bound_rows(lo: list, hi: list, n: int) -> list:
+    """The bound rows ``(kind, j, row, rhs)``: ``-x_j <= -lo_j`` for each finite lower bound, then ``x_j <= hi_j``."""
+    brow = []
+    for j in range(n):
+        if lo[j] is not None:
+            brow.append(("lo", j, [(-ONE if k == j else ZERO) for k in range(n)], -lo[j]))
+    for j in range(n):
+        if hi[j] is not None:
+            brow.append(("hi", j, [(ONE if k == j else ZERO) for k in range(n)], hi[j]))
+    return brow
 
 
 def _solve_general(Aub, bub, Aeq, beq, lo, hi, c, hint, stats, start=None) -> dict:
@@ -513,13 +549,7 @@ def _solve_general(Aub, bub, Aeq, beq, lo, hi, c, hint, stats, start=None) -> di
     n = len(c)
     m_ub, m_eq = Aub.nrows(), Aeq.nrows()
     # inequality rows: A_ub, then -x_j <= -lo_j, then x_j <= hi_j
-    brow = []
-    for j in range(n):
-        if lo[j] is not None:
-            brow.append(("lo", j, [(-ONE if k == j else ZERO) for k in range(n)], -lo[j]))
-    for j in range(n):
-        if hi[j] is not None:
-            brow.append(("hi", j, [(ONE if k == j else ZERO) for k in range(n)], hi[j]))
+    brow = _bound_rows(lo, hi, n)
     b = list(bub) + [v for _, _, _, v in brow]
     m = m_ub + len(brow)
     # eliminate equalities: x = x0 + N z
@@ -581,8 +611,8 @@ def _split_multipliers(y: list, m_ub: int, brow: list, n: int) -> tuple:
     return y_ub, ylo, yhi
 
 
-def _package(raw, c, Aub, bub, Aeq, beq, lo, hi, maximize, stats) -> LPResult:
-    n, m_ub = len(c), Aub.nrows()
+def _package(raw, c, m_ub: int, maximize, stats) -> LPResult:
+    n = len(c)
     st = raw["status"]
     if st == "infeasible":
         y_ub, ylo, yhi = _split_multipliers(raw["y"], m_ub, raw["brow"], n)

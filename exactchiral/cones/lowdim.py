@@ -1,0 +1,566 @@
+"""Exact LP in low dimension with many rows: ``max c^T x  s.t.  A x <= b`` (``x`` free) for ``m`` rows in
+``n <= MAX_VARS`` variables, ``m`` up to millions.
+
+This is the large-``m`` path of :func:`~exactchiral.cones.lp.solve_lp`.  Its answers are the same kind of certified
+answer as the general path (same statuses, same certificates, same :class:`~exactchiral.cones.lp.LPResult`
+fields); only the work is organised for ``m >> n``.
+
+**Rows as machine integers.**  The problem is stored once as an ``m x (n + 1)`` ``int64`` matrix
+``M = [A | -b]`` (:class:`IntegerRows`): integer inputs (numpy integer arrays, lists of Python ints, numpy float
+arrays whose entries are integers) with every ``|M_ij| < 2^MAX_ENTRY_BITS``.  Anything else (fractions, huge
+integers, non-integral floats) is left to the general path of ``lp.py``.  ``A x <= b`` at a rational point
+``x = p / D`` (``p`` integer, ``D > 0``) reads ``M z <= 0`` with ``z = (p, D)``; a ray ``d`` reads
+``M_A d' <= 0`` for the integer multiple ``d'`` of ``d``.
+
+**Exact signs of M z in int64** (:func:`exact_signs`).  The entries of ``z`` are Python integers of any size.
+Split ``|z_j| = sum_k l_jk 2^(L k)`` into ``K`` limbs ``0 <= l_jk < 2^L`` and put the sign of ``z_j`` on its limbs
+(``Z_jk = sgn(z_j) l_jk``), so that ``(M z)_i = sum_k 2^(L k) E_ik`` with ``E = M Z`` computed in ``int64``.  With
+``|M_ij| < 2^a`` (``a`` the bit length of ``max |M|``), ``q = ceil(log2 (n + 1))`` and ``L = 61 - a - q``, every
+``|E_ik| < (n + 1) 2^a 2^L <= 2^61``: the ``int64`` products and sums cannot overflow, so ``E`` is exact.  Then
+carry from the lowest limb up: ``t_k = E_k + c_k``, ``r_k = t_k mod 2^L`` in ``[0, 2^L)``, ``c_(k+1) =
+floor(t_k / 2^L)`` (arithmetic shift), ``c_0 = 0``.  By induction ``|c_k| <= 2^61`` and ``|t_k| < 2^62`` (for
+``L >= 2``), again no overflow, and ``(M z)_i = sum_k r_k 2^(L k) + c_K 2^(L K)`` with
+``0 <= sum_k r_k 2^(L k) <= 2^(L K) - 1``.  Hence ``(M z)_i > 0`` iff ``c_K >= 1``, or ``c_K = 0`` and some
+``r_k != 0``; ``(M z)_i < 0`` iff ``c_K <= -1``; ``(M z)_i = 0`` iff ``c_K = 0`` and every ``r_k = 0``.  No
+float is involved: this is integer arithmetic with a proved range.
+
+**Clarkson-style constraint sampling with exact pivots** (:func:`solve_rows`).  The working set ``W`` starts as
+the bound rows (``lo <= x <= hi``: few, and they bound the problem) plus a seeded random sample of
+``SAMPLE_FACTOR * n * m^(1/4)`` rows.  Each round solves ``max c^T x, A_W x <= b_W`` exactly with the revised
+simplex of :mod:`~exactchiral.cones.lp` (flint rationals), warm started from the previous round's optimal basis
+(adding rows to the primal adds columns to the dual, so that basis stays dual feasible and phase 1 runs at most
+once).  Rows that the round's vertex violates enter ``W``; the loop ends when none does.  The answer on ``W`` is
+exact and its certificate is valid for all rows once no row is violated: an optimal dual ``y_W >= 0`` with
+``A_W^T y_W = c`` and ``b_W . y_W = c^T x`` extended by zeros is a dual of the whole problem, a Farkas vector of a
+subsystem is one of the system, and a feasible point with an improving ray is checked on all rows.
+
+**Floats are hints only.**  Which violated rows enter ``W`` is chosen by float residuals ``M (x, 1)`` in float64
+(the ``ADD_FACTOR * n`` most violated per unit row norm); while the float residuals show violated rows no exact
+check is spent.  When the float shows none, :func:`exact_signs` decides on every row; rows it finds violated
+(which the float missed) enter ``W``, so a wrong float only costs rounds, never a wrong answer.  Optionally
+(``hint="highs"``) a float LP on the working set proposes a starting basis; it is used only if it is exactly
+dual feasible (``A_B^T y = c`` has a solution ``y >= 0`` over Q, checked by the simplex), otherwise the exact
+simplex runs from where it is.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from flint import fmpq, fmpq_mat, fmpz
+
+from ._linalg import ONE, ZERO
+
+__all__ = ["IntegerRows", "exact_signs", "solve_rows", "integer_rows", "MIN_ROWS", "MAX_VARS"]
+
+#: the large-m path is taken from this many inequality rows on (below it the general path of lp.py is used)
+MIN_ROWS = 1000
+#: ... and for at most this many variables
+MAX_VARS = 12
+#: entries of M = [A | -b] must be below 2^MAX_ENTRY_BITS in absolute value (so that the limbs have >= 17 bits)
+MAX_ENTRY_BITS = 40
+#: initial sample: SAMPLE_FACTOR * n * m^(1/4) random rows (plus the bound rows)
+SAMPLE_FACTOR = 3
+#: rows added per round: ADD_FACTOR * n of the most violated ones
+ADD_FACTOR = 2
+#: up to this many rows the working set is every row (no constraint-sampling rounds)
+FULL_ROWS = 3000
+#: a float residual per unit row norm above this makes a row a candidate to enter (then checked exactly)
+FLOAT_VIOLATION = 1e-12
+
+
+class IntegerRows:
+    """The rows ``A x <= b`` as ``M = [A | -b]`` (``int64``, ``m x (n + 1)``), with exact positive integer row
+    scales: original row ``i`` is ``M_i / scale_i`` (``scale`` is ``None`` when every scale is 1).
+
+    ``bits`` is the bit length of ``max |M_ij|`` (``< MAX_ENTRY_BITS``); ``fixed`` are row indices that always
+    belong to the working set (the bound rows)."""
+
+    def __init__(self, M: np.ndarray, scale: list | None = None, fixed: list | None = None):
+        self.M = M
+        self.m, self.n = M.shape[0], M.shape[1] - 1
+        self.scale = scale
+        self.fixed = list(fixed or [])
+        self.bits = int(np.abs(M).max()).bit_length() if M.size else 0
+        self._Mf = None
+        self._norm = None
+        self.bounds: dict = {}  # ("lo" | "hi", j) -> row index of that bound row
+
+    @property
+    def Mf(self) -> np.ndarray:
+        """``M`` in float64 (for the float hints only)."""
+        if self._Mf is None:
+            self._Mf = self.M.astype(np.float64)
+        return self._Mf
+
+    @property
+    def row_norm(self) -> np.ndarray:
+        """Euclidean norms of the rows of ``A`` in float64 (ranking hint only; 1 for zero rows)."""
+        if self._norm is None:
+            A = self.Mf[:, :self.n]
+            nr = np.sqrt(np.einsum("ij,ij->i", A, A))
+            nr[nr == 0] = 1.0
+            self._norm = nr
+        return self._norm
+
+    def exact_rows(self, idx: list) -> tuple:
+        """``(A_W, b_W)`` for the rows ``idx`` as an ``fmpq_mat`` and a list of ``fmpq`` (scaled rows)."""
+        sub = self.M[idx]
+        n = self.n
+        A = fmpq_mat(len(idx), n, sub[:, :n].ravel().tolist())
+        b = [fmpq(-int(v)) for v in sub[:, n].tolist()]
+        return A, b
+
+
+def _as_int64(data, ncols: int | None):
+    """``data`` (numpy integer / integral float array, or list of lists of Python ints) as an int64 matrix with
+    entries below ``2^MAX_ENTRY_BITS``, or ``None`` when it is not that."""
+    lim = 1 << MAX_ENTRY_BITS
+    if isinstance(data, np.ndarray):
+        if data.ndim != 2:
+            return None
+        if data.dtype.kind in "iu":
+            if data.dtype.kind == "u" and data.dtype.itemsize == 8 and data.size and data.max() >= lim:
+                return None
+            M = data.astype(np.int64)
+        elif data.dtype.kind == "f":
+            if not np.all(np.isfinite(data)) or np.any(np.abs(data) >= lim) or np.any(data != np.round(data)):
+                return None
+            M = data.astype(np.int64)
+        else:
+            return None
+    elif isinstance(data, list) and data and all(type(r) is list for r in data):
+        k = len(data[0])
+        if any(len(r) != k for r in data):
+            return None
+        for r in data:  # only Python ints (bool is refused by the general path with its own message)
+            for v in r:
+                if type(v) is not int:
+                    return None
+        try:
+            M = np.array(data, dtype=np.int64)
+        except OverflowError:
+            return None
+    else:
+        return None
+    if ncols is not None and M.shape[1] != ncols:
+        return None
+    if M.size and int(np.abs(M).max()) >= lim:
+        return None
+    return M
+
+
+def _as_int_vector(data, m: int):
+    if data is None:
+        return None
+    if isinstance(data, np.ndarray):
+        if data.ndim != 1:
+            return None
+        return _as_int64(data.reshape(-1, 1), 1)
+    if isinstance(data, list) and all(type(v) is int for v in data):
+        return _as_int64([[v] for v in data], 1) if len(data) == m else None
+    return None
+
+
+def integer_rows(A_ub, b_ub, lo: list, hi: list, n: int):
+    """:class:`IntegerRows` for ``A_ub x <= b_ub`` plus the bound rows (``-x_j <= -lo_j`` for each finite lower
+    bound, then ``x_j <= hi_j``, in variable order, as in :func:`~exactchiral.cones.lp._solve_general`), or
+    ``None`` when the inputs are not small integers (the general path then solves the problem).  ``lo``, ``hi``:
+    exact bounds (``fmpq`` or ``None``)."""
+    A = _as_int64(A_ub, n)
+    if A is None:
+        return None
+    b = _as_int_vector(b_ub, A.shape[0])
+    if b is None or b.shape[0] != A.shape[0]:
+        return None
+    extra, scale, lim = [], None, 1 << MAX_ENTRY_BITS
+    scales, kinds = [], []
+    for j in range(n):
+        if lo[j] is not None:
+            q = int(lo[j].q)
+            extra.append([-q if k == j else 0 for k in range(n)] + [int(lo[j].p)])
+            scales.append(q)
+            kinds.append(("lo", j))
+    for j in range(n):
+        if hi[j] is not None:
+            q = int(hi[j].q)
+            extra.append([q if k == j else 0 for k in range(n)] + [-int(hi[j].p)])
+            scales.append(q)
+            kinds.append(("hi", j))
+    if any(abs(v) >= lim for r in extra for v in r):
+        return None
+    M = np.empty((A.shape[0] + len(extra), n + 1), dtype=np.int64)
+    M[:A.shape[0], :n] = A
+    M[:A.shape[0], n] = -b[:, 0]
+    if extra:
+        M[A.shape[0]:] = np.array(extra, dtype=np.int64)
+        if any(s != 1 for s in scales):
+            scale = [1] * A.shape[0] + scales
+    R = IntegerRows(M, scale, fixed=list(range(A.shape[0], A.shape[0] + len(extra))))
+    R.bounds = {kind: i for kind, i in zip(kinds, R.fixed)}
+    return R
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# exact signs of M z
+# ---------------------------------------------------------------------------------------------------------------
+
+def exact_signs(M: np.ndarray, z: list, bits: int | None = None) -> np.ndarray:
+    """``sign(M z)`` (``int8`` array of -1, 0, 1) exactly, for an ``int64`` matrix ``M`` (``m x k``) and Python
+    integers ``z`` (any size), by the limb split proved in the module docstring.  ``bits``: the bit length of
+    ``max |M|`` if known."""
+    m, k = M.shape
+    if len(z) != k:
+        raise ValueError(f"z has {len(z)} entries, M has {k} columns")
+    if bits is None:
+        bits = int(np.abs(M).max()).bit_length() if M.size else 0
+    L = 61 - bits - (k - 1).bit_length()
+    if L < 2:
+        raise ValueError("entries of M too large for the int64 limb split")
+    mask = (1 << L) - 1
+    top = max((abs(v).bit_length() for v in z), default=0)
+    K = max(1, -(-top // L))
+    Z = np.zeros((k, K), dtype=np.int64)
+    for j, v in enumerate(z):
+        s, a = (-1 if v < 0 else 1), abs(int(v))
+        for t in range(K):
+            Z[j, t] = s * ((a >> (L * t)) & mask)
+    if K == 1:
+        return np.sign(M @ Z[:, 0]).astype(np.int8)
+    carry = np.zeros(m, dtype=np.int64)
+    nonzero = np.zeros(m, dtype=bool)
+    for t in range(K):
+        tt = M @ Z[:, t]
+        tt += carry
+        nonzero |= (tt & mask) != 0
+        carry = tt >> L
+    out = np.sign(carry).astype(np.int8)
+    out[(carry == 0) & nonzero] = 1
+    return out
+
+
+def _scaled_integers(x: list) -> tuple:
+    """``(p, D)``: Python integers with ``x = p / D`` and ``D > 0`` (``D`` the lcm of the denominators)."""
+    D = fmpz(1)
+    for v in x:
+        if v.q != 1:
+            D = D * v.q // D.gcd(v.q)
+    return [int(v.p * (D // v.q)) for v in x], int(D)
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# the constraint-sampling loop
+# ---------------------------------------------------------------------------------------------------------------
+
+def _float_point(x: list) -> np.ndarray:
+    return np.array([float(v) for v in x], dtype=np.float64)
+
+
+def _float_violations(R: IntegerRows, x: list, homogeneous: bool) -> np.ndarray:
+    """Float residuals per unit row norm of ``A x - b`` (``A x`` when ``homogeneous``); a ranking hint only."""
+    xf = _float_point(x)
+    if not np.all(np.isfinite(xf)):
+        return np.zeros(R.m)
+    n = R.n
+    if homogeneous:
+        r = R.Mf[:, :n] @ xf
+    else:
+        r = R.Mf[:, :n] @ xf + R.Mf[:, n]
+    return r / R.row_norm
+
+
+def _exact_violated(R: IntegerRows, x: list, homogeneous: bool) -> np.ndarray:
+    """Indices of the rows that ``x`` violates, exactly (``A_i x > b_i``; ``A_i x > 0`` when ``homogeneous``)."""
+    p, D = _scaled_integers(x)
+    if homogeneous:
+        s = exact_signs(R.M[:, :R.n], p, R.bits)
+    else:
+        s = exact_signs(R.M, p + [D], R.bits)
+    return np.flatnonzero(s > 0)
+
+
+def _pick(score: np.ndarray, candidates: np.ndarray, k: int) -> list:
+    """The ``k`` candidates with the largest score."""
+    if len(candidates) <= k:
+        return candidates.tolist()
+    part = np.argpartition(-score[candidates], k - 1)[:k]
+    return candidates[part].tolist()
+
+
+def _violators(R: IntegerRows, res: tuple, inW: np.ndarray, k: int, stats: dict) -> list:
+    """Rows outside ``W`` violated by the round's answer, at most ``k`` of them: float-ranked candidates first;
+    when the float sees none, the exact check on every row (the loop only ends on an exact "none")."""
+    pts = [(res[1], False)] + ([(res[2], True)] if res[0] == "unbounded" else [])
+    score = np.full(R.m, -np.inf)
+    for x, hom in pts:
+        score = np.maximum(score, _float_violations(R, x, hom))
+    score[inW] = -np.inf
+    cand = np.flatnonzero(score > 1e-9)
+    if len(cand):
+        stats["float_rounds"] = stats.get("float_rounds", 0) + 1
+        return _pick(score, cand, k)
+    stats["exact_checks"] = stats.get("exact_checks", 0) + 1
+    viol = np.unique(np.concatenate([_exact_violated(R, x, hom) for x, hom in pts]))
+    if len(viol) == 0:
+        return []
+    stats["float_missed"] = stats.get("float_missed", 0) + 1
+    return _pick(score, viol, k)
+
+
+def solve_rows(R: IntegerRows, c: list, stats: dict, hint: str | None = None) -> tuple:
+    """``max c^T x  s.t.  A x <= b`` for the rows ``R`` (``c``: list of ``fmpq``).  Returns the raw tuple of
+    :func:`~exactchiral.cones.lp._solve_ineq`: ``("optimal", x, y)`` (``y`` over all ``m`` rows of ``R``, for the
+    scaled rows), ``("infeasible", y)`` or ``("unbounded", x, d)``."""
+    from .lp import _core
+
+    m, n = R.m, R.n
+    W = np.zeros(m, dtype=bool)
+    if m <= FULL_ROWS:
+        W[:] = True
+    else:
+        rng = np.random.default_rng(m * 1000003 + n)
+        k0 = min(m, max(4 * n, int(SAMPLE_FACTOR * n * m ** 0.25)))
+        W[rng.choice(m, size=k0, replace=False)] = True
+        W[R.fixed] = True
+    basis = _bound_start(R, c)
+    if basis is None and hint == "highs":
+        basis = _highs_start(R, np.flatnonzero(W), c, stats)
+    batch = max(ADD_FACTOR * n, 8)
+    stats["lowdim"] = True
+    stats["rounds"] = 0
+    P = None  # the lexicographic perturbation A_B0^T, fixed at the first dual feasible basis
+    while True:
+        stats["rounds"] += 1
+        idx = np.flatnonzero(W)
+        res = None
+        if basis is not None:
+            if P is None:
+                P = _perturbation(R, basis)
+            res = _DualSimplex(R, idx, c, stats, P).run(basis) if P is not None else None
+        if res is None:  # no exactly dual feasible basis known: the general simplex (with phase 1) on W
+            stats["general_rounds"] = stats.get("general_rounds", 0) + 1
+            ilist = idx.tolist()
+            AW, bW = R.exact_rows(ilist)
+            raw = _core(AW, bW, c, stats, None)
+            found = stats.pop("basis", None)
+            basis = [ilist[p] for p in found] if found is not None else None
+            if raw[0] == "infeasible":
+                res = ("infeasible", dict(zip(ilist, raw[1])))
+            elif raw[0] == "optimal":
+                res = ("optimal", raw[1], dict(zip(ilist, raw[2])))
+            else:
+                res = raw
+        else:
+            basis = stats.pop("basis", None)
+        if res[0] == "infeasible":  # a Farkas vector of a subsystem is one of the system
+            return "infeasible", _spread(res[1], m)
+        new = [] if len(idx) == m else _violators(R, res, W, batch, stats)
+        if not new:
+            stats["working_rows"] = len(idx)
+            if res[0] == "unbounded":
+                return res
+            return "optimal", res[1], _spread(res[2], m)
+        W[new] = True
+
+
+def _perturbation(R: IntegerRows, basis: list):
+    """``P = A_B0^T`` for the lexicographic rule of :class:`_DualSimplex` (``None`` for a malformed basis)."""
+    n = R.n
+    if len(basis) != n or len(set(basis)) != n:
+        return None
+    return fmpq_mat(n, n, R.M[basis, :n].ravel().tolist()).transpose()
+
+
+def _spread(y: dict, m: int) -> list:
+    """A multiplier vector over all ``m`` rows from its nonzero entries ``{row: value}``."""
+    out = [ZERO] * m
+    for i, v in y.items():
+        if v != 0:
+            out[i] = v
+    return out
+
+
+class _DualSimplex:
+    """Exact simplex on the dual ``min b_W^T y, A_W^T y = c, y >= 0`` of ``max c^T x, A_W x <= b_W`` (the rows
+    ``idx`` of ``R``), from a dual feasible basis, keeping the primal vertex ``x = A_B^(-1) b_B``.
+
+    One pivot: a row ``j`` of ``W`` that ``x`` violates enters (``a_j x > b_j``, checked exactly); ``A_B^T u = a_j``
+    and the ratio test ``min { y_q / u_q : u_q > 0 }`` are exact (flint).  No ``u_q > 0``: ``y_j = 1, y_B = -u`` is
+    a Farkas vector (``A^T y = a_j - A_B^T u = 0`` and ``b^T y = b_j - b_B^T u = b_j - a_j x < 0``).  The entering
+    row is the one with the largest float residual per unit row norm, confirmed exactly; when the float shows no
+    violated row, or its choice is not exactly violated, :func:`exact_signs` finds the exactly violated rows of
+    ``W`` (none: ``x`` is optimal on ``W``, and its dual ``y_B`` certifies it).  So floats only choose among
+    pivots; the decisions are exact.
+
+    **Anti-cycling: the lexicographic rule** (Dantzig, Orden and Wolfe 1955).  ``c`` is perturbed to
+    ``c(eps) = c + P (eps, eps^2, ..., eps^n)`` with ``P = A_B0^T`` for the first basis ``B0``, so that the basic
+    solution ``y_B(eps) = y_B + G (eps, ..., eps^n)``, ``G = A_B^(-T) P``, starts lexicographically positive
+    (``G = I``).  Ties of the ratio test are broken by comparing the rows ``(y_q, G_q) / u_q`` lexicographically
+    (``G`` is nonsingular, so the minimum is unique).  The perturbed problem is then non-degenerate: every pivot
+    decreases ``b^T y(eps)`` lexicographically, no basis repeats, and the simplex ends, whatever row enters.
+    Adding rows to ``W`` leaves ``y_B(eps)`` unchanged, so a basis stays lexicographically feasible from one round
+    of constraint sampling to the next (``P`` is kept).
+    """
+
+    def __init__(self, R: IntegerRows, idx: np.ndarray, c: list, stats: dict, P: fmpq_mat):
+        self.R, self.idx, self.c, self.stats, self.P = R, idx, c, stats, P
+        self.MW = R.M[idx]
+        self.MWf = R.Mf[idx]
+        self.normW = R.row_norm[idx]
+        self.cvec = fmpq_mat(R.n, 1, c)
+
+    def _AB(self, basis: list) -> fmpq_mat:
+        n = self.R.n
+        return fmpq_mat(n, n, self.R.M[basis, :n].ravel().tolist())
+
+    def _entering(self, x: list):
+        """A row of ``W`` that ``x`` violates exactly (global index), or ``None`` when there is none."""
+        R, n = self.R, self.R.n
+        p, D = _scaled_integers(x)
+        xf = _float_point(x)
+        score = None
+        if np.all(np.isfinite(xf)):
+            with np.errstate(all="ignore"):
+                score = (self.MWf[:, :n] @ xf + self.MWf[:, n]) / self.normW
+            k = int(np.argmax(score))
+            if score[k] > FLOAT_VIOLATION:
+                j = int(self.idx[k])
+                row = R.M[j].tolist()
+                if sum(a * v for a, v in zip(row, p)) + row[n] * D > 0:  # exactly violated
+                    return j
+        self.stats["exact_pricing"] = self.stats.get("exact_pricing", 0) + 1
+        viol = np.flatnonzero(exact_signs(self.MW, p + [D], R.bits) > 0)
+        if len(viol) == 0:
+            return None
+        if score is not None and np.all(np.isfinite(score[viol])):
+            return int(self.idx[viol[int(np.argmax(score[viol]))]])
+        return int(self.idx[viol[0]])
+
+    def _leaving(self, AB: fmpq_mat, yB: list, u: list):
+        """The lexicographic ratio test: the position ``q`` leaving the basis and the step ``y_q / u_q``."""
+        cand = [q for q in range(len(u)) if u[q] > 0]
+        if not cand:
+            return None, None
+        ratio = min(yB[q] / u[q] for q in cand)
+        tied = [q for q in cand if yB[q] / u[q] == ratio]
+        if len(tied) > 1:
+            self.stats["lex_ties"] = self.stats.get("lex_ties", 0) + 1
+            G = AB.transpose().solve(self.P)
+            n = len(u)
+            for k in range(n):
+                best = min(G[q, k] / u[q] for q in tied)
+                tied = [q for q in tied if G[q, k] / u[q] == best]
+                if len(tied) == 1:
+                    break
+        return tied[0], ratio
+
+    def run(self, basis: list):
+        """``("optimal", x, {row: y})``, ``("infeasible", {row: y})``, or ``None`` when ``basis`` is not an exactly
+        dual feasible basis (singular, or ``y_B`` has a negative entry) or is not lexicographically feasible for
+        ``P``."""
+        R, n, stats = self.R, self.R.n, self.stats
+        basis = list(basis)
+        if len(set(basis)) != n:
+            return None
+        AB = self._AB(basis)
+        if AB.det() == 0:
+            return None
+        yB = AB.transpose().solve(self.cvec).entries()
+        if any(v < 0 for v in yB) or not _lex_positive(yB, AB.transpose().solve(self.P)):
+            return None
+        stats["warm_start"] = True
+        while True:
+            stats["pivots"] = stats.get("pivots", 0) + 1
+            bB = fmpq_mat(n, 1, [-int(v) for v in R.M[basis, n].tolist()])
+            x = AB.solve(bB).entries()
+            j = self._entering(x)
+            if j is None:
+                stats["basis"] = list(basis)
+                return "optimal", x, dict(zip(basis, yB))
+            u = AB.transpose().solve(fmpq_mat(n, 1, R.M[j, :n].tolist())).entries()
+            leave, ratio = self._leaving(AB, yB, u)
+            if leave is None:
+                y = {basis[q]: -u[q] for q in range(n)}
+                y[j] = ONE
+                return "infeasible", y
+            if ratio == 0:
+                stats["degenerate"] = stats.get("degenerate", 0) + 1
+            yB = [v - ratio * w for v, w in zip(yB, u)]
+            yB[leave] = ratio
+            basis[leave] = j
+            AB = self._AB(basis)
+
+
+def _lex_positive(yB: list, G: fmpq_mat) -> bool:
+    """Every row ``(y_q, G_q)`` is lexicographically positive."""
+    n = len(yB)
+    for q in range(n):
+        if yB[q] > 0:
+            continue
+        if yB[q] < 0:
+            return False
+        first = next((G[q, k] for k in range(n) if G[q, k] != 0), ZERO)
+        if first <= 0:
+            return False
+    return True
+
+
+def _bound_start(R: IntegerRows, c: list):
+    """A dual feasible basis of bound rows when there is one of this simple form (``None`` otherwise): for each
+    ``j`` the row ``x_j <= hi_j`` if ``c_j > 0`` (multiplier ``c_j``), ``-x_j <= -lo_j`` if ``c_j < 0``
+    (multiplier ``-c_j``), either one if ``c_j = 0`` (multiplier 0).  ``A_B`` is diagonal with entries ``+-1``
+    (times the row scale), so ``A_B^T y = c`` has the solution ``y >= 0`` just named; the simplex re-checks it."""
+    start = []
+    for j, cj in enumerate(c):
+        order = ("hi", "lo") if cj > 0 else ("lo", "hi") if cj < 0 else ("hi", "lo")
+        i = R.bounds.get((order[0], j))
+        if i is None and cj == 0:
+            i = R.bounds.get((order[1], j))
+        if i is None:
+            return None
+        start.append(i)
+    return start
+
+
+def _highs_start(R: IntegerRows, idx: np.ndarray, c: list, stats: dict):
+    """A basis (row indices) that HiGHS (float) believes optimal for the working set, or ``None``; a hint only
+    (the simplex uses it only after checking it exactly)."""
+    from ..optional import optional_module
+
+    opt = optional_module("scipy.optimize")
+    if opt is None:
+        return None
+    n = R.n
+    A = R.Mf[idx, :n]
+    b = -R.Mf[idx, n]
+    cf = np.array([float(v) for v in c])
+    res = opt.linprog(-cf, A_ub=A, b_ub=b, bounds=[(None, None)] * n, method="highs")
+    if res.status != 0 or res.x is None:
+        return None
+    duals = -np.asarray(res.ineqlin.marginals)
+    order = np.argsort(-duals)[:n]
+    stats["hint"] = "highs"
+    return [int(idx[i]) for i in order]
+
+
+def lift_multipliers(R: IntegerRows, y: list) -> list:
+    """Multipliers of the original rows from those of the scaled rows ``M_i = scale_i * row_i``."""
+    if R.scale is None:
+        return y
+    return [v * s if s != 1 and v != 0 else v for v, s in zip(y, R.scale)]
+
+
+def applicable(A_ub, A_eq, n: int) -> bool:
+    """Cheap test whether the large-m path may apply (row count and dimension only)."""
+    if A_eq is not None and _nrows(A_eq) > 0:
+        return False
+    return 1 <= n <= MAX_VARS and _nrows(A_ub) >= MIN_ROWS
+
+
+def _nrows(data) -> int:
+    if data is None:
+        return 0
+    if isinstance(data, np.ndarray):
+        return data.shape[0] if data.ndim == 2 else 0
+    if isinstance(data, list):
+        return len(data)
+    return 0
