@@ -1,32 +1,81 @@
-"""Benchmark: cheiral-inequality shaped strict feasibility problems  {v : a_k^T v > 0 for all k}.
+"""Benchmark: the certified exact LP (``exactchiral.cones.solve_lp``) against the exact LPs of cddlib (GMP) and PPL,
+and against the float LP HiGHS, on cheiral-inequality shaped problems with n rows in d = 4 and 5 dimensions.
 
-Rows a_k = sigma_k H X_k for a random rational scene: points X_k (integer homogeneous 4-vectors, or 5-vectors for
-d = 5), a random integer homography H, and signs sigma_k = sign(v*^T H X_k) for a hidden plane v* (feasible), or
-the same with 2% of the signs flipped (noisy: infeasible once n is large; the exact answer decides).
+The problems.  Rows a_k = sigma_k H X_k for a random rational scene: points X_k (integer homogeneous d-vectors), a
+random integer homography H, and signs sigma_k = sign(v*^T H X_k) for a hidden plane v* ("feasible"), or the same
+with 2% of the signs flipped ("noisy": infeasible once n is large).  Every solver gets the same LP, which decides
+whether {v : a_k^T v > 0 for all k} is non-empty (optimum t* > 0):
 
-Compared: exactchiral (``feasible`` + the independent checker ``check_feasibility``), scipy HiGHS (float LP
-max t s.t. A v >= t, t <= 1, -1 <= v <= 1) and sympy ``lpmax`` on the same LP (in a subprocess with a time cap; its
-verdict "t* > 0" and its argmax are checked exactly against exactchiral's certified answer).
+    max t  s.t.  a_k^T v >= t (k = 1..n),  t <= 1,  -1 <= v_j <= 1      (d + 1 variables, n + 2d + 1 rows)
 
-    python benchmarks/lp.py [--sizes 10 100 1000 10000] [--sympy-cap 20] [--sympy-max-n 10000]
+Each solver gets it in its own input form, built outside the timed region from the same integer rows: exactchiral
+int64 numpy arrays (``A_ub = [-A | 1]``, ``b_ub = 0``, bounds), HiGHS (``scipy.optimize.linprog``) the same arrays
+in float64, cddlib the list-of-lists array ``[b | A]`` (``0 <= b + A x``), PPL a ``Constraint_System``.
+
+Timed.  exactchiral: the whole ``solve_lp`` call (conversion, solve, certificate); its certificate is then checked
+by the independent checker ``exactchiral.cones.certificates.check_lp`` (column "check", not in the ratios: no peer
+checks anything).  cddlib: ``linprog_from_array`` ("build") and ``linprog_solve`` ("solve") separately; PPL: the
+``MIP_Problem`` construction and ``solve()`` separately; the ratios use the peers' solve time only (in their
+favour).  HiGHS: the ``linprog`` call.  Every answer is compared with exactchiral's certified optimum: the exact
+peers must give the same rational t*, HiGHS the same verdict and t* to 1e-6.  Optionally sympy ``lpmax`` (in a
+subprocess with a time cap, as before).
+
+Measurement: each solver runs ``--repeat`` times per problem, interleaved with the others (so that they share the
+machine's load); the median is printed.  The time cap (``--cap`` seconds, per run) stops PPL by an alarm signal
+(cysignals turns it into an exception); a peer that hits the cap is reported as "cap" and not run again at larger
+n.  The load average is printed before and after.  The machine may be shared: run it under ``nice -n 19``.
+
+Targets (issue 21, item 3): exactchiral ahead of both exact peers at n = 10^3 .. 10^5; within 1.0x of HiGHS at
+n = 10^5 .. 10^6.
+
+Peers (benchmark only, not dependencies of the package)::
+
+    apt-get install -y libcdd-dev libgmp-dev      # Debian's cddlib, which pycddlib >= 3 builds against
+    pip install 'pycddlib>=3' pplpy               # cdd.gmp.linprog_from_array / linprog_solve; ppl.MIP_Problem
+
+Run::
+
+    nice -n 19 python benchmarks/lp.py [--sizes 1000 10000 100000 1000000] [--dims 4 5] [--repeat 5] [--cap 60]
+                                       [--ppl-max-n 100000] [--sympy-max-n 0]
 """
 
 import argparse
 import json
 import os
 import random
+import signal
+import statistics
 import subprocess
 import sys
 import tempfile
 import time
+from fractions import Fraction
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
 
 import numpy as np  # noqa: E402
-from scipy.optimize import linprog  # noqa: E402
 
-from exactchiral.cones import feasible  # noqa: E402
-from exactchiral.cones.certificates import check_feasibility  # noqa: E402
+from exactchiral.cones import solve_lp  # noqa: E402
+from exactchiral.cones.certificates import check_lp  # noqa: E402
+
+PEERS_MISSING = """benchmarks/lp.py needs the exact peers cddlib (pycddlib >= 3, GMP) and PPL (pplpy), and scipy:
+    apt-get install -y libcdd-dev libgmp-dev
+    pip install 'pycddlib>=3' pplpy scipy
+(benchmark only: they are not dependencies of exactchiral)"""
+
+
+def _peers():
+    try:
+        import cdd
+        import cdd.gmp
+        import ppl
+        from scipy.optimize import linprog
+    except ImportError as e:
+        sys.exit(f"{PEERS_MISSING}\nmissing: {e}")
+    version = getattr(cdd, "__version__", None)
+    if not hasattr(cdd.gmp, "linprog_from_array"):
+        sys.exit(f"{PEERS_MISSING}\npycddlib {version} is older than 3")
+    return cdd, ppl, linprog
 
 
 def scene(n, d, noisy, seed):
@@ -47,34 +96,104 @@ def scene(n, d, noisy, seed):
     return rows
 
 
-def run_exact(rows):
-    t = time.perf_counter()
-    r = feasible(strict=rows)
-    ok = check_feasibility({"strict": rows}, r)
-    return time.perf_counter() - t, r.feasible, ok
+# ---------------------------------------------------------------------------------------------------------------
+# one LP, four input forms
+# ---------------------------------------------------------------------------------------------------------------
 
-
-def run_highs(rows):
-    A = np.array(rows, dtype=float)
+def exact_question(rows):
+    """``max t  s.t.  -A v + t <= 0,  -1 <= v <= 1,  t <= 1`` for ``solve_lp`` (int64 arrays)."""
+    A = np.asarray(rows, dtype=np.int64)
     n, d = A.shape
+    return {"c": [0] * d + [1], "A_ub": np.c_[-A, np.ones(n, dtype=np.int64)], "b_ub": np.zeros(n, dtype=np.int64),
+            "bounds": [(-1, 1)] * d + [(None, 1)]}
+
+
+def cdd_array(rows):
+    d = len(rows[0])
+    arr = [[0] + list(r) + [-1] for r in rows]
+    arr.append([1] + [0] * d + [-1])
+    for j in range(d):
+        arr.append([1] + [-int(k == j) for k in range(d)] + [0])
+        arr.append([1] + [int(k == j) for k in range(d)] + [0])
+    arr.append([0] * (d + 1) + [1])  # objective t
+    return arr
+
+
+def run_exact(q):
     t = time.perf_counter()
-    res = linprog(np.r_[np.zeros(d), -1.0], A_ub=np.c_[-A, np.ones(n)], b_ub=np.zeros(n),
+    r = solve_lp(**q)
+    return time.perf_counter() - t, r
+
+
+def run_highs(linprog, Af, d):
+    n = Af.shape[0]
+    t = time.perf_counter()
+    res = linprog(np.r_[np.zeros(d), -1.0], A_ub=np.c_[-Af, np.ones(n)], b_ub=np.zeros(n),
                   bounds=[(-1, 1)] * d + [(None, 1)], method="highs")
     el = time.perf_counter() - t
-    return el, (res.status == 0 and -res.fun > 0)
+    return el, (-res.fun if res.status == 0 else None)
+
+
+def run_cdd(cdd, arr):
+    t0 = time.perf_counter()
+    lp = cdd.gmp.linprog_from_array(arr, cdd.LPObjType.MAX)
+    t1 = time.perf_counter()
+    cdd.gmp.linprog_solve(lp)
+    t2 = time.perf_counter()
+    ok = lp.status == cdd.LPStatusType.OPTIMAL
+    return t1 - t0, t2 - t1, (Fraction(lp.obj_value) if ok else None)
+
+
+def run_ppl(ppl, rows):
+    d = len(rows[0])
+    t0 = time.perf_counter()
+    cs = ppl.Constraint_System()
+    for r in rows:
+        cs.insert(ppl.Linear_Expression(list(r) + [-1], 0) >= 0)
+    T = ppl.Variable(d)
+    cs.insert(T <= 1)
+    for j in range(d):
+        cs.insert(ppl.Variable(j) <= 1)
+        cs.insert(ppl.Variable(j) >= -1)
+    mip = ppl.MIP_Problem(d + 1, cs, ppl.Linear_Expression(T), "maximization")
+    t1 = time.perf_counter()
+    st = mip.solve()
+    t2 = time.perf_counter()
+    val = mip.optimal_value() if st.get("status") == "optimized" else None
+    return t1 - t0, t2 - t1, (Fraction(int(val.numerator), int(val.denominator)) if val is not None else None)
+
+
+class Capped(Exception):
+    pass
+
+
+def capped(fn, cap):
+    """``fn()`` with an alarm after ``cap`` seconds (PPL's solve is interruptible through cysignals)."""
+    def alarm(signum, frame):
+        raise Capped()
+
+    old = signal.signal(signal.SIGALRM, alarm)
+    signal.setitimer(signal.ITIMER_REAL, cap)
+    try:
+        return fn()
+    except KeyboardInterrupt:  # cysignals' AlarmInterrupt inside the C++ solver
+        raise Capped() from None
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, old)
 
 
 SYMPY_CODE = r"""
 import json, sys, time
-from sympy import symbols, Rational
 from sympy.solvers.simplex import lpmax
+from sympy import symbols
 rows = json.load(open(sys.argv[1]))
 d = len(rows[0]); v = symbols(f"v0:{d}"); t = symbols("t")
 cons = [sum(a * x for a, x in zip(r, v)) >= t for r in rows] + [t <= 1] + [x <= 1 for x in v] + [x >= -1 for x in v]
 t0 = time.perf_counter()
 try:
     val, arg = lpmax(t, cons)
-    out = {"time": time.perf_counter() - t0, "value": str(val), "arg": {str(k): str(w) for k, w in arg.items()}}
+    out = {"time": time.perf_counter() - t0, "value": str(val)}
 except Exception as e:
     out = {"time": time.perf_counter() - t0, "error": type(e).__name__ + ": " + str(e)[:100]}
 print(json.dumps(out))
@@ -82,65 +201,132 @@ print(json.dumps(out))
 
 
 def run_sympy(rows, cap):
-    from fractions import Fraction
-
     with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as f:
         json.dump(rows, f)
     try:
         p = subprocess.run([sys.executable, "-c", SYMPY_CODE, f.name], capture_output=True, text=True, timeout=cap)
         out = json.loads(p.stdout.strip().splitlines()[-1])
     except subprocess.TimeoutExpired:
-        return None, "timeout", None
+        return None, "cap"
     finally:
         os.unlink(f.name)
     if "error" in out:
-        return out["time"], "error", out["error"]
-    d = len(rows[0])
-    val = Fraction(out["value"])
-    arg = [Fraction(out["arg"].get(f"v{i}", "0")) for i in range(d)]
-    targ = Fraction(out["arg"].get("t", "0"))
-    argmax_ok = all(sum(a * x for a, x in zip(r, arg)) >= targ for r in rows) and targ == val
-    return out["time"], val > 0, argmax_ok
+        return out["time"], "error"
+    return out["time"], Fraction(out["value"])
+
+
+def fmt(t):
+    return "-" if t is None else ("cap" if t == "cap" else f"{t:.4f}")
+
+
+def ratio(a, b):
+    return "-" if a is None or b in (None, "cap") else f"{a / b:.2f}"
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--sizes", type=int, nargs="+", default=[10, 100, 1000, 10000])
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--sizes", type=int, nargs="+", default=[1000, 10000, 100000, 1000000])
     ap.add_argument("--dims", type=int, nargs="+", default=[4, 5])
-    ap.add_argument("--sympy-cap", type=float, default=20.0, help="seconds per sympy problem")
-    ap.add_argument("--sympy-max-n", type=int, default=1000, help="largest n given to sympy (10000: minutes)")
-    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--cap", type=float, default=60.0, help="seconds per PPL / sympy run")
+    ap.add_argument("--ppl-max-n", type=int, default=100000, help="largest n given to PPL")
+    ap.add_argument("--cdd-max-n", type=int, default=10 ** 7, help="largest n given to cddlib")
+    ap.add_argument("--sympy-max-n", type=int, default=0, help="largest n given to sympy lpmax (0: none)")
+    ap.add_argument("--no-check", action="store_true", help="skip the independent certificate check")
     args = ap.parse_args()
-    run_exact([[1, 0, 0, 0]])  # warm-up imports
-    run_highs([[1.0, 0, 0, 0]])
-    wrong = finished = timeouts = 0
-    print(f"{'d':>2} {'n':>6} {'case':>8} {'exact':>9} {'HiGHS':>9} {'ratio':>7} {'sympy':>9} {'sym/ex':>8}  verdicts")
+    cdd, ppl, linprog = _peers()
+    print(f"load average {os.getloadavg()[0]:.2f} {os.getloadavg()[1]:.2f}; {os.cpu_count()} cores; "
+          f"repeat {args.repeat}, medians in seconds; ratios = exactchiral / peer (solve only for cdd and PPL)")
+    warm = exact_question(scene(50, 4, False, 1))
+    run_exact(warm)
+    run_highs(linprog, warm["A_ub"][:, :4].astype(float) * -1, 4)
+    hdr = (f"{'d':>2} {'n':>8} {'case':>8} {'exact':>8} {'check':>7} {'HiGHS':>8} {'ex/H':>6} {'cdd':>8} "
+           f"{'(build)':>8} {'ex/cdd':>7} {'PPL':>8} {'(build)':>8} {'ex/PPL':>7} {'sympy':>8}  answers")
+    print(hdr)
+    capped_out = {"ppl": False, "sympy": False}
+    wrong = 0
+    summary = []
     for d in args.dims:
+        capped_out = {"ppl": False, "sympy": False}
         for n in args.sizes:
             for noisy in (False, True):
                 rows = scene(n, d, noisy, seed=1000 * d + n + noisy)
-                te = min(run_exact(rows)[0] for _ in range(args.repeat))
-                _, verdict, ok = run_exact(rows)
-                th, hv = min((run_highs(rows) for _ in range(args.repeat)), key=lambda x: x[0])
-                ts, sv, sarg = run_sympy(rows, args.sympy_cap) if n <= args.sympy_max_n else (None, "skipped", None)
-                note = f"exact={'feas' if verdict else 'infeas'} checked={ok} highs={'feas' if hv else 'infeas'}"
-                if sv in ("timeout", "error", "skipped"):
-                    timeouts += sv == "timeout"
-                    note += f" sympy={sv}" + (f" (cap {args.sympy_cap:g} s)" if sv == "timeout" else "")
-                    sym = "-"
-                    ratio_s = "-"
-                else:
-                    finished += 1
-                    bad = (sv != verdict) or not sarg
-                    wrong += bad
-                    note += f" sympy={'feas' if sv else 'infeas'} argmax_ok={sarg}" + (" WRONG" if bad else "")
-                    sym = f"{ts:9.3f}"
-                    ratio_s = f"{ts / te:8.1f}"
+                q = exact_question(rows)
+                Af = np.asarray(rows, dtype=np.float64)
+                arr = cdd_array(rows) if n <= args.cdd_max_n else None
+                use_ppl = n <= args.ppl_max_n and not capped_out["ppl"]
+                te, th, tc, tcb, tp, tpb = [], [], [], [], [], []
+                res = hval = cval = pval = None
+                for _ in range(args.repeat):
+                    t, res = run_exact(q)
+                    te.append(t)
+                    t, hval = run_highs(linprog, Af, d)
+                    th.append(t)
+                    if arr is not None:
+                        b, s, cval = run_cdd(cdd, arr)
+                        tcb.append(b)
+                        tc.append(s)
+                    if use_ppl:
+                        try:
+                            b, s, pval = capped(lambda: run_ppl(ppl, rows), args.cap)
+                            tpb.append(b)
+                            tp.append(s)
+                        except Capped:
+                            use_ppl = False
+                            capped_out["ppl"] = True
+                            tp = "cap"
+                med = {k: (statistics.median(v) if isinstance(v, list) and v else (v if v == "cap" else None))
+                       for k, v in (("e", te), ("h", th), ("c", tc), ("cb", tcb), ("p", tp), ("pb", tpb))}
+                value = Fraction(int(res.value.p), int(res.value.q))
+                notes = [f"t*={value}", res.status]
+                check_t = None
+                if not args.no_check:
+                    t0 = time.perf_counter()
+                    ok = check_lp(q, res)
+                    check_t = time.perf_counter() - t0
+                    notes.append(f"certificate={'ok' if ok else 'REJECTED'}")
+                    wrong += not ok
+                bad = []
+                if hval is None or abs(hval - float(value)) > 1e-6 or (hval > 1e-9) != (value > 0):
+                    bad.append(f"HiGHS t*={hval}")
+                if arr is not None and cval != value:
+                    bad.append(f"cdd t*={cval}")
+                if isinstance(tp, list) and tp and pval != value:
+                    bad.append(f"PPL t*={pval}")
+                sym = None
+                if n <= args.sympy_max_n and not capped_out["sympy"]:
+                    sym, sv = run_sympy(rows, args.cap)
+                    if sv == "cap":
+                        capped_out["sympy"], sym = True, "cap"
+                    elif sv != value:
+                        bad.append(f"sympy t*={sv}")
+                wrong += len(bad)
+                notes.append("peers agree" if not bad else "DISAGREE: " + ", ".join(bad))
                 case = "noisy" if noisy else "feasible"
-                print(f"{d:>2} {n:>6} {case:>8} {te:9.4f} {th:9.4f} {te / th:7.2f} {sym:>9} {ratio_s:>8}  {note}",
-                      flush=True)
-    print(f"sympy finished {finished} problems, wrong answers: {wrong}; timed out: {timeouts}")
+                print(f"{d:>2} {n:>8} {case:>8} {fmt(med['e']):>8} {fmt(check_t):>7} {fmt(med['h']):>8} "
+                      f"{ratio(med['e'], med['h']):>6} {fmt(med['c']):>8} {fmt(med['cb']):>8} "
+                      f"{ratio(med['e'], med['c']):>7} {fmt(med['p']):>8} {fmt(med['pb']):>8} "
+                      f"{ratio(med['e'], med['p']):>7} {fmt(sym):>8}  {' '.join(notes)}", flush=True)
+                summary.append((d, n, case, med))
+    print(f"load average {os.getloadavg()[0]:.2f} {os.getloadavg()[1]:.2f}")
+    print("targets:")
+    for d, n, case, med in summary:
+        parts = []
+        if 10 ** 3 <= n <= 10 ** 5:
+            for k, name in (("c", "cdd"), ("p", "PPL")):
+                v = med[k]
+                if v == "cap":
+                    parts.append(f"ahead of {name}: yes ({name} hit the cap)")
+                elif v is not None:
+                    parts.append(f"ahead of {name}: {'yes' if med['e'] < v else 'NO'} ({med['e'] / v:.2f}x)")
+        if 10 ** 5 <= n <= 10 ** 6:
+            r = med["e"] / med["h"]
+            parts.append(f"within 1.0x of HiGHS: {'yes' if r <= 1.0 else 'NO'} ({r:.2f}x)")
+        if parts:
+            print(f"  d={d} n={n} {case}: " + "; ".join(parts))
+    print(f"wrong answers or rejected certificates: {wrong}")
+    return 1 if wrong else 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

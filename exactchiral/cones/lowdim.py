@@ -45,6 +45,8 @@ simplex runs from where it is.
 
 from __future__ import annotations
 
+from itertools import chain
+
 import numpy as np
 from flint import fmpq, fmpq_mat, fmpz
 
@@ -58,6 +60,7 @@ MIN_ROWS = 1000
 MAX_VARS = 12
 #: entries of M = [A | -b] must be below 2^MAX_ENTRY_BITS in absolute value (so that the limbs have >= 17 bits)
 MAX_ENTRY_BITS = 40
+LIMIT = 1 << MAX_ENTRY_BITS
 #: initial sample: SAMPLE_FACTOR * n * m^(1/4) random rows (plus the bound rows)
 SAMPLE_FACTOR = 3
 #: rows added per round: ADD_FACTOR * n of the most violated ones
@@ -75,32 +78,36 @@ class IntegerRows:
     ``bits`` is the bit length of ``max |M_ij|`` (``< MAX_ENTRY_BITS``); ``fixed`` are row indices that always
     belong to the working set (the bound rows)."""
 
-    def __init__(self, M: np.ndarray, scale: list | None = None, fixed: list | None = None):
+    def __init__(self, M: np.ndarray, scale: list | None = None, fixed: list | None = None,
+                 bits: int | None = None):
         self.M = M
         self.m, self.n = M.shape[0], M.shape[1] - 1
         self.scale = scale
         self.fixed = list(fixed or [])
-        self.bits = int(np.abs(M).max()).bit_length() if M.size else 0
-        self._Mf = None
-        self._norm = None
+        self.bits = bits if bits is not None else (int(np.abs(M).max()).bit_length() if M.size else 0)
+        self._float = None
+        self._rows: dict = {}
         self.bounds: dict = {}  # ("lo" | "hi", j) -> row index of that bound row
 
-    @property
-    def Mf(self) -> np.ndarray:
-        """``M`` in float64 (for the float hints only)."""
-        if self._Mf is None:
-            self._Mf = self.M.astype(np.float64)
-        return self._Mf
+    def row(self, i: int) -> list:
+        """Row ``i`` of ``M`` as Python ints (cached)."""
+        r = self._rows.get(i)
+        if r is None:
+            r = self._rows[i] = self.M[i].tolist()
+        return r
 
     @property
-    def row_norm(self) -> np.ndarray:
-        """Euclidean norms of the rows of ``A`` in float64 (ranking hint only; 1 for zero rows)."""
-        if self._norm is None:
-            A = self.Mf[:, :self.n]
-            nr = np.sqrt(np.einsum("ij,ij->i", A, A))
+    def normalized(self) -> tuple:
+        """``((A / |A_i|)^T, -b / |A_i|)`` in float64 (the transpose C-contiguous, ``n x m``; zero rows divided by
+        1): float residuals per unit row norm are ``x^T AnT + bn``.  For the ranking hints only."""
+        if self._float is None:
+            A = self.M[:, :self.n].T.astype(np.float64, order="C")
+            nr = np.sqrt(np.einsum("ji,ji->i", A, A))
             nr[nr == 0] = 1.0
-            self._norm = nr
-        return self._norm
+            inv = 1.0 / nr
+            A *= inv
+            self._float = (A, self.M[:, self.n] * inv)
+        return self._float
 
     def exact_rows(self, idx: list) -> tuple:
         """``(A_W, b_W)`` for the rows ``idx`` as an ``fmpq_mat`` and a list of ``fmpq`` (scaled rows)."""
@@ -112,91 +119,85 @@ class IntegerRows:
 
 
 def _as_int64(data, ncols: int | None):
-    """``data`` (numpy integer / integral float array, or list of lists of Python ints) as an int64 matrix with
-    entries below ``2^MAX_ENTRY_BITS``, or ``None`` when it is not that."""
-    lim = 1 << MAX_ENTRY_BITS
+    """``data`` (numpy integer / integral float array, or list of lists of Python ints) as an int64 matrix, or
+    ``None`` when it is not that (the size of the entries is checked by :func:`integer_rows`)."""
     if isinstance(data, np.ndarray):
-        if data.ndim != 2:
+        if data.ndim != 2 or (ncols is not None and data.shape[1] != ncols):
             return None
-        if data.dtype.kind in "iu":
-            if data.dtype.kind == "u" and data.dtype.itemsize == 8 and data.size and data.max() >= lim:
+        if data.dtype.kind == "i":
+            return np.asarray(data, dtype=np.int64)
+        if data.dtype.kind == "u":
+            if data.size and int(data.max()) >= LIMIT:
                 return None
-            M = data.astype(np.int64)
-        elif data.dtype.kind == "f":
-            if not np.all(np.isfinite(data)) or np.any(np.abs(data) >= lim) or np.any(data != np.round(data)):
-                return None
-            M = data.astype(np.int64)
-        else:
-            return None
-    elif isinstance(data, list) and data and all(type(r) is list for r in data):
-        k = len(data[0])
-        if any(len(r) != k for r in data):
-            return None
-        for r in data:  # only Python ints (bool is refused by the general path with its own message)
-            for v in r:
-                if type(v) is not int:
+            return data.astype(np.int64)
+        if data.dtype.kind == "f":
+            with np.errstate(invalid="ignore"):
+                if not np.all(np.abs(data) < LIMIT) or np.any(data != np.round(data)):  # NaN fails the first
                     return None
+            return data.astype(np.int64)
+        return None
+    if isinstance(data, list) and data and all(type(r) is list for r in data):
+        if len(set(map(len, data))) != 1:
+            return None
+        if set(map(type, chain.from_iterable(data))) != {int}:  # bool, float, Fraction ...: the general path
+            return None
         try:
             M = np.array(data, dtype=np.int64)
         except OverflowError:
             return None
-    else:
-        return None
-    if ncols is not None and M.shape[1] != ncols:
-        return None
-    if M.size and int(np.abs(M).max()) >= lim:
-        return None
-    return M
+        return M if ncols is None or M.shape[1] == ncols else None
+    return None
 
 
 def _as_int_vector(data, m: int):
-    if data is None:
-        return None
+    """``data`` (a 1-d numpy array or a list of Python ints, length ``m``) as an int64 vector, or ``None``."""
     if isinstance(data, np.ndarray):
-        if data.ndim != 1:
+        if data.ndim != 1 or data.shape[0] != m:
             return None
-        return _as_int64(data.reshape(-1, 1), 1)
-    if isinstance(data, list) and all(type(v) is int for v in data):
-        return _as_int64([[v] for v in data], 1) if len(data) == m else None
+        M = _as_int64(data.reshape(-1, 1), 1)
+        return None if M is None else M[:, 0]
+    if isinstance(data, list) and len(data) == m and set(map(type, data)) <= {int}:
+        try:
+            return np.array(data, dtype=np.int64)
+        except OverflowError:
+            return None
     return None
 
 
 def integer_rows(A_ub, b_ub, lo: list, hi: list, n: int):
     """:class:`IntegerRows` for ``A_ub x <= b_ub`` plus the bound rows (``-x_j <= -lo_j`` for each finite lower
     bound, then ``x_j <= hi_j``, in variable order, as in :func:`~exactchiral.cones.lp._solve_general`), or
-    ``None`` when the inputs are not small integers (the general path then solves the problem).  ``lo``, ``hi``:
-    exact bounds (``fmpq`` or ``None``)."""
+    ``None`` when the inputs are not integers below ``2^MAX_ENTRY_BITS`` (the general path then solves the
+    problem).  ``lo``, ``hi``: exact bounds (``fmpq`` or ``None``); a rational bound ``p/q`` becomes the integer
+    row scaled by ``q``."""
     A = _as_int64(A_ub, n)
     if A is None:
         return None
-    b = _as_int_vector(b_ub, A.shape[0])
-    if b is None or b.shape[0] != A.shape[0]:
+    m0 = A.shape[0]
+    b = _as_int_vector(b_ub, m0)
+    if b is None:
         return None
-    extra, scale, lim = [], None, 1 << MAX_ENTRY_BITS
-    scales, kinds = [], []
-    for j in range(n):
-        if lo[j] is not None:
-            q = int(lo[j].q)
-            extra.append([-q if k == j else 0 for k in range(n)] + [int(lo[j].p)])
-            scales.append(q)
-            kinds.append(("lo", j))
-    for j in range(n):
-        if hi[j] is not None:
-            q = int(hi[j].q)
-            extra.append([q if k == j else 0 for k in range(n)] + [-int(hi[j].p)])
-            scales.append(q)
-            kinds.append(("hi", j))
-    if any(abs(v) >= lim for r in extra for v in r):
-        return None
-    M = np.empty((A.shape[0] + len(extra), n + 1), dtype=np.int64)
-    M[:A.shape[0], :n] = A
-    M[:A.shape[0], n] = -b[:, 0]
+    extra, scales, kinds = [], [], []
+    for kind, bounds, sign in (("lo", lo, -1), ("hi", hi, 1)):
+        for j in range(n):
+            if bounds[j] is not None:
+                q, p = int(bounds[j].q), int(bounds[j].p)
+                extra.append([sign * q if k == j else 0 for k in range(n)] + [-sign * p])
+                scales.append(q)
+                kinds.append((kind, j))
+    M = np.empty((m0 + len(extra), n + 1), dtype=np.int64)
+    M[:m0, :n] = A
+    np.negative(b, out=M[:m0, n])
     if extra:
-        M[A.shape[0]:] = np.array(extra, dtype=np.int64)
-        if any(s != 1 for s in scales):
-            scale = [1] * A.shape[0] + scales
-    R = IntegerRows(M, scale, fixed=list(range(A.shape[0], A.shape[0] + len(extra))))
-    R.bounds = {kind: i for kind, i in zip(kinds, R.fixed)}
+        if any(abs(v) >= LIMIT for r in extra for v in r):
+            return None
+        M[m0:] = np.array(extra, dtype=np.int64)
+    big = max(int(M.max()), -int(M.min())) if M.size else 0
+    if big >= LIMIT:
+        return None
+    scale = [1] * m0 + scales if any(s != 1 for s in scales) else None
+    R = IntegerRows(M, scale, fixed=list(range(m0, m0 + len(extra))), bits=big.bit_length())
+    R.bounds = dict(zip(kinds, R.fixed))
     return R
 
 
@@ -251,21 +252,28 @@ def _scaled_integers(x: list) -> tuple:
 # the constraint-sampling loop
 # ---------------------------------------------------------------------------------------------------------------
 
-def _float_point(x: list) -> np.ndarray:
-    return np.array([float(v) for v in x], dtype=np.float64)
+def _float_point(x: list, D: int = 1):
+    """``x / D`` in float64, or ``None`` when an entry is beyond +-1e300 (then the float residuals of the
+    normalised rows, at most ``n |x|_max + 1`` in size, could overflow)."""
+    try:
+        xf = [v / D for v in x] if D != 1 else [float(v) for v in x]
+    except OverflowError:
+        return None
+    if not all(-1e300 < v < 1e300 for v in xf):
+        return None
+    return np.array(xf)
 
 
 def _float_violations(R: IntegerRows, x: list, homogeneous: bool) -> np.ndarray:
     """Float residuals per unit row norm of ``A x - b`` (``A x`` when ``homogeneous``); a ranking hint only."""
     xf = _float_point(x)
-    if not np.all(np.isfinite(xf)):
+    if xf is None:
         return np.zeros(R.m)
-    n = R.n
-    if homogeneous:
-        r = R.Mf[:, :n] @ xf
-    else:
-        r = R.Mf[:, :n] @ xf + R.Mf[:, n]
-    return r / R.row_norm
+    AnT, bn = R.normalized
+    r = xf @ AnT
+    if not homogeneous:
+        r += bn
+    return r
 
 
 def _exact_violated(R: IntegerRows, x: list, homogeneous: bool) -> np.ndarray:
@@ -403,55 +411,55 @@ class _DualSimplex:
 
     def __init__(self, R: IntegerRows, idx: np.ndarray, c: list, stats: dict, P: fmpq_mat):
         self.R, self.idx, self.c, self.stats, self.P = R, idx, c, stats, P
-        self.MW = R.M[idx]
-        self.MWf = R.Mf[idx]
-        self.normW = R.row_norm[idx]
+        AnT, bn = R.normalized
+        if len(idx) == R.m:  # every row: no copies
+            self.MW, self.AnT, self.bn = R.M, AnT, bn
+        else:
+            self.MW, self.AnT, self.bn = R.M[idx], AnT[:, idx], bn[idx]
         self.cvec = fmpq_mat(R.n, 1, c)
 
-    def _AB(self, basis: list) -> fmpq_mat:
-        n = self.R.n
-        return fmpq_mat(n, n, self.R.M[basis, :n].ravel().tolist())
-
-    def _entering(self, x: list):
-        """A row of ``W`` that ``x`` violates exactly (global index), or ``None`` when there is none."""
+    def _entering(self, p: list, D: int):
+        """A row of ``W`` that ``x = p / D`` violates exactly (global index), or ``None`` when there is none."""
         R, n = self.R, self.R.n
-        p, D = _scaled_integers(x)
-        xf = _float_point(x)
+        xf = _float_point(p, D)
         score = None
-        if np.all(np.isfinite(xf)):
-            with np.errstate(all="ignore"):
-                score = (self.MWf[:, :n] @ xf + self.MWf[:, n]) / self.normW
-            k = int(np.argmax(score))
+        if xf is not None:
+            score = xf @ self.AnT
+            score += self.bn
+            k = int(score.argmax())
             if score[k] > FLOAT_VIOLATION:
                 j = int(self.idx[k])
-                row = R.M[j].tolist()
+                row = R.row(j)
                 if sum(a * v for a, v in zip(row, p)) + row[n] * D > 0:  # exactly violated
                     return j
         self.stats["exact_pricing"] = self.stats.get("exact_pricing", 0) + 1
         viol = np.flatnonzero(exact_signs(self.MW, p + [D], R.bits) > 0)
         if len(viol) == 0:
             return None
-        if score is not None and np.all(np.isfinite(score[viol])):
+        if score is not None:
             return int(self.idx[viol[int(np.argmax(score[viol]))]])
         return int(self.idx[viol[0]])
 
-    def _leaving(self, AB: fmpq_mat, yB: list, u: list):
+    def _leaving(self, ABT: fmpq_mat, yB: list, u: list):
         """The lexicographic ratio test: the position ``q`` leaving the basis and the step ``y_q / u_q``."""
-        cand = [q for q in range(len(u)) if u[q] > 0]
-        if not cand:
-            return None, None
-        ratio = min(yB[q] / u[q] for q in cand)
-        tied = [q for q in cand if yB[q] / u[q] == ratio]
+        ratio, tied = None, []
+        for q, uq in enumerate(u):
+            if uq > 0:
+                r = yB[q] / uq
+                if ratio is None or r < ratio:
+                    ratio, tied = r, [q]
+                elif r == ratio:
+                    tied.append(q)
         if len(tied) > 1:
             self.stats["lex_ties"] = self.stats.get("lex_ties", 0) + 1
-            G = AB.transpose().solve(self.P)
-            n = len(u)
-            for k in range(n):
-                best = min(G[q, k] / u[q] for q in tied)
-                tied = [q for q in tied if G[q, k] / u[q] == best]
+            G = ABT.solve(self.P)
+            for k in range(len(u)):
+                vals = [G[q, k] / u[q] for q in tied]
+                best = min(vals)
+                tied = [q for q, v in zip(tied, vals) if v == best]
                 if len(tied) == 1:
                     break
-        return tied[0], ratio
+        return (tied[0] if tied else None), ratio
 
     def run(self, basis: list):
         """``("optimal", x, {row: y})``, ``("infeasible", {row: y})``, or ``None`` when ``basis`` is not an exactly
@@ -461,33 +469,40 @@ class _DualSimplex:
         basis = list(basis)
         if len(set(basis)) != n:
             return None
-        AB = self._AB(basis)
+        AB = fmpq_mat(n, n, [v for i in basis for v in R.row(i)[:n]])
         if AB.det() == 0:
             return None
-        yB = AB.transpose().solve(self.cvec).entries()
-        if any(v < 0 for v in yB) or not _lex_positive(yB, AB.transpose().solve(self.P)):
+        ABT = AB.transpose()
+        yB = ABT.solve(self.cvec).entries()
+        if any(v < 0 for v in yB) or not _lex_positive(yB, ABT.solve(self.P)):
             return None
+        bB = [-R.row(i)[n] for i in basis]
         stats["warm_start"] = True
         while True:
             stats["pivots"] = stats.get("pivots", 0) + 1
-            bB = fmpq_mat(n, 1, [-int(v) for v in R.M[basis, n].tolist()])
-            x = AB.solve(bB).entries()
-            j = self._entering(x)
+            X = AB.solve(fmpq_mat(n, 1, bB))
+            num, den = X.numer_denom()
+            j = self._entering([int(v) for v in num.entries()], int(den))
             if j is None:
                 stats["basis"] = list(basis)
-                return "optimal", x, dict(zip(basis, yB))
-            u = AB.transpose().solve(fmpq_mat(n, 1, R.M[j, :n].tolist())).entries()
-            leave, ratio = self._leaving(AB, yB, u)
+                return "optimal", X.entries(), dict(zip(basis, yB))
+            rj = R.row(j)
+            u = ABT.solve(fmpq_mat(n, 1, rj[:n])).entries()
+            leave, ratio = self._leaving(ABT, yB, u)
             if leave is None:
                 y = {basis[q]: -u[q] for q in range(n)}
                 y[j] = ONE
                 return "infeasible", y
             if ratio == 0:
                 stats["degenerate"] = stats.get("degenerate", 0) + 1
-            yB = [v - ratio * w for v, w in zip(yB, u)]
+            else:
+                yB = [v - ratio * w for v, w in zip(yB, u)]
             yB[leave] = ratio
             basis[leave] = j
-            AB = self._AB(basis)
+            bB[leave] = -rj[n]
+            for k in range(n):
+                AB[leave, k] = rj[k]
+                ABT[k, leave] = rj[k]
 
 
 def _lex_positive(yB: list, G: fmpq_mat) -> bool:
@@ -530,8 +545,8 @@ def _highs_start(R: IntegerRows, idx: np.ndarray, c: list, stats: dict):
     if opt is None:
         return None
     n = R.n
-    A = R.Mf[idx, :n]
-    b = -R.Mf[idx, n]
+    A = R.M[idx, :n].astype(np.float64)
+    b = -R.M[idx, n].astype(np.float64)
     cf = np.array([float(v) for v in c])
     res = opt.linprog(-cf, A_ub=A, b_ub=b, bounds=[(None, None)] * n, method="highs")
     if res.status != 0 or res.x is None:
