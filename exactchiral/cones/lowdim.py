@@ -67,8 +67,12 @@ SAMPLE_FACTOR = 3
 ADD_FACTOR = 2
 #: up to this many rows the working set is every row (no constraint-sampling rounds)
 FULL_ROWS = 3000
-#: a float residual per unit row norm above this makes a row a candidate to enter (then checked exactly)
+#: a float residual per unit row norm above FLOAT_VIOLATION (1 + |x|_max) makes a row the candidate to enter the
+#: basis (then checked exactly)
 FLOAT_VIOLATION = 1e-12
+#: ... and above FLOAT_CANDIDATE a candidate to enter the working set; CANDIDATE_FACTOR * k of them are checked
+FLOAT_CANDIDATE = 1e-9
+CANDIDATE_FACTOR = 4
 
 
 class IntegerRows:
@@ -276,13 +280,15 @@ def _float_violations(R: IntegerRows, x: list, homogeneous: bool) -> np.ndarray:
     return r
 
 
-def _exact_violated(R: IntegerRows, x: list, homogeneous: bool) -> np.ndarray:
-    """Indices of the rows that ``x`` violates, exactly (``A_i x > b_i``; ``A_i x > 0`` when ``homogeneous``)."""
+def _exact_violated(R: IntegerRows, x: list, homogeneous: bool, rows: np.ndarray | None = None) -> np.ndarray:
+    """Positions (in ``rows``, default all rows) of the rows that ``x`` violates, exactly (``A_i x > b_i``;
+    ``A_i x > 0`` when ``homogeneous``)."""
     p, D = _scaled_integers(x)
+    M = R.M if rows is None else R.M[rows]
     if homogeneous:
-        s = exact_signs(R.M[:, :R.n], p, R.bits)
+        s = exact_signs(M[:, :R.n], p, R.bits)
     else:
-        s = exact_signs(R.M, p + [D], R.bits)
+        s = exact_signs(M, p + [D], R.bits)
     return np.flatnonzero(s > 0)
 
 
@@ -295,23 +301,37 @@ def _pick(score: np.ndarray, candidates: np.ndarray, k: int) -> list:
 
 
 def _violators(R: IntegerRows, res: tuple, inW: np.ndarray, k: int, stats: dict) -> list:
-    """Rows outside ``W`` violated by the round's answer, at most ``k`` of them: float-ranked candidates first;
-    when the float sees none, the exact check on every row (the loop only ends on an exact "none")."""
+    """Rows outside ``W`` that the round's answer violates exactly, at most ``k`` of them (empty: none is).
+
+    The float residuals rank the rows; the ``CANDIDATE_FACTOR * k`` best-ranked ones that the float calls violated
+    are checked exactly and the violated ones among them returned.  When the float shows no violated row, or none
+    of its candidates is violated exactly, every row is checked exactly (:func:`exact_signs`), so the loop only
+    ends on an exact "no row is violated", and every row that enters ``W`` is violated: a wrong float costs time,
+    never a wrong answer."""
     pts = [(res[1], False)] + ([(res[2], True)] if res[0] == "unbounded" else [])
     score = np.full(R.m, -np.inf)
     for x, hom in pts:
         score = np.maximum(score, _float_violations(R, x, hom))
     score[inW] = -np.inf
-    cand = np.flatnonzero(score > 1e-9)
+    score = np.nan_to_num(score, nan=0.0, posinf=0.0, neginf=-1.0)
+    cand = np.flatnonzero(score > FLOAT_CANDIDATE)
     if len(cand):
-        stats["float_rounds"] = stats.get("float_rounds", 0) + 1
-        return _pick(score, cand, k)
-    stats["exact_checks"] = stats.get("exact_checks", 0) + 1
+        cand = np.array(_pick(score, cand, CANDIDATE_FACTOR * k), dtype=np.intp)
+        viol = np.unique(np.concatenate([cand[_exact_violated(R, x, hom, cand)] for x, hom in pts]))
+        if len(viol):
+            _count(stats, "float_rounds")
+            return _pick(score, viol, k)
+        _count(stats, "float_false_alarms")
+    _count(stats, "exact_checks")
     viol = np.unique(np.concatenate([_exact_violated(R, x, hom) for x, hom in pts]))
     if len(viol) == 0:
         return []
-    stats["float_missed"] = stats.get("float_missed", 0) + 1
+    _count(stats, "float_missed")
     return _pick(score, viol, k)
+
+
+def _count(stats: dict, key: str) -> None:
+    stats[key] = stats.get(key, 0) + 1
 
 
 def solve_rows(R: IntegerRows, c: list, stats: dict, hint: str | None = None) -> tuple:
@@ -335,17 +355,17 @@ def solve_rows(R: IntegerRows, c: list, stats: dict, hint: str | None = None) ->
     batch = max(ADD_FACTOR * n, 8)
     stats["lowdim"] = True
     stats["rounds"] = 0
-    P = None  # the lexicographic perturbation A_B0^T, fixed at the first dual feasible basis
+    P = None  # the lexicographic perturbation A_B0^T, fixed at the first basis the dual simplex accepts
     while True:
         stats["rounds"] += 1
         idx = np.flatnonzero(W)
         res = None
         if basis is not None:
-            if P is None:
-                P = _perturbation(R, basis)
-            res = _DualSimplex(R, idx, c, stats, P).run(basis) if P is not None else None
+            ds = _DualSimplex(R, idx, c, stats, P)
+            res = ds.run(basis)
+            P = ds.P
         if res is None:  # no exactly dual feasible basis known: the general simplex (with phase 1) on W
-            stats["general_rounds"] = stats.get("general_rounds", 0) + 1
+            _count(stats, "general_rounds")
             ilist = idx.tolist()
             AW, bW = R.exact_rows(ilist)
             raw = _core(AW, bW, c, stats, None)
@@ -368,14 +388,6 @@ def solve_rows(R: IntegerRows, c: list, stats: dict, hint: str | None = None) ->
                 return res
             return "optimal", res[1], _spread(res[2], m)
         W[new] = True
-
-
-def _perturbation(R: IntegerRows, basis: list):
-    """``P = A_B0^T`` for the lexicographic rule of :class:`_DualSimplex` (``None`` for a malformed basis)."""
-    n = R.n
-    if len(basis) != n or len(set(basis)) != n:
-        return None
-    return fmpq_mat(n, n, R.M[basis, :n].ravel().tolist()).transpose()
 
 
 def _spread(y: dict, m: int) -> list:
@@ -427,15 +439,17 @@ class _DualSimplex:
             score = xf @ self.AnT
             score += self.bn
             k = int(score.argmax())
-            if score[k] > FLOAT_VIOLATION:
+            if score[k] > FLOAT_VIOLATION * (1.0 + float(np.abs(xf).max())):
                 j = int(self.idx[k])
                 row = R.row(j)
                 if sum(a * v for a, v in zip(row, p)) + row[n] * D > 0:  # exactly violated
                     return j
-        self.stats["exact_pricing"] = self.stats.get("exact_pricing", 0) + 1
+                _count(self.stats, "float_false_alarms")  # the float's choice is not violated: decide exactly
+        _count(self.stats, "exact_pricing")
         viol = np.flatnonzero(exact_signs(self.MW, p + [D], R.bits) > 0)
         if len(viol) == 0:
             return None
+        _count(self.stats, "float_missed")
         if score is not None:
             return int(self.idx[viol[int(np.argmax(score[viol]))]])
         return int(self.idx[viol[0]])
@@ -451,7 +465,7 @@ class _DualSimplex:
                 elif r == ratio:
                     tied.append(q)
         if len(tied) > 1:
-            self.stats["lex_ties"] = self.stats.get("lex_ties", 0) + 1
+            _count(self.stats, "lex_ties")
             G = ABT.solve(self.P)
             for k in range(len(u)):
                 vals = [G[q, k] / u[q] for q in tied]
@@ -474,8 +488,10 @@ class _DualSimplex:
             return None
         ABT = AB.transpose()
         yB = ABT.solve(self.cvec).entries()
-        if any(v < 0 for v in yB) or not _lex_positive(yB, ABT.solve(self.P)):
+        if any(v < 0 for v in yB):
             return None
+        if self.P is None or not _lex_positive(yB, ABT.solve(self.P)):
+            self.P = AB.transpose()  # perturb afresh for this run: G = I, lexicographically positive
         bB = [-R.row(i)[n] for i in basis]
         stats["warm_start"] = True
         while True:
@@ -494,7 +510,7 @@ class _DualSimplex:
                 y[j] = ONE
                 return "infeasible", y
             if ratio == 0:
-                stats["degenerate"] = stats.get("degenerate", 0) + 1
+                _count(stats, "degenerate")
             else:
                 yB = [v - ratio * w for v, w in zip(yB, u)]
             yB[leave] = ratio
