@@ -24,23 +24,30 @@ floor(t_k / 2^L)`` (arithmetic shift), ``c_0 = 0``.  By induction ``|c_k| <= 2^6
 ``r_k != 0``; ``(M z)_i < 0`` iff ``c_K <= -1``; ``(M z)_i = 0`` iff ``c_K = 0`` and every ``r_k = 0``.  No
 float is involved: this is integer arithmetic with a proved range.
 
-**Clarkson-style constraint sampling with exact pivots** (:func:`solve_rows`).  The working set ``W`` starts as
-the bound rows (``lo <= x <= hi``: few, and they bound the problem) plus a seeded random sample of
-``SAMPLE_FACTOR * n * m^(1/4)`` rows.  Each round solves ``max c^T x, A_W x <= b_W`` exactly with the revised
-simplex of :mod:`~exactchiral.cones.lp` (flint rationals), warm started from the previous round's optimal basis
-(adding rows to the primal adds columns to the dual, so that basis stays dual feasible and phase 1 runs at most
-once).  Rows that the round's vertex violates enter ``W``; the loop ends when none does.  The answer on ``W`` is
-exact and its certificate is valid for all rows once no row is violated: an optimal dual ``y_W >= 0`` with
-``A_W^T y_W = c`` and ``b_W . y_W = c^T x`` extended by zeros is a dual of the whole problem, a Farkas vector of a
-subsystem is one of the system, and a feasible point with an improving ray is checked on all rows.
+**The exact simplex** (:class:`_DualSimplex`).  A simplex on the dual ``min b^T y, A^T y = c, y >= 0`` from a
+dual feasible basis ``B`` of ``n`` rows, keeping the primal vertex ``x = A_B^(-1) b_B``: an exactly violated row
+enters, the ratio test is exact (flint rationals, ``n x n`` solves only), and ties are broken by the lexicographic
+rule, which rules out cycling whatever row enters.  The start: the bound rows when they form a dual feasible basis
+(:func:`_bound_start`: ``x_j <= hi_j`` for ``c_j > 0``, ``-x_j <= -lo_j`` for ``c_j < 0``, either for ``c_j = 0``),
+otherwise (and whenever a proposed basis fails its exact check) the two-phase revised simplex of
+:mod:`~exactchiral.cones.lp` on the working set, whose optimal basis then warm starts the next rounds.
 
-**Floats are hints only.**  Which violated rows enter ``W`` is chosen by float residuals ``M (x, 1)`` in float64
-(the ``ADD_FACTOR * n`` most violated per unit row norm); while the float residuals show violated rows no exact
-check is spent.  When the float shows none, :func:`exact_signs` decides on every row; rows it finds violated
-(which the float missed) enter ``W``, so a wrong float only costs rounds, never a wrong answer.  Optionally
-(``hint="highs"``) a float LP on the working set proposes a starting basis; it is used only if it is exactly
-dual feasible (``A_B^T y = c`` has a solution ``y >= 0`` over Q, checked by the simplex), otherwise the exact
-simplex runs from where it is.
+**Clarkson-style constraint sampling** (:func:`solve_rows`).  Up to ``FULL_ROWS`` rows the working set ``W`` is
+every row.  Beyond, ``W`` starts as the bound rows plus a seeded random sample of ``SAMPLE_FACTOR n m^(1/4)`` rows;
+each round solves ``max c^T x, A_W x <= b_W`` exactly, warm started from the previous round's optimal basis
+(adding rows to the primal adds columns to the dual: that basis stays dual feasible), and up to ``ADD_FACTOR n``
+rows that the round's answer violates exactly enter ``W``; the loop ends when no row is violated.  The answer on
+``W`` is exact and its certificate holds for all rows then: an optimal dual ``y_W >= 0`` with ``A_W^T y_W = c``
+and ``b_W . y_W = c^T x``, extended by zeros, is a dual of the whole problem; a Farkas vector of a subsystem is one
+of the system; a feasible point and an improving ray are checked on all rows.
+
+**Floats are hints only.**  Float residuals per unit row norm (:attr:`IntegerRows.normalized`) choose *which*
+exactly violated row enters the basis and which enter ``W``; every candidate is confirmed exactly before it is
+used, and "no row is violated" is only ever concluded by :func:`exact_signs` on every row.  A float that misses a
+violation, or calls a satisfied row violated, costs an exact check, never a wrong answer (the counters
+``float_missed`` and ``float_false_alarms`` in the result's ``stats`` say how often it happened).  Optionally
+(``hint="highs"``, used only when the bound rows give no start) HiGHS on the working set proposes a starting
+basis, used only if it is exactly nonsingular and dual feasible.
 """
 
 from __future__ import annotations
@@ -63,7 +70,7 @@ MAX_ENTRY_BITS = 40
 LIMIT = 1 << MAX_ENTRY_BITS
 #: initial sample: SAMPLE_FACTOR * n * m^(1/4) random rows (plus the bound rows)
 SAMPLE_FACTOR = 3
-#: rows added per round: ADD_FACTOR * n of the most violated ones
+#: rows entering the working set per round: at most ADD_FACTOR * n (the most violated by the float ranking)
 ADD_FACTOR = 2
 #: up to this many rows the working set is every row (no constraint-sampling rounds)
 FULL_ROWS = 3000

@@ -33,6 +33,11 @@ closed form), which is used only after an exact check; the initial working set i
 its vertex.  Pricing and the all-rows check are integer (fmpz) matrix products after one common-denominator split
 (:class:`_RowCheck`).  The initial working set may also come from a float LP (``hint="highs"``): that is only a
 hint; nothing a float says is trusted.
+
+**Many rows in few variables** (at least :data:`~exactchiral.cones.lowdim.MIN_ROWS` inequality rows, at most
+:data:`~exactchiral.cones.lowdim.MAX_VARS` variables, no equations, integer data below ``2^40``, as numpy arrays
+or lists of ints): :mod:`.lowdim` solves the same problem with machine-integer exact row checks, constraint
+sampling and an exact lexicographic dual simplex; same statuses, certificates and result fields.
 """
 
 from __future__ import annotations
