@@ -16,14 +16,15 @@ Timed.  exactchiral: the whole ``solve_lp`` call (conversion, solve, certificate
 by the independent checker ``exactchiral.cones.certificates.check_lp`` (column "check", not in the ratios: no peer
 checks anything).  cddlib: ``linprog_from_array`` ("build") and ``linprog_solve`` ("solve") separately; PPL: the
 ``MIP_Problem`` construction and ``solve()`` separately; the ratios use the peers' solve time only (in their
-favour).  HiGHS: the ``linprog`` call.  Every answer is compared with exactchiral's certified optimum: the exact
+favour; "(build)" is printed beside).  HiGHS: the ``linprog`` call.  Every answer is compared with exactchiral's certified optimum: the exact
 peers must give the same rational t*, HiGHS the same verdict and t* to 1e-6.  Optionally sympy ``lpmax`` (in a
 subprocess with a time cap, as before).
 
 Measurement: each solver runs ``--repeat`` times per problem, interleaved with the others (so that they share the
 machine's load); the median is printed.  The time cap (``--cap`` seconds, per run) stops PPL by an alarm signal
 (cysignals turns it into an exception); a peer that hits the cap is reported as "cap" and not run again at larger
-n.  The load average is printed before and after.  The machine may be shared: run it under ``nice -n 19``.
+n (at larger n its column reads "cap" too: it would need longer still).  The load average is printed before and
+after.  The machine may be shared: run it under ``nice -n 19``.
 
 Targets (issue 21, item 3): exactchiral ahead of both exact peers at n = 10^3 .. 10^5; within 1.0x of HiGHS at
 n = 10^5 .. 10^6.
@@ -243,19 +244,19 @@ def main():
     hdr = (f"{'d':>2} {'n':>8} {'case':>8} {'exact':>8} {'check':>7} {'HiGHS':>8} {'ex/H':>6} {'cdd':>8} "
            f"{'(build)':>8} {'ex/cdd':>7} {'PPL':>8} {'(build)':>8} {'ex/PPL':>7} {'sympy':>8}  answers")
     print(hdr)
-    capped_out = {"ppl": False, "sympy": False}
     wrong = 0
     summary = []
     for d in args.dims:
-        capped_out = {"ppl": False, "sympy": False}
+        capped_out = {"ppl": None, "sympy": None}  # the n at which a peer hit the cap: not run at larger n
         for n in args.sizes:
             for noisy in (False, True):
                 rows = scene(n, d, noisy, seed=1000 * d + n + noisy)
                 q = exact_question(rows)
                 Af = np.asarray(rows, dtype=np.float64)
                 arr = cdd_array(rows) if n <= args.cdd_max_n else None
-                use_ppl = n <= args.ppl_max_n and not capped_out["ppl"]
-                te, th, tc, tcb, tp, tpb = [], [], [], [], [], []
+                use_ppl = n <= args.ppl_max_n and (capped_out["ppl"] is None or n <= capped_out["ppl"])
+                tp = [] if use_ppl else ("cap" if capped_out["ppl"] is not None else None)
+                te, th, tc, tcb, tpb = [], [], [], [], []
                 res = hval = cval = pval = None
                 for _ in range(args.repeat):
                     t, res = run_exact(q)
@@ -273,7 +274,7 @@ def main():
                             tp.append(s)
                         except Capped:
                             use_ppl = False
-                            capped_out["ppl"] = True
+                            capped_out["ppl"] = n
                             tp = "cap"
                 med = {k: (statistics.median(v) if isinstance(v, list) and v else (v if v == "cap" else None))
                        for k, v in (("e", te), ("h", th), ("c", tc), ("cb", tcb), ("p", tp), ("pb", tpb))}
@@ -294,10 +295,10 @@ def main():
                 if isinstance(tp, list) and tp and pval != value:
                     bad.append(f"PPL t*={pval}")
                 sym = None
-                if n <= args.sympy_max_n and not capped_out["sympy"]:
+                if n <= args.sympy_max_n and (capped_out["sympy"] is None or n <= capped_out["sympy"]):
                     sym, sv = run_sympy(rows, args.cap)
                     if sv == "cap":
-                        capped_out["sympy"], sym = True, "cap"
+                        capped_out["sympy"], sym = n, "cap"
                     elif sv != value:
                         bad.append(f"sympy t*={sv}")
                 wrong += len(bad)

@@ -231,8 +231,8 @@ def test_adversarial_float_points_change_nothing(monkeypatch, garbage):
     rng = np.random.default_rng(0)
     real = lowdim._float_point
 
-    def fake(x, D=1):
-        xf = real(x, D)
+    def fake(x):
+        xf = real(x)
         if garbage == "none" or xf is None:
             return None
         return rng.standard_normal(len(xf)) * 100 if garbage == "random" else -xf

@@ -200,9 +200,10 @@ def integer_rows(A_ub, b_ub, lo: list, hi: list, n: int):
     M[:m0, :n] = A
     np.negative(b, out=M[:m0, n])
     if extra:
-        if any(abs(v) >= LIMIT for r in extra for v in r):
+        try:
+            M[m0:] = np.array(extra, dtype=np.int64)
+        except OverflowError:  # a bound beyond int64 (the size test below catches the rest)
             return None
-        M[m0:] = np.array(extra, dtype=np.int64)
     big = max(int(M.max()), -int(M.min())) if M.size else 0
     if big >= LIMIT:
         return None
@@ -263,11 +264,11 @@ def _scaled_integers(x: list) -> tuple:
 # the constraint-sampling loop
 # ---------------------------------------------------------------------------------------------------------------
 
-def _float_point(x: list, D: int = 1):
-    """``x / D`` in float64, or ``None`` when an entry is beyond +-1e300 (then the float residuals of the
-    normalised rows, at most ``n |x|_max + 1`` in size, could overflow)."""
+def _float_point(x: list):
+    """The rational point ``x`` in float64, or ``None`` when an entry is beyond +-1e300 (then the float residuals
+    of the normalised rows, at most ``n |x|_max + 1`` in size, could overflow).  A hint only."""
     try:
-        xf = [v / D for v in x] if D != 1 else [float(v) for v in x]
+        xf = [float(v) for v in x]
     except OverflowError:
         return None
     if not all(-1e300 < v < 1e300 for v in xf):
@@ -437,10 +438,11 @@ class _DualSimplex:
             self.MW, self.AnT, self.bn = R.M[idx], AnT[:, idx], bn[idx]
         self.cvec = fmpq_mat(R.n, 1, c)
 
-    def _entering(self, p: list, D: int):
-        """A row of ``W`` that ``x = p / D`` violates exactly (global index), or ``None`` when there is none."""
+    def _entering(self, x: list):
+        """A row of ``W`` that the vertex ``x`` (``fmpq``) violates exactly (global index), or ``None`` when there
+        is none."""
         R, n = self.R, self.R.n
-        xf = _float_point(p, D)
+        xf = _float_point(x)
         score = None
         if xf is not None:
             score = xf @ self.AnT
@@ -449,10 +451,11 @@ class _DualSimplex:
             if score[k] > FLOAT_VIOLATION * (1.0 + float(np.abs(xf).max())):
                 j = int(self.idx[k])
                 row = R.row(j)
-                if sum(a * v for a, v in zip(row, p)) + row[n] * D > 0:  # exactly violated
+                if sum(a * v for a, v in zip(row, x)) + row[n] > 0:  # exactly violated
                     return j
                 _count(self.stats, "float_false_alarms")  # the float's choice is not violated: decide exactly
         _count(self.stats, "exact_pricing")
+        p, D = _scaled_integers(x)
         viol = np.flatnonzero(exact_signs(self.MW, p + [D], R.bits) > 0)
         if len(viol) == 0:
             return None
@@ -503,12 +506,11 @@ class _DualSimplex:
         stats["warm_start"] = True
         while True:
             stats["pivots"] = stats.get("pivots", 0) + 1
-            X = AB.solve(fmpq_mat(n, 1, bB))
-            num, den = X.numer_denom()
-            j = self._entering([int(v) for v in num.entries()], int(den))
+            x = AB.solve(fmpq_mat(n, 1, bB)).entries()
+            j = self._entering(x)
             if j is None:
                 stats["basis"] = list(basis)
-                return "optimal", X.entries(), dict(zip(basis, yB))
+                return "optimal", x, dict(zip(basis, yB))
             rj = R.row(j)
             u = ABT.solve(fmpq_mat(n, 1, rj[:n])).entries()
             leave, ratio = self._leaving(ABT, yB, u)
