@@ -1,52 +1,54 @@
-"""Batch membership in the chiral domain for float64 point clouds, exact through a filtered predicate.
+"""Batch membership in the chiral domain for float64 point clouds, exact through filtered sign predicates.
 
 The points are float64 arrays read *exactly* (each double is the rational it denotes).  For a nonempty chiral
 domain, q is in D_A iff the values l(q) of the forms l in (n_1, ..., n_m, n_inf) are all >= 0 or all <= 0
-(Remark 4 with its hypothesis restored, see ERRATA.md E1; Theorem 1).  The signs are computed in the style of
-Shewchuk's and CGAL's filtered predicates: a float64 matrix product with a rigorous error bound decides every
-sign it can, and only the entries the bound cannot decide are recomputed exactly over Q.
+(Remark 4 with its hypothesis restored, see ERRATA.md E1; Theorem 1).  The signs come from the exact predicates
+of :mod:`exactchiral.predicates` (the proofs are in its docstring): a float64 matrix product with a rigorous
+error bound (``BOUND_FACTOR`` = 8u relative, ``UNDERFLOW`` = 2^-1022 per unit of sum|q_j| + 16 absolute) decides
+every sign it can; the others are decided by error-free transformations in floating point (TwoProduct,
+TwoSum, distillation), and only over/underflow and undistillable cases by exact rationals.  The forms are first
+scaled to primitive integer vectors times a power of two (largest |entry| in [1, 2)), so huge or tiny cameras
+never overflow.
 
-Error bound (u = 2^-53, round to nearest, any summation order, with or without FMA): with N_f = fl(N) entrywise
-(|N_f - N| <= u |N|) and P = fl(Q N_f),
-
-    |P - Q N| <= |Q (N_f - N)| + gamma_4 |Q| |N_f| <= (u / (1 - u) + gamma_4) |Q| |N_f|,   gamma_4 = 4u / (1 - 4u),
-
-and |Q| |N_f| <= fl(|Q| |N_f|) / (1 - gamma_4).  We use ``BOUND_FACTOR = 8u`` (> 5.0001u, the value of the
-product of these factors, so the extra rounding in the comparison is covered too) plus an absolute term
-``UNDERFLOW`` = 4 * 2^-1022 for gradual underflow.  A sign is certain when |P| > BOUND_FACTOR * fl(|Q||N_f|) +
-UNDERFLOW; other entries (and rows with non-finite values) are decided exactly.
+A point whose float-decided signs already contain a +1 and a -1 is outside D_A whatever its undecided signs are;
+those are not computed (lazy evaluation, as in CGAL's filtered predicates).  ``fallback_entries`` counts the
+signs that went past the float filter, ``fallback_points`` the points with at least one such sign.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from fractions import Fraction
 
 import numpy as np
-from math import lcm
 
-from flint import fmpq, fmpz_mat
+from flint import fmpq
 
+from .. import predicates as pr
 from ..errors import NotANumberError, ShapeError
 from ..geometry import Arrangement
 from .domain import forms, nonempty
 
-__all__ = ["BOUND_FACTOR", "UNDERFLOW", "MembershipBatch", "members", "exact_form_signs"]
+__all__ = ["U", "BOUND_FACTOR", "UNDERFLOW", "MembershipBatch", "members", "exact_form_signs"]
 
-U = 2.0 ** -53
-BOUND_FACTOR = 8 * U
-UNDERFLOW = 4 * 2.0 ** -1022
+U = pr.U
+#: the relative part of the float filter's threshold (see exactchiral.predicates, stage 1)
+BOUND_FACTOR = pr.BOUND_FACTOR
+#: the absolute part of the threshold per unit of fl(sum |q_i| + 16): gradual underflow and subnormal rounding
+UNDERFLOW = pr.UNDERFLOW
 
 
 @dataclass
 class MembershipBatch:
-    """``inside[k]``: point k is in D_A.  ``fallback_entries``: how many of the n x (m+1) signs needed exact
-    arithmetic; ``fallback_points``: how many points had at least one such sign."""
+    """``inside[k]``: point k is in D_A.  ``fallback_entries``: how many of the n x (m+1) signs went past the float
+    filter; ``fallback_points``: how many points had at least one such sign.  ``stages``: signs decided by the
+    float filter, by error-free transformations, by exact rationals."""
 
     inside: np.ndarray
     fallback_entries: int
     fallback_points: int
     domain_nonempty: bool
+    stages: dict = field(default_factory=dict)
 
     @property
     def fallback_rate(self) -> float:
@@ -58,14 +60,13 @@ def _form_matrix(arr: Arrangement) -> list:
 
 
 def _float_matrix(Nq: list) -> np.ndarray:
-    out = np.array([[float(Fraction(int(x.p), int(x.q))) for x in col] for col in Nq]).T  # 4 x (m+1)
-    if not np.all(np.isfinite(out)):
-        raise NotANumberError("a principal ray entry overflows float64; use the exact decision")
-    return out
+    """The forms as doubles (4 x (m+1)), each scaled by a positive factor (primitive integers times a power of two,
+    largest |entry| in [1, 2)): the float peer of the benchmark, and stage 1's matrix."""
+    return pr.prepare_forms(Nq).approx.T.copy()
 
 
 def exact_form_signs(q_row, Nq: list) -> list:
-    """Exact signs of l(q) for a float64 point q (read exactly) and the exact forms."""
+    """Exact signs of l(q) for a float64 point q (read exactly) and the exact forms (pure rationals, no filter)."""
     qx = [fmpq(*Fraction(float(v)).as_integer_ratio()) for v in q_row]
     out = []
     for col in Nq:
@@ -74,54 +75,72 @@ def exact_form_signs(q_row, Nq: list) -> list:
     return out
 
 
-def _integer_forms(Nq: list) -> fmpz_mat:
-    """The forms as integer columns (each scaled by its positive common denominator: signs unchanged)."""
-    cols = []
-    for col in Nq:
-        d = 1
-        for x in col:
-            d = lcm(d, int(x.q))
-        cols.append([int(x.p) * (d // int(x.q)) for x in col])
-    return fmpz_mat([[cols[j][i] for j in range(len(cols))] for i in range(4)])
+_CACHE: dict = {}
 
 
-def _exact_signs_block(Qb: np.ndarray, Nq: list) -> np.ndarray:
-    """Exact signs of the rows of the float64 block Qb against the forms: each double is M * 2^E with M an
-    integer (|M| < 2^53); each row is scaled by 2^(-min E) to integers (a positive factor), and the integer
-    products are computed by one flint fmpz_mat product."""
-    mant, expo = np.frexp(Qb)                      # Qb = mant * 2^expo, 0.5 <= |mant| < 1 (or 0)
-    M = (mant * 2.0 ** 53).astype(np.int64)        # exact: 53-bit mantissas
-    E = expo.astype(np.int64) - 53
-    E = np.where(M == 0, E.max(axis=1, keepdims=True), E)
-    shift = E - E.min(axis=1, keepdims=True)
-    rows = [[int(m) << int(sh) for m, sh in zip(mr, sr)] for mr, sr in zip(M.tolist(), shift.tolist())]
-    prod = fmpz_mat(rows) * _integer_forms(Nq)
-    vals = prod.entries()
-    k = len(Nq)
-    return np.array([(v > 0) - (v < 0) for v in vals], dtype=np.int8).reshape(len(rows), k)
+def _prepared(arr: Arrangement) -> tuple:
+    """(prepared forms, D_A nonempty) of an arrangement, kept for the last few arrangements (keyed by the exact
+    forms themselves, so equal arrangements share the entry): repeated batches skip the exact preparation."""
+    Nq = _form_matrix(arr)
+    key = tuple(tuple(col) for col in Nq)
+    hit = _CACHE.get(key)
+    if hit is None:
+        if len(_CACHE) >= 16:
+            _CACHE.clear()
+        hit = _CACHE[key] = (pr.prepare_forms(Nq), nonempty(arr).nonempty)
+    return hit
 
 
-def members(points, arr: Arrangement) -> MembershipBatch:
-    """Decide q in D_A for every row q of the float64 array ``points`` (shape (n, 4)), exactly."""
+def _check_points(points) -> np.ndarray:
     Q = np.asarray(points)
     if Q.dtype != np.float64:
         raise ShapeError(f"points must be a float64 array, got dtype {Q.dtype}")
     if Q.ndim != 2 or Q.shape[1] != 4:
         raise ShapeError(f"points must have shape (n, 4), got {Q.shape}")
-    bad = ~np.all(np.isfinite(Q), axis=1)
-    if bad.any():
-        raise NotANumberError(f"row {int(np.argmax(bad))} of the points is not finite (NaN or infinity)")
-    if not nonempty(arr).nonempty:
+    return Q
+
+
+def _reject_nonfinite(Q: np.ndarray, rows: np.ndarray) -> None:
+    bad = rows[~np.all(np.isfinite(Q[rows]), axis=1)]
+    if len(bad):
+        raise NotANumberError(f"row {int(bad[0])} of the points is not finite (NaN or infinity)")
+
+
+def members(points, arr: Arrangement) -> MembershipBatch:
+    """Decide q in D_A for every row q of the float64 array ``points`` (shape (n, 4)), exactly.
+
+    Stage 1 per point, from the row minimum and maximum of the float values P_j of the forms and the point's
+    threshold T (:func:`exactchiral.predicates.thresholds`): min P > T (all forms surely positive) or max P < -T
+    (all surely negative) decides "inside"; min P < -T and max P > T (a sure +1 and a sure -1) decides "outside".
+    Every other point has its undecided signs computed by stages 2 and 3."""
+    Q = _check_points(points)
+    F, domain_nonempty = _prepared(arr)
+    T = pr.thresholds(Q, F, BOUND_FACTOR, UNDERFLOW)
+    inf_rows = np.flatnonzero(np.isinf(T))
+    if len(inf_rows):
+        _reject_nonfinite(Q, inf_rows)
+    if not domain_nonempty:
         return MembershipBatch(np.zeros(len(Q), dtype=bool), 0, 0, False)
-    Nq = _form_matrix(arr)
-    Nf = _float_matrix(Nq)
-    P = Q @ Nf
-    B = np.abs(Q) @ np.abs(Nf)
-    sure = np.abs(P) > BOUND_FACTOR * B + UNDERFLOW
-    S = np.sign(P).astype(np.int8)
-    S[~sure] = 2  # undecided marker
-    undecided_rows = np.flatnonzero(~sure.all(axis=1))
-    if len(undecided_rows):
-        S[undecided_rows] = _exact_signs_block(Q[undecided_rows], Nq)
-    inside = np.all(S >= 0, axis=1) | np.all(S <= 0, axis=1)
-    return MembershipBatch(inside, int((~sure).sum()), len(undecided_rows), True)
+    stats = pr.SignStats()
+    with np.errstate(over="ignore", under="ignore", invalid="ignore"):
+        P = F.approx @ Q.T                                  # (m + 1, n)
+        lo, hi = P.min(axis=0), P.max(axis=0)
+    sure_pos, sure_neg = hi > T, lo < -T                    # some sign surely +1 / surely -1
+    inside = (lo > T) | (hi < -T)
+    hard = np.flatnonzero(~(inside | (sure_pos & sure_neg)))
+    entries = 0
+    if len(hard):
+        # the hard points have no sure sign of one kind (or none at all): inside iff their undecided signs
+        # contain none of the other kind ("all >= 0" or "all <= 0", Remark 4)
+        with np.errstate(over="ignore", under="ignore", invalid="ignore"):
+            Ph = F.approx @ Q[hard].T
+        fi, ri = np.nonzero(~(np.abs(Ph) > T[hard]))
+        entries = len(ri)
+        s = pr._resolve(F, Q, fi, hard[ri], None, stats)
+        h = len(hard)
+        pos_u = np.bincount(ri, weights=s > 0, minlength=h)
+        neg_u = np.bincount(ri, weights=s < 0, minlength=h)
+        inside[hard] = ((~sure_neg[hard]) & (neg_u == 0)) | ((~sure_pos[hard]) & (pos_u == 0))
+    stats.float = int(P.size - entries)
+    rows = len(hard)
+    return MembershipBatch(inside, entries, rows, True, stats.as_dict())
