@@ -1,4 +1,4 @@
-"""The ``exactchiral`` command line: ``list``, ``verify`` (and more as the workflow grows).
+"""The ``exactchiral`` command line: ``list``, ``verify``, ``prove``, ``check``, ``search``, ``audit``.
 
 Exit codes: 0 success (for ``verify``: every claim proved, verified or a documented erratum), 1 a claim failed
 (refuted or error), 2 a usage error.
@@ -90,6 +90,20 @@ def _parser() -> argparse.ArgumentParser:
     se.add_argument("--progress", action="store_true",
                     help="progress on stderr even when it is not a terminal (default: only on a terminal)")
     se.add_argument("--json", action="store_true")
+
+    au = sub.add_parser("audit", help="exact chirality of a COLMAP, Bundler or NVM reconstruction: which points are "
+                        "behind the cameras that see them, is it chiral, can a homography make it chiral")
+    au.add_argument("model", help="a COLMAP sparse model directory (text or binary), a Bundler bundle.out (or its "
+                    "directory), or an NVM file")
+    au.add_argument("--format", choices=("colmap", "bundler", "nvm"), help="the model format (default: guessed)")
+    au.add_argument("--json", action="store_true", help="print the JSON report (documented in the README)")
+    au.add_argument("--projective", action="store_true", help="also decide whether a homography (and, for exact "
+                    "rotations, a Euclidean-preserving one) makes the model chiral on its observed pairs")
+    au.add_argument("--certificates", action="store_true", help="include the witnesses and certificates in full")
+    au.add_argument("--limit", type=int, default=20, metavar="N",
+                    help="offenders listed in the text output (default 20; the JSON lists all)")
+    au.add_argument("--write-instance", metavar="FILE.json",
+                    help="also write the model as an exactchiral-instance/1 file (cameras [G | t], points)")
     return p
 
 
@@ -395,6 +409,33 @@ def cmd_search(args) -> int:
     return 0 if all(x.get("rechecked_from_file", True) for x in summary) else 1
 
 
+def cmd_audit(args) -> int:
+    from .audit import audit, format_text, instance_of
+    from .sfm import read_model
+
+    if args.limit < 0:
+        raise CLIError(f"--limit must be >= 0, got {args.limit}", "--limit")
+    if args.write_instance:
+        _writable_file(args.write_instance, "--write-instance")
+    if not Path(args.model).exists():
+        raise CLIError(f"{args.model}: no such file or directory", "model")
+    t0 = time.perf_counter()
+    model = read_model(args.model, args.format)
+    t_read = time.perf_counter() - t0
+    report = audit(model, projective=args.projective, certificates=args.certificates,
+                   limit=None if args.json else max(args.limit, 1), read_seconds=t_read)
+    if args.write_instance:
+        with open(args.write_instance, "w", encoding="utf-8") as f:
+            json.dump(instance_of(model), f)
+    if args.json:
+        print(json.dumps(report, indent=1))
+    else:
+        print(format_text(report, args.limit))
+    checked = all(report[k]["checked"] for k in ("projective", "euclidean") if k in report
+                  and report[k]["possible"] is not None) and report["boundary_checked"]
+    return 0 if checked else 1
+
+
 def _print_report(report: dict) -> None:
     # the id column is as wide as the longest id that still lets the line fit WIDTH columns
     width = min(max((len(r["id"]) for r in report["claims"]), default=10), WIDTH - 46)
@@ -426,11 +467,13 @@ def main(argv=None) -> int:
     as_json = bool(getattr(args, "json", False))
     try:
         return {"list": cmd_list, "verify": cmd_verify, "prove": cmd_prove, "check": cmd_check,
-                "search": cmd_search}[args.command](args)
+                "search": cmd_search, "audit": cmd_audit}[args.command](args)
     except CLIError as e:
         return _fail(str(e), e.field, as_json)
     except (ExactChiralError, MissingOptional) as e:
         return _fail(str(e), getattr(e, "field", None), as_json)
+    except BrokenPipeError:  # the reader of stdout went away (`| head`): not an error of ours
+        return 0
     except OSError as e:  # a file the user named cannot be read or written
         name = e.filename if e.filename is not None else ""
         return _fail(f"{name}: {e.strerror or e}" if name else str(e), None, as_json)
@@ -438,8 +481,6 @@ def main(argv=None) -> int:
         return _fail("interrupted", None, as_json)
     except SystemExit as e:
         return e.code if isinstance(e.code, int) else 2
-    except BrokenPipeError:
-        return 0
 
 
 if __name__ == "__main__":

@@ -544,3 +544,33 @@ def euclidean_signed_reconstruction(src, m: int = 2, n: int = 4, sigma=None, nor
         if len(pts) == n:
             return Reconstruction(arr, pts)
     raise gen.GenerationFailed("no signed Euclidean reconstruction with these sign targets")
+
+
+# --- cameras alone (rigs and panoramas: coincident centres allowed) -----------------------------------------------
+
+def admissible_choices_for_cameras(cameras) -> tuple:
+    """The Euclidean-preserving homographies of §7 for Euclidean cameras [R_i | t_i] given alone, centres allowed
+    to coincide (rigs, panoramas): ``(S, choices, free)``.  ``S`` is the normalising similarity of the first
+    camera (A_1 S^{-1} = [I | 0]); in that frame a camera with t_i = 0 (centre at camera 1's) stays [R_i | 0]
+    under every H^{-1} = [[I, 0], [v^T, delta]], and one with t_i != 0 stays quasi-Euclidean iff v = 0 or
+    v = v*_i = -2 R_i^T t_i / ||t_i||^2 (Lemma 9).  ``choices``: the :class:`EuclideanChoice` (in the normalised
+    frame) whose v works for every camera, |delta| = 1; ``free``: True when every centre coincides with camera 1's,
+    so that every v is admissible (then ``choices`` is empty and the question is linear in v)."""
+    cams = [_camera(A) for A in cameras]
+    for i, A in enumerate(cams):
+        if not is_euclidean_camera(A):
+            raise CameraError(f"camera {i + 1} is not Euclidean: §5.2 needs [R | t] with R in SO(3) exactly")
+    S = normalising_similarity(cams[0])
+    Sinv = S.inverse()
+    normed = [Camera(A.matrix @ Sinv) for A in cams]
+    moved = [A for A in normed[1:] if not A.t.is_zero()]
+    if not moved:
+        return S, [], True
+    z = Vector([0, 0, 0])
+    cands = [z] + [v for v in [lemma_9_vector(moved[0])] if all(lemma_9_vector(A) == v for A in moved)]
+    out = []
+    for v in cands:
+        if all(is_quasi_euclidean(Camera(A.matrix @ homography_inverse(v, 1))) for A in normed):
+            names = ("H_1", "H_2") if v.is_zero() else ("H_3", "H_4")
+            out += [_choice(names[0], v, 1), _choice(names[1], v, -1)]
+    return S, out, False
