@@ -58,3 +58,40 @@ def expected_sign(pose, point) -> int:
     r3 = [2 * (x * z - w * y) / n, 2 * (y * z + w * x) / n, (w * w - x * x - y * y + z * z) / n]
     v = sum(a * Fr(b) for a, b in zip(r3, point)) + Fr(pose[6])
     return (v > 0) - (v < 0)
+
+
+def rotation_of(pose) -> list:
+    """R = R~(q) / |q|^2 of a COLMAP pose, exact."""
+    w, x, y, z = (Fr(v) for v in pose[:4])
+    n = w * w + x * x + y * y + z * z
+    R = [[w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y)],
+         [2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x)],
+         [2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z]]
+    return [[v / n for v in row] for row in R]
+
+
+def as_bundler(pose) -> list:
+    """The same camera in Bundler's convention (looks down -z): R_b = D R, t_b = D t, D = diag(1, -1, -1)."""
+    R = rotation_of(pose)
+    t = [Fr(v) for v in pose[4:7]]
+    D = (1, -1, -1)
+    return [D[r] * R[r][c] for r in range(3) for c in range(3)] + [D[r] * t[r] for r in range(3)]
+
+
+def as_nvm(pose) -> list:
+    """The same camera in NVM's convention: q and the centre C = -R^T t."""
+    R = rotation_of(pose)
+    t = [Fr(v) for v in pose[4:7]]
+    C = [-sum(R[r][c] * t[r] for r in range(3)) for c in range(3)]
+    return [Fr(v) for v in pose[:4]] + C
+
+
+def mirrored(poses, points):
+    """The image under H_2 = diag(1, 1, 1, -1) (seed 000 (58)): cameras [R | -t], points -X: every sign flips."""
+    return ([list(p[:4]) + [-Fr(v) for v in p[4:7]] for p in poses], [[-Fr(v) for v in X] for X in points])
+
+
+#: seed 000 Example 3 with A_2 corrected (ERRATA E2) as an SfM model, scaled by 6 (a positive similarity): the
+#: rotations are quaternions (1, 0, -1, 0), (1, 1, 0, 0), (1, 0, 0, 0); signed, but no homography makes it chiral
+EXAMPLE_3_POSES = [[1, 0, -1, 0, -6, 6, 0], [1, 1, 0, 0, -6, 6, 0], [1, 0, 0, 0, 6, -6, 0]]
+EXAMPLE_3_POINTS = [[-1, -1, -2], [1, 1, 2]]

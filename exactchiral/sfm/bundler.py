@@ -109,7 +109,8 @@ def read_bundler(path) -> SfMModel:
         j = int(obs_point[t])
         why = "is not a camera index" if not 0 <= cam[t] < m or cam[t] != round(cam[t]) else \
             "is a camera Bundler did not reconstruct (all zeros)"
-        raise ModelError(f"{bfile}:{linenos[5 * m + 3 * j + 2]}: point {j} is seen by camera {cam[t]!r}, which {why}")
+        raise ModelError(f"{bfile}:{linenos[5 * m + 3 * j + 2]}: point {j} is seen by camera {float(cam[t]):g}, "
+                         f"which {why}")
     keep = np.flatnonzero(registered)
     xyz = vals[np.stack([starts[5 * m::3] + c for c in range(3)], axis=1)] if n else np.zeros((0, 3))
     pose = np.concatenate([cams[keep, 3:12], cams[keep, 12:15]], axis=1)

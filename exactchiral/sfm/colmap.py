@@ -235,7 +235,11 @@ def read_colmap_text(path) -> SfMModel:
             raise ModelError(f"{where}: IMAGE_ID and CAMERA_ID must be integers") from None
         poses.append(exact_tokens(ipath, ln, s, range(1, 8)))
         names.append(b" ".join(tok[9:]).decode("utf-8", "replace"))
-    poses_f = np.array([[float(x) for x in p] for p in poses], dtype=np.float64).reshape(-1, 7)
+    try:
+        poses_f = np.array([[float(x) for x in p] for p in poses], dtype=np.float64).reshape(-1, 7)
+    except OverflowError:
+        i = next(i for i, p in enumerate(poses) if any(abs(x) > 2 ** 1024 for x in p))
+        raise ModelError(f"{ipath}:{head_ln[i]}: a pose number is beyond the double range") from None
     vals, counts, starts = numeric_lines(ipath, p2d_lines, p2d_ln)
     bad = counts % 3 != 0
     if bad.any():
@@ -443,7 +447,7 @@ def _dec(x) -> str:
             out = (s[:-k] + "." + s[-k:]).rstrip("0").rstrip(".") if k else s
             return ("-" if num < 0 else "") + out
         return repr(float(x))
-    if isinstance(x, (int, np.integer)):
+    if isinstance(x, (int, np.integer)) or float(x).is_integer() and abs(float(x)) < 2 ** 53:
         return str(int(x))
     return repr(float(x))
 

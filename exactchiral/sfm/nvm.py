@@ -98,7 +98,7 @@ def read_nvm(path) -> SfMModel:
     if bad.any():
         t = int(np.argmax(bad))
         raise ModelError(f"{path}:{pln[int(obs_point[t])]}: point {int(obs_point[t])} is measured in image "
-                         f"{img[t]!r}, which is not an index of the {m} cameras")
+                         f"{float(img[t]):g}, which is not an index of the {m} cameras")
     xyz = np.stack([pv[ps + j] for j in range(3)], axis=1) if n else np.zeros((0, 3))
     notes = []
     more = [ln for ln in lines[k + n:] if ln]
