@@ -105,3 +105,25 @@ def test_hostile_file_is_one_line_exit_2_with_json(model_dir, tmp_path, capsys):
     (t / "points3D.txt").write_text((t / "points3D.txt").read_text().replace("5 0.25 0.5 1", "5 0.25 NaN 1"))
     code, out, err = run(capsys, "audit", t)
     assert code == 2 and "points3D.txt:7: nan is not a finite number" in err
+
+
+def test_the_readme_worked_example_is_what_the_example_writes_and_audit_prints(tmp_path, capsys):
+    """examples/audit_example.py writes the committed examples/audit_model/ byte for byte, and the README block is
+    the audit's output on it (the model path and the seconds line aside)."""
+    import importlib.util
+    import re
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    spec = importlib.util.spec_from_file_location("audit_example", root / "examples" / "audit_example.py")
+    ex = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(ex)
+    ex.write(tmp_path / "audit_model")
+    for f in ("cameras.txt", "images.txt", "points3D.txt"):
+        assert (tmp_path / "audit_model" / f).read_bytes() == (root / "examples" / "audit_model" / f).read_bytes()
+    code, out, _ = run(capsys, "audit", tmp_path / "audit_model", "--projective")
+    readme = (root / "README.md").read_text()
+    block = re.search(r"```\n\$ exactchiral audit examples/audit_model --projective\n(.*?)```", readme, re.S).group(1)
+    got = [ln.replace(str(tmp_path / "audit_model"), "examples/audit_model") for ln in out.splitlines()
+           if not ln.startswith("seconds:")]
+    assert code == 0 and got == block.rstrip("\n").splitlines()
