@@ -190,23 +190,33 @@ def _rows(centres, points, x, comp, n_cams, cams_used, pts_used, delta, eps):
     return rows
 
 
+def _observations(cameras, points, obs_cam, obs_pt, w_signs) -> tuple:
+    """(obs_cam, obs_pt, w_signs, answer): the observation arrays, the exact signs of w_ik (computed when not
+    given), and the "no" answer of a pair on its principal plane (w = 0 stays 0 under every H), or None."""
+    obs_cam = np.asarray(obs_cam, dtype=np.int64)
+    obs_pt = np.asarray(obs_pt, dtype=np.int64)
+    if w_signs is None:
+        w_signs = np.array([_w_sign(cameras[i], points[k]) for i, k in zip(obs_cam.tolist(), obs_pt.tolist())],
+                           dtype=np.int8)
+    w_signs = np.asarray(w_signs, dtype=np.int8)
+    plane = None
+    if (w_signs == 0).any():
+        t = int(np.argmax(w_signs == 0))
+        plane = ObservedAnswer(False, certificate={"kind": "principal_plane", "pair": [int(obs_cam[t]),
+                                                                                           int(obs_pt[t])]})
+    return obs_cam, obs_pt, w_signs, plane
+
+
 def observed_cheirality(cameras, points, obs_cam, obs_pt, w_signs=None, max_patterns: int = MAX_PATTERNS
                         ) -> ObservedAnswer:
     """Decide whether a homography makes every observed pair (obs_cam[t], obs_pt[t]) finite and in front.
 
     ``cameras``: exact 3x4 matrices (rank 3), ``points``: exact 4-vectors; ``w_signs``: the exact signs of
     w_ik = (A_i q_k)_3 per observation when already known (else computed here)."""
-    obs_cam = np.asarray(obs_cam, dtype=np.int64)
-    obs_pt = np.asarray(obs_pt, dtype=np.int64)
+    obs_cam, obs_pt, w_signs, plane = _observations(cameras, points, obs_cam, obs_pt, w_signs)
+    if plane is not None:
+        return plane
     m, n = len(cameras), len(points)
-    if w_signs is None:
-        w_signs = np.array([_w_sign(cameras[i], points[k]) for i, k in zip(obs_cam.tolist(), obs_pt.tolist())],
-                           dtype=np.int8)
-    w_signs = np.asarray(w_signs, dtype=np.int8)
-    if (w_signs == 0).any():
-        t = int(np.argmax(w_signs == 0))
-        return ObservedAnswer(False, certificate={"kind": "principal_plane", "pair": [int(obs_cam[t]),
-                                                                                          int(obs_pt[t])]})
     x, comp, parent, odd = observation_labels(m, n, obs_cam, obs_pt, w_signs)
     C = int(comp.max()) + 1 if len(comp) else 0
     if odd is not None:
@@ -428,16 +438,9 @@ def euclidean_observed(cameras, points, obs_cam, obs_pt, w_signs=None) -> Observ
     from ..numbers import Matrix
     from .euclidean import admissible_choices_for_cameras
 
-    obs_cam = np.asarray(obs_cam, dtype=np.int64)
-    obs_pt = np.asarray(obs_pt, dtype=np.int64)
-    if w_signs is None:
-        w_signs = np.array([_w_sign(cameras[i], points[k]) for i, k in zip(obs_cam.tolist(), obs_pt.tolist())],
-                           dtype=np.int8)
-    w_signs = np.asarray(w_signs, dtype=np.int8)
-    if (w_signs == 0).any():
-        t = int(np.argmax(w_signs == 0))
-        return ObservedAnswer(False, certificate={"kind": "principal_plane", "pair": [int(obs_cam[t]),
-                                                                                          int(obs_pt[t])]})
+    obs_cam, obs_pt, w_signs, plane = _observations(cameras, points, obs_cam, obs_pt, w_signs)
+    if plane is not None:
+        return plane
     S, choices, free = admissible_choices_for_cameras([Matrix([[v for v in row] for row in A]) for A in cameras])
     Sinv = S.inverse()
     if not free:

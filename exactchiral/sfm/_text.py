@@ -8,10 +8,11 @@ import warnings
 from fractions import Fraction
 
 import numpy as np
+from pathlib import Path
 
 from .model import ModelError
 
-__all__ = ["read_file", "numeric_lines", "exact_tokens", "MAX_MODEL_BYTES"]
+__all__ = ["read_file", "numeric_lines", "exact_tokens", "MAX_MODEL_BYTES", "dec", "writing", "runs"]
 
 #: model files larger than this are refused (a hostile size field or a wrong file)
 MAX_MODEL_BYTES = 16 * 2 ** 30
@@ -89,3 +90,43 @@ def exact_tokens(path, lineno: int, text: bytes, idx: range, doubles=None) -> li
                              "not as its nearest double")
         out.append(x)
     return out
+
+
+def dec(x) -> str:
+    """A number as text: an exact decimal when the value has one (denominator 2^a 5^b), else repr of the double."""
+    if isinstance(x, Fraction):
+        d = x.denominator
+        a = b = 0
+        while d % 2 == 0:
+            d //= 2
+            a += 1
+        while d % 5 == 0:
+            d //= 5
+            b += 1
+        if d == 1:
+            k = max(a, b)
+            num = x.numerator * (10 ** k // x.denominator)
+            s = str(abs(num)).rjust(k + 1, "0")
+            out = (s[:-k] + "." + s[-k:]).rstrip("0").rstrip(".") if k else s
+            return ("-" if num < 0 else "") + out
+        return repr(float(x))
+    if isinstance(x, (int, np.integer)) or float(x).is_integer() and abs(float(x)) < 2 ** 53:
+        return str(int(x))
+    return repr(float(x))
+
+
+
+def writing(path, model, exact) -> tuple:
+    """(poses, points, order, start) for a writer: the exact rows when given, else the doubles; the observations
+    sorted by point; the parent directory of ``path`` created."""
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    order, start = model.point_tracks()
+    return (exact[0] if exact else model.pose_params), (exact[1] if exact else model.xyz), order, start
+
+
+def runs(starts: np.ndarray, lengths: np.ndarray) -> np.ndarray:
+    """The concatenated index ranges [starts[j], starts[j] + lengths[j]) (vectorised; lengths >= 0)."""
+    lengths = np.asarray(lengths, dtype=np.int64)
+    total = int(lengths.sum())
+    return np.repeat(np.asarray(starts, dtype=np.int64), lengths) + (
+        np.arange(total) - np.repeat(np.cumsum(lengths) - lengths, lengths))

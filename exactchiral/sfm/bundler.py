@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ._text import exact_tokens, numeric_lines, read_file
+from ._text import dec as _dec, exact_tokens, numeric_lines, read_file, runs, writing
 from .model import ModelError, SfMModel
 
 __all__ = ["read_bundler", "bundle_file", "write_bundler"]
@@ -97,7 +97,7 @@ def read_bundler(path) -> SfMModel:
     registered = np.any(cams[:, 3:12] != 0, axis=1)
     index = np.cumsum(registered) - 1
     nv = nviews.astype(np.int64)
-    pos = np.repeat(vs + 1, 4 * nv) + (np.arange(int(4 * nv.sum())) - np.repeat(np.cumsum(4 * nv) - 4 * nv, 4 * nv))
+    pos = runs(vs + 1, 4 * nv)
     quad = vals[pos].reshape(-1, 4)
     cam = quad[:, 0]
     obs_point = np.repeat(np.arange(n), nv)
@@ -140,15 +140,8 @@ def read_bundler(path) -> SfMModel:
 def write_bundler(path, model: SfMModel, exact=None, focal: float = 1000.0) -> None:
     """Write a Bundler-pose model (``pose_kind == "bundler"``) as bundle.out; ``exact``: optional (pose rows,
     point rows) of Fractions written as exact decimals where they have one."""
-    from .colmap import _dec
-
-    poses = exact[0] if exact else model.pose_params
-    pts = exact[1] if exact else model.xyz
-    p = Path(path)
-    p.parent.mkdir(parents=True, exist_ok=True)
-    porder = np.argsort(model.obs_point, kind="stable")
-    pstart = np.concatenate([[0], np.cumsum(np.bincount(model.obs_point, minlength=model.n))])
-    with open(p, "w") as f:
+    poses, pts, porder, pstart = writing(path, model, exact)
+    with open(path, "w") as f:
         f.write(f"# Bundle file v0.3\n{model.m} {model.n}\n")
         for i in range(model.m):
             r = [_dec(x) for x in poses[i]]

@@ -27,7 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ._text import exact_tokens, numeric_lines, read_file
+from ._text import dec as _dec, exact_tokens, numeric_lines, read_file, runs
 from .model import ModelError, SfMModel
 
 __all__ = ["CAMERA_MODELS", "read_colmap", "read_colmap_text", "read_colmap_binary", "write_colmap_text",
@@ -266,7 +266,7 @@ def read_colmap_text(path) -> SfMModel:
         raise ModelError(f"{ppath}:{pln[i]}: POINT3D_ID {ids_f[i]!r} is not an integer id")
     xyz = np.stack([pv[ps + 1], pv[ps + 2], pv[ps + 3]], axis=1) if len(ps) else np.zeros((0, 3))
     tl = (pc - 8) // 2
-    pos = np.repeat(ps + 8, 2 * tl) + (np.arange(int(2 * tl.sum())) - np.repeat(np.cumsum(2 * tl) - 2 * tl, 2 * tl))
+    pos = runs(ps + 8, 2 * tl)
     track = pv[pos].reshape(-1, 2) if len(pos) else np.zeros((0, 2))
     if len(track) and (np.any(track != np.round(track)) or np.any(track < 0) or np.any(track >= 2 ** 32)):
         t = int(np.argmax(np.any((track != np.round(track)) | (track < 0) | (track >= 2 ** 32), axis=1)))
@@ -429,29 +429,6 @@ def _points_binary(path) -> tuple:
 
 # --- writers (tests, examples, benchmarks) --------------------------------------------------------------------
 
-def _dec(x) -> str:
-    """A number as text: an exact decimal when the value has one (denominator 2^a 5^b), else repr of the double."""
-    if isinstance(x, Fraction):
-        d = x.denominator
-        a = b = 0
-        while d % 2 == 0:
-            d //= 2
-            a += 1
-        while d % 5 == 0:
-            d //= 5
-            b += 1
-        if d == 1:
-            k = max(a, b)
-            num = x.numerator * (10 ** k // x.denominator)
-            s = str(abs(num)).rjust(k + 1, "0")
-            out = (s[:-k] + "." + s[-k:]).rstrip("0").rstrip(".") if k else s
-            return ("-" if num < 0 else "") + out
-        return repr(float(x))
-    if isinstance(x, (int, np.integer)) or float(x).is_integer() and abs(float(x)) < 2 ** 53:
-        return str(int(x))
-    return repr(float(x))
-
-
 def _points2d(model: SfMModel) -> tuple:
     """Per image the (point index, position) of its observations: POINT2D_IDX = order within the image."""
     order = np.argsort(model.obs_image, kind="stable")
@@ -484,8 +461,7 @@ def write_colmap_text(path, model: SfMModel, exact=None, camera=("SIMPLE_PINHOLE
     with open(d / "points3D.txt", "w") as f:
         f.write("# 3D point list with one line of data per point:\n#   POINT3D_ID, X, Y, Z, R, G, B, ERROR, TRACK[] "
                 "as (IMAGE_ID, POINT2D_IDX)\n")
-        pstart = np.concatenate([[0], np.cumsum(np.bincount(model.obs_point, minlength=model.n))])
-        porder = np.argsort(model.obs_point, kind="stable")
+        porder, pstart = model.point_tracks()
         for k in range(model.n):
             obs = porder[pstart[k]:pstart[k + 1]]
             tr = " ".join(f"{int(model.image_ids[model.obs_image[t]])} {int(idx[t])}" for t in obs)

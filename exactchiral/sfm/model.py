@@ -169,6 +169,12 @@ class SfMModel:
             return (*(Fraction(float(v)) for v in self.xyz[k]), Fraction(1))
         return (*self.exact_xyz(k), Fraction(1))
 
+    def point_tracks(self) -> tuple:
+        """(order, start): the observations sorted by point (stable), and where each point's run starts (n + 1)."""
+        order = np.argsort(self.obs_point, kind="stable")
+        start = np.concatenate([[0], np.cumsum(np.bincount(self.obs_point, minlength=self.n))])
+        return order, start
+
     # --- what float code computes ------------------------------------------------------------------------------
 
     def float_front_signs(self, chunk: int = 1 << 21) -> np.ndarray:

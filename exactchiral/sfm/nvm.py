@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ._text import exact_tokens, numeric_lines, read_file
+from ._text import dec as _dec, exact_tokens, numeric_lines, read_file, runs, writing
 from .model import ModelError, SfMModel
 
 __all__ = ["read_nvm", "write_nvm"]
@@ -90,7 +90,7 @@ def read_nvm(path) -> SfMModel:
         raise ModelError(f"{path}:{pln[j]}: a point line is <XYZ> <RGB> <n> and n measurements <image index> "
                          f"<feature index> <x> <y>, got {pc[j]} numbers")
     nm = nm.astype(np.int64)
-    pos = np.repeat(ps + 7, 4 * nm) + (np.arange(int(4 * nm.sum())) - np.repeat(np.cumsum(4 * nm) - 4 * nm, 4 * nm))
+    pos = runs(ps + 7, 4 * nm)
     meas = pv[pos].reshape(-1, 4)
     img = meas[:, 0]
     obs_point = np.repeat(np.arange(n), nm)
@@ -121,15 +121,8 @@ def read_nvm(path) -> SfMModel:
 def write_nvm(path, model: SfMModel, exact=None, focal: float = 1000.0) -> None:
     """Write an NVM-pose model (``pose_kind == "nvm"``: q and the centre C); ``exact``: optional (pose rows, point
     rows) of Fractions written as exact decimals where they have one."""
-    from .colmap import _dec
-
-    poses = exact[0] if exact else model.pose_params
-    pts = exact[1] if exact else model.xyz
-    p = Path(path)
-    p.parent.mkdir(parents=True, exist_ok=True)
-    porder = np.argsort(model.obs_point, kind="stable")
-    pstart = np.concatenate([[0], np.cumsum(np.bincount(model.obs_point, minlength=model.n))])
-    with open(p, "w") as f:
+    poses, pts, porder, pstart = writing(path, model, exact)
+    with open(path, "w") as f:
         f.write(f"NVM_V3\n\n{model.m}\n")
         for i in range(model.m):
             f.write(f"{model.image_names[i]} {_dec(focal)} " + " ".join(_dec(x) for x in poses[i]) + " 0 0\n")
