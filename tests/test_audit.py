@@ -247,3 +247,25 @@ def test_round_trip_colmap_audit_instance_check(tmp_path):
     assert outside == r["points_outside_chiral_domain"] and outside
     rec = ask(inst, "chiral-reconstruction")
     assert rec["checked"] and rec["answer"] == r["projective"]["possible"]
+
+
+def test_several_components_flip_patterns_and_the_bound():
+    """Two disjoint copies of Example 3: the observation graph has 2 components, so 2 flip patterns per delta; every
+    one is infeasible (a complete "no", re-checked with the components' connectivity); with the bound set to one
+    pattern the answer is "undecided", and said so."""
+    m = exact_model("colmap", EXAMPLE_3_POSES * 2, EXAMPLE_3_POINTS * 2, [[0, 1, 2], [0, 1, 2], [3, 4, 5], [3, 4, 5]])
+    cams = [m.camera_matrix(i) for i in range(m.m)]
+    qs = [m.exact_point(k) for k in range(m.n)]
+    a = ob.observed_cheirality(cams, qs, m.obs_image, m.obs_point)
+    assert a.possible is False and a.components == 2 and a.patterns_tried == 4
+    assert ob.check_observed_no(cams, qs, m.obs_image, m.obs_point, a.certificate)
+    # claim one component (the flips then have one entry): everything else checks, but the part is not connected
+    merged = dict(a.certificate, systems=[dict(c, flips=[1]) for c in a.certificate["systems"] if c["flips"] == [1, 1]])
+    merged["labels"] = dict(a.certificate["labels"], components={
+        "cameras": {i: 0 for i in a.certificate["labels"]["cameras"]},
+        "points": {k: 0 for k in a.certificate["labels"]["points"]}})
+    assert not ob.check_observed_no(cams, qs, m.obs_image, m.obs_point, merged)
+    connected = dict(merged, labels=dict(merged["labels"], components=a.certificate["labels"]["components"]))
+    assert not ob.check_observed_no(cams, qs, m.obs_image, m.obs_point, connected)  # and 2 parts need 2 flips
+    u = ob.observed_cheirality(cams, qs, m.obs_image, m.obs_point, max_patterns=1)
+    assert u.possible is None and "2 components" in u.reason

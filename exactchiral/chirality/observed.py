@@ -283,31 +283,87 @@ def _sign(v) -> int:
     return (v > 0) - (v < 0)
 
 
+def _ints(v) -> list:
+    """A positive multiple of the exact vector v with integer entries (lcm of the denominators): every sign in the
+    checkers is invariant under positive scalings of cameras, points and H (each enters an even power or a
+    positive factor), so they work with Python integers."""
+    fs = [_F(x) for x in v]
+    den = 1
+    for x in fs:
+        den = den * x.denominator // _gcd(den, x.denominator)
+    return [x.numerator * (den // x.denominator) for x in fs]
+
+
+def _gcd(a: int, b: int) -> int:
+    while b:
+        a, b = b, a % b
+    return a
+
+
+def _int_rows(M, r: int) -> list:
+    flat = _ints([x for row in list(M)[:r] for x in row])
+    c = len(flat) // r
+    return [flat[i * c:(i + 1) * c] for i in range(r)]
+
+
+def _adjugate4(M) -> list:
+    """adj(M) = det(M) M^{-1} for an integer 4x4 matrix (cofactors transposed)."""
+    out = [[0] * 4 for _ in range(4)]
+    for r in range(4):
+        for c in range(4):
+            minor = [[M[i][j] for j in range(4) if j != c] for i in range(4) if i != r]
+            out[c][r] = (-1) ** (r + c) * _det3(minor)
+    return out
+
+
+class _IntPairs:
+    """sign(w_ik) = sign((A_i q_k)_3) with the camera and the point as integer multiples (cached per index)."""
+
+    def __init__(self, cameras, points):
+        self.cams, self.pts, self.c, self.p = cameras, points, {}, {}
+
+    def __call__(self, i: int, k: int) -> int:
+        if i not in self.c:
+            self.c[i] = _int_rows(self.cams[i], 3)[2]
+        if k not in self.p:
+            self.p[k] = _ints(self.pts[k])
+        return _sign(sum(a * b for a, b in zip(self.c[i], self.p[k])))
+
+
 def check_observed_yes(cameras, points, obs_cam, obs_pt, H) -> bool:
     """(A H^{-1}, H Q) checked from scratch on every observed pair: H invertible, every observing camera A_i H^{-1}
-    finite (det G' != 0), every observed H q_k finite, and sign(det G' (A' q')_3 q'_4) = +1."""
-    Hm = _mat(H)
-    Hi = _inverse4(Hm)
-    if Hi is None:
+    finite (det G' != 0), every observed H q_k finite, and sign(det G' (A' q')_3 q'_4) = +1.  Computed with Python
+    integers: H, the cameras and the points are replaced by positive integer multiples and H^{-1} by adj(H) =
+    det(H) H^{-1} (a scaling of every new camera by det H, which changes no sign: det G' (A' q')_3 scales by its
+    fourth power); (A' q')_3 is evaluated as (A'_3 H) q."""
+    Hz = _int_rows([[_F(v) for v in row] for row in H], 4)
+    if _det4([[Fraction(v) for v in row] for row in Hz]) == 0:
         return False
+    adj = _adjugate4(Hz)
     det_new, rows3 = {}, {}
     for i in set(int(a) for a in obs_cam):
-        A = _mat(cameras[i])
-        Ap = [[sum(A[r][k] * Hi[k][c] for k in range(4)) for c in range(4)] for r in range(3)]
+        A = _int_rows(cameras[i], 3)
+        Ap = [[sum(A[r][k] * adj[k][c] for k in range(4)) for c in range(4)] for r in range(3)]
         d = _det3([row[:3] for row in Ap])
         if d == 0:
             return False
-        det_new[i], rows3[i] = _sign(d), Ap[2]
+        # (A' q')_3 = Ap_3 (Hz q) = (Ap_3 Hz) q: the row times Hz once per camera, divided by the gcd of its
+        # entries (a positive factor), so that each pair costs one dot product of small integers
+        r3 = [sum(Ap[2][k] * Hz[k][c] for k in range(4)) for c in range(4)]
+        g = 0
+        for v in r3:
+            g = _gcd(g, abs(v))
+        det_new[i], rows3[i] = _sign(d), [v // g for v in r3] if g else r3
     newq = {}
     for k in set(int(b) for b in obs_pt):
-        q = [_F(v) for v in points[k]]
-        qp = [sum(Hm[r][c] * q[c] for c in range(4)) for r in range(4)]
-        if qp[3] == 0:
+        q = _ints(points[k])
+        q4 = sum(Hz[3][c] * q[c] for c in range(4))
+        if q4 == 0:
             return False
-        newq[k] = (qp, _sign(qp[3]))
+        newq[k] = (q, _sign(q4))
     for i, k in zip((int(a) for a in obs_cam), (int(b) for b in obs_pt)):
-        qp, s4 = newq[k]
-        w = sum(a * b for a, b in zip(rows3[i], qp))
+        q, s4 = newq[k]
+        w = sum(a * b for a, b in zip(rows3[i], q))
         if det_new[i] * _sign(w) * s4 != 1:
             return False
     return True
@@ -337,10 +393,11 @@ def check_observed_no(cameras, points, obs_cam, obs_pt, certificate: dict) -> bo
     for every delta and flip pattern a Gordan vector y >= 0, y != 0 with sum_r y_r row_r = 0 over the rows built
     from the cameras' Cramer centres and the points."""
     obs = list(zip((int(a) for a in obs_cam), (int(b) for b in obs_pt)))
+    wsign = _IntPairs(cameras, points)
     kind = certificate.get("kind")
     if kind == "principal_plane":
         i, k = certificate["pair"]
-        return (i, k) in set(obs) and _w_sign(_mat(cameras[i]), [_F(v) for v in points[k]]) == 0
+        return (i, k) in set(obs) and wsign(i, k) == 0
     if kind == "odd_cycle":
         pairs = [tuple(p) for p in certificate["pairs"]]
         observed = set(obs)
@@ -360,7 +417,7 @@ def check_observed_no(cameras, points, obs_cam, obs_pt, certificate: dict) -> bo
             return False
         prod = 1
         for i, k in pairs:
-            prod *= _w_sign(_mat(cameras[i]), [_F(v) for v in points[k]])
+            prod *= wsign(i, k)
         return prod == -1
     if kind != "gordan":
         return False
@@ -370,7 +427,7 @@ def check_observed_no(cameras, points, obs_cam, obs_pt, certificate: dict) -> bo
     if set(xc) != {i for i, _ in obs} or set(xp) != {k for _, k in obs}:
         return False
     for i, k in obs:
-        s = _w_sign(_mat(cameras[i]), [_F(v) for v in points[k]])
+        s = wsign(i, k)
         if s == 0 or xc[i] * xp[k] != s:
             return False
     comps = sorted(set(cc.values()) | set(cp.values()))
@@ -420,8 +477,9 @@ def _pair_signs_after(H, cameras, points, obs_cam, obs_pt, w_signs):
     h = Hm[3]
     Hi = _inverse4(Hm)
     delta = _sign(_det4(Hi))
+    hz = _ints(h)
     hc = {i: _sign(sum(a * b for a, b in zip(h, cramer_center(cameras[i])))) for i in set(obs_cam.tolist())}
-    hq = {k: _sign(sum(a * _F(b) for a, b in zip(h, points[k]))) for k in set(obs_pt.tolist())}
+    hq = {k: _sign(sum(a * b for a, b in zip(hz, _ints(points[k])))) for k in set(obs_pt.tolist())}
     return np.array([delta * int(w) * hc[i] * hq[k] for i, k, w in zip(obs_cam.tolist(), obs_pt.tolist(),
                                                                         w_signs.tolist())], dtype=np.int8)
 
@@ -529,6 +587,7 @@ def check_euclidean_no(cameras, points, obs_cam, obs_pt, certificate: dict) -> b
     kind = certificate.get("kind")
     obs = list(zip((int(a) for a in obs_cam), (int(b) for b in obs_pt)))
     observed = set(obs)
+    wsign = _IntPairs(cameras, points)
     if kind == "principal_plane":
         return check_observed_no(cameras, points, obs_cam, obs_pt, certificate)
     S, Si, cams = _normalised(cameras)
@@ -542,10 +601,10 @@ def check_euclidean_no(cameras, points, obs_cam, obs_pt, certificate: dict) -> b
             if (i, k) not in observed or (j, k) not in observed:
                 return False
             q = [_F(v) for v in points[k]]
-            return _w_sign(_mat(cameras[i]), q) * _w_sign(_mat(cameras[j]), q) == -1
+            return wsign(i, k) * wsign(j, k) == -1
         sig = {}
         for i, k in obs:
-            s = _w_sign(_mat(cameras[i]), [_F(v) for v in points[k]])
+            s = wsign(i, k)
             if s == 0 or sig.setdefault(k, s) != s:
                 return False
         for delta in (1, -1):
