@@ -234,6 +234,8 @@ def format_text(r: dict, limit: int) -> str:
          f"points outside the chiral domain of their observing cameras: {r['points_outside_count']}"
          + (f" (first: {', '.join(map(str, r['points_outside_chiral_domain'][:limit]))})"
             if r['points_outside_count'] else "")]
+    if r["unobserved_points"]:
+        L.append(f"points observed by no image (no constraint): {r['unobserved_points']}")
     if r["points_on_boundary"]:
         L.append(f"points on a principal plane but in the chiral domain (its closure): {len(r['points_on_boundary'])}")
     bad_imgs = [(iid, c) for iid, c in r["per_image"].items() if c["behind"] or c["on_plane"]]
