@@ -324,10 +324,12 @@ def thresholds(Q: np.ndarray, forms: PreparedForms, bound_factor: float = BOUND_
     with _quiet():
         A = np.abs(Q)
         B, S = cs @ (A if columns else A.T)
-        T = bound_factor * B + underflow * (S + 16.0)
-    big = ~(S < 2.0 ** 1019)
-    if big.any():
-        T[big] = np.inf
+        T = S + 16.0
+        T *= underflow
+        B *= bound_factor
+        T += B
+    if not S.max(initial=0.0) < 2.0 ** 1019:          # rare: huge, infinite or NaN coordinates
+        T[~(S < 2.0 ** 1019)] = np.inf
     return T
 
 

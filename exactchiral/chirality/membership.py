@@ -116,18 +116,21 @@ def members(points, arr: Arrangement) -> MembershipBatch:
     Q = _check_points(points)
     F, domain_nonempty = _prepared(arr)
     T = pr.thresholds(Q, F, BOUND_FACTOR, UNDERFLOW)
-    inf_rows = np.flatnonzero(np.isinf(T))
-    if len(inf_rows):
-        _reject_nonfinite(Q, inf_rows)
+    if not T.max(initial=0.0) < np.inf:
+        _reject_nonfinite(Q, np.flatnonzero(np.isinf(T)))
     if not domain_nonempty:
         return MembershipBatch(np.zeros(len(Q), dtype=bool), 0, 0, False)
     stats = pr.SignStats()
     with np.errstate(over="ignore", under="ignore", invalid="ignore"):
         P = F.approx @ Q.T                                  # (m + 1, n)
         lo, hi = P.min(axis=0), P.max(axis=0)
-    sure_pos, sure_neg = hi > T, lo < -T                    # some sign surely +1 / surely -1
-    inside = (lo > T) | (hi < -T)
-    hard = np.flatnonzero(~(inside | (sure_pos & sure_neg)))
+    negT = -T
+    inside = (lo > T) | (hi < negT)
+    cand = np.flatnonzero(~inside)
+    sure_pos = hi[cand] > T[cand]                           # some sign surely +1 / surely -1
+    sure_neg = lo[cand] < negT[cand]
+    keep = ~(sure_pos & sure_neg)
+    hard, sure_pos, sure_neg = cand[keep], sure_pos[keep], sure_neg[keep]
     entries = 0
     if len(hard):
         # the hard points have no sure sign of one kind (or none at all): inside iff their undecided signs
@@ -140,7 +143,7 @@ def members(points, arr: Arrangement) -> MembershipBatch:
         h = len(hard)
         pos_u = np.bincount(ri, weights=s > 0, minlength=h)
         neg_u = np.bincount(ri, weights=s < 0, minlength=h)
-        inside[hard] = ((~sure_neg[hard]) & (neg_u == 0)) | ((~sure_pos[hard]) & (pos_u == 0))
+        inside[hard] = ((~sure_neg) & (neg_u == 0)) | ((~sure_pos) & (pos_u == 0))
     stats.float = int(P.size - entries)
     rows = len(hard)
     return MembershipBatch(inside, entries, rows, True, stats.as_dict())
