@@ -71,6 +71,9 @@ def _parser() -> argparse.ArgumentParser:
     ck.add_argument("file", nargs="?", help="instance file (schema exactchiral-instance/1, see the README)")
     ck.add_argument("--question", "-q", help="the question (`exactchiral check --list` shows them)")
     ck.add_argument("--list", action="store_true", help="list every question with the instance keys it needs")
+    ck.add_argument("--certificates", action="store_true",
+                    help="in-chiral-domain: decide each point by Definition 1 with a witness or certificate, each "
+                         "re-verified (default: exact batch verdicts, re-checked by exact integer signs)")
     ck.add_argument("--json", action="store_true")
 
     se = sub.add_parser("search", help="search for counterexamples to a target, a claim, or your own conjecture")
@@ -268,11 +271,15 @@ def cmd_check(args) -> int:
     if args.question not in QUESTIONS:
         raise CLIError(f"unknown question {args.question!r}; questions: {', '.join(sorted(QUESTIONS))} "
                        "(`exactchiral check --list` shows what each needs)", "--question")
+    q = QUESTIONS[args.question]
+    if args.certificates and "certificates" not in q.options:
+        raise CLIError(f"--certificates: question {args.question!r} has no such option", "--certificates")
+    batch = "certificates" in q.options and not args.certificates  # large point files: no object per number
     try:
-        inst = load_instance(args.file)
+        inst = load_instance(args.file, points_as_array=batch)
     except OSError as e:
         raise CLIError(f"cannot read {args.file}: {e.strerror or e}", "file") from None
-    out = ask(inst, args.question)
+    out = ask(inst, args.question, **({"certificates": True} if args.certificates else {}))
     if args.json:
         print(json.dumps(out, indent=1))
     else:

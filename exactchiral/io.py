@@ -33,7 +33,8 @@ from decimal import Decimal, InvalidOperation
 from .errors import InputError
 from .numbers import Matrix, Vector, to_rational
 
-__all__ = ["SCHEMA", "InstanceError", "parse_instance", "load_instance", "dump_instance", "MAX_NUMBER_CHARS"]
+__all__ = ["SCHEMA", "InstanceError", "parse_instance", "load_instance", "dump_instance", "MAX_NUMBER_CHARS",
+           "PointArray"]
 
 SCHEMA = "exactchiral-instance/1"
 MAX_NUMBER_CHARS = 2000
@@ -147,6 +148,119 @@ def _calibration(v, m: int):
     return _matrix(v, 3, 3, "K")
 
 
+class PointArray:
+    """The ``points`` of a large instance, parsed for batch questions without an exact object per number.
+
+    ``values``: float64 (n, 4), each entry the correctly rounded double of the number as written (exact for
+    integers below 2^53 and for hex literals); ``integer_rows()``: each point times a positive factor as integers
+    (exact: a decimal m 10^e is kept as (m, e) and every row is scaled by 10^-min(e)); ``exact(k)``: the four exact
+    coordinates of point k as Fractions.  Indexing and iteration give exact :class:`Vector` s, so every question
+    can still read it (slowly).  Built by ``parse_instance(text, points_as_array=True)``."""
+
+    def __init__(self, values, tokens, field: str = "points"):
+        self.values = values
+        self._tokens = tokens
+        self._field = field
+
+    def __len__(self) -> int:
+        return len(self._tokens)
+
+    def exact(self, k: int) -> tuple:
+        from fractions import Fraction
+
+        return tuple(Fraction(int(x.p), int(x.q)) for x in self[k])
+
+    def __getitem__(self, k):
+        if isinstance(k, slice):
+            return [self[i] for i in range(*k.indices(len(self)))]
+        return _vector(self._tokens[k], 4, f"{self._field}[{k}]")
+
+    def __iter__(self):
+        return (self[k] for k in range(len(self)))
+
+    def integer_rows(self) -> list:
+        """Each point scaled by a positive factor to integers (the same projective point, the same signs)."""
+        out = []
+        for k, row in enumerate(self._tokens):
+            parts = [_decimal_parts(x) for x in row]
+            if None not in parts:
+                e0 = min(parts[0][1], parts[1][1], parts[2][1], parts[3][1])
+                out.append([m if e == e0 else m * 10 ** (e - e0) for m, e in parts])
+            else:  # "p/q" or hex strings: the exact rationals, times the lcm of their denominators
+                from math import lcm
+
+                v = self[k]
+                d = 1
+                for x in v:
+                    d = lcm(d, int(x.q))
+                out.append([int(x.p) * (d // int(x.q)) for x in v])
+        return out
+
+
+def _decimal_parts(x):
+    """(m, e) with x = m 10^e exactly, for a JSON integer or a JSON decimal literal; None for other strings."""
+    t = type(x)
+    if t is int:
+        return x, 0
+    if t is not _JSONDecimal:
+        return None
+    if "e" in x or "E" in x:
+        mant, _, ex = x.lower().partition("e")
+        e = int(ex)
+    else:
+        mant, e = x, 0
+    i = mant.find(".")
+    if i < 0:
+        return int(mant), e
+    return int(mant[:i] + mant[i + 1:]), e - (len(mant) - i - 1)
+
+
+def _float_of_token(x, field: str) -> float:
+    if isinstance(x, bool) or x is None:
+        raise InstanceError(f"{field}: {json.dumps(x)} is not a number")
+    if isinstance(x, int):
+        return float(x)
+    if isinstance(x, _JSONDecimal):
+        if len(x) > MAX_NUMBER_CHARS:
+            raise InstanceError(f"{field}: number literal of {len(x)} characters exceeds {MAX_NUMBER_CHARS}")
+        return float(str(x))  # correctly rounded (Python's float() of a decimal string)
+    v = _number(x, field)  # other strings: exact first (validates), then correctly rounded
+    from fractions import Fraction
+
+    return float(Fraction(int(v.p), int(v.q)))
+
+
+def _point_array(pts) -> PointArray:
+    """Validate the points of a large file and convert them to correctly rounded doubles in one pass (no exact
+    object per number; :class:`PointArray` keeps the tokens for the exact values)."""
+    import numpy as np
+
+    if not isinstance(pts, list) or not pts:
+        raise InstanceError("points: expected a non-empty list of homogeneous 4-vectors")
+    flat = []
+    push = flat.append
+    dec = _JSONDecimal
+    for k, row in enumerate(pts):
+        if type(row) is not list or len(row) != 4:
+            _depth(row, f"points[{k}]", 2)  # hostile nesting is named as such
+            raise InstanceError(f"points[{k}]: expected a list of 4 numbers")
+        for j, x in enumerate(row):
+            t = type(x)
+            if t is int or (t is dec and len(x) <= MAX_NUMBER_CHARS):
+                push(float(x))  # float() of a decimal string is correctly rounded; of an int, exact below 2^53
+            else:
+                push(_float_of_token(x, f"points[{k}][{j}]"))
+    vals = np.array(flat, dtype=float).reshape(len(pts), 4)
+    if not np.all(np.isfinite(vals)):
+        k = int(np.flatnonzero(~np.all(np.isfinite(vals), axis=1))[0])
+        raise InstanceError(f"points[{k}]: a coordinate overflows float64; the batch question needs "
+                            "coordinates below 1.8e308 (--certificates decides such points one by one)")
+    for k in np.flatnonzero(~vals.any(axis=1)).tolist():  # rounding may reach 0.0: decide those exactly
+        if _vector(pts[k], 4, f"points[{k}]").is_zero():
+            raise InstanceError(f"points[{k}]: the zero vector is not a point of P^3")
+    return PointArray(vals, pts)
+
+
 def _no_duplicates(pairs):
     keys = [k for k, _ in pairs]
     dup = sorted({k for k in keys if keys.count(k) > 1})
@@ -155,8 +269,9 @@ def _no_duplicates(pairs):
     return dict(pairs)
 
 
-def parse_instance(text: str) -> dict:
-    """Parse an instance from JSON text: exact numbers, checked shapes, clear errors, nothing evaluated."""
+def parse_instance(text: str, points_as_array: bool = False) -> dict:
+    """Parse an instance from JSON text: exact numbers, checked shapes, clear errors, nothing evaluated.
+    ``points_as_array``: ``points`` becomes a :class:`PointArray` (for batch questions on large files)."""
     if len(text) > MAX_FILE_BYTES:
         raise InstanceError(f"instance file larger than {MAX_FILE_BYTES} bytes")
     try:
@@ -168,6 +283,8 @@ def parse_instance(text: str) -> dict:
     if not isinstance(raw, dict):
         raise InstanceError("an instance file is a JSON object")
     for k, v in raw.items():
+        if k == "points" and points_as_array and isinstance(v, list):
+            continue  # validated entry by entry by _point_array (no nesting beyond a 4-vector is accepted)
         _depth(v, k, 1)
     unknown = [k for k in raw if k not in KNOWN_KEYS]
     if unknown:
@@ -181,7 +298,9 @@ def parse_instance(text: str) -> dict:
         if not isinstance(cams, list) or not cams:
             raise InstanceError("cameras: expected a non-empty list of 3x4 matrices")
         out["cameras"] = [_matrix(M, 3, 4, f"cameras[{i}]") for i, M in enumerate(cams)]
-    if "points" in raw:
+    if "points" in raw and points_as_array:
+        out["points"] = _point_array(raw["points"])
+    elif "points" in raw:
         pts = raw["points"]
         if not isinstance(pts, list) or not pts:
             raise InstanceError("points: expected a non-empty list of homogeneous 4-vectors")
@@ -229,7 +348,7 @@ def parse_instance(text: str) -> dict:
     return out
 
 
-def load_instance(path) -> dict:
+def load_instance(path, points_as_array: bool = False) -> dict:
     """Read and parse an instance file: a file that cannot be read raises the ``OSError``; one that is too
     large, not UTF-8 or malformed an :class:`InstanceError` naming the file."""
     import os
@@ -246,7 +365,7 @@ def load_instance(path) -> dict:
         raise InstanceError(f"{path}: not UTF-8 text (byte 0x{data[e.start]:02x} at offset {e.start}); instance "
                             "files are JSON in UTF-8") from None
     try:
-        return parse_instance(text)
+        return parse_instance(text, points_as_array=points_as_array)
     except InstanceError as e:
         raise InstanceError(f"{path}: {e}") from None
 

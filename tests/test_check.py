@@ -116,10 +116,12 @@ def instance(**kw) -> dict:
     return parse_instance(dump_instance(cameras=kw.get("cameras"), points=kw.get("points"), **extra))
 
 
-def asked(inst: dict, q: str) -> dict:
-    out = ask(inst, q)
+def asked(inst: dict, q: str, **options) -> dict:
+    out = ask(inst, q, **options)
+    batch = {"method", "exact", "domain_nonempty", "signs_by_stage", "points_past_the_float_filter"}
     extra = {"chiral-joint-image": {"in_closure", "in_joint_image_closure_and_C"},
-             "euclidean-chiral-reconstruction": {"camera_scales", "euclidean_cameras"}}.get(q, set())
+             "euclidean-chiral-reconstruction": {"camera_scales", "euclidean_cameras"},
+             "in-chiral-domain": {"method"} if options.get("certificates") else batch}.get(q, set())
     assert set(out) == {"question", "answer", "witness", "certificate", "checked"} | extra
     assert out["question"] == q and isinstance(out["checked"], bool)
     text = json.dumps(out)  # JSON-serialisable ...
@@ -242,7 +244,7 @@ def test_example3_corrected_cannot_be_made_chiral():
     assert verify_no_chiral_certificate(cams_of(inst), [vec(q) for q in inst["points"]], out["certificate"])
     s = asked(inst, "signed")
     assert s["answer"] is True and s["checked"] and s["witness"]["sigma"] == [1, 1, 1]
-    d = asked(inst, "in-chiral-domain")  # E2: q_1 is not in D_A
+    d = asked(inst, "in-chiral-domain", certificates=True)  # E2: q_1 is not in D_A
     assert d["answer"] == [definition_1(cams_of(inst), vec(q)) for q in inst["points"]] == [False, True]
     assert d["checked"]
 
@@ -250,7 +252,8 @@ def test_example3_corrected_cannot_be_made_chiral():
 def test_train_track():
     """seed 000 Fig. 4: two cameras on a track facing opposite ways — D_A is empty."""
     inst = load_instance(EXAMPLES / "train_track.json")
-    out = asked(inst, "in-chiral-domain")
+    assert asked(inst, "in-chiral-domain")["answer"] == [False, False]  # the batch verdicts
+    out = asked(inst, "in-chiral-domain", certificates=True)
     assert out["answer"] == [False, False] and out["checked"] is True
     assert out["witness"] == [None, None] and all(c is not None for c in out["certificate"])
     assert definition_1(cams_of(inst), vec(inst["points"][0])) is False  # n_1 q = 1/3, n_2 q = -1/3
@@ -319,8 +322,9 @@ def test_in_chiral_domain_against_definition_1():
         src = RandomSource(f"dom-points-{k}")
         pts = [gen.point(src, kind, arrangement=arr, height=4) for kind in POINT_KINDS]
         inst = instance(cameras=arr.cameras, points=pts)
-        out = asked(inst, "in-chiral-domain")
-        assert out["checked"] is True
+        batch = asked(inst, "in-chiral-domain")
+        out = asked(inst, "in-chiral-domain", certificates=True)
+        assert out["checked"] is True and batch["checked"] is True and batch["answer"] == out["answer"]
         assert isinstance(out["answer"], list) and len(out["answer"]) == len(pts)
         assert len(out["witness"]) == len(pts) and len(out["certificate"]) == len(pts)
         cams = cams_of(inst)
@@ -668,7 +672,7 @@ def test_a_wrong_answer_is_not_checked(monkeypatch):
     real_def1 = domain.decide_definition_1
     with monkeypatch.context() as mp:
         mp.setattr(domain, "decide_definition_1", lambda q, arr: _w_def1(q, arr, real_def1))
-        out = asked(corrected, "in-chiral-domain")
+        out = asked(corrected, "in-chiral-domain", certificates=True)
         assert out["answer"] == [True, False] and out["checked"] is False
 
     # "yes" with a homography that does not make the reconstruction chiral

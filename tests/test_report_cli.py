@@ -210,7 +210,9 @@ def test_check_examples(name, question, answer):
     p = run("check", EXAMPLES / name, "--question", question, "--json")
     assert p.returncode == 0, p.stderr
     out = json.loads(p.stdout)
-    assert set(out) == {"question", "answer", "witness", "certificate", "checked"}
+    batch = {"method", "exact", "domain_nonempty", "signs_by_stage", "points_past_the_float_filter"}
+    assert set(out) == {"question", "answer", "witness", "certificate", "checked"} | (
+        batch if question == "in-chiral-domain" else set())
     assert out["question"] == question and out["answer"] == answer and out["checked"] is True
     if answer is True:
         assert len(out["witness"]["H"]) == 4 and out["certificate"] is None

@@ -38,8 +38,16 @@ def _nonempty(inst):
 
 
 @question("in-chiral-domain", ("cameras", "points"),
-          "Is each point in the chiral domain D_A (seed 000 Definition 1, decided directly)?")
-def _in_domain(inst):
+          "Is each point in the chiral domain D_A?  Exact batch verdicts (a filtered predicate with exact fallback, "
+          "re-checked by exact integer signs); with --certificates, seed 000 Definition 1 decided per point with a "
+          "witness or certificate each, every one re-verified", options=("certificates",))
+def _in_domain(inst, certificates: bool = False):
+    if certificates:
+        return _in_domain_certified(inst)
+    return _in_domain_batch(inst)
+
+
+def _in_domain_certified(inst):
     from ..chirality.domain import check_membership_certificate, check_membership_witness, decide_definition_1
 
     arr = _arrangement(inst)
@@ -51,7 +59,87 @@ def _in_domain(inst):
         certs.append(m.certificate)
         checked = checked and (check_membership_witness(q, arr, m.witness) if m.inside
                                else check_membership_certificate(q, arr, m.certificate))
-    return {"answer": answers, "witness": witnesses, "certificate": certs, "checked": checked}
+    return {"answer": answers, "witness": witnesses, "certificate": certs, "checked": checked,
+            "extra": {"method": "definition-1"}}
+
+
+def _points_for_batch(pts) -> tuple:
+    """(float64 values, exact_point function or None, integer rows) of the instance's points: a
+    :class:`~exactchiral.io.PointArray` (large files) as parsed, a list of exact vectors converted here."""
+    import numpy as np
+    from fractions import Fraction
+    from math import lcm
+
+    from ..io import PointArray
+
+    if isinstance(pts, PointArray):
+        return pts.values, pts.exact, pts.integer_rows()
+    exact = [tuple(Fraction(int(x.p), int(x.q)) for x in q) for q in pts]
+    vals = np.array([[float(x) for x in q] for q in exact], dtype=float).reshape(len(exact), 4)
+    rows = []
+    for q in exact:
+        d = 1
+        for x in q:
+            d = lcm(d, x.denominator)
+        rows.append([x.numerator * (d // x.denominator) for x in q])
+    return vals, (lambda k: exact[k]), rows
+
+
+def recheck_domain_batch(cameras, int_rows: list, inside: list) -> bool:
+    """Independent re-check of batch verdicts (plain integers and one flint integer matrix product; no float, no
+    filter): the forms n_i = det(G_i) (A_i)_{3,.} and n_inf = e_4 are rebuilt from the camera matrices; for a
+    nonempty D_A (decided with its own re-checked witness or Gordan certificate) q is in D_A iff all l(q) >= 0 or
+    all <= 0 (seed 000 Theorem 1 / Remark 4 with D_A != {}, ERRATA E1); for an empty D_A every verdict is False."""
+    from fractions import Fraction
+    from math import lcm
+
+    from flint import fmpz_mat
+
+    from ..chirality.domain import check_emptiness_answer, nonempty
+
+    cols = []
+    for A in cameras:
+        M = [[Fraction(int(x.p), int(x.q)) for x in A.matrix.row(r)] for r in range(3)]
+        g = [row[:3] for row in M]
+        det = (g[0][0] * (g[1][1] * g[2][2] - g[1][2] * g[2][1]) - g[0][1] * (g[1][0] * g[2][2] - g[1][2] * g[2][0])
+               + g[0][2] * (g[1][0] * g[2][1] - g[1][1] * g[2][0]))
+        n = [det * x for x in M[2]]
+        d = 1
+        for x in n:
+            d = lcm(d, x.denominator)
+        cols.append([x.numerator * (d // x.denominator) for x in n])
+    cols.append([0, 0, 0, 1])
+    arr = Arrangement(list(cameras))
+    emptiness = nonempty(arr)
+    if not check_emptiness_answer(arr, emptiness):
+        return False
+    if not emptiness.nonempty:
+        return not any(inside)
+    N = fmpz_mat([[c[i] for c in cols] for i in range(4)])
+    k = len(cols)
+    block = 200_000
+    for lo in range(0, len(int_rows), block):
+        vals = (fmpz_mat(int_rows[lo:lo + block]) * N).entries()
+        for t in range(len(vals) // k):
+            row = vals[t * k:(t + 1) * k]
+            ok = all(v >= 0 for v in row) or all(v <= 0 for v in row)
+            if ok != bool(inside[lo + t]):
+                return False
+    return True
+
+
+def _in_domain_batch(inst):
+    from ..chirality.membership import members
+
+    cams = cameras_of(inst)
+    arr = Arrangement(cams)
+    vals, exact_point, rows = _points_for_batch(inst["points"])
+    batch = members(vals, arr, exact_point=exact_point)
+    answers = [bool(x) for x in batch.inside]
+    return {"answer": answers, "witness": None, "certificate": None,
+            "checked": recheck_domain_batch(cams, rows, answers),
+            "extra": {"method": "batch", "exact": True, "domain_nonempty": batch.domain_nonempty,
+                      "signs_by_stage": batch.stages, "points_past_the_float_filter": batch.fallback_points}}
 
 
 @question("signed", ("cameras", "points"),

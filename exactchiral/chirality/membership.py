@@ -106,8 +106,12 @@ def _reject_nonfinite(Q: np.ndarray, rows: np.ndarray) -> None:
         raise NotANumberError(f"row {int(bad[0])} of the points is not finite (NaN or infinity)")
 
 
-def members(points, arr: Arrangement) -> MembershipBatch:
+def members(points, arr: Arrangement, exact_point=None) -> MembershipBatch:
     """Decide q in D_A for every row q of the float64 array ``points`` (shape (n, 4)), exactly.
+
+    ``exact_point``: None when the doubles are the points' exact values; otherwise a function k -> the four exact
+    coordinates (Fractions) of point k, of which ``points`` holds the correctly rounded doubles (points read from
+    decimal text): stage 1's bound covers that rounding, and the signs it leaves are computed from the exact values.
 
     Stage 1 per point, from the row minimum and maximum of the float values P_j of the forms and the point's
     threshold T (:func:`exactchiral.predicates.thresholds`): min P > T (all forms surely positive) or max P < -T
@@ -139,7 +143,7 @@ def members(points, arr: Arrangement) -> MembershipBatch:
             Ph = F.approx @ Q[hard].T
         fi, ri = np.nonzero(~(np.abs(Ph) > T[hard]))
         entries = len(ri)
-        s = pr._resolve(F, Q, fi, hard[ri], None, stats)
+        s = pr._resolve(F, Q, fi, hard[ri], exact_point, stats)
         h = len(hard)
         pos_u = np.bincount(ri, weights=s > 0, minlength=h)
         neg_u = np.bincount(ri, weights=s < 0, minlength=h)
