@@ -41,3 +41,9 @@ class ArrangementError(InputError):
 class PointError(InputError):
     """A point of P^3 or P^2 is unusable for the question asked (the zero vector, at infinity where a finite point
     is required, a camera centre where the projection is undefined, ...)."""
+
+
+class CertificateFormatError(InputError):
+    """A certificate handed to a checker is malformed: a bool, NaN, a string where a number or a vector belongs, a
+    ragged list, a number too large to read (more bits than :data:`exactchiral.parse.MAX_CERTIFICATE_BITS`).  A
+    well-formed but wrong certificate is not an error: the checker rejects it (returns False)."""

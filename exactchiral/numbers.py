@@ -2,22 +2,22 @@
 
 Nothing geometric lives here.  The scalar type is :class:`flint.fmpq`; :class:`Vector` is an immutable tuple of
 ``fmpq`` and :class:`Matrix` wraps an ``fmpq_mat``.  Every value entering the package goes through
-:func:`to_rational`, which converts exactly (a Python float becomes the rational it denotes) and rejects
-everything that is not a finite real number.  No function in this module uses a tolerance.
+:func:`~exactchiral.parse.to_rational` (the input parsers are in :mod:`exactchiral.parse`; ``to_rational`` and
+``to_fraction`` are re-exported here), which converts exactly (a Python float becomes the rational it denotes) and
+rejects everything that is not a finite real number.  No function in this module uses a tolerance.
 """
 
 from __future__ import annotations
 
 import math
-import re
-from decimal import Decimal
 from fractions import Fraction
-from numbers import Integral
 from typing import Iterable, Sequence
 
-from flint import fmpq, fmpq_mat, fmpz, fmpz_mat
+from flint import fmpq, fmpq_mat, fmpz_mat
 
-from .errors import InconsistentSystemError, NotANumberError, ShapeError, SingularMatrixError
+from .errors import InconsistentSystemError, ShapeError, SingularMatrixError
+# the input parsers live in exactchiral.parse; re-exported here so that every caller keeps its import
+from .parse import MAX_BINARY_EXPONENT, MAX_DECIMAL_EXPONENT, parse_matrix, rows_of, to_fraction, to_rational  # noqa: F401
 
 __all__ = [
     "Q", "to_rational", "to_fraction", "sign", "Vector", "Matrix", "vector", "matrix", "identity", "zeros",
@@ -25,155 +25,6 @@ __all__ = [
 ]
 
 Q = fmpq  #: the exact scalar type
-
-# re.ASCII: only the digits 0-9 are digits (\d would also match other scripts' digits, which int() accepts)
-_INT_RE = re.compile(r"[+-]?\d+", re.ASCII)
-_FRAC_RE = re.compile(r"([+-]?\d+)\s*/\s*([+-]?\d+)", re.ASCII)
-_DEC_RE = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?", re.ASCII)
-_HEX_RE = re.compile(r"([+-]?)0[xX]([0-9a-fA-F]*)(?:\.([0-9a-fA-F]*))?(?:[pP]([+-]?\d+))?", re.ASCII)
-#: exponents beyond this in decimal strings are refused (they would build astronomically large integers)
-MAX_DECIMAL_EXPONENT = 10_000
-#: binary exponents beyond this in hexadecimal strings are refused (2^40000 is about 10^12041)
-MAX_BINARY_EXPONENT = 4 * MAX_DECIMAL_EXPONENT
-
-
-def _from_fraction(f: Fraction) -> fmpq:
-    return fmpq(f.numerator, f.denominator)
-
-
-def _int(t: str) -> int:
-    """int(t) for a string of ASCII digits with an optional sign, beyond Python's int-string digit limit too."""
-    try:
-        return int(t)
-    except ValueError:  # more digits than sys.get_int_max_str_digits(): GMP parses them exactly
-        return int(fmpz(t.lstrip("+")))
-
-
-def _parse_hex(s: str, m: re.Match) -> fmpq:
-    """The exact dyadic rational a hexadecimal literal denotes (never rounded to a double)."""
-    sign, whole, frac, exp = m.group(1), m.group(2), m.group(3) or "", m.group(4)
-    if not whole and not frac:
-        raise NotANumberError(f"hexadecimal string {s!r} has no digits")
-    e = int(exp) if exp is not None else 0
-    if abs(e) > MAX_BINARY_EXPONENT:
-        raise NotANumberError(f"hexadecimal string {s!r} has a binary exponent beyond +-{MAX_BINARY_EXPONENT}")
-    mant = int(whole + frac, 16) * (-1 if sign == "-" else 1)
-    e -= 4 * len(frac)
-    return fmpq(mant * 2 ** e) if e >= 0 else fmpq(mant, 2 ** -e)
-
-
-def _parse_string(s: str) -> fmpq:
-    t = s.strip()
-    if _INT_RE.fullmatch(t):
-        return fmpq(_int(t))
-    m = _FRAC_RE.fullmatch(t)
-    if m:
-        num, den = _int(m.group(1)), _int(m.group(2))
-        if den == 0:
-            raise NotANumberError(f"rational string {s!r} has denominator zero")
-        return fmpq(num, den)
-    if _DEC_RE.fullmatch(t):
-        exp = re.search(r"[eE]([+-]?\d+)", t)
-        if exp and abs(int(exp.group(1))) > MAX_DECIMAL_EXPONENT:
-            raise NotANumberError(f"decimal string {s!r} has an exponent beyond +-{MAX_DECIMAL_EXPONENT}")
-        return _from_fraction(Fraction(Decimal(t)))
-    m = _HEX_RE.fullmatch(t)
-    if m:
-        return _parse_hex(s, m)
-    raise NotANumberError(
-        f"string {s!r} is not a number: expected an integer ('3'), a rational ('-2/7'), a decimal ('0.125', "
-        "'1e-3') or a hexadecimal binary64 literal ('0x1.8p-1')")
-
-
-def to_rational(x, approximate: int | None = None) -> fmpq:
-    """Convert ``x`` to the exact rational it denotes.
-
-    Accepted: ``int`` (not ``bool``), :class:`fractions.Fraction`, :class:`decimal.Decimal`, strings (``"3"``,
-    ``"-2/7"``, ``"0.125"``, ``"1e-3"``, ``"0x1.999999999999ap-4"``), sympy ``Integer``/``Rational``, numpy integers
-    and floats, Python floats, flint ``fmpz``/``fmpq``.  A float converts to the binary value it holds
-    (``0.1`` becomes 3602879701896397/36028797018963968).  With ``approximate=D`` a float (or a numpy float) is
-    instead replaced by the closest rational with denominator at most ``D`` (``Fraction.limit_denominator``);
-    this never happens silently.
-
-    Raises :class:`~exactchiral.errors.NotANumberError` for NaN, infinities, complex numbers, booleans, ``None``
-    and every other object.
-    """
-    if isinstance(x, fmpq):
-        return x
-    if isinstance(x, bool):
-        raise NotANumberError(f"booleans are not numbers here (got {x!r}); use 0 or 1")
-    if isinstance(x, int):
-        return fmpq(x)
-    if isinstance(x, fmpz):
-        return fmpq(x)
-    if isinstance(x, Fraction):
-        return _from_fraction(x)
-    if isinstance(x, float):
-        return _from_float(x, approximate)
-    if isinstance(x, str):
-        return _parse_string(x)
-    if isinstance(x, Decimal):
-        if not x.is_finite():
-            raise NotANumberError(f"{x!r} is not a finite number")
-        if x and abs(x.adjusted()) > MAX_DECIMAL_EXPONENT:  # as for strings: no astronomically large integers
-            raise NotANumberError(f"{x!r} has a decimal exponent beyond +-{MAX_DECIMAL_EXPONENT}")
-        return _from_fraction(Fraction(x))
-    mod = type(x).__module__ or ""
-    if mod.startswith("numpy"):
-        return _from_numpy_scalar(x, approximate)
-    if mod.startswith("sympy"):
-        return _from_sympy(x)
-    if isinstance(x, complex):
-        raise NotANumberError(f"complex number {x!r} is not a real rational")
-    if isinstance(x, Integral):
-        return fmpq(int(x))
-    raise NotANumberError(f"{x!r} of type {type(x).__name__} is not a number")
-
-
-def _from_float(x: float, approximate: int | None) -> fmpq:
-    if math.isnan(x) or math.isinf(x):
-        raise NotANumberError(f"{x!r} is not a finite number")
-    return _from_fraction(_approx(Fraction(x), approximate))
-
-
-def _approx(f: Fraction, approximate: int | None) -> Fraction:
-    if approximate is None:
-        return f
-    if not isinstance(approximate, int) or isinstance(approximate, bool) or approximate < 1:
-        raise NotANumberError(f"approximate must be a positive int (a maximal denominator), got {approximate!r}")
-    return f.limit_denominator(approximate)
-
-
-def _from_numpy_scalar(x, approximate: int | None) -> fmpq:
-    import numpy as np
-
-    if isinstance(x, np.bool_):
-        raise NotANumberError(f"booleans are not numbers here (got {x!r})")
-    if isinstance(x, np.integer):
-        return fmpq(int(x))
-    if isinstance(x, np.floating):
-        if not np.isfinite(x):
-            raise NotANumberError(f"{x!r} is not a finite number")
-        num, den = x.as_integer_ratio()
-        return _from_fraction(_approx(Fraction(int(num), int(den)), approximate))
-    if isinstance(x, np.ndarray) and x.ndim == 0:
-        return _from_numpy_scalar(x[()], approximate)
-    raise NotANumberError(f"{x!r} of numpy type {type(x).__name__} is not a real number")
-
-
-def _from_sympy(x) -> fmpq:
-    import sympy
-
-    if isinstance(x, sympy.Rational):  # includes Integer
-        return fmpq(int(x.p), int(x.q))
-    raise NotANumberError(f"sympy object {x!r} is not a rational number")
-
-
-def to_fraction(x) -> Fraction:
-    """The exact rational ``x`` as a :class:`fractions.Fraction`."""
-    q = to_rational(x)
-    return Fraction(int(q.p), int(q.q))
-
 
 def sign(x) -> int:
     """-1, 0 or +1: the sign of the exact rational ``x``."""
@@ -415,34 +266,8 @@ def _ratio(u: Vector, v: Vector):
 # Matrices
 # ---------------------------------------------------------------------------------------------------------------
 
-def _rows_of(data) -> list:
-    """A list of row lists from nested sequences or a 2-d array, with ragged and scalar inputs rejected."""
-    if isinstance(data, (str, bytes)):
-        raise ShapeError("a matrix is built from a list of rows, not a string")
-    if isinstance(data, (set, frozenset, dict)):
-        raise ShapeError(f"a matrix is built from an ordered list of rows, not a {type(data).__name__}")
-    if hasattr(data, "ndim") and hasattr(data, "tolist") and not isinstance(data, (list, tuple)):
-        if data.ndim != 2:
-            raise ShapeError(f"expected a 2-dimensional array, got shape {data.shape}")
-        return [list(r) for r in data]
-    try:
-        rows = list(data)
-    except TypeError:
-        raise ShapeError(f"{data!r} is not a list of rows") from None
-    out = []
-    for i, r in enumerate(rows):
-        if isinstance(r, Vector):
-            out.append(list(r))
-            continue
-        if isinstance(r, (str, bytes, set, frozenset, dict)) or not hasattr(r, "__iter__"):
-            raise ShapeError(f"matrix row {i} is not a sequence (got {r!r})")
-        out.append(list(r))
-    if out:
-        n = len(out[0])
-        for i, r in enumerate(out):
-            if len(r) != n:
-                raise ShapeError(f"ragged matrix: row 0 has {n} entries but row {i} has {len(r)}")
-    return out
+def _is_empty(rows) -> bool:
+    return isinstance(rows, (list, tuple)) and len(rows) == 0
 
 
 class Matrix:
@@ -464,20 +289,14 @@ class Matrix:
         if isinstance(rows, fmpz_mat):
             self._m = fmpq_mat(rows)
             return
-        if type(rows).__module__.startswith("sympy"):
-            rows = rows.tolist()
-        r = _rows_of(rows)
-        nr = len(r)
-        nc = len(r[0]) if r else (shape[1] if shape else 0)
-        entries = []
-        for i, row in enumerate(r):
-            for j, x in enumerate(row):
-                if isinstance(x, (list, tuple, Vector)):
-                    raise ShapeError(f"matrix entry ({i}, {j}) is itself a sequence")
-                entries.append(to_rational(x))
-        if shape is not None and (nr, nc) != tuple(shape):
-            raise ShapeError(f"expected a {shape[0]}x{shape[1]} matrix, got {nr}x{nc}")
-        self._m = fmpq_mat(nr, nc, entries)
+        if rows is None:
+            rows_of(rows)  # raises: None is not a list of rows
+        if isinstance(rows, (list, tuple)) and rows and all(isinstance(r, Vector) for r in rows):
+            rows = [list(r._e) for r in rows]
+        m = parse_matrix(rows, None, shape[1] if shape is not None and _is_empty(rows) else None)
+        if shape is not None and (m.nrows(), m.ncols()) != tuple(shape):
+            raise ShapeError(f"expected a {shape[0]}x{shape[1]} matrix, got {m.nrows()}x{m.ncols()}")
+        self._m = m
 
     @classmethod
     def _wrap(cls, m: fmpq_mat) -> "Matrix":

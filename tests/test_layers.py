@@ -16,7 +16,7 @@ PKG = pathlib.Path(__file__).resolve().parents[1] / "exactchiral"
 #: "Layout and architecture" section states the same order)
 LAYERS = {
     "errors": 0, "optional": 0, "outcome": 1, "__version__": 0,
-    "numbers": 1, "polynomials": 1, "parse": 1,
+    "parse": 0.5, "numbers": 1, "polynomials": 1,
     "cones": 2, "geometry": 2, "io": 2, "floating": 2, "predicates": 2,
     "tensors": 3, "generate": 3,
     "chirality": 4, "estimation": 4,

@@ -31,7 +31,7 @@ from ..numbers import Matrix, Vector
 
 __all__ = ["forms", "DomainMembership", "decide_definition_1", "chirality", "in_theorem_1_set",
            "in_remark_4_cone", "nonempty", "EmptinessAnswer", "check_membership_witness",
-           "check_membership_certificate", "check_emptiness_answer", "theorem_2_independent"]
+           "check_membership_certificate", "check_emptiness_answer", "theorem_2_independent", "eps_for"]
 
 
 def forms(arr: Arrangement) -> list:
@@ -56,7 +56,7 @@ class DomainMembership:
     detail: str = field(default="", repr=False)
 
 
-def _eps_for(values: list, slopes: list) -> fmpq:
+def eps_for(values: list, slopes: list) -> fmpq:
     """The largest ε_0 <= 1 of the form 1/2^k (or half a ratio) with values + ε slopes > 0 on (0, ε_0] where
     values >= 0 and value = 0 implies slope > 0."""
     eps = fmpq(1)
@@ -64,6 +64,9 @@ def _eps_for(values: list, slopes: list) -> fmpq:
         if a > 0 and b < 0:
             eps = min(eps, a / (-b) / 2)
     return eps
+
+
+_eps_for = eps_for  # the old private name, kept for the claim modules until they are updated
 
 
 def decide_definition_1(q, arr: Arrangement) -> DomainMembership:
@@ -89,7 +92,7 @@ def decide_definition_1(q, arr: Arrangement) -> DomainMembership:
         else:
             d = Vector([0, 0, 0, 0])
         slopes = [l.dot(d) for _, l in fs]
-        eps = _eps_for(vals, slopes)
+        eps = eps_for(vals, slopes)
         point = q * s + d * eps
         return DomainMembership(q, True, witness={"s": s, "d": d, "eps": eps, "point": point})
     return DomainMembership(q, False, certificate=cert)
