@@ -8,26 +8,109 @@ the user's instance (cameras and points): it shares no code with the solver or w
 * "no" (:func:`check_no`): either two sign products sigma_ik sigma_jk != sigma_il sigma_jl (no signing exists,
   Lemma 5), or Motzkin multipliers proving both linear systems T_1 and T_2 of the signed reconstruction
   infeasible (the reduction of Theorem 6 in :mod:`.cheiral`).
+
+A certificate of the wrong type (a bool, NaN, a string that is not a number, a ragged or wrongly shaped matrix, a
+number of more than :data:`MAX_BITS` bits, a certificate that is not a mapping) raises
+:class:`~exactchiral.errors.CertificateFormatError` at once; a well-formed but wrong one is rejected (False).
+Floats are read as the binary value they hold (``0.1`` is 3602879701896397/2^55), as everywhere in the package.
 """
 
 from __future__ import annotations
 
+import math
 from fractions import Fraction
 
-__all__ = ["check_yes", "check_no"]
+from ..errors import CertificateFormatError
+
+__all__ = ["check_yes", "check_no", "MAX_BITS"]
+
+#: numbers with a numerator or denominator of more bits than this are refused unread (about 78,900 digits)
+MAX_BITS = 1 << 18
+
+
+def _small(n: int) -> int:
+    if n.bit_length() > MAX_BITS:
+        raise CertificateFormatError(f"a number of more than {MAX_BITS} bits is refused unread")
+    return n
 
 
 def _F(x) -> Fraction:
+    """The exact rational ``x`` denotes (int, Fraction, finite float, numeric string, fmpq / sympy Rational,
+    numpy scalar), or a :class:`CertificateFormatError`."""
+    if isinstance(x, bool) or type(x).__name__ == "bool_":
+        raise CertificateFormatError(f"boolean {x!r} is not a number")
     if isinstance(x, Fraction):
+        _small(x.numerator)
+        _small(x.denominator)
         return x
     if isinstance(x, int):
+        return Fraction(_small(x))
+    if isinstance(x, float) or (type(x).__module__ == "numpy" and "float" in type(x).__name__):
+        x = float(x)
+        if not math.isfinite(x):
+            raise CertificateFormatError(f"{x!r} is not a finite number")
         return Fraction(x)
-    s = str(x)
-    return Fraction(s)
+    if type(x).__module__ == "numpy" and "int" in type(x).__name__:
+        return Fraction(int(x))
+    if hasattr(x, "p") and hasattr(x, "q") and not isinstance(x, str):  # flint fmpq, sympy Rational
+        return Fraction(_small(int(x.p)), _small(int(x.q)))
+    if type(x).__module__.startswith("flint") and hasattr(x, "__int__") and not hasattr(x, "nrows"):  # fmpz
+        return Fraction(_small(int(x)))
+    if isinstance(x, str):
+        if len(x) > MAX_BITS // 3:
+            raise CertificateFormatError(f"a string of {len(x)} characters is refused unread")
+        try:
+            t = x.strip().lower()
+            if "x" in t or ("e" in t and abs(int(t.split("e", 1)[1])) > 10_000):
+                raise ValueError  # hexadecimal, or an exponent that would build an astronomically large integer
+            return _F(Fraction(t))
+        except (ValueError, ZeroDivisionError):
+            raise CertificateFormatError(f"string {x!r} is not a rational number ('3', '-2/7', '0.125')") from None
+    raise CertificateFormatError(f"{x!r} of type {type(x).__name__} is not a number")
 
 
-def _mat(M) -> list:
-    return [[_F(x) for x in row] for row in (M.to_strings() if hasattr(M, "to_strings") else M)]
+def _seq(v, what: str) -> list:
+    if isinstance(v, (str, bytes, dict, set, frozenset, int, float, Fraction)) or v is None \
+            or (hasattr(v, "p") and hasattr(v, "q")):
+        raise CertificateFormatError(f"{what} must be a sequence, got {type(v).__name__}")
+    if hasattr(v, "to_strings"):
+        v = v.to_strings()
+    elif hasattr(v, "tolist"):
+        v = v.tolist()
+    try:
+        return list(v)
+    except TypeError:
+        raise CertificateFormatError(f"{what} must be a sequence, got {type(v).__name__}") from None
+
+
+def _vec(v, what: str) -> list:
+    items = _seq(v, what)
+    if any(isinstance(x, (list, tuple)) for x in items):
+        raise CertificateFormatError(f"{what} is nested: expected a flat list of numbers")
+    return [_F(x) for x in items]
+
+
+def _mat(M, what: str = "matrix", shape: tuple | None = None) -> list:
+    rows = [_vec(r, f"{what} row {i}") for i, r in enumerate(_seq(M, what))]
+    if rows and any(len(r) != len(rows[0]) for r in rows):
+        raise CertificateFormatError(f"{what} is ragged")
+    if shape is not None and (len(rows), len(rows[0]) if rows else 0) != shape:
+        raise CertificateFormatError(f"{what} must be {shape[0]}x{shape[1]}")
+    return rows
+
+
+def _cameras(cameras) -> list:
+    return [_mat(A.matrix if hasattr(A, "matrix") else A, f"camera {i + 1}", (3, 4)) for i, A in enumerate(cameras)]
+
+
+def _points(points) -> list:
+    out = []
+    for k, q in enumerate(points):
+        v = _vec(q, f"point {k + 1}")
+        if len(v) != 4:
+            raise CertificateFormatError(f"point {k + 1} must have 4 coordinates")
+        out.append(v)
+    return out
 
 
 def _det(M: list) -> Fraction:
@@ -91,9 +174,8 @@ def _sign(x) -> int:
 
 def check_yes(cameras, points, H) -> bool:
     """(A H^{-1}, H Q) has finite cameras and every H q_k finite with positive depth in every camera."""
-    As = [_mat(A.matrix if hasattr(A, "matrix") else A) for A in cameras]
-    qs = [[_F(x) for x in (q.to_strings() if hasattr(q, "to_strings") else q)] for q in points]
-    Hm = _mat(H)
+    As, qs = _cameras(cameras), _points(points)
+    Hm = _mat(H, "H", (4, 4))
     if _det(Hm) == 0:
         return False
     Hinv = _inverse(Hm)
@@ -111,11 +193,23 @@ def check_yes(cameras, points, H) -> bool:
     return True
 
 
+def _field(cert, name: str):
+    if isinstance(cert, dict):
+        if name not in cert:
+            raise CertificateFormatError(f"the Motzkin certificate has no {name!r}")
+        return cert[name]
+    if not hasattr(cert, name):
+        raise CertificateFormatError(f"a Motzkin certificate (y_strict, y_nonstrict, y_equal) is expected, got "
+                                     f"{type(cert).__name__}")
+    return getattr(cert, name)
+
+
 def _motzkin_ok(strict_rows, nonstrict_rows, cert) -> bool:
     """y_S >= 0, y_B >= 0, y_S != 0, S^T y_S + B^T y_B = 0 (homogeneous Gordan-type certificate)."""
-    yS = [_F(x) for x in cert.y_strict.to_strings()]
-    yB = [_F(x) for x in cert.y_nonstrict.to_strings()]
-    if len(yS) != len(strict_rows) or len(yB) != len(nonstrict_rows) or list(cert.y_equal):
+    yS = _vec(_field(cert, "y_strict"), "y_strict")
+    yB = _vec(_field(cert, "y_nonstrict"), "y_nonstrict")
+    yC = _vec(_field(cert, "y_equal"), "y_equal")
+    if len(yS) != len(strict_rows) or len(yB) != len(nonstrict_rows) or yC:
         return False
     if any(v < 0 for v in yS + yB) or all(v == 0 for v in yS):
         return False
@@ -124,20 +218,35 @@ def _motzkin_ok(strict_rows, nonstrict_rows, cert) -> bool:
     return all(t == 0 for t in total)
 
 
+def _indices(t, what: str, length: int | None = None) -> list:
+    items = _seq(t, what)
+    if any(isinstance(i, bool) or not isinstance(i, int) for i in items):
+        raise CertificateFormatError(f"{what} must list integer indices, got {t!r}")
+    if length is not None and len(items) != length:
+        raise CertificateFormatError(f"{what} must have {length} indices, got {len(items)}")
+    return items
+
+
 def check_no(cameras, points, certificate: dict) -> bool:
     """Re-check a "no chiral H exists" certificate against the instance itself."""
-    As = [_mat(A.matrix if hasattr(A, "matrix") else A) for A in cameras]
-    qs = [[_F(x) for x in (q.to_strings() if hasattr(q, "to_strings") else q)] for q in points]
+    As, qs = _cameras(cameras), _points(points)
+    if not isinstance(certificate, dict):
+        raise CertificateFormatError(f"a 'no' certificate is a mapping, got {type(certificate).__name__}")
     rays = [_ray(A) for A in As]
     sig = [[_sign(_dot(n, q)) for q in qs] for n in rays]
     if any(s == 0 for row in sig for s in row):
         return False  # not a projective reconstruction
     if "unsignable" in certificate:
-        i, j, k, l = certificate["unsignable"]
+        i, j, k, l = _indices(certificate["unsignable"], "unsignable", 4)
+        m, n = len(As), len(qs)
+        if not (0 <= i < m and 0 <= j < m and 0 <= k < n and 0 <= l < n):
+            return False  # indices of another instance
         return sig[i][k] * sig[j][k] != sig[i][l] * sig[j][l]
+    if not {"T1", "T2"} <= set(certificate):
+        raise CertificateFormatError("a 'no' certificate has 'unsignable', or 'flips', 'T1' and 'T2'")
     signed = [[x * sig[0][k] for x in q] for k, q in enumerate(qs)]
     flips = sorted(k for k in range(len(qs)) if sig[0][k] < 0)
-    if sorted(certificate.get("flips", [])) != flips:
+    if sorted(_indices(certificate.get("flips", []), "flips")) != flips:
         return False
     sigma = [_sign(_dot(n, signed[0])) for n in rays]
     if any(_sign(_dot(n, q)) != s for n, s in zip(rays, sigma) for q in signed):

@@ -26,8 +26,10 @@ from dataclasses import dataclass, field
 from flint import fmpq
 
 from ..cones import feasible
+from ..errors import CertificateFormatError
 from ..geometry import N_INF, Arrangement, as_point
 from ..numbers import Matrix, Vector
+from ..parse import certificate_number, certificate_vector
 
 __all__ = ["forms", "DomainMembership", "decide_definition_1", "chirality", "in_theorem_1_set",
            "in_remark_4_cone", "nonempty", "EmptinessAnswer", "check_membership_witness",
@@ -103,18 +105,35 @@ def chirality(q, arr: Arrangement) -> int:
     return 1 if decide_definition_1(q, arr).inside else 0
 
 
+def _mapping(x, what: str) -> dict:
+    if not isinstance(x, dict):
+        raise CertificateFormatError(f"{what} must be a mapping, got {type(x).__name__}")
+    return x
+
+
+def _sign_field(s, what: str) -> int:
+    if isinstance(s, bool) or not isinstance(s, int):
+        raise CertificateFormatError(f"{what} must be the integer 1 or -1, got {s!r}")
+    return s
+
+
 def check_membership_witness(q, arr: Arrangement, witness: dict) -> bool:
     """Independent re-check of a Definition 1 witness: every form l in (n_1..n_m, n_inf) is positive on
     s q + ε d for all 0 < ε <= eps (affine in ε: positive at eps, and at 0+ either positive or zero with positive
-    slope), hence s q + ε d is finite with positive depth in every camera and tends to s q."""
+    slope), hence s q + ε d is finite with positive depth in every camera and tends to s q.  A witness of the
+    wrong type (not a mapping, s not an int, d not a flat list of numbers, eps not a number) raises
+    :class:`~exactchiral.errors.CertificateFormatError`."""
     q = as_point(q)
-    if not isinstance(witness, dict) or not {"s", "d", "eps"} <= set(witness):
+    witness = _mapping(witness, "a Definition 1 witness")
+    missing = {"s", "d", "eps"} - set(witness)
+    if missing:
+        raise CertificateFormatError(f"a Definition 1 witness needs s, d and eps; missing {sorted(missing)}")
+    s = _sign_field(witness["s"], "witness s")
+    d = certificate_vector(witness["d"], "witness d")
+    eps = certificate_number(witness["eps"], "witness eps")
+    if s not in (1, -1) or not eps > 0 or len(d) != 4:
         return False
-    from ..numbers import to_rational
-
-    s, d, eps = witness["s"], Vector(witness["d"]), to_rational(witness["eps"])
-    if s not in (1, -1) or not eps > 0:
-        return False
+    d = Vector._raw(tuple(d))
     for _, l in forms(arr):
         a, b = s * l.dot(q), l.dot(d)
         if not (a + eps * b > 0 and (a > 0 or (a == 0 and b > 0))):
@@ -123,19 +142,31 @@ def check_membership_witness(q, arr: Arrangement, witness: dict) -> bool:
 
 
 def check_membership_certificate(q, arr: Arrangement, certificate: dict) -> bool:
-    """Independent re-check of a non-membership certificate for both signs s = ±1."""
+    """Independent re-check of a non-membership certificate for both signs s = ±1: for each s either a form with
+    s l(q) < 0 (strictly), or a Gordan vector y >= 0, y != 0 over forms that vanish at q with sum y_l l = 0.  A
+    label that names no form of this arrangement is a certificate of another instance (rejected); a certificate
+    of the wrong type raises :class:`~exactchiral.errors.CertificateFormatError`."""
     q = as_point(q)
+    certificate = _mapping(certificate, "a Definition 1 certificate")
     fs = dict(forms(arr))
     for s in (1, -1):
         c = certificate.get(f"s={s:+d}")
         if c is None:
             return False
+        c = _mapping(c, f"the certificate for s={s:+d}")
         if "form" in c:
-            if s * fs[c["form"]].dot(q) >= 0:
+            if not isinstance(c["form"], str):
+                raise CertificateFormatError(f"a form label is a string like 'n_1', got {c['form']!r}")
+            if c["form"] not in fs or s * fs[c["form"]].dot(q) >= 0:
                 return False
             continue
-        y = c["gordan"]
-        if not y or any(v < 0 for v in y.values()) or all(v == 0 for v in y.values()):
+        if "gordan" not in c:
+            raise CertificateFormatError(f"the certificate for s={s:+d} has neither 'form' nor 'gordan'")
+        y = _mapping(c["gordan"], "a Gordan vector {label: y_l}")
+        y = {lab: certificate_number(v, f"gordan[{lab!r}]") for lab, v in y.items()}
+        if not y or any(lab not in fs for lab in y):
+            return False
+        if any(v < 0 for v in y.values()) or all(v == 0 for v in y.values()):
             return False
         if any(fs[lab].dot(q) != 0 for lab in y):
             return False
@@ -189,14 +220,20 @@ def nonempty(arr: Arrangement) -> EmptinessAnswer:
 
 def check_emptiness_answer(arr: Arrangement, ans: EmptinessAnswer) -> bool:
     """Independent re-check: a witness has q_4 != 0 and positive depth in every camera; a certificate is
-    y >= 0, y != 0, N y = 0."""
+    y >= 0, y != 0, N y = 0.  An answer of the wrong type raises
+    :class:`~exactchiral.errors.CertificateFormatError`."""
+    if not isinstance(ans.nonempty, bool):
+        raise CertificateFormatError(f"nonempty must be True or False, got {ans.nonempty!r}")
     if ans.nonempty:
-        q = ans.witness
+        q = certificate_vector(ans.witness, "the Theorem 2 witness q")
+        if len(q) != 4:
+            return False
+        q = Vector._raw(tuple(q))
         return q[3] != 0 and all(A.depth_sign(q) == 1 for A in arr)
-    y = ans.certificate
+    y = certificate_vector(ans.certificate, "the Gordan vector y")
     if len(y) != arr.m + 1 or any(v < 0 for v in y) or all(v == 0 for v in y):
         return False
-    return (arr.N @ y).is_zero()
+    return (arr.N @ Vector._raw(tuple(y))).is_zero()
 
 
 def theorem_2_independent(arr: Arrangement) -> bool:

@@ -66,9 +66,10 @@ from dataclasses import dataclass, field
 
 from flint import fmpq
 
-from ..errors import CameraError
+from ..errors import CameraError, CertificateFormatError
 from ..geometry import N_INF, Arrangement, Camera
 from ..numbers import Matrix, Vector, hstack, identity
+from ..parse import certificate_vector
 from .domain import decide_definition_1
 from .reconstruction import Reconstruction, sign_reconstruction
 
@@ -381,16 +382,30 @@ def make_euclidean_chiral(rec: Reconstruction, frame: str = "original") -> Eucli
 
 
 def check_euclidean_answer(rec: Reconstruction, ans: EuclideanChiralAnswer) -> bool:
-    """Re-check a "yes": H invertible, each A_i H^{-1} times the reported sign is exactly [R | t] with R in
-    SO(3), and each H q_k (for the signed representatives; signs do not matter in P^3) is in D by Definition 1."""
+    """Re-check a "yes": H invertible, each A_i H^{-1} times the reported sign (one sign +-1 per camera) is exactly
+    [R | t] with R in SO(3), and each H q_k (for the signed representatives; signs do not matter in P^3) is in D by
+    Definition 1.  A "no" is not checked here (``check`` re-checks it choice by choice); wrong types raise
+    :class:`~exactchiral.errors.CertificateFormatError`."""
+    if not isinstance(ans.possible, bool):
+        raise CertificateFormatError(f"possible must be True or False, got {ans.possible!r}")
     if not ans.possible:
         return False
-    H = ans.H
+    if ans.H is None or isinstance(ans.H, (str, bytes, dict)) or not hasattr(ans.H, "__iter__") \
+            and not isinstance(ans.H, Matrix):
+        raise CertificateFormatError(f"H must be a 4x4 matrix, got {type(ans.H).__name__}")
+    rows = [certificate_vector(r, f"H row {k}") for k, r in enumerate(ans.H.rows() if isinstance(ans.H, Matrix)
+                                                                       else list(ans.H))]
+    signs = ans.camera_signs
+    if not isinstance(signs, (list, tuple)) or any(isinstance(s, bool) or not isinstance(s, int) for s in signs):
+        raise CertificateFormatError(f"camera_signs must be a list of the integers 1 and -1, got {signs!r}")
+    if len(rows) != 4 or any(len(r) != 4 for r in rows) or len(signs) != rec.m or any(s not in (1, -1) for s in signs):
+        return False
+    H = Matrix(rows)
     if H.det() == 0:
         return False
     Hi = H.inverse()
     cams = []
-    for A, s in zip(rec.cameras, ans.camera_signs):
+    for A, s in zip(rec.cameras, signs):
         M = A.matrix @ Hi * s
         if not is_rotation(M[:, 0:3]):
             return False

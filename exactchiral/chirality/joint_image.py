@@ -76,9 +76,10 @@ from itertools import combinations, permutations
 from flint import fmpq
 
 from ..cones import feasible
-from ..errors import ArrangementError, PointError, ShapeError
+from ..errors import ArrangementError, CertificateFormatError, PointError, ShapeError
 from ..geometry import N_INF, Arrangement
 from ..numbers import Matrix, Vector, as_vector, projectively_equal, sign
+from ..parse import certificate_index, certificate_number, certificate_vector
 from .domain import check_membership_witness, decide_definition_1, forms, nonempty
 
 __all__ = [
@@ -181,15 +182,45 @@ def _q_basis(K: list) -> list:
     return [R.row(i) for i in range(len(piv))]
 
 
+def _cvec(v, what: str, length: int):
+    """A certificate vector as a :class:`Vector`, or None when its length names another instance; wrong types
+    raise :class:`~exactchiral.errors.CertificateFormatError`."""
+    out = certificate_vector(v, what)
+    return Vector._raw(tuple(out)) if len(out) == length else None
+
+
+def _cmap(x, what: str) -> dict:
+    if not isinstance(x, dict):
+        raise CertificateFormatError(f"{what} must be a mapping, got {type(x).__name__}")
+    return x
+
+
+def _cbool(x, what: str) -> bool:
+    if not isinstance(x, bool):
+        raise CertificateFormatError(f"{what} must be True or False, got {x!r}")
+    return x
+
+
+def _maps_to(arr: Arrangement, p: list, q, lam) -> bool:
+    """A_i q = lambda_i p_i with every lambda_i != 0 (so q is no centre and phi_A(q) = p)."""
+    return q is not None and lam is not None and all(
+        lam[i] != 0 and A.matrix @ q == p[i] * lam[i] for i, A in enumerate(arr))
+
+
 def check_joint_image_answer(arr: Arrangement, p, ans: JointImageAnswer) -> bool:
     """Independent re-check: a preimage satisfies A_i q = lambda_i p_i with every lambda_i != 0; a certificate
-    satisfies y^T M(p) = e_{4+i}^T (rebuilt from the cameras and p)."""
+    satisfies y^T M(p) = e_{4+i}^T (rebuilt from the cameras and p).  Wrong types raise
+    :class:`~exactchiral.errors.CertificateFormatError`."""
     p = image_tuple(arr, p)
-    if ans.inside:
-        q, lam = ans.preimage, ans.lambdas
-        return all(lam[i] != 0 and A.matrix @ q == p[i] * lam[i] for i, A in enumerate(arr))
-    i, y = ans.certificate["camera"], ans.certificate["y"]
     m = arr.m
+    if _cbool(ans.inside, "inside"):
+        return _maps_to(arr, p, _cvec(ans.preimage, "preimage q", 4), _cvec(ans.lambdas, "lambdas", m))
+    cert = _cmap(ans.certificate, "a joint-image certificate {camera, y}")
+    if not {"camera", "y"} <= set(cert):
+        raise CertificateFormatError("a joint-image certificate has the keys 'camera' and 'y'")
+    i, y = certificate_index(cert["camera"], "camera"), _cvec(cert["y"], "y", 3 * m)
+    if y is None or not 0 <= i < m:
+        return False
     for col in range(4 + m):
         acc = fmpq(0)
         for k, A in enumerate(arr):
@@ -255,11 +286,23 @@ def decide_joint_image_closure(arr: Arrangement, p) -> ClosureAnswer:
 
 
 def check_closure_certificate(arr: Arrangement, p, Y: Matrix) -> bool:
-    """Y M(p) = I: ker M(p) = 0, so p is neither in J_A nor in any E_j."""
+    """Y M(p) = I: ker M(p) = 0, so p is neither in J_A nor in any E_j.  Y is (4 + m) x 3m; another shape is a
+    certificate of another instance (rejected), entries of the wrong type raise
+    :class:`~exactchiral.errors.CertificateFormatError`."""
     M = reconstruction_matrix(arr, p)
     n = M.ncols
-    P = Y @ M
+    rows = [certificate_vector(r, f"Y row {k}") for k, r in enumerate(
+        Y.rows() if isinstance(Y, Matrix) else _rows_of_certificate(Y, "Y"))]
+    if len(rows) != n or any(len(r) != M.nrows for r in rows):
+        return False
+    P = Matrix(rows) @ M
     return all(P[r, c] == (1 if r == c else 0) for r in range(n) for c in range(n))
+
+
+def _rows_of_certificate(Y, what: str) -> list:
+    if isinstance(Y, (str, bytes, dict, set, frozenset)) or not hasattr(Y, "__iter__"):
+        raise CertificateFormatError(f"{what} must be a matrix (a list of rows), got {type(Y).__name__}")
+    return list(Y.tolist() if hasattr(Y, "tolist") else Y)
 
 
 class MultiviewConstraints:
@@ -588,13 +631,22 @@ def check_chiral_closure_witness(arr: Arrangement, p, witness: dict) -> bool:
     * preimage route: A_i q = lambda_i p_i, lambda_i != 0, and q's Definition 1 witness checks.
     * centre route: x has every form > 0 (so D_A != {} and D_A = P(Q)); c_j and c_j + eps d have every form >= 0
       (so by convexity c_j + e d is in Q for 0 <= e <= eps); A_j d = mu p_j with mu != 0; p_i ~ A_i c_j (i != j).
-      Then phi_A(c_j + e d) -> p as e -> 0+ through points of D_A (module theorem)."""
+      Then phi_A(c_j + e d) -> p as e -> 0+ through points of D_A (module theorem).
+    Wrong types raise :class:`~exactchiral.errors.CertificateFormatError`."""
     p = image_tuple(arr, p)
+    witness = _cmap(witness, "a closure witness")
     if "q" in witness:
-        q, lam = witness["q"], witness["lambdas"]
-        ok = all(lam[i] != 0 and A.matrix @ q == p[i] * lam[i] for i, A in enumerate(arr))
-        return ok and check_membership_witness(q, arr, witness["definition_1"])
-    j, d, mu, eps, x = witness["j"], witness["d"], witness["mu"], witness["eps"], witness["interior"]
+        if not {"lambdas", "definition_1"} <= set(witness):
+            raise CertificateFormatError("a preimage-route witness has q, lambdas and definition_1")
+        q, lam = _cvec(witness["q"], "q", 4), _cvec(witness["lambdas"], "lambdas", arr.m)
+        return _maps_to(arr, p, q, lam) and check_membership_witness(q, arr, witness["definition_1"])
+    if not {"j", "d", "mu", "eps", "interior"} <= set(witness):
+        raise CertificateFormatError("a centre-route witness has j, d, mu, eps and interior")
+    j = certificate_index(witness["j"], "j")
+    d, x = _cvec(witness["d"], "d", 4), _cvec(witness["interior"], "interior", 4)
+    mu, eps = certificate_number(witness["mu"], "mu"), certificate_number(witness["eps"], "eps")
+    if not 0 <= j < arr.m or d is None or x is None:
+        return False
     fs = [l for _, l in forms(arr)]
     c = arr.cameras[j].cramer_center / arr.cameras[j].det_G
     if not (eps > 0 and mu != 0):
@@ -634,30 +686,73 @@ def in_exceptional(arr: Arrangement, p) -> bool:
     return any(all(projectively_equal(u, v) for u, v in zip(p, pt)) for _, pt in lemma_1_exceptional_points(arr))
 
 
+def _fibre_basis(arr: Arrangement, p: list) -> list:
+    """A basis of the q-parts of ker M(p), rebuilt from the instance (the preimages of p, centres included)."""
+    K = reconstruction_matrix(arr, p).nullspace()
+    qs = [k[0:4] for k in K if not k[0:4].is_zero()]
+    if not qs:
+        return []
+    R, piv = Matrix.from_rows(qs).rref()
+    return [R.row(i) for i in range(len(piv))]
+
+
+def _check_line_certificate(arr: Arrangement, p: list, line) -> bool:
+    """The preimage line of p (rebuilt: ker M(p) has a 2-dimensional q-part) meets P(Q) only in centres: a
+    Gordan vector y >= 0, y != 0 over forms with sum y_l l = 0 on the line proves that K = {(x, y) : l(x u + y w)
+    >= 0} has empty interior, so every nonzero point of K makes some live form vanish; the checker lists those
+    null directions itself and requires each one in K to be a centre.  (D_A is contained in P(Q) always.)"""
+    line = _cmap(line, "a line certificate")
+    if "gordan" not in line:
+        raise CertificateFormatError("a line certificate has a 'gordan' vector {label: y_l}")
+    basis = _fibre_basis(arr, p)
+    if len(basis) != 2:
+        return False
+    u, w = basis
+    fs = dict(forms(arr))
+    y = {lab: certificate_number(v, f"gordan[{lab!r}]") for lab, v in _cmap(line["gordan"], "gordan").items()}
+    if not y or any(lab not in fs for lab in y) or any(v < 0 for v in y.values()) or all(v == 0 for v in y.values()):
+        return False
+    if sum((fs[lab].dot(u) * v for lab, v in y.items()), fmpq(0)) != 0 \
+            or sum((fs[lab].dot(w) * v for lab, v in y.items()), fmpq(0)) != 0:
+        return False
+    live = [(l.dot(u), l.dot(w)) for l in fs.values() if (l.dot(u), l.dot(w)) != (0, 0)]
+    if not live:
+        return False  # the whole line lies in Q: it meets D_A off the centres
+    for f in live:
+        for r in ((f[1], -f[0]), (-f[1], f[0])):
+            if all(g[0] * r[0] + g[1] * r[1] >= 0 for g in live) and not _is_centre(arr, u * r[0] + w * r[1]):
+                return False
+    return True
+
+
 def check_chiral_answer(arr: Arrangement, p, ans: ChiralAnswer) -> bool:
     """Independent re-check of :func:`decide_chiral_joint_image`: inside — q maps to p with nonzero lambdas and
     q's Definition 1 witness checks; outside — the J_A certificate, or the unique preimage (rank M(p) = m + 3)
     with a Definition 1 non-membership certificate, or the Gordan certificate of D_A = {}, or (preimage line) a
-    Gordan vector for the forms on the line and every candidate ray a centre."""
+    Gordan vector for the forms on the line (re-checked on a basis of the line rebuilt from the instance) and every
+    null direction in K a centre (:func:`_check_line_certificate`).  Wrong types raise
+    :class:`~exactchiral.errors.CertificateFormatError`."""
     from .domain import check_emptiness_answer, check_membership_certificate, EmptinessAnswer
 
     p = image_tuple(arr, p)
-    if ans.inside:
-        q, lam = ans.preimage, ans.lambdas
-        ok = all(lam[i] != 0 and A.matrix @ q == p[i] * lam[i] for i, A in enumerate(arr))
-        return ok and check_membership_witness(q, arr, ans.domain_witness)
-    c = ans.certificate
+    if _cbool(ans.inside, "inside"):
+        q, lam = _cvec(ans.preimage, "preimage", 4), _cvec(ans.lambdas, "lambdas", arr.m)
+        return _maps_to(arr, p, q, lam) and check_membership_witness(q, arr, ans.domain_witness)
+    c = _cmap(ans.certificate, "an X_A certificate")
     if "not_in_J" in c:
         return check_joint_image_answer(arr, p, JointImageAnswer(p, False, certificate=c["not_in_J"]))
     if "domain_empty" in c:
         return check_emptiness_answer(arr, EmptinessAnswer(False, certificate=c["domain_empty"]))
     if "preimage" in c:
-        q = c["preimage"]
+        q = _cvec(c["preimage"], "preimage", 4)
+        if q is None or q.is_zero():
+            return False
         M = reconstruction_matrix(arr, p)
         maps = all(projectively_equal(A.matrix @ q, u) for A, u in zip(arr, p))
-        return maps and M.rank() == M.ncols - 1 and check_membership_certificate(q, arr, c["definition_1"])
-    line = c["line"]
-    return all(_is_centre(arr, r) for r in line["candidate_rays_in_K"])
+        return maps and M.rank() == M.ncols - 1 and check_membership_certificate(q, arr, c.get("definition_1"))
+    if "line" in c:
+        return _check_line_certificate(arr, p, c["line"])
+    raise CertificateFormatError("an X_A certificate has one of not_in_J, domain_empty, preimage, line")
 
 
 def check_chiral_closure_certificate(arr: Arrangement, p, cert: dict) -> bool:
@@ -665,35 +760,43 @@ def check_chiral_closure_certificate(arr: Arrangement, p, cert: dict) -> bool:
     certificate, see :func:`check_chiral_answer`), and for every j route (b) fails: p_i x e_ij != 0 for the named
     i, or c_j is certified outside D_A, or both tangent-cone LPs (mu > 0, mu < 0) have Motzkin certificates that
     the independent checker of :mod:`exactchiral.cones.certificates` accepts for the system rebuilt from the
-    cameras and p."""
+    cameras and p.  Wrong types raise :class:`~exactchiral.errors.CertificateFormatError`."""
     from ..cones.certificates import check_feasibility
     from .domain import EmptinessAnswer, check_emptiness_answer, check_membership_certificate
 
     p = image_tuple(arr, p)
+    cert = _cmap(cert, "a closure certificate")
     if "domain_empty" in cert:
         return check_emptiness_answer(arr, EmptinessAnswer(False, certificate=cert["domain_empty"]))
-    a = cert["a"]
-    if not check_chiral_answer(arr, p, ChiralAnswer(False, certificate=a)):
+    if "a" not in cert:
+        raise CertificateFormatError("a closure certificate has 'domain_empty', or 'a' and one 'b<j>' per camera")
+    if not check_chiral_answer(arr, p, ChiralAnswer(False, certificate=cert["a"])):
         return False
     for j in range(arr.m):
         b = cert.get(f"b{j + 1}")
         if b is None:
             return False
+        b = _cmap(b, f"b{j + 1}")
         if "not_in_E" in b:
-            i = b["not_in_E"]["camera"]
-            if i == j or projectively_equal(p[i], arr[i].matrix @ arr.centers[j]):
+            i = certificate_index(_cmap(b["not_in_E"], "not_in_E").get("camera"), "not_in_E camera")
+            if not 0 <= i < arr.m or i == j or projectively_equal(p[i], arr[i].matrix @ arr.centers[j]):
                 return False
             continue
         if "centre_not_in_D" in b:
             if not check_membership_certificate(arr.centers[j], arr, b["centre_not_in_D"]):
                 return False
             continue
+        if "tangent_cone_infeasible" not in b:
+            raise CertificateFormatError(f"b{j + 1} has one of not_in_E, centre_not_in_D, tangent_cone_infeasible")
+        tc = _cmap(b["tangent_cone_infeasible"], "tangent_cone_infeasible")
         c = arr.centers[j]
         active = [l for _, l in forms(arr) if l.dot(c) == 0]
         A = arr[j].matrix
         for s, key in ((1, "+"), (-1, "-")):
+            if key not in tc:
+                return False
             q = {"n": 5, "strict": [[0, 0, 0, 0, s]], "nonstrict": [list(l) + [0] for l in active],
                  "equal": [list(A.row(r)) + [-p[j][r]] for r in range(3)]}
-            if not check_feasibility(q, {"feasible": False, "certificate": b["tangent_cone_infeasible"][key]}):
+            if not check_feasibility(q, {"feasible": False, "certificate": tc[key]}):
                 return False
     return True

@@ -9,9 +9,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..errors import PointError
+from ..errors import CertificateFormatError, PointError
 from ..geometry import Arrangement, as_point
 from ..numbers import Vector, sign
+from ..parse import certificate_index
 from .domain import decide_definition_1
 
 __all__ = ["Reconstruction", "SigningAnswer"]
@@ -120,6 +121,14 @@ def sign_reconstruction(rec: Reconstruction) -> SigningAnswer:
 
 def check_signing_certificate(rec: Reconstruction, cert: tuple) -> bool:
     """Re-check (i, j, k, l): the products sigma_ik sigma_jk and sigma_il sigma_jl differ, and they do not
-    depend on the representatives (each q appears twice)."""
-    i, j, k, l = cert
+    depend on the representatives (each q appears twice).  Indices out of range name another instance (rejected);
+    a certificate that is not four integers raises :class:`~exactchiral.errors.CertificateFormatError`."""
+    if isinstance(cert, (str, bytes, dict, set)) or not hasattr(cert, "__iter__"):
+        raise CertificateFormatError(f"a signing certificate is four indices (i, j, k, l), got {cert!r}")
+    idx = [certificate_index(x, "signing certificate index") for x in cert]
+    if len(idx) != 4:
+        raise CertificateFormatError(f"a signing certificate is four indices (i, j, k, l), got {len(idx)}")
+    i, j, k, l = idx
+    if not (0 <= i < rec.m and 0 <= j < rec.m and 0 <= k < rec.n and 0 <= l < rec.n):
+        return False
     return rec.sigma(i, k) * rec.sigma(j, k) != rec.sigma(i, l) * rec.sigma(j, l)

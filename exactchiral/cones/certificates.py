@@ -1,11 +1,15 @@
 """The independent certificate checker.
 
-This module imports nothing from exactchiral (no solver, not even :mod:`exactchiral.numbers`): it converts the
-user's original inputs itself, to ``int`` and :class:`fractions.Fraction`, rebuilds the question from them and
-checks the certificate against it with exact integer / rational arithmetic.  A certificate produced for a
-different question, or tampered with, fails.
+This module imports nothing from exactchiral but the error types (no solver, not even :mod:`exactchiral.numbers`
+or :mod:`exactchiral.parse`): it converts the user's original inputs itself, to ``int`` and
+:class:`fractions.Fraction`, rebuilds the question from them and checks the certificate against it with exact
+integer / rational arithmetic.  A certificate produced for a different question, or tampered with, fails.
 
-Every ``check_*`` function returns ``True`` or ``False``; with ``explain=True`` it returns ``(ok, reason)``.
+Every ``check_*`` function returns ``True`` or ``False``; with ``explain=True`` it returns ``(ok, reason)``.  A
+certificate (or question) of the wrong *type* — a bool, NaN or an infinity, a string where a number or a vector
+belongs, a ragged or nested list, a number with more than :data:`MAX_BITS` bits, an unknown certificate kind —
+raises :class:`~exactchiral.errors.CertificateFormatError` at once (before any arithmetic on it); a well-formed
+but wrong certificate (wrong signs, wrong lengths, zero strict part, another instance's multipliers) is rejected.
 
 Questions are plain dicts with the keyword names of the solvers:
 
@@ -24,12 +28,14 @@ import operator
 from decimal import Decimal
 from fractions import Fraction
 
+from ..errors import CertificateFormatError
+
 __all__ = ["check_lp", "check_feasibility", "check_cone_membership", "check_dual_membership",
-           "check_dual_strict", "check_remark1", "CertificateFormatError"]
+           "check_dual_strict", "check_remark1", "CertificateFormatError", "MAX_BITS"]
 
-
-class CertificateFormatError(ValueError):
-    """A question given to the checker is malformed (not numbers, ragged rows, wrong lengths)."""
+#: numbers with a numerator or denominator of more bits than this are refused unread (about 78,900 digits)
+MAX_BITS = 1 << 18
+_MAX_CHARS = 2 * int(MAX_BITS * 0.30103) + 16
 
 
 class _Fail(Exception):
@@ -40,12 +46,20 @@ class _Fail(Exception):
 # exact conversion (int where possible, Fraction otherwise)
 # ---------------------------------------------------------------------------------------------------------------
 
+def _small(n: int, x) -> int:
+    if n.bit_length() > MAX_BITS:
+        raise CertificateFormatError(f"a number of more than {MAX_BITS} bits is refused unread")
+    return n
+
+
 def _num(x):
-    if isinstance(x, bool):
+    if isinstance(x, bool) or type(x).__name__ == "bool_":
         raise CertificateFormatError(f"boolean {x!r} is not a number")
     if isinstance(x, int):
-        return x
+        return _small(x, x)
     if isinstance(x, Fraction):
+        _small(x.numerator, x)
+        _small(x.denominator, x)
         return x if x.denominator != 1 else x.numerator
     if isinstance(x, float):
         if not math.isfinite(x):
@@ -54,26 +68,50 @@ def _num(x):
     if isinstance(x, Decimal):
         if not x.is_finite():
             raise CertificateFormatError(f"{x!r} is not a finite number")
-        return Fraction(x)
+        if x and abs(x.adjusted()) > _MAX_CHARS:
+            raise CertificateFormatError(f"{x!r} has an exponent too large to read")
+        return _num(Fraction(x))
     if isinstance(x, str):
         t = x.strip()
+        if len(t) > _MAX_CHARS:
+            raise CertificateFormatError(f"a string of {len(t)} characters is refused unread")
         try:
             if t.lower().lstrip("+-").startswith("0x"):
-                return Fraction(float.fromhex(t))
-            return Fraction(t)
-        except (ValueError, ZeroDivisionError):
+                return _num(Fraction(float.fromhex(t)))
+            if "e" in t.lower() and abs(int(t.lower().split("e")[1])) > _MAX_CHARS:
+                raise CertificateFormatError(f"string {x!r} has an exponent too large to read")
+            return _num(Fraction(t))
+        except (ValueError, ZeroDivisionError, OverflowError, IndexError):
             raise CertificateFormatError(f"string {x!r} is not a number") from None
     if hasattr(x, "p") and hasattr(x, "q"):  # flint fmpq, sympy Rational
-        return Fraction(int(x.p), int(x.q))
+        return _num(Fraction(int(x.p), int(x.q)))
     mod = type(x).__module__ or ""
-    if mod.startswith("numpy"):
+    if mod.startswith("numpy") and getattr(x, "ndim", 0) == 0:
         if "int" in type(x).__name__:
             return int(x)
         if "float" in type(x).__name__:
             return _num(float(x))
-    if mod.startswith("flint") and hasattr(x, "__int__"):  # fmpz
-        return int(x)
+    if mod.startswith("flint") and hasattr(x, "__int__") and not hasattr(x, "nrows"):  # fmpz
+        return _small(int(x), x)
     raise CertificateFormatError(f"{x!r} of type {type(x).__name__} is not a number")
+
+
+def _sequence(v, name: str) -> list:
+    """``v`` as a list (of numbers or rows); strings, mappings, sets and scalars are format errors."""
+    if isinstance(v, (str, bytes, dict, set, frozenset, bool, int, float, Fraction, Decimal)) \
+            or (hasattr(v, "p") and hasattr(v, "q")):
+        raise CertificateFormatError(f"{name} must be a sequence, got {type(v).__name__}")
+    if hasattr(v, "to_fractions"):
+        return v.to_fractions()
+    if hasattr(v, "tolist"):
+        v = v.tolist()
+        if not isinstance(v, list):
+            raise CertificateFormatError(f"{name} must be a sequence, got a 0-dimensional array")
+        return v
+    try:
+        return list(v)
+    except TypeError:
+        raise CertificateFormatError(f"{name} must be a sequence, got {type(v).__name__}") from None
 
 
 def _vec(v, name: str, length: int | None = None) -> list:
@@ -81,14 +119,15 @@ def _vec(v, name: str, length: int | None = None) -> list:
         if length is None:
             raise _Fail(f"{name} is missing")
         return [0] * length
-    if hasattr(v, "to_fractions"):
-        v = v.to_fractions()
-    elif hasattr(v, "tolist"):
-        v = v.tolist()
-    v = list(v)
-    if v and isinstance(v[0], list) and all(len(r) == 1 for r in v):
-        v = [r[0] for r in v]
-    out = v if all(type(a) is int for a in v) else [_num(a) for a in v]  # plain ints need no conversion
+    v = _sequence(v, name)
+    if len(v) > MAX_BITS:
+        raise CertificateFormatError(f"{name} has {len(v)} entries (refused unread)")
+    if v and isinstance(v[0], list) and all(isinstance(r, list) and len(r) == 1 for r in v):
+        v = [r[0] for r in v]  # a column
+    if any(isinstance(a, (list, tuple, dict, set)) for a in v):
+        raise CertificateFormatError(f"{name} is nested or ragged: expected a flat list of numbers")
+    out = v if all(type(a) is int for a in v) and all(a.bit_length() <= MAX_BITS for a in v) \
+        else [_num(a) for a in v]  # plain (small) ints need no conversion
     if length is not None and len(out) != length:
         raise _Fail(f"{name} has length {len(out)}, expected {length}")
     return out
@@ -99,13 +138,29 @@ def _mat(M, name: str, ncols: int | None) -> list:
         return []
     if hasattr(M, "to_fractions"):
         M = M.to_fractions()
-    elif hasattr(M, "tolist"):
-        M = M.tolist()
+    M = _sequence(M, name)
     out = [_vec(r, f"{name} row {i}") for i, r in enumerate(M)]
     for i, r in enumerate(out):
         if ncols is not None and len(r) != ncols:
             raise CertificateFormatError(f"{name} row {i} has {len(r)} entries, expected {ncols}")
+        if ncols is None and len(r) != len(out[0]):
+            raise CertificateFormatError(f"{name} is ragged: row {i} has {len(r)} entries, row 0 {len(out[0])}")
     return out
+
+
+def _bool(x, name: str) -> bool:
+    if not isinstance(x, bool) and type(x).__name__ != "bool_":
+        raise CertificateFormatError(f"{name} must be True or False, got {x!r}")
+    return bool(x)
+
+
+def _index(i, name: str) -> int:
+    if isinstance(i, bool) or type(i).__name__ == "bool_" or not (isinstance(i, int) or "int" in type(i).__name__):
+        raise CertificateFormatError(f"{name} must be an integer index, got {i!r}")
+    try:
+        return int(i)
+    except (TypeError, ValueError):
+        raise CertificateFormatError(f"{name} must be an integer index, got {i!r}") from None
 
 
 def _dot(u, v):
@@ -164,7 +219,7 @@ def _lp_question(q: dict) -> tuple:
     bub = _vec(q.get("b_ub"), "b_ub", len(Aub)) if Aub else []
     beq = _vec(q.get("b_eq"), "b_eq", len(Aeq)) if Aeq else []
     lo, hi = _bounds(q.get("bounds"), n)
-    return c, Aub, bub, Aeq, beq, lo, hi, q.get("maximize", True)
+    return c, Aub, bub, Aeq, beq, lo, hi, _bool(q.get("maximize", True), "maximize")
 
 
 def _lp_feasible_point(x, Aub, bub, Aeq, beq, lo, hi):
@@ -220,8 +275,11 @@ def check_lp(question: dict, result, explain: bool = False):
     c, Aub, bub, Aeq, beq, lo, hi, maximize = _lp_question(question)
     n = len(c)
 
+    st = _get(result, "status")
+    if st not in ("optimal", "infeasible", "unbounded"):
+        raise CertificateFormatError(f"unknown LP status {st!r} (expected optimal, infeasible or unbounded)")
+
     def run():
-        st = _get(result, "status")
         if st == "optimal":
             x = _vec(_get(result, "x"), "x", n)
             _lp_feasible_point(x, Aub, bub, Aeq, beq, lo, hi)
@@ -259,8 +317,6 @@ def check_lp(question: dict, result, explain: bool = False):
             cd = _dot(c, d)
             if (cd <= 0) if maximize else (cd >= 0):
                 raise _Fail("the ray does not improve the objective")
-        else:
-            raise _Fail(f"unknown status {st!r}")
 
     return _result(run, explain)
 
@@ -280,6 +336,7 @@ def _system_question(q: dict) -> tuple:
         blocks.append(rows_)
     if n is None:
         raise CertificateFormatError("cannot tell the number of variables")
+    n = _index(n, "n")
     for k, rows_ in zip(("strict", "nonstrict", "equal"), blocks):
         for i, r in enumerate(rows_):
             if len(r) != n:
@@ -293,9 +350,10 @@ def check_feasibility(question: dict, result, explain: bool = False):
     inhomogeneous Motzkin conditions (y_S, y_B >= 0; S^T y_S + B^T y_B + C^T y_C = 0; sigma > 0, or sigma >= 0
     with y_S != 0) for the question rebuilt from its inputs."""
     n, (S, B, C), (s, b, c) = _system_question(question)
+    is_feasible = _bool(_get(result, "feasible"), "feasible")
 
     def run():
-        if _get(result, "feasible"):
+        if is_feasible:
             x = _vec(_get(result, "witness"), "witness", n)
             p, D = _scaled(x)
             for i, (r, v) in enumerate(zip(S, s)):
@@ -342,69 +400,77 @@ def _gens(generators) -> list:
     return G
 
 
+def _kind(certificate) -> tuple:
+    """``(kind, data)`` of a membership certificate; kind is "in" or "out" (anything else is a format error)."""
+    if not isinstance(certificate, (tuple, list)) or len(certificate) != 2:
+        raise CertificateFormatError(f"a membership certificate is a pair (kind, data), got {certificate!r}")
+    kind, data = certificate
+    if kind not in ("in", "out"):
+        raise CertificateFormatError(f"unknown certificate kind {kind!r} (expected 'in' or 'out')")
+    return kind, data
+
+
 def check_cone_membership(generators, x, certificate, explain: bool = False):
     """``certificate = ("in", lambdas)``: lambdas >= 0 with sum lambda_i u_i = x;
     ``("out", y)``: y^T u_i >= 0 for all i and y^T x < 0 (y in K* separates x from K)."""
     G = _gens(generators)
     xv = _vec(x, "x")
+    kind, data = _kind(certificate)
+    vec = _vec(data, "lambdas" if kind == "in" else "y")
 
     def run():
-        kind, data = certificate
         if kind == "in":
-            lam = _vec(data, "lambdas", len(G))
+            lam = vec
+            if len(lam) != len(G):
+                raise _Fail(f"lambdas has length {len(lam)}, expected {len(G)}")
             if any(v < 0 for v in lam):
                 raise _Fail("a coefficient is negative")
-            comb = [sum(l * g[j] for l, g in zip(lam, G)) for j in range(len(xv))]
-            if comb != xv:
+            if [sum(l * g[j] for l, g in zip(lam, G)) for j in range(len(xv))] != xv:
                 raise _Fail("the combination is not x")
-        elif kind == "out":
-            y = _vec(data, "y", len(xv))
-            if any(_dot(y, g) < 0 for g in G):
-                raise _Fail("y is not in the dual cone")
-            if not _dot(y, xv) < 0:
-                raise _Fail("y does not separate x")
-        else:
-            raise _Fail(f"unknown certificate kind {kind!r}")
+            return
+        y = vec
+        if len(y) != len(xv):
+            raise _Fail(f"y has length {len(y)}, expected {len(xv)}")
+        if any(_dot(y, g) < 0 for g in G):
+            raise _Fail("y is not in the dual cone")
+        if not _dot(y, xv) < 0:
+            raise _Fail("y does not separate x")
+
+    return _result(run, explain)
+
+
+def _check_dual(generators, y, certificate, strict: bool, explain: bool):
+    """K^* (``strict=False``: y^T u_i >= 0) or its strict set (``strict=True``: y^T u_i > 0) for every i:
+    ``("in", None)``; ``("out", i)`` names a generator where it fails."""
+    G = _gens(generators)
+    yv = _vec(y, "y")
+    kind, data = _kind(certificate)
+    i = _index(data, "the named generator") if kind == "out" else None
+    if G and len(yv) != len(G[0]):
+        raise CertificateFormatError(f"y has length {len(yv)}, the generators {len(G[0])}")
+
+    def holds(g) -> bool:
+        v = _dot(yv, g)
+        return v > 0 if strict else v >= 0
+
+    def run():
+        if kind == "in":
+            if not all(holds(g) for g in G):
+                raise _Fail("y^T u_i " + ("<= 0" if strict else "< 0") + " for some generator")
+        elif not (0 <= i < len(G) and not holds(G[i])):
+            raise _Fail("the named generator does not have y^T u_i " + ("<= 0" if strict else "< 0"))
 
     return _result(run, explain)
 
 
 def check_dual_membership(generators, y, certificate, explain: bool = False):
     """``("in", None)``: y^T u_i >= 0 for every generator; ``("out", i)``: y^T u_i < 0."""
-    G = _gens(generators)
-    yv = _vec(y, "y")
-
-    def run():
-        kind, data = certificate
-        if kind == "in":
-            if any(_dot(yv, g) < 0 for g in G):
-                raise _Fail("y^T u_i < 0 for some generator")
-        elif kind == "out":
-            if not (isinstance(data, int) and 0 <= data < len(G) and _dot(yv, G[data]) < 0):
-                raise _Fail("the named generator does not have y^T u_i < 0")
-        else:
-            raise _Fail(f"unknown certificate kind {kind!r}")
-
-    return _result(run, explain)
+    return _check_dual(generators, y, certificate, False, explain)
 
 
 def check_dual_strict(generators, y, certificate, explain: bool = False):
     """The strict set {y : y^T u_i > 0 for all i}: ``("in", None)`` or ``("out", i)`` with y^T u_i <= 0."""
-    G = _gens(generators)
-    yv = _vec(y, "y")
-
-    def run():
-        kind, data = certificate
-        if kind == "in":
-            if any(_dot(yv, g) <= 0 for g in G):
-                raise _Fail("y^T u_i <= 0 for some generator")
-        elif kind == "out":
-            if not (isinstance(data, int) and 0 <= data < len(G) and _dot(yv, G[data]) <= 0):
-                raise _Fail("the named generator does not have y^T u_i <= 0")
-        else:
-            raise _Fail(f"unknown certificate kind {kind!r}")
-
-    return _result(run, explain)
+    return _check_dual(generators, y, certificate, True, explain)
 
 
 def check_remark1(A, W, result, explain: bool = False):
@@ -414,10 +480,15 @@ def check_remark1(A, W, result, explain: bool = False):
     gives value <= 0; the value 1 needs no bound."""
     Am = _mat(A, "A", None)
     Wm = _gens(W)
+    if Am and Wm and len(Am[0]) != len(Wm[0]):
+        raise CertificateFormatError(f"A has {len(Am[0])} columns but the w_j have {len(Wm[0])} entries")
+    y = _vec(_get(result, "y"), "y")
+    val = _num(_get(result, "value"))
+    d = len(Wm[0]) if Wm else len(Am[0]) if Am else len(y)
 
     def run():
-        y = _vec(_get(result, "y"), "y")
-        val = _num(_get(result, "value"))
+        if len(y) != d:
+            raise _Fail(f"y has length {len(y)}, expected {d}")
         for i, r in enumerate(Am):
             if _dot(r, y) != 0:
                 raise _Fail(f"A y != 0 in row {i}")
@@ -429,7 +500,6 @@ def check_remark1(A, W, result, explain: bool = False):
         z = _vec(_get(result, "z"), "z", len(Am))
         if any(v < 0 for v in mu) or sum(mu) != 1:
             raise _Fail("mu is not a probability vector")
-        d = len(y)
         comb = [sum(m * w[j] for m, w in zip(mu, Wm)) + sum(zz * r[j] for zz, r in zip(z, Am)) for j in range(d)]
         if any(comb):
             raise _Fail("sum mu_j w_j + A^T z != 0")
