@@ -105,7 +105,7 @@ def _chiral_joint_image(inst):
           "The exact part of the epipolar line of p1 in image j that can hold chiral matches, as arcs with exact "
           "endpoints (seed 000 Example 2, Figs. 6-7); `pair` selects (i, j), default (0, 1)")
 def _epipolar_segment(inst):
-    from ..chirality.epipolar_segment import chiral_epipolar_segment
+    from ..chirality.epipolar_segment import check_epipolar_segment, chiral_epipolar_segment
 
     i, j = inst.get("pair", (0, 1))
     cams = [Camera(M) for M in inst["cameras"]]
@@ -113,7 +113,7 @@ def _epipolar_segment(inst):
     data = seg.to_json()
     return {"answer": data["closure"], "witness": {"matches": data["matches"], "open": data["open"],
                                                    "line": data["line"], "parametrisation": data["parametrisation"]},
-            "checked": bool(seg.consistent)}
+            "checked": bool(seg.consistent) and check_epipolar_segment(cams[i], cams[j], inst["p1"], seg)}
 
 
 @question("euclidean-chiral-reconstruction", ("cameras", "points"),

@@ -38,14 +38,15 @@ from math import isqrt
 
 from flint import fmpq
 
-from ..errors import PointError
+from ..errors import CertificateFormatError, PointError
 from ..geometry import Arrangement, as_camera
 from ..numbers import Vector, projectively_equal
+from ..parse import certificate_vector
 from . import joint_image as ji
 from .domain import forms, nonempty
 
 __all__ = ["QNum", "P1Point", "Arc", "EpipolarSegment", "chiral_epipolar_segment", "degrees_on_chart",
-           "arcs_from_predicate", "binary_form_roots"]
+           "arcs_from_predicate", "binary_form_roots", "check_epipolar_segment"]
 
 
 # ---------------------------------------------------------------------------------------------------------------
@@ -513,3 +514,145 @@ def degrees_on_chart(A1, A2, p1) -> list:
         e = sp.expand(f)
         out.append(sp.Poly(e, x, y).total_degree() if e != 0 else -1)
     return out
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# the independent check of an answer
+# ---------------------------------------------------------------------------------------------------------------
+
+def _arc_param(pt, what: str):
+    """The parameter of an arc end as a Fraction (None = infinity); an irrational end cannot bound a set whose
+    boundary points are roots of linear forms, so it is reported as ``"irrational"``."""
+    if not isinstance(pt, P1Point):
+        raise CertificateFormatError(f"{what} must be a P1Point, got {type(pt).__name__}")
+    s = pt.s
+    if s is None:
+        return None
+    if not isinstance(s, QNum):
+        raise CertificateFormatError(f"{what}.s must be a QNum or None, got {type(s).__name__}")
+    if not s.is_rational:
+        return "irrational"
+    n = s._norm()
+    return _q(n.a)
+
+
+def _arcs(arcs, what: str) -> list:
+    """[(kind, a, b, closed, through_infinity)] with a, b Fractions or None (infinity)."""
+    if not isinstance(arcs, list):
+        raise CertificateFormatError(f"{what} must be a list of Arc, got {type(arcs).__name__}")
+    out = []
+    for k, arc in enumerate(arcs):
+        if not isinstance(arc, Arc) or arc.kind not in ("arc", "point", "line"):
+            raise CertificateFormatError(f"{what}[{k}] must be an Arc of kind arc, point or line")
+        if not (isinstance(arc.closed, tuple) and len(arc.closed) == 2 and all(isinstance(c, bool) for c in arc.closed)
+                and isinstance(arc.through_infinity, bool)):
+            raise CertificateFormatError(f"{what}[{k}]: closed is a pair of bools, through_infinity a bool")
+        if arc.kind == "line":
+            out.append(("line", None, None, (True, True), True))
+            continue
+        a, b = _arc_param(arc.start, f"{what}[{k}].start"), _arc_param(arc.end, f"{what}[{k}].end")
+        if "irrational" in (a, b):
+            return None
+        out.append((arc.kind, a, b, arc.closed, arc.through_infinity))
+    return out
+
+
+def _contains(arcs: list, s) -> bool:
+    """Is the parameter s (a Fraction, or None = infinity) in the union of the arcs (read as documented in
+    :class:`Arc`: from start to end in increasing s, through infinity iff through_infinity)?"""
+    for kind, a, b, closed, thru in arcs:
+        if kind == "line":
+            return True
+        if kind == "point":
+            if a == s:
+                return True
+            continue
+        if s is None:
+            if thru or (a is None and closed[0]) or (b is None and closed[1]):
+                return True
+            continue
+        if (a == s and closed[0]) or (b == s and closed[1]):
+            return True
+        if thru:
+            if (a is None or s > a) or (b is None or s < b):
+                return True
+        elif (a is None or s > a) and (b is None or s < b):
+            return True
+    return False
+
+
+def check_epipolar_segment(A1, A2, p1, seg: EpipolarSegment) -> bool:
+    """Independent re-check of :func:`chiral_epipolar_segment`, from the cameras and p_1 alone.
+
+    The preimage ray of p_1 is R = span(c_1, (G_1^{-1} p_1, 0)); its image in camera 2 is the epipolar line,
+    spanned by e_21 = A_2 c_1 and A_2 (G_1^{-1} p_1, 0), and the answer's ``line`` must be it, with ``o`` and ``v``
+    independent points of it.  The point o + s v has the preimage q(s) = q_o + s q_v on R, so each form of
+    (n_1, n_2, n_inf) is *affine* in s and changes sign at most at one rational s.  The checker lists those
+    values and the parameter of e_21 itself, and compares the claimed sets with the truth at every listed value,
+    at every claimed end, at infinity and at one rational between any two consecutive such values (both sides are
+    constant in between): ``matches`` = {q(s) in P(Q), p(s) != e_21}, ``open`` = {every form > 0, or every form
+    < 0} (D_A != {}, so D_A = P(Q), Theorem 1), ``closure`` = matches plus e_21 exactly when (p_1, e_21) is in the
+    closure of X_A (decided, and that answer re-checked by :func:`~.joint_image.check_chiral_closure_witness` or
+    :func:`~.joint_image.check_chiral_closure_certificate`).  D_A = {} is re-checked by its Gordan certificate
+    and then every set must be empty.  Wrong types raise :class:`~exactchiral.errors.CertificateFormatError`."""
+    from ..numbers import Matrix
+    from .domain import check_emptiness_answer
+
+    if not isinstance(seg, EpipolarSegment):
+        raise CertificateFormatError(f"an epipolar segment answer is an EpipolarSegment, got {type(seg).__name__}")
+    A1, A2 = as_camera(A1), as_camera(A2)
+    arr = Arrangement([A1, A2])
+    p1 = ji.image_point(p1, "image point p_1")
+    claimed = {name: _arcs(getattr(seg, name), name) for name in ("closure", "matches", "open")}
+    if any(v is None for v in claimed.values()):
+        return False
+    c1 = arr.centers[0]
+    a1 = Vector(list(A1.G.solve(p1)) + [0])
+    e21, w = A2.matrix @ c1, A2.matrix @ a1
+    line = e21.cross(w)
+    o = Vector(certificate_vector(seg.o, "o")) if len(seg.o) == 3 else None
+    v = Vector(certificate_vector(seg.v, "v")) if len(seg.v) == 3 else None
+    if o is None or v is None or len(seg.line) != 3 or not projectively_equal(Vector(seg.line), line):
+        return False
+    if o.dot(line) != 0 or v.dot(line) != 0 or o.cross(v).is_zero():
+        return False
+    E = Matrix.from_columns([e21, w])
+
+    def pre(target):
+        al, be = E.solve(target)
+        return c1 * al + a1 * be
+
+    qo, qv = pre(o), pre(v)
+    fl = [(l.dot(qo), l.dot(qv)) for _, l in forms(arr)]  # form value a + s b at q(s); at s = inf: b
+    emp = nonempty(arr)
+    if not check_emptiness_answer(arr, emp):
+        return False
+    if not emp.nonempty:
+        return all(not arcs for arcs in claimed.values())
+    x, y = Matrix.from_columns([o, v]).solve(e21)
+    s_e = None if x == 0 else _q(y / x)
+    cl = ji.decide_chiral_closure(arr, [p1, e21])
+    ok = (ji.check_chiral_closure_witness(arr, [p1, e21], cl.witness) if cl.inside
+          else ji.check_chiral_closure_certificate(arr, [p1, e21], cl.certificate))
+    if not ok:
+        return False
+    values = {_q(-a / b) for a, b in fl if b != 0} | ({s_e} if s_e is not None else set())
+    for arcs in claimed.values():
+        for _, a, b, _, _ in arcs:
+            values |= {t for t in (a, b) if t is not None}
+    pts = sorted(values)
+    samples = [None] + pts + [(u + t) / 2 for u, t in zip(pts, pts[1:])]
+    samples += [pts[0] - 1, pts[-1] + 1] if pts else [Fraction(0)]
+
+    def signs(s):
+        return [_sign(b) if s is None else _sign(_q(a) + s * _q(b)) for a, b in fl]
+
+    for s in samples:
+        sg = signs(s)
+        in_q = all(t >= 0 for t in sg) or all(t <= 0 for t in sg)
+        is_e = s == s_e
+        truth = {"matches": in_q and not is_e, "open": all(t > 0 for t in sg) or all(t < 0 for t in sg),
+                 "closure": cl.inside if is_e else in_q}
+        if any(_contains(claimed[name], s) != truth[name] for name in truth):
+            return False
+    return True
