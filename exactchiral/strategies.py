@@ -19,7 +19,8 @@ from . import generate as gen
 
 __all__ = ["rationals", "cameras", "cameras_with_center", "rotations", "euclidean_cameras", "arrangements",
            "facing_arrangements", "reconstructions",
-           "points", "homographies", "HypothesisSource"]
+           "points", "homographies", "HypothesisSource",
+           "TAMPERINGS", "tamper", "tampered_vectors", "wrong_type_values", "ragged_lists"]
 
 
 class HypothesisSource:
@@ -151,3 +152,96 @@ def reconstructions(family: str = "scene", m: int = 3, n: int = 4, kind: str = "
     fn = {"scene": scenes.reconstruction_from_scene, "signed": scenes.signed_reconstruction,
           "random": scenes.random_reconstruction}[family]
     return _from_generator(fn, m=m, n=n, kind=kind, height=height)
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# "almost right" certificates (the checkers' adversarial tests; issue 14)
+# ---------------------------------------------------------------------------------------------------------------
+
+#: the ways :func:`tampered_vectors` changes a certificate vector (each one well-formed: same type, rational entries)
+TAMPERINGS = ("zero", "zero_entry", "negate_entry", "negate_all", "last_place_up", "last_place_down", "double_entry",
+              "swap", "drop", "append")
+
+
+def _last_place(x, step: int):
+    """The rational one unit away in the last place: p/q -> (p + step)/q (integers: p + step)."""
+    from flint import fmpq
+
+    from .parse import to_rational
+
+    q = to_rational(x)
+    return fmpq(q.p + step, q.q)
+
+
+def tamper(v, how: str, i: int = 0) -> list:
+    """``v`` (a sequence of rationals) changed in one of the :data:`TAMPERINGS` ways at index ``i`` (mod len):
+    all zero, entry i zero, entry i (or all) negated, entry i one unit up / down in the last place, entry i
+    doubled, entries i and i+1 swapped, the last entry dropped, a zero appended.  The result may still be a valid
+    certificate (e.g. negating a zero entry, or raising every Motzkin multiplier when the rows sum to zero):
+    decide validity independently before asserting rejection."""
+    from .parse import to_rational
+
+    v = [to_rational(x) for x in v]
+    if how not in TAMPERINGS:
+        raise ValueError(f"unknown tampering {how!r}; one of {TAMPERINGS}")
+    if not v:
+        return [to_rational(0)] if how == "append" else []
+    i %= len(v)
+    out = list(v)
+    if how == "zero":
+        out = [to_rational(0)] * len(v)
+    elif how == "zero_entry":
+        out[i] = to_rational(0)
+    elif how == "negate_entry":
+        out[i] = -out[i]
+    elif how == "negate_all":
+        out = [-x for x in out]
+    elif how == "last_place_up":
+        out[i] = _last_place(out[i], 1)
+    elif how == "last_place_down":
+        out[i] = _last_place(out[i], -1)
+    elif how == "double_entry":
+        out[i] = 2 * out[i]
+    elif how == "swap":
+        j = (i + 1) % len(v)
+        out[i], out[j] = out[j], out[i]
+    elif how == "drop":
+        out = out[:-1]
+    elif how == "append":
+        out = out + [to_rational(0)]
+    return out
+
+
+def tampered_vectors(v, ways=TAMPERINGS):
+    """``(how, tampered)`` pairs: one certificate vector ``v`` changed in one of ``ways`` at a drawn index."""
+    v = list(v)
+
+    @st.composite
+    def strategy(draw):
+        how = draw(st.sampled_from(list(ways)))
+        i = draw(st.integers(0, max(len(v) - 1, 0)))
+        return how, tamper(v, how, i)
+
+    return strategy()
+
+
+def wrong_type_values(huge_digits: int = 10 ** 6):
+    """Values no checker may read as a certificate number or vector: bools, NaN and infinities, non-numeric
+    strings, a ``huge_digits``-digit integer (built once), None, mappings and sets.  A checker must raise the
+    certificate-format error at once on each (never crash, never hang)."""
+    huge = 10 ** huge_digits if huge_digits else 1
+    return st.sampled_from([True, False, float("nan"), float("inf"), -float("inf"), "abc", "1/0", "", None,
+                            huge, -huge, {"a": 1}, {1, 2}, object()])
+
+
+def ragged_lists(height: int = 5):
+    """Nested lists of numbers whose rows have different lengths (a ragged matrix, or a vector with a list inside)."""
+    ints = st.integers(-height, height)
+
+    @st.composite
+    def strategy(draw):
+        r0 = draw(st.lists(ints, min_size=1, max_size=4))
+        r1 = draw(st.lists(ints, min_size=0, max_size=4).filter(lambda r: len(r) != len(r0)))
+        return draw(st.sampled_from([[r0, r1], [*r0, r1], [r1, *r0] if r1 else [r0, [r0]]]))
+
+    return strategy()
