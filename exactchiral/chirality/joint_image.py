@@ -293,6 +293,8 @@ def check_closure_certificate(arr: Arrangement, p, Y: Matrix) -> bool:
     n = M.ncols
     rows = [certificate_vector(r, f"Y row {k}") for k, r in enumerate(
         Y.rows() if isinstance(Y, Matrix) else _rows_of_certificate(Y, "Y"))]
+    if any(len(r) != len(rows[0]) for r in rows):
+        raise CertificateFormatError("Y is ragged: its rows have different lengths")
     if len(rows) != n or any(len(r) != M.nrows for r in rows):
         return False
     P = Matrix(rows) @ M
