@@ -706,12 +706,12 @@ def _check_line_certificate(arr: Arrangement, p: list, line) -> bool:
     line = _cmap(line, "a line certificate")
     if "gordan" not in line:
         raise CertificateFormatError("a line certificate has a 'gordan' vector {label: y_l}")
+    y = {lab: certificate_number(v, f"gordan[{lab!r}]") for lab, v in _cmap(line["gordan"], "gordan").items()}
     basis = _fibre_basis(arr, p)
     if len(basis) != 2:
         return False
     u, w = basis
     fs = dict(forms(arr))
-    y = {lab: certificate_number(v, f"gordan[{lab!r}]") for lab, v in _cmap(line["gordan"], "gordan").items()}
     if not y or any(lab not in fs for lab in y) or any(v < 0 for v in y.values()) or all(v == 0 for v in y.values()):
         return False
     if sum((fs[lab].dot(u) * v for lab, v in y.items()), fmpq(0)) != 0 \
