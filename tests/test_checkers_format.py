@@ -168,7 +168,7 @@ def test_joint_image_format():
                 replace(x, inside=False, certificate={"preimage": "q"})):
         with pytest.raises(CertificateFormatError):
             ji.check_chiral_answer(arr, p, bad)
-    for cert in ("no", {"b1": {}}, {"a": {"domain_empty": [1]}, "b1": "x", "b2": "x"}):
+    for cert in ("no", {"b1": {}}, {"a": {"domain_empty": "y"}, "b1": "x", "b2": "x"}):
         with pytest.raises(CertificateFormatError):
             ji.check_chiral_closure_certificate(arr, p, cert)
 
