@@ -6,15 +6,34 @@ domain, q is in D_A iff the values l(q) of the forms l in (n_1, ..., n_m, n_inf)
 Shewchuk's and CGAL's filtered predicates: a float64 matrix product with a rigorous error bound decides every
 sign it can, and only the entries the bound cannot decide are recomputed exactly over Q.
 
-Error bound (u = 2^-53, round to nearest, any summation order, with or without FMA): with N_f = fl(N) entrywise
-(|N_f - N| <= u |N|) and P = fl(Q N_f),
+**Scaling.**  Only signs matter, so each exact form n (a column of N) is first multiplied by the power of two
+2^-e that puts its largest entry in [1, 2) (exact; positive).  Its doubles n^_i = fl(n_i) then never overflow,
+whatever the cameras' entries (10^300, 10^-300, ...); tiny entries may round into the subnormal range, which
+the bound covers.
 
-    |P - Q N| <= |Q (N_f - N)| + gamma_4 |Q| |N_f| <= (u / (1 - u) + gamma_4) |Q| |N_f|,   gamma_4 = 4u / (1 - 4u),
+**The bound** (binary64, round to nearest, u = 2^-53, eta = 2^-1075 half the smallest subnormal; the standard
+model fl(x op y) = (x op y)(1 + delta) + e with |delta| <= u, |e| <= eta, e = 0 for + and -, Higham,
+*Accuracy and Stability of Numerical Algorithms*, 2nd ed., §2.2 and §3.1; gamma_k = k u / (1 - k u)).  For one
+point q (4 doubles, exact) and one form n:
 
-and |Q| |N_f| <= fl(|Q| |N_f|) / (1 - gamma_4).  We use ``BOUND_FACTOR = 8u`` (> 5.0001u, the value of the
-product of these factors, so the extra rounding in the comparison is covered too) plus an absolute term
-``UNDERFLOW`` = 4 * 2^-1022 for gradual underflow.  A sign is certain when |P| > BOUND_FACTOR * fl(|Q||N_f|) +
-UNDERFLOW; other entries (and rows with non-finite values) are decided exactly.
+1. input rounding: |n_i - n^_i| <= max(u |n^_i|, eta) <= u |n^_i| + eta (half a unit in the last place of n^_i);
+2. the computed P = fl(sum_i q_i n^_i), in *any* summation order, with or without FMA, with no overflow: each
+   term carries at most 4 rounding factors (one product, at most 3 additions), so
+   |P - sum q_i n^_i| <= gamma_4 W + 4 eta (1 + gamma_3),   W = sum |q_i| |n^_i|;
+3. so the exact value v = sum q_i n_i = n^T q satisfies
+   |P - v| <= (gamma_4 + u) W + 4 eta (1 + gamma_3) + eta S,   S = sum |q_i|;
+4. the computed B = fl(sum |q_i| |n^_i|) (all terms >= 0) has B >= (1 - gamma_4) W - 4 eta (1 + gamma_3), and
+   the computed S^ = fl(sum |q_i|) has S^ >= (1 - gamma_3) S (sums of doubles underflow exactly);
+5. hence |P - v| <= c_1 B + 5 eta + 1.0001 eta S^ with c_1 = (gamma_4 + u) / (1 - gamma_4) < 5.0001 u.
+
+The filter's threshold is T = fl(fl(8 u B) + fl(2^-1022 fl(S^ + 8))), computed in float64.  Scaling by a power of
+two is exact except for underflow (error <= eta), and 2^-1022 x is normal for x >= 1, so
+T >= (1 - u) (8 u B - eta + 2^-1022 (1 - u)(S^ + 8)) >= c_1 B + 5 eta + 1.0001 eta S^ >= |P - v|
+(8 u (1 - u) > 5.0001 u, and 2^-1022 = 2^53 eta dwarfs the eta terms).  Therefore **|P| > T implies
+sign(P) = sign(v) and v != 0**.  An entry is decided by the float only when P, B and T are all finite (a
+non-finite value means some operation overflowed, where the model does not hold: such entries, and every entry
+that fails |P| > T, are decided exactly — never an error).  The constants are exported as ``U``, ``BOUND_FACTOR``
+(= 8u) and ``UNDERFLOW`` (= 2^-1022).
 """
 
 from __future__ import annotations
@@ -34,8 +53,11 @@ from .domain import forms, nonempty
 __all__ = ["BOUND_FACTOR", "UNDERFLOW", "MembershipBatch", "members", "exact_form_signs"]
 
 U = 2.0 ** -53
+#: the relative part of the threshold: 8u > (gamma_4 + u) / (1 - gamma_4) (module docstring, step 5)
 BOUND_FACTOR = 8 * U
-UNDERFLOW = 4 * 2.0 ** -1022
+#: the absolute part of the threshold per unit of fl(sum |q_i| + 8): covers gradual underflow of the products and
+#: the rounding of tiny form entries into the subnormal range (module docstring, steps 1-5)
+UNDERFLOW = 2.0 ** -1022
 
 
 @dataclass
@@ -57,11 +79,31 @@ def _form_matrix(arr: Arrangement) -> list:
     return [list(l) for _, l in forms(arr)]
 
 
-def _float_matrix(Nq: list) -> np.ndarray:
-    out = np.array([[float(Fraction(int(x.p), int(x.q))) for x in col] for col in Nq]).T  # 4 x (m+1)
-    if not np.all(np.isfinite(out)):
-        raise NotANumberError("a principal ray entry overflows float64; use the exact decision")
+def _scaled_forms(Nq: list) -> list:
+    """Each form multiplied by the power of two 2^-e with its largest |entry| in [1, 2) (exact, positive: the
+    signs of l(q) are unchanged); zero forms stay zero."""
+    out = []
+    for col in Nq:
+        big = max((abs(x) for x in col), default=fmpq(0))
+        if big == 0:
+            out.append(list(col))
+            continue
+        e = int(big.p).bit_length() - int(big.q).bit_length()   # 2^(e-1) < big < 2^(e+1)
+        k = fmpq(1, 2 ** e) if e >= 0 else fmpq(2 ** -e)
+        scaled = [x * k for x in col]
+        m = max(abs(x) for x in scaled)
+        while m >= 2:
+            scaled, m = [x / 2 for x in scaled], m / 2
+        while m < 1:
+            scaled, m = [x * 2 for x in scaled], m * 2
+        out.append(scaled)
     return out
+
+
+def _float_matrix(Nq: list) -> np.ndarray:
+    """The (scaled) forms as doubles, correctly rounded (entries below the normal range round to subnormals or 0:
+    covered by the bound); never overflows since every entry has |x| < 2."""
+    return np.array([[float(Fraction(int(x.p), int(x.q))) for x in col] for col in Nq]).T  # 4 x (m+1)
 
 
 def exact_form_signs(q_row, Nq: list) -> list:
@@ -113,15 +155,18 @@ def members(points, arr: Arrangement) -> MembershipBatch:
         raise NotANumberError(f"row {int(np.argmax(bad))} of the points is not finite (NaN or infinity)")
     if not nonempty(arr).nonempty:
         return MembershipBatch(np.zeros(len(Q), dtype=bool), 0, 0, False)
-    Nq = _form_matrix(arr)
+    Nq = _scaled_forms(_form_matrix(arr))
     Nf = _float_matrix(Nq)
-    P = Q @ Nf
-    B = np.abs(Q) @ np.abs(Nf)
-    sure = np.abs(P) > BOUND_FACTOR * B + UNDERFLOW
-    S = np.sign(P).astype(np.int8)
-    S[~sure] = 2  # undecided marker
+    with np.errstate(over="ignore", under="ignore", invalid="ignore"):
+        P = Q @ Nf
+        B = np.abs(Q) @ np.abs(Nf)
+        S = np.abs(Q).sum(axis=1, keepdims=True)
+        T = BOUND_FACTOR * B + UNDERFLOW * (S + 8.0)
+        sure = np.isfinite(P) & np.isfinite(T) & (np.abs(P) > T)
+    signs = np.sign(np.where(sure, P, 0.0)).astype(np.int8)
+    signs[~sure] = 2  # undecided marker
     undecided_rows = np.flatnonzero(~sure.all(axis=1))
     if len(undecided_rows):
-        S[undecided_rows] = _exact_signs_block(Q[undecided_rows], Nq)
-    inside = np.all(S >= 0, axis=1) | np.all(S <= 0, axis=1)
+        signs[undecided_rows] = _exact_signs_block(Q[undecided_rows], Nq)
+    inside = np.all(signs >= 0, axis=1) | np.all(signs <= 0, axis=1)
     return MembershipBatch(inside, int((~sure).sum()), len(undecided_rows), True)
