@@ -56,6 +56,9 @@ __all__ = ["solve_lp", "LPResult", "Farkas", "solve_inequality_form"]
 CG_THRESHOLD = 120
 #: with a start basis, the initial working set is the START_ROWS_FACTOR * n rows most violated at its vertex
 START_ROWS_FACTOR = 4
+#: the anti-cycling rule (Bland's rule after a degenerate pivot); always on — a switch only so that the tests can
+#: show a degenerate LP that cycles without it (tests/test_lp_degenerate.py)
+ANTI_CYCLING = True
 
 
 @dataclass(frozen=True)
@@ -153,7 +156,7 @@ class _Simplex:
             e, _ = self._pricing(pi, phase)
             inb = set(basis)
             enter = None
-            if degenerate:  # Bland: smallest index with negative reduced cost
+            if degenerate and ANTI_CYCLING:  # Bland: smallest index with negative reduced cost
                 for j, r in enumerate(e):
                     if r > 0 and j not in inb:
                         enter = j
