@@ -1,0 +1,166 @@
+"""Mutation testing of the trust core (issue 14), outside CI: mutmut on the checkers and what they rest on.
+
+The trust core is every function of the checker modules (``cones/certificates.py``, ``chirality/certify.py``),
+of the exact solvers the checkers' answers come from (``cones/lp.py``, ``cones/systems.py``,
+``cones/fourier_motzkin.py``), of the float filter (``chirality/membership.py``) and of the input parsers
+(``parse.py``), and the checker functions (with their helpers) of ``chirality/domain.py``, ``joint_image.py``,
+``euclidean.py``, ``reconstruction.py``, ``cheiral.py`` and ``epipolar_segment.py``.  mutmut's configuration
+(files, test selection, disabled mutation types) is in pyproject.toml, ``[tool.mutmut]``; its ``mutants/``
+directory is git-ignored.
+
+Prints, per module and in total: the number of mutants, killed, survived, timed out, not run; the **raw kill
+rate** (killed / run), the mutants marked equivalent (``benchmarks/mutation_equivalents.txt``: one mutant name per
+line, ``#`` and a one-line reason after it; at most 3% of all mutants) and the kill rate over the non-equivalent
+mutants (target >= 95%); then the survivors (``--show`` prints each survivor's diff).
+
+    pip install -e '.[mutation]'
+    python benchmarks/mutation.py                      # everything, 60-minute budget, 2 workers
+    python benchmarks/mutation.py --modules certify domain --budget 15
+    python benchmarks/mutation.py --report-only        # re-read the last results
+"""
+
+from __future__ import annotations
+
+import argparse
+import fnmatch
+import os
+import pathlib
+import re
+import subprocess
+import sys
+import time
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+EQUIVALENTS = ROOT / "benchmarks" / "mutation_equivalents.txt"
+
+#: module key -> mutmut name patterns (mutmut names a mutant ``<module>.x_<function>__mutmut_<k>``, methods
+#: ``<module>.xǁ<Class>ǁ<method>__mutmut_<k>``)
+TRUST_CORE = {
+    "certificates": ["exactchiral.cones.certificates.*"],
+    "certify": ["exactchiral.chirality.certify.*"],
+    "membership": ["exactchiral.chirality.membership.*"],
+    "parse": ["exactchiral.parse.*"],
+    "systems": ["exactchiral.cones.systems.*"],
+    "lp": ["exactchiral.cones.lp.*"],
+    "fourier_motzkin": ["exactchiral.cones.fourier_motzkin.*"],
+    "domain": [f"exactchiral.chirality.domain.x_{f}__*" for f in (
+        "check_membership_witness", "check_membership_certificate", "check_emptiness_answer", "_mapping",
+        "_sign_field", "eps_for")],
+    "joint_image": [f"exactchiral.chirality.joint_image.x_{f}__*" for f in (
+        "check_joint_image_answer", "check_closure_certificate", "check_chiral_closure_witness",
+        "check_chiral_answer", "check_chiral_closure_certificate", "_cvec", "_cmap", "_cbool", "_maps_to",
+        "_fibre_basis", "_check_line_certificate", "_rows_of_certificate", "_is_centre")],
+    "euclidean": ["exactchiral.chirality.euclidean.x_check_euclidean_answer__*"],
+    "reconstruction": ["exactchiral.chirality.reconstruction.x_check_signing_certificate__*"],
+    "cheiral": [f"exactchiral.chirality.cheiral.x_{f}__*" for f in ("check_reduction_at", "in_printed_S")],
+    "epipolar_segment": [f"exactchiral.chirality.epipolar_segment.x_{f}__*" for f in (
+        "check_epipolar_segment", "_arcs", "_arc_param", "_contains")],
+}
+
+STATUS_RE = re.compile(r"^\s*(\S+__mutmut_\d+): (.+)$")
+
+
+def read_equivalents() -> dict:
+    out = {}
+    if EQUIVALENTS.exists():
+        for line in EQUIVALENTS.read_text(encoding="utf-8").splitlines():
+            name, _, reason = line.partition("#")
+            if name.strip():
+                out[name.strip()] = reason.strip()
+    return out
+
+
+def results() -> dict:
+    """{mutant name: status} from ``mutmut results --all true``."""
+    out = subprocess.run([sys.executable, "-m", "mutmut", "results", "--all", "true"], cwd=ROOT,
+                         capture_output=True, text=True).stdout
+    res = {}
+    for line in out.splitlines():
+        m = STATUS_RE.match(line)
+        if m:
+            res[m.group(1)] = m.group(2).strip()
+    return res
+
+
+def module_of(name: str, modules) -> str | None:
+    for key in modules:
+        if any(fnmatch.fnmatchcase(name, p) for p in TRUST_CORE[key]):
+            return key
+    return None
+
+
+def report(modules, show: bool) -> int:
+    res = results()
+    eq = read_equivalents()
+    rows, survivors = {}, []
+    for name, status in res.items():
+        key = module_of(name, modules)
+        if key is None:
+            continue
+        r = rows.setdefault(key, {"mutants": 0, "killed": 0, "survived": 0, "timeout": 0, "not run": 0,
+                                  "equivalent": 0})
+        r["mutants"] += 1
+        if status == "killed":
+            r["killed"] += 1
+        elif status == "survived":
+            if name in eq:
+                r["equivalent"] += 1
+            else:
+                survivors.append(name)
+            r["survived"] += 1
+        elif status == "timeout":
+            r["timeout"] += 1
+            r["killed"] += 1  # a mutant that makes the tests hang is detected (mutmut's convention)
+        else:
+            r["not run"] += 1
+    total = {k: sum(r[k] for r in rows.values()) for k in ("mutants", "killed", "survived", "timeout", "not run",
+                                                            "equivalent")}
+    print(f"{'module':18s} {'mutants':>8s} {'run':>6s} {'killed':>7s} {'survived':>8s} {'equiv':>6s} "
+          f"{'raw kill':>9s} {'non-equiv kill':>15s}")
+    for key, r in list(sorted(rows.items())) + [("TOTAL", total)]:
+        run = r["mutants"] - r["not run"]
+        raw = r["killed"] / run if run else float("nan")
+        ne = r["killed"] / (run - r["equivalent"]) if run - r["equivalent"] else float("nan")
+        print(f"{key:18s} {r['mutants']:8d} {run:6d} {r['killed']:7d} {r['survived']:8d} {r['equivalent']:6d} "
+              f"{100 * raw:8.1f}% {100 * ne:14.1f}%")
+    share = total["equivalent"] / max(1, total["mutants"])
+    print(f"equivalents marked: {total['equivalent']} of {total['mutants']} mutants ({100 * share:.2f}%; at most 3%)")
+    for name in sorted(n for n in eq if n in res and module_of(n, modules)):
+        print(f"  equivalent {name}: {eq[name]}")
+    print(f"survivors ({len(survivors)}):")
+    for name in sorted(survivors):
+        print(f"  {name}")
+        if show:
+            diff = subprocess.run([sys.executable, "-m", "mutmut", "show", name], cwd=ROOT, capture_output=True,
+                                  text=True).stdout
+            print("\n".join("      " + ln for ln in diff.splitlines() if ln.startswith(("-", "+"))
+                            and not ln.startswith(("---", "+++"))))
+    if share > 0.03:
+        print("more than 3% of the mutants are marked equivalent: the measurement does not count")
+        return 1
+    return 0
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--modules", nargs="*", default=list(TRUST_CORE), choices=list(TRUST_CORE))
+    ap.add_argument("--budget", type=float, default=60.0, help="wall-clock minutes for the mutmut run")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--report-only", action="store_true")
+    ap.add_argument("--show", action="store_true", help="print each survivor's diff")
+    a = ap.parse_args()
+    if not a.report_only:
+        patterns = [p for key in a.modules for p in TRUST_CORE[key]]
+        t0 = time.perf_counter()
+        cmd = ["nice", "-n", "19", sys.executable, "-m", "mutmut", "run", "--max-children", str(a.jobs), *patterns]
+        try:
+            subprocess.run(cmd, cwd=ROOT, timeout=a.budget * 60, stdout=subprocess.DEVNULL,
+                           env=dict(os.environ, HYPOTHESIS_PROFILE="ci"))
+            print(f"mutmut finished in {(time.perf_counter() - t0) / 60:.1f} min")
+        except subprocess.TimeoutExpired:
+            print(f"mutmut stopped at the {a.budget:.0f}-minute budget: the mutants not run are listed as such")
+    return report(a.modules, a.show)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
