@@ -575,3 +575,26 @@ def test_epipolar_segment_checker_on_random_pairs():
             assert not es.check_epipolar_segment(arr[0], arr[1], p1, bad)
         n += 1
     assert n >= 8
+
+
+def test_indices_exactly_one_past_the_end_are_another_instance():
+    """An index equal to the number of cameras / points names another instance: rejected, never an IndexError."""
+    arr = Arrangement([Camera([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]]),
+                       Camera([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, -2]])])
+    rec = Reconstruction(arr, [[0, 0, 1, 1], [0, 0, 3, 1]])
+    m, n = rec.m, rec.n
+    for cert in ((m, 1, 0, 1), (0, m, 0, 1), (0, 1, n, 1), (0, 1, 0, n)):
+        assert not check_signing_certificate(rec, cert)
+        assert not certify.check_no(arr, rec.points, {"unsignable": cert})
+    st_ = c4.stereo_pair()
+    p = ji.E_point(st_, 1, [1, 2, 3])
+    w = ji.decide_chiral_closure(st_, p).witness
+    assert not ji.check_chiral_closure_witness(st_, p, dict(w, j=st_.m))
+    pe = ji.E_point(c4.lemma_1_counterexample(), 0, [1, 2, 3])
+    arr3 = c4.lemma_1_counterexample()
+    out = ji.decide_joint_image(arr3, pe)
+    assert not ji.check_joint_image_answer(arr3, pe, replace(out, certificate=dict(out.certificate, camera=arr3.m)))
+    ex = c4.e0_mixed()
+    pm = ji.E_point(ex, 1, ex[1].G @ Vector([-2, 0, 1]))
+    cm = ji.decide_chiral_closure(ex, pm).certificate
+    assert not ji.check_chiral_closure_certificate(ex, pm, dict(cm, b2={"not_in_E": {"camera": ex.m}}))

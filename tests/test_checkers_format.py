@@ -184,3 +184,32 @@ def test_signing_and_euclidean_format():
                 EuclideanChiralAnswer(True, H=[[True] * 4] * 4, camera_signs=[1])):
         with pytest.raises(CertificateFormatError):
             check_euclidean_answer(rec, ans)
+
+
+@pytest.mark.parametrize("call, words", [
+    (lambda: check_signing_certificate(Reconstruction(CAM, [Q]), "0101"), "four indices"),
+    (lambda: check_signing_certificate(Reconstruction(CAM, [Q]), (0, 0, 0)), "four indices"),
+    (lambda: check_signing_certificate(Reconstruction(CAM, [Q]), (0, 0, 0, 1.5)), "signing certificate index"),
+    (lambda: dm.check_membership_witness(Q, CAM, {"s": 1, "d": "0000", "eps": 1}), "witness d"),
+    (lambda: dm.check_membership_witness(Q, CAM, {"s": 1, "d": [0] * 4, "eps": "x"}), "witness eps"),
+    (lambda: dm.check_membership_witness(Q, CAM, {"s": True, "d": [0] * 4, "eps": 1}), "witness s"),
+    (lambda: dm.check_membership_witness(Q, CAM, {"s": 1}), "missing"),
+    (lambda: dm.check_membership_witness(Q, CAM, 5), "witness must be a mapping"),
+    (lambda: dm.check_membership_certificate(Q, CAM, {"s=+1": {"gordan": {"n_1": "x"}}}), "gordan"),
+    (lambda: dm.check_membership_certificate(Q, CAM, {"s=+1": {"form": 3}}), "form label"),
+    (lambda: dm.check_membership_certificate(Q, CAM, {"s=+1": {"x": 3}}), "neither"),
+    (lambda: dm.check_emptiness_answer(CAM, dm.EmptinessAnswer("y")), "nonempty"),
+    (lambda: dm.check_emptiness_answer(CAM, dm.EmptinessAnswer(True, witness="q")), "witness q"),
+    (lambda: dm.check_emptiness_answer(CAM, dm.EmptinessAnswer(False, certificate="y")), "Gordan vector"),
+    (lambda: certify.check_yes(CAM, [Q], [[1, 0, 0]] * 4), "H must be 4x4"),
+    (lambda: certify.check_yes(CAM, [[0, 0, 1]], identity(4)), "point 1"),
+    (lambda: certify.check_yes([[[1, 0, 0]] * 3], [Q], identity(4)), "camera 1"),
+    (lambda: certify.check_no(CAM, [Q], [1]), "mapping"),
+    (lambda: certify.check_no(CAM, [Q], {"x": 1}), "'unsignable', or"),
+    (lambda: certify.check_no(CAM, [Q], {"unsignable": (0, 0, 0)}), "4 indices"),
+    (lambda: certify.check_no(CAM, [Q], {"T1": 1, "T2": 1}), "Motzkin certificate"),
+    (lambda: certify.check_no(CAM, [Q], {"T1": {"y_strict": []}, "T2": 1}), "no 'y_nonstrict'"),
+])
+def test_format_errors_name_the_field(call, words):
+    with pytest.raises(CertificateFormatError, match=words):
+        call()
