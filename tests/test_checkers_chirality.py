@@ -598,3 +598,26 @@ def test_indices_exactly_one_past_the_end_are_another_instance():
     pm = ji.E_point(ex, 1, ex[1].G @ Vector([-2, 0, 1]))
     cm = ji.decide_chiral_closure(ex, pm).certificate
     assert not ji.check_chiral_closure_certificate(ex, pm, dict(cm, b2={"not_in_E": {"camera": ex.m}}))
+
+
+def test_signing_certificate_is_symmetric():
+    """(i, j, k, l) and its swaps i <-> j, k <-> l state the same inequality: all accepted (index 0 included)."""
+    arr = Arrangement([Camera([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]]),
+                       Camera([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, -2]])])
+    rec = Reconstruction(arr, [[0, 0, 1, 1], [0, 0, 3, 1]])
+    i, j, k, l = sign_reconstruction(rec).certificate
+    for cert in ((i, j, k, l), (j, i, k, l), (i, j, l, k), (j, i, l, k)):
+        assert check_signing_certificate(rec, cert) and certify.check_no(arr, rec.points, {"unsignable": cert})
+
+
+def test_euclidean_answer_with_a_sign_step():
+    """The twisted pair H_3 needs the sign step sign(det U) = -1 on camera 2: accepted with it, rejected without."""
+    from exactchiral.chirality.euclidean import euclidean_signed_reconstruction
+
+    rec = euclidean_signed_reconstruction(RandomSource(1), m=2, n=3)
+    ans = make_euclidean_chiral(rec)
+    assert ans.possible and ans.choice == "H_3" and list(ans.camera_signs) == [1, -1]
+    assert check_euclidean_answer(rec, ans)
+    assert not check_euclidean_answer(rec, replace(ans, camera_signs=[1, 1]))
+    assert not check_euclidean_answer(rec, replace(ans, camera_signs=[1, -2]))
+    assert not check_euclidean_answer(rec, replace(ans, camera_signs=[-1, -1]))

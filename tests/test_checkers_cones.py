@@ -376,3 +376,16 @@ def test_remark1_certificates():
     assert not check_remark1([], W2, SimpleNamespace(y=r2.y, value=0, mu=[1, 0], z=[]))   # does not cancel
     assert not check_remark1([], W2, SimpleNamespace(y=r2.y, value=F(-1), mu=mu, z=[]))   # not the optimum
     assert not check_remark1([], W2, SimpleNamespace(y=[0, 0, 0], value=1))
+
+
+def test_explained_rejections_say_why():
+    ok, why = check_dual_strict(GENS, [0, 1, 0], ("in", None), explain=True)
+    assert not ok and "<= 0" in why
+    ok, why = check_dual_membership(GENS, [1, -1, 1], ("in", None), explain=True)
+    assert not ok and "< 0" in why and "<=" not in why
+    ok, why = check_dual_membership(GENS, [1, -1, 1], ("out", 0), explain=True)
+    assert not ok and "< 0" in why and "<=" not in why
+    ok, why = check_dual_strict(GENS, [1, 1, 1], ("out", 0), explain=True)
+    assert not ok and "<= 0" in why
+    assert check_dual_strict(GENS, [1, 1, 1], ("in", None), explain=True) == (True, "ok")
+    assert check_feasibility(GORDAN, motzkin_result([0, 0, 0], [], []), explain=True)[0] is False
