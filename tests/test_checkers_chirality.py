@@ -621,3 +621,29 @@ def test_euclidean_answer_with_a_sign_step():
     assert not check_euclidean_answer(rec, replace(ans, camera_signs=[1, 1]))
     assert not check_euclidean_answer(rec, replace(ans, camera_signs=[1, -2]))
     assert not check_euclidean_answer(rec, replace(ans, camera_signs=[-1, -1]))
+
+
+def test_eps_for_contract():
+    """eps_for(values, slopes): the largest eps_0 <= 1 (halving the first root) with values + eps slopes > 0 on
+    (0, eps_0], for values >= 0 whose zeros have positive slopes."""
+    F_ = fmpq
+    assert dm.eps_for([F_(0)], [F_(1)]) == 1
+    assert dm.eps_for([F_(1)], [F_(-1)]) == F_(1, 2)
+    assert dm.eps_for([F_(3)], [F_(-1)]) == 1
+    assert dm.eps_for([F_(1), F_(2)], [F_(-4), F_(-1)]) == F_(1, 8)
+    assert dm.eps_for([F_(2), F_(0)], [F_(-1), F_(5)]) == 1
+    assert dm.eps_for([F_(1, 2)], [F_(-3)]) == F_(1, 12)
+    assert dm.eps_for([F_(2)], [F_(0)]) == 1
+    for vals, slopes in (([F_(1), F_(0)], [F_(-3), F_(2)]), ([F_(5, 7)], [F_(-2, 3)])):
+        e = dm.eps_for(vals, slopes)
+        assert 0 < e <= 1 and all(v + e * s > 0 for v, s in zip(vals, slopes))
+
+
+def test_definition_1_witness_for_an_outside_point_is_rejected():
+    """q = (1, 0, -1, 1) has n_1(q) < 0 for s = +1: a segment that turns positive later is no witness."""
+    q = Vector([1, 0, -1, 1])
+    assert not dm.decide_definition_1(q, ARR).inside
+    assert not dm.check_membership_witness(q, ARR, {"s": 1, "d": [0, 0, 2, 0], "eps": 1})
+    inside = Vector([1, 1, 2, 1])
+    assert dm.check_membership_witness(inside, ARR, {"s": 1, "d": [0, 0, 0, 0], "eps": fmpq(1, 3)})
+    assert not dm.check_membership_witness(inside, ARR, {"s": 1, "d": [0, 0, 0, 0], "eps": 0})
