@@ -389,3 +389,19 @@ def test_explained_rejections_say_why():
     assert not ok and "<= 0" in why
     assert check_dual_strict(GENS, [1, 1, 1], ("in", None), explain=True) == (True, "ok")
     assert check_feasibility(GORDAN, motzkin_result([0, 0, 0], [], []), explain=True)[0] is False
+
+
+def test_remark1_lengths_and_zero_multipliers():
+    W = [[1, 0, 0], [-1, 0, 0], [0, 1, 0]]
+    good = SimpleNamespace(y=[0, 0, 0], value=0, mu=[F(1, 2), F(1, 2), 0], z=[])
+    assert check_remark1([], W, good)                                   # a zero multiplier is fine
+    assert not check_remark1([], W, SimpleNamespace(y=[0, 0, 0], value=0, mu=[F(1, 2), F(1, 2), 0, 0], z=[]))
+    assert not check_remark1([], W, SimpleNamespace(y=[0, 0, 0], value=0, mu=[F(1, 2), F(1, 2)], z=[]))
+    assert not check_remark1([], W, SimpleNamespace(y=[0, 0], value=0, mu=[F(1, 2), F(1, 2), 0], z=[]))
+    assert not check_remark1([], [[1, 0]], SimpleNamespace(y=[1], value=1))          # y of another dimension
+    L = [[0, 0, 1]]
+    ok = SimpleNamespace(y=[0, 0, 0], value=0, mu=[F(1, 2), F(1, 2), 0], z=[0])
+    assert check_remark1(L, W, ok)
+    assert not check_remark1(L, W, SimpleNamespace(y=[0, 0, 0], value=0, mu=[F(1, 2), F(1, 2), 0], z=[0, 0]))
+    assert not check_remark1(L, [], SimpleNamespace(y=[0, 0], value=0, mu=[], z=[1]))  # y of another dimension
+    assert not check_remark1([], W, SimpleNamespace(y=[2, 2, 2], value=F(3, 2)))       # beyond the bound eps <= 1
