@@ -647,3 +647,35 @@ def test_definition_1_witness_for_an_outside_point_is_rejected():
     inside = Vector([1, 1, 2, 1])
     assert dm.check_membership_witness(inside, ARR, {"s": 1, "d": [0, 0, 0, 0], "eps": fmpq(1, 3)})
     assert not dm.check_membership_witness(inside, ARR, {"s": 1, "d": [0, 0, 0, 0], "eps": 0})
+
+
+def points_certificate_instance():
+    """Ours: c_1 = 0, c_2 = e_1, c_3 = e_2 with q_1 = -(c_1 + c_2) and q_2 = c_1 + c_3 in front of every camera
+    (all n_i^T q_k = 1): h^T q_1 = -(h^T c_1 + h^T c_2) < 0 kills T_1, h^T q_2 > 0 kills T_2, so both Motzkin
+    certificates use a point row (unlike the collinear instance, whose certificates use the centres alone)."""
+    from exactchiral.geometry import camera_from_ray
+
+    arr = Arrangement([camera_from_ray((-1, 1, 1, 0), (0, 0, 0)), camera_from_ray((1, 3, 0, -1), (1, 0, 0)),
+                       camera_from_ray((-3, -1, 0, 1), (0, 1, 0))])
+    return Reconstruction(arr, [[-1, 0, 0, -2], [0, 1, 0, 2]])
+
+
+def test_check_no_with_point_rows():
+    rec = points_certificate_instance()
+    ans = make_chiral(rec)
+    cert = ans.certificate
+    assert not ans.possible and any(cert["T1"].y_nonstrict) and any(cert["T2"].y_nonstrict)
+    assert certify.check_no(rec.cameras, rec.points, cert)
+    # the checker's own centres must be the instance's: scaling one point or another camera breaks it
+    assert not certify.check_no(rec.cameras, [rec.points[0] * 2, rec.points[1]], cert)
+    moved = Reconstruction(Arrangement([rec.cameras[0], rec.cameras[1], Camera(rec.cameras[2].matrix * 3)]),
+                           rec.points)
+    assert certify.check_no(moved.cameras, moved.points, cert)      # a camera's scale changes no centre
+    for which in ("T1", "T2"):
+        c = cert[which]
+        half = SimpleNamespace(y_strict=c.y_strict, y_nonstrict=Vector([v * 2 for v in c.y_nonstrict]),
+                               y_equal=c.y_equal)
+        assert not certify.check_no(rec.cameras, rec.points, dict(cert, **{which: half}))
+        nopt = SimpleNamespace(y_strict=c.y_strict, y_nonstrict=Vector([0, 0]), y_equal=c.y_equal)
+        assert not certify.check_no(rec.cameras, rec.points, dict(cert, **{which: nopt}))
+    assert not certify.check_no(rec.cameras, rec.points, dict(cert, T1=cert["T2"], T2=cert["T1"]))

@@ -184,3 +184,29 @@ def test_bad_points_are_input_errors():
                 np.zeros((2, 4), dtype=np.float32)):
         with pytest.raises(InputError):
             mb.members(bad, arr)
+
+
+def test_empty_domain_and_fallback_counts():
+    from exactchiral.claims.chiral_domain import section4 as c4
+
+    tt = c4.train_track_plus()
+    Q = np.random.default_rng(3).normal(size=(10, 4))
+    res = mb.members(Q, tt)
+    assert not res.domain_nonempty and not res.inside.any() and res.inside.dtype == bool and len(res.inside) == 10
+    assert (res.fallback_entries, res.fallback_points) == (0, 0)
+    arr = arrangements()[0]
+    easy = mb.members(np.random.default_rng(4).normal(size=(50, 4)), arr)
+    assert easy.domain_nonempty and easy.fallback_entries == easy.fallback_points == 0
+    on_planes = np.array([[1.0, 2.0, 3.0, 0.0], [0.0, 0.0, 0.0, 1.0]], dtype=np.float64)
+    hard = mb.members(np.vstack([on_planes, near_plane_points(arr, seed=1)]), arr)
+    assert hard.fallback_entries >= hard.fallback_points > 0
+    assert hard.fallback_rate == hard.fallback_points / len(hard.inside)
+
+
+def test_exact_form_signs_reads_doubles_exactly():
+    arr = arrangements()[1]
+    Nq = mb._form_matrix(arr)
+    for q in ([0.1, 0.2, 0.3, 1.0], [5e-324, 0.0, 1e300, -1.0], [1.0, 0.0, 0.0, 0.0]):
+        fs = [[Fraction(int(x.p), int(x.q)) for x in col] for col in Nq]
+        ref = [(v > 0) - (v < 0) for v in (sum(a * Fraction(b) for a, b in zip(l, q)) for l in fs)]
+        assert mb.exact_form_signs(q, Nq) == ref
