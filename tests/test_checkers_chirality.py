@@ -679,3 +679,25 @@ def test_check_no_with_point_rows():
         nopt = SimpleNamespace(y_strict=c.y_strict, y_nonstrict=Vector([0, 0]), y_equal=c.y_equal)
         assert not certify.check_no(rec.cameras, rec.points, dict(cert, **{which: nopt}))
     assert not certify.check_no(rec.cameras, rec.points, dict(cert, T1=cert["T2"], T2=cert["T1"]))
+
+
+def _orthogonal_to(v, base):
+    """base minus a multiple of a coordinate vector, so that h^T v = 0 (v != 0)."""
+    k = next(i for i in range(4) if v[i] != 0)
+    h = list(base)
+    h[k] -= Vector(base).dot(v) / v[k]
+    return Vector(h)
+
+
+def test_reduction_at_on_the_boundaries():
+    """h on the boundaries of the sets: h^T c_1 = 0 (tau undefined), h^T c_2 = 0, h^T q_1 = 0 — the reduction
+    "h in S_j iff tau h in T_j" holds there too, and check_reduction_at says so."""
+    for rec in (sign_reconstruction(chiral_rec(s)).signed for s in range(3)):
+        base = Vector([1, 2, 3, 4])
+        hs = [_orthogonal_to(rec.cameras.centers[0], base), _orthogonal_to(rec.cameras.centers[1], base),
+              _orthogonal_to(rec.points[0], base), _orthogonal_to(rec.points[0], Vector([-3, 1, 0, 2]))]
+        for h in hs:
+            assert check_reduction_at(rec, h), h
+        ans = make_chiral(rec)
+        assert check_reduction_at(rec, ans.h)
+        assert check_reduction_at(rec, _orthogonal_to(rec.points[0], ans.h))
