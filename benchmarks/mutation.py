@@ -100,9 +100,9 @@ def report(modules, show: bool) -> int:
         r = rows.setdefault(key, {"mutants": 0, "killed": 0, "survived": 0, "timeout": 0, "not run": 0,
                                   "equivalent": 0})
         r["mutants"] += 1
-        if status == "killed":
+        if status in ("killed", "segfault", "caught by type check"):
             r["killed"] += 1
-        elif status == "survived":
+        elif status in ("survived", "no tests", "suspicious"):  # a mutant no test covers has survived too
             if name in eq:
                 r["equivalent"] += 1
             else:
@@ -111,7 +111,7 @@ def report(modules, show: bool) -> int:
         elif status == "timeout":
             r["timeout"] += 1
             r["killed"] += 1  # a mutant that makes the tests hang is detected (mutmut's convention)
-        else:
+        else:  # not checked, skipped: not run within the budget
             r["not run"] += 1
     total = {k: sum(r[k] for r in rows.values()) for k in ("mutants", "killed", "survived", "timeout", "not run",
                                                             "equivalent")}
