@@ -47,3 +47,8 @@ def field_name(key: str, index: int, symbol: str | None = None) -> str:
     """How messages name the element ``index`` (0-based, as in the instance file) of the list ``key``, with the
     paper's 1-based name beside it: ``field_name("cameras", 1, "A")`` is ``"cameras[1] (A_2)"``."""
     return f"{key}[{index}]" + (f" ({symbol}_{index + 1})" if symbol else "")
+
+class CertificateFormatError(InputError):
+    """A certificate handed to a checker is malformed: a bool, NaN, a string where a number or a vector belongs, a
+    ragged list, a number too large to read (more bits than :data:`exactchiral.parse.MAX_CERTIFICATE_BITS`).  A
+    well-formed but wrong certificate is not an error: the checker rejects it (returns False)."""

@@ -65,6 +65,12 @@ def _float_matrix(Nq: list) -> np.ndarray:
     return pr.prepare_forms(Nq).approx.T.copy()
 
 
+def _float_matrix(Nq: list) -> np.ndarray:
+    """The (scaled) forms as doubles, correctly rounded (entries below the normal range round to subnormals or 0:
+    covered by the bound); never overflows since every entry has |x| < 2."""
+    return np.array([[float(Fraction(int(x.p), int(x.q))) for x in col] for col in Nq]).T  # 4 x (m+1)
+
+
 def exact_form_signs(q_row, Nq: list) -> list:
     """Exact signs of l(q) for a float64 point q (read exactly) and the exact forms (pure rationals, no filter)."""
     qx = [fmpq(*Fraction(float(v)).as_integer_ratio()) for v in q_row]
