@@ -171,6 +171,8 @@ def conjectures(fn):
             from hypothesis import reject
 
             reject()
+    return strategy()
+
 
 # ---------------------------------------------------------------------------------------------------------------
 # "almost right" certificates (the checkers' adversarial tests; issue 14)
