@@ -4,7 +4,6 @@ their checks reject well-formed wrong data (not only crashes)."""
 from __future__ import annotations
 
 import pytest
-from flint import fmpq
 
 from exactchiral.claims import get_claim
 from exactchiral.claims.hartley_mundy.part5 import section5_2_10 as s10

@@ -10,7 +10,7 @@ from exactchiral.errors import InputError, PointError
 from exactchiral.estimation.line_fit import (QuadraticNumber, is_positive_definite, least_squares_line,
                                              scatter_matrix, sum_of_squares)
 from exactchiral.floating.three_view import line_from_points
-from exactchiral.numbers import Matrix, Vector
+from exactchiral.numbers import Vector
 
 
 def test_quadratic_number_arithmetic_and_sign():

@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 import pytest
-from flint import fmpq
 
 from exactchiral.errors import PointError, ShapeError
 from exactchiral.generate import RandomSource
 from exactchiral.numbers import Matrix, Vector
 from exactchiral.tensors import fundamental_matrix, trifocal_tensor
+from exactchiral.tensors.fundamental import fundamental_hm_520
 from exactchiral.tensors import trifocal_extra as tx
 from exactchiral.tensors.constraints import trilinear_510, trilinear_511, trilinear_529
 from exactchiral.tensors.estimation import EstimationError
@@ -82,7 +82,7 @@ def test_520_521(rig):
     cams, _, _ = rig
     A, B = cams[:2]
     F = fundamental_matrix(A, B)
-    assert tx.fundamental_520(A, B) == F
+    assert fundamental_hm_520(A, B) == F
     assert tx.contract_521(F) == tx.minors_521(A, B)
     # a wrong F (transposed) does not satisfy (5.21)
     assert tx.contract_521(F.T) != tx.minors_521(A, B)

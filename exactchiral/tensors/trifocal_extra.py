@@ -14,8 +14,8 @@ row of 27 coefficients ``c`` stands for the equation ``sum c[9 i + 3 q + r] T_i^
   e_l)``, i, l in {1, 2} (4 rows); it is ``-(5.10)`` at (i, 3, l, 3).
 * §5:2.5 ``design_lines_points``: two equations (5.6) ``u^i l'_j l''_k T_i^{jk} = 0`` per line (one per end point u
   of its view-1 segment) and four (5.11) (or nine (5.29)) per point.
-* (5.20) ``fundamental_520``: ``F_{ji} = (1/4) eps_{ipq} eps_{jrs} det[a^p; a^q; b^r; b^s]``, summed literally;
-  (5.21) ``contract_521``: ``F_{ji} eps^{ipq} eps^{jrs}`` and ``minors_521``: ``det[a^p; a^q; b^r; b^s]``.
+* (5.21) ``contract_521``: ``F_{ji} eps^{ipq} eps^{jrs}`` and ``minors_521``: ``det[a^p; a^q; b^r; b^s]`` ((5.20)
+  is :func:`exactchiral.tensors.fundamental.fundamental_hm_520`).
 * (5.24) ``three_view_minors``: the 36 maximal (7x7) minors of the 9x7 matrix ``[[A, u, 0, 0], [B, 0, u', 0],
   [C, 0, 0, u'']]``, keyed by the two omitted rows; (5.27) ``trilinear_527``: ``(1/2) u^i u'^j u''^k eps_{ilm}
   eps_{jqx} eps_{kry} det[a^l; a^m; b^q; c^r]`` summed literally (rows x, columns y).
@@ -28,14 +28,14 @@ from __future__ import annotations
 from flint import fmpq, fmpq_mat
 
 from ..errors import PointError, ShapeError
-from ..numbers import Matrix, Vector, as_vector, vstack
+from ..numbers import Matrix, Vector, vstack
 from .constraints import line, point, reconstruction_matrix
 from .epsilon import camera_rows, det_rows, levi_civita
 from .estimation import Estimate, EstimationError, design_trifocal
 from .tensor import Tensor
 
 __all__ = ["unit", "shashua_510_row", "shashua_510_rows", "shashua_511_rows", "point_rows", "line_rows",
-           "design_lines_points", "estimate_trifocal_lines_points", "fundamental_520", "contract_521",
+           "design_lines_points", "estimate_trifocal_lines_points", "contract_521",
            "minors_521", "three_view_minors", "minor_kind", "trilinear_527", "lines_through"]
 
 _PAIRS = ((0, 1), (0, 2), (1, 2))
@@ -46,12 +46,8 @@ _EPS_LAST = [[(i, j, e) for i, j, k, e in _EPS if k == z] for z in range(3)]
 
 
 def _v3(u, what: str) -> Vector:
-    v = as_vector(u)
-    if len(v) != 3:
-        raise ShapeError(f"an image {what} has 3 homogeneous coordinates, got {len(v)}")
-    if v.is_zero():
-        raise PointError(f"the zero vector is not an image {what}")
-    return v
+    """A validated image point or line (3 homogeneous coordinates, not all 0)."""
+    return (point(u) if what == "point" else line(u))[1]
 
 
 def unit(k: int, n: int = 3) -> Vector:
@@ -146,28 +142,6 @@ def minors_521(A, B) -> Tensor:
     ent = [det_rows([a[p], a[q], b[r], b[s]]) for p in range(3) for q in range(3) for r in range(3)
            for s in range(3)]
     return Tensor._raw((3, 3, 3, 3), ent)
-
-
-def fundamental_520(A, B) -> Matrix:
-    """(5.20) ``F_{ji} = (1/4) eps_{ipq} eps_{jrs} det[a^p; a^q; b^r; b^s]``, the sum over p, q, r, s taken
-    literally (81 terms per entry), in the layout ``F[j, i]``."""
-    D = minors_521(A, B)
-    ent = []
-    for j in range(3):
-        for i in range(3):
-            acc = fmpq(0)
-            for p in range(3):
-                for q in range(3):
-                    e1 = levi_civita(i, p, q)
-                    if not e1:
-                        continue
-                    for r in range(3):
-                        for s in range(3):
-                            e2 = levi_civita(j, r, s)
-                            if e2:
-                                acc += e1 * e2 * D[p, q, r, s]
-            ent.append(acc / 4)
-    return Matrix._wrap(fmpq_mat(3, 3, ent))
 
 
 def contract_521(F) -> Tensor:

@@ -27,7 +27,6 @@ from __future__ import annotations
 
 import functools
 
-from ....numbers import Matrix, Vector
 from ....tensors.constraints import line_plane_matrix
 from ....tensors.estimation import EstimationError, cameras_from_trifocal
 from ....tensors.reconstruction_equations import reconstruct

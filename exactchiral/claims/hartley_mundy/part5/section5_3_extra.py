@@ -24,8 +24,9 @@ from ....tensors import fundamental_matrix, trifocal_tensor
 from ....tensors.constraints import epipolar, point_line_line, reconstruction_matrix, trilinear_529
 from ....tensors.epsilon import camera_rows, det_rows, levi_civita
 from ....tensors.instances import generic_cameras
-from ....tensors.trifocal_extra import (contract_521, fundamental_520, lines_through, minor_kind, minors_521,
-                                        three_view_minors, trilinear_527, unit)
+from ....tensors.fundamental import fundamental_hm_520
+from ....tensors.trifocal_extra import (contract_521, lines_through, minor_kind, minors_521, three_view_minors,
+                                        trilinear_527, unit)
 from ..._shapes import Parts
 from ...base import Outcome, checks
 from ._common import _src
@@ -59,7 +60,7 @@ def check_520(inst) -> Outcome:
     F = fundamental_matrix(A, B)
     a, b = camera_rows(A), camera_rows(B)
     parts = Parts({"kind": inst["kind"], "F": F})
-    parts.add("(5.20) = (5.19)", fundamental_520(A, B) == F)
+    parts.add("(5.20) = (5.19)", fundamental_hm_520(A, B) == F)
     for j, i in product(range(3), range(3)):
         terms = [levi_civita(i, p, q) * levi_civita(j, r, s) * det_rows([a[p], a[q], b[r], b[s]])
                  for p, q, r, s in product(range(3), repeat=4) if levi_civita(i, p, q) * levi_civita(j, r, s)]
