@@ -228,13 +228,14 @@ def witness_prediction() -> dict:
               generate=gen_prediction, hypothesis=_generic_triple, default_instances=28,
               directions={"if": 6, "only_if": 6},
               erratum=Erratum(
-                  printed="Similarly, x^{A_3} could be predicted as the intersection of the epipolar lines of x^{A_1} and "
-                          "x^{A_2} in P^{A_3}.  This intersection always exists, ...",
-                  corrected="The intersection exists unless the two epipolar lines coincide or one is undefined: exactly "
-                            "when x^{A_1} is the epipole e_3^{A_1}, x^{A_2} is the epipole e_3^{A_2}, or both points lie on "
-                            "their trifocal lines (the images of the plane of the three centres: both epipolar lines are "
-                            "then the trifocal line of image 3, cf. the breakdown of bilinear transfer in the trifocal "
-                            "plane, §11.1).  Where it exists it is meaningful only for a corresponding pair.",
+                  printed="Similarly, x^{A_3} could be predicted as the intersection of the epipolar lines of x^{A_1} "
+                          "and x^{A_2} in P^{A_3}.  This intersection always exists, ...",
+                  corrected="The intersection exists unless the two epipolar lines coincide or one is undefined: "
+                            "exactly when x^{A_1} is the epipole e_3^{A_1}, x^{A_2} is the epipole e_3^{A_2}, or both "
+                            "points lie on their trifocal lines (the images of the plane of the three centres: both "
+                            "epipolar lines are then the trifocal line of image 3, cf. the breakdown of bilinear "
+                            "transfer in the trifocal plane, §11.1).  Where it exists it is meaningful only for a "
+                            "corresponding pair.",
                   errata_id="E123 seed 001 Note 2: the epipolar intersection does not always exist", kind="reading",
                   printed_check=printed_prediction, witness=witness_prediction))
 def check_epipolar_intersection(inst) -> Outcome:

@@ -136,9 +136,9 @@ def float_line_fit(inst):
               float_check=float_line_fit,
               erratum=Erratum(
                   printed="The matrix E = (sum_i u_i u_i^T) is positive-definite and symmetric.",
-                  corrected="E is symmetric and positive semi-definite; it is positive definite iff the points are not "
-                            "all collinear (exactly collinear points, the noise-free case, give det E = 0 and xi_0 = 0). "
-                            "The rest of §5:2.10 holds for every point set with a unique best line.",
+                  corrected="E is symmetric and positive semi-definite; it is positive definite iff the points are "
+                            "not all collinear (exactly collinear points, the noise-free case, give det E = 0 and "
+                            "xi_0 = 0).  The rest of §5:2.10 holds for every point set with a unique best line.",
                   errata_id="E121 seed 002 §5:2.10: E is not positive definite for collinear points", kind="reading",
                   printed_check=printed_pd, witness=witness_pd))
 def check_line_from_points(inst) -> Outcome:

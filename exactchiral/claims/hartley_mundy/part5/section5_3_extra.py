@@ -146,7 +146,8 @@ def check_525(inst) -> Outcome:
             if not (val == us[v][kept] * six == ref):
                 bad.append((om, val, ref))
     return Outcome(not bad, "the 9 first-type minors are u^w times the bilinear relation" if not bad else
-                   f"omitting rows {bad[0][0]}: minor {bad[0][1]}, u^w u_b^T F u_a = {bad[0][2]}", {"failures": len(bad)})
+                   f"omitting rows {bad[0][0]}: minor {bad[0][1]}, u^w u_b^T F u_a = {bad[0][2]}",
+                   {"failures": len(bad)})
 
 
 def _other_sign(distinguished: int, x: int, y: int) -> int:
