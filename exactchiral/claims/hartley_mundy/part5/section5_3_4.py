@@ -201,9 +201,9 @@ def witness_householder():
             printed="1. Find Householder matrix h'_{qx} and h''_{ry} such that u'^q h'_{qx} = delta_{3x} and "
                     "u''^r h'_{ry} = delta_{3y}. ... 3. The formula u^i h'_{qx} h''_{ry} T_i^{qr} = 0_{xy} for x, y = "
                     "1, 2 gives a set of four orthonormal equations.",
-            corrected="Scale u', u'' (and u) to unit length first: then h' = I - 2 v v^T / v^T v (v = u'/|u'| - e_3) is "
-                      "orthogonal with (u'/|u'|)^T h' = e_3^T, its first two columns are orthonormal lines through u', "
-                      "and the four equations satisfy A A^T = |u|^2 I (orthonormal for |u| = 1).",
+            corrected="Scale u', u'' (and u) to unit length first: then h' = I - 2 v v^T / v^T v (v = u'/|u'| - e_3) "
+                      "is orthogonal with (u'/|u'|)^T h' = e_3^T, its first two columns are orthonormal lines through "
+                      "u', and the four equations satisfy A A^T = |u|^2 I (orthonormal for |u| = 1).",
             errata_id="E122 seed 002 §5:3.4 recommended method: the points must be scaled to unit length",
             kind="reading", printed_check=printed_householder, witness=witness_householder))
 def check_householder(inst) -> Outcome:
