@@ -27,6 +27,9 @@ def test_quadratic_number_arithmetic_and_sign():
     assert QuadraticNumber(fmpq(-140, 99), 1, 2).sign() == 1 and QuadraticNumber(fmpq(-99, 70), 1, 2).sign() == -1
     with pytest.raises(ZeroDivisionError):
         x / QuadraticNumber(0, 0, d)
+    # d a rational square: Q(sqrt d) = Q, and division must not use the (then zero) "conjugate"
+    q = QuadraticNumber(1, 1, fmpq(9, 4))      # 1 + 3/2
+    assert q.b == 0 and (1 / q - fmpq(2, 5)).is_zero() and (QuadraticNumber(3, -2, fmpq(9, 4)) / q).is_zero()
     with pytest.raises(ValueError):
         QuadraticNumber(1, 1, -1)
     with pytest.raises(ValueError):

@@ -22,13 +22,23 @@ from flint import fmpq
 from ..errors import InputError, PointError
 from ..numbers import Matrix, Vector, as_vector
 
-__all__ = ["QuadraticNumber", "scatter_matrix", "fit_polynomial", "LineFit", "least_squares_line",
+__all__ = ["rational_sqrt", "QuadraticNumber", "scatter_matrix", "fit_polynomial", "LineFit", "least_squares_line",
            "sum_of_squares", "is_positive_definite"]
+
+
+def rational_sqrt(x: fmpq):
+    """The rational square root of x >= 0, or None when x is not the square of a rational."""
+    from math import isqrt
+
+    p, q = int(x.p), int(x.q)
+    rp, rq = isqrt(p), isqrt(q)
+    return fmpq(rp, rq) if rp * rp == p and rq * rq == q else None
 
 
 class QuadraticNumber:
     """``a + b sqrt(d)`` with a, b rational and d >= 0 rational (one d per computation).  Exact arithmetic with
-    numbers of the same d (and rationals), and the exact sign."""
+    numbers of the same d (and rationals), and the exact sign.  When d is the square of a rational the number is
+    stored as the rational a + b sqrt(d) (Q(sqrt(d)) = Q; the conjugate a - b sqrt(d) would not be its conjugate)."""
 
     __slots__ = ("a", "b", "d")
 
@@ -36,6 +46,9 @@ class QuadraticNumber:
         self.a, self.b, self.d = fmpq(a), fmpq(b), fmpq(d)
         if self.d < 0:
             raise ValueError("QuadraticNumber needs d >= 0 (real numbers)")
+        r = rational_sqrt(self.d)
+        if r is not None and self.b != 0:  # Q(sqrt(d)) = Q: fold b sqrt(d) into a (conjugates would be wrong)
+            self.a, self.b = self.a + self.b * r, fmpq(0)
 
     def _lift(self, other) -> "QuadraticNumber":
         if isinstance(other, QuadraticNumber):
