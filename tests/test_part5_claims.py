@@ -64,7 +64,7 @@ def test_seven_points_and_mixed_count_reject_other_cameras():
     assert s2.check_seven(inst).ok
     assert not s2.check_seven(dict(inst, cameras=generic_cameras(src, 3))).ok
     mixed = next(m for m in (s2.gen_mixed(RandomSource(seed=k)) for k in range(40))
-                 if 2 * m["L"] + 4 * m["P"] >= 26)
+                 if 2 * m["L"] + 4 * m["P"] >= 26 and s2.general_position(m))
     assert s2.check_mixed(mixed).ok
     assert not s2.check_mixed(dict(mixed, cameras=generic_cameras(src, 3))).ok
 

@@ -183,15 +183,30 @@ def check_511(inst) -> Outcome:
 
 
 def gen_seven(src):
-    """Three generic cameras and 7 generic point correspondences."""
+    """Three generic cameras and 7 point correspondences (images of random world points, kept in the instance)."""
     cams = generic_cameras(src, 3)
-    return {"cameras": cams, "points": [images(cams, world_point(src, cams)) for _ in range(7)]}
+    Xs = [world_point(src, cams) for _ in range(7)]
+    return {"cameras": cams, "world": Xs, "points": [images(cams, X) for X in Xs]}
+
+
+def general_position(inst) -> bool:
+    """The hypothesis of the counts: generic cameras (every 4x4 minor nonzero) and world points in general position
+    (no three collinear, no four coplanar: the point features and the two points spanning each line feature).
+    Special configurations lose equations: three collinear world points, for instance, drop the rank of their
+    twelve (5.11) equations below 12 (drawn by the generators with small integer coordinates)."""
+    from itertools import combinations
+
+    if not generic_rig(inst):
+        return False
+    Xs = inst["world"]
+    return (all(Matrix.from_rows(list(q)).rank() == 3 for q in combinations(Xs, 3))
+            and all(Matrix.from_rows(list(q)).rank() == 4 for q in combinations(Xs, 4)))
 
 
 @checks_under("hartley-mundy/section-5.2.4/seven-points", _src("§5:2.4", "text after (5.11)"), "text claim",
               "Given 7 point correspondences, the 28 equations (5.11) are enough to solve for the tensor T_i^{jk} "
               "(up to scale).",
-              generate=gen_seven, hypothesis=generic_rig, default_instances=6)
+              generate=gen_seven, hypothesis=general_position, default_instances=6)
 def check_seven(inst) -> Outcome:
     """The 28 x 27 system of (5.11) for 7 generic correspondences has rank 26, so its null space is the line
     spanned by T; with 6 correspondences (24 equations) the rank is at most 24 (24 generically; 23 was drawn once,
@@ -220,7 +235,8 @@ def gen_mixed(src):
         P, L = draw_int(src, 0, 7), draw_int(src, 0, 15)
         if 20 <= 2 * L + 4 * P <= 30:
             break
-    points = [images(cams, world_point(src, cams)) for _ in range(P)]
+    world = [world_point(src, cams) for _ in range(P)]
+    points = [images(cams, X) for X in world]
     lines = []
     while len(lines) < L:
         X, Y = world_point(src, cams), world_point(src, cams)
@@ -235,7 +251,8 @@ def gen_mixed(src):
         if any(e.is_zero() for e in ends) or ends[0].cross(ends[1]).is_zero():
             continue
         lines.append((ends, ls[1], ls[2]))
-    return {"cameras": cams, "points": points, "lines": lines, "P": P, "L": L}
+        world += [X, Y]
+    return {"cameras": cams, "world": world, "points": points, "lines": lines, "P": P, "L": L}
 
 
 @checks_under("hartley-mundy/section-5.2.5/lines-and-points", _src("§5:2.5, §5:2.8", "2 #lines + 4 #points >= 26"),
@@ -243,7 +260,8 @@ def gen_mixed(src):
               "Each line correspondence gives two linear equations (5.6) in T and each point correspondence four "
               "(5.11); provided 2 #lines + 4 #points >= 26 (#lines + 2 #points >= 13) there are enough matches to "
               "solve for T, found up to a common scale.",
-              generate=gen_mixed, hypothesis=generic_rig, default_instances=16, directions={"if": 5, "only_if": 5})
+              generate=gen_mixed, hypothesis=general_position, default_instances=16,
+              directions={"if": 5, "only_if": 5})
 def check_mixed(inst) -> Outcome:
     """iff, on generic data: 2L + 4P >= 26 <=> the stacked equations (two (5.6) per line, one per end point of the
     view-1 segment; four (5.11) per point) have a 1-dimensional null space, spanned by T.  Their rank is
