@@ -19,8 +19,7 @@ SEEDS = ("triggs/", "hartley-mundy/")
 
 #: the kind of each erratum of seeds 001 / 002 (the referee's classification, issue 15; E140 is new)
 KINDS = {"E5": "error", "E6": "reading", "E16": "error", "E17": "error", "E18": "error", "E19": "error",
-         "E20": "error", "E21": "typo", "E22": "typo", "E50": "reading", "E51": "typo", "E140": "typo",
-         "E120": "typo", "E121": "reading", "E122": "reading", "E123": "reading"}
+         "E20": "error", "E21": "typo", "E22": "typo", "E50": "reading", "E51": "typo", "E140": "typo"}
 
 
 def seed12_claims():
