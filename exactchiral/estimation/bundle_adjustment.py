@@ -40,7 +40,7 @@ __all__ = ["Reconstruction", "projection", "camera_derivative", "point_derivativ
            "jacobian", "cost", "weight_matrix", "dense_normal_equations", "augment", "NormalBlocks",
            "normal_blocks", "assemble", "reduced_camera_system", "SparseSolution", "sparse_solve", "dense_solve",
            "apply_step", "gauss_newton_step", "independent_columns", "LMIteration", "lm_iteration",
-           "unknown_count", "I0"]
+           "unknown_count", "is_positive_definite", "I0"]
 
 I0 = Matrix([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]])
 
@@ -449,6 +449,24 @@ def apply_step(rec: Reconstruction, delta: Vector) -> Reconstruction:
         cams[i] = Matrix([[rec.cameras[i][r, l] + d[c + 4 * r + l] for l in range(4)] for r in range(3)])
     pts = [rec.points[j] + Vector(d[rec.point_column(j):rec.point_column(j) + 3]) for j in range(len(rec.points))]
     return Reconstruction(cams, pts, rec.observations, rec.fixed)
+
+
+def is_positive_definite(M: Matrix) -> bool:
+    """Exactly: the symmetric M is positive definite (every pivot of symmetric Gaussian elimination, without
+    row exchanges, is > 0 -- equivalently every leading principal minor is)."""
+    if M != M.T:
+        return False
+    n = M.nrows
+    a = [list(r) for r in M.rows()]
+    for k in range(n):
+        if a[k][k] <= 0:
+            return False
+        for i in range(k + 1, n):
+            f = a[i][k] / a[k][k]
+            if f != 0:
+                for j in range(k, n):
+                    a[i][j] -= f * a[k][j]
+    return True
 
 
 def independent_columns(J: Matrix) -> list:
