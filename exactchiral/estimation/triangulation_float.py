@@ -120,8 +120,11 @@ def _roots(g) -> np.ndarray:
         comp[:, 1:, :5] = np.eye(5)
         comp[:, :, 5] = -c[:, :6]
         out[lead] = np.linalg.eigvals(comp)
-    for i in np.nonzero(~lead)[0]:  # degree drop: numpy's roots on the trimmed polynomial
-        r = np.roots(g[i][::-1]) if scale[i] > 0 else np.array([])
+    for i in np.nonzero(~lead)[0]:  # degree drop: numpy's roots on the polynomial without its negligible top
+        c = g[i].copy()               # coefficients (rounding residue of the vanishing ones, e.g. 1e-59)
+        while len(c) > 1 and abs(c[-1]) <= 1e-14 * scale[i]:
+            c = c[:-1]
+        r = np.roots(c[::-1]) if scale[i] > 0 else np.array([])
         out[i, :len(r)] = r
     return out
 

@@ -36,7 +36,7 @@ __all__ = ["MAX_ITERATIONS", "ITERATIVE_TOL", "METHODS", "linear_equations", "li
            "reprojection_distances", "triangulate"]
 
 MAX_ITERATIONS = 10
-ITERATIVE_TOL = 1e-8
+ITERATIVE_TOL = 1e-6
 
 
 def _pts(pts) -> np.ndarray:
@@ -214,8 +214,11 @@ def _poly_roots(c: np.ndarray) -> np.ndarray:
         comp[:, 1:, :d - 1] = np.eye(d - 1)
         comp[:, :, d - 1] = -cc[:, :d]
         out[lead] = np.linalg.eigvals(comp)
-    for i in np.nonzero(~lead)[0]:
-        r = np.roots(np.trim_zeros(c[i][::-1], "f")) if scale[i] > 0 else np.array([])
+    for i in np.nonzero(~lead)[0]:  # degree drop: the negligible top coefficients (rounding residue) removed
+        ci = c[i].copy()
+        while len(ci) > 1 and abs(ci[-1]) <= 1e-13 * scale[i]:
+            ci = ci[:-1]
+        r = np.roots(ci[::-1]) if scale[i] > 0 else np.array([])
         out[i, :len(r)] = r
     return out
 

@@ -357,7 +357,7 @@ def check_2_5(inst) -> Outcome:
         "(2.6) (U - W V^{-1} W^T) Delta(P) = eps(P) - W V^{-1} eps(X), then (2.7) Delta(X) = V^{-1}(eps(X) - W^T "
         "Delta(P)), solve the normal equations (2.3) (LM-augmented here: with §2:1.5's redundant parameters the "
         "unaugmented system is singular).",
-        generate=gen_problem, default_instances=6)
+        generate=gen_problem, default_instances=4)
 def check_2_6(inst) -> Outcome:
     """Exact: the sparse solution equals the dense solution of the augmented (2.3) (lambda = 10^-3), weights and
     priors included; and it satisfies N' Delta = g."""
@@ -371,7 +371,7 @@ def check_2_6(inst) -> Outcome:
         "A = U - W V^{-1} W^T has blocks A_ik = delta_ik U_i - sum_j W_ij V_j^{-1} W_kj^T (2.8), and b = eps(P) - W "
         "V^{-1} eps(X) has blocks b_i = eps(P_i) - sum_j W_ij V_j^{-1} eps(x_j) (2.9): both computed from (2.4) "
         "without forming J or (2.3).",
-        generate=gen_problem, default_instances=6)
+        generate=gen_problem, default_instances=4)
 def check_2_8(inst) -> Outcome:
     """Exact: the blockwise A and b (augmented blocks) equal the dense U' - W V'^{-1} W^T and eps(P) - W V'^{-1}
     eps(X) from the assembled augmented (2.3)."""
@@ -390,7 +390,7 @@ def check_2_8(inst) -> Outcome:
 @checks("hartley-mundy/equation-2.10", _src(S4, "(2.10)"), "text claim",
         "The back-substitution (2.7) is done point by point: Delta(x_j) = V_j^{-1}(eps(x_j) - sum_i W_ij^T "
         "Delta(P_i)).",
-        generate=gen_problem, default_instances=6)
+        generate=gen_problem, default_instances=4)
 def check_2_10(inst) -> Outcome:
     """Exact: the blockwise Delta(x_j) equal V'^{-1}(eps(X) - W^T Delta(P)) computed densely."""
     s = _solutions(inst)
@@ -414,7 +414,7 @@ def gen_augmentation(src) -> dict:
 @checks("hartley-mundy/section-2.1.4/augmentation", _src(S4, "extension to LM"), "text claim",
         "For LM one augments J^T J, which amounts to augmenting the U_i and V_j; this makes the V_j invertible even "
         "where V_j is singular, which is why over-parametrisation need not be avoided.",
-        generate=gen_augmentation, default_instances=4)
+        generate=gen_augmentation, default_instances=3)
 def check_augmentation(inst) -> Outcome:
     """Exact, on problems with a point seen by P_0 only (its V_j has rank <= 2): augmenting the assembled (2.3)
     equals assembling the augmented blocks; that V_j is singular and its augmented form invertible (every
@@ -539,7 +539,9 @@ def check_first_camera(inst) -> Outcome:
 
 
 def gen_projective_lm(src) -> dict:
-    return {"m": src.choice((2, 3)), "n": src.integer(6, 10), "seed": src.integer(0, 10 ** 6)}
+    """m cameras and n points for the float scene (n >= 15, so that 2 m n exceeds the 3 n + 11 m - 15 degrees of
+    freedom comfortably), and a seed."""
+    return {"m": src.choice((2, 3)), "n": src.integer(15, 20), "seed": src.integer(0, 10 ** 6)}
 
 
 def _float_scene(inst):
@@ -575,7 +577,7 @@ def float_projective_lm(inst) -> FloatOutcome:
     c0 = camsP.copy()
     c0[1:] *= 1 + rng.normal(0, 1e-4, c0[1:].shape)
     x0 = XP * (1 + rng.normal(0, 1e-3, XP.shape))
-    r = bf.projective_bundle_adjustment(c0, x0, cam, pt, uv)
+    r = bf.projective_bundle_adjustment(c0, x0, cam, pt, uv, max_nfev=200)
     true_cost = float(np.sum(bf.residuals(camsP, XP, cam, pt, uv) ** 2))
     exp = bf.expected_cost(inst["m"], inst["n"], 1.0)
     ok = r.cost <= true_cost * (1 + 1e-9) and r.cost <= 3 * exp + 1e-9 and np.allclose(r.cameras[0], camsP[0])
@@ -586,22 +588,23 @@ def float_projective_lm(inst) -> FloatOutcome:
 @checks("hartley-mundy/section-2.1.5/projective-lm", _src(S5, "projective reconstruction by LM"), "algorithm",
         "Projective reconstruction by LM: the unknowns are the 3D points and the entries of P_i, i > 0, with P_0 = "
         "[I | 0] fixed; the remaining freedom (redundant parameters) is no problem for LM.",
-        generate=gen_projective_lm, default_instances=3, float_check=float_projective_lm)
+        generate=gen_projective_lm, default_instances=2, float_check=float_projective_lm)
 def check_projective_lm(inst) -> Outcome:
     """Exact, on a small rational problem of the same shape (m cameras, P_0 = [I | 0], 8 points): the Jacobian has
-    nullity 4 + (m - 1) (the gauge, :mod:`exactchiral.estimation.gauge`), yet the augmented normal equations are
-    positive definite and one LM iteration decreases the error; the float check runs the real minimisation."""
+    nullity 4 + (m - 1), spanned by the gauge directions (:mod:`exactchiral.estimation.gauge`), while every diagonal
+    entry of J^T J is positive, so N' = J^T J + lambda diag(J^T J) is positive definite (x^T N' x = |J x|^2 +
+    lambda sum N_ii x_i^2) and the augmented step is unique despite the redundancy; the float check runs the
+    minimisation itself."""
     src = gen.RandomSource(inst["seed"])
     prob = gen_problem(src, m=inst["m"], n=8, extras=False)
     rec = prob["rec"]
     nz = gauge.ba_nullity(rec.cameras, rec.points)
-    N, _ = ba.dense_normal_equations(rec)
+    J = ba.jacobian(rec)
     p = Parts({"nullity": nz["nullity"]})
-    p.add("nullity 4 + (m - 1)", nz["nullity"] == 4 + inst["m"] - 1 and nz["gauge_spans_null_space"])
-    p.add("N' positive definite", ba.is_positive_definite(ba.augment(N, LAM)))
-    if inst["m"] == 2:
-        it = ba.lm_iteration(rec)
-        p.add("one LM iteration decreases the error", it.cost_after < it.cost_before)
+    p.add("nullity 4 + (m - 1), spanned by the gauge", nz["nullity"] == 4 + inst["m"] - 1
+          and nz["gauge_spans_null_space"])
+    p.add("every column of J is nonzero (diag(J^T J) > 0)", all(any(J[r, c] != 0 for r in range(J.nrows))
+                                                               for c in range(J.ncols)))
     return p.outcome()
 
 

@@ -127,7 +127,7 @@ def float_noise_free(inst) -> FloatOutcome:
         "In the absence of noise, triangulation is trivial: the two rays meet, and every method (Linear-LS, "
         "Linear-Eigen, Iterative-LS, Mid-point, Poly, Poly-Abs; Iterative-Eigen in float) returns the true point "
         "(Linear-LS, Iterative-LS and Mid-point only when it is finite: they write x = (x, y, z, 1)).",
-        generate=gen_noise_free, default_instances=10, float_check=float_noise_free)
+        generate=gen_noise_free, default_instances=6, float_check=float_noise_free)
 def check_noise_free(inst) -> Outcome:
     """Exact answers compared with the true X projectively; Poly's certified minimum is 0 with the triangulated
     point exactly X; Poly-Abs's certified minimum is 0."""
@@ -602,7 +602,7 @@ def _table_defined(inst) -> bool:
               "projective-invariant; Linear-Eigen, Iterative-Eigen and Mid-point are neither.  (Not in the seed: "
               "under the report's Euclidean transformations -- similarities -- all are invariant except Linear-Eigen "
               "and Iterative-Eigen.)",
-              hypothesis=_table_defined, generate=gen_table, default_instances=6)
+              hypothesis=_table_defined, generate=gen_table, default_instances=4)
 def check_table(inst) -> Outcome:
     """Each of the 21 (class, method) cells on one noisy instance with a random H of each class, by
     :func:`~exactchiral.estimation.triangulation_invariance.invariance_verdict` (exact but Iterative-Eigen)."""

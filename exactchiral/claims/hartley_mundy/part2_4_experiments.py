@@ -1,0 +1,224 @@
+"""Seed 002 (Hartley & Mundy) §2:4.5-§2:4.6: the experimental comparison of the triangulation methods -- Fig. 2.8's
+two configurations, Graphs 1-9 (synthetic), Graph 10 (real images in the report; a synthetic stand-in here) --
+its conclusions checked as statistics on small seeded runs of
+:mod:`exactchiral.estimation.triangulation_experiment` (the report's protocol; what we had to choose is stated
+there).  The full-size runs (50 points x 100 noise draws x 10 noise levels, every graph, every conclusion, the
+medians too) are ``examples/triangulation_experiments.py``, with their output and plots committed.
+
+What the small runs (20 points x 8 draws, sigma = 1, 4, 10 pixels: 160 trials per level) can and cannot decide:
+the RMS 3D errors of Configuration 1 are heavy-tailed (a point near the baseline is now and then reconstructed far
+along its ray), so the parts of the commentary that rest on a few per cent between methods' RMS 3D errors
+("all perform almost equally", "Poly marginally worse" in Graph 1; Graph 7; the bottom curve of Graph 8) change
+from one small seeded run to another; they are checked at full size by the example only (and reported there),
+not here.  The claims below carry the parts that hold on every seeded small run we tried (seeds 0-9; the tests
+re-run several).  Not reproduced at all (at full size either, with our unstated choices, notably the projective
+frame): Graph 5's and Graph 7's order Iterative-Eigen below Iterative-LS (we find Iterative-LS lower), Graph 4's
+"Iterative-LS ... slightly worse", Graph 8's Mid-point "off scale at 1 pixel" (we find 0.25 units) and the
+non-convergence rate "about 1%" (we measure up to 5.5% at 10 pixels at full size): see the README.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+from flint import fmpq
+
+from ...estimation import triangulation_experiment as te
+from ...numbers import Matrix, Vector, projectively_equal
+from ...tensors import fundamental_matrix
+from ..base import Outcome, Source, checks
+from .._shapes import Parts
+
+S5 = "§2:4.5"
+SIGMAS = (1, 4, 10)
+N_POINTS, REPS = 20, 8
+SEEDED = {"seeded run": {"seed": 0}}
+
+
+def _src(section: str, number: str) -> Source:
+    return Source("002", section, number)
+
+
+@lru_cache(maxsize=4)
+def near_run(seed: int) -> dict:
+    return te.summarise(te.run_experiment(te.configuration_1(0.15), SIGMAS, N_POINTS, REPS, seed=seed))
+
+
+@lru_cache(maxsize=4)
+def far_run(seed: int) -> dict:
+    return te.summarise(te.run_experiment(te.configuration_1(0.55), SIGMAS, N_POINTS, REPS, seed=seed,
+                                          frames=("euclidean",)))
+
+
+@lru_cache(maxsize=4)
+def stand_in_run(seed: int) -> dict:
+    return te.run_stand_in((0.02, 0.5, 1.0, 2.0), runs=1, seed=seed)
+
+
+@lru_cache(maxsize=4)
+def configuration_2_run(seed: int) -> dict:
+    return te.summarise(te.run_experiment(te.configuration_2(4.0), SIGMAS, N_POINTS, REPS, seed=seed,
+                                          frames=("euclidean",)))
+
+
+def _outcome(parts: list, keep=None) -> Outcome:
+    """Parts from the conclusions (statement, holds, numbers), restricted to the statements in ``keep``."""
+    p = Parts()
+    for st, ok, num in parts:
+        if keep is None or st in keep:
+            p.evidence[st] = num
+            p.add(f"{st} ({num})", ok)
+    return p.outcome(sigmas=list(SIGMAS), points=N_POINTS, draws=REPS)
+
+
+# =================================================================================================================
+# Fig. 2.8: the configurations, exactly
+# =================================================================================================================
+
+def _exact_configuration_1():
+    K = Matrix([[700, 0, 0], [0, 700, 0], [0, 0, 1]])
+    P1 = Matrix([[700, 0, 0, 0], [0, 700, 0, 0], [0, 0, 1, 0]])
+    P2 = K @ Matrix([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, -1]])
+    return P1, P2
+
+
+def _exact_configuration_2():
+    a, b, c, d = te.CONFIGURATION_2_QUATERNION
+    n = a * a + b * b + c * c + d * d
+    R = Matrix([[a * a + b * b - c * c - d * d, 2 * (b * c - a * d), 2 * (b * d + a * c)],
+                [2 * (b * c + a * d), a * a - b * b + c * c - d * d, 2 * (c * d - a * b)],
+                [2 * (b * d - a * c), 2 * (c * d + a * b), a * a - b * b - c * c + d * d]]) / n
+    K = Matrix([[700, 0, 0], [0, 700, 0], [0, 0, 1]])
+    Rc = R @ Vector([1, 0, 0])
+    P2 = K @ Matrix([list(R.row(i)) + [-Rc[i]] for i in range(3)])
+    return Matrix([[700, 0, 0, 0], [0, 700, 0, 0], [0, 0, 1, 0]]), P2, R
+
+
+@checks("hartley-mundy/figure-2.8", _src(S5, "Fig. 2.8 and Configurations 1-2"), "figure",
+        "Configuration 1: two cameras with K = diag(700, 700, 1) one unit apart on their common optical axis; "
+        "the epipoles are at the image centres, and the centre of the sphere of points (radius 0.05) lies on the "
+        "baseline, 0.15 or 0.55 units in front of the front camera.  Configuration 2: nearly parallel cameras "
+        "(our numbers: baseline 1 across the optical axes, a rotation of about 2 degrees), epipoles far outside the "
+        "700 x 700 image.",
+        examples={"the report's numbers": {}})
+def check_figure_2_8(inst) -> Outcome:
+    """Exact (rational cameras): the Cramer centres, the baseline length 1, the epipoles P c' and P' c (the image
+    centre (0, 0, 1) for Configuration 1), the sphere centres on the baseline at the stated distances from the
+    front camera, in front of both cameras; for Configuration 2 the angle between the principal axes is small
+    (cos > 0.999) and both epipoles lie outside the image (|x| > 350 pixels) -- at infinity here."""
+    P1, P2 = _exact_configuration_1()
+    c1 = Vector([0, 0, 0, 1])
+    c2 = Vector([0, 0, 1, 1])
+    p = Parts()
+    p.add("centres", (P1 @ c1).is_zero() and (P2 @ c2).is_zero())
+    p.add("baseline 1", (c2 - c1).dot(c2 - c1) == 1)
+    e1, e2 = P1 @ c2, P2 @ c1
+    p.add("epipoles at the image centres", projectively_equal(e1, Vector([0, 0, 1])) and
+          projectively_equal(e2, Vector([0, 0, 1])))
+    for dist in (fmpq(15, 100), fmpq(55, 100)):
+        s = Vector([0, 0, 1 + dist, 1])
+        front = all((P @ s)[2] > 0 for P in (P1, P2))
+        p.add(f"sphere centre {dist} beyond the front camera, on the baseline, in front of both",
+              front and Matrix.from_rows([c1, c2, s]).rank() == 2 and (s - c2).dot(s - c2) == dist * dist)
+    Q1, Q2, R = _exact_configuration_2()
+    cos = R[2, 2]
+    p.add("configuration 2: nearly parallel principal axes", cos > fmpq(999, 1000))
+    F = fundamental_matrix(Q1, Q2)
+    epi = [F.nullspace()[0], F.T.nullspace()[0]]
+    p.add("configuration 2: epipoles outside the image", all(e[2] == 0 or abs(e[0] / e[2]) > 350 for e in epi))
+    return p.outcome(configuration_2_cos=cos)
+
+
+# =================================================================================================================
+# Graphs 1-9 (Configuration 1) and Configuration 2
+# =================================================================================================================
+
+@checks("hartley-mundy/section-2.4.5/graph-1", _src(S5, "Graph 1"), "figure",
+        "3D error (RMS), Euclidean reconstruction, near points: Mid-point, Linear-LS and Iterative-LS are almost "
+        "indistinguishable and marginally the best.  (\"All perform almost equally\" and \"Polynomial marginally "
+        "worse\" are checked at full size by the example only: see the module docstring.)",
+        examples=SEEDED)
+def check_graph_1(inst) -> Outcome:
+    return _outcome(te.graph_1(near_run(inst["seed"])),
+                    {"Mid-point, Linear-LS and Iterative-LS are almost indistinguishable",
+                     "they are (marginally) the best"})
+
+
+@checks("hartley-mundy/section-2.4.5/graph-2", _src(S5, "Graph 2"), "figure",
+        "3D error (RMS), Euclidean reconstruction, far points: from the bottom Linear-LS (Mid-point and "
+        "Iterative-LS identical with it), then Poly-Abs, then Poly and Linear-Eigen (Iterative-Eigen identical "
+        "with Linear-Eigen).  (Whether Poly and Linear-Eigen cross is not checked.)",
+        examples=SEEDED)
+def check_graph_2(inst) -> Outcome:
+    return _outcome(te.graph_2(far_run(inst["seed"])))
+
+
+@checks("hartley-mundy/section-2.4.5/graph-3", _src(S5, "Graph 3"), "figure",
+        "Average 2D error, Euclidean reconstruction, near points: Poly-Abs performs best; Poly, Iterative-LS and "
+        "Iterative-Eigen are almost indistinguishable; Linear-Eigen, Linear-LS and Mid-point are very bad (2D and "
+        "3D error are not well correlated).",
+        examples=SEEDED)
+def check_graph_3(inst) -> Outcome:
+    return _outcome(te.graph_3(near_run(inst["seed"])))
+
+
+@checks("hartley-mundy/section-2.4.5/graph-4", _src(S5, "Graph 4"), "figure",
+        "Iterative-Eigen is almost projective-invariant (its Euclidean and projective 2D error curves, over the "
+        "converged trials, are almost the same); it fails to converge occasionally in unstable situations; Poly is "
+        "exactly projective-invariant.",
+        examples=SEEDED)
+def check_graph_4(inst) -> Outcome:
+    return _outcome(te.graph_4(near_run(inst["seed"])))
+
+
+@checks("hartley-mundy/section-2.4.5/graph-5", _src(S5, "Graph 5"), "figure",
+        "2D error (RMS), projective reconstruction, near points: Poly is the bottom curve, below Iterative-Eigen "
+        "and Iterative-LS; Poly-Abs performs almost identically with Poly; full Y-scale 20 pixels.  (The order of "
+        "Iterative-Eigen and Iterative-LS is not reproduced: see the module docstring.)",
+        examples=SEEDED)
+def check_graph_5(inst) -> Outcome:
+    return _outcome(te.graph_5(near_run(inst["seed"])))
+
+
+@checks("hartley-mundy/section-2.4.5/graph-6", _src(S5, "Graph 6"), "figure",
+        "Average 2D error, projective reconstruction, near points: from the bottom Poly-Abs, Linear-Eigen, "
+        "Linear-LS, Mid-point -- non-invariance under transformations is a serious problem.",
+        examples=SEEDED)
+def check_graph_6(inst) -> Outcome:
+    return _outcome(te.graph_6(near_run(inst["seed"])))
+
+
+@checks("hartley-mundy/section-2.4.5/graph-8", _src(S5, "Graph 8"), "figure",
+        "3D error, projective reconstruction, near points: Mid-point is the top curve, far above Poly-Abs from the "
+        "lowest noise level on (median 3D error, which the report says leads to the same conclusions; the RMS form "
+        "and the bottom curve are checked at full size by the example).",
+        examples=SEEDED)
+def check_graph_8(inst) -> Outcome:
+    return _outcome(te.graph_8(near_run(inst["seed"]), stat="median3"),
+                    {"Mid-point is the top curve, far above from the lowest noise level on"})
+
+
+@checks("hartley-mundy/section-2.4.5/graph-9", _src(S5, "Graph 9"), "figure",
+        "Affine invariance: Iterative-LS is precisely affine-invariant (its Euclidean and affine curves are "
+        "superimposed), Iterative-Eigen is not (but almost).",
+        examples=SEEDED)
+def check_graph_9(inst) -> Outcome:
+    return _outcome(te.graph_9(near_run(inst["seed"])))
+
+
+@checks("hartley-mundy/section-2.4.5/configuration-2", _src(S5, "Configuration 2"), "text claim",
+        "Configuration 2 (nearly parallel cameras) is fairly benign: most of the methods work relatively well "
+        "(Euclidean frame, RMS 3D error).",
+        examples=SEEDED)
+def check_configuration_2(inst) -> Outcome:
+    return _outcome(te.configuration_2_benign(configuration_2_run(inst["seed"])))
+
+
+@checks("hartley-mundy/section-2.4.6/graph-10", _src("§2:4.6", "Graph 10 (synthetic stand-in)"), "figure",
+        "Triangulating in a projective frame computed once from noiseless data (a synthetic calibration-jig "
+        "stand-in for the report's real images): Mid-point has a larger reconstruction error than Poly; Linear-LS, "
+        "Linear-Eigen, Iterative-LS and Iterative-Eigen are close to Poly; at the matches' own accuracy (0.02 "
+        "pixels) the error is small and it grows with the noise.",
+        examples=SEEDED)
+def check_graph_10(inst) -> Outcome:
+    return _outcome(te.graph_10(stand_in_run(inst["seed"])))
