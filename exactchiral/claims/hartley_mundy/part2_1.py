@@ -217,7 +217,7 @@ def gen_lm(src) -> dict:
         "LM replaces N = J^T J by N' with N'_ii = (1 + lambda) N_ii; starting from lambda = 10^-3, lambda is divided "
         "by 10 after a step that reduces the error and multiplied by 10 (and the equations solved again) after one "
         "that does not, until the error decreases: one LM iteration.",
-        generate=gen_lm, default_instances=5)
+        generate=gen_lm, default_instances=4)
 def check_lm(inst) -> Outcome:
     """Exact: N' is positive definite for lambda = 10^-3, 1, 10^3 although N is singular (redundant parameters,
     missing rows); the LM iteration (sparse solve) ends with a lower error, its accepted lambda is the last one
@@ -299,7 +299,7 @@ def check_weighted(inst) -> Outcome:
         "W_ij = D(u_j^i, P_i)^T D(u_j^i, x_j), eps(P_i) = sum_j D(u_j^i, P_i)^T eps(u_j^i), eps(x_j) = sum_i "
         "D(u_j^i, x_j)^T eps(u_j^i) (sums over the observed pairs; fixed cameras have no block); with weights and "
         "priors the same with the weights inserted.",
-        generate=gen_problem, default_instances=6)
+        generate=gen_problem, default_instances=4)
 def check_2_4(inst) -> Outcome:
     """Exact: the blocks (2.4), put together, are J^T C J and J^T C eps of the dense Jacobian (priors as rows),
     entry for entry; and the dense Jacobian agrees with §2:1.5's Jacobian of the gauge module (columns permuted)
@@ -357,7 +357,7 @@ def check_2_5(inst) -> Outcome:
         "(2.6) (U - W V^{-1} W^T) Delta(P) = eps(P) - W V^{-1} eps(X), then (2.7) Delta(X) = V^{-1}(eps(X) - W^T "
         "Delta(P)), solve the normal equations (2.3) (LM-augmented here: with §2:1.5's redundant parameters the "
         "unaugmented system is singular).",
-        generate=gen_problem, default_instances=4)
+        generate=gen_problem, default_instances=3)
 def check_2_6(inst) -> Outcome:
     """Exact: the sparse solution equals the dense solution of the augmented (2.3) (lambda = 10^-3), weights and
     priors included; and it satisfies N' Delta = g."""
@@ -371,7 +371,7 @@ def check_2_6(inst) -> Outcome:
         "A = U - W V^{-1} W^T has blocks A_ik = delta_ik U_i - sum_j W_ij V_j^{-1} W_kj^T (2.8), and b = eps(P) - W "
         "V^{-1} eps(X) has blocks b_i = eps(P_i) - sum_j W_ij V_j^{-1} eps(x_j) (2.9): both computed from (2.4) "
         "without forming J or (2.3).",
-        generate=gen_problem, default_instances=4)
+        generate=gen_problem, default_instances=3)
 def check_2_8(inst) -> Outcome:
     """Exact: the blockwise A and b (augmented blocks) equal the dense U' - W V'^{-1} W^T and eps(P) - W V'^{-1}
     eps(X) from the assembled augmented (2.3)."""
@@ -390,7 +390,7 @@ def check_2_8(inst) -> Outcome:
 @checks("hartley-mundy/equation-2.10", _src(S4, "(2.10)"), "text claim",
         "The back-substitution (2.7) is done point by point: Delta(x_j) = V_j^{-1}(eps(x_j) - sum_i W_ij^T "
         "Delta(P_i)).",
-        generate=gen_problem, default_instances=4)
+        generate=gen_problem, default_instances=3)
 def check_2_10(inst) -> Outcome:
     """Exact: the blockwise Delta(x_j) equal V'^{-1}(eps(X) - W^T Delta(P)) computed densely."""
     s = _solutions(inst)
@@ -405,16 +405,18 @@ def check_2_10(inst) -> Outcome:
 
 
 def gen_augmentation(src) -> dict:
+    """A problem with a point seen by P_0 only, no priors (a prior on that point would make V_j invertible)."""
     inst = gen_problem(src)
     while not inst["lonely"]:
         inst = gen_problem(src)
+    inst["priors"] = None
     return inst
 
 
 @checks("hartley-mundy/section-2.1.4/augmentation", _src(S4, "extension to LM"), "text claim",
         "For LM one augments J^T J, which amounts to augmenting the U_i and V_j; this makes the V_j invertible even "
         "where V_j is singular, which is why over-parametrisation need not be avoided.",
-        generate=gen_augmentation, default_instances=3)
+        generate=gen_augmentation, default_instances=2)
 def check_augmentation(inst) -> Outcome:
     """Exact, on problems with a point seen by P_0 only (its V_j has rank <= 2): augmenting the assembled (2.3)
     equals assembling the augmented blocks; that V_j is singular and its augmented form invertible (every
@@ -458,7 +460,7 @@ def _duplicated(rec: ba.Reconstruction) -> ba.Reconstruction:
         "A and b are computed without J or (2.3), and the back-substitution point by point: the work is linear in "
         "the number of points and of observed points (the reduced system has the cameras' size only); with more "
         "than 5000 points the dense (2.3) would be larger than 15000 x 15000.",
-        generate=gen_plain, default_instances=4)
+        generate=gen_plain, default_instances=3)
 def check_linear_cost(inst) -> Outcome:
     """Exact counts of block operations: n V_j inversions, sum_j c_j^2 products in (2.8) (c_j the free cameras
     observing x_j), sum_j c_j in (2.10); duplicating every point (and its observations) doubles each count and

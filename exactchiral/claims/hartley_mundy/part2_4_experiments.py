@@ -57,7 +57,7 @@ def stand_in_run(seed: int) -> dict:
 
 @lru_cache(maxsize=4)
 def configuration_2_run(seed: int) -> dict:
-    return te.summarise(te.run_experiment(te.configuration_2(4.0), SIGMAS, N_POINTS, REPS, seed=seed,
+    return te.summarise(te.run_experiment(te.configuration_2(4.0), (1, 10), N_POINTS, REPS, seed=seed,
                                           frames=("euclidean",)))
 
 

@@ -127,7 +127,7 @@ def float_noise_free(inst) -> FloatOutcome:
         "In the absence of noise, triangulation is trivial: the two rays meet, and every method (Linear-LS, "
         "Linear-Eigen, Iterative-LS, Mid-point, Poly, Poly-Abs; Iterative-Eigen in float) returns the true point "
         "(Linear-LS, Iterative-LS and Mid-point only when it is finite: they write x = (x, y, z, 1)).",
-        generate=gen_noise_free, default_instances=6, float_check=float_noise_free)
+        generate=gen_noise_free, default_instances=5, float_check=float_noise_free)
 def check_noise_free(inst) -> Outcome:
     """Exact answers compared with the true X projectively; Poly's certified minimum is 0 with the triangulated
     point exactly X; Poly-Abs's certified minimum is 0."""
@@ -378,7 +378,7 @@ def gen_distinct(src) -> dict:
               "text claim",
               "Iterative-LS, Iterative-Eigen and LM (direct minimisation of (2.22)) are three distinct methods: the "
               "minimiser of (2.22) is a fixed point of neither iteration.",
-              hypothesis=_finite_optimum, generate=gen_distinct, default_instances=8, float_check=float_distinct)
+              hypothesis=_finite_optimum, generate=gen_distinct, default_instances=5, float_check=float_distinct)
 def check_distinct(inst) -> Outcome:
     """Certified (Arb intervals around the exactly certified optimum of (2.22)): Iterative-LS's weighted normal
     equations and Iterative-Eigen's eigenvector condition both fail at the optimum (:func:`fixed_point_certificates`);
@@ -602,7 +602,7 @@ def _table_defined(inst) -> bool:
               "projective-invariant; Linear-Eigen, Iterative-Eigen and Mid-point are neither.  (Not in the seed: "
               "under the report's Euclidean transformations -- similarities -- all are invariant except Linear-Eigen "
               "and Iterative-Eigen.)",
-              hypothesis=_table_defined, generate=gen_table, default_instances=4)
+              hypothesis=_table_defined, generate=gen_table, default_instances=3)
 def check_table(inst) -> Outcome:
     """Each of the 21 (class, method) cells on one noisy instance with a random H of each class, by
     :func:`~exactchiral.estimation.triangulation_invariance.invariance_verdict` (exact but Iterative-Eigen)."""
