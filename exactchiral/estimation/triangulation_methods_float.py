@@ -182,13 +182,6 @@ def _lin_quad(L0, L1, pts):
     return a0, a1, D
 
 
-def _pmul(a, b):
-    out = np.zeros((a.shape[0], a.shape[1] + b.shape[1] - 1))
-    for i in range(a.shape[1]):
-        out[:, i:i + b.shape[1]] += a[:, i:i + 1] * b
-    return out
-
-
 def _octic(a0, a1, D, b0, b1, E) -> np.ndarray:
     """B_1^2 D_2^3 - B_2^2 D_1^3 (n, 9), B = n' D - n D'/2 (degree <= 1, :mod:`.triangulation_abs`)."""
     n = len(a0)
@@ -196,8 +189,8 @@ def _octic(a0, a1, D, b0, b1, E) -> np.ndarray:
     D2 = np.broadcast_to(E, (n, 3))
     B1 = np.stack([a1 * D[0] - a0 * D[1] / 2, a1 * D[1] / 2 - a0 * D[2]], 1)
     B2 = np.stack([b1 * E[0] - b0 * E[1] / 2, b1 * E[1] / 2 - b0 * E[2]], 1)
-    cube = lambda q: _pmul(_pmul(q, q), q)  # noqa: E731
-    return _pmul(_pmul(B1, B1), cube(D2)) - _pmul(_pmul(B2, B2), cube(D1))
+    cube = lambda q: tfl._pmul(tfl._pmul(q, q), q)  # noqa: E731
+    return tfl._pmul(tfl._pmul(B1, B1), cube(D2)) - tfl._pmul(tfl._pmul(B2, B2), cube(D1))
 
 
 def _poly_roots(c: np.ndarray) -> np.ndarray:
@@ -250,15 +243,6 @@ class PolyAbsCorrection:
     where: np.ndarray
 
 
-def _feet(L0, L1, t, pts):
-    at_inf = np.isinf(t)
-    tt = np.where(at_inf, 0.0, t)
-    l = L0[None, :] + tt[:, None] * L1[None, :]
-    l = np.where(at_inf[:, None], L1[None, :], l)
-    k = (np.sum(l[:, :2] * pts, axis=1) + l[:, 2]) / (l[:, 0] ** 2 + l[:, 1] ** 2)
-    return pts - k[:, None] * l[:, :2]
-
-
 def poly_abs_correction(F, pts1, pts2) -> PolyAbsCorrection:
     """Poly-Abs: the pair of corresponding epipolar lines minimising d(u1, lambda) + d(u2, lambda') (module
     docstring), and the feet of the perpendiculars."""
@@ -280,7 +264,8 @@ def poly_abs_correction(F, pts1, pts2) -> PolyAbsCorrection:
     t = np.where(k == s.shape[1] - 1, np.inf, np.hstack([cand, np.zeros((len(k), 1))])[rows, k])
     nroots = roots.shape[1]
     where = np.where(k < nroots, 0, np.where(k == nroots, 1, np.where(k == nroots + 1, 2, 3)))
-    return PolyAbsCorrection(_feet(pen.L0, pen.L1, t, pts1), _feet(pen.M0, pen.M1, t, pts2), cost, t, where)
+    return PolyAbsCorrection(tfl._feet(pen.L0, pen.L1, t, pts1), tfl._feet(pen.M0, pen.M1, t, pts2), cost, t,
+                             where)
 
 
 def poly_abs(P1, P2, pts1, pts2, F=None) -> np.ndarray:
