@@ -14,7 +14,11 @@ not here.  The claims below carry the parts that hold on every seeded small run 
 re-run several).  Not reproduced at all (at full size either, with our unstated choices, notably the projective
 frame): Graph 5's and Graph 7's order Iterative-Eigen below Iterative-LS (we find Iterative-LS lower), Graph 4's
 "Iterative-LS ... slightly worse", Graph 8's Mid-point "off scale at 1 pixel" (we find 0.25 units) and the
-non-convergence rate "about 1%" (we measure up to 5.5% at 10 pixels at full size): see the README.
+non-convergence rate "about 1%" (we measure up to 7.6% at 10 pixels at full size): see the README.
+
+§2:4.7's timing table is checked against the text of §2:4.8 by its own numbers (E131: "a factor of 2 or 3 only"
+and "about 3 times as fast" do not fit the table); the measured order of the run times is
+``benchmarks/triangulation_methods.py``'s, not a timed check.
 """
 
 from __future__ import annotations
@@ -26,7 +30,7 @@ from flint import fmpq
 from ...estimation import triangulation_experiment as te
 from ...numbers import Matrix, Vector, projectively_equal
 from ...tensors import fundamental_matrix
-from ..base import Outcome, Source, checks
+from ..base import Erratum, Outcome, Source, checks
 from .._shapes import Parts
 
 S5 = "§2:4.5"
@@ -222,3 +226,59 @@ def check_configuration_2(inst) -> Outcome:
         examples=SEEDED)
 def check_graph_10(inst) -> Outcome:
     return _outcome(te.graph_10(stand_in_run(inst["seed"])))
+
+
+# =================================================================================================================
+# §2:4.7: the timing table, against the text of §2:4.8
+# =================================================================================================================
+
+#: §2:4.7's table as printed
+TIMING_TABLE = {"Poly": 28, "Linear-Eigen": 6, "Iterative-Eigen": 10, "Mid-point": 4, "Poly-Abs": 60, "Linear-LS": 4,
+                "Iterative-LS": 6}
+OTHERS = ("Linear-Eigen", "Iterative-Eigen", "Mid-point", "Linear-LS", "Iterative-LS")
+
+
+def _ratios(table: dict) -> dict:
+    T = {k: fmpq(v) for k, v in table.items()}
+    return {"poly_vs_others": (min(T["Poly"] / T[m] for m in OTHERS), max(T["Poly"] / T[m] for m in OTHERS)),
+            "abs_vs_others": (min(T["Poly-Abs"] / T[m] for m in OTHERS), max(T["Poly-Abs"] / T[m] for m in OTHERS)),
+            "poly_vs_iterative_ls": T["Poly"] / T["Iterative-LS"]}
+
+
+def _printed_timing(inst) -> Outcome:
+    """As printed in §2:4.8: Poly and Poly-Abs are slower than the other methods "by a factor of 2 or 3 only", and
+    Iterative-LS is "about 3 times as fast as the polynomial method" (read generously: factors in [2, 3.5])."""
+    r = _ratios(inst["table"])
+    lo, hi = fmpq(2), fmpq(7, 2)
+    ok = (lo <= r["poly_vs_others"][0] and r["poly_vs_others"][1] <= hi and lo <= r["abs_vs_others"][0]
+          and r["abs_vs_others"][1] <= hi and lo <= r["poly_vs_iterative_ls"] <= hi)
+    return Outcome(ok, "" if ok else
+                   f"by the table Poly is {float(r['poly_vs_others'][0]):.2f}-{float(r['poly_vs_others'][1]):.2f} "
+                   f"times slower than the other methods, Poly-Abs {float(r['abs_vs_others'][0]):.2f}-"
+                   f"{float(r['abs_vs_others'][1]):.2f} times, and Iterative-LS is "
+                   f"{float(r['poly_vs_iterative_ls']):.3g} times as fast as Poly", r)
+
+
+@checks("hartley-mundy/section-2.4.7/timing", _src("§2:4.7, §2:4.8", "the timing table and its discussion"), "table",
+        "The table's values are relative run times (larger is slower; the heading says 'relative speeds'): by it "
+        "Poly is 2.8 to 7 times slower than the non-polynomial methods, Poly-Abs 6 to 15 times, and Iterative-LS "
+        "is 14/3 times as fast as Poly.  (The measured order of the run times is benchmarks/triangulation_methods.py's, "
+        "not a timed test.)",
+        examples={"the printed table": {"table": TIMING_TABLE}},
+        erratum=Erratum(
+            printed="Poly, Poly-Abs: 'They are a bit slower that the other methods, but by a factor of 2 or 3 only' "
+                    "(§2:4.8); Iterative-LS: 'about 3 times as fast as the polynomial method'.",
+            corrected="By the report's own table Poly is 2.8 (vs Iterative-Eigen) to 7 (vs Linear-LS, Mid-point) times "
+                      "slower than the other methods, Poly-Abs 6 to 15 times, and Iterative-LS is 14/3 ~ 4.7 times as "
+                      "fast as Poly",
+            errata_id="E131 seed 002 §2:4.8 timing", kind="error", printed_check=_printed_timing,
+            witness={"table": TIMING_TABLE}))
+def check_timing(inst) -> Outcome:
+    """Exact ratios of the printed numbers; and the table read as run times is the only reading consistent with
+    the text's 'they [Poly, Poly-Abs] are a bit slower': as times, Poly-Abs and Poly are the two largest."""
+    r = _ratios(inst["table"])
+    T = inst["table"]
+    order = sorted(T, key=T.get, reverse=True)
+    ok = (r["poly_vs_others"] == (fmpq(14, 5), fmpq(7)) and r["abs_vs_others"] == (fmpq(6), fmpq(15))
+          and r["poly_vs_iterative_ls"] == fmpq(14, 3) and order[:2] == ["Poly-Abs", "Poly"])
+    return Outcome(ok, "" if ok else f"ratios {r}", {**r, "slowest_first": order})
