@@ -549,13 +549,31 @@ def s_parameter(point: sp.Matrix, o: sp.Matrix, v: sp.Matrix):
     return s
 
 
+def json_number(x):
+    """A JSON number form of the answers: an int, "p/q", or {"a", "b", "sqrt"} for a + b sqrt(d) (sympy)."""
+    if isinstance(x, dict):
+        return sp.Rational(x["a"]) + sp.Rational(x["b"]) * sp.sqrt(sp.Rational(x["sqrt"]))
+    return sp.Rational(x)
+
+
+def endpoint(e, o, v):
+    """The parameter of an arc end {"s", "point"}, checked against its point (which must lie at o + s v)."""
+    pt = sp.Matrix([json_number(x) for x in e["point"]])
+    s = s_parameter(pt, o, v)
+    if e["s"] == "inf":
+        assert s is None
+        return None
+    assert sp.simplify(s - json_number(e["s"])) == 0
+    return json_number(e["s"])
+
+
 def in_arcs(s, arcs, o, v) -> bool:
     """Is the finite parameter s in the union of arcs {"from", "to", "closed", "kind", "through_infinity"}?"""
     for a in arcs:
         if a["kind"] == "line":
             return True
-        lo = s_parameter(vec(a["from"]), o, v)
-        hi = s_parameter(vec(a["to"]), o, v)
+        lo = endpoint(a["from"], o, v)
+        hi = endpoint(a["to"], o, v)
         if a["kind"] == "point":
             if lo == s:
                 return True
@@ -624,9 +642,21 @@ def test_epipolar_segment_against_the_points_of_the_ray():
         for arc in out["answer"]:
             assert set(arc) >= {"from", "to", "closed"} and arc["closed"] == [True, True]  # a closed set
             for e in (arc["from"], arc["to"]) if arc["kind"] != "line" else ():
-                assert any(proportional(vec(e), x) for x in ends), e
+                pt = sp.Matrix([json_number(c) for c in e["point"]])
+                assert any(proportional(pt, x) for x in ends), e
         assert all(arc["closed"] == [False, False] for arc in w["open"])  # an open set
     assert counts[True] > 10 and counts[False] > 10
+
+
+def test_epipolar_segment_is_the_same_for_p1_and_minus_p1():
+    """Issue 16: p_1 and -p_1 are one point of P^2, so the answer is identical (canonical representatives)."""
+    for s in range(4):
+        src = RandomSource(f"epi-sign-{s}")
+        arr, x = gen.facing(src, gen.arrangement(src, m=2, height=5))
+        p1 = arr.cameras[0].matrix @ x
+        a = ask(instance(cameras=arr.cameras, p1=jl(p1)), "epipolar-segment")
+        b = ask(instance(cameras=arr.cameras, p1=jl(p1 * -3)), "epipolar-segment")
+        assert a == b and a["checked"]
 
 
 def test_epipolar_segment_pair_selects_the_cameras():

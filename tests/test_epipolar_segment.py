@@ -57,7 +57,9 @@ def test_irrational_roots_and_arc_through_infinity():
     arcs, _ = es.arcs_from_predicate(lambda s: es._eval_sign(f, s) < 0, roots, (0, 0, 1), (1, 0, 0))
     (arc,) = arcs
     assert not arc.through_infinity and arc.closed == (False, False)
-    assert "sqrt(2)" in json.dumps(arc.to_json())
+    j = arc.to_json()  # irrational ends in the package's JSON number form a + b sqrt(d), d squarefree
+    assert j["from"]["s"] == {"a": 0, "b": -1, "sqrt": 2} and j["to"]["s"] == {"a": 0, "b": 1, "sqrt": 2}
+    assert j["from"]["point"] == [{"a": 0, "b": -1, "sqrt": 2}, 0, 1]
     # a single point and the whole line
     g = [0, 0, 1]                                           # s^2: zero only at s = 0 ... and at infinity? no
     arcs, _ = es.arcs_from_predicate(lambda s: es._eval_sign(g, s) <= 0, es.binary_form_roots(g), (0, 0, 1),

@@ -211,6 +211,34 @@ def _eval_sign(coeffs, s) -> int:
 # points and arcs of the projective line l
 # ---------------------------------------------------------------------------------------------------------------
 
+def _rat_json(x: Fraction):
+    return x.numerator if x.denominator == 1 else f"{x.numerator}/{x.denominator}"
+
+
+def _squarefree(d: Fraction) -> tuple:
+    """(k, r) with sqrt(d) = k sqrt(r), k rational and r a squarefree integer (square factors up to 10^4 pulled
+    out; a larger square factor would stay inside r, still exact)."""
+    n = d.numerator * d.denominator  # sqrt(p/q) = sqrt(p q) / q
+    k = Fraction(1, d.denominator)
+    f = 2
+    while f * f <= n and f <= 10_000:
+        while n % (f * f) == 0:
+            n //= f * f
+            k *= f
+        f += 1
+    return k, Fraction(n)
+
+
+def _qnum_json(x: "QNum"):
+    """The JSON number form of a + b sqrt(d): an int or "p/q" when rational, else {"a", "b", "sqrt"} with the
+    radicand a squarefree integer."""
+    x = x._norm()
+    if x.b == 0 or x.d == 0:
+        return _rat_json(x.a)
+    k, r = _squarefree(x.d)
+    return {"a": _rat_json(x.a), "b": _rat_json(x.b * k), "sqrt": _rat_json(r)}
+
+
 @dataclass(frozen=True)
 class P1Point:
     """A point of the epipolar line: parameter ``s`` (a :class:`QNum`, or None for s = infinity) and its image
@@ -244,15 +272,37 @@ class P1Point:
                 out.append(x)
         return out
 
-    def to_json(self) -> list:
-        return [str(x) for x in self.point()]
+    def coordinates(self) -> list:
+        """The point as exact numbers a + b sqrt(d) (:class:`QNum`), dehomogenised (third coordinate 1) when that
+        coordinate is nonzero, else the direction v of the point at infinity (s = inf) or o + s v as it is."""
+        if self.s is None:
+            return [QNum(_q(x)) for x in self.v]
+        a, b, d = self.s.a, self.s.b, self.s.d
+        xs = [(_q(o) + a * _q(v), b * _q(v)) for o, v in zip(self.o, self.v)]  # x + y sqrt d
+        z, w = xs[2]
+        if z == 0 and (w == 0 or d == 0):
+            return [QNum(x, y, d)._norm() for x, y in xs]
+        den = z * z - w * w * d  # (x + y r) / (z + w r) = (x + y r)(z - w r) / (z^2 - w^2 d)
+        if den == 0:  # z + w sqrt d = 0 with d a square: rational, handled by _norm before
+            return [QNum(x, y, d)._norm() for x, y in xs]
+        return [QNum((x * z - y * w * d) / den, (y * z - x * w) / den, d)._norm() for x, y in xs]
+
+    def to_json(self) -> dict:
+        """``{"s": ..., "point": [...]}``: the parameter (``"inf"`` for the point at infinity of the line) and the
+        coordinates, each a JSON number form of the package — an integer or ``"p/q"`` when rational, otherwise
+        ``{"a": ..., "b": ..., "sqrt": d}`` for a + b sqrt(d) (a, b, d rational)."""
+        return {"s": "inf" if self.s is None else _qnum_json(self.s),
+                "point": [_qnum_json(x) for x in self.coordinates()]}
 
 
 @dataclass(frozen=True)
 class Arc:
-    """A connected subset of the line: ``kind`` "arc" (from ``start`` to ``end`` in increasing s, through
-    s = infinity iff ``through_infinity``; ``closed`` says whether each end belongs to it), "point"
-    (start = end, closed (True, True)) or "line" (the whole line)."""
+    """A connected subset of the epipolar line, a projective line parametrised by s in R ∪ {inf} through
+    p(s) = o + s v (the segment's ``parametrisation``): ``kind`` "arc" runs from ``start`` to ``end`` in the
+    direction of increasing s — if ``through_infinity`` it passes s = inf (the line's point at infinity v), i.e.
+    it is {s >= start} ∪ {inf} ∪ {s <= end}, otherwise it is the interval between them; ``closed`` = (whether
+    ``start`` belongs to it, whether ``end`` does).  "point": start = end, closed (True, True); "line": the whole
+    line."""
 
     kind: str
     start: P1Point | None
@@ -376,6 +426,14 @@ class EpipolarSegment:
                 "consistent": self.consistent, "domain_nonempty": self.domain_nonempty}
 
 
+def _canonical(x: Vector) -> Vector:
+    """The representative of a projective point or line as coprime integers with the first nonzero entry
+    positive: every multiple of x gives the same one (so the parametrisation, hence the answer, is the same)."""
+    x = x.primitive()
+    k = next((i for i in range(len(x)) if x[i] != 0), None)
+    return x if k is None or x[k] > 0 else -x
+
+
 def _line_param(l: Vector) -> tuple:
     if l[0] == 0 and l[1] == 0:
         return Vector([1, 0, 0]), Vector([0, 1, 0])
@@ -401,11 +459,11 @@ def chiral_epipolar_segment(A1, A2, p1) -> EpipolarSegment:
 
     A1, A2 = as_camera(A1), as_camera(A2)
     arr = Arrangement([A1, A2])
-    p1 = ji.image_point(p1, "image point p_1")
+    p1 = _canonical(ji.image_point(p1, "p1"))  # every multiple of p_1 is one point of P^2: one answer
     if projectively_equal(p1, arr.epipole(0, 1)):
         raise PointError("p_1 is the epipole e_12: its epipolar line is undefined (every (e_12, p_2) is in E_2)")
     F = fundamental_matrix(A1, A2)
-    l = F @ p1
+    l = _canonical(F @ p1)  # the line's representative with its first nonzero entry positive
     o, v = _line_param(l)
     # preimages on the ray R of o and v: q = alpha c_1 + beta (a_1, 0) with A_2 q = target
     c1 = arr.centers[0]
