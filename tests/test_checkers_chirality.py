@@ -453,21 +453,21 @@ def test_chiral_closure_certificate_checker():
     assert not cx.inside and ji.check_chiral_closure_certificate(arr, p, cx.certificate)
     c = cx.certificate
     # b_j saying "not in E_j" with the camera j itself, or a camera whose image is the epipole
-    for j in (1, 2):
+    for j in (0, 1):  # certificate keys count cameras from 0: b_j is cameras[j]
         b = c.get(f"b{j}")
         if b is not None:
-            bad = dict(c, **{f"b{j}": {"not_in_E": {"camera": j - 1}}})
+            bad = dict(c, **{f"b{j}": {"not_in_E": {"camera": j}}})
             assert not ji.check_chiral_closure_certificate(arr, p, bad)
-    assert not ji.check_chiral_closure_certificate(arr, p, dict(c, b2={"not_in_E": {"camera": 0}}))
-    missing = {k: v for k, v in c.items() if k != "b2"}
+    assert not ji.check_chiral_closure_certificate(arr, p, dict(c, b1={"not_in_E": {"camera": 0}}))
+    missing = {k: v for k, v in c.items() if k != "b1"}
     assert not ji.check_chiral_closure_certificate(arr, p, missing)
-    b2 = c["b2"]
+    b2 = c["b1"]
     t = b2["tangent_cone_infeasible"]
     zero = SimpleNamespace(y_strict=Vector([0]), y_nonstrict=Vector([0] * len(t["+"].y_nonstrict)),
                            y_equal=Vector([0, 0, 0]))
-    assert not ji.check_chiral_closure_certificate(arr, p, dict(c, b2=dict(b2, tangent_cone_infeasible={
+    assert not ji.check_chiral_closure_certificate(arr, p, dict(c, b1=dict(b2, tangent_cone_infeasible={
         "+": zero, "-": t["-"]})))
-    assert not ji.check_chiral_closure_certificate(arr, p, dict(c, b2=dict(b2, tangent_cone_infeasible={
+    assert not ji.check_chiral_closure_certificate(arr, p, dict(c, b1=dict(b2, tangent_cone_infeasible={
         "+": t["+"]})))
 
 
@@ -597,7 +597,7 @@ def test_indices_exactly_one_past_the_end_are_another_instance():
     ex = c4.e0_mixed()
     pm = ji.E_point(ex, 1, ex[1].G @ Vector([-2, 0, 1]))
     cm = ji.decide_chiral_closure(ex, pm).certificate
-    assert not ji.check_chiral_closure_certificate(ex, pm, dict(cm, b2={"not_in_E": {"camera": ex.m}}))
+    assert not ji.check_chiral_closure_certificate(ex, pm, dict(cm, b1={"not_in_E": {"camera": ex.m}}))
 
 
 def test_signing_certificate_is_symmetric():

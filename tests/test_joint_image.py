@@ -129,10 +129,10 @@ def test_mixed_E0_point_outside_closure_but_in_C():
     assert ji.in_C(arr, p)[0]
     # a tampered certificate (swap the two Motzkin certificates) is rejected
     c = dict(cx.certificate)
-    b = dict(c["b2"])
+    b = dict(c["b1"])
     t = b["tangent_cone_infeasible"]
     b["tangent_cone_infeasible"] = {"+": t["-"], "-": t["+"]}
-    c["b2"] = b
+    c["b1"] = b
     assert not ji.check_chiral_closure_certificate(arr, p, c)
 
 

@@ -606,12 +606,12 @@ def decide_chiral_closure(arr: Arrangement, p) -> ClosureXAnswer:
     for j in range(arr.m):
         if not in_E(arr, p, j):
             i = next(i for i in range(arr.m) if i != j and not projectively_equal(p[i], arr.epipole(i, j)))
-            cert[f"b{j + 1}"] = {"not_in_E": {"camera": i, "p_i x e_ij": p[i].cross(arr.epipole(i, j))}}
+            cert[f"b{j}"] = {"not_in_E": {"camera": i, "p_i x e_ij": p[i].cross(arr.epipole(i, j))}}
             continue
         c = arr.centers[j]
         dm = decide_definition_1(c, arr)
         if not dm.inside:
-            cert[f"b{j + 1}"] = {"centre_not_in_D": dm.certificate}
+            cert[f"b{j}"] = {"centre_not_in_D": dm.certificate}
             continue
         rule, sig = e_zero_sign_rule(arr, j, p[j])
         rules[j] = {"holds": rule, "sigma": sig}
@@ -623,7 +623,7 @@ def decide_chiral_closure(arr: Arrangement, p) -> ClosureXAnswer:
             eps = _eps_into_Q(arr, c, d)
             return ClosureXAnswer(True, "centre", {"j": j, "d": d, "mu": mu, "eps": eps, "interior": emp.witness,
                                                    "active": lp["active"]}, sign_rule=rules)
-        cert[f"b{j + 1}"] = {"tangent_cone_infeasible": lp["certificates"], "active": lp["active"], "sigma": sig}
+        cert[f"b{j}"] = {"tangent_cone_infeasible": lp["certificates"], "active": lp["active"], "sigma": sig}
     return ClosureXAnswer(False, certificate=cert, sign_rule=rules)
 
 
@@ -775,10 +775,10 @@ def check_chiral_closure_certificate(arr: Arrangement, p, cert: dict) -> bool:
     if not check_chiral_answer(arr, p, ChiralAnswer(False, certificate=cert["a"])):
         return False
     for j in range(arr.m):
-        b = cert.get(f"b{j + 1}")
+        b = cert.get(f"b{j}")
         if b is None:
             return False
-        b = _cmap(b, f"b{j + 1}")
+        b = _cmap(b, f"b{j}")
         if "not_in_E" in b:
             i = certificate_index(_cmap(b["not_in_E"], "not_in_E").get("camera"), "not_in_E camera")
             if not 0 <= i < arr.m or i == j or projectively_equal(p[i], arr[i].matrix @ arr.centers[j]):
@@ -789,7 +789,7 @@ def check_chiral_closure_certificate(arr: Arrangement, p, cert: dict) -> bool:
                 return False
             continue
         if "tangent_cone_infeasible" not in b:
-            raise CertificateFormatError(f"b{j + 1} has one of not_in_E, centre_not_in_D, tangent_cone_infeasible")
+            raise CertificateFormatError(f"b{j} has one of not_in_E, centre_not_in_D, tangent_cone_infeasible")
         tc = _cmap(b["tangent_cone_infeasible"], "tangent_cone_infeasible")
         c = arr.centers[j]
         active = [l for _, l in forms(arr) if l.dot(c) == 0]
