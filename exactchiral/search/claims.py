@@ -7,7 +7,8 @@ The target draws with the claim's own generator and tests the statement *as prin
 * for any other claim, the statement it verifies (its ``check``): a hit is a new counterexample to a claim that
   ``verify`` reports as verified or proved — a new erratum to report.
 
-Instances on which the claim's declared hypothesis fails, and vacuous outcomes, are never hits.  A hit file holds
+Instances on which a verified claim's declared hypothesis fails, and vacuous outcomes, are never hits (an erratum's
+printed form is tested wherever its ``printed_check`` applies: the hypothesis belongs to the corrected statement).  A hit file holds
 ``"claim": ID``, the instance in the typed encoding of :mod:`exactchiral.search.codec` (or the claim's own
 ``to_data`` / ``from_data`` keys when it defines them), the instance-file keys ``cameras`` / ``points`` when the
 instance has them, and the generator's draw list (re-checking replays the draws when the instance cannot be
@@ -80,7 +81,9 @@ def claim_target(claim_id: str) -> Target:
     predicate, statement = _predicate(c)
 
     def refutes(inst) -> Outcome:
-        if c.hypothesis is not None and not c.hypothesis(inst):
+        # the declared hypothesis is the (corrected) statement's; the printed form of an erratum may assume less
+        # (E1: Remark 4 as printed has no D_A != {}), so its printed_check alone decides where it applies
+        if c.erratum is None and c.hypothesis is not None and not c.hypothesis(inst):
             return Outcome(False, "the claim's hypothesis fails on this instance (vacuous)")
         out = predicate(inst)
         if out.vacuous:
