@@ -1,0 +1,231 @@
+"""Focal lengths of two pinhole cameras from F (seed 002 §6:5, (6.10)-(6.14)), exactly, with the failure cases.
+
+Cameras K = [[k, 0, p_u], [0, k, p_v], [0, 0, 1]] and K' likewise (zero skew, square pixels, known principal
+points p, p'); F in the Hartley-Mundy convention ``u'^T F u = 0``.  The algorithm of §6:5.3, over Q:
+
+1. translate the principal points to the origin: ``F_0 = T'^T F T`` with T = [[1, 0, p_u], [0, 1, p_v], [0, 0, 1]];
+2. epipoles e (F_0 e = 0) and e' (F_0^T e' = 0);
+3. the report rotates each image so that its epipole lies on the u-axis; a rotation is irrational in general, so
+   the rational similarity ``S = [[e_1, e_2, 0], [-e_2, e_1, 0], [0, 0, 1]]`` (= rho times a rotation about the
+   origin, rho^2 = e_1^2 + e_2^2) is used instead: it sends e to (rho^2, 0, e_3) and multiplies the focal length by
+   rho (``S diag(k, k, 1) = diag(rho k, rho k, 1) R``), which is divided out at the end;
+4. the decomposition (6.10) ``F_n = diag(e'_3, 1, -e'_1) [[a, b, a], [c, d, c], [a, b, a]] diag(e_3, 1, -e_1)`` of
+   ``F_n = S'^{-T} F_0 S^{-1}``: ``a = F_33 / (e_1 e'_1)``, ``b = -F_32 / e'_1``, ``c = -F_23 / e_1``, ``d = F_22``
+   (1-based), and the product is re-checked entry by entry;
+5. (6.13) ``k^2 = -a c e_1^2 / (a c e_3^2 + b d)`` and (6.14) ``k'^2 = -a b e'_1^2 / (a b e'_3^2 + c d)``.
+
+Failure cases (§6:5.4), reported in ``degenerate`` with the reason: an epipole at the principal point (one camera
+on the other's principal ray: step 3 impossible); the principal rays meet (F_0 has (3,3) entry 0, so a = 0, and
+for consistent data d = 0: (6.13) is 0/0, k and k' are not determined, only related); b = c = 0 (the other
+critical configuration: 0/0 again); k^2 or k'^2 <= 0 or infinite (no solution: F does not come from two cameras
+with the assumed calibration).
+
+Independent checks: :func:`focal_lengths_by_kruppa` solves the classical Kruppa equations
+``F (x I~ + p p^T) F^T = lambda [e']_x (y I~ + p' p'^T) [e']_x^T`` (I~ = diag(1, 1, 0); the DIACs are
+``K K^T = k^2 I~ + p p^T``) as a linear system in (x, lambda, lambda y): its unique solution (x, y) = (k^2, k'^2)
+never uses (6.10)-(6.14); and the Kruppa equations (6.2) in the report's form hold with the recovered K, K'
+(:func:`kruppa_confirms`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from flint import fmpq, fmpz
+
+from ..errors import InputError
+from ..numbers import Matrix, Vector, as_matrix, as_vector
+from ..tensors import skew
+from .absolute_conic import rational_sqrt
+from .kruppa import kruppa_holds
+
+__all__ = ["FocalLengths", "translation", "centred_fundamental", "normalising_similarity", "form_6_10",
+           "product_6_10", "focal_lengths", "focal_lengths_by_kruppa", "kruppa_confirms", "sqrt_interval",
+           "pinhole_diac", "meeting_relation", "I_TILDE"]
+
+I_TILDE = Matrix([[1, 0, 0], [0, 1, 0], [0, 0, 0]])
+
+
+def _point(p, what: str) -> Vector:
+    p = as_vector(p)
+    if len(p) == 2:
+        p = Vector(list(p) + [1])
+    if len(p) != 3 or p[2] == 0:
+        raise InputError(f"{what}: a principal point is a finite image point (x, y) or (x, y, w) with w != 0")
+    return p / p[2]
+
+
+def translation(p) -> Matrix:
+    """T = [[1, 0, p_u], [0, 1, p_v], [0, 0, 1]]: pixel coordinates u = T u_0 of centred coordinates u_0."""
+    p = _point(p, "principal point")
+    return Matrix([[1, 0, p[0]], [0, 1, p[1]], [0, 0, 1]])
+
+
+def centred_fundamental(F, p1=None, p2=None) -> Matrix:
+    """F_0 = T'^T F T: the fundamental matrix in coordinates centred at the principal points (step 1)."""
+    F = as_matrix(F, (3, 3))
+    T = translation(p1 if p1 is not None else (0, 0))
+    T2 = translation(p2 if p2 is not None else (0, 0))
+    return T2.T @ F @ T
+
+
+def normalising_similarity(e) -> Matrix:
+    """S = [[e_1, e_2, 0], [-e_2, e_1, 0], [0, 0, 1]]: S e = (e_1^2 + e_2^2, 0, e_3) (step 3, rational)."""
+    e = as_vector(e)
+    return Matrix([[e[0], e[1], 0], [-e[1], e[0], 0], [0, 0, 1]])
+
+
+def product_6_10(a, b, c, d, e, e2) -> Matrix:
+    """The right side of (6.10) for epipoles e = (e_1, 0, e_3), e' = (e'_1, 0, e'_3)."""
+    L = Matrix([[e2[2], 0, 0], [0, 1, 0], [0, 0, -e2[0]]])
+    R = Matrix([[e[2], 0, 0], [0, 1, 0], [0, 0, -e[0]]])
+    return L @ Matrix([[a, b, a], [c, d, c], [a, b, a]]) @ R
+
+
+def form_6_10(Fn, e, e2) -> tuple:
+    """(a, b, c, d) of (6.10) for F_n with epipoles e = (e_1, 0, e_3), e' = (e'_1, 0, e'_3), e_1 e'_1 != 0."""
+    a = Fn[2, 2] / (e[0] * e2[0])
+    b = -Fn[2, 1] / e2[0]
+    c = -Fn[1, 2] / e[0]
+    d = Fn[1, 1]
+    return a, b, c, d
+
+
+@dataclass
+class FocalLengths:
+    """Result of :func:`focal_lengths`.  ``f1_squared`` = k^2 and ``f2_squared`` = k'^2 (exact rationals, None
+    when not determined); ``degenerate``: None or the reason; ``abcd``: (a, b, c, d) of (6.10); ``epipoles``
+    (centred, normalised); ``rho_squared``: (rho^2, rho'^2) of the similarities; ``raw``: the values of (6.13),
+    (6.14) before dividing by rho^2 (None when 0/0)."""
+
+    f1_squared: fmpq | None
+    f2_squared: fmpq | None
+    degenerate: str | None
+    abcd: tuple | None = None
+    epipoles: tuple | None = None
+    rho_squared: tuple | None = None
+    raw: tuple | None = None
+    notes: list = field(default_factory=list)
+
+
+def _ratio(num, den):
+    """num / den, 'inf' for x / 0 with x != 0, None for 0 / 0."""
+    if den == 0:
+        return None if num == 0 else "inf"
+    return num / den
+
+
+def focal_lengths(F, p1=None, p2=None) -> FocalLengths:
+    """k^2 and k'^2 from F by (6.10)-(6.14) (module docstring); principal points default to the image origins."""
+    F = as_matrix(F, (3, 3))
+    if F.rank() != 2:
+        raise InputError(f"F: a fundamental matrix has rank 2, this one has rank {F.rank()}")
+    F0 = centred_fundamental(F, p1, p2)
+    e, e2 = F0.nullspace()[0], F0.T.nullspace()[0]
+    for v, name in ((e, "first"), (e2, "second")):
+        if v[0] == 0 and v[1] == 0:
+            return FocalLengths(None, None, f"the epipole in the {name} image is at its principal point: one camera "
+                                            "lies on the principal ray of the other (§6:5.2 assumes it does not)",
+                                epipoles=(e, e2))
+    S, S2 = normalising_similarity(e), normalising_similarity(e2)
+    Fn = S2.inverse().T @ F0 @ S.inverse()
+    en, en2 = S @ e, S2 @ e2
+    a, b, c, d = form_6_10(Fn, en, en2)
+    if product_6_10(a, b, c, d, en, en2) != Fn:
+        raise AssertionError("(6.10) does not reproduce F_n")
+    rho2, rho22 = e[0] ** 2 + e[1] ** 2, e2[0] ** 2 + e2[1] ** 2
+    k_raw = _ratio(-a * c * en[0] ** 2, a * c * en[2] ** 2 + b * d)
+    k2_raw = _ratio(-a * b * en2[0] ** 2, a * b * en2[2] ** 2 + c * d)
+    out = FocalLengths(None, None, None, (a, b, c, d), (en, en2), (rho2, rho22), (k_raw, k2_raw))
+    reasons = []
+    if a == 0 and d == 0:
+        reasons.append("the principal rays meet (F_33 = 0 in centred coordinates, so a = 0, and d = 0): k and k' "
+                       "are not determined by F, only related by b^2 (e'_1^2/k'^2 + e'_3^2) = c^2 (e_1^2/k^2 + e_3^2) "
+                       "(§6:5.4)")
+    elif b == 0 and c == 0:
+        reasons.append("b = c = 0 (§6:5.4 'Other configurations'): mu = 0 for every k, so k and k' are not "
+                       "determined by F")
+    else:
+        for val, name, slot in ((k_raw, "k^2 (6.13)", 0), (k2_raw, "k'^2 (6.14)", 1)):
+            if val is None:
+                reasons.append(f"{name} is 0/0: not determined by F")
+            elif val == "inf":
+                reasons.append(f"{name} is infinite (zero denominator): no finite focal length fits F")
+            elif val <= 0:
+                reasons.append(f"{name} = {val} <= 0: no solution, F does not come from two cameras with zero "
+                               "skew, square pixels and these principal points (inconsistent data, §6:5.4)")
+            else:
+                if slot == 0:
+                    out.f1_squared = val / rho2
+                else:
+                    out.f2_squared = val / rho22
+        if a == 0:
+            out.notes.append("the principal rays meet (a = 0) but d != 0: the data are inconsistent")
+    out.degenerate = "; ".join(reasons) if reasons else None
+    return out
+
+
+def pinhole_diac(k_sq, p=None) -> Matrix:
+    """K K^T = k^2 I~ + p p^T for K = [[k, 0, p_u], [0, k, p_v], [0, 0, 1]] (p defaults to the origin)."""
+    pp = _point(p if p is not None else (0, 0), "principal point")
+    return I_TILDE * k_sq + pp.column() @ pp.row()
+
+
+def focal_lengths_by_kruppa(F, p1=None, p2=None) -> tuple | None:
+    """(k^2, k'^2) from the classical Kruppa equations, linear in (x, lambda, mu = lambda y) (module docstring),
+    or None when their solution is not unique (the critical configurations) or the system is inconsistent.
+    Never uses (6.10)-(6.14)."""
+    F = as_matrix(F, (3, 3))
+    q1 = _point(p1 if p1 is not None else (0, 0), "principal point 1")
+    q2 = _point(p2 if p2 is not None else (0, 0), "principal point 2")
+    S = skew(F.T.nullspace()[0])
+    cols = [F @ I_TILDE @ F.T, -(S @ q2.column() @ q2.row() @ S.T), -(S @ I_TILDE @ S.T)]
+    rhs = -(F @ q1.column() @ q1.row() @ F.T)
+    idx = [(i, j) for i in range(3) for j in range(i, 3)]
+    A = Matrix([[M[i, j] for M in cols] for i, j in idx])
+    bvec = Vector([rhs[i, j] for i, j in idx])
+    if A.rank() != 3:
+        return None
+    aug = Matrix([list(A.row(k)) + [bvec[k]] for k in range(len(idx))])
+    if aug.rank() != 3:
+        return None
+    sol = (A.T @ A).solve(A.T @ bvec)
+    x, lam, mu = sol
+    if lam == 0:
+        return None
+    return x, mu / lam
+
+
+def kruppa_confirms(F, f1_sq, f2_sq, p1=None, p2=None) -> bool:
+    """The Kruppa equations (6.2) (report's form, exact rational factorisation) and their classical form hold for
+    the DIACs of the recovered K, K'."""
+    from .kruppa import classical_kruppa_holds
+
+    C1, C2 = pinhole_diac(f1_sq, p1), pinhole_diac(f2_sq, p2)
+    return kruppa_holds(F, C1, C2) and classical_kruppa_holds(F, C1, C2)
+
+
+def meeting_relation(res: FocalLengths, k_sq, k2_sq) -> fmpq:
+    """b^2 (e'_1^2 / k_n'^2 + e'_3^2) - c^2 (e_1^2 / k_n^2 + e_3^2) in the normalised coordinates of ``res`` for
+    candidate (k^2, k'^2) (k_n^2 = rho^2 k^2): the relation of §6:5.4 that the focal lengths still satisfy when the
+    principal rays meet (the printed b^2 (1 + k'^{-2}) = c^2 (1 + k^{-2}) is its case e = e' = (1, 0, 1))."""
+    a, b, c, d = res.abcd
+    e, e2 = res.epipoles
+    kn, kn2 = k_sq * res.rho_squared[0], k2_sq * res.rho_squared[1]
+    return b * b * (e2[0] ** 2 / kn2 + e2[2] ** 2) - c * c * (e[0] ** 2 / kn + e[2] ** 2)
+
+
+def sqrt_interval(q, bits: int = 40) -> list:
+    """[lo, hi], rationals with lo <= sqrt(q) <= hi and hi - lo <= 2^-bits (lo = hi when sqrt(q) is rational),
+    for q > 0: an isolating interval of the positive square root."""
+    q = fmpq(q) if not isinstance(q, fmpq) else q
+    if q <= 0:
+        raise ValueError("sqrt_interval needs q > 0")
+    r = rational_sqrt(q)
+    if r is not None:
+        return [r, r]
+    scale = fmpz(4) ** bits
+    n = (fmpz(q.p) * scale) // fmpz(q.q)
+    s = n.isqrt()
+    den = fmpz(2) ** bits
+    return [fmpq(s, den), fmpq(s + 1, den)]
