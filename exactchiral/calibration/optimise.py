@@ -100,7 +100,8 @@ def _homography_from(p, scale):
 def refine_homographies(images, Ps, max_nfev=None) -> dict:
     """Minimise (6.15) sum d(u_i^j, P_j x_i)^2 over the P_j (j >= 1; P_0 = I) and the points x_i = (a, b, 1)
     (the unconstrained form of (6.16)).  ``images``: list over points of dicts {j: (u, v)}; ``Ps``: initial
-    homographies (P_0 = I first).  Returns {"P": list, "x": n x 2, "rms": pixel RMS, "result"}."""
+    homographies (P_0 = I first).  Returns {"P": list, "x": n x 2, "rms": pixel RMS, "initial_rms" (x_i from
+    the first view that sees the point, as the report initialises), "result"}."""
     N = len(Ps)
     scales = [P[2, 2] for P in Ps]
     x0 = []
@@ -120,10 +121,12 @@ def refine_homographies(images, Ps, max_nfev=None) -> dict:
         Xh = np.column_stack([X, np.ones(len(X))])
         return _reproject(np.einsum("oab,ob->oa", H[J], Xh[I]), UV)
     sparsity = _homography_sparsity(obs, N, len(images))
+    r0 = fun(theta0)
     res = _ls()(fun, theta0, method="trf", jac_sparsity=sparsity, x_scale="jac", max_nfev=max_nfev)
     H = [np.eye(3)] + [_homography_from(res.x[8 * k:8 * k + 8], scales[k + 1]) for k in range(N - 1)]
     rms = float(np.sqrt(np.mean(res.fun ** 2) * 2)) if len(res.fun) else 0.0
-    return {"P": H, "x": res.x[n_p:].reshape(-1, 2), "rms": rms, "result": res}
+    return {"P": H, "x": res.x[n_p:].reshape(-1, 2), "rms": rms, "initial_rms": float(np.sqrt(np.mean(r0 ** 2) * 2)),
+            "result": res}
 
 
 def _homography_sparsity(obs, N, n):
