@@ -121,6 +121,19 @@ def noise_pattern(rng, images) -> list:
     return [{j: rng.normal(size=2) for j in pts} for pts in images]
 
 
+def reorder_views(images, N: int) -> tuple:
+    """§6:6.3's ordering: J_0 the image with the most matches, then repeatedly the image with the most matches with
+    the images already chosen.  Returns (images relabelled so that view k is the k-th chosen, order)."""
+    count = [sum(j in pts for pts in images) for j in range(N)]
+    order = [int(np.argmax(count))]
+    while len(order) < N:
+        rest = [j for j in range(N) if j not in order]
+        links = [sum(1 for pts in images if j in pts and any(k in pts for k in order)) for j in rest]
+        order.append(rest[int(np.argmax(links))])
+    new = {old: k for k, old in enumerate(order)}
+    return [{new[j]: uv for j, uv in pts.items()} for pts in images], order
+
+
 def chained_homographies(images, N: int) -> list:
     """§6:6.3 "Computing all the transforms": P_0 = I; P_j from the matches of image j with any earlier image k,
     mapped back to image 0 by P_k^{-1} (views taken in index order)."""
@@ -143,17 +156,19 @@ def chained_homographies(images, N: int) -> list:
     return Ps
 
 
-def rotating_run(scene, sigma: float, pattern=None, rng=None, lm: bool = True) -> dict:
+def rotating_run(scene, sigma: float, pattern=None, rng=None, lm: bool = True, refine: bool = True) -> dict:
     """The calibration pipeline of §6:6.2 on noisy images: {"K_choleski" (None if C is not positive definite),
-    "K_lm", "C", "P"}."""
+    "K_lm", "C", "P" (from the first image of §6:6.3's order)}.  ``refine``: refine the linear transforms by
+    (6.15) (scipy); ``lm``: the LM of 6:6.6.  The calibration does not depend on which image is J_0."""
     N = len(scene["R"])
-    imgs = _noisy(scene["images"], sigma, pattern, rng)
+    imgs, order = reorder_views(_noisy(scene["images"], sigma, pattern, rng), N)
     Ps = chained_homographies(imgs, N)
-    ref = opt.refine_homographies(imgs, Ps)
-    C, K = fl.calibrate_from_conjugates(ref["P"][1:])
-    out = {"K_choleski": K, "C": C, "P": ref["P"], "K_lm": None}
+    if refine:
+        Ps = opt.refine_homographies(imgs, Ps)["P"]
+    C, K = fl.calibrate_from_conjugates(Ps[1:])
+    out = {"K_choleski": K, "C": C, "P": Ps, "K_lm": None}
     if lm and K is not None:
-        Rs = [np.eye(3)] + [_nearest_rotation(np.linalg.inv(K) @ fl.unit_determinant(P) @ K) for P in ref["P"][1:]]
+        Rs = [np.eye(3)] + [_nearest_rotation(np.linalg.inv(K) @ fl.unit_determinant(P) @ K) for P in Ps[1:]]
         out["K_lm"] = opt.refine_rotating(imgs, K, Rs)["K"]
     return out
 
@@ -186,11 +201,11 @@ def two_view_scene(rng, R, K=None, n_points: int = 100, size=(700, 460)) -> dict
 
 
 def two_view_run(scene, sigma: float, constraint: str, pattern=None, rng=None, lm: bool = True,
-                 fixed_rotation: bool = False) -> dict:
+                 fixed_rotation: bool = False, refine: bool = True) -> dict:
     """{"K": non-iterative K of §6:6.9 (or None), "angle", "K_lm" (LM with skew = 0 and k_u = k_v)}."""
     imgs = _noisy(scene["images"], sigma, pattern, rng)
     Ps = chained_homographies(imgs, 2)
-    P = opt.refine_homographies(imgs, Ps)["P"][1]
+    P = opt.refine_homographies(imgs, Ps)["P"][1] if refine else Ps[1]
     res = fl.two_view_calibration(P, constraint)
     out = {"K": res["K"], "angle": res["angle"], "K_lm": None}
     if lm and res["K"] is not None:

@@ -143,11 +143,12 @@ def _homography_sparsity(obs, N, n):
 # --- §6:6.6 and §6:6.11: iterative estimation of K for a rotating camera ----------------------------------------
 
 def refine_rotating(images, K0, Rs0, zero_skew=False, square_pixels=False, fixed_rotations=False,
-                    passes: int = 3) -> dict:
+                    passes: int = 1, max_nfev: int | None = 60) -> dict:
     """Minimise sum |u_i^j - K R_j x_i|^2 (6:6.6) over K, R_j (j >= 1; R_0 = I) and the directions
     x_i = (a, b, 1), from K0, Rs0 (the non-iterative solution); x_i start at K0^{-1} u_i^0 (x'_i = K^{-1} x_i of
     §6:6.6).  ``zero_skew`` / ``square_pixels`` clamp K (§6:6.11); ``fixed_rotations`` keeps R_j (the "known
-    rotation" run of §6:6.11).  Returns {"K", "R", "rms", "result"}."""
+    rotation" run of §6:6.11); ``max_nfev`` bounds the work from a hopeless start (16 pixels of noise).
+    Returns {"K", "R", "rms", "result"}."""
     N = len(Rs0)
     Ks = k_params(K0, zero_skew, square_pixels)
     nk = len(Ks)
@@ -174,7 +175,7 @@ def refine_rotating(images, K0, Rs0, zero_skew=False, square_pixels=False, fixed
             Xh = np.column_stack([X, np.ones(len(X))])
             return _reproject(np.einsum("oab,ob->oa", M[J], Xh[I]), UV)
         res = _ls()(fun, th0, method="trf", jac_sparsity=_rotating_sparsity(obs, nk, nr, len(images)),
-                    x_scale="jac")
+                    x_scale="jac", max_nfev=max_nfev)
         Ks = res.x[:nk]
         if nr:
             base = [base[0]] + [base[j] @ rodrigues(res.x[nk + 3 * (j - 1):nk + 3 * j]) for j in range(1, N)]
