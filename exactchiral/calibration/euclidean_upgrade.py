@@ -117,11 +117,12 @@ class CalibrationAnswer:
     """C (the DIAC, normalised c_33 = 1) from (6.9) / (6.17), its null space dimension, and K when C is positive
     definite with a rational reversed Cholesky factor (``K`` None otherwise; ``positive_definite``)."""
 
-    nullity: int
+    nullity: int | None
     C: Matrix | None = None
     K: Matrix | None = None
     positive_definite: bool | None = None
     basis: list = field(default_factory=list)
+    note: str = ""
 
 
 def calibration_from_conjugates(Bs) -> CalibrationAnswer:
@@ -143,8 +144,14 @@ def calibration_from_conjugates(Bs) -> CalibrationAnswer:
 
 
 def calibration_from_plane(cameras, v) -> CalibrationAnswer:
-    """§6:4.1: K from the projective cameras and the plane at infinity (v^T, 1), by (6.9)."""
-    return calibration_from_conjugates(b_matrices(cameras, v))
+    """§6:4.1: K from the projective cameras and the plane at infinity (v^T, 1), by (6.9).  When some
+    A_i (I + t_i v^T) has no rational scale of determinant 1 (v is then not the plane at infinity of a rational
+    scene), (6.9) cannot be written over Q: ``nullity`` is None and ``note`` says why."""
+    try:
+        Bs = b_matrices(cameras, v)
+    except InputError as e:
+        return CalibrationAnswer(None, note=f"(6.9) not formed over Q: {e}")
+    return calibration_from_conjugates(Bs)
 
 
 # --- the plane at infinity from cheirality ----------------------------------------------------------------------

@@ -47,6 +47,8 @@ I_TILDE = Matrix([[1, 0, 0], [0, 1, 0], [0, 0, 0]])
 
 
 def _point(p, what: str) -> Vector:
+    if isinstance(p, tuple) and len(p) == 2 and all(isinstance(x, int) and not isinstance(x, bool) for x in p):
+        return Vector._raw((fmpq(p[0]), fmpq(p[1]), fmpq(1)))
     p = as_vector(p)
     if len(p) == 2:
         p = Vector(list(p) + [1])
@@ -83,11 +85,13 @@ def product_6_10(a, b, c, d, e, e2) -> Matrix:
 
 
 def form_6_10(Fn, e, e2) -> tuple:
-    """(a, b, c, d) of (6.10) for F_n with epipoles e = (e_1, 0, e_3), e' = (e'_1, 0, e'_3), e_1 e'_1 != 0."""
-    a = Fn[2, 2] / (e[0] * e2[0])
-    b = -Fn[2, 1] / e2[0]
-    c = -Fn[1, 2] / e[0]
-    d = Fn[1, 1]
+    """(a, b, c, d) of (6.10) for F_n (a Matrix or nested lists) with epipoles e = (e_1, 0, e_3),
+    e' = (e'_1, 0, e'_3), e_1 e'_1 != 0."""
+    g = (lambda i, j: Fn[i, j]) if isinstance(Fn, Matrix) else (lambda i, j: Fn[i][j])
+    a = g(2, 2) / (e[0] * e2[0])
+    b = -g(2, 1) / e2[0]
+    c = -g(1, 2) / e[0]
+    d = g(1, 1)
     return a, b, c, d
 
 
@@ -115,28 +119,97 @@ def _ratio(num, den):
     return num / den
 
 
+def _mul3(A, B):
+    return [[A[i][0] * B[0][j] + A[i][1] * B[1][j] + A[i][2] * B[2][j] for j in range(3)] for i in range(3)]
+
+
+def _cross_rows(rows):
+    for i, j in ((0, 1), (0, 2), (1, 2)):
+        a, b = rows[i], rows[j]
+        yield [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+
+def _null_of_rank2(rows):
+    """A nonzero null vector of a rank-2 3x3 matrix (rows as lists): the cross product of two independent rows."""
+    for v in _cross_rows(rows):
+        if any(x != 0 for x in v):
+            return v
+    raise InputError("F has rank < 2")
+
+
+def _similarity_adjugate(e, transpose: bool):
+    """adj(S) = rho^2 S^{-1} (or its transpose) for S = [[e1, e2, 0], [-e2, e1, 0], [0, 0, 1]]."""
+    adj = [[e[0], -e[1], 0], [e[1], e[0], 0], [0, 0, e[0] * e[0] + e[1] * e[1]]]
+    return [list(r) for r in zip(*adj)] if transpose else adj
+
+
+def _primitive(v):
+    """An integer vector divided by the gcd of its entries (the same projective point, same sign)."""
+    from math import gcd
+
+    g = gcd(*v) or 1
+    return [x // g for x in v]
+
+
+def _integer_point(p, what: str):
+    """(u, v, w) integers with w > 0 and p = (u / w, v / w) (p None: the origin)."""
+    from math import lcm
+
+    if p is None:
+        return 0, 0, 1
+    if isinstance(p, tuple) and len(p) == 2 and all(type(x) is int for x in p):
+        return p[0], p[1], 1
+    q = _point(p, what)
+    w = lcm(int(q[0].q), int(q[1].q))
+    return int(q[0].p) * (w // int(q[0].q)), int(q[1].p) * (w // int(q[1].q)), w
+
+
 def focal_lengths(F, p1=None, p2=None) -> FocalLengths:
-    """k^2 and k'^2 from F by (6.10)-(6.14) (module docstring); principal points default to the image origins."""
-    F = as_matrix(F, (3, 3))
-    if F.rank() != 2:
+    """k^2 and k'^2 from F by (6.10)-(6.14) (module docstring); principal points default to the image origins.
+    Plain fmpq arithmetic on the nine entries (the matrix layer's overhead dominated a 3 x 3 computation)."""
+    F = F if isinstance(F, Matrix) and F.shape == (3, 3) else as_matrix(F, (3, 3))
+    f = [int(x) for x in F.flint.numer_denom()[0].entries()]
+    from math import gcd
+
+    g = gcd(*f) or 1
+    M = [[x // g for x in f[i:i + 3]] for i in (0, 3, 6)]  # F times a positive factor, primitive Python ints
+    det = (M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) - M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0])
+           + M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]))
+    if det != 0 or all(x == 0 for v in _cross_rows(M) for x in v):
         raise InputError(f"F: a fundamental matrix has rank 2, this one has rank {F.rank()}")
-    F0 = centred_fundamental(F, p1, p2)
-    e, e2 = F0.nullspace()[0], F0.T.nullspace()[0]
+    # F_0 ~ T'^T F T (step 1), with T = [[w, 0, u], [0, w, v], [0, 0, w]] for p = (u / w, v / w): a positive factor
+    (u1, v1, w1), (u2, v2, w2) = _integer_point(p1, "principal point 1"), _integer_point(p2, "principal point 2")
+    M = [[w1 * r[0], w1 * r[1], u1 * r[0] + v1 * r[1] + w1 * r[2]] for r in M]
+    M = [[w2 * x for x in M[0]], [w2 * x for x in M[1]], [u2 * M[0][k] + v2 * M[1][k] + w2 * M[2][k] for k in range(3)]]
+    g = gcd(*(x for r in M for x in r)) or 1
+    M = [[x // g for x in r] for r in M]
+    e = _primitive(_null_of_rank2(M))
+    e2 = _primitive(_null_of_rank2([list(c) for c in zip(*M)]))
+    ev, e2v = Vector._raw(tuple(fmpq(x) for x in e)), Vector._raw(tuple(fmpq(x) for x in e2))
+    # the integer core runs on Python ints (faster than fmpz for numbers of this size)
     for v, name in ((e, "first"), (e2, "second")):
         if v[0] == 0 and v[1] == 0:
             return FocalLengths(None, None, f"the epipole in the {name} image is at its principal point: one camera "
                                             "lies on the principal ray of the other (§6:5.2 assumes it does not)",
-                                epipoles=(e, e2))
-    S, S2 = normalising_similarity(e), normalising_similarity(e2)
-    Fn = S2.inverse().T @ F0 @ S.inverse()
-    en, en2 = S @ e, S2 @ e2
-    a, b, c, d = form_6_10(Fn, en, en2)
-    if product_6_10(a, b, c, d, en, en2) != Fn:
+                                epipoles=(ev, e2v))
+    # F_n ~ adj(S')^T F_0 adj(S) (S^{-1} = adj(S) / rho^2; the factor rho^2 rho'^2 > 0 does not change k^2)
+    Fn = _mul3(_mul3(_similarity_adjugate(e2, True), M), _similarity_adjugate(e, False))
+    en = [e[0] * e[0] + e[1] * e[1], 0, e[2]]
+    en2 = [e2[0] * e2[0] + e2[1] * e2[1], 0, e2[2]]
+    E = en[0] * en2[0]
+    # (6.10) times e_1 e'_1: F_ij e_1 e'_1 = L_i R_j m_ij with m = (a, b, c, d) e_1 e'_1, checked in integers
+    m = {"a": Fn[2][2], "b": -Fn[2][1] * en[0], "c": -Fn[1][2] * en2[0], "d": Fn[1][1] * E}
+    mid = (("a", "b", "a"), ("c", "d", "c"), ("a", "b", "a"))
+    L, R = (en2[2], 1, -en2[0]), (en[2], 1, -en[0])
+    if any(L[i] * m[mid[i][j]] * R[j] != Fn[i][j] * E for i in range(3) for j in range(3)):
         raise AssertionError("(6.10) does not reproduce F_n")
-    rho2, rho22 = e[0] ** 2 + e[1] ** 2, e2[0] ** 2 + e2[1] ** 2
+    a, b, c, d = (fmpq(m[k], E) for k in "abcd")
+    en, en2 = [fmpq(x) for x in en], [fmpq(x) for x in en2]
+    rho2, rho22 = en[0], en2[0]
     k_raw = _ratio(-a * c * en[0] ** 2, a * c * en[2] ** 2 + b * d)
     k2_raw = _ratio(-a * b * en2[0] ** 2, a * b * en2[2] ** 2 + c * d)
-    out = FocalLengths(None, None, None, (a, b, c, d), (en, en2), (rho2, rho22), (k_raw, k2_raw))
+    out = FocalLengths(None, None, None, (a, b, c, d), (Vector._raw(tuple(en)), Vector._raw(tuple(en2))),
+                       (rho2, rho22), (k_raw, k2_raw))
     reasons = []
     if a == 0 and d == 0:
         reasons.append("the principal rays meet (F_33 = 0 in centred coordinates, so a = 0, and d = 0): k and k' "
