@@ -430,7 +430,7 @@ def fl_signed_centre(P) -> np.ndarray:
     return np.array([(-1) ** (i + 1) * np.linalg.det(np.delete(P, i, axis=1)) for i in range(4)])
 
 
-def _candidates_v(cams, X, rng, n_candidates: int, max_draws: int = 4000) -> list:
+def _candidates_v(cams, X, rng, n_candidates: int, max_draws: int = 1500) -> list:
     """Steps 2-3 of §6:4.3: v from the cheiral LP, then random points of the cheiral region (h = h_LP + noise,
     kept if every cheiral inequality holds) until n_candidates give a positive definite C."""
     lp = cheiral_lp_float(cams, X)
@@ -502,8 +502,8 @@ def upgrade_run(scene, sigma: float, rng, pattern=None, n_candidates: int = 4, f
     Conditioning (our choice, stated): all images are first mapped by one common similarity T (centroid to the
     origin, mean distance sqrt(2): the same T for every view keeps "one calibration for all cameras"), and
     K = T^{-1} K_T at the end.  Each of ``n_candidates`` positive definite candidates of step 3 is iterated through
-    steps 4 and 5; the solution with the smallest final image residual is kept ("find several candidate vectors
-    v and iterate from each of them, finally selecting the best solution", §6:4.2)."""
+    step 4 and the one with the smallest image residual goes through step 5 ("find several candidate vectors v and
+    iterate from each of them, finally selecting the best solution", §6:4.2)."""
     noisy = [im + sigma * (pattern[i] if pattern is not None else rng.normal(size=im.shape))
              for i, im in enumerate(scene["images"])]
     T = fl._normaliser(np.vstack(noisy))
@@ -516,7 +516,7 @@ def upgrade_run(scene, sigma: float, rng, pattern=None, n_candidates: int = 4, f
     best = None
     cands = _candidates_v(cams, X, rng, n_candidates)
     out["candidates"] = len(cands)
-    for K0, v0 in cands:
+    for K0, v0 in cands:  # step 4 from every candidate; the best (smallest image residual) goes on to step 5
         r = opt.upgrade_lm(cams, K0, v0)
         K4, v4 = r["K"], r["v"]
         if K4[0, 0] < 0 or K4[1, 1] < 0:
@@ -524,18 +524,17 @@ def upgrade_run(scene, sigma: float, rng, pattern=None, n_candidates: int = 4, f
         Rs, cs, Xe = _euclidean_from(cams, X, K4, v4)
         if np.median((Xe - cs[0]) @ Rs[0][2]) < 0:  # points behind the cameras: the point reflection x -> -x
             cs, Xe = [-c for c in cs], -Xe           # keeps every image (K R (x - c) changes sign)
-        trial = {"K4": Ti @ K4, "delta2": _residual(noisy, Ti @ K4, Rs, cs, Xe), "K5": Ti @ K4, "X": Xe,
-                 "delta3": np.nan}
-        if final_lm:
-            ims = [[imgs[i][j] for j in range(len(Xe))] for i in range(len(imgs))]
-            d = opt.direct_euclidean_lm(ims, K4, Rs, cs, Xe)
-            trial.update(K5=Ti @ d["K"], X=d["X"], delta3=d["rms"] / T[0, 0])
-        score = trial["delta3"] if final_lm else trial["delta2"]
-        if best is None or score < best[0]:
-            best = (score, trial)
+        d2 = _residual(noisy, Ti @ K4, Rs, cs, Xe)
+        if best is None or d2 < best[0]:
+            best = (d2, K4, Rs, cs, Xe)
     if best is None:
         return out
-    t = best[1]
+    d2, K4, Rs, cs, Xe = best
+    t = {"K4": Ti @ K4, "delta2": d2, "K5": Ti @ K4, "X": Xe, "delta3": np.nan}
+    if final_lm:
+        ims = [[imgs[i][j] for j in range(len(Xe))] for i in range(len(imgs))]
+        d = opt.direct_euclidean_lm(ims, K4, Rs, cs, Xe, passes=1, max_nfev=60)
+        t.update(K5=Ti @ d["K"], X=d["X"], delta3=d["rms"] / T[0, 0])
     out.update(ok=True, K4=t["K4"] / t["K4"][2, 2], K5=t["K5"] / t["K5"][2, 2], delta2=t["delta2"],
                delta3=t["delta3"])
     s, R, tr = fl.horn_alignment(t["X"], scene["X"])

@@ -34,6 +34,18 @@ def _ls():
     return require("scipy.optimize").least_squares
 
 
+#: below this many parameters the Jacobian is a plain dense finite difference and the trust-region steps are solved
+#: exactly; above, grouped finite differences over the sparsity pattern with least_squares' lsmr steps
+DENSE_BELOW = 60
+
+
+def _solve(fun, x0, sparsity, **kw):
+    """least_squares (trf): dense for small problems, sparse (jac_sparsity) otherwise."""
+    if len(x0) < DENSE_BELOW:
+        return _ls()(fun, x0, method="trf", x_scale="jac", **kw)
+    return _ls()(fun, x0, method="trf", x_scale="jac", jac_sparsity=sparsity(), **kw)
+
+
 def k_params(K, zero_skew=False, square_pixels=False) -> np.ndarray:
     K = np.asarray(K, float) / K[2, 2]
     p = [K[0, 0]] + ([] if square_pixels else [K[1, 1]]) + [K[0, 2], K[1, 2]] + ([] if zero_skew else [K[0, 1]])
@@ -84,10 +96,10 @@ def upgrade_residuals(params, cams) -> np.ndarray:
     return np.array(out)
 
 
-def upgrade_lm(cams, K0, v0) -> dict:
+def upgrade_lm(cams, K0, v0, max_nfev: int = 400) -> dict:
     """Minimise (6.8) over (K, v) from (K0, v0) (step 4 of §6:4.3).  Returns {"K", "v", "cost", "result"}."""
     x0 = np.concatenate([k_params(K0), np.asarray(v0, float)])
-    res = _ls()(upgrade_residuals, x0, args=(cams,), method="lm", x_scale="jac")
+    res = _ls()(upgrade_residuals, x0, args=(cams,), method="lm", x_scale="jac", max_nfev=max_nfev)
     return {"K": k_from_params(res.x[:5]), "v": res.x[5:8], "cost": float(2 * res.cost), "result": res}
 
 
@@ -120,9 +132,8 @@ def refine_homographies(images, Ps, max_nfev=None) -> dict:
         X = th[n_p:].reshape(-1, 2)
         Xh = np.column_stack([X, np.ones(len(X))])
         return _reproject(np.einsum("oab,ob->oa", H[J], Xh[I]), UV)
-    sparsity = _homography_sparsity(obs, N, len(images))
     r0 = fun(theta0)
-    res = _ls()(fun, theta0, method="trf", jac_sparsity=sparsity, x_scale="jac", max_nfev=max_nfev)
+    res = _solve(fun, theta0, lambda: _homography_sparsity(obs, N, len(images)), max_nfev=max_nfev)
     H = [np.eye(3)] + [_homography_from(res.x[8 * k:8 * k + 8], scales[k + 1]) for k in range(N - 1)]
     rms = float(np.sqrt(np.mean(res.fun ** 2) * 2)) if len(res.fun) else 0.0
     return {"P": H, "x": res.x[n_p:].reshape(-1, 2), "rms": rms, "initial_rms": float(np.sqrt(np.mean(r0 ** 2) * 2)),
@@ -174,8 +185,7 @@ def refine_rotating(images, K0, Rs0, zero_skew=False, square_pixels=False, fixed
             X = th[nk + nr:].reshape(-1, 2)
             Xh = np.column_stack([X, np.ones(len(X))])
             return _reproject(np.einsum("oab,ob->oa", M[J], Xh[I]), UV)
-        res = _ls()(fun, th0, method="trf", jac_sparsity=_rotating_sparsity(obs, nk, nr, len(images)),
-                    x_scale="jac", max_nfev=max_nfev)
+        res = _solve(fun, th0, lambda: _rotating_sparsity(obs, nk, nr, len(images)), max_nfev=max_nfev)
         Ks = res.x[:nk]
         if nr:
             base = [base[0]] + [base[j] @ rodrigues(res.x[nk + 3 * (j - 1):nk + 3 * j]) for j in range(1, N)]
@@ -198,7 +208,7 @@ def _rotating_sparsity(obs, nk, nr, n):
 
 # --- §6:3.1: direct Euclidean LM ------------------------------------------------------------------------------------
 
-def direct_euclidean_lm(images, K0, Rs0, cs0, X0, passes: int = 4, zero_skew=False, max_nfev=None) -> dict:
+def direct_euclidean_lm(images, K0, Rs0, cs0, X0, passes: int = 2, zero_skew=False, max_nfev=100) -> dict:
     """Minimise sum_{i,j} d(P_i x_j, u_j^i)^2 over P_i = K [R_i | -R_i c_i] (common K) and the points (§6:3.1).
     R_i = X_i Delta(theta, phi, kappa) (Eulerian increments reset after each pass); camera 0 keeps R_0 = X_0 and
     c_0 fixed, and the first coordinate of c_1 is fixed (the scale gauge).  ``images[i][j]`` = (u, v) of point j
@@ -234,8 +244,7 @@ def direct_euclidean_lm(images, K0, Rs0, cs0, X0, passes: int = 4, zero_skew=Fal
             M = np.stack([K @ Ri for Ri in R])
             C = np.stack(c)
             return _reproject(np.einsum("oab,ob->oa", M[Ii], Xs[Jj] - C[Ii]), UV)
-        res = _ls()(fun, th0, method="trf", x_scale="jac", jac_sparsity=_euclid_sparsity(Ii, Jj, nk, m, len(X)),
-                    max_nfev=max_nfev)
+        res = _solve(fun, th0, lambda: _euclid_sparsity(Ii, Jj, nk, m, len(X)), max_nfev=max_nfev)
         K, R, c, X = unpack(res.x)
         Ks, base, cs = k_params(K, zero_skew), R, c
     rms = float(np.sqrt(np.mean(res.fun ** 2) * 2))
@@ -263,7 +272,7 @@ def _euclid_sparsity(Ii, Jj, nk, m, n):
 
 # --- step 1 of §6:4.3: projective bundle adjustment ------------------------------------------------------------------
 
-def projective_bundle(images, cams0, X0) -> dict:
+def projective_bundle(images, cams0, X0, max_nfev: int = 100) -> dict:
     """Minimise the image error over projective cameras (P_0 = [I | 0] fixed; each other P_i with its largest
     entry fixed, the scale gauge) and points (x, y, z, 1).  ``images[i]`` is n x 2 (NaN = unseen).
     Returns {"cameras", "X", "rms", "result"}."""
@@ -298,6 +307,6 @@ def projective_bundle(images, cams0, X0) -> dict:
         if i > 0:
             S[2 * r:2 * r + 2, 11 * (i - 1):11 * i] = 1
         S[2 * r:2 * r + 2, 11 * (m - 1) + 3 * j:11 * (m - 1) + 3 * j + 3] = 1
-    res = _ls()(fun, th0, method="trf", jac_sparsity=S, x_scale="jac")
+    res = _solve(fun, th0, lambda: S, max_nfev=max_nfev)
     cams, Xs = unpack(res.x)
     return {"cameras": cams, "X": Xs, "rms": float(np.sqrt(np.mean(res.fun ** 2) * 2)), "result": res}

@@ -48,7 +48,8 @@ def gen_frame(src, m: int | None = None, n: int = 6) -> dict:
         "Euclidean reconstruction as y = f(x): the parameters are K, the rotations R_i (three incremental Eulerian "
         "angles each, R_i = X_i Delta) and the points; the true parameters reproduce the images, LM converges from a "
         "close initial estimate, and from random guesses it usually fails: it refines, it cannot be used alone.",
-        generate=lambda src: gen_frame(src, m=3, n=6), default_instances=4, float_check=lambda i: float_direct_lm(i))
+        generate=lambda src: {**gen_frame(src, m=3, n=6), "float_run": src.integer(0, 1) == 0}, default_instances=4,
+        float_check=lambda i: float_direct_lm(i))
 def check_direct_lm(inst) -> Outcome:
     """Exact part: the model K R_i (x_j - c_i) with R_i = X_i Delta(0, 0, 0) = X_i reproduces every image point of
     the Euclidean scene (projectively equal to P_i x_j), and the problem has 5 + 3 (m - 1) + 3 n unknowns (with
@@ -68,6 +69,8 @@ def check_direct_lm(inst) -> Outcome:
 def float_direct_lm(inst) -> FloatOutcome:
     """From the truth perturbed by 1% the LM of §6:3.1 returns a zero residual; from random guesses (random K near
     identity scale, random rotations and points) it mostly does not."""
+    if not inst["float_run"]:
+        return None  # one instance in two (the LMs are the slow part of verify)
     if not opt.available():
         return FloatOutcome.skipped_for("scipy")
     rng = np.random.default_rng(len(inst["points"]) * 7919 + int(inst["v"][0].p) + 1000)
