@@ -292,6 +292,14 @@ def _pp_polys(F):
     return [d[i] * dp[j] - d[j] * dp[i] for i, j in ((0, 1), (0, 2), (1, 2))]
 
 
+def _pp_generic(inst) -> bool:
+    """The two-variable count is about a generic pair: some two of the Kruppa minors have a nonzero resultant (no
+    common factor; otherwise the equations share a curve of solutions and 'up to four' does not apply)."""
+    polys = _pp_polys(inst["F"])
+    return any(not p.resultant(q, "y").is_zero() for p, q in ((polys[0], polys[1]), (polys[0], polys[2]),
+                                                               (polys[1], polys[2])))
+
+
 def check_known_pp(inst) -> Outcome:
     """Corrected statement: C = diag(k_u^2, k_v^2, 1) (the DIAC K K^T), the Kruppa equations are quadratic in
     (x, y) = (k_u^2, k_v^2) with the true (x, y) a common root, and (Bezout) a pair of them has at most four common
@@ -331,7 +339,7 @@ checks("hartley-mundy/section-6.2.1/known-principal-point", _src("§6:2.1", "cam
        "text claim",
        "With known principal point (moved to the origin) and zero skew, K = diag(k_u, k_v, 1), C = diag(k_u^2, k_v^2, "
        "1) and Kruppa's equations are two quadratics in k_u^2, k_v^2 with at most four common solutions.",
-       generate=gen_known_pp, default_instances=10,
+       generate=gen_known_pp, default_instances=10, hypothesis=_pp_generic,
        erratum=Erratum(
            printed="K = diag(k_u, k_v, 1). In this case, C = diag(k_u^{-2}, k_v^{-2}, 1) and the kruppa equations "
                    "(6.4) are quadratic in the variables k_u^{-2} and k_v^{-2}",

@@ -20,6 +20,7 @@ from ...calibration import absolute_conic as ac
 from ...calibration import euclidean_upgrade as eu
 from ...calibration import optimise as opt
 from ...calibration import scenes
+from ...errors import InputError
 from ...numbers import Matrix, Vector, identity, projectively_equal
 from ..base import FloatOutcome, Outcome, Source, checks
 
@@ -189,7 +190,10 @@ def check_6_9(inst) -> Outcome:
     (K r)(K r)^T, r the rotation axis); for all the B_i (distinct axes) it is one-dimensional and its element with
     c_33 = 1 is KK^T, whose reversed Cholesky factor is K exactly."""
     K, v, cams = inst["K"], inst["v"], inst["proj_cameras"]
-    Bs = eu.b_matrices(cams, v)
+    try:
+        Bs = eu.b_matrices(cams, v)
+    except InputError as e:
+        return Outcome(False, f"B_i not a rational multiple of a conjugate of a rotation: {e}", {})
     C = ac.diac(K)
     X = ac.diac_invariance_system(Bs)
     solves = (X @ ac.symmetric_entries(C)).is_zero() and all(B.det() == 1 for B in Bs)

@@ -262,16 +262,18 @@ def check_meet(inst) -> Outcome:
     F, p1, p2 = inst["F"], inst["p1"], inst["p2"]
     r = fo.focal_lengths(F, p1, p2)
     a, b, c, d = r.abcd
-    e, e2 = r.epipoles
+    e, e2 = r.epipoles  # normalised epipoles of r (their scale matches r.abcd and r.rho_squared)
     F0 = fo.centred_fundamental(F, p1, p2)
-    s, s2 = e[2] / e[0], e2[2] / e2[0]
-    kn, kn2 = inst["f1"] ** 2 * r.rho_squared[0] * s * s, inst["f2"] ** 2 * r.rho_squared[1] * s2 * s2
-    # (6.10) in the scaled coordinates: b -> b / s... recompute from the scaled F
+    e0, e02 = F0.nullspace()[0], F0.T.nullspace()[0]
+    S, S2 = fo.normalising_similarity(e0), fo.normalising_similarity(e02)
+    en, en2 = S @ e0, S2 @ e02  # (rho^2, 0, e_3): the similarity multiplies k by rho
+    s, s2 = en[2] / en[0], en2[2] / en2[0]
+    kn, kn2 = inst["f1"] ** 2 * en[0] * s * s, inst["f2"] ** 2 * en2[0] * s2 * s2
+    # (6.10) recomputed in the coordinates scaled by s, s' (epipoles ~ (1, 0, 1))
     Sc, Sc2 = Matrix([[s, 0, 0], [0, s, 0], [0, 0, 1]]), Matrix([[s2, 0, 0], [0, s2, 0], [0, 0, 1]])
-    S, S2 = fo.normalising_similarity(e0 := F0.nullspace()[0]), fo.normalising_similarity(F0.T.nullspace()[0])
     Fs = (Sc2 @ S2).inverse().T @ F0 @ (Sc @ S).inverse()
     one = Vector([1, 0, 1])
-    es, es2 = Sc @ S @ e0, Sc2 @ S2 @ F0.T.nullspace()[0]
+    es, es2 = Sc @ S @ e0, Sc2 @ S2 @ e02
     es, es2 = es / es[0], es2 / es2[0]
     _, bs, cs, _ = fo.form_6_10(Fs, es, es2)
     printed = bs * bs * (1 + 1 / kn2) - cs * cs * (1 + 1 / kn)
