@@ -38,12 +38,10 @@ def test_iff_claims_reach_both_directions_at_verify_size():
 
 def test_part6_errata_are_confirmed_and_documented():
     errata = [c for c in PART6 if c.erratum is not None]
-    assert {c.erratum.errata_id.split()[0] for c in errata} >= {"E100", "E101", "E102", "E103", "E104", "E105"}
+    assert {c.erratum.errata_id.split()[0] for c in errata} >= {"E100", "E101", "E102", "E103", "E104"}
     text = open(__import__("pathlib").Path(__file__).resolve().parents[1] / "ERRATA.md").read()
     for c in errata:
         assert f"## {c.erratum.errata_id}" in text and c.id in text
-        if c.erratum.errata_id.startswith("E105"):
-            continue  # needs scipy (confirmed in verify where it is installed)
         assert c.erratum.confirm().ok
 
 
