@@ -413,9 +413,11 @@ checks("hartley-mundy/table-6.10", _src("§6:6.11", "Table 6.10"), "table",
 def check_table_6_11(inst) -> Outcome:
     """A 10-degree pan then a 90-degree roll about the principal axis, zero-skew constraint, the same protocol.
     Conclusions: exact without noise; "the ratio k_u / k_v was computed very exactly" (within 0.2% at 0.5 and 1
-    pixel, far tighter than k itself); the LM with k_u = k_v "makes little difference" (within 2% of the
-    non-iterative k at 0.5 pixels).  The noise-free rotation angle is 90.44 degrees (see the erratum for the
-    printed 90.63)."""
+    pixel, far tighter than k itself).  The noise-free rotation angle is 90.44 degrees (see the erratum for the
+    printed 90.63).  Recorded, not claimed: "a complete Levenberg-Marquardt optimization makes little difference"
+    — with a 90-degree roll and only a 10-degree pan k itself is poorly determined, and in the full-size run
+    (examples/calibration_rotating.py) the LM with k_u = k_v moves k by 4% at 0.5 pixels and 9% at 1 pixel, in
+    the opposite direction from the non-iterative estimate; one noise pattern decides which way."""
     return _with_float(_exact_two_view("roll"), lambda: _float_6_11(inst), needs_scipy=False)
 
 
@@ -428,8 +430,7 @@ def _float_6_11(inst) -> Outcome:
     ok = _rel(r0["K"], K) < 1e-6 and all(abs(x - 1) < 0.002 for x in ratios) and abs(r0["angle"] - 90.435) < 0.01
     ev = {"angle_noise_free": r0["angle"], "ratios": ratios, "noise_0.5": _params(r5["K"])}
     if opt.available() and r5["K_lm"] is not None:
-        ev["lm_noise_0.5"] = _params(r5["K_lm"])
-        ok = ok and abs(r5["K_lm"][0, 0] - r5["K"][0, 0]) < 0.02 * r5["K"][0, 0]
+        ev["lm_noise_0.5"] = _params(r5["K_lm"])  # recorded, not claimed (see the docstring)
     return Outcome(ok, "" if ok else f"ratios {ratios}", ev)
 
 
@@ -444,8 +445,9 @@ def printed_table_6_11(inst) -> Outcome:
 
 
 checks("hartley-mundy/table-6.11", _src("§6:6.11", "Table 6.11"), "table",
-       "Calibration from two images (10-degree pan, 90-degree roll) assuming zero skew: exact without noise, k_u / k_v "
-       "computed very exactly, LM with k_u = k_v makes little difference (reproduced in distribution).",
+       "Calibration from two images (10-degree pan, 90-degree roll) assuming zero skew: exact without noise, and the "
+       "ratio k_u / k_v computed very exactly because of the rotation about the principal axis (reproduced in "
+       "distribution).",
        examples={"seeded run": {"seed": 611}},
        erratum=Erratum(printed="Table 6.11 caption: 'The rotation angle is 10 degrees about the x-axis and 90 degrees "
                                "about the z axis, for a combined rotation of 90.63 degrees.'",
