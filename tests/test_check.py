@@ -139,7 +139,7 @@ def jl(x) -> list:
 def test_the_documented_questions_exist():
     assert DOCUMENTED <= set(QUESTIONS)
     for q in QUESTIONS.values():
-        assert q.description and "cameras" in q.needs
+        assert q.description and any("cameras" in k.split("|") for k in q.needs)  # "F|cameras": alternatives
 
 
 def test_unknown_question_and_missing_keys():

@@ -141,7 +141,7 @@ def refine_homographies(images, Ps, max_nfev=None) -> dict:
 
 
 def _homography_sparsity(obs, N, n):
-    from scipy.sparse import lil_matrix  # scipy is present whenever least_squares is
+    lil_matrix = require("scipy.sparse").lil_matrix  # scipy is present whenever least_squares is
 
     S = lil_matrix((2 * len(obs), 8 * (N - 1) + 2 * n), dtype=int)
     for r, (i, j, _) in enumerate(obs):
@@ -195,7 +195,7 @@ def refine_rotating(images, K0, Rs0, zero_skew=False, square_pixels=False, fixed
 
 
 def _rotating_sparsity(obs, nk, nr, n):
-    from scipy.sparse import lil_matrix
+    lil_matrix = require("scipy.sparse").lil_matrix
 
     S = lil_matrix((2 * len(obs), nk + nr + 2 * n), dtype=int)
     for r, (i, j, _) in enumerate(obs):
@@ -252,7 +252,7 @@ def direct_euclidean_lm(images, K0, Rs0, cs0, X0, passes: int = 2, zero_skew=Fal
 
 
 def _euclid_sparsity(Ii, Jj, nk, m, n):
-    from scipy.sparse import lil_matrix
+    lil_matrix = require("scipy.sparse").lil_matrix
 
     ncam = 3 * (m - 1) + 2 + 3 * max(m - 2, 0)
     S = lil_matrix((2 * len(Ii), nk + ncam + 3 * n), dtype=int)
@@ -300,7 +300,7 @@ def projective_bundle(images, cams0, X0, max_nfev: int = 100) -> dict:
         cams, Xs = unpack(th)
         Xh = np.column_stack([Xs, np.ones(len(Xs))])
         return _reproject(np.einsum("oab,ob->oa", np.stack(cams)[Ii], Xh[Jj]), UV)
-    from scipy.sparse import lil_matrix
+    lil_matrix = require("scipy.sparse").lil_matrix
 
     S = lil_matrix((2 * len(obs), len(th0)), dtype=int)
     for r, (i, j, _) in enumerate(obs):
