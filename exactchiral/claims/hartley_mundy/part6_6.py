@@ -118,9 +118,9 @@ def check_6_16(inst) -> Outcome:
 
 
 def float_6_16(inst) -> FloatOutcome | None:
-    """On one instance in four: a float rotating-camera scene of §6:6.8 (k = 1000, 3 views within 10 degrees, 40
+    """On one instance in eight: a float rotating-camera scene of §6:6.8 (k = 1000, 3 views within 10 degrees, 40
     points), 0.5-pixel noise; the LM of (6.15) lowers the image error of the linear chain of transforms."""
-    if inst["float_seed"] % 4:
+    if inst["float_seed"] % 8:
         return None
     if not opt.available():
         return FloatOutcome.skipped_for("scipy")

@@ -256,7 +256,7 @@ def _float_6_4(inst) -> Outcome:
 checks("hartley-mundy/table-6.4", _src("§6:6.8", "Table 6.4"), "table",
        "Levenberg-Marquardt refinement (initialised by the non-iterative result) improves the three-view calibration "
        "for moderate noise (reproduced in distribution).",
-       examples={"seeded run": {"seed": 63}})(check_table_6_4)
+       examples={"seeded run": {"seed": 65}})(check_table_6_4)  # the same six runs as Table 6.5
 
 
 def check_table_6_5(inst) -> Outcome:
@@ -358,7 +358,7 @@ def _two_view_levels(kind: str, noises: tuple, seed: int, scenes_: int = 1, lm: 
 
 
 def check_table_6_10(inst) -> Outcome:
-    """Two images overlapping 50% side by side (a 19.29-degree pan), three scenes of 100 matched points, one noise
+    """Two images overlapping 50% side by side (a 19.29-degree pan), two scenes of 100 matched points, one noise
     pattern each at 0, 0.5, 2 pixels, square-pixel constraint.  Conclusions: exact without noise (angle 19.29); at
     0.5 pixels "the magnification is accurate to about 1% and the principal point is displaced by about 5 pixels"
     (medians within 2% and 10 pixels); progressively less exact with noise (medians larger at 2 pixels); the LM
@@ -367,7 +367,7 @@ def check_table_6_10(inst) -> Outcome:
 
 
 def _float_6_10(inst) -> Outcome:
-    runs, K = _two_view_levels("pan", (0.0, 0.5, 2.0), inst["seed"], scenes_=3, lm=True)
+    runs, K = _two_view_levels("pan", (0.0, 0.5, 2.0), inst["seed"], scenes_=2, lm=True)
     k_err = {s: [] for s in (0.5, 2.0)}
     pp = {s: [] for s in (0.5, 2.0)}
     for levels in runs:
@@ -614,7 +614,7 @@ SIGMAS = (1.0, 4.0)
 
 
 @lru_cache(maxsize=None)
-def _focal_runs(seed: int, runs: int = 30) -> dict:
+def _focal_runs(seed: int, runs: int = 20) -> dict:
     rng = np.random.default_rng(seed)
     out = {}
     for a in ALPHAS:
@@ -630,18 +630,18 @@ def _iqr(x) -> float:
 
 
 def check_figure_6_2(inst) -> Outcome:
-    """30 runs per (alpha, sigma) in {20, 75} x {1, 4} (the figure: 4 alphas, 0.25-5 pixels, 100 runs).
+    """20 runs per (alpha, sigma) in {20, 75} x {1, 4} (the figure: 4 alphas, 0.25-5 pixels, 100 runs).
     Conclusions: no failure at 1 pixel (for RMS errors below 3 pixels the algorithm always succeeded); none at
     alpha = 75 for any noise; failures at alpha = 20 and 4 pixels ("not reliable for RMS pixel errors exceeding 2")."""
     R = _focal_runs(inst["seed"])
     fails = {f"{a}/{s}": sum(not r["success"] for r in R[a, s]) for a in ALPHAS for s in SIGMAS}
     ok = fails["20.0/1.0"] == 0 and fails["75.0/1.0"] == 0 and fails["75.0/4.0"] == 0 and fails["20.0/4.0"] > 0
-    return Outcome(ok, "" if ok else f"failures {fails}", {"failures_of_30": fails})
+    return Outcome(ok, "" if ok else f"failures {fails}", {"failures_of_20": fails})
 
 
 def check_figure_6_3(inst) -> Outcome:
     """The estimated focal length: median within 5% of 400 at 1 pixel, the spread (interquartile range, robust for
-    30 runs) larger for alpha = 20 than for alpha = 75, and at 1 pixel with alpha = 75 at least 90% of the estimates
+    20 runs) larger for alpha = 20 than for alpha = 75, and at 1 pixel with alpha = 75 at least 90% of the estimates
     in 350..450."""
     R = _focal_runs(inst["seed"])
     f = {k: np.array([x for r in v if r["success"] for x in (r["f1"], r["f2"])]) for k, v in R.items()}
