@@ -254,7 +254,7 @@ def test_float_outcomes_are_counted():
 def test_summary_and_exit_code():
     claims = [toy("toy/a"), toy("toy/b", check=lambda i: Outcome(False, "", {})), toy("toy/c", erratum=_erratum(True))]
     rep = runner.verify(claims, seed=0, instances=2)
-    assert rep["summary"] == {"proved": 0, "verified": 1, "erratum": 1, "refuted": 1, "error": 0}
+    assert rep["summary"] == {"proved": 0, "verified": 1, "erratum": 1, "refuted": 1, "error": 0, "skipped": 0}
     assert list(rep["summary"]) == list(base.STATUSES)
     assert runner.exit_code(rep) == 1 and runner.exit_code(runner.verify(claims[:1], instances=2)) == 0
     assert runner.exit_code(runner.verify([], instances=2)) == 0
@@ -592,7 +592,7 @@ def test_exit_1_when_a_claim_fails(monkeypatch, capsys):
     assert cli.main(["verify", "--json", "--instances", "3"]) == 1
     rep = json.loads(capsys.readouterr().out)
     assert [r["status"] for r in rep["claims"]] == ["refuted", "error", "verified"]
-    assert rep["summary"] == {"proved": 0, "verified": 1, "erratum": 0, "refuted": 1, "error": 1}
+    assert rep["summary"] == {"proved": 0, "verified": 1, "erratum": 0, "refuted": 1, "error": 1, "skipped": 0}
     assert cli.main(["verify", "--only", "toy/false"]) == 1
     out = capsys.readouterr().out
     assert out.startswith("refuted") and "always false" in out

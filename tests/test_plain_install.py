@@ -36,6 +36,33 @@ def test_verify_passes_with_every_optional_package_hidden():
     lp = next(r for r in rep["claims"] if r["id"] == "hartley-mundy/section-4.7/linear-program")
     assert lp["float"]["skipped"] > 0 and "scipy not installed" in lp["float"]["skipped_reason"]
     assert lp["status"] in ("verified", "proved")
+    skipped = [r for r in rep["claims"] if r["status"] == "skipped"]
+    assert [r["id"] for r in skipped] == ["hartley-mundy/section-2.3.6/graph-6"]
+    assert all("scipy not installed" in r["detail"] and r["checked"] == 0 for r in skipped)
+
+
+def test_a_claim_that_needs_a_present_package_runs(monkeypatch):
+    """``needs`` skips only when the package is missing: with scipy present Graph 6 is checked (and must pass)."""
+    from exactchiral.claims import get_claim
+    from exactchiral.claims.runner import run_claim
+
+    c = get_claim("hartley-mundy/section-2.3.6/graph-6")
+    assert c.needs == ("scipy",)
+    assert run_claim(c)["status"] == "verified"
+    monkeypatch.setenv("EXACTCHIRAL_HIDE_OPTIONAL", "scipy")
+    rec = run_claim(c)
+    assert rec["status"] == "skipped" and rec["checked"] == 0 and "pip install -e '.[float]'" in rec["detail"]
+
+
+def test_needs_must_name_an_optional_package():
+    import pytest
+
+    from exactchiral.claims.base import Source, claim
+    from exactchiral.outcome import Outcome
+
+    with pytest.raises(ValueError, match="not optional extras"):
+        claim(id="toy/needs", source=Source("000", "x", "1"), kind="remark", statement="s",
+              check=lambda i: Outcome(True), examples={"e": {}}, needs=("sympy",))
 
 
 def test_hiding_really_hides_in_a_fresh_interpreter():

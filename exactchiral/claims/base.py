@@ -46,9 +46,10 @@ from ..outcome import DIRECTIONS, FloatOutcome, Outcome, jsonable
 __all__ = ["STATUSES", "KINDS", "EXPECTED", "ERRATUM_KINDS", "Source", "Outcome", "FloatOutcome", "Erratum", "Claim",
            "claim", "checks", "register", "all_claims", "get_claim", "claim_modules", "jsonable", "REGISTRY"]
 
-STATUSES = ("proved", "verified", "erratum", "refuted", "error")
-#: statuses with which ``verify`` exits 0 (an erratum only when documented, which the status implies)
-PASSING = ("proved", "verified", "erratum")
+STATUSES = ("proved", "verified", "erratum", "refuted", "error", "skipped")
+#: statuses with which ``verify`` exits 0 (an erratum only when documented, which the status implies; ``skipped``:
+#: the claim's check needs an optional package this install lacks, so nothing was checked and nothing failed)
+PASSING = ("proved", "verified", "erratum", "skipped")
 KINDS = ("definition", "theorem", "lemma", "proposition", "corollary", "remark", "example", "table", "figure",
          "text claim", "algorithm", "condition")
 EXPECTED = ("proved", "verified")
@@ -149,6 +150,9 @@ class Claim:
     from_data: Callable | None = None
     #: the module that registered the claim (set by :func:`register`)
     module: str | None = None
+    #: optional packages (names of :data:`exactchiral.optional.EXTRAS`) without which the check cannot run at all:
+    #: where one is missing the claim is reported ``skipped`` with the reason, never checked on a stand-in
+    needs: tuple = ()
 
     @property
     def paper(self) -> str:
@@ -170,6 +174,11 @@ def claim(*, id: str, source: Source, kind: str, statement: str, check: Callable
     dirs = kw.get("directions")
     if dirs is not None and (not set(dirs) <= set(DIRECTIONS) or any(int(v) < 0 for v in dirs.values())):
         raise ValueError(f"claim {id}: directions must map {DIRECTIONS} to minimum counts, got {dirs!r}")
+    from ..optional import EXTRAS
+
+    unknown = [n for n in kw.get("needs", ()) if n not in EXTRAS]
+    if unknown:
+        raise ValueError(f"claim {id}: needs names packages that are not optional extras: {unknown}")
     if kw.get("hypothesis") is not None:
         kw["hypothesis"] = _last_instance_memo(kw["hypothesis"])
         check = _guarded(check, kw["hypothesis"])

@@ -47,6 +47,11 @@ def run_claim(c: Claim, seed=0, instances: int | None = None) -> dict:
         rec["erratum_kind"] = c.erratum.kind or None
     if c.directions is not None:
         rec["directions"] = {d: 0 for d in DIRECTIONS}
+    missing = _missing_needs(c)
+    if missing:
+        rec.update(status="skipped", detail="not checked on this install: " + "; ".join(missing))
+        rec["seconds"] = round(time.perf_counter() - t0, 3)
+        return rec
     try:
         _run(c, seed, _count(c, instances), rec)
     except Exception as exc:  # a crash is a status, never hidden
@@ -55,6 +60,13 @@ def run_claim(c: Claim, seed=0, instances: int | None = None) -> dict:
         rec["evidence"] = {"traceback": traceback.format_exc(limit=8)}
     rec["seconds"] = round(time.perf_counter() - t0, 3)
     return rec
+
+
+def _missing_needs(c: Claim) -> list:
+    """The install hints of the optional packages the claim needs and this install lacks (see Claim.needs)."""
+    from ..optional import missing_message, optional_module
+
+    return [missing_message(n) for n in c.needs if optional_module(n) is None]
 
 
 def _float(c: Claim, inst, label, rec) -> None:
@@ -231,5 +243,6 @@ def verify(claims, seed=0, instances: int | None = None, progress=None) -> dict:
 
 
 def exit_code(report: dict) -> int:
-    """0 when every claim is proved, verified or a documented erratum; 1 otherwise."""
+    """0 when every claim is proved, verified, a documented erratum or skipped (needs a missing optional package);
+    1 otherwise."""
     return 0 if all(r["status"] in PASSING for r in report["claims"]) else 1

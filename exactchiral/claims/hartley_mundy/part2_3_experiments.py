@@ -14,8 +14,8 @@ and 10^9.
 
 The optimal algorithm (and Luong's epipolar-distance minimiser) need scipy's ``least_squares``.  Without scipy the
 claims that compare with the optimal algorithm compare with the true F of the analogue instead (the error an
-estimate would have if it were exact; evidence ``"reference": "true F (scipy not installed)"``), and Graph 6's
-epipolar-distance part is not run.
+estimate would have if it were exact; evidence ``"reference": "true F (scipy not installed)"``), and Graph 6,
+which compares with the optimal algorithm in every part, is skipped (``needs``).
 
 What these analogues do not reproduce (documented, not hidden; see the claims' docstrings): Graph 6's "the
 point-epipolar distance algorithm [performs] slightly less well" — our implementation of the epipolar-distance
@@ -233,7 +233,7 @@ def check_graph_5(inst) -> Outcome:
         "Normalised 8-point, optimal algorithm and Luong's epipolar-distance minimisation: the normalised 8-point "
         "and the optimal algorithm perform best, the epipolar-distance algorithm no better (the report: 'slightly "
         "less well'); with 8 points only the optimal algorithm performs well.",
-        examples=FIXED)
+        examples=FIXED, needs=("scipy",))
 def check_graph_6(inst) -> Outcome:
     """House analogue (the report's Graphs 1-2 pair), N in {12, 20, 30} with one run each (the report: one run
     per N) and N = 8 with 7 runs: for N > 8 the normalised 8-point performs almost as well as the optimal algorithm
@@ -242,26 +242,24 @@ def check_graph_6(inst) -> Outcome:
     runs (errors at N = 8 are heavy-tailed; over 15 runs the optimal algorithm wins 80-100% of them).
 
     Not reproduced: "slightly less well" — here the epipolar-distance minimiser equals the optimal algorithm (within
-    1% for N >= 10; at N = 8 it is sometimes better, sometimes worse), so only "no better" is checked.  Without
-    scipy: only the normalised 8-point against the true F."""
-    ref, label = _reference_methods()
+    1% for N >= 10; at N = 8 it is sometimes better, sometimes worse), so only "no better" is checked.  Every part
+    compares with the optimal algorithm, so without scipy the claim is skipped (``needs``): the true F is no stand-in
+    here (it would win every N = 8 run by construction, and an estimate fitted to 12 points is not the optimum)."""
     sc, m, rng = _scene(inst, "house")
-    methods = ["unnormalised", "normalised", ref] + (["epipolar-distance"] if ref == "optimal" else [])
+    methods = ["unnormalised", "normalised", "optimal", "epipolar-distance"]
     Ns = [12, 20, 30]
-    c = _curves(sc, m, methods, Ns, 1, rng)
-    s8 = ex.error_samples(sc, m, [k for k in methods if k != "true-F"], [8], 7, rng)
-    if ref == "true-F":
-        s8["true-F"] = np.full((1, 7), ep.mean_epipolar_distance(sc.F, *m))
-    wins = int(np.sum(s8[ref][0] < s8["normalised"][0]))
+    c = ex.error_curves(sc, m, methods, Ns, 1, rng)
+    s8 = ex.error_samples(sc, m, methods, [8], 7, rng)
+    wins = int(np.sum(s8["optimal"][0] < s8["normalised"][0]))
     c8 = {k: v[0] for k, v in s8.items()}
-    m0, m3, r = c["unnormalised"], c["normalised"], c[ref]
+    m3, r = c["normalised"], c["optimal"]
     tests = {"normalised almost as well": bool(np.mean(m3 / r) <= 1.5),
-             "optimal better at N = 8 in at least 4 of 7 runs": wins >= 4}
-    if ref == "optimal":
-        tests["epipolar distance no better than optimal"] = bool(np.all(c["epipolar-distance"] >= 0.98 * r))
+             "optimal better at N = 8 in at least 4 of 7 runs": wins >= 4,
+             "epipolar distance no better than optimal": bool(np.all(c["epipolar-distance"] >= 0.98 * r))}
     ok = all(tests.values())
     return Outcome(ok, "" if ok else f"fails: {[k for k, v in tests.items() if not v]}",
-                   {"reference": label, "N": Ns, **_fmt(c), "N_8": _fmt(c8), "tests": tests})
+                   {"reference": "optimal algorithm (gold standard, scipy least_squares)", "N": Ns, **_fmt(c),
+                    "N_8": _fmt(c8), "tests": tests})
 
 
 @checks("hartley-mundy/section-2.3.6/graph-7", _src(S36, "Graph 7"), "figure",
