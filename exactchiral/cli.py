@@ -86,6 +86,8 @@ def _parser() -> argparse.ArgumentParser:
     se.add_argument("--scheduler", metavar="ADDRESS", help="a Dask distributed scheduler (extra 'dask')")
     se.add_argument("--out", default="counterexamples", help="directory for the instance files")
     se.add_argument("--no-shrink", action="store_true")
+    se.add_argument("--shrink-evals", type=int, default=3000, metavar="N",
+                    help="at most N re-checks per shrinking stage (default 3000; deterministic)")
     se.add_argument("--try-timeout", type=float, metavar="SECONDS",
                     help="skip a try that runs longer (reported, never a hit)")
     se.add_argument("--state", metavar="FILE", help="resume file (stop with Ctrl-C, rerun to resume); with "
@@ -293,7 +295,8 @@ def cmd_check(args) -> int:
 
 def _search_checks(args) -> None:
     """Every option of ``search`` checked before any try is drawn."""
-    for opt, v in (("--max-tries", args.max_tries), ("--workers", args.workers), ("--seeds", args.seeds)):
+    for opt, v in (("--max-tries", args.max_tries), ("--workers", args.workers), ("--seeds", args.seeds),
+                   ("--shrink-evals", args.shrink_evals)):
         if v <= 0:
             raise CLIError(f"{opt} must be a positive integer, got {v}", opt)
     if args.try_timeout is not None and not args.try_timeout > 0:
@@ -383,7 +386,8 @@ def cmd_search(args) -> int:
                 if show:
                     print(f"\rshrinking ({stage}): {evals} evaluations, size {size}, "
                           f"{time.perf_counter() - t1:.1f}s   ", end="", file=sys.stderr, flush=True)
-            inst, out = (r.instance, r.outcome) if args.no_shrink else shrink(tgt, r, progress=sprog, timeout=args.try_timeout)
+            inst, out = (r.instance, r.outcome) if args.no_shrink else shrink(
+                tgt, r, progress=sprog, timeout=args.try_timeout, max_evals=args.shrink_evals)
             if show and not args.no_shrink:
                 print(file=sys.stderr)
             rec["shrink_seconds"] = round(time.perf_counter() - t1, 2)

@@ -68,7 +68,6 @@ def eps_for(values: list, slopes: list) -> fmpq:
     return eps
 
 
-_eps_for = eps_for  # the old private name, kept for the claim modules until they are updated
 
 
 def decide_definition_1(q, arr: Arrangement) -> DomainMembership:

@@ -374,15 +374,24 @@ def shrink_draws(tgt: Target, draws: list, max_rounds: int = 30, max_evals: int 
     return best
 
 
-def shrink(tgt: Target, result: "SearchResult", progress=None, timeout: float | None = None):
-    """Draw-list shrinking, then entry-wise shrinking of the instance itself.  Returns (instance, outcome) and
+#: the default bound on re-checks of each shrinking stage (draw list, then entries); a check of a few tens of ms
+#: (a trifocal identity, an exact LP) makes the default a minute or more: ``--shrink-evals`` lowers it
+SHRINK_EVALS = 3000
+
+
+def shrink(tgt: Target, result: "SearchResult", progress=None, timeout: float | None = None,
+           max_evals: int = SHRINK_EVALS):
+    """Draw-list shrinking, then entry-wise shrinking of the instance itself, each stage with at most ``max_evals``
+    re-checks (deterministic: the same hit shrinks to the same instance on every machine; the best instance so far
+    when the bound is reached).  Returns (instance, outcome) and
     sets ``result.shrunk_draws`` to the shrunk draw list (None when entry shrinking moved the instance away from
     it); ``result.draws`` stays the hit's own.
     ``progress(stage, evaluations, size)`` reports each round (size: the sum of |draws|, or the largest |entry|)."""
-    inst, out, result.shrunk_draws = shrink_draws(tgt, result.draws, progress=progress, timeout=timeout)
+    inst, out, result.shrunk_draws = shrink_draws(tgt, result.draws, progress=progress, timeout=timeout,
+                                                  max_evals=max_evals)
     if tgt.entries is not None:
         result.shrunk_draws = None
-        inst, out = shrink_integer_instance(tgt, inst, progress=progress)
+        inst, out = shrink_integer_instance(tgt, inst, progress=progress, max_evals=max_evals)
     if tgt.reduce is not None and tgt.entries is not None:
         size = max(abs(e) for e in tgt.entries(inst))
         for _ in range(8):  # alternate equivalence-preserving reduction and entry shrinking while it helps
@@ -390,7 +399,7 @@ def shrink(tgt: Target, result: "SearchResult", progress=None, timeout: float | 
             o = tgt.refutes(red)
             if not o.ok:  # the reduction must keep a verified counterexample
                 break
-            red, o = shrink_integer_instance(tgt, red, max_evals=1000, progress=progress)
+            red, o = shrink_integer_instance(tgt, red, max_evals=max(1, max_evals // 3), progress=progress)
             new = max(abs(e) for e in tgt.entries(red))
             if new >= size:
                 break

@@ -10,7 +10,7 @@ from ... import generate as gen
 from ...chirality import certify
 from ...chirality.cheiral import (check_reduction_at, complete_to_homography, in_printed_S, make_chiral,
                                   theorem_6_systems)
-from ...chirality.domain import _eps_for, decide_definition_1
+from ...chirality.domain import decide_definition_1, eps_for
 from ...chirality.reconstruction import Reconstruction, check_signing_certificate, sign_reconstruction
 from ...chirality.scenes import random_reconstruction, reconstruction_from_scene, signed_reconstruction
 from ...cones import feasible
@@ -243,7 +243,7 @@ def check_strict_replacement(inst) -> Outcome:
         g = rs.cameras[0].principal_ray * (rs.signs()[0] * sgn)
         pairs = [(h0.dot(c * s), g.dot(c * s)) for c, s in zip(rs.cameras.centers, rs.signs())]
         pairs += [(sgn * h0.dot(q), sgn * g.dot(q)) for q in rs.points]
-        eps = _eps_for([a for a, _ in pairs], [b for _, b in pairs])
+        eps = eps_for([a for a, _ in pairs], [b for _, b in pairs])
         h = h0 + g * eps
         if not certify.check_yes(rec.cameras, rec.points, complete_to_homography(h, fmpq(sgn))):
             return Outcome(False, f"the strict replacement of the {name} solution does not verify",

@@ -379,6 +379,13 @@ def gen_zero_skew(src) -> dict:
     raise RuntimeError("could not draw a generic axis")
 
 
+def _den_6_21(inst):
+    """The denominator of (6.21), k11 r11 r21 - k12 (r11^2 - 1): where it is 0 the skew condition does not involve
+    alpha^2 and the displayed formula has no value (the statement's tacit hypothesis; the search found such draws)."""
+    K, R = inst["K0"], inst["R0"]
+    return K[0, 0] * R[0, 0] * R[1, 0] - K[0, 1] * (R[0, 0] * R[0, 0] - 1)
+
+
 def gen_skewed_pair(src) -> dict:
     """A K0 with nonzero skew and a rotation R0 (H = K0 R0): (6.21) must move K0 to the zero-skew member."""
     for _ in range(50):
@@ -392,7 +399,7 @@ def gen_skewed_pair(src) -> dict:
         "The skew of K K'' is zero exactly when k11 (alpha^2 - 1) r11 r21 + k12 B = 0, i.e. alpha^2 = (k11 r11 r21 - "
         "k12 r11^2) / (k11 r11 r21 - k12 (r11^2 - 1)): from a skewed consistent K (H = K R, P = H R_x H^{-1}) it gives "
         "the consistent calibration with zero skew.",
-        generate=gen_skewed_pair, default_instances=15)
+        generate=gen_skewed_pair, default_instances=15, hypothesis=lambda inst: _den_6_21(inst) != 0)
 def check_6_21(inst) -> Outcome:
     """Exact: alpha^2 = (6.21) (rational); C = K (I + (alpha^2 - 1) r_1 r_1^T) K^T = (K K'')(K K'')^T has
     c12 c33 - c13 c23 = 0 (zero skew) and C P^{-T} = P C, it is the zero-skew member of the pencil of consistent
