@@ -19,7 +19,8 @@ from . import generate as gen
 
 __all__ = ["rationals", "cameras", "cameras_with_center", "rotations", "euclidean_cameras", "arrangements",
            "facing_arrangements", "reconstructions",
-           "points", "homographies", "HypothesisSource", "conjectures"]
+           "points", "homographies", "HypothesisSource", "conjectures",
+           "euclidean_arrangements", "euclidean_reconstructions", "points_in_front", "scenes"]
 
 
 class HypothesisSource:
@@ -130,14 +131,22 @@ def homographies(height: int = 5, det_sign: int | None = None):
 
 
 def facing_arrangements(m: int | None = None, kind: str | None = None, min_m: int = 1, max_m: int = 5,
-                        height: int = 6):
+                        height: int = 6, euclidean: bool = False):
     """``(arrangement, x)``: arrangements whose cameras all see the finite point x in front (so D_A != {}),
-    of any kind; cameras facing away from x are replaced by their mirror images."""
+    of any kind; cameras facing away from x are turned round by the half-turn diag(1, -1, -1) (same centre and
+    principal plane, opposite principal ray, det G unchanged, so a Euclidean [R | t] stays Euclidean).
+    ``euclidean``: the cameras are drawn as [R | t] (exact rotations; ``kind`` is then ignored)."""
+    from .chirality.scene_sampling import turned_to_face
+
     @st.composite
     def strategy(draw):
-        arr = draw(arrangements(m=m, kind=kind, min_m=min_m, max_m=max_m, height=height))
+        if euclidean:
+            mm = m if m is not None else draw(st.integers(min_m, max_m))
+            arr = draw(_from_generator(_euclidean_draw, m=mm, height=height))
+        else:
+            arr = draw(arrangements(m=m, kind=kind, min_m=min_m, max_m=max_m, height=height))
         try:
-            return gen.facing(HypothesisSource(draw), arr, height=height)
+            return turned_to_face(HypothesisSource(draw), arr, height=height)
         except gen.GenerationFailed:
             from hypothesis import reject
 
@@ -170,4 +179,110 @@ def conjectures(fn):
             from hypothesis import reject
 
             reject()
+    return strategy()
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# Euclidean scenes for property tests of structure-from-motion code (issue 29; generators in
+# exactchiral.chirality.scene_sampling, whose docstring states every construction)
+# ---------------------------------------------------------------------------------------------------------------
+
+def _euclidean_draw(src, m: int, height: int):
+    """m cameras [R | t] drawn at random, distinct centres (the input of facing_arrangements(euclidean=True))."""
+    from .geometry import Arrangement
+
+    def draw():
+        try:
+            return Arrangement([gen.euclidean_camera(src, height) for _ in range(m)])
+        except ValueError:  # coinciding centres
+            return None
+    return gen._retry(draw, f"{m} Euclidean cameras with distinct centres", src)
+
+
+def euclidean_arrangements(m: int | None = 2, kind: str | None = "facing", min_m: int = 2, max_m: int = 4,
+                           height: int = 5, normalised: bool = True):
+    """Arrangements of Euclidean cameras [R | t] (R an exact rational rotation), A_1 = [I | 0] when
+    ``normalised`` (OpenCV's two-view frame).  ``kind`` in
+    :data:`exactchiral.chirality.scene_sampling.EUCLIDEAN_KINDS`: ``facing`` (all look at a common point),
+    ``forward`` (centres on camera 1's optical axis, all looking along it: the focus of expansion is in view),
+    ``sideways`` (camera 2's centre on camera 1's principal plane), ``collinear`` (m >= 3), ``random`` (no
+    common point in front guaranteed); None draws a kind.  ``m`` None draws it from [min_m, max_m]."""
+    from .chirality import scene_sampling as ss
+
+    @st.composite
+    def strategy(draw):
+        mm = m if m is not None else draw(st.integers(min_m, max_m))
+        kinds = [kind] if kind is not None else [k for k in ss.EUCLIDEAN_KINDS if not (k == "collinear" and mm < 3)]
+        k = draw(st.sampled_from(kinds))
+        try:
+            return ss.euclidean_arrangement(HypothesisSource(draw), m=mm, kind=k, height=height,
+                                            normalised=normalised)
+        except gen.GenerationFailed:
+            from hypothesis import reject
+
+            reject()
+    return strategy()
+
+
+def euclidean_reconstructions(m: int = 2, n: int = 4, sigma=None, normalised: bool = True, height: int = 4,
+                              modes: dict | None = None, infinite: bool | None = None):
+    """Signed Euclidean reconstructions of seed 000 §5.2 (exact rotations, A_1 = [I | 0] when ``normalised``):
+    the sign pattern ``sigma`` (drawn when None) first, then points with those signs; ``modes`` and
+    ``infinite`` as in :func:`exactchiral.chirality.euclidean.euclidean_signed_reconstruction` (reaching both
+    sides of Theorems 10 and 11).  Not necessarily chiral: that is what they test."""
+    from .chirality.euclidean import euclidean_signed_reconstruction
+
+    return _from_generator(euclidean_signed_reconstruction, m=m, n=n, sigma=sigma, normalised=normalised,
+                           height=height, modes=modes, infinite=infinite)
+
+
+def _scene_points(src, arr, n, kw):
+    from .chirality import scene_sampling as ss
+
+    return ss.points_in_front(src, arr, n, **kw)
+
+
+def points_in_front(arrangement, n: int | None = None, min_n: int = 1, max_n: int = 8, depth=(0.5, 32),
+                    image_bound=None, boundary: str | None = None, camera: int | None = None,
+                    distance=(2.0 ** -40, 2.0 ** -20), avoid_centres=None, on_baseline: bool = False,
+                    exact_doubles: bool = False):
+    """Lists of finite points (homogeneous 4-vectors, w > 0), each strictly in front of every camera of the
+    given ``arrangement`` (no rejection; hit-and-run inside the region, so they spread over it):
+
+    * ``depth=(near, far)``: the depth range in every camera; ``image_bound``: |affine image coordinates| below
+      it in every camera (default 2^10);
+    * ``boundary="principal-plane"`` / ``"infinity"``: points near that boundary of camera ``camera`` (drawn
+      when None), the distance to the principal plane (resp. 1 / depth) log-uniform in ``distance``;
+    * ``avoid_centres=r``: distance >= r from every centre; ``on_baseline``: some points on the baseline of
+      cameras 1 and 2 (their images are the epipoles); ``exact_doubles`` (two cameras): every image coordinate
+      is a double exactly, so what OpenCV receives is the exact scene.
+
+    For an arrangement that is itself drawn, use :func:`scenes` (no ``st.data()`` needed)."""
+    if isinstance(arrangement, st.SearchStrategy):
+        raise TypeError("points_in_front takes an Arrangement; for a drawn arrangement use scenes(arrangements=...)")
+    kw = dict(depth=depth, image_bound=image_bound, boundary=boundary, camera=camera, distance=distance,
+              avoid_centres=avoid_centres, on_baseline=on_baseline, exact_doubles=exact_doubles)
+
+    @st.composite
+    def strategy(draw):
+        nn = n if n is not None else draw(st.integers(min_n, max_n))
+        try:
+            return _scene_points(HypothesisSource(draw), arrangement, nn, kw)
+        except gen.GenerationFailed:
+            from hypothesis import reject
+
+            reject()
+    return strategy()
+
+
+def scenes(arrangements=None, n: int | None = None, min_n: int = 1, max_n: int = 8, **kw):
+    """``(arrangement, points)``: an arrangement drawn from the strategy ``arrangements`` (default
+    :func:`euclidean_arrangements`: two cameras, A_1 = [I | 0], facing a common point) and points in front of
+    every camera drawn for it, with the keywords of :func:`points_in_front`."""
+    arrs = arrangements if arrangements is not None else euclidean_arrangements()
+
+    @st.composite
+    def strategy(draw):
+        arr = draw(arrs)
+        return arr, draw(points_in_front(arr, n=n, min_n=min_n, max_n=max_n, **kw))
     return strategy()

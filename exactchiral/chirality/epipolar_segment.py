@@ -259,6 +259,42 @@ class Arc:
     closed: tuple
     through_infinity: bool = False
 
+    def contains(self, point, line=None) -> bool:
+        """Is the point of P^2 (a homogeneous 3-vector, or an affine (x, y)) in this arc?  Exact.
+
+        The parameter s of the point (point ~ o + s v, or v itself for s = infinity) is compared with the ends'
+        parameters in the arc's direction of increasing s (through s = infinity iff ``through_infinity``), each
+        end counting only when ``closed`` says so.  A point off the arc's line is not in the arc.  An arc of kind
+        "line" carries no coordinates: pass ``line`` (the line's 3-vector, e.g. ``EpipolarSegment.line``) to
+        exclude points off it; without it every point is taken to lie on the line."""
+        from ..numbers import Matrix, as_vector
+
+        p = as_vector(point)
+        if len(p) == 2:
+            p = Vector([p[0], p[1], 1])
+        if len(p) != 3 or p.is_zero():
+            raise PointError("a point of P^2 is a nonzero homogeneous 3-vector (or an affine (x, y))")
+        if line is not None and as_vector(line).dot(p) != 0:
+            return False
+        if self.kind == "line":
+            return True
+        o, v = Vector(self.start.o), Vector(self.start.v)
+        if Matrix.from_rows([o, v, p]).det() != 0:
+            return False
+        s = _s_of(p, o, v)
+        lo, hi = self.start.s, self.end.s
+        if self.kind == "point":
+            return (s is None and lo is None) or (s is not None and lo is not None and s == lo)
+        c0, c1 = self.closed
+        if s is None:  # the line's point at infinity
+            return self.through_infinity or (lo is None and c0) or (hi is None and c1)
+        if lo is not None and s == lo:
+            return c0
+        if hi is not None and s == hi:
+            return c1
+        above, below = lo is None or lo < s, hi is None or s < hi
+        return (above or below) if self.through_infinity else (above and below)
+
     def to_json(self) -> dict:
         if self.kind == "line":
             return {"from": None, "to": None, "closed": [True, True], "kind": "line", "through_infinity": True}
