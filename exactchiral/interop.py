@@ -17,7 +17,8 @@ nearest double of the exact value (``require_exact=True`` refuses a value that i
 
 Contents: :func:`as_image_array` (any of the three shapes to N x 2), :func:`exact_image_points` (to exact
 homogeneous 3-vectors), :func:`to_cv_image_points` (exact points to any of the three shapes);
-:func:`exact_points_3d` (N x 3, or 4 x N homogeneous) and :func:`to_cv_points_3d`; :func:`correspondences`;
+:func:`exact_points_3d` (N x 3 or N x 4 rows), :func:`exact_homogeneous_columns` (4 x N) and
+:func:`to_cv_points_3d`; :func:`correspondences`;
 :func:`essential_matrix` ([t]_x R, exact); :func:`camera_from_pose` ((R, t) or (K, R, t) to a
 :class:`~exactchiral.geometry.Camera`), :func:`pose_from_camera`, :func:`to_cv_pose`, :func:`to_cv_matrix`,
 :func:`camera_from_cv`; :func:`snap_rotation` and :func:`snap_pose` (a float rotation or pose snapped to the
@@ -39,7 +40,7 @@ from .numbers import Matrix, Vector, as_matrix, as_vector, hstack, to_rational
 from .tensors import skew
 
 __all__ = ["LAYOUTS", "as_image_array", "exact_image_points", "to_cv_image_points", "exact_points_3d",
-           "to_cv_points_3d", "correspondences", "essential_matrix", "camera_from_pose", "pose_from_camera",
+           "exact_homogeneous_columns", "to_cv_points_3d", "correspondences", "essential_matrix", "camera_from_pose", "pose_from_camera",
            "to_cv_pose", "to_cv_matrix", "camera_from_cv", "Snap", "snap_rotation", "PoseSnap", "snap_pose",
            "nearest_double"]
 
@@ -146,29 +147,28 @@ def correspondences(pts1, pts2, layout: str | None = None) -> list:
 # space points
 # ---------------------------------------------------------------------------------------------------------------
 
-def exact_points_3d(a, homogeneous_columns: bool | None = None) -> list:
-    """Space points as exact homogeneous 4-vectors: an N x 3 array (affine, w = 1), an N x 4 array (homogeneous
-    rows) or the 4 x N array ``triangulatePoints`` returns (``homogeneous_columns=True``; inferred from the shape
-    when None, a 4 x 4 array needs it)."""
+def exact_points_3d(a) -> list:
+    """Space points given as rows — N x 3 (affine, w = 1) or N x 4 (homogeneous) — as exact homogeneous
+    4-vectors, each double read exactly.  (The 4 x N columns of ``triangulatePoints``:
+    :func:`exact_homogeneous_columns`.)"""
     arr = _float_array(a, "space points")
-    if arr.ndim != 2:
-        raise ShapeError(f"space points must be N x 3, N x 4 or 4 x N, got shape {arr.shape}")
-    if homogeneous_columns is None:
-        if arr.shape == (4, 4):
-            raise ShapeError("a 4 x 4 array of space points is ambiguous (rows or columns): pass "
-                             "homogeneous_columns=")
-        homogeneous_columns = arr.shape[0] == 4 and arr.shape[1] != 3
-    if homogeneous_columns:
-        arr = arr.T
+    if arr.ndim != 2 or arr.shape[1] not in (3, 4):
+        raise ShapeError(f"space points must be N x 3 or N x 4 rows, got shape {arr.shape}")
     if arr.shape[1] == 3:
         return [Vector([to_rational(x) for x in row] + [1]) for row in arr.tolist()]
-    if arr.shape[1] != 4:
-        raise ShapeError(f"space points must be N x 3, N x 4 or 4 x N, got shape {arr.shape}")
     out = [Vector([to_rational(x) for x in row]) for row in arr.tolist()]
     for k, q in enumerate(out):
         if q.is_zero():
             raise InputError(f"space point {k} is the zero vector, not a point of P^3")
     return out
+
+
+def exact_homogeneous_columns(H) -> list:
+    """The 4 x N array of homogeneous columns that ``triangulatePoints`` returns, as exact 4-vectors."""
+    arr = _float_array(H, "homogeneous points")
+    if arr.ndim != 2 or arr.shape[0] != 4:
+        raise ShapeError(f"homogeneous points as columns must be 4 x N, got shape {arr.shape}")
+    return exact_points_3d(np.ascontiguousarray(arr.T))
 
 
 def to_cv_points_3d(points, require_exact: bool = False) -> np.ndarray:
