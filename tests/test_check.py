@@ -12,6 +12,9 @@ import re
 from pathlib import Path
 
 import pytest
+from flint import fmpq
+
+from exactchiral.numbers import Matrix
 import sympy as sp
 
 from exactchiral import generate as gen
@@ -113,9 +116,12 @@ def instance(**kw) -> dict:
     return parse_instance(dump_instance(cameras=kw.get("cameras"), points=kw.get("points"), **extra))
 
 
-def asked(inst: dict, q: str) -> dict:
-    out = ask(inst, q)
-    extra = {"in_closure", "in_joint_image_closure_and_C"} if q == "chiral-joint-image" else set()
+def asked(inst: dict, q: str, **options) -> dict:
+    out = ask(inst, q, **options)
+    batch = {"method", "exact", "domain_nonempty", "signs_by_stage", "points_past_the_float_filter"}
+    extra = {"chiral-joint-image": {"in_closure", "in_joint_image_closure_and_C"},
+             "euclidean-chiral-reconstruction": {"camera_scales", "euclidean_cameras"},
+             "in-chiral-domain": {"method"} if options.get("certificates") else batch}.get(q, set())
     assert set(out) == {"question", "answer", "witness", "certificate", "checked"} | extra
     assert out["question"] == q and isinstance(out["checked"], bool)
     text = json.dumps(out)  # JSON-serialisable ...
@@ -238,7 +244,7 @@ def test_example3_corrected_cannot_be_made_chiral():
     assert verify_no_chiral_certificate(cams_of(inst), [vec(q) for q in inst["points"]], out["certificate"])
     s = asked(inst, "signed")
     assert s["answer"] is True and s["checked"] and s["witness"]["sigma"] == [1, 1, 1]
-    d = asked(inst, "in-chiral-domain")  # E2: q_1 is not in D_A
+    d = asked(inst, "in-chiral-domain", certificates=True)  # E2: q_1 is not in D_A
     assert d["answer"] == [definition_1(cams_of(inst), vec(q)) for q in inst["points"]] == [False, True]
     assert d["checked"]
 
@@ -246,7 +252,8 @@ def test_example3_corrected_cannot_be_made_chiral():
 def test_train_track():
     """seed 000 Fig. 4: two cameras on a track facing opposite ways — D_A is empty."""
     inst = load_instance(EXAMPLES / "train_track.json")
-    out = asked(inst, "in-chiral-domain")
+    assert asked(inst, "in-chiral-domain")["answer"] == [False, False]  # the batch verdicts
+    out = asked(inst, "in-chiral-domain", certificates=True)
     assert out["answer"] == [False, False] and out["checked"] is True
     assert out["witness"] == [None, None] and all(c is not None for c in out["certificate"])
     assert definition_1(cams_of(inst), vec(inst["points"][0])) is False  # n_1 q = 1/3, n_2 q = -1/3
@@ -315,8 +322,9 @@ def test_in_chiral_domain_against_definition_1():
         src = RandomSource(f"dom-points-{k}")
         pts = [gen.point(src, kind, arrangement=arr, height=4) for kind in POINT_KINDS]
         inst = instance(cameras=arr.cameras, points=pts)
-        out = asked(inst, "in-chiral-domain")
-        assert out["checked"] is True
+        batch = asked(inst, "in-chiral-domain")
+        out = asked(inst, "in-chiral-domain", certificates=True)
+        assert out["checked"] is True and batch["checked"] is True and batch["answer"] == out["answer"]
         assert isinstance(out["answer"], list) and len(out["answer"]) == len(pts)
         assert len(out["witness"]) == len(pts) and len(out["certificate"]) == len(pts)
         cams = cams_of(inst)
@@ -443,6 +451,37 @@ def test_euclidean_chiral_reconstruction():
     assert answers == {True, False}
 
 
+def test_euclidean_question_accepts_calibrated_and_scaled_cameras():
+    """Issue 17: lambda [R | t] (either sign) and lambda K [R | t] with the key K give the answer of [R | t]; the
+    scales come back; K must be upper triangular with positive diagonal and R exactly a rotation."""
+    from exactchiral.chirality.euclidean import euclidean_signed_reconstruction
+    from exactchiral.errors import CameraError
+
+    K = [[2, 1, 3], [0, 3, -1], [0, 0, 1]]
+    Km = Matrix(K)
+    for s in range(6):
+        rec = euclidean_signed_reconstruction(RandomSource(f"eucl-K-{s}"), m=2, n=3)
+        plain = ask(instance(cameras=rec.cameras, points=rec.points), "euclidean-chiral-reconstruction")
+        lams = [fmpq(-4), fmpq(3, 2)]
+        scaled = [A.matrix * l for A, l in zip(rec.cameras, lams)]
+        out = ask(instance(cameras=scaled, points=rec.points), "euclidean-chiral-reconstruction")
+        calib = [Km @ A.matrix * l for A, l in zip(rec.cameras, lams)]
+        inst = instance(cameras=calib, points=rec.points)
+        inst["K"] = Km
+        out_k = ask(inst, "euclidean-chiral-reconstruction")
+        for o in (out, out_k):
+            assert (o["answer"], o["checked"]) == (plain["answer"], plain["checked"]) and o["checked"]
+            assert o["camera_scales"] == [-4, "3/2"] and o["euclidean_cameras"] == plain["euclidean_cameras"]
+    bad = instance(cameras=[A.matrix for A in rec.cameras], points=rec.points)
+    bad["K"] = Matrix([[2, 0, 0], [1, 3, 0], [0, 0, 1]])
+    with pytest.raises(CameraError, match="upper triangular"):
+        ask(bad, "euclidean-chiral-reconstruction")
+    skew = instance(cameras=[Matrix([[1, 1, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]]), rec.cameras[1].matrix],
+                    points=rec.points)
+    with pytest.raises(CameraError, match=r"cameras\[0\] \(A_1\)"):
+        ask(skew, "euclidean-chiral-reconstruction")
+
+
 # ---------------------------------------------------------------------------------------------------------------
 # chiral-joint-image
 # ---------------------------------------------------------------------------------------------------------------
@@ -510,13 +549,31 @@ def s_parameter(point: sp.Matrix, o: sp.Matrix, v: sp.Matrix):
     return s
 
 
+def json_number(x):
+    """A JSON number form of the answers: an int, "p/q", or {"a", "b", "sqrt"} for a + b sqrt(d) (sympy)."""
+    if isinstance(x, dict):
+        return sp.Rational(x["a"]) + sp.Rational(x["b"]) * sp.sqrt(sp.Rational(x["sqrt"]))
+    return sp.Rational(x)
+
+
+def endpoint(e, o, v):
+    """The parameter of an arc end {"s", "point"}, checked against its point (which must lie at o + s v)."""
+    pt = sp.Matrix([json_number(x) for x in e["point"]])
+    s = s_parameter(pt, o, v)
+    if e["s"] == "inf":
+        assert s is None
+        return None
+    assert sp.simplify(s - json_number(e["s"])) == 0
+    return json_number(e["s"])
+
+
 def in_arcs(s, arcs, o, v) -> bool:
     """Is the finite parameter s in the union of arcs {"from", "to", "closed", "kind", "through_infinity"}?"""
     for a in arcs:
         if a["kind"] == "line":
             return True
-        lo = s_parameter(vec(a["from"]), o, v)
-        hi = s_parameter(vec(a["to"]), o, v)
+        lo = endpoint(a["from"], o, v)
+        hi = endpoint(a["to"], o, v)
         if a["kind"] == "point":
             if lo == s:
                 return True
@@ -585,9 +642,21 @@ def test_epipolar_segment_against_the_points_of_the_ray():
         for arc in out["answer"]:
             assert set(arc) >= {"from", "to", "closed"} and arc["closed"] == [True, True]  # a closed set
             for e in (arc["from"], arc["to"]) if arc["kind"] != "line" else ():
-                assert any(proportional(vec(e), x) for x in ends), e
+                pt = sp.Matrix([json_number(c) for c in e["point"]])
+                assert any(proportional(pt, x) for x in ends), e
         assert all(arc["closed"] == [False, False] for arc in w["open"])  # an open set
     assert counts[True] > 10 and counts[False] > 10
+
+
+def test_epipolar_segment_is_the_same_for_p1_and_minus_p1():
+    """Issue 16: p_1 and -p_1 are one point of P^2, so the answer is identical (canonical representatives)."""
+    for s in range(4):
+        src = RandomSource(f"epi-sign-{s}")
+        arr, x = gen.facing(src, gen.arrangement(src, m=2, height=5))
+        p1 = arr.cameras[0].matrix @ x
+        a = ask(instance(cameras=arr.cameras, p1=jl(p1)), "epipolar-segment")
+        b = ask(instance(cameras=arr.cameras, p1=jl(p1 * -3)), "epipolar-segment")
+        assert a == b and a["checked"]
 
 
 def test_epipolar_segment_pair_selects_the_cameras():
@@ -633,7 +702,7 @@ def test_a_wrong_answer_is_not_checked(monkeypatch):
     real_def1 = domain.decide_definition_1
     with monkeypatch.context() as mp:
         mp.setattr(domain, "decide_definition_1", lambda q, arr: _w_def1(q, arr, real_def1))
-        out = asked(corrected, "in-chiral-domain")
+        out = asked(corrected, "in-chiral-domain", certificates=True)
         assert out["answer"] == [True, False] and out["checked"] is False
 
     # "yes" with a homography that does not make the reconstruction chiral

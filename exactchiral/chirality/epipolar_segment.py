@@ -38,14 +38,15 @@ from math import isqrt
 
 from flint import fmpq
 
-from ..errors import PointError
+from ..errors import CertificateFormatError, PointError
 from ..geometry import Arrangement, as_camera
 from ..numbers import Vector, projectively_equal
+from ..parse import certificate_vector
 from . import joint_image as ji
 from .domain import forms, nonempty
 
 __all__ = ["QNum", "P1Point", "Arc", "EpipolarSegment", "chiral_epipolar_segment", "degrees_on_chart",
-           "arcs_from_predicate", "binary_form_roots"]
+           "arcs_from_predicate", "binary_form_roots", "check_epipolar_segment"]
 
 
 # ---------------------------------------------------------------------------------------------------------------
@@ -210,6 +211,34 @@ def _eval_sign(coeffs, s) -> int:
 # points and arcs of the projective line l
 # ---------------------------------------------------------------------------------------------------------------
 
+def _rat_json(x: Fraction):
+    return x.numerator if x.denominator == 1 else f"{x.numerator}/{x.denominator}"
+
+
+def _squarefree(d: Fraction) -> tuple:
+    """(k, r) with sqrt(d) = k sqrt(r), k rational and r a squarefree integer (square factors up to 10^4 pulled
+    out; a larger square factor would stay inside r, still exact)."""
+    n = d.numerator * d.denominator  # sqrt(p/q) = sqrt(p q) / q
+    k = Fraction(1, d.denominator)
+    f = 2
+    while f * f <= n and f <= 10_000:
+        while n % (f * f) == 0:
+            n //= f * f
+            k *= f
+        f += 1
+    return k, Fraction(n)
+
+
+def _qnum_json(x: "QNum"):
+    """The JSON number form of a + b sqrt(d): an int or "p/q" when rational, else {"a", "b", "sqrt"} with the
+    radicand a squarefree integer."""
+    x = x._norm()
+    if x.b == 0 or x.d == 0:
+        return _rat_json(x.a)
+    k, r = _squarefree(x.d)
+    return {"a": _rat_json(x.a), "b": _rat_json(x.b * k), "sqrt": _rat_json(r)}
+
+
 @dataclass(frozen=True)
 class P1Point:
     """A point of the epipolar line: parameter ``s`` (a :class:`QNum`, or None for s = infinity) and its image
@@ -243,15 +272,37 @@ class P1Point:
                 out.append(x)
         return out
 
-    def to_json(self) -> list:
-        return [str(x) for x in self.point()]
+    def coordinates(self) -> list:
+        """The point as exact numbers a + b sqrt(d) (:class:`QNum`), dehomogenised (third coordinate 1) when that
+        coordinate is nonzero, else the direction v of the point at infinity (s = inf) or o + s v as it is."""
+        if self.s is None:
+            return [QNum(_q(x)) for x in self.v]
+        a, b, d = self.s.a, self.s.b, self.s.d
+        xs = [(_q(o) + a * _q(v), b * _q(v)) for o, v in zip(self.o, self.v)]  # x + y sqrt d
+        z, w = xs[2]
+        if z == 0 and (w == 0 or d == 0):
+            return [QNum(x, y, d)._norm() for x, y in xs]
+        den = z * z - w * w * d  # (x + y r) / (z + w r) = (x + y r)(z - w r) / (z^2 - w^2 d)
+        if den == 0:  # z + w sqrt d = 0 with d a square: rational, handled by _norm before
+            return [QNum(x, y, d)._norm() for x, y in xs]
+        return [QNum((x * z - y * w * d) / den, (y * z - x * w) / den, d)._norm() for x, y in xs]
+
+    def to_json(self) -> dict:
+        """``{"s": ..., "point": [...]}``: the parameter (``"inf"`` for the point at infinity of the line) and the
+        coordinates, each a JSON number form of the package — an integer or ``"p/q"`` when rational, otherwise
+        ``{"a": ..., "b": ..., "sqrt": d}`` for a + b sqrt(d) (a, b, d rational)."""
+        return {"s": "inf" if self.s is None else _qnum_json(self.s),
+                "point": [_qnum_json(x) for x in self.coordinates()]}
 
 
 @dataclass(frozen=True)
 class Arc:
-    """A connected subset of the line: ``kind`` "arc" (from ``start`` to ``end`` in increasing s, through
-    s = infinity iff ``through_infinity``; ``closed`` says whether each end belongs to it), "point"
-    (start = end, closed (True, True)) or "line" (the whole line)."""
+    """A connected subset of the epipolar line, a projective line parametrised by s in R ∪ {inf} through
+    p(s) = o + s v (the segment's ``parametrisation``): ``kind`` "arc" runs from ``start`` to ``end`` in the
+    direction of increasing s — if ``through_infinity`` it passes s = inf (the line's point at infinity v), i.e.
+    it is {s >= start} ∪ {inf} ∪ {s <= end}, otherwise it is the interval between them; ``closed`` = (whether
+    ``start`` belongs to it, whether ``end`` does).  "point": start = end, closed (True, True); "line": the whole
+    line."""
 
     kind: str
     start: P1Point | None
@@ -411,6 +462,14 @@ class EpipolarSegment:
                 "consistent": self.consistent, "domain_nonempty": self.domain_nonempty}
 
 
+def _canonical(x: Vector) -> Vector:
+    """The representative of a projective point or line as coprime integers with the first nonzero entry
+    positive: every multiple of x gives the same one (so the parametrisation, hence the answer, is the same)."""
+    x = x.primitive()
+    k = next((i for i in range(len(x)) if x[i] != 0), None)
+    return x if k is None or x[k] > 0 else -x
+
+
 def _line_param(l: Vector) -> tuple:
     if l[0] == 0 and l[1] == 0:
         return Vector([1, 0, 0]), Vector([0, 1, 0])
@@ -436,11 +495,11 @@ def chiral_epipolar_segment(A1, A2, p1) -> EpipolarSegment:
 
     A1, A2 = as_camera(A1), as_camera(A2)
     arr = Arrangement([A1, A2])
-    p1 = ji.image_point(p1, "image point p_1")
+    p1 = _canonical(ji.image_point(p1, "p1"))  # every multiple of p_1 is one point of P^2: one answer
     if projectively_equal(p1, arr.epipole(0, 1)):
         raise PointError("p_1 is the epipole e_12: its epipolar line is undefined (every (e_12, p_2) is in E_2)")
     F = fundamental_matrix(A1, A2)
-    l = F @ p1
+    l = _canonical(F @ p1)  # the line's representative with its first nonzero entry positive
     o, v = _line_param(l)
     # preimages on the ray R of o and v: q = alpha c_1 + beta (a_1, 0) with A_2 q = target
     c1 = arr.centers[0]
@@ -549,3 +608,145 @@ def degrees_on_chart(A1, A2, p1) -> list:
         e = sp.expand(f)
         out.append(sp.Poly(e, x, y).total_degree() if e != 0 else -1)
     return out
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# the independent check of an answer
+# ---------------------------------------------------------------------------------------------------------------
+
+def _arc_param(pt, what: str):
+    """The parameter of an arc end as a Fraction (None = infinity); an irrational end cannot bound a set whose
+    boundary points are roots of linear forms, so it is reported as ``"irrational"``."""
+    if not isinstance(pt, P1Point):
+        raise CertificateFormatError(f"{what} must be a P1Point, got {type(pt).__name__}")
+    s = pt.s
+    if s is None:
+        return None
+    if not isinstance(s, QNum):
+        raise CertificateFormatError(f"{what}.s must be a QNum or None, got {type(s).__name__}")
+    if not s.is_rational:
+        return "irrational"
+    n = s._norm()
+    return _q(n.a)
+
+
+def _arcs(arcs, what: str) -> list:
+    """[(kind, a, b, closed, through_infinity)] with a, b Fractions or None (infinity)."""
+    if not isinstance(arcs, list):
+        raise CertificateFormatError(f"{what} must be a list of Arc, got {type(arcs).__name__}")
+    out = []
+    for k, arc in enumerate(arcs):
+        if not isinstance(arc, Arc) or arc.kind not in ("arc", "point", "line"):
+            raise CertificateFormatError(f"{what}[{k}] must be an Arc of kind arc, point or line")
+        if not (isinstance(arc.closed, tuple) and len(arc.closed) == 2 and all(isinstance(c, bool) for c in arc.closed)
+                and isinstance(arc.through_infinity, bool)):
+            raise CertificateFormatError(f"{what}[{k}]: closed is a pair of bools, through_infinity a bool")
+        if arc.kind == "line":
+            out.append(("line", None, None, (True, True), True))
+            continue
+        a, b = _arc_param(arc.start, f"{what}[{k}].start"), _arc_param(arc.end, f"{what}[{k}].end")
+        if "irrational" in (a, b):
+            return None
+        out.append((arc.kind, a, b, arc.closed, arc.through_infinity))
+    return out
+
+
+def _contains(arcs: list, s) -> bool:
+    """Is the parameter s (a Fraction, or None = infinity) in the union of the arcs (read as documented in
+    :class:`Arc`: from start to end in increasing s, through infinity iff through_infinity)?"""
+    for kind, a, b, closed, thru in arcs:
+        if kind == "line":
+            return True
+        if kind == "point":
+            if a == s:
+                return True
+            continue
+        if s is None:
+            if thru or (a is None and closed[0]) or (b is None and closed[1]):
+                return True
+            continue
+        if (a == s and closed[0]) or (b == s and closed[1]):
+            return True
+        if thru:
+            if (a is None or s > a) or (b is None or s < b):
+                return True
+        elif (a is None or s > a) and (b is None or s < b):
+            return True
+    return False
+
+
+def check_epipolar_segment(A1, A2, p1, seg: EpipolarSegment) -> bool:
+    """Independent re-check of :func:`chiral_epipolar_segment`, from the cameras and p_1 alone.
+
+    The preimage ray of p_1 is R = span(c_1, (G_1^{-1} p_1, 0)); its image in camera 2 is the epipolar line,
+    spanned by e_21 = A_2 c_1 and A_2 (G_1^{-1} p_1, 0), and the answer's ``line`` must be it, with ``o`` and ``v``
+    independent points of it.  The point o + s v has the preimage q(s) = q_o + s q_v on R, so each form of
+    (n_1, n_2, n_inf) is *affine* in s and changes sign at most at one rational s.  The checker lists those
+    values and the parameter of e_21 itself, and compares the claimed sets with the truth at every listed value,
+    at every claimed end, at infinity and at one rational between any two consecutive such values (both sides are
+    constant in between): ``matches`` = {q(s) in P(Q), p(s) != e_21}, ``open`` = {every form > 0, or every form
+    < 0} (D_A != {}, so D_A = P(Q), Theorem 1), ``closure`` = matches plus e_21 exactly when (p_1, e_21) is in the
+    closure of X_A (decided, and that answer re-checked by :func:`~.joint_image.check_chiral_closure_witness` or
+    :func:`~.joint_image.check_chiral_closure_certificate`).  D_A = {} is re-checked by its Gordan certificate
+    and then every set must be empty.  Wrong types raise :class:`~exactchiral.errors.CertificateFormatError`."""
+    from ..numbers import Matrix
+    from .domain import check_emptiness_answer
+
+    if not isinstance(seg, EpipolarSegment):
+        raise CertificateFormatError(f"an epipolar segment answer is an EpipolarSegment, got {type(seg).__name__}")
+    A1, A2 = as_camera(A1), as_camera(A2)
+    arr = Arrangement([A1, A2])
+    p1 = ji.image_point(p1, "image point p_1")
+    claimed = {name: _arcs(getattr(seg, name), name) for name in ("closure", "matches", "open")}
+    if any(v is None for v in claimed.values()):
+        return False
+    c1 = arr.centers[0]
+    a1 = Vector(list(A1.G.solve(p1)) + [0])
+    e21, w = A2.matrix @ c1, A2.matrix @ a1
+    line = e21.cross(w)
+    o = Vector(certificate_vector(seg.o, "o")) if len(seg.o) == 3 else None
+    v = Vector(certificate_vector(seg.v, "v")) if len(seg.v) == 3 else None
+    if o is None or v is None or len(seg.line) != 3 or not projectively_equal(Vector(seg.line), line):
+        return False
+    if o.dot(line) != 0 or v.dot(line) != 0 or o.cross(v).is_zero():
+        return False
+    E = Matrix.from_columns([e21, w])
+
+    def pre(target):
+        al, be = E.solve(target)
+        return c1 * al + a1 * be
+
+    qo, qv = pre(o), pre(v)
+    fl = [(l.dot(qo), l.dot(qv)) for _, l in forms(arr)]  # form value a + s b at q(s); at s = inf: b
+    emp = nonempty(arr)
+    if not check_emptiness_answer(arr, emp):
+        return False
+    if not emp.nonempty:
+        return all(not arcs for arcs in claimed.values())
+    x, y = Matrix.from_columns([o, v]).solve(e21)
+    s_e = None if x == 0 else _q(y / x)
+    cl = ji.decide_chiral_closure(arr, [p1, e21])
+    ok = (ji.check_chiral_closure_witness(arr, [p1, e21], cl.witness) if cl.inside
+          else ji.check_chiral_closure_certificate(arr, [p1, e21], cl.certificate))
+    if not ok:
+        return False
+    values = {_q(-a / b) for a, b in fl if b != 0} | ({s_e} if s_e is not None else set())
+    for arcs in claimed.values():
+        for _, a, b, _, _ in arcs:
+            values |= {t for t in (a, b) if t is not None}
+    pts = sorted(values)
+    samples = [None] + pts + [(u + t) / 2 for u, t in zip(pts, pts[1:])]
+    samples += [pts[0] - 1, pts[-1] + 1] if pts else [Fraction(0)]
+
+    def signs(s):
+        return [_sign(b) if s is None else _sign(_q(a) + s * _q(b)) for a, b in fl]
+
+    for s in samples:
+        sg = signs(s)
+        in_q = all(t >= 0 for t in sg) or all(t <= 0 for t in sg)
+        is_e = s == s_e
+        truth = {"matches": in_q and not is_e, "open": all(t > 0 for t in sg) or all(t < 0 for t in sg),
+                 "closure": cl.inside if is_e else in_q}
+        if any(_contains(claimed[name], s) != truth[name] for name in truth):
+            return False
+    return True

@@ -66,9 +66,10 @@ from dataclasses import dataclass, field
 
 from flint import fmpq
 
-from ..errors import CameraError
+from ..errors import CameraError, CertificateFormatError
 from ..geometry import N_INF, Arrangement, Camera
 from ..numbers import Matrix, Vector, hstack, identity
+from ..parse import certificate_vector
 from .domain import decide_definition_1
 from .reconstruction import Reconstruction, sign_reconstruction
 
@@ -381,16 +382,30 @@ def make_euclidean_chiral(rec: Reconstruction, frame: str = "original") -> Eucli
 
 
 def check_euclidean_answer(rec: Reconstruction, ans: EuclideanChiralAnswer) -> bool:
-    """Re-check a "yes": H invertible, each A_i H^{-1} times the reported sign is exactly [R | t] with R in
-    SO(3), and each H q_k (for the signed representatives; signs do not matter in P^3) is in D by Definition 1."""
+    """Re-check a "yes": H invertible, each A_i H^{-1} times the reported sign (one sign +-1 per camera) is exactly
+    [R | t] with R in SO(3), and each H q_k (for the signed representatives; signs do not matter in P^3) is in D by
+    Definition 1.  A "no" is not checked here (``check`` re-checks it choice by choice); wrong types raise
+    :class:`~exactchiral.errors.CertificateFormatError`."""
+    if not isinstance(ans.possible, bool):
+        raise CertificateFormatError(f"possible must be True or False, got {ans.possible!r}")
     if not ans.possible:
         return False
-    H = ans.H
+    if ans.H is None or isinstance(ans.H, (str, bytes, dict)) or not hasattr(ans.H, "__iter__") \
+            and not isinstance(ans.H, Matrix):
+        raise CertificateFormatError(f"H must be a 4x4 matrix, got {type(ans.H).__name__}")
+    rows = [certificate_vector(r, f"H row {k}") for k, r in enumerate(ans.H.rows() if isinstance(ans.H, Matrix)
+                                                                       else list(ans.H))]
+    signs = ans.camera_signs
+    if not isinstance(signs, (list, tuple)) or any(isinstance(s, bool) or not isinstance(s, int) for s in signs):
+        raise CertificateFormatError(f"camera_signs must be a list of the integers 1 and -1, got {signs!r}")
+    if len(rows) != 4 or any(len(r) != 4 for r in rows) or len(signs) != rec.m or any(s not in (1, -1) for s in signs):
+        return False
+    H = Matrix(rows)
     if H.det() == 0:
         return False
     Hi = H.inverse()
     cams = []
-    for A, s in zip(rec.cameras, ans.camera_signs):
+    for A, s in zip(rec.cameras, signs):
         M = A.matrix @ Hi * s
         if not is_rotation(M[:, 0:3]):
             return False
@@ -544,3 +559,33 @@ def euclidean_signed_reconstruction(src, m: int = 2, n: int = 4, sigma=None, nor
         if len(pts) == n:
             return Reconstruction(arr, pts)
     raise gen.GenerationFailed("no signed Euclidean reconstruction with these sign targets")
+
+
+# --- cameras alone (rigs and panoramas: coincident centres allowed) -----------------------------------------------
+
+def admissible_choices_for_cameras(cameras) -> tuple:
+    """The Euclidean-preserving homographies of §7 for Euclidean cameras [R_i | t_i] given alone, centres allowed
+    to coincide (rigs, panoramas): ``(S, choices, free)``.  ``S`` is the normalising similarity of the first
+    camera (A_1 S^{-1} = [I | 0]); in that frame a camera with t_i = 0 (centre at camera 1's) stays [R_i | 0]
+    under every H^{-1} = [[I, 0], [v^T, delta]], and one with t_i != 0 stays quasi-Euclidean iff v = 0 or
+    v = v*_i = -2 R_i^T t_i / ||t_i||^2 (Lemma 9).  ``choices``: the :class:`EuclideanChoice` (in the normalised
+    frame) whose v works for every camera, |delta| = 1; ``free``: True when every centre coincides with camera 1's,
+    so that every v is admissible (then ``choices`` is empty and the question is linear in v)."""
+    cams = [_camera(A) for A in cameras]
+    for i, A in enumerate(cams):
+        if not is_euclidean_camera(A):
+            raise CameraError(f"camera {i + 1} is not Euclidean: §5.2 needs [R | t] with R in SO(3) exactly")
+    S = normalising_similarity(cams[0])
+    Sinv = S.inverse()
+    normed = [Camera(A.matrix @ Sinv) for A in cams]
+    moved = [A for A in normed[1:] if not A.t.is_zero()]
+    if not moved:
+        return S, [], True
+    z = Vector([0, 0, 0])
+    cands = [z] + [v for v in [lemma_9_vector(moved[0])] if all(lemma_9_vector(A) == v for A in moved)]
+    out = []
+    for v in cands:
+        if all(is_quasi_euclidean(Camera(A.matrix @ homography_inverse(v, 1))) for A in normed):
+            names = ("H_1", "H_2") if v.is_zero() else ("H_3", "H_4")
+            out += [_choice(names[0], v, 1), _choice(names[1], v, -1)]
+    return S, out, False
