@@ -16,14 +16,14 @@ Everything read *from* a float is read exactly (every double is the rational it 
 nearest double of the exact value (``require_exact=True`` refuses a value that is not a double exactly).
 
 Contents: :func:`as_image_array` (any of the three shapes to N x 2), :func:`exact_image_points` (to exact
-homogeneous 3-vectors), :func:`to_cv_image_points` (exact points to any of the three shapes);
-:func:`exact_points_3d` (N x 3 or N x 4 rows), :func:`exact_homogeneous_columns` (4 x N) and
-:func:`to_cv_points_3d`; :func:`correspondences`;
+homogeneous 3-vectors), :func:`to_cv_image_points` (exact points to any of the three shapes),
+:func:`project_to_cv` (the images of space points in one camera), :func:`correspondences`;
+:func:`exact_points_3d` (N x 3 or N x 4 rows), :func:`exact_homogeneous_columns` (4 x N), :func:`to_cv_points_3d`;
 :func:`essential_matrix` ([t]_x R, exact); :func:`camera_from_pose` ((R, t) or (K, R, t) to a
 :class:`~exactchiral.geometry.Camera`), :func:`pose_from_camera`, :func:`to_cv_pose`, :func:`to_cv_matrix`,
 :func:`camera_from_cv`; :func:`snap_rotation` and :func:`snap_pose` (a float rotation or pose snapped to the
-nearest exact candidate of a decision, e.g. the four of
-:func:`exactchiral.chirality.poses.four_pose_candidates`, with the distance reported).
+nearest exact candidate of a decision, e.g. the four of :func:`exactchiral.chirality.poses.four_pose_candidates`,
+with the distance reported).
 """
 
 from __future__ import annotations
@@ -39,10 +39,10 @@ from .geometry import Camera, as_camera
 from .numbers import Matrix, Vector, as_matrix, as_vector, hstack, to_rational
 from .tensors import skew
 
-__all__ = ["LAYOUTS", "as_image_array", "exact_image_points", "to_cv_image_points", "exact_points_3d",
-           "exact_homogeneous_columns", "to_cv_points_3d", "correspondences", "essential_matrix", "camera_from_pose", "pose_from_camera",
-           "to_cv_pose", "to_cv_matrix", "camera_from_cv", "Snap", "snap_rotation", "PoseSnap", "snap_pose",
-           "nearest_double"]
+__all__ = ["LAYOUTS", "as_image_array", "exact_image_points", "to_cv_image_points", "project_to_cv",
+           "correspondences", "exact_points_3d", "exact_homogeneous_columns", "to_cv_points_3d", "essential_matrix",
+           "camera_from_pose", "pose_from_camera", "to_cv_pose", "to_cv_matrix", "camera_from_cv", "Snap",
+           "snap_rotation", "PoseSnap", "snap_pose", "nearest_double"]
 
 #: the image point layouts OpenCV uses
 LAYOUTS = ("Nx2", "2xN", "Nx1x2")
@@ -63,11 +63,11 @@ def nearest_double(x, require_exact: bool = False, what: str = "value") -> float
     return d
 
 
-def _float_array(a, what: str) -> np.ndarray:
+def _float_array(a, what: str, finite: bool = True) -> np.ndarray:
     arr = np.asarray(a)
     if arr.dtype.kind not in "fiu":
         raise ShapeError(f"{what} must be a numeric array, got dtype {arr.dtype}")
-    if arr.dtype.kind == "f" and not np.all(np.isfinite(arr)):
+    if finite and arr.dtype.kind == "f" and not np.all(np.isfinite(arr)):
         raise InputError(f"{what} contains NaN or infinity")
     return arr
 
@@ -77,9 +77,10 @@ def _float_array(a, what: str) -> np.ndarray:
 # ---------------------------------------------------------------------------------------------------------------
 
 def as_image_array(a, layout: str | None = None) -> np.ndarray:
-    """OpenCV image points in any of :data:`LAYOUTS` as an N x 2 array (same dtype, no rounding).  ``layout``
-    is needed only for a 2 x 2 array, which is both N x 2 and 2 x N."""
-    arr = _float_array(a, "image points")
+    """OpenCV image points in any of :data:`LAYOUTS` as an N x 2 array (same dtype, no rounding).  Without
+    ``layout`` the shape decides; a 2 x 2 array (both N x 2 and 2 x N) is read as N x 2, OpenCV's usual layout —
+    pass ``layout="2xN"`` for two points as columns.  Values are not inspected (NaN passes: it is a reshape)."""
+    arr = _float_array(a, "image points", finite=False)
     if layout is not None and layout not in LAYOUTS:
         raise InputError(f"layout must be one of {LAYOUTS}, got {layout!r}")
     if arr.ndim == 3:
@@ -88,8 +89,6 @@ def as_image_array(a, layout: str | None = None) -> np.ndarray:
         return arr.reshape(-1, 2)
     if arr.ndim != 2 or 2 not in arr.shape:
         raise ShapeError(f"image points must be N x 2, 2 x N or N x 1 x 2, got shape {arr.shape}")
-    if arr.shape == (2, 2) and layout is None:
-        raise ShapeError("a 2 x 2 array of image points is ambiguous (N x 2 or 2 x N): pass layout=")
     if layout == "2xN" or (layout is None and arr.shape[1] != 2):
         if arr.shape[0] != 2:
             raise ShapeError(f"image points of shape {arr.shape} are not 2 x N")
@@ -102,7 +101,8 @@ def as_image_array(a, layout: str | None = None) -> np.ndarray:
 def exact_image_points(a, layout: str | None = None) -> list:
     """OpenCV image points (any of :data:`LAYOUTS`) as exact homogeneous 3-vectors (x, y, 1), each double read
     exactly."""
-    return [Vector([to_rational(x), to_rational(y), 1]) for x, y in as_image_array(a, layout).tolist()]
+    return [Vector([to_rational(x), to_rational(y), 1])
+            for x, y in as_image_array(_float_array(a, "image points"), layout).tolist()]
 
 
 def _affine(u, what: str) -> tuple:
@@ -132,6 +132,14 @@ def to_cv_image_points(points, layout: str = "Nx2", require_exact: bool = False)
     if layout == "Nx1x2":
         return arr.reshape(-1, 1, 2)
     return arr
+
+
+def project_to_cv(camera, points, layout: str = "Nx2", require_exact: bool = False) -> np.ndarray:
+    """The images A q of exact space points in one camera, as an OpenCV array in ``layout`` (nearest doubles;
+    ``require_exact``: refuse an image coordinate that is not a double, e.g. for scenes drawn with
+    ``exact_doubles=True``, where what OpenCV receives is then exactly the scene)."""
+    A = as_camera(camera)
+    return to_cv_image_points([A.project(q) for q in points], layout, require_exact)
 
 
 def correspondences(pts1, pts2, layout: str | None = None) -> list:

@@ -46,8 +46,8 @@ def test_rounding_is_to_the_nearest_double_and_can_be_refused():
 
 
 def test_ambiguous_and_malformed_point_arrays_are_refused():
-    with pytest.raises(ShapeError, match="ambiguous"):
-        as_image_array(np.zeros((2, 2)))
+    two = np.array([[1.0, 2.0], [3.0, 4.0]])
+    assert as_image_array(two).tolist() == two.tolist()  # 2 x 2: N x 2 unless told otherwise
     assert as_image_array(np.array([[1.0, 2.0], [3.0, 4.0]]), "2xN").tolist() == [[1.0, 3.0], [2.0, 4.0]]
     with pytest.raises(ShapeError, match="N x 2, 2 x N or N x 1 x 2"):
         as_image_array(np.zeros((3, 3)))

@@ -43,12 +43,15 @@ Points are never drawn by rejection, so no health check trips.
 ``on_baseline``: some points are drawn on the baseline of cameras 1 and 2 (when it meets the region) — their
 images are the epipoles (the focus of expansion of a forward motion), where two-view triangulation is undetermined.
 
-**Exact doubles** (:func:`exact_double_pair`, two views): the image u_1 of X in camera 1 is rounded to a dyadic
-grid of 2^-24 (a double), l = F u_1 is scaled to a primitive integer line, and a dyadic point u_2 = (a, b) / 2^k
-of l (an integer solution of l_1 a + l_2 b = -l_3 2^k by the extended Euclidean algorithm; gcd(l_1, l_2) must be
-a power of 2, else u_1 moves by one grid step) is taken next to X's image in camera 2, with |a|, |b| < 2^53 so
-both coordinates are doubles; X is replaced by the exact intersection of the two rays, which must still lie in the
-region (otherwise the grid is refined).  The images of the new X in both cameras are then exactly the doubles u_1,
+**Exact doubles** (:func:`exact_double_pair`, two views): the image u_i of X in the camera X is nearest to is
+rounded to a dyadic grid (2^-24 first, :data:`GRID_BITS`), l = F u_i is scaled to a primitive integer line, and a
+dyadic point u_j = (a, b) / 2^k of l (an integer solution of l_1 a + l_2 b = -l_3 2^k by the extended Euclidean
+algorithm; gcd(l_1, l_2) must be a power of 2, else u_i moves by one grid step) is taken next to X's image in the
+other camera, with |a|, |b| < 2^53 so both coordinates are doubles; X is replaced by the exact intersection of the
+two rays, which must still lie in the region (otherwise another grid is tried).  When the epipolar lines of one
+image are all parallel (its epipole at infinity, e.g. the ``sideways`` kind) l_1 : l_2 is fixed, gcd(l_1, l_2) is
+rarely a power of 2 and some draws fail (GenerationFailed, hypothesis' reject: about 1 draw in 10, more near
+infinity).  The images of the new X in both cameras are then exactly the doubles u_1,
 u_2.  For three or more views the third image is fixed by the first two and is not a double in general: refused.
 """
 
@@ -63,7 +66,6 @@ from .. import generate as gen
 from ..cones import feasible
 from ..geometry import N_INF, Arrangement, Camera
 from ..numbers import Matrix, Vector, hstack, identity, to_rational
-from .joint_image import decide_joint_image
 
 __all__ = ["EUCLIDEAN_KINDS", "BOUNDARIES", "DEFAULT_IMAGE_BOUND", "DEFAULT_DEPTH", "DEFAULT_DISTANCE",
            "half_turn", "turned_to_face", "euclidean_arrangement", "front_region", "points_in_front",
@@ -345,7 +347,7 @@ def points_in_front(src, arr: Arrangement, n: int, depth=DEFAULT_DEPTH, image_bo
         return _walk(src, r2, g2, s2) if s2 is not None else _walk(src, rows, g, start)
 
     out = []
-    n_base = src.integer(1, max(1, n // 2)) if on_baseline else 0
+    n_base = src.integer(1, max(1, n - 1)) if on_baseline else 0
     base = baseline_points(src, arr, rows, n_base) if n_base else []
     if exact_doubles:  # a baseline point images to the epipoles: kept when they are doubles
         base = [q for q in base if all(_is_double(c) for A in arr for c in _affine_image(A, q))]
@@ -391,7 +393,10 @@ def baseline_points(src, arr: Arrangement, rows: list, k: int) -> list:
 # images that are exact doubles (two views)
 # ---------------------------------------------------------------------------------------------------------------
 
-FIRST_GRID_BITS = 24
+#: the grids (2^-bits) tried for the rounded image, finest needed last: 24 bits first; finer for points very close
+#: to a principal plane; coarser for far points, whose disparity (~ baseline / depth) the other image's dyadic
+#: solutions (spaced ~ 2^bits |F| 2^-49 along the epipolar line) must resolve
+GRID_BITS = (24, 32, 16, 40, 8, 4)
 
 
 def _frac(x) -> Fraction:
@@ -440,19 +445,38 @@ def _affine_image(A: Camera, q: Vector) -> tuple:
     return _frac(p[0] / p[2]), _frac(p[1] / p[2])
 
 
+def _ray_intersection(Ai: Camera, Aj: Camera, ui: Vector, uj: Vector):
+    """The point q = alpha c_i + beta (G_i^{-1} u_i, 0) of the ray of u_i whose image in camera j is ~ u_j (the
+    two rays meet: u_j^T F u_i = 0), scaled to w = 1; None when it is undetermined (u_j the epipole) or at
+    infinity."""
+    c, a = Ai.center, Vector(list(Ai.G.solve(ui)) + [0])
+    e, w = Aj.matrix @ c, Aj.matrix @ a
+    ce, cw = uj.cross(e), uj.cross(w)  # alpha ce + beta cw = 0
+    k = next((r for r in range(3) if cw[r] != 0 or ce[r] != 0), None)
+    if k is None:
+        return None
+    q = c * cw[k] - a * ce[k]
+    return None if q[3] == 0 else q / q[3]
+
+
 def exact_double_pair(src, arr: Arrangement, rows: list, q: Vector):
     """A point near q, inside the region, whose images in both cameras are doubles (module docstring); None if
-    the grid refinements all fail."""
+    the grid refinements all fail.  The image rounded to the coarse grid is the one in the camera q is nearest to
+    (smallest distance to its principal plane): rounding it turns that camera's ray about its centre, which moves
+    q least."""
     from ..tensors import fundamental_matrix
 
-    F = fundamental_matrix(arr[0], arr[1])
-    x1, x2 = _affine_image(arr[0], q), _affine_image(arr[1], q)
-    for bits in (FIRST_GRID_BITS, FIRST_GRID_BITS + 8, FIRST_GRID_BITS + 16):
+    dist = [A.principal_ray.dot(q) / (q[3] * _scale(A)) for A in arr]
+    i = 0 if dist[0] <= dist[1] else 1
+    Ai, Aj = arr[i], arr[1 - i]
+    F = fundamental_matrix(Ai, Aj)  # u_j^T F u_i = 0
+    xi, xj = _affine_image(Ai, q), _affine_image(Aj, q)
+    for bits in GRID_BITS:
         N = 2 ** bits
-        base = [round(c * N) for c in x1]
+        base = [round(c * N) for c in xi]
         for step in ((0, 0), (1, 0), (0, 1), (1, 1), (-1, 0), (0, -1)):
-            u1 = Vector([fmpq(base[0] + step[0], N), fmpq(base[1] + step[1], N), 1])
-            l = F @ u1
+            ui = Vector([fmpq(base[0] + step[0], N), fmpq(base[1] + step[1], N), 1])
+            l = F @ ui
             den = 1
             for c in l:
                 den = den * int(c.q) // gcd(den, int(c.q))
@@ -460,14 +484,11 @@ def exact_double_pair(src, arr: Arrangement, rows: list, q: Vector):
             h = gcd(gcd(li[0], li[1]), li[2])
             if h == 0:
                 continue
-            u2 = _dyadic_on_line([c // h for c in li], x2)
-            if u2 is None:
+            uj = _dyadic_on_line([c // h for c in li], xj)
+            if uj is None:
                 continue
-            ja = decide_joint_image(arr, [u1, Vector([fmpq(u2[0].numerator, u2[0].denominator),
-                                                      fmpq(u2[1].numerator, u2[1].denominator), 1])])
-            if not ja.inside or len(ja.fibre) != 1 or ja.preimage[3] == 0:
-                continue
-            X = ja.preimage / ja.preimage[3]
-            if _inside(rows, X):
+            X = _ray_intersection(Ai, Aj, ui, Vector([fmpq(uj[0].numerator, uj[0].denominator),
+                                                      fmpq(uj[1].numerator, uj[1].denominator), 1]))
+            if X is not None and _inside(rows, X):
                 return X
     return None
