@@ -129,3 +129,25 @@ def test_bad_points_are_refused_with_one_clear_error():
         strictly_in_front([[1, 2, 3, 1], [1, 2]], arr)
     with pytest.raises(ShapeError, match="zero vector"):
         in_domain_closure([[0, 0, 0, 0]], arr)
+
+
+@pytest.mark.parametrize("scale", ["1", "10^300", "10^-300"])
+def test_huge_and_tiny_cameras_and_points_on_the_boundaries(scale):
+    """Cameras scaled by 10^+-300 (their forms overflow or underflow as doubles): the float route still decides
+    every sign exactly, ties (a point on a principal plane, a camera centre) included, and counts the points the
+    float filter left open."""
+    k = {"1": Fraction(1), "10^300": Fraction(10 ** 300), "10^-300": Fraction(1, 10 ** 300)}[scale]
+    A1 = Camera([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]]).scaled(k)
+    A2 = Camera([["3/5", "-4/5", 0, 1], ["4/5", "3/5", 0, 0], [0, 0, 1, "1/3"]]).scaled(k)
+    arr = Arrangement([A1, A2])
+    tiny = 2.0 ** -1074
+    Q = np.array([[0, 0, 5, 1], [1, 2, 0, 1], [0, 0, tiny, 1], [0, 0, -tiny, 1], [0.5, 0.25, 3, 0],
+                  [0, 0, 1 + 2.0 ** -52, 1], [-0.6, 0.8, -1 / 3, 1]])  # the last: next to A2's centre
+    exact = [Vector([Fraction(v) for v in row]) for row in Q]
+    fb = strictly_in_front(Q, arr)
+    assert fb.inside.tolist() == [strict_by_depth(q, arr) for q in exact]
+    assert fb.signs.tolist() == form_signs(exact, arr)[0].tolist()
+    assert fb.inside.tolist() == [True, False, True, False, False, True, False]
+    assert fb.on_principal_plane(1) == [0]
+    assert fb.fallback_points >= 1  # an exact zero (point 1 on A1's principal plane) passes the float filter
+    assert in_domain_closure(Q, arr).tolist() == [decide_definition_1(q, arr).inside for q in exact]

@@ -16,21 +16,21 @@ sets of points of P^3 that a test of "in front of the cameras" may mean:
 
 Points are given as a float64 array of shape (n, 4) (homogeneous) or (n, 3) (affine, q_4 = 1), read *exactly*
 (every double is the rational it denotes), or as a sequence of exact homogeneous 4-vectors (or affine 3-vectors)
-of anything :func:`exactchiral.numbers.to_rational` accepts.  Both decisions are exact: the float64 route decides
-every sign the rigorous float bound of :mod:`.membership` can decide (its ``BOUND_FACTOR`` and ``UNDERFLOW``) and
-recomputes the others exactly (:func:`.membership.exact_form_signs`).
+of anything :func:`exactchiral.numbers.to_rational` accepts.  Both decisions are exact: the float64 route takes its
+signs from the filtered predicates of :mod:`exactchiral.predicates` (a float filter with a proved bound decides
+most signs; error-free transformations and exact rationals the others).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from fractions import Fraction
 
 import numpy as np
 
 from ..errors import NotANumberError, ShapeError
 from ..geometry import Arrangement
 from ..numbers import Matrix, Vector, as_vector
+from .. import predicates as pr
 from . import membership
 from .domain import forms, nonempty
 
@@ -99,26 +99,16 @@ def _exact_points(points) -> list:
     return out
 
 
-def _float_forms(cols: list) -> np.ndarray:
-    """The forms as a 4 x (m + 1) float64 matrix (each entry the nearest double)."""
-    out = np.array([[float(Fraction(int(x.p), int(x.q))) for x in col] for col in cols]).T
-    if not np.all(np.isfinite(out)):
-        raise NotANumberError("a principal ray entry overflows float64; pass the points as exact vectors")
-    return out
-
-
 def _signs_float(Q: np.ndarray, cols: list) -> tuple:
-    """Exact signs of Q @ N for float64 Q read exactly: the float bound of :mod:`.membership` first, exact
-    recomputation of the rows it cannot decide.  Returns (signs, number of rows recomputed)."""
-    Nf = _float_forms(cols)
-    P = Q @ Nf
-    B = np.abs(Q) @ np.abs(Nf)
-    sure = np.abs(P) > membership.BOUND_FACTOR * B + membership.UNDERFLOW
-    S = np.sign(P).astype(np.int8)
-    rows = np.flatnonzero(~sure.all(axis=1))
-    for k in rows:
-        S[k] = membership.exact_form_signs(Q[k], cols)
-    return S, len(rows)
+    """Exact signs of Q @ N for float64 Q read exactly, by the filtered predicates of :mod:`exactchiral.predicates`
+    (float filter with its proved bound, error-free transformations, rationals last; the forms are scaled first,
+    so huge or tiny cameras never overflow).  Returns (signs, number of points with a sign past the float
+    filter)."""
+    F = pr.prepare_forms(cols)
+    with np.errstate(all="ignore"):
+        sure = np.abs(F.approx @ Q.T) > pr.thresholds(Q, F)     # (m + 1, n): stage 1 decides these
+    S = np.ascontiguousarray(pr.form_signs(Q, F), dtype=np.int8)
+    return S, int(np.count_nonzero(~sure.all(axis=0)))
 
 
 def _signs_exact(points: list, cols: list) -> np.ndarray:
