@@ -13,9 +13,9 @@ from exactchiral.chirality.poses import four_pose_candidates
 from exactchiral.errors import CameraError, InputError, ShapeError
 from exactchiral.geometry import Arrangement, Camera
 from exactchiral.interop import (LAYOUTS, as_image_array, camera_from_cv, camera_from_pose, correspondences,
-                                 essential_matrix, exact_homogeneous_columns, exact_image_points, exact_points_3d, nearest_double,
-                                 pose_from_camera, snap_pose, snap_rotation, to_cv_image_points, to_cv_matrix,
-                                 to_cv_points_3d, to_cv_pose)
+                                 essential_matrix, exact_homogeneous_columns, exact_image_points, exact_points_3d,
+                                 nearest_double, pose_from_camera, snap_pose, snap_rotation, to_cv_image_points,
+                                 to_cv_matrix, to_cv_points_3d, to_cv_pose)
 from exactchiral.numbers import Matrix, Vector, projectively_equal, to_rational
 from exactchiral.tensors import fundamental_matrix
 

@@ -84,9 +84,10 @@ def test_the_reproducer_has_a_unique_chiral_pose():
     assert all(c.chiral[:2] == [True, True] for c in pc)
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason="OpenCV 4.14 recoverPose counts points at the focus of expansion (images at "
-                                       "the epipoles, side undetermined) in its cheirality vote and returns t = "
-                                       "(0, 0, -1) for issue 29's reproducer; strict, so an upstream fix is noticed")
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason="OpenCV 4.14 recoverPose counts points at the focus of expansion (images at the epipoles, "
+                          "side undetermined) in its cheirality vote and returns t = (0, 0, -1) for issue 29's "
+                          "reproducer; strict, so an upstream fix is noticed")
 def test_regression_recover_pose_at_the_focus_of_expansion():
     from exactchiral.geometry import Arrangement
 
@@ -98,9 +99,10 @@ def test_regression_recover_pose_at_the_focus_of_expansion():
     assert snap.candidate is pc.unique  # OpenCV 4.14: H_2, t = (0, 0, -1)
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason="OpenCV 4.14 recoverPose: the shrunk counterexample of the property above with "
-                                       "the majority condition dropped (four points at the focus of expansion, one "
-                                       "informative point): t comes back as (0, 0, -1)")
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason="OpenCV 4.14 recoverPose: the shrunk counterexample of the property above with the majority "
+                          "condition dropped (four points at the focus of expansion, one informative point): t comes "
+                          "back as (0, 0, -1)")
 def test_regression_recover_pose_shrunk_counterexample():
     from exactchiral.geometry import Arrangement
 
