@@ -14,8 +14,8 @@ from exactchiral.errors import CameraError, InputError, ShapeError
 from exactchiral.geometry import Arrangement, Camera
 from exactchiral.interop import (LAYOUTS, as_image_array, camera_from_cv, camera_from_pose, correspondences,
                                  essential_matrix, exact_homogeneous_columns, exact_image_points, exact_points_3d,
-                                 nearest_double, pose_from_camera, snap_pose, snap_rotation, to_cv_image_points,
-                                 to_cv_matrix, to_cv_points_3d, to_cv_pose)
+                                 nearest_double, pose_from_camera, project_to_cv, snap_pose, snap_rotation,
+                                 to_cv_image_points, to_cv_matrix, to_cv_points_3d, to_cv_pose)
 from exactchiral.numbers import Matrix, Vector, projectively_equal, to_rational
 from exactchiral.tensors import fundamental_matrix
 
@@ -43,6 +43,22 @@ def test_rounding_is_to_the_nearest_double_and_can_be_refused():
         to_cv_image_points([Vector(["1/3", "1/2", 1])], require_exact=True)
     with pytest.raises(InputError, match="infinity"):
         to_cv_image_points([Vector([1, 2, 0])])
+
+
+def test_projections_in_every_layout():
+    """project_to_cv(A, points) is the image A q of each space point, scaled to w = 1, in the asked layout."""
+    A = Camera([["3/5", "-4/5", 0, 1], ["4/5", "3/5", 0, 0], [0, 0, 1, 2]])
+    # images (1/4, 0), (1/8, 0) and (2/5, 4/45), the last not a double
+    pts = [Vector([0, 0, 2, 1]), Vector([0, 0, -12, -2]), Vector(["1/3", 0, 1, 1])]
+    want = [[(A.matrix @ q)[0] / (A.matrix @ q)[2], (A.matrix @ q)[1] / (A.matrix @ q)[2]] for q in pts]
+    for layout in LAYOUTS:
+        got = as_image_array(project_to_cv(A, pts, layout), layout)
+        assert got.tolist() == [[nearest_double(x) for x in row] for row in want]
+    assert project_to_cv(A, pts[:2], "2xN", require_exact=True).tolist() == [[0.25, 0.125], [0.0, 0.0]]
+    with pytest.raises(InputError, match="not exactly representable"):
+        project_to_cv(A, pts, require_exact=True)
+    with pytest.raises(InputError, match="infinity"):
+        project_to_cv(A, [Vector([0, 0, -2, 1])])  # on A's principal plane: its image is at infinity
 
 
 def test_ambiguous_and_malformed_point_arrays_are_refused():
