@@ -66,7 +66,7 @@ def test_tour_block_runs_and_its_stated_values_hold():
 
 
 def test_property_test_block_runs():
-    block = block_containing("@given")
+    block = block_containing("def test_depth_sign_ignores_camera_scale")
     ns = {}
     exec(compile(block, "<README property test>", "exec"), ns)
     tests = [v for k, v in ns.items() if k.startswith("test_") and callable(v)]
@@ -76,8 +76,9 @@ def test_property_test_block_runs():
 
 def test_property_test_block_can_fail():
     """The README's property is not vacuous: the same test with the sign of the claim flipped fails."""
-    block = block_containing("@given").replace("A.scaled(-3).depth_sign(q) == A.depth_sign(q)",
-                                               "A.scaled(-3).depth_sign(q) == -A.depth_sign(q)")
+    block = block_containing("def test_depth_sign_ignores_camera_scale")
+    block = block.replace("A.scaled(-3).depth_sign(q) == A.depth_sign(q)",
+                          "A.scaled(-3).depth_sign(q) == -A.depth_sign(q)")
     assert "== -A.depth_sign(q)" in block
     ns = {}
     exec(compile(block, "<README property test, broken>", "exec"), ns)

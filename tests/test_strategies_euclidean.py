@@ -275,3 +275,39 @@ def gen_points(arr, **kw):
     from exactchiral.chirality.scene_sampling import points_in_front
 
     return points_in_front(gen.RandomSource(1), arr, 2, **kw)
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# the README: every public strategy named, the scene example runs and can fail
+# ---------------------------------------------------------------------------------------------------------------
+
+def _readme_scene_block() -> str:
+    import re
+    from pathlib import Path
+
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+    hits = [b for b in re.findall(r"```python\n(.*?)```", readme, re.S) if "xst.scenes(" in b]
+    assert len(hits) == 1, "expected one README python block with xst.scenes("
+    return hits[0]
+
+
+def test_the_readme_names_every_public_strategy():
+    from pathlib import Path
+
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+    missing = [n for n in xst.__all__ if n != "HypothesisSource" and f"`{n}" not in readme]
+    assert not missing, f"strategies not in the README: {missing}"
+    assert "mixed_det_signs=True" in readme
+
+
+def test_the_readme_scene_example_runs_and_can_fail():
+    ns = {}
+    exec(compile(_readme_scene_block(), "<README scenes>", "exec"), ns)
+    test = settings(max_examples=10, phases=[Phase.generate], database=None)(ns["test_two_view_code"])
+    test()
+    broken = _readme_scene_block().replace(".inside.all()", ".at_infinity.all()")
+    assert broken != _readme_scene_block()
+    ns = {}
+    exec(compile(broken, "<README scenes, broken>", "exec"), ns)
+    with pytest.raises(AssertionError):
+        settings(max_examples=10, phases=[Phase.generate], database=None)(ns["test_two_view_code"])()
