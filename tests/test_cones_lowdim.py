@@ -282,7 +282,7 @@ def _dual_infeasible(R, c):
 def test_highs_hint_on_a_nearly_degenerate_lp_with_huge_and_tiny_coefficients():
     """Rows 2^38 apart in scale, a vertex where many rows nearly meet: whatever HiGHS proposes, the answer is the
     exact one (same optimum as without the hint, certificate re-checked)."""
-    pytest.importorskip("scipy")
+    import scipy  # noqa: F401  (the test extra installs it: missing is a failure, not a skip)
     rng = random.Random(8)
     n, N = 3, 2 ** 38
     A, b = [], []

@@ -154,7 +154,7 @@ def test_a_float_rotation_snaps_to_the_nearest_exact_candidate():
 
 
 def test_opencv_accepts_the_shapes_produced():
-    cv2 = pytest.importorskip("cv2")
+    import cv2
     P1, P2 = to_cv_matrix(I0), to_cv_matrix(Camera([[0, 1, 0, 0], [-1, 0, 0, 0], [0, 0, 1, 1]]))
     X = [Vector([1, 2, 4, 1]), Vector([-1, 1, 8, 1]), Vector([2, -1, 2, 1])]
     x1 = [I0.project(q) for q in X]

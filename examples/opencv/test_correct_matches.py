@@ -23,7 +23,7 @@ from exactchiral.interop import as_image_array, project_to_cv, to_cv_image_point
 from exactchiral.numbers import Vector
 from exactchiral.tensors import fundamental_matrix
 
-cv2 = pytest.importorskip("cv2")
+import cv2  # noqa: E402  (the test extra installs OpenCV 4.14: a missing cv2 is a failure, not a skip)
 
 SUITE = settings(max_examples=100, deadline=None, derandomize=True)
 ANY_KIND = xst.euclidean_arrangements(kind=None)

@@ -28,7 +28,7 @@ from exactchiral.interop import correspondences, project_to_cv, to_cv_matrix
 from exactchiral.numbers import Matrix, Vector
 from exactchiral.tensors import fundamental_matrix
 
-cv2 = pytest.importorskip("cv2")
+import cv2  # noqa: E402  (the test extra installs OpenCV 4.14: a missing cv2 is a failure, not a skip)
 
 SUITE = settings(max_examples=60, deadline=None, derandomize=True)
 ANY_KIND = xst.euclidean_arrangements(kind=None)

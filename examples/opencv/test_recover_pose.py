@@ -23,7 +23,7 @@ from exactchiral.interop import (correspondences, essential_matrix, pose_from_ca
                                  to_cv_matrix)
 from exactchiral.numbers import Matrix, Vector
 
-cv2 = pytest.importorskip("cv2")
+import cv2  # noqa: E402  (the test extra installs OpenCV 4.14: a missing cv2 is a failure, not a skip)
 
 SUITE = settings(max_examples=80, deadline=None, derandomize=True)
 #: depths and a 90 degree field of view keep every point within recoverPose's distanceThresh (50 |t|)

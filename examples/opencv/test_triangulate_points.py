@@ -16,7 +16,7 @@ from exactchiral.chirality.in_front import strictly_in_front
 from exactchiral.estimation.decidability import IN_FRONT, two_view_sides
 from exactchiral.interop import exact_homogeneous_columns, project_to_cv, to_cv_matrix
 
-cv2 = pytest.importorskip("cv2")
+import cv2  # noqa: E402  (the test extra installs OpenCV 4.14: a missing cv2 is a failure, not a skip)
 
 SUITE = settings(max_examples=100, deadline=None, derandomize=True)
 NEAR = settings(SUITE, max_examples=60)
