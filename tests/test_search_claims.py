@@ -127,8 +127,10 @@ def test_the_worked_conjecture_from_the_command_line(tmp_path):
 
 
 def test_the_conjecture_api_serial_and_with_workers_give_the_same_hit(tmp_path):
-    # tries are seeded by the target's name: the API and the command line agree under the same name
-    a = search_conjecture(face_a_common_point, seed=3, max_tries=3000, shrink=False, name=CONJ)
+    # tries are seeded by the target's name (a file's conjecture: FILE-NAME.py:NAME): the API and the command
+    # line agree under the same name
+    a = search_conjecture(face_a_common_point, seed=3, max_tries=3000, shrink=False,
+                          name="three_cameras.py:face_a_common_point")
     b = S.search(CONJ, seed=3, max_tries=3000, workers=2)
     assert a.hit and b.hit and a.index == b.index
     assert a.instance[0] == b.instance[0]
@@ -176,9 +178,21 @@ def test_try_timeout_skips_slow_tries_and_reports_them(tmp_path):
     assert r.timeouts and r.hit and r.index not in r.timeouts and all(i < r.index for i in r.timeouts)
     t = conjecture_target(f"{slow}:slow_then_false")
     for i in r.timeouts:  # each skipped try is one of the slow ones (its first draw, without running it)
-        assert S._source(0, t.name, i).integer(0, 1000) < 500
+        assert S._source(0, t.seed_name, i).integer(0, 1000) < 500
     p = run("search", f"{slow}:slow_then_false", "--max-tries", "400", "--try-timeout", "0.05", "--out", tmp_path)
     assert p.returncode == 0 and "exceeded --try-timeout and were skipped" in p.stdout
+
+
+def test_a_conjectures_tries_do_not_depend_on_where_its_file_lies(tmp_path):
+    """The tries are seeded with FILE-NAME.py:NAME: the same file in another directory, or named by a relative
+    path, gives the same hit (the README's output is reproducible from any working directory)."""
+    copy = tmp_path / "sub" / CONJ_FILE.name
+    copy.parent.mkdir()
+    copy.write_text(CONJ_FILE.read_text())
+    a = S.search(CONJ, seed=1, max_tries=3000)
+    b = S.search(f"{copy}:face_a_common_point", seed=1, max_tries=3000)
+    assert a.hit and (a.index, a.draws) == (b.index, b.draws)
+    assert conjecture_target(CONJ).seed_name == "three_cameras.py:face_a_common_point"
 
 
 def test_bad_conjecture_specs_are_one_line_errors(tmp_path):

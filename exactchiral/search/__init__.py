@@ -51,6 +51,13 @@ class Target:
     kind: str = "target"
     #: what a worker needs to rebuild the target when it is not registered there (a conjecture's source text)
     payload: object = None
+    #: the name the tries' random sources are seeded with when it is not ``name``: a conjecture's
+    #: ``FILE-NAME.py:NAME`` without the directories, so the same file gives the same tries wherever it lies
+    draw_name: str | None = None
+
+    @property
+    def seed_name(self) -> str:
+        return self.draw_name or self.name
 
 
 TARGETS: dict = {}
@@ -116,7 +123,7 @@ def _source(seed, name: str, i: int) -> DrawSource:
 
 
 def _try(tgt: Target, seed, i: int):
-    src = _source(seed, tgt.name, i)
+    src = _source(seed, tgt.seed_name, i)
     try:
         inst = tgt.generate(src)
     except GenerationFailed:

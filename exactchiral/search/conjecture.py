@@ -90,6 +90,7 @@ def conjecture_target(spec: str, source: str | None = None) -> Target:
     if not callable(fn):
         raise InputError(f"{path!r} defines no function {fname!r}")
     t = function_target(fn, spec, payload=text)
+    t.draw_name = f"{Path(path).name}:{fname}"  # the directories do not change the tries
     _CACHE[spec] = t
     return t
 
@@ -98,7 +99,8 @@ def search_conjecture(fn, seed=0, max_tries: int = 10_000, workers: int = 1, shr
                       out: str | None = None, name: str | None = None):
     """Search a conjecture function in process (``workers`` > 1 needs a function importable by the workers, e.g.
     defined in a module).  Returns the :class:`~exactchiral.search.SearchResult`; with a hit and ``shrink``, its
-    ``instance``/``draws`` are the shrunk ones; with ``out``, the hit is written there (``files``)."""
+    ``instance``/``draws`` are the shrunk ones; with ``out``, the hit is written there (``files``).  ``name`` seeds
+    the tries: ``name="FILE-NAME.py:NAME"`` gives the tries of ``exactchiral search FILE.py:NAME``."""
     from . import TARGETS, search as run_search, shrink_draws, write_hit
 
     label = name or f"conjecture:{getattr(fn, '__module__', '?')}.{getattr(fn, '__qualname__', fn)}"
