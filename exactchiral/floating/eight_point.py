@@ -104,13 +104,23 @@ def closest_singular(F) -> np.ndarray:
 def isotropic_transform(p) -> np.ndarray:
     """T (3x3) of §2:3.4 "Isotropic Scaling": the centroid to the origin, then one scale factor so that the mean
     distance from the origin is sqrt 2."""
-    x = pixels(p)
-    c = x.mean(axis=0)
-    mean_dist = np.mean(np.hypot(x[:, 0] - c[0], x[:, 1] - c[1]))
+    return _isotropic(pixels(p))[0]
+
+
+def _isotropic(x) -> tuple:
+    """(T, T u as (N, 3) homogeneous rows) for (N, 2) pixel coordinates x (:func:`isotropic_transform`): the
+    transformed points s (x - c) are formed directly, without the product with T."""
+    n = len(x)
+    c = np.ones(n) @ x / n  # the centroid (a matrix-vector product: a column-wise mean of an (N, 2) array is slower)
+    d = x - c
+    mean_dist = np.sqrt(np.einsum("ij,ij->i", d, d)).sum() / n
     if mean_dist == 0:
         raise ValueError("all points coincide: isotropic scaling is undefined")
     s = np.sqrt(2.0) / mean_dist
-    return np.array([[s, 0.0, -s * c[0]], [0.0, s, -s * c[1]], [0.0, 0.0, 1.0]])
+    h = np.empty((len(x), 3))
+    np.multiply(d, s, out=h[:, :2])
+    h[:, 2] = 1.0
+    return np.array([[s, 0.0, -s * c[0]], [0.0, s, -s * c[1]], [0.0, 0.0, 1.0]]), h
 
 
 def nonisotropic_transform(p) -> np.ndarray:
@@ -132,6 +142,14 @@ def normalising_transform(p, normalisation: str) -> np.ndarray:
     if normalisation == "non-isotropic":
         return nonisotropic_transform(p)
     raise ValueError(f"normalisation is 'isotropic' or 'non-isotropic', not {normalisation!r}")
+
+
+def _normalised(p, normalisation: str) -> tuple:
+    """(T, the points T u as (N, 3) homogeneous rows) for (N, 2) pixel coordinates p."""
+    if normalisation == "isotropic":
+        return _isotropic(p)
+    T = normalising_transform(p, normalisation)
+    return T, homogeneous(p) @ T.T
 
 
 def transformed_fundamental(F, T1, T2) -> np.ndarray:
@@ -170,15 +188,16 @@ def eight_point(u1, u2, normalisation: str | None = "isotropic", stages: tuple =
     if not set(stages) <= {1, 2}:
         raise ValueError(f"stages are a subset of (1, 2), got {stages!r}")
     p1, p2 = pixels(u1), pixels(u2)
-    u1, u2 = homogeneous(p1), homogeneous(p2)
+    if len(p1) != len(p2):
+        raise ValueError(f"{len(p1)} points in image 1 against {len(p2)} in image 2")
     if stages:
-        T1, T2 = normalising_transform(p1, normalisation), normalising_transform(p2, normalisation)
+        (T1, n1), (T2, n2) = _normalised(p1, normalisation), _normalised(p2, normalisation)
     if 1 in stages:
-        F = linear_solution(u1 @ T1.T, u2 @ T2.T, True)    # in the normalised frame
+        F = linear_solution(n1, n2, True)                  # in the normalised frame
         if 2 not in stages:
             F = denormalise(F, T1, T2)
     else:
-        F = linear_solution(u1, u2)                        # in the original frame
+        F = linear_solution(homogeneous(p1), homogeneous(p2))  # in the original frame
         if 2 in stages:
             F = transformed_fundamental(F, T1, T2)
     if enforce:
