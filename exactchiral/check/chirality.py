@@ -142,12 +142,21 @@ def _in_domain_batch(inst):
                       "signs_by_stage": batch.stages, "points_past_the_float_filter": batch.fallback_points}}
 
 
-@question("signed", ("cameras", "points"),
-          "Can the projective reconstruction be signed (seed 000 Definition 6 / Lemma 5)?")
-def _signed(inst):
-    from ..chirality.reconstruction import Reconstruction, check_signing_certificate, sign_reconstruction
+def _reconstruction(inst):
+    """(A, Q) for any rank-3 cameras (det G = 0 allowed: issue 17) with distinct centres; a point on a principal
+    plane is an error naming the point and the camera."""
+    from ..chirality.reconstruction import ProjectiveReconstruction
 
-    rec = Reconstruction(_arrangement(inst), inst["points"])
+    return ProjectiveReconstruction(cameras_of(inst), inst["points"])
+
+
+@question("signed", ("cameras", "points"),
+          "Can the projective reconstruction be signed (seed 000 Definition 6 / Lemma 5)?  Any rank-3 cameras: "
+          "sigma_ik = sign(n_i^T q_k) for finite ones, sign(w_ik) for det G_i = 0")
+def _signed(inst):
+    from ..chirality.reconstruction import check_signing_certificate, sign_reconstruction
+
+    rec = _reconstruction(inst)
     sa = sign_reconstruction(rec)
     if sa.signable:
         ok = sa.signed.is_signed() and all(p == q or p == -q for p, q in zip(sa.signed.points, rec.points))
@@ -159,13 +168,13 @@ def _signed(inst):
 
 @question("chiral-reconstruction", ("cameras", "points"),
           "Can the projective reconstruction be made chiral by a homography H, and by which? (seed 000 Theorem 6; "
-          "witness.H with the transformed cameras and points; certificate: Motzkin vectors or unsignability)")
+          "any rank-3 cameras, det G = 0 allowed; witness.H with the transformed cameras and points; certificate: "
+          "Motzkin vectors or unsignability)")
 def _chiral(inst):
     from ..chirality import certify
     from ..chirality.cheiral import make_chiral
-    from ..chirality.reconstruction import Reconstruction
 
-    rec = Reconstruction(_arrangement(inst), inst["points"])
+    rec = _reconstruction(inst)
     ans = make_chiral(rec)
     if ans.possible:
         return {"answer": True, "witness": {"H": ans.H, "h": ans.h, "delta": ans.delta,

@@ -5,9 +5,14 @@ the user's instance (cameras and points): it shares no code with the solver or w
 
 * "yes" (:func:`check_yes`): H is invertible, every A_i H^{-1} is finite, and every H q_k is finite with
   positive depth in every new camera (strict answers), so (A H^{-1}, H Q) is a finite chiral reconstruction.
+  Nothing is assumed of the given cameras beyond rank 3 (det G_i = 0 is fine: only the new ones must be finite).
 * "no" (:func:`check_no`): either two sign products sigma_ik sigma_jk != sigma_il sigma_jl (no signing exists,
   Lemma 5), or Motzkin multipliers proving both linear systems T_1 and T_2 of the signed reconstruction
-  infeasible (the reduction of Theorem 6 in :mod:`.cheiral`).
+  infeasible (the reduction of Theorem 6 in :mod:`.cheiral`).  For any rank-3 cameras the signs and rows are
+  rebuilt here from w_ik = (A_i q_k)_3 and the Cramer centre c_i (c_i4 = det G_i): sigma_ik = e_i sign(w_ik)
+  with e_i = sign(det G_i), or +1 when det G_i = 0, and the strict row of camera i is
+  sign(w_ik^s) c_i / |det G_i| (the normalised centre times sigma_i, seed 000's row, for a finite camera), or
+  sign(w_ik^s) c_i when det G_i = 0 (q^s the signed points) — the certificate format of :mod:`.reconstruction`.
 
 A certificate of the wrong type (a bool, NaN, a string that is not a number, a ragged or wrongly shaped matrix, a
 number of more than :data:`MAX_BITS` bits, a certificate that is not a mapping) raises
@@ -159,13 +164,24 @@ def _ray(A: list) -> list:
     return [d * x for x in A[2]]
 
 
-def _center(A: list) -> list:
-    """[-G^{-1} t; 1] by Cramer's rule: c_i = (-1)^i det(A without column i), divided by c_4 = det G."""
+def _cramer(A: list) -> list:
+    """The Cramer centre: c_i = (-1)^i det(A without column i) (i = 1..4), so c_4 = det G."""
     c = []
     for i in range(4):
         minor = _det([[row[j] for j in range(4) if j != i] for row in A])
         c.append(minor if (i + 1) % 2 == 0 else -minor)
-    return [x / c[3] for x in c]
+    return c
+
+
+def _orientation(A: list) -> int:
+    """e = sign(det G), or +1 when det G = 0."""
+    return _sign(_det([row[:3] for row in A])) or 1
+
+
+def _row_centre(A: list) -> list:
+    """c / |det G| ([-G^{-1} t; 1] up to the sign of det G), or the Cramer centre c itself when det G = 0."""
+    c = _cramer(A)
+    return [x / abs(c[3]) for x in c] if c[3] != 0 else c
 
 
 def _sign(x) -> int:
@@ -232,10 +248,12 @@ def check_no(cameras, points, certificate: dict) -> bool:
     As, qs = _cameras(cameras), _points(points)
     if not isinstance(certificate, dict):
         raise CertificateFormatError(f"a 'no' certificate is a mapping, got {type(certificate).__name__}")
-    rays = [_ray(A) for A in As]
-    sig = [[_sign(_dot(n, q)) for q in qs] for n in rays]
+    # sigma_ik = e_i sign((A_i q_k)_3): sign(n_i^T q_k) for a finite camera (n_i = det G_i A_3), any rank-3 camera
+    rows3 = [A[2] for A in As]
+    orient = [_orientation(A) for A in As]
+    sig = [[e * _sign(_dot(r, q)) for q in qs] for r, e in zip(rows3, orient)]
     if any(s == 0 for row in sig for s in row):
-        return False  # not a projective reconstruction
+        return False  # not a projective reconstruction (a point on a principal plane)
     if "unsignable" in certificate:
         i, j, k, l = _indices(certificate["unsignable"], "unsignable", 4)
         m, n = len(As), len(qs)
@@ -248,9 +266,9 @@ def check_no(cameras, points, certificate: dict) -> bool:
     flips = sorted(k for k in range(len(qs)) if sig[0][k] < 0)
     if sorted(_indices(certificate.get("flips", []), "flips")) != flips:
         return False
-    sigma = [_sign(_dot(n, signed[0])) for n in rays]
-    if any(_sign(_dot(n, q)) != s for n, s in zip(rays, sigma) for q in signed):
+    wsig = [_sign(_dot(r, signed[0])) for r in rows3]
+    if any(_sign(_dot(r, q)) != s for r, s in zip(rows3, wsig) for q in signed):
         return False  # the certificate presumes a signed reconstruction
-    cs = [[s * x for x in _center(A)] for A, s in zip(As, sigma)]
+    cs = [[s * x for x in _row_centre(A)] for A, s in zip(As, wsig)]
     return (_motzkin_ok(cs, signed, certificate["T1"])
             and _motzkin_ok(cs, [[-x for x in q] for q in signed], certificate["T2"]))

@@ -17,13 +17,21 @@ signable reconstruction is first signed (flipping representatives changes neithe
 unsignable one has S_1 = S_2 = {} (Lemma 5).  ``check_reduction_at`` verifies the pointwise statement
 "h in S_j (printed, quadratic) iff tau h in T_j" on any h.
 
+**Any rank-3 cameras** (issue 17).  Everything above holds verbatim with the signs sigma_ik = e_i sign(w_ik) and
+the oriented centres o_i of :mod:`.reconstruction` in place of sign(n_i^T q_k) and c_i: by Lemma 4 (Cramer centre
+of A_i H^{-1} = delta H c_i) the depth sign of H q_k in A_i H^{-1} is sign(delta sigma_ik (h^T o_i)(h^T q_k)), and
+A_i H^{-1} is finite iff h^T o_i != 0, so (11)/(12) read with (sigma, o) say exactly "(A H^{-1}, H Q) is chiral";
+no det G_i != 0 is used.  On finite cameras (sigma, o) are seed 000's (sign(n_i^T q_k), c_i), so the systems, the
+solver's H and its certificates are those of the finite construction.
+
 **Completion.**  Given h != 0 and delta != 0, :func:`complete_to_homography` returns H with last row h and
 det(H^{-1}) = delta (Theorem 6's last sentence): rows e_a, e_b, e_c completing h to a basis, the first scaled.
 
 **Strictly in front.**  If T_1 (say) is feasible, so is its strict version (q_k^T h > 0): for h_0 in T_1 and
-g = sigma_1 n_1 (g^T q_k = |n_1^T q_k| > 0 for a signed reconstruction), h_0 + eps g is strict for small
+g = sigma_1 e_1 (A_1)_{3,.} (a positive multiple of sigma_1 n_1 for a finite camera;
+g^T q_k = |w_1k| > 0 for a signed reconstruction), h_0 + eps g is strict for small
 eps > 0.  Then every H q_k is finite (h^T q_k != 0) and off every principal plane (Lemma 4 (3):
-n'^T H q_k = delta (h^T c_i)(n_i^T q_k) != 0) — the remark after Theorem 8.  The solver tries the strict
+n'^T H q_k = delta (h^T c_i)(n_i^T q_k) != 0, and in general det G'_i w_ik != 0) — the remark after Theorem 8.  The solver tries the strict
 systems first and reports which kind of answer it found.
 """
 
@@ -36,17 +44,18 @@ from flint import fmpq
 from ..cones import feasible
 from ..cones.systems import as_system
 from ..numbers import Matrix, Vector
-from .reconstruction import Reconstruction, sign_reconstruction
+from .reconstruction import ProjectiveReconstruction, Reconstruction, sign_reconstruction
 
 __all__ = ["ChiralAnswer", "theorem_6_systems", "complete_to_homography", "make_chiral", "in_printed_S",
            "check_reduction_at"]
 
 
-def theorem_6_systems(rec: Reconstruction, strict_points: bool = False) -> dict:
+def theorem_6_systems(rec: ProjectiveReconstruction, strict_points: bool = False) -> dict:
     """The linear systems T_1 (delta > 0) and T_2 (delta < 0) of a *signed* reconstruction, in h in R^4:
-    strict rows sigma_i c_i, and rows q_k (T_1) or -q_k (T_2), non-strict unless ``strict_points``."""
+    strict rows sigma_i o_i (o_i = c_i for finite cameras), and rows q_k (T_1) or -q_k (T_2), non-strict unless
+    ``strict_points``."""
     sig = rec.signs()
-    cs = [list(c * s) for c, s in zip(rec.cameras.centers, sig)]
+    cs = [list(c * s) for c, s in zip(rec.oriented_centers, sig)]
     out = {}
     for name, sgn in (("T1", 1), ("T2", -1)):
         qs = [list(q * sgn) for q in rec.points]
@@ -78,7 +87,7 @@ class ChiralAnswer:
     """Answer of :func:`make_chiral`.
 
     possible: some H makes (A H^{-1}, H Q) chiral.  Then ``H`` (last row ``h``, det(H^{-1}) = ``delta``),
-    ``transformed`` = (A H^{-1}, H Q), ``strict`` (every H q_k finite and off every principal plane), and
+    ``transformed`` = (A H^{-1}, H Q) (a finite :class:`Reconstruction`, whatever the given cameras), ``strict`` (every H q_k finite and off every principal plane), and
     ``system`` ("T1" or "T2").  Otherwise ``certificate``: ``{"unsignable": (i, j, k, l)}`` (Lemma 5), or
     ``{"flips": [...], "T1": Motzkin, "T2": Motzkin}`` — multipliers proving the (non-strict) systems T_1, T_2 of
     the signed reconstruction infeasible.
@@ -92,11 +101,12 @@ class ChiralAnswer:
     strict: bool = False
     system: str | None = None
     certificate: dict | None = None
-    signed: Reconstruction | None = field(default=None, repr=False)
+    signed: ProjectiveReconstruction | None = field(default=None, repr=False)
 
 
-def make_chiral(rec: Reconstruction) -> ChiralAnswer:
-    """Decide whether (A, Q) is projectively equivalent to a chiral reconstruction (Theorem 6), and build H."""
+def make_chiral(rec: ProjectiveReconstruction) -> ChiralAnswer:
+    """Decide whether (A, Q) is projectively equivalent to a chiral reconstruction (Theorem 6), and build H.
+    Any rank-3 cameras (module docstring); the strict rows sigma_i o_i^T h > 0 make every A_i H^{-1} finite."""
     sa = sign_reconstruction(rec)
     if not sa.signable:
         return ChiralAnswer(False, certificate={"unsignable": sa.certificate})
@@ -108,7 +118,8 @@ def make_chiral(rec: Reconstruction) -> ChiralAnswer:
             if res.feasible:
                 h = res.witness
                 H = complete_to_homography(h, delta)
-                return ChiralAnswer(True, H=H, h=h, delta=delta, transformed=rec.transformed(H), strict=strict,
+                return ChiralAnswer(True, H=H, h=h, delta=delta, transformed=rec.transformed(H).as_finite(),
+                                    strict=strict,
                                     system=name, signed=rs)
         if not strict:
             return ChiralAnswer(False, certificate={
@@ -117,11 +128,12 @@ def make_chiral(rec: Reconstruction) -> ChiralAnswer:
     raise AssertionError("unreachable")
 
 
-def in_printed_S(rec: Reconstruction, h, which: int) -> bool:
+def in_printed_S(rec: ProjectiveReconstruction, h, which: int) -> bool:
     """h in S_1 (which = 1, eq. (11)) or S_2 (which = 2, eq. (12)) exactly as printed: for all i, j, k,
-    (h^T q_k)(h^T c_i) sigma_ik >= 0 (resp. <= 0) and (h^T c_i)(h^T c_j) sigma_ik sigma_jk > 0."""
+    (h^T q_k)(h^T c_i) sigma_ik >= 0 (resp. <= 0) and (h^T c_i)(h^T c_j) sigma_ik sigma_jk > 0 (for cameras
+    with det G = 0: the general reading, c_i -> o_i, sigma_ik = e_i sign(w_ik))."""
     h = Vector(h)
-    cs = rec.cameras.centers
+    cs = rec.oriented_centers
     hq = [h.dot(q) for q in rec.points]
     hc = [h.dot(c) for c in cs]
     S = rec.sigma_matrix()
@@ -136,12 +148,12 @@ def in_printed_S(rec: Reconstruction, h, which: int) -> bool:
     return True
 
 
-def check_reduction_at(rec: Reconstruction, h) -> bool:
+def check_reduction_at(rec: ProjectiveReconstruction, h) -> bool:
     """The reduction of the module docstring at one h, for a signed reconstruction: h in S_j (printed) iff
-    tau h in T_j with tau = sign(h^T sigma_1 c_1) (and h^T c_i != 0 for all i)."""
+    tau h in T_j with tau = sign(h^T sigma_1 o_1) (and h^T o_i != 0 for all i)."""
     h = Vector(h)
     sig = rec.signs()
-    cs = rec.cameras.centers
+    cs = rec.oriented_centers
     t = h.dot(cs[0]) * sig[0]
     if t == 0:
         return not in_printed_S(rec, h, 1) and not in_printed_S(rec, h, 2)

@@ -2,7 +2,8 @@
 file and re-checked from the file alone.
 
 Encoded types: ``None``, bool, int, str, ``fmpq`` / ``fmpz`` / ``Fraction`` (``{"Q": "p/q"}``), :class:`Vector`
-(``{"Vector": [...]}``), :class:`Matrix`, :class:`Camera`, :class:`Arrangement`, :class:`Reconstruction`, and
+(``{"Vector": [...]}``), :class:`Matrix`, :class:`Camera`, :class:`Arrangement`, :class:`Reconstruction`,
+:class:`ProjectiveReconstruction` (any rank-3 cameras), and
 lists, tuples and dicts of these (dict keys must be strings).  Anything else raises :class:`NotEncodable`: the
 caller then records the generator's draw list instead (a replay re-creates the instance).
 """
@@ -35,7 +36,7 @@ def _rows(M: Matrix) -> list:
 
 def encode(v):
     """The JSON-able typed form of ``v`` (see the module docstring)."""
-    from ..chirality.reconstruction import Reconstruction
+    from ..chirality.reconstruction import ProjectiveReconstruction, Reconstruction
 
     if v is None or isinstance(v, (bool, str)):
         return v
@@ -51,9 +52,10 @@ def encode(v):
         return {"Camera": _rows(v.matrix)}
     if isinstance(v, Arrangement):
         return {"Arrangement": [_rows(A.matrix) for A in v.cameras]}
-    if isinstance(v, Reconstruction):
-        return {"Reconstruction": {"cameras": [_rows(A.matrix) for A in v.cameras],
-                                   "points": [[_q(x) for x in q] for q in v.points]}}
+    if isinstance(v, ProjectiveReconstruction):
+        tag = "Reconstruction" if isinstance(v, Reconstruction) else "ProjectiveReconstruction"
+        return {tag: {"cameras": [_rows(A.matrix) for A in v.cameras],
+                      "points": [[_q(x) for x in q] for q in v.points]}}
     if isinstance(v, tuple):
         return {"tuple": [encode(x) for x in v]}
     if isinstance(v, list):
@@ -82,7 +84,7 @@ def _matrix(rows, where: str) -> Matrix:
 
 
 def _decode_tag(tag: str, body, where: str):
-    from ..chirality.reconstruction import Reconstruction
+    from ..chirality.reconstruction import ProjectiveReconstruction, Reconstruction
 
     if tag == "Q":
         return _num(body, where)
@@ -99,6 +101,9 @@ def _decode_tag(tag: str, body, where: str):
     if tag == "Reconstruction":
         return Reconstruction(Arrangement([Camera(_matrix(r, where)) for r in body["cameras"]]),
                               [Vector([_num(x, where) for x in q]) for q in body["points"]])
+    if tag == "ProjectiveReconstruction":
+        return ProjectiveReconstruction([Camera(_matrix(r, where)) for r in body["cameras"]],
+                                        [Vector([_num(x, where) for x in q]) for q in body["points"]])
     if tag == "tuple":
         return tuple(decode(x, where) for x in body)
     if tag == "dict":
@@ -106,7 +111,8 @@ def _decode_tag(tag: str, body, where: str):
     raise InputError(f"{where}: unknown tag {tag!r}")
 
 
-_TAGS = ("Q", "Vector", "Matrix", "Camera", "Arrangement", "Reconstruction", "tuple", "dict")
+_TAGS = ("Q", "Vector", "Matrix", "Camera", "Arrangement", "Reconstruction", "ProjectiveReconstruction", "tuple",
+         "dict")
 
 
 def decode(v, where: str = "instance"):
