@@ -154,16 +154,20 @@ def _reconstruction(inst):
           "Can the projective reconstruction be signed (seed 000 Definition 6 / Lemma 5)?  Any rank-3 cameras: "
           "sigma_ik = sign(n_i^T q_k) for finite ones, sign(w_ik) for det G_i = 0")
 def _signed(inst):
-    from ..chirality.reconstruction import check_signing_certificate, sign_reconstruction
+    """Both answers are re-checked by :mod:`exactchiral.chirality.certify` (Fraction-only, from the file's cameras
+    and points): the signed points are +-q_k with sign(w_ik) constant in k, or the four indices' sign products
+    differ."""
+    from ..chirality import certify
+    from ..chirality.reconstruction import sign_reconstruction
 
     rec = _reconstruction(inst)
     sa = sign_reconstruction(rec)
     if sa.signable:
-        ok = sa.signed.is_signed() and all(p == q or p == -q for p, q in zip(sa.signed.points, rec.points))
         return {"answer": True, "witness": {"points": sa.signed.points, "flipped": list(sa.flips),
-                                            "sigma": sa.signed.signs()}, "checked": ok}
+                                            "sigma": sa.signed.signs()},
+                "checked": certify.check_signed(inst["cameras"], inst["points"], sa.signed.points)}
     return {"answer": False, "certificate": {"i_j_k_l": list(sa.certificate)},
-            "checked": check_signing_certificate(rec, sa.certificate)}
+            "checked": certify.check_unsignable(inst["cameras"], inst["points"], sa.certificate)}
 
 
 @question("chiral-reconstruction", ("cameras", "points"),
@@ -181,9 +185,9 @@ def _chiral(inst):
                                             "cameras": [A.matrix for A in ans.transformed.cameras],
                                             "points": ans.transformed.points,
                                             "all_points_finite_and_in_front": ans.strict},
-                "checked": certify.check_yes(rec.cameras, rec.points, ans.H) if ans.strict else False}
+                "checked": certify.check_yes(inst["cameras"], inst["points"], ans.H) if ans.strict else False}
     return {"answer": False, "certificate": ans.certificate,
-            "checked": certify.check_no(rec.cameras, rec.points, ans.certificate)}
+            "checked": certify.check_no(inst["cameras"], inst["points"], ans.certificate)}
 
 
 @question("chiral-joint-image", ("cameras", "image_points"),

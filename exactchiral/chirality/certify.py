@@ -13,6 +13,13 @@ the user's instance (cameras and points): it shares no code with the solver or w
   with e_i = sign(det G_i), or +1 when det G_i = 0, and the strict row of camera i is
   sign(w_ik^s) c_i / |det G_i| (the normalised centre times sigma_i, seed 000's row, for a finite camera), or
   sign(w_ik^s) c_i when det G_i = 0 (q^s the signed points) — the certificate format of :mod:`.reconstruction`.
+* signing answers (:func:`check_signed`, :func:`check_unsignable`, the ``signed`` question): the signed points are
+  +-q_k and, for every camera, sign(w_ik) = sign((A_i q_k^s)_3) is the same for all k (Definition 6 read for any
+  rank-3 camera: e_i sign(w_ik) is constant iff sign(w_ik) is); or four indices (i, j, k, l) with
+  sign(w_ik w_jk) != sign(w_il w_jl), a product no choice of representatives changes (Lemma 5).
+
+A camera of rank < 3 (Cramer centre 0) or a point on a principal plane (w_ik = 0) makes the instance no projective
+reconstruction: every answer about it is rejected (False).
 
 A certificate of the wrong type (a bool, NaN, a string that is not a number, a ragged or wrongly shaped matrix, a
 number of more than :data:`MAX_BITS` bits, a certificate that is not a mapping) raises
@@ -27,7 +34,7 @@ from fractions import Fraction
 
 from ..errors import CertificateFormatError
 
-__all__ = ["check_yes", "check_no", "MAX_BITS"]
+__all__ = ["check_yes", "check_no", "check_signed", "check_unsignable", "MAX_BITS"]
 
 #: numbers with a numerator or denominator of more bits than this are refused unread (about 78,900 digits)
 MAX_BITS = 1 << 18
@@ -243,11 +250,44 @@ def _indices(t, what: str, length: int | None = None) -> list:
     return items
 
 
+def _is_reconstruction(As: list, qs: list) -> bool:
+    """Every camera of rank 3 (a nonzero Cramer centre) and no point on a principal plane (w_ik != 0)."""
+    return (all(any(x != 0 for x in _cramer(A)) for A in As)
+            and all(_dot(A[2], q) != 0 for A in As for q in qs))
+
+
+def check_signed(cameras, points, signed_points) -> bool:
+    """A "yes, signable" answer: ``signed_points`` are +-q_k (k-th of the instance's points), and for every camera
+    sign((A_i q_k^s)_3) is the same for all k (Definition 6 for any rank-3 camera)."""
+    As, qs = _cameras(cameras), _points(points)
+    ss = _points(signed_points)
+    if not _is_reconstruction(As, qs) or len(ss) != len(qs):
+        return False
+    if any(s != q and s != [-x for x in q] for s, q in zip(ss, qs)):
+        return False
+    return all(len({_sign(_dot(A[2], s)) for s in ss}) == 1 for A in As)
+
+
+def check_unsignable(cameras, points, ijkl) -> bool:
+    """A "no signing exists" answer: (i, j, k, l) with sign(w_ik w_jk) != sign(w_il w_jl) (Lemma 5; each point
+    appears twice, so the representatives do not matter, nor do the camera orientations)."""
+    As, qs = _cameras(cameras), _points(points)
+    i, j, k, l = _indices(ijkl, "the signing certificate", 4)
+    if not _is_reconstruction(As, qs):
+        return False
+    if not (0 <= i < len(As) and 0 <= j < len(As) and 0 <= k < len(qs) and 0 <= l < len(qs)):
+        return False  # indices of another instance
+    w = [[_sign(_dot(A[2], q)) for q in qs] for A in As]
+    return w[i][k] * w[j][k] != w[i][l] * w[j][l]
+
+
 def check_no(cameras, points, certificate: dict) -> bool:
     """Re-check a "no chiral H exists" certificate against the instance itself."""
     As, qs = _cameras(cameras), _points(points)
     if not isinstance(certificate, dict):
         raise CertificateFormatError(f"a 'no' certificate is a mapping, got {type(certificate).__name__}")
+    if not _is_reconstruction(As, qs):
+        return False  # a rank-2 camera would give a zero strict row (a trivial Motzkin certificate)
     # sigma_ik = e_i sign((A_i q_k)_3): sign(n_i^T q_k) for a finite camera (n_i = det G_i A_3), any rank-3 camera
     rows3 = [A[2] for A in As]
     orient = [_orientation(A) for A in As]

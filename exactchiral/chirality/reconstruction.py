@@ -68,9 +68,9 @@ class ProjectiveReconstruction:
             for i, A in enumerate(self.cameras):
                 if A.principal_plane.dot(q) == 0:
                     raise PointError(f"{field_name('points', k, 'q')} lies on the principal plane of "
-                                     f"{field_name('cameras', i, 'A')}: A_i q_k has no affine image (w_ik = 0), "
-                                     "so this is not a projective reconstruction of finite image points "
-                                     "(seed 000 §5.1)")
+                                     f"{field_name('cameras', i, 'A')}: w = (A_{i + 1} q_{k + 1})_3 = 0, its image "
+                                     "is at infinity, so this is not a projective reconstruction of finite image "
+                                     "points (seed 000 §5.1)")
 
     @staticmethod
     def _cameras(cameras) -> tuple:
