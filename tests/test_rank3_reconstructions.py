@@ -407,3 +407,20 @@ def test_the_search_targets_for_any_rank_3_cameras():
     assert not search(TWO, seed=0, max_tries=120).hit  # Theorem 9, in any frame
     chiral_able = next(r for f, r, _ in INSTANCES if f == "scene")
     assert not tgt.refutes(chiral_able).ok
+
+
+@pytest.mark.parametrize("name, possible", [("cameras_at_infinity.json", True), ("affine_three_views.json", False)])
+def test_the_example_files(name, possible):
+    from exactchiral.io import load_instance
+
+    inst = load_instance(ROOT / "examples" / "instances" / name)
+    cams, pts = [S(M) for M in inst["cameras"]], [V(q) for q in inst["points"]]
+    assert any(A[:, :3].det() == 0 for A in cams)
+    s, c = ask(inst, "signed"), ask(inst, "chiral-reconstruction")
+    assert s["answer"] is True and s["checked"] is True
+    assert c["answer"] is possible and c["checked"] is True
+    if possible:
+        assert chiral_after(cams, pts, c["witness"]["H"])
+    else:
+        assert list(inst["cameras"]) == [Matrix(M) for M in AFFINE_NO["cameras"]]
+        assert list(inst["points"]) == [Vector(q) for q in AFFINE_NO["points"]]
