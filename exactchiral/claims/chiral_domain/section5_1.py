@@ -140,6 +140,22 @@ def _chiral_after(rec: Reconstruction, H: Matrix) -> bool:
     return all(decide_definition_1(H @ q, arr).inside for q in rec.points)
 
 
+def sampled_agreement(rec, Hs) -> tuple:
+    """(number of chiral H, problem): at each sampled H, (A H^{-1}, H Q) is chiral iff h is in S_1 (delta > 0) or
+    S_2 (delta < 0) as printed, and for a signed (A, Q) the linear reduction of S_1/S_2 holds at h; the problem
+    is "" when every H agrees."""
+    chiral_seen = 0
+    for H in Hs:
+        h, delta = H.row(3), 1 / H.det()
+        chiral = _chiral_after(rec, H)
+        if chiral != in_printed_S(rec, h, 1 if delta > 0 else 2):
+            return chiral_seen, f"at H = {H}: chiral {chiral} but h in S_{1 if delta > 0 else 2} {not chiral}"
+        chiral_seen += chiral
+        if rec.is_signed() and not check_reduction_at(rec, h):
+            return chiral_seen, "the linear reduction of S_1/S_2 fails at a sampled h"
+    return chiral_seen, ""
+
+
 def gen_theorem_6(src) -> dict:
     inst = gen_reconstruction(src)
     inst["random_H"] = [gen.homography(src, height=4) for _ in range(3)]
@@ -175,17 +191,7 @@ def check_theorem_6(inst) -> Outcome:
             if (H.det() > 0) != (ans.delta > 0):
                 H = Matrix([[-x for x in rows[0]]] + rows[1:] + [list(ans.h)])
             Hs.append(H)
-    agree_pos, problem = 0, ""
-    for H in Hs:
-        h, delta = H.row(3), 1 / H.det()
-        chiral = _chiral_after(rec, H)
-        if chiral != in_printed_S(rec, h, 1 if delta > 0 else 2):
-            problem = f"at H = {H}: chiral {chiral} but h in S_{1 if delta > 0 else 2} {not chiral}"
-            break
-        agree_pos += chiral
-        if rec.is_signed() and not check_reduction_at(rec, h):
-            problem = "the linear reduction of S_1/S_2 fails at a sampled h"
-            break
+    agree_pos, problem = sampled_agreement(rec, Hs)
     return iff(ans.possible, ans.possible, problem, {"possible": ans.possible, "strict": ans.strict, "H": ans.H,
                                                     "sampled_H": len(Hs), "sampled_H_chiral": agree_pos},
                extra=not problem)

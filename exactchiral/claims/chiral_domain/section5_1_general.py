@@ -25,7 +25,7 @@ from __future__ import annotations
 
 from ... import generate as gen
 from ...chirality import certify
-from ...chirality.cheiral import check_reduction_at, in_printed_S, make_chiral
+from ...chirality.cheiral import in_printed_S, make_chiral
 from ...chirality.general_cameras import (FAMILIES, depth_sign_after, finite_frame, reconstruction_at_infinity,
                                           singular_camera)
 from ...chirality.reconstruction import check_signing_certificate, sign_reconstruction
@@ -33,7 +33,7 @@ from ...geometry import Camera
 from ...numbers import Matrix, Vector, sign
 from ..base import Outcome, Source, checks
 from ._common import iff, sign_products_constant
-from .section5_1 import _chiral_after
+from .section5_1 import _chiral_after, sampled_agreement
 
 SECTION = "§5.1 for any rank-3 cameras (issue 17)"
 KINDS = ("generic", "generic", "collinear", "center-on-principal-plane", "parallel-principal-planes")
@@ -191,17 +191,8 @@ def check_theorem_6_any_cameras(inst) -> Outcome:
                        direction=direction)
     Hs = list(inst["random_H"]) + ([ans.H] if ans.possible else [])
     in_S = not ans.possible or (_chiral_after(rec, ans.H) and in_printed_S(rec, ans.h, 1 if ans.delta > 0 else 2))
-    chiral_seen, problem = 0, "" if in_S else "the solver's H is not chiral, or its h not in S_1/S_2 as read"
-    for H in Hs if in_S else ():
-        h, delta = H.row(3), 1 / H.det()
-        chiral = _chiral_after(rec, H)
-        if chiral != in_printed_S(rec, h, 1 if delta > 0 else 2):
-            problem = f"at H = {H}: chiral {chiral} but h in S_{1 if delta > 0 else 2} {not chiral}"
-            break
-        chiral_seen += chiral
-        if rec.is_signed() and not check_reduction_at(rec, h):
-            problem = "the linear reduction of S_1/S_2 fails at a sampled h"
-            break
+    chiral_seen, problem = (sampled_agreement(rec, Hs) if in_S else
+                            (0, "the solver's H is not chiral, or its h not in S_1/S_2 as read"))
     return iff(ans.possible, ans_f.possible, problem,
                {"possible": ans.possible, "H": ans.H, "infinite_cameras": rec.infinite_cameras,
                 "sampled_H": len(Hs), "sampled_H_chiral": chiral_seen}, extra=not problem)
