@@ -126,7 +126,7 @@ def test_every_answer_is_rechecked_and_both_answers_occur():
         ans = make_chiral(rec)
         seen[ans.possible] += 1
         if ans.possible:
-            assert ans.strict  # here every chiral-able instance has a strict answer (all points finite, in front)
+            assert ans.strict  # always: the strict version of a feasible system is feasible (cheiral.py)
             assert certify.check_yes(rec.cameras, rec.points, ans.H)
             assert chiral_after(cams, pts, ans.H)
             assert ans.transformed.is_chiral() and ans.transformed.is_finite()
