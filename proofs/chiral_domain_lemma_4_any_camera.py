@@ -5,7 +5,7 @@ from _homography import cramer_identity, dot, generic
 
 from exactchiral.polynomials import cramer_center
 
-CLAIM = "chiral-domain/lemma-4/any-rank-3-camera"
+CLAIM = "chiral-domain/any-rank-3-cameras/lemma-4"
 STATEMENT = ("For any 3x4 A and H in GL_4 with last row h: det G' of A H^{-1} is delta h^T c(A), A H^{-1} (H q) = A q, "
              "and det(G') ((A H^{-1}) H q)_3 (H q)_4 = delta (h^T c(A)) (A q)_3 (h^T q).")
 ASSUMPTIONS = ["det H != 0 (H in GL_4); nothing is assumed of A (det G = 0 allowed, the identities hold for every "

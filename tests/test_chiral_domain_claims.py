@@ -28,7 +28,7 @@ KINDS = {
 #: instances), plus theorem-5/eq-8/collinear, split from the mixed erratum E13
 STATUS = {**{f"{PAPER}/{k}": "erratum" for k in KINDS}, **{f"{PAPER}/{k}": "proved" for k in (
     "lemma-4/1", "lemma-4/2", "lemma-4/3", "lemma-7/eq-21", "lemma-7/eq-22", "lemma-7/eq-23", "lemma-7/eq-24",
-    "lemma-7/eq-25-28", "lemma-9", "lemma-4/any-rank-3-camera")}, **{f"{PAPER}/{k}": "verified" for k in (
+    "lemma-7/eq-25-28", "lemma-9", "any-rank-3-cameras/lemma-4")}, **{f"{PAPER}/{k}": "verified" for k in (
     "definition-1", "definition-2", "definition-3", "definition-4/b-ij", "definition-4/degree",
     "definition-4/order-independent", "definition-4/well-defined", "definition-6", "definition-8", "example-1",
     "example-2", "figure-5/A", "figure-5/B", "lemma-1/closure-in-C", "lemma-1/collinear", "lemma-1/eq-38-40",
@@ -42,7 +42,7 @@ STATUS = {**{f"{PAPER}/{k}": "erratum" for k in KINDS}, **{f"{PAPER}/{k}": "prov
     "theorem-2/corollary", "theorem-3", "theorem-4", "theorem-5/eq-10", "theorem-6", "theorem-6/completion",
     "theorem-7", "theorem-8/nister", "theorem-8/remark-strict", "theorem-9",
     # the general form for any rank-3 cameras (issue 17; claims of ours, not the seed's)
-    "definition-6/any-rank-3-cameras", "theorem-6/any-rank-3-cameras")}}
+    "any-rank-3-cameras/definition-6", "any-rank-3-cameras/theorem-6")}}
 
 #: the claims whose statements are "iff"s (or pointwise set equalities checked as one): directions declared
 IFF = {f"{PAPER}/{k}" for k in (
@@ -51,7 +51,7 @@ IFF = {f"{PAPER}/{k}" for k in (
     "section-2/pointed-iff-dual-full-dimensional", "section-5.1.1/hartley-definition-21.3",
     "section-5.2/homographies-58-61", "theorem-1", "theorem-10", "theorem-10/equivalently", "theorem-11",
     "theorem-2", "theorem-6", "theorem-7", "theorem-8", "theorem-9",
-    "lemma-4/any-rank-3-camera", "definition-6/any-rank-3-cameras", "theorem-6/any-rank-3-cameras")}
+    "any-rank-3-cameras/lemma-4", "any-rank-3-cameras/definition-6", "any-rank-3-cameras/theorem-6")}
 
 
 def claims():

@@ -181,7 +181,7 @@ def test_the_finite_case_agrees_with_seed_000():
 
 
 def test_depth_sign_after_is_the_depth_in_the_new_frame():
-    """Seed 000 Lemma 4 for det G = 0 (the claim chiral-domain/lemma-4/any-rank-3-camera), against sympy."""
+    """Seed 000 Lemma 4 for det G = 0 (the claim chiral-domain/any-rank-3-cameras/lemma-4), against sympy."""
     src = RandomSource("rank3-lemma4")
     for _ in range(25):
         A = singular_camera(src)

@@ -38,7 +38,7 @@ def depth_sign_after(A: Camera, q, H: Matrix) -> int:
     and delta = det(H^{-1}): the depth sign of H q in A H^{-1} (seed 000 eq. (2)) when both are finite, 0 exactly
     when A H^{-1} is not finite (h^T c = 0), H q is at infinity (h^T q = 0) or q is on the principal plane
     (w = 0).  Valid for every rank-3 camera: det(G') = delta h^T c by Lemma 4 (claim
-    ``chiral-domain/lemma-4/any-rank-3-camera``)."""
+    ``chiral-domain/any-rank-3-cameras/lemma-4``)."""
     q = Vector(q)
     h = H.row(3)
     return sign(A.principal_plane.dot(q)) * sign(H.det()) * sign(h.dot(A.cramer_center)) * sign(h.dot(q))

@@ -5,13 +5,13 @@ Seed 000 states Lemma 4, Definition 6 and Theorem 6 for finite cameras, and thos
 det G = 0 in its frame; the question "which H makes it chiral?" needs finiteness of the result only.  The general
 form is this module's own claims, not the seed's:
 
-* ``chiral-domain/lemma-4/any-rank-3-camera`` (proved): for any rank-3 camera, det G of A H^{-1} is
+* ``chiral-domain/any-rank-3-cameras/lemma-4`` (proved): for any rank-3 camera, det G of A H^{-1} is
   delta h^T c (c the Cramer centre), A H^{-1} (H q) = A q and (H q)_4 = h^T q, so the depth sign of H q in
   A H^{-1} is sign(w delta (h^T c)(h^T q)) — Hartley's cheiral inequalities (seed 002 §4:7), with no det G != 0;
-* ``chiral-domain/definition-6/any-rank-3-cameras``: signable iff sign(w_ik) sign(w_jk) is constant in k, the
+* ``chiral-domain/any-rank-3-cameras/definition-6``: signable iff sign(w_ik) sign(w_jk) is constant in k, the
   same answer as seed 000's Definition 6 on (A G^{-1}, G Q) for a change of frame G making every camera finite
   (the sign matrices differ by one sign per camera);
-* ``chiral-domain/theorem-6/any-rank-3-cameras``: Theorem 6 with sigma_ik = e_i sign(w_ik) and the oriented
+* ``chiral-domain/any-rank-3-cameras/theorem-6``: Theorem 6 with sigma_ik = e_i sign(w_ik) and the oriented
   centres o_i of :mod:`exactchiral.chirality.reconstruction` — some H makes (A H^{-1}, H Q) chiral iff S_1 or
   S_2 so read is nonempty; the certified answer is the finite frame's answer, and chiral homographies
   correspond (H for (A, Q) iff H G^{-1} for (A G^{-1}, G Q)).
@@ -67,7 +67,7 @@ def gen_lemma_4(src) -> dict:
     return {"A": A, "H": H, "q": q, "point_kind": kind}
 
 
-@checks("chiral-domain/lemma-4/any-rank-3-camera", Source("000", SECTION, "Lemma 4 (2)-(3) for det G = 0; "
+@checks("chiral-domain/any-rank-3-cameras/lemma-4", Source("000", SECTION, "Lemma 4 (2)-(3) for det G = 0; "
                                                                         "seed 002 §4:7"), "lemma",
         "For any rank-3 camera A (det G = 0 allowed) with Cramer centre c, H in GL_4 with last row h, "
         "delta = det(H^{-1}), and q with w = (A q)_3: det G' of A H^{-1} is delta h^T c, A H^{-1} (H q) = A q and "
@@ -122,7 +122,7 @@ def _finite_version(inst):
     return inst["reconstruction"].transformed(inst["G"]).as_finite()
 
 
-@checks("chiral-domain/definition-6/any-rank-3-cameras", Source("000", SECTION, "Definition 6 / Lemma 5"),
+@checks("chiral-domain/any-rank-3-cameras/definition-6", Source("000", SECTION, "Definition 6 / Lemma 5"),
         "definition",
         "A reconstruction with any rank-3 cameras can be signed iff sign(w_ik) sign(w_jk) is constant in k; this "
         "is seed 000's Definition 6 on (A G^{-1}, G Q) for any G making every camera finite, the two sign "
@@ -158,7 +158,7 @@ def gen_theorem_6_any_frame(src) -> dict:
     return inst
 
 
-@checks("chiral-domain/theorem-6/any-rank-3-cameras", Source("000", SECTION, "Theorem 6; seed 002 §4:7"),
+@checks("chiral-domain/any-rank-3-cameras/theorem-6", Source("000", SECTION, "Theorem 6; seed 002 §4:7"),
         "theorem",
         "For a reconstruction with any rank-3 cameras, some H makes (A H^{-1}, H Q) chiral iff S_1 (11) or S_2 (12), "
         "read with sigma_ik = e_i sign(w_ik) and the oriented centres o_i, is nonempty; the answer is the one of "
