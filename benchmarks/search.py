@@ -4,17 +4,19 @@
    ``chiral-domain/two-view-signed-is-chiral`` and ``three-view-signed-is-chiral`` and the claim
    ``chiral-domain/lemma-4/2`` (``three-collinear-view-...`` is left out: it has a counterexample at try 2): serially, with ``workers=2``
    (local processes) and on a local Dask cluster (2 worker processes, 1 thread each), the same seed and the same
-   number of tries.  Printed: tries/s and the ratio to the serial run measured in this process.  The parallel runs
+   number of tries, best of ``--reps`` runs.  Printed: tries/s and the ratio to the serial run measured in this
+   process.  The parallel runs
    use wall-clock time (process time would not count the workers); on a 2-core machine shared with other work the
    ratios say more than the absolute rates.
 2. Time to first hit from scratch (seed 0, the claim's own generator, no witness handed in) for the printed forms
    of seed 000 Theorem 10, Lemma 1 (6) and Remark 4, seed 001 Table 1 T13 and seed 002 (5.7): the try index of the
    hit, the search time, and the time of shrinking with the default bound (``--shrink-evals 3000``).
 
-    python benchmarks/search.py [--tries 400] [--no-dask] [--no-shrink]
+    python benchmarks/search.py [--tries 2000] [--reps 3] [--no-dask] [--no-shrink]
 """
 
 import argparse
+import os
 import time
 
 from exactchiral import search as S
@@ -27,13 +29,17 @@ PRINTED = ["chiral-domain/theorem-10", "chiral-domain/lemma-1", "chiral-domain/r
            "hartley-mundy/equation-5.7"]
 
 
-def timed_search(name, tries, **kw):
-    t0 = time.perf_counter()
-    r = S.search(name, seed=0, max_tries=tries, **kw)
-    return time.perf_counter() - t0, r
+def timed_search(name, tries, reps: int = 1, **kw):
+    """The best wall time of ``reps`` runs (a shared machine's load spikes only ever slow a run) and the result."""
+    best, r = float("inf"), None
+    for _ in range(reps):
+        t0 = time.perf_counter()
+        r = S.search(name, seed=0, max_tries=tries, **kw)
+        best = min(best, time.perf_counter() - t0)
+    return best, r
 
 
-def throughput(tries: int, dask: bool) -> None:
+def throughput(tries: int, dask: bool, reps: int) -> None:
     cluster = None
     if dask:
         dd = optional_module("dask.distributed")
@@ -44,12 +50,12 @@ def throughput(tries: int, dask: bool) -> None:
     print(f"{'target':<52} {'serial':>10} {'workers=2':>16} {'dask (2 procs)':>18}")
     try:
         for name in TARGETS:
-            ts, rs = timed_search(name, tries)
-            tw, rw = timed_search(name, tries, workers=2)
+            ts, rs = timed_search(name, tries, reps)
+            tw, rw = timed_search(name, tries, reps, workers=2)
             assert (rs.hit, rs.tries) == (rw.hit, rw.tries), "workers changed the answer"
             row = f"{name:<52} {tries / ts:>7.1f}/s {tries / tw:>7.1f}/s ({ts / tw:4.2f}x)"
             if cluster is not None:
-                td, rd = timed_search(name, tries, scheduler=cluster.scheduler_address)
+                td, rd = timed_search(name, tries, reps, scheduler=cluster.scheduler_address)
                 assert (rs.hit, rs.tries) == (rd.hit, rd.tries), "dask changed the answer"
                 row += f" {tries / td:>7.1f}/s ({ts / td:4.2f}x)"
             print(row + ("" if not rs.hit else f"   hit at try {rs.index}"))
@@ -75,12 +81,17 @@ def first_hits(shrink: bool) -> None:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--tries", type=int, default=400)
+    ap.add_argument("--tries", type=int, default=2000, help="tries per run (the search hands out chunks of "
+                    f"{S.CHUNK}: a few chunks per worker are needed for the parallel runs to pay)")
+    ap.add_argument("--reps", type=int, default=3, help="runs per measurement; the best is printed")
     ap.add_argument("--no-dask", action="store_true")
     ap.add_argument("--no-shrink", action="store_true")
     a = ap.parse_args()
-    throughput(a.tries, not a.no_dask)
+    print("load average %.2f %.2f; %d cores (the parallel ratios cannot exceed the idle cores)"
+          % (*os.getloadavg()[:2], os.cpu_count() or 1))
+    throughput(a.tries, not a.no_dask, a.reps)
     first_hits(not a.no_shrink)
+    print("load average %.2f %.2f" % os.getloadavg()[:2])
 
 
 if __name__ == "__main__":
