@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import argparse
 import fnmatch
+import json
 import os
 import pathlib
 import re
@@ -32,6 +33,10 @@ import time
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 EQUIVALENTS = ROOT / "benchmarks" / "mutation_equivalents.txt"
+#: the verdicts of the last run (``--recheck`` updates the survivors' verdicts in place)
+SAVED = ROOT / "mutants" / "trust_core_results.json"
+#: statuses that count as survived (a mutant no test covers has survived too)
+SURVIVED = ("survived", "no tests", "suspicious")
 
 #: module key -> mutmut name patterns (mutmut names a mutant ``<module>.x_<function>__mutmut_<k>``, methods
 #: ``<module>.xǁ<Class>ǁ<method>__mutmut_<k>``)
@@ -39,10 +44,19 @@ TRUST_CORE = {
     "certificates": ["exactchiral.cones.certificates.*"],
     "certify": ["exactchiral.chirality.certify.*"],
     "membership": ["exactchiral.chirality.membership.*"],
+    "predicates": ["exactchiral.predicates.*"],
     "parse": ["exactchiral.parse.*"],
     "systems": ["exactchiral.cones.systems.*"],
-    "lp": ["exactchiral.cones.lp.*"],
-    "fourier_motzkin": ["exactchiral.cones.fourier_motzkin.*"],
+    # the solvers: the paths that turn a search result into the returned certificate (the simplex's pivoting, the
+    # constraint-generation loop and Fourier-Motzkin's redundancy pruning only search: whatever they find reaches
+    # the user through these functions, as a certificate the checkers verify, or as a witness checked exactly)
+    "lp": [f"exactchiral.cones.lp.x_{f}__*" for f in (
+        "solve_lp", "_parse_bound", "_parse_bounds", "_bound_rows", "_solve_general", "_split_multipliers",
+        "_package", "_resolve_hint")],
+    "fourier_motzkin": [f"exactchiral.cones.fourier_motzkin.{f}__*" for f in (
+        "xǁFMRowǁscaled", "xǁFMRowǁplus", "xǁFMRowǁis_contradiction", "x__normalise", "x__initial_rows",
+        "x__check_constant", "x__eliminate_equation", "x__eliminate_inequalities", "x__run", "x__certificate",
+        "x__parse", "x__pick", "x__back_substitute", "x_feasible")],
     "domain": [f"exactchiral.chirality.domain.x_{f}__*" for f in (
         "check_membership_witness", "check_membership_certificate", "check_emptiness_answer", "_mapping",
         "_sign_field", "eps_for")],
@@ -90,7 +104,7 @@ def module_of(name: str, modules) -> str | None:
 
 
 def report(modules, show: bool) -> int:
-    res = results()
+    res = json.loads(SAVED.read_text(encoding="utf-8")) if SAVED.exists() else results()
     eq = read_equivalents()
     rows, survivors = {}, []
     for name, status in res.items():
@@ -102,7 +116,7 @@ def report(modules, show: bool) -> int:
         r["mutants"] += 1
         if status in ("killed", "segfault", "caught by type check"):
             r["killed"] += 1
-        elif status in ("survived", "no tests", "suspicious"):  # a mutant no test covers has survived too
+        elif status in SURVIVED:
             if name in eq:
                 r["equivalent"] += 1
             else:
@@ -141,24 +155,49 @@ def report(modules, show: bool) -> int:
     return 0
 
 
+def run_mutmut(names, jobs: int, budget: float, log) -> float:
+    """Run mutmut on ``names`` (patterns or mutant names) under ``nice -n 10``; returns the wall minutes."""
+    env = dict(os.environ, HYPOTHESIS_PROFILE="ci",
+               PYTHONPATH=os.pathsep.join(filter(None, [str(ROOT / "benchmarks"), os.environ.get("PYTHONPATH")])))
+    env.setdefault("MUTATION_MAX_EXAMPLES", "20")
+    cmd = ["nice", "-n", "10", sys.executable, "-m", "mutmut", "run", "--max-children", str(jobs), *names]
+    t0 = time.perf_counter()
+    out = open(log, "w", encoding="utf-8") if log else subprocess.DEVNULL
+    try:
+        subprocess.run(cmd, cwd=ROOT, timeout=budget * 60, stdout=out, stderr=subprocess.STDOUT, env=env)
+        print(f"mutmut finished in {(time.perf_counter() - t0) / 60:.1f} min")
+    except subprocess.TimeoutExpired:
+        print(f"mutmut stopped at the {budget:.0f}-minute budget: the mutants not run are listed as such")
+    finally:
+        if log:
+            out.close()
+    return (time.perf_counter() - t0) / 60
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--modules", nargs="*", default=list(TRUST_CORE), choices=list(TRUST_CORE))
     ap.add_argument("--budget", type=float, default=60.0, help="wall-clock minutes for the mutmut run")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--report-only", action="store_true")
+    ap.add_argument("--recheck", action="store_true",
+                    help="re-run only the survivors of the saved full run (after adding tests) and merge")
+    ap.add_argument("--log", help="write mutmut's own output to this file")
     ap.add_argument("--show", action="store_true", help="print each survivor's diff")
     a = ap.parse_args()
-    if not a.report_only:
-        patterns = [p for key in a.modules for p in TRUST_CORE[key]]
-        t0 = time.perf_counter()
-        cmd = ["nice", "-n", "19", sys.executable, "-m", "mutmut", "run", "--max-children", str(a.jobs), *patterns]
-        try:
-            subprocess.run(cmd, cwd=ROOT, timeout=a.budget * 60, stdout=subprocess.DEVNULL,
-                           env=dict(os.environ, HYPOTHESIS_PROFILE="ci"))
-            print(f"mutmut finished in {(time.perf_counter() - t0) / 60:.1f} min")
-        except subprocess.TimeoutExpired:
-            print(f"mutmut stopped at the {a.budget:.0f}-minute budget: the mutants not run are listed as such")
+    if a.recheck:
+        saved = json.loads(SAVED.read_text(encoding="utf-8"))
+        eq = read_equivalents()
+        names = sorted(n for n, st in saved.items() if st in SURVIVED and n not in eq and module_of(n, a.modules))
+        print(f"re-running the {len(names)} survivors of the saved run")
+        run_mutmut(names, a.jobs, a.budget, a.log)
+        new = results()
+        merged = dict(saved)
+        merged.update({n: new[n] for n in names if new.get(n) not in (None, "not checked")})
+        SAVED.write_text(json.dumps(merged, indent=0, sort_keys=True), encoding="utf-8")
+    elif not a.report_only:
+        run_mutmut([p for key in a.modules for p in TRUST_CORE[key]], a.jobs, a.budget, a.log)
+        SAVED.write_text(json.dumps(results(), indent=0, sort_keys=True), encoding="utf-8")
     return report(a.modules, a.show)
 
 
