@@ -22,7 +22,9 @@ mutants (target >= 95%); then the survivors (``--show`` prints each survivor's d
 from __future__ import annotations
 
 import argparse
+import ast
 import fnmatch
+import hashlib
 import json
 import os
 import pathlib
@@ -81,6 +83,34 @@ def read_equivalents() -> dict:
             name, _, reason = line.partition("#")
             if name.strip():
                 out[name.strip()] = reason.strip()
+    return out
+
+
+def function_hashes(root: pathlib.Path, mutated: bool) -> dict:
+    """{mutmut function name (``module.x_f``, ``module.xǁCǁm``): hash of its code} for the trust-core files under
+    ``root``: the ``mutants/`` copy of the last run (``mutated``: the ``__mutmut_orig`` functions) or the source."""
+    out = {}
+    for path in sorted((root / "exactchiral").rglob("*.py")):
+        module = ".".join(path.relative_to(root).with_suffix("").parts)
+        if not any(p.startswith(module + ".") for ps in TRUST_CORE.values() for p in ps):
+            continue
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        for node in ast.walk(tree):
+            if not isinstance(node, (ast.Module, ast.ClassDef)):
+                continue
+            for fn in node.body:
+                if not isinstance(fn, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                    continue
+                if mutated:
+                    if not fn.name.endswith("__mutmut_orig"):
+                        continue
+                    name = fn.name[:-len("__mutmut_orig")]
+                elif isinstance(node, ast.ClassDef):
+                    name = f"x\u01c1{node.name}\u01c1{fn.name}"
+                else:
+                    name = f"x_{fn.name}"
+                code = ast.dump(ast.Module(body=fn.body, type_ignores=[])) + ast.dump(fn.args)
+                out[f"{module}.{name}"] = hashlib.sha256(code.encode()).hexdigest()[:16]
     return out
 
 
@@ -188,12 +218,19 @@ def main() -> int:
     if a.recheck:
         saved = json.loads(SAVED.read_text(encoding="utf-8"))
         eq = read_equivalents()
-        names = sorted(n for n, st in saved.items() if st in SURVIVED and n not in eq and module_of(n, a.modules))
-        print(f"re-running the {len(names)} survivors of the saved run")
-        run_mutmut(names, a.jobs, a.budget, a.log)
+        # a function whose code changed since the saved run (a fixed bug) has other mutants now: all of them run
+        before, now = function_hashes(ROOT / "mutants", True), function_hashes(ROOT, False)
+        changed = sorted(f for f in before if f in now and before[f] != now[f])
+        names = sorted(n for n, st in saved.items() if st in SURVIVED and n not in eq and module_of(n, a.modules)
+                       and n.rsplit("__mutmut_", 1)[0] not in changed)
+        patterns = [f"{f}__mutmut_*" for f in changed]
+        print(f"re-running the {len(names)} survivors of the saved run and every mutant of the {len(changed)} "
+              f"functions changed since: {', '.join(changed)}")
+        run_mutmut(names + patterns, a.jobs, a.budget, a.log)
         new = results()
-        merged = dict(saved)
+        merged = {n: st for n, st in saved.items() if n.rsplit("__mutmut_", 1)[0] not in changed}
         merged.update({n: new[n] for n in names if new.get(n) not in (None, "not checked")})
+        merged.update({n: st for n, st in new.items() if n.rsplit("__mutmut_", 1)[0] in changed})
         SAVED.write_text(json.dumps(merged, indent=0, sort_keys=True), encoding="utf-8")
     elif not a.report_only:
         run_mutmut([p for key in a.modules for p in TRUST_CORE[key]], a.jobs, a.budget, a.log)

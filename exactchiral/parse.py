@@ -371,7 +371,7 @@ def certificate_number(x, what: str = "certificate entry") -> fmpq:
     """``x`` as an exact ``fmpq`` for a checker, or :class:`CertificateFormatError` naming ``what``: bools,
     non-finite or non-numeric values, sequences and numbers beyond :data:`MAX_CERTIFICATE_BITS` are refused
     (the size is read from the representation, before any arithmetic)."""
-    if isinstance(x, bool) or type(x).__name__ == "bool_":
+    if isinstance(x, bool) or type(x).__name__ in ("bool_", "bool"):
         raise CertificateFormatError(f"{what}: a boolean ({x!r}) is not a number")
     if isinstance(x, int):
         _too_big(x, what)

@@ -37,7 +37,7 @@ def _small(n: int) -> int:
 def _F(x) -> Fraction:
     """The exact rational ``x`` denotes (int, Fraction, finite float, numeric string, fmpq / sympy Rational,
     numpy scalar), or a :class:`CertificateFormatError`."""
-    if isinstance(x, bool) or type(x).__name__ == "bool_":
+    if isinstance(x, bool) or type(x).__name__ in ("bool_", "bool"):
         raise CertificateFormatError(f"boolean {x!r} is not a number")
     if isinstance(x, Fraction):
         _small(x.numerator)

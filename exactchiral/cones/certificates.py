@@ -53,7 +53,7 @@ def _small(n: int, x) -> int:
 
 
 def _num(x):
-    if isinstance(x, bool) or type(x).__name__ == "bool_":
+    if isinstance(x, bool) or type(x).__name__ in ("bool_", "bool"):
         raise CertificateFormatError(f"boolean {x!r} is not a number")
     if isinstance(x, int):
         return _small(x, x)
@@ -149,13 +149,13 @@ def _mat(M, name: str, ncols: int | None) -> list:
 
 
 def _bool(x, name: str) -> bool:
-    if not isinstance(x, bool) and type(x).__name__ != "bool_":
+    if not isinstance(x, bool) and type(x).__name__ not in ("bool_", "bool"):
         raise CertificateFormatError(f"{name} must be True or False, got {x!r}")
     return bool(x)
 
 
 def _index(i, name: str) -> int:
-    if isinstance(i, bool) or type(i).__name__ == "bool_" or not (isinstance(i, int) or "int" in type(i).__name__):
+    if isinstance(i, bool) or type(i).__name__ in ("bool_", "bool") or not (isinstance(i, int) or "int" in type(i).__name__):
         raise CertificateFormatError(f"{name} must be an integer index, got {i!r}")
     try:
         return int(i)
