@@ -116,7 +116,8 @@ def test_an_unsignable_certificate_on_a_point_of_a_principal_plane_is_rejected()
     differ if that zero were read as a sign."""
     arr = Arrangement([Camera([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]]),
                        Camera([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, -2]])])
-    pts = [[0, 0, 1, 1], [0, 0, 2, 1]]
+    pts = [[0, 0, 3, 1], [0, 0, 2, 1]]       # in front of both cameras; on camera 2's principal plane
+    assert certify.check_no(arr, [[0, 0, 3, 1], [0, 0, 1, 1]], {"unsignable": (0, 1, 0, 1)})   # a right one
     assert not certify.check_no(arr, pts, {"unsignable": (0, 1, 0, 1)})
     assert not certify.check_no(arr, pts, {"unsignable": (1, 0, 1, 0)})
 
