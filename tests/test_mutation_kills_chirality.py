@@ -1,0 +1,127 @@
+"""The chirality checkers of :mod:`exactchiral.chirality.joint_image` and :mod:`~exactchiral.chirality.euclidean`
+on what their users hand them (issue 14, the survivors of the mutation run): certificates as plain lists or
+numpy arrays are read like the package's own matrices, wrong types are format errors that name the field, a
+preimage-line certificate is accepted only for a point whose preimage is a line, and a Gordan vector in
+another positive scale (fractions, zero entries for the other forms) proves the same."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+from flint import fmpq
+
+from exactchiral.chirality import joint_image as ji
+from exactchiral.chirality.euclidean import check_euclidean_answer
+from exactchiral.claims.chiral_domain import _joint_image as c4
+from exactchiral.errors import CertificateFormatError
+from exactchiral.numbers import Matrix, Vector
+
+from test_checkers_chirality import euclidean_rec
+
+
+# --- check_euclidean_answer ------------------------------------------------------------------------------------
+
+def test_euclidean_H_as_a_list_or_a_numpy_array_is_read_like_a_matrix():
+    rec, ans = euclidean_rec()
+    rows = [[x for x in r] for r in ans.H.rows()]
+    assert check_euclidean_answer(rec, replace(ans, H=rows))
+    assert check_euclidean_answer(rec, replace(ans, H=np.array(rows, dtype=object)))
+    assert not check_euclidean_answer(rec, replace(ans, H=rows[:3]))            # 3 x 4: another instance
+    assert not check_euclidean_answer(rec, replace(ans, H=[r[:3] for r in rows]))
+
+
+@pytest.mark.parametrize("change, words", [
+    (dict(possible="yes"), "possible must be True or False, got 'yes'"),
+    (dict(H="I"), "H must be a 4x4 matrix, got str"),
+    (dict(H={"a": 1}), "H must be a 4x4 matrix, got dict"),
+    (dict(H=None), "H must be a 4x4 matrix, got NoneType"),
+    (dict(H=[[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, "x", 0], [0, 0, 0, 1]]), "H row 2"),
+    (dict(camera_signs="+"), "camera_signs must be a list of the integers 1 and -1"),
+], ids=["possible", "str", "dict", "None", "row", "signs"])
+def test_euclidean_format_errors_name_the_field(change, words):
+    rec, ans = euclidean_rec()
+    with pytest.raises(CertificateFormatError, match=words):
+        check_euclidean_answer(rec, replace(ans, **change))
+
+
+# --- check_closure_certificate -----------------------------------------------------------------------------------
+
+def _closure():
+    arr = c4.lemma_1_counterexample()
+    p = [Vector([1, 0, 0]), Vector([0, 1, 0]), Vector([1, 1, 1])]
+    return arr, p, ji.decide_joint_image_closure(arr, p).certificate
+
+
+def test_a_closure_certificate_as_lists_or_numpy_is_read_like_a_matrix():
+    arr, p, Y = _closure()
+    rows = [list(r) for r in Y.rows()]
+    assert ji.check_closure_certificate(arr, p, rows)
+    assert ji.check_closure_certificate(arr, p, tuple(tuple(r) for r in rows))
+    assert ji.check_closure_certificate(arr, p, np.array(rows, dtype=object))
+    assert not ji.check_closure_certificate(arr, p, rows[:-1])
+
+
+@pytest.mark.parametrize("Y, words", [
+    ("Y", "Y must be a matrix \\(a list of rows\\), got str"),
+    (5, "Y must be a matrix \\(a list of rows\\), got int"),
+    ({"r": 1}, "Y must be a matrix \\(a list of rows\\), got dict"),
+    ([[1, 2], [1, "x"]], "Y row 1"),
+    ([[1, 2], [1]], "Y is ragged"),
+], ids=["str", "int", "dict", "entry", "ragged"])
+def test_closure_format_errors_name_the_field(Y, words):
+    arr, p, _ = _closure()
+    with pytest.raises(CertificateFormatError, match=words):
+        ji.check_closure_certificate(arr, p, Y)
+
+
+# --- the preimage-line certificate of check_chiral_answer ---------------------------------------------------------
+
+def _line():
+    arr = c4.collinear_e_outside()
+    e = ji.point_of_epipoles(arr)
+    x = ji.decide_chiral_joint_image(arr, e)
+    assert not x.inside and "line" in x.certificate and ji.check_chiral_answer(arr, e, x)
+    return arr, e, x
+
+
+def test_a_line_certificate_in_another_positive_scale_proves_the_same():
+    """Halved multipliers, and zero multipliers for every other form, are the same Gordan certificate."""
+    arr, e, x = _line()
+    g = x.certificate["line"]["gordan"]
+    labels = [lab for lab, _ in ji.forms(arr)]
+    halved = {lab: fmpq(1, 2) * fmpq(g[lab]) if lab in g else 0 for lab in labels}
+    assert any(v == 0 for v in halved.values()) or len(g) == len(labels)
+    assert ji.check_chiral_answer(arr, e, replace(x, certificate={"line": dict(x.certificate["line"],
+                                                                               gordan=halved)}))
+
+
+def test_a_line_certificate_with_an_unknown_form_or_a_negative_multiplier_is_rejected():
+    arr, e, x = _line()
+    line = x.certificate["line"]
+    g = dict(line["gordan"])
+    assert not ji.check_chiral_answer(arr, e, replace(x, certificate={"line": dict(line, gordan=dict(g, n_9=1))}))
+    lab = next(iter(g))
+    worse = dict(g, **{lab: -1})
+    assert not ji.check_chiral_answer(arr, e, replace(x, certificate={"line": dict(line, gordan=worse)}))
+
+
+def test_a_line_certificate_for_a_point_whose_preimage_is_not_a_line_is_rejected():
+    """A generic image point has a unique preimage (no line): the certificate of e's preimage line says nothing
+    about it."""
+    arr, e, x = _line()
+    p = ji.phi(arr, Vector([1, 2, 3, 1]))
+    assert not ji.check_chiral_answer(arr, p, replace(x, certificate={"line": x.certificate["line"]}))
+
+
+@pytest.mark.parametrize("line, words", [
+    (5, "a line certificate"),
+    ({"x": 1}, "a line certificate has a 'gordan' vector"),
+    ({"gordan": 3}, "gordan"),
+    ({"gordan": {"n_1": "x"}}, "gordan\\['n_1'\\]"),
+], ids=["not-a-mapping", "no-gordan", "gordan-not-a-mapping", "entry"])
+def test_line_certificate_format_errors_name_the_field(line, words):
+    arr, e, x = _line()
+    with pytest.raises(CertificateFormatError, match=words):
+        ji.check_chiral_answer(arr, e, replace(x, certificate={"line": line}))
