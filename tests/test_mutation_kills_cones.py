@@ -3,12 +3,15 @@ users hand them (issue 14, the survivors of the mutation run)."""
 
 from __future__ import annotations
 
+import re
+from fractions import Fraction
 from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
-from exactchiral.cones.certificates import check_feasibility, check_lp
+from exactchiral.cones.certificates import check_feasibility, check_lp, check_remark1
+from exactchiral.errors import CertificateFormatError
 
 FEASIBLE = {"n": 2, "strict": [[1, 0]], "nonstrict": [[0, 1]]}          # x > 0, y >= 0
 
@@ -24,3 +27,44 @@ def test_a_numpy_bool_answer_is_read_as_the_bool_it_is(flag):
     res = SimpleNamespace(status="optimal", x=[1], y_ub=[1], y_eq=[], y_lower=[0], y_upper=[0], value=1)
     assert check_lp(lp, res)
     assert not check_lp(dict(lp, maximize=np.False_), res)
+
+
+# --- check_remark1: every rejection says which condition failed --------------------------------------------------
+
+A1 = [[0, 1]]                       # y_2 = 0
+W1 = [[1, 0], [-1, 0]]              # y_1 >= eps and -y_1 >= eps: the optimum is 0
+R1 = dict(y=[0, 0], value=0, mu=[Fraction(1, 2), Fraction(1, 2)], z=[0])
+
+
+@pytest.mark.parametrize("change, reason", [
+    (dict(y=[0, 0, 0]), "y has length 3, expected 2"),
+    (dict(y=[0, 1]), "A y != 0 in row 0"),
+    (dict(value=Fraction(1, 2)), "y does not attain the value"),
+    (dict(mu=[1, 1]), "mu is not a probability vector"),
+    (dict(mu=[-1, 2]), "mu is not a probability vector"),
+    (dict(mu=[1, 0]), "sum mu_j w_j \\+ A\\^T z != 0"),
+    (dict(value=-1), "the dual proves value <= 0 but the reported value is not 0"),
+], ids=["length", "Ay", "attain", "sum-mu", "negative-mu", "combination", "value"])
+def test_remark1_rejections_give_the_failed_condition(change, reason):
+    assert check_remark1(A1, W1, SimpleNamespace(**R1)) is True
+    assert check_remark1(A1, W1, SimpleNamespace(**R1), explain=True) == (True, "ok")
+    ok, why = check_remark1(A1, W1, SimpleNamespace(**dict(R1, **change)), explain=True)
+    assert not ok and re.fullmatch(reason, why), why
+
+
+def test_remark1_y_of_another_dimension_is_rejected_without_generators():
+    """With no w_j the dimension comes from A: a y of another length is another instance's answer."""
+    assert check_remark1([[1, 0, 0]], [], SimpleNamespace(y=[0, 1, 0], value=1))
+    assert not check_remark1([[1, 0, 0]], [], SimpleNamespace(y=[0, 1], value=1))
+
+
+@pytest.mark.parametrize("A, W, change, words", [
+    ([[0, 1, 0]], W1, {}, "A has 3 columns but the w_j have 2 entries"),
+    ([[0, 1], [0]], W1, {}, "^A is ragged"),
+    (A1, W1, dict(y="ab"), "^y must be a sequence"),
+    (A1, W1, dict(mu=5), "^mu must be a sequence"),
+    (A1, W1, dict(z=5), "^z must be a sequence"),
+], ids=["columns", "A", "y", "mu", "z"])
+def test_remark1_format_errors_name_the_field(A, W, change, words):
+    with pytest.raises(CertificateFormatError, match=words):
+        check_remark1(A, W, SimpleNamespace(**dict(R1, **change)))
