@@ -221,14 +221,15 @@ def main() -> int:
         # a function whose code changed since the saved run (a fixed bug) has other mutants now: all of them run
         before, now = function_hashes(ROOT / "mutants", True), function_hashes(ROOT, False)
         changed = sorted(f for f in before if f in now and before[f] != now[f])
+        removed = {f for f in before if f not in now}           # dead code deleted since: its mutants are gone
         names = sorted(n for n, st in saved.items() if st in SURVIVED and n not in eq and module_of(n, a.modules)
                        and n.rsplit("__mutmut_", 1)[0] not in changed)
         patterns = [f"{f}__mutmut_*" for f in changed]
         print(f"re-running the {len(names)} survivors of the saved run and every mutant of the {len(changed)} "
-              f"functions changed since: {', '.join(changed)}")
+              f"functions changed since: {', '.join(changed)}; removed since: {', '.join(sorted(removed)) or '-'}")
         run_mutmut(names + patterns, a.jobs, a.budget, a.log)
         new = results()
-        merged = {n: st for n, st in saved.items() if n.rsplit("__mutmut_", 1)[0] not in changed}
+        merged = {n: st for n, st in saved.items() if n.rsplit("__mutmut_", 1)[0] not in set(changed) | removed}
         merged.update({n: new[n] for n in names if new.get(n) not in (None, "not checked")})
         merged.update({n: st for n, st in new.items() if n.rsplit("__mutmut_", 1)[0] in changed})
         SAVED.write_text(json.dumps(merged, indent=0, sort_keys=True), encoding="utf-8")

@@ -59,18 +59,6 @@ def _form_matrix(arr: Arrangement) -> list:
     return [list(l) for _, l in forms(arr)]
 
 
-def _float_matrix(Nq: list) -> np.ndarray:
-    """The forms as doubles (4 x (m+1)), each scaled by a positive factor (primitive integers times a power of two,
-    largest |entry| in [1, 2)): the float peer of the benchmark, and stage 1's matrix."""
-    return pr.prepare_forms(Nq).approx.T.copy()
-
-
-def _float_matrix(Nq: list) -> np.ndarray:
-    """The (scaled) forms as doubles, correctly rounded (entries below the normal range round to subnormals or 0:
-    covered by the bound); never overflows since every entry has |x| < 2."""
-    return np.array([[float(Fraction(int(x.p), int(x.q))) for x in col] for col in Nq]).T  # 4 x (m+1)
-
-
 def exact_form_signs(q_row, Nq: list) -> list:
     """Exact signs of l(q) for a float64 point q (read exactly) and the exact forms (pure rationals, no filter)."""
     qx = [fmpq(*Fraction(float(v)).as_integer_ratio()) for v in q_row]
