@@ -220,10 +220,11 @@ def main() -> int:
         eq = read_equivalents()
         # a function whose code changed since the saved run (a fixed bug) has other mutants now: all of them run
         before, now = function_hashes(ROOT / "mutants", True), function_hashes(ROOT, False)
-        changed = sorted(f for f in before if f in now and before[f] != now[f])
+        changed = sorted(f for f in before if f in now and before[f] != now[f]
+                         and module_of(f + "__mutmut_1", a.modules))
         removed = {f for f in before if f not in now}           # dead code deleted since: its mutants are gone
         names = sorted(n for n, st in saved.items() if st in SURVIVED and n not in eq and module_of(n, a.modules)
-                       and n.rsplit("__mutmut_", 1)[0] not in changed)
+                       and n.rsplit("__mutmut_", 1)[0] not in set(changed) | removed)
         patterns = [f"{f}__mutmut_*" for f in changed]
         print(f"re-running the {len(names)} survivors of the saved run and every mutant of the {len(changed)} "
               f"functions changed since: {', '.join(changed)}; removed since: {', '.join(sorted(removed)) or '-'}")
