@@ -5,9 +5,11 @@ coordinate of the point."""
 
 from __future__ import annotations
 
+import re
 from fractions import Fraction
 
 import numpy as np
+import pytest
 from flint import fmpq
 
 from exactchiral import predicates as pr
@@ -54,3 +56,54 @@ def test_exact_form_signs_read_every_coordinate():
                                        for col in Nq)]
     assert ref == [0, 0, 0, 1]                   # three points exactly on their planes
     assert mb.exact_form_signs(q, Nq) == ref
+
+
+def _forms_with_a_zero_form():
+    forms = forms_for_tests() + [[0, 0, 0, 0]]
+    return forms, pr.prepare_forms(forms)
+
+
+def test_form_signs_for_affine_and_homogeneous_points_agree_and_are_exact():
+    forms, F = _forms_with_a_zero_form()
+    Q4 = hard_points(forms_for_tests(), seed=5)
+    want = np.array([[exact_dot(f, q) for f in forms] for q in Q4])
+    assert (want[:, -1] == 0).all() and (want[:, :-1] == 0).sum() > 10
+    stats = pr.SignStats()
+    got = pr.form_signs(Q4, F, stats=stats)
+    assert got.dtype == np.int8 and got.shape == want.shape and np.array_equal(got, want)
+    assert stats.float + stats.eft + stats.exact == want.size and stats.float > 0
+    rows = [4, 0, 2]
+    assert np.array_equal(pr.form_signs(Q4, F, rows=rows), want[rows])
+    A3 = [[0.0, 7.0, 0.0], [0.0, 0.0, 5.0], [1.5, -2.0, 0.25], [0.0, 0.0, 0.0]]   # on planes 0 and 5, off, origin
+    want3 = np.array([[exact_dot(f, q + [1]) for f in forms] for q in A3])
+    assert want3[0, 0] == 0 and want3[1, 5] == 0
+    assert np.array_equal(pr.form_signs(np.array(A3), F), want3)             # (n, 3) means (x, y, z, 1)
+    assert np.array_equal(pr.form_signs(A3, F), want3)                       # a list of rows
+    assert np.array_equal(pr.form_signs(np.array([q + [1.0] for q in A3]), F), want3)
+
+
+def test_integer_points_are_read_as_their_values():
+    forms, F = _forms_with_a_zero_form()
+    P = np.array([[1, 2, 3], [-4, 0, 7], [0, 0, 0]], dtype=np.int64)
+    want = np.array([[exact_dot(f, list(q) + [1]) for f in forms] for q in P.tolist()])
+    assert np.array_equal(pr.form_signs(P, F), want)
+    fi = np.repeat(np.arange(len(forms)), 3)
+    pi = np.tile(np.arange(3), len(forms))
+    assert np.array_equal(pr.pair_signs(F, P, fi, pi), want.T.reshape(-1))
+
+
+def test_pair_signs_of_a_zero_form_are_zero():
+    forms, F = _forms_with_a_zero_form()
+    Q = hard_points(forms_for_tests(), seed=6)
+    z = len(forms) - 1
+    got = pr.pair_signs(F, Q, np.full(len(Q), z), np.arange(len(Q)))
+    assert got.dtype == np.int8 and not got.any()
+
+
+@pytest.mark.parametrize("shape", [(4, 2), (4, 5), (6,), (2, 3, 4)])
+def test_points_of_another_shape_are_refused_with_the_shape(shape):
+    forms, F = _forms_with_a_zero_form()
+    with pytest.raises(ValueError, match=re.escape(f"points must have shape (n, 3) or (n, 4), got {shape}")):
+        pr.form_signs(np.zeros(shape), F)
+    with pytest.raises(ValueError, match="points must have shape"):
+        pr.pair_signs(F, np.zeros(shape), np.array([0]), np.array([0]))
