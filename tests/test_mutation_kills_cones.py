@@ -10,7 +10,8 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from exactchiral.cones.certificates import check_feasibility, check_lp, check_remark1
+from exactchiral.cones.certificates import (check_cone_membership, check_dual_membership, check_dual_strict,
+                                            check_feasibility, check_lp, check_remark1)
 from exactchiral.errors import CertificateFormatError
 
 FEASIBLE = {"n": 2, "strict": [[1, 0]], "nonstrict": [[0, 1]]}          # x > 0, y >= 0
@@ -68,3 +69,53 @@ def test_remark1_y_of_another_dimension_is_rejected_without_generators():
 def test_remark1_format_errors_name_the_field(A, W, change, words):
     with pytest.raises(CertificateFormatError, match=words):
         check_remark1(A, W, SimpleNamespace(**dict(R1, **change)))
+
+
+# --- cone and dual-cone membership: the reasons and the field names ----------------------------------------------
+
+G2 = [[1, 0], [1, 1]]               # the cone between the x-axis and the diagonal
+
+
+@pytest.mark.parametrize("x, cert, reason", [
+    ([2, 1], ("in", [1, 1]), "ok"),
+    ([2, 1], ("in", [1, 1, 0]), "lambdas has length 3, expected 2"),
+    ([2, 1], ("in", [3, -1]), "a coefficient is negative"),
+    ([2, 1], ("in", [1, 2]), "the combination is not x"),
+    ([0, 1], ("out", [1, -1]), "ok"),
+    ([0, 1], ("out", [1, -1, 0]), "y has length 3, expected 2"),
+    ([0, 1], ("out", [-1, 0]), "y is not in the dual cone"),
+    ([0, 1], ("out", [0, 1]), "y does not separate x"),
+], ids=["in", "in-length", "in-negative", "in-combination", "out", "out-length", "out-dual", "out-separate"])
+def test_cone_membership_reasons(x, cert, reason):
+    assert check_cone_membership(G2, x, cert, explain=True) == (reason == "ok", reason)
+    assert check_cone_membership(G2, x, cert) is (reason == "ok")
+
+
+@pytest.mark.parametrize("call, words", [
+    (lambda: check_cone_membership(G2, "ab", ("in", [1, 1])), "^x must be a sequence"),
+    (lambda: check_cone_membership(G2, [2, 1], ("in", 5)), "^lambdas must be a sequence"),
+    (lambda: check_cone_membership(G2, [0, 1], ("out", 5)), "^y must be a sequence"),
+    (lambda: check_dual_membership(G2, "ab", ("in", None)), "^y must be a sequence"),
+    (lambda: check_dual_membership(G2, [1, 0], ("out", "0")), "the named generator must be an integer index"),
+    (lambda: check_dual_membership(G2, [1, 0, 0], ("in", None)), "y has length 3, the generators 2"),
+], ids=["x", "lambdas", "y", "dual-y", "dual-index", "dual-length"])
+def test_cone_format_errors_name_the_field(call, words):
+    with pytest.raises(CertificateFormatError, match=words):
+        call()
+
+
+@pytest.mark.parametrize("y, cert, weak, strict", [
+    ([1, 0], ("in", None), (True, "ok"), (True, "ok")),
+    ([1, -1], ("in", None), (True, "ok"), (False, "y^T u_i <= 0 for some generator")),
+    ([1, -2], ("in", None), (False, "y^T u_i < 0 for some generator"),
+     (False, "y^T u_i <= 0 for some generator")),
+    ([1, -1], ("out", 1), (False, "the named generator does not have y^T u_i < 0"), (True, "ok")),
+    ([1, -2], ("out", 1), (True, "ok"), (True, "ok")),
+    ([1, -2], ("out", 2), (False, "the named generator does not have y^T u_i < 0"),
+     (False, "the named generator does not have y^T u_i <= 0")),
+], ids=["interior", "boundary", "outside", "boundary-named", "outside-named", "index-past-the-end"])
+def test_dual_and_strict_dual_membership_decide_the_boundary_exactly(y, cert, weak, strict):
+    """y^T u_i = 0 is in K* and not in its strict set: the two checkers differ exactly there."""
+    assert check_dual_membership(G2, y, cert, explain=True) == weak
+    assert check_dual_strict(G2, y, cert, explain=True) == strict
+    assert check_dual_membership(G2, y, cert) is weak[0] and check_dual_strict(G2, y, cert) is strict[0]
