@@ -125,3 +125,46 @@ def test_line_certificate_format_errors_name_the_field(line, words):
     arr, e, x = _line()
     with pytest.raises(CertificateFormatError, match=words):
         ji.check_chiral_answer(arr, e, replace(x, certificate={"line": line}))
+
+
+# --- the D_A = {} route of the closure and chiral checkers ----------------------------------------------------
+
+def _empty():
+    from exactchiral.chirality import domain as dm
+
+    arr = c4.train_track_plus()
+    e = dm.nonempty(arr)
+    assert not e.nonempty
+    p = ji.phi(arr, Vector([1, 2, 3, 1]))
+    return arr, p, list(e.certificate)
+
+
+def test_an_empty_domain_certificate_proves_p_outside_the_chiral_closure():
+    arr, p, y = _empty()
+    cx = ji.decide_chiral_closure(arr, p)
+    assert not cx.inside and "domain_empty" in cx.certificate
+    assert ji.check_chiral_closure_certificate(arr, p, cx.certificate)
+    assert ji.check_chiral_closure_certificate(arr, p, {"domain_empty": y})
+    assert not ji.check_chiral_closure_certificate(arr, p, {"domain_empty": [0] * len(y)})
+    assert not ji.check_chiral_closure_certificate(arr, p, {"domain_empty": [-v for v in y]})
+    other = c4.stereo_pair()                           # D_A != {}: the same vector proves nothing there
+    assert not ji.check_chiral_closure_certificate(other, ji.phi(other, Vector([1, 2, 3, 1])),
+                                                   {"domain_empty": y[:len(ji.forms(other))]})
+
+
+def test_an_empty_domain_certificate_proves_p_outside_the_chiral_joint_image():
+    arr, p, y = _empty()
+    x = ji.decide_chiral_joint_image(arr, p)
+    assert not x.inside
+    assert ji.check_chiral_answer(arr, p, replace(x, certificate={"domain_empty": y}))
+    assert not ji.check_chiral_answer(arr, p, replace(x, certificate={"domain_empty": [0] * len(y)}))
+
+
+@pytest.mark.parametrize("cert, words", [
+    (5, "a closure certificate"),
+    ({"x": 1}, "a closure certificate has 'domain_empty', or 'a' and one 'b<j>' per camera"),
+], ids=["not-a-mapping", "no-route"])
+def test_closure_certificate_format_errors_name_the_field(cert, words):
+    arr, p, _ = _empty()
+    with pytest.raises(CertificateFormatError, match=words):
+        ji.check_chiral_closure_certificate(arr, p, cert)
