@@ -168,3 +168,20 @@ def test_closure_certificate_format_errors_name_the_field(cert, words):
     arr, p, _ = _empty()
     with pytest.raises(CertificateFormatError, match=words):
         ji.check_chiral_closure_certificate(arr, p, cert)
+
+
+# --- Definition 1 non-membership certificates: the field names -----------------------------------------------
+
+@pytest.mark.parametrize("cert, words", [
+    (5, "a Definition 1 certificate must be a mapping, got int"),
+    ({"s=+1": 5, "s=-1": {}}, "the certificate for s=\\+1 must be a mapping, got int"),
+    ({"s=+1": {"form": "n_1"}, "s=-1": [1]}, "the certificate for s=-1 must be a mapping, got list"),
+    ({"s=+1": {"gordan": [1, 2]}, "s=-1": {}}, "a Gordan vector \\{label: y_l\\} must be a mapping, got list"),
+], ids=["certificate", "s=+1", "s=-1", "gordan"])
+def test_definition_1_certificate_format_errors_name_the_field(cert, words):
+    from exactchiral.chirality import domain as dm
+
+    arr = c4.stereo_pair()
+    q = Vector([0, 0, -1, 1])               # behind both cameras: n_1(q) < 0, so s=+1 has a form certificate
+    with pytest.raises(CertificateFormatError, match=words):
+        dm.check_membership_certificate(q, arr, cert)
