@@ -98,7 +98,9 @@ def test_cone_membership_reasons(x, cert, reason):
     (lambda: check_dual_membership(G2, "ab", ("in", None)), "^y must be a sequence"),
     (lambda: check_dual_membership(G2, [1, 0], ("out", "0")), "the named generator must be an integer index"),
     (lambda: check_dual_membership(G2, [1, 0, 0], ("in", None)), "y has length 3, the generators 2"),
-], ids=["x", "lambdas", "y", "dual-y", "dual-index", "dual-length"])
+    (lambda: check_cone_membership(G2, [2, 1], 5), "a membership certificate is a pair \\(kind, data\\), got 5"),
+    (lambda: check_cone_membership(G2, [2, 1], ("maybe", [1])), "unknown certificate kind 'maybe'"),
+], ids=["x", "lambdas", "y", "dual-y", "dual-index", "dual-length", "pair", "kind"])
 def test_cone_format_errors_name_the_field(call, words):
     with pytest.raises(CertificateFormatError, match=words):
         call()

@@ -107,3 +107,13 @@ def test_points_of_another_shape_are_refused_with_the_shape(shape):
         pr.form_signs(np.zeros(shape), F)
     with pytest.raises(ValueError, match="points must have shape"):
         pr.pair_signs(F, np.zeros(shape), np.array([0]), np.array([0]))
+
+
+def test_a_nonfinite_point_is_refused_naming_its_row():
+    from exactchiral.errors import NotANumberError
+    from test_float_filter import arrangements
+
+    arr = arrangements()[1]
+    pts = np.array([[1.0, 2.0, 3.0, 1.0], [0.0, 0.0, 1.0, 1.0], [np.nan, 0.0, 0.0, 1.0], [np.inf, 0, 0, 1]])
+    with pytest.raises(NotANumberError, match=re.escape("row 2 of the points is not finite (NaN or infinity)")):
+        mb.members(pts, arr)

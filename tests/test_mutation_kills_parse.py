@@ -4,8 +4,11 @@ maximal denominator), numpy scalars and 0-d arrays, and the error messages that 
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pytest
+import sympy
 from flint import fmpq
 
 from exactchiral.errors import NotANumberError
@@ -50,3 +53,9 @@ def test_numpy_values_that_are_not_real_numbers_are_refused_with_the_reason(x, w
 def test_numpy_0d_arrays_are_read_as_their_scalar():
     assert to_rational(np.array(7)) == 7
     assert to_rational(np.array(0.1)) == fmpq(3602879701896397, 2 ** 55)
+
+
+@pytest.mark.parametrize("x", [sympy.sqrt(2), sympy.Float(0.5), sympy.Symbol("x")], ids=["sqrt2", "Float", "Symbol"])
+def test_sympy_non_rationals_are_refused_with_the_value(x):
+    with pytest.raises(NotANumberError, match=re.escape(f"sympy object {x!r} is not a rational number")):
+        to_rational(x)
