@@ -185,3 +185,79 @@ def test_definition_1_certificate_format_errors_name_the_field(cert, words):
     q = Vector([0, 0, -1, 1])               # behind both cameras: n_1(q) < 0, so s=+1 has a form certificate
     with pytest.raises(CertificateFormatError, match=words):
         dm.check_membership_certificate(q, arr, cert)
+
+
+# --- "inside" answers of check_chiral_answer and check_joint_image_answer -------------------------------------
+
+def _inside():
+    arr = c4.lemma_1_counterexample()
+    q = Vector([6, 0, fmpq(1, 2), 1])         # in front of all three cameras (0 < z < 1, x > 5)
+    p = ji.phi(arr, q)
+    x = ji.decide_chiral_joint_image(arr, p)
+    assert x.inside and ji.check_chiral_answer(arr, p, x)
+    return arr, p, x
+
+
+def test_an_inside_chiral_answer_needs_its_preimage_lambdas_and_domain_witness():
+    arr, p, x = _inside()
+    lam = list(x.lambdas)
+    assert not ji.check_chiral_answer(arr, p, replace(x, lambdas=Vector([0] + lam[1:])))
+    assert not ji.check_chiral_answer(arr, p, replace(x, preimage=Vector([1, 1, 1, 1])))
+    bad_witness = dict(x.domain_witness, s=-x.domain_witness["s"])
+    assert not ji.check_chiral_answer(arr, p, replace(x, domain_witness=bad_witness))
+    rows = [[fmpq(v) for v in x.preimage]]
+    assert ji.check_chiral_answer(arr, p, replace(x, preimage=rows[0], lambdas=lam))      # plain lists
+
+
+@pytest.mark.parametrize("change, words", [
+    (dict(inside="yes"), "inside must be True or False"),
+    (dict(preimage=[1, 2, "x"]), "preimage"),
+    (dict(lambdas="ab"), "lambdas"),
+], ids=["inside", "preimage", "lambdas"])
+def test_inside_chiral_answer_format_errors_name_the_field(change, words):
+    arr, p, x = _inside()
+    with pytest.raises(CertificateFormatError, match=words):
+        ji.check_chiral_answer(arr, p, replace(x, **change))
+
+
+def test_a_joint_image_certificate_naming_a_camera_past_the_end_is_rejected():
+    """camera = m names no camera; a y with y^T M(p) = 0 would satisfy every column condition that exists."""
+    arr = c4.lemma_1_counterexample()
+    pe = ji.E_point(arr, 0, [1, 2, 3])
+    out = ji.decide_joint_image(arr, pe)
+    assert not out.inside and ji.check_joint_image_answer(arr, pe, out)
+    M = ji.reconstruction_matrix(arr, ji.image_tuple(arr, pe))
+    left = M.T.nullspace()
+    assert left, "M(p) has a left kernel for m = 3"
+    y0 = list(left[0])
+    assert all(v == 0 for v in (Matrix([y0]) @ M).rows()[0])
+    for cam in (arr.m, arr.m + 1, -1):
+        assert not ji.check_joint_image_answer(arr, pe, replace(out, certificate={"camera": cam, "y": y0}))
+
+
+@pytest.mark.parametrize("change, words", [
+    (dict(inside=1), "inside must be True or False"),
+    (dict(certificate=[1]), "a joint-image certificate \\{camera, y\\} must be a mapping"),
+    (dict(certificate={"camera": 0}), "a joint-image certificate has the keys 'camera' and 'y'"),
+    (dict(certificate={"camera": "0", "y": [0] * 9}), "camera"),
+    (dict(certificate={"camera": 0, "y": "abc"}), "^y"),
+], ids=["inside", "mapping", "keys", "camera", "y"])
+def test_joint_image_certificate_format_errors_name_the_field(change, words):
+    arr = c4.lemma_1_counterexample()
+    pe = ji.E_point(arr, 0, [1, 2, 3])
+    out = ji.decide_joint_image(arr, pe)
+    with pytest.raises(CertificateFormatError, match=words):
+        ji.check_joint_image_answer(arr, pe, replace(out, **change))
+
+
+def test_joint_image_preimage_format_errors_name_the_field():
+    arr = c4.lemma_1_counterexample()
+    q = Vector([1, 2, 3, 1])
+    p = ji.phi(arr, q)
+    ans = ji.decide_joint_image(arr, p)
+    assert ans.inside
+    with pytest.raises(CertificateFormatError, match="preimage q"):
+        ji.check_joint_image_answer(arr, p, replace(ans, preimage="ab"))
+    with pytest.raises(CertificateFormatError, match="lambdas"):
+        ji.check_joint_image_answer(arr, p, replace(ans, lambdas=[1, "x", 1]))
+    assert not ji.check_joint_image_answer(arr, p, replace(ans, preimage=[1, 2]))      # another instance's length
