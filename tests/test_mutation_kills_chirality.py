@@ -261,3 +261,15 @@ def test_joint_image_preimage_format_errors_name_the_field():
     with pytest.raises(CertificateFormatError, match="lambdas"):
         ji.check_joint_image_answer(arr, p, replace(ans, lambdas=[1, "x", 1]))
     assert not ji.check_joint_image_answer(arr, p, replace(ans, preimage=[1, 2]))      # another instance's length
+
+
+def test_a_preimage_in_another_scale_with_its_lambdas_is_accepted():
+    """q and 3 q are the same point of P^3: (3 q, 3 lambda) is the same preimage; (3 q, lambda) is not one."""
+    arr = c4.lemma_1_counterexample()
+    q = Vector([1, 2, 3, 1])
+    p = ji.phi(arr, q)
+    ans = ji.decide_joint_image(arr, p)
+    lam = list(ans.lambdas)
+    q3, lam3 = [3 * v for v in ans.preimage], [3 * v for v in lam]
+    assert ji.check_joint_image_answer(arr, p, replace(ans, preimage=q3, lambdas=lam3))
+    assert not ji.check_joint_image_answer(arr, p, replace(ans, preimage=q3, lambdas=lam))

@@ -9,7 +9,7 @@ import re
 import numpy as np
 import pytest
 import sympy
-from flint import fmpq
+from flint import fmpq, fmpz
 
 from exactchiral.errors import NotANumberError
 from exactchiral.parse import MAX_BINARY_EXPONENT, to_rational
@@ -59,3 +59,10 @@ def test_numpy_0d_arrays_are_read_as_their_scalar():
 def test_sympy_non_rationals_are_refused_with_the_value(x):
     with pytest.raises(NotANumberError, match=re.escape(f"sympy object {x!r} is not a rational number")):
         to_rational(x)
+
+
+def test_integers_beyond_the_int_string_digit_limit_are_read_exactly_with_their_sign():
+    digits = "7" * 6000                     # more than sys.get_int_max_str_digits() (4300)
+    n = int(fmpz(digits))
+    assert to_rational("+" + digits) == n and to_rational("-" + digits) == -n and to_rational(digits) == n
+    assert to_rational(f"+{digits}/3") == fmpq(n, 3)
