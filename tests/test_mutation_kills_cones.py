@@ -121,3 +121,104 @@ def test_dual_and_strict_dual_membership_decide_the_boundary_exactly(y, cert, we
     assert check_dual_membership(G2, y, cert, explain=True) == weak
     assert check_dual_strict(G2, y, cert, explain=True) == strict
     assert check_dual_membership(G2, y, cert) is weak[0] and check_dual_strict(G2, y, cert) is strict[0]
+
+
+# --- check_lp: every certificate condition, at fractional boundaries, with the reason ---------------------------
+
+# max x1 + x2  s.t.  x1 + 2 x2 <= 4,  x1 - x2 = 1,  x1 >= 0 (a string bound), x2 <= 3 (a float bound)
+LP = {"c": [1, 1], "A_ub": [[1, 2]], "b_ub": [4], "A_eq": [[1, -1]], "b_eq": [1],
+      "bounds": [("0", None), (None, 3.0)]}
+OPT = dict(status="optimal", x=[2, 1], value=3, y_ub=[Fraction(2, 3)], y_eq=[Fraction(1, 3)], y_lower=[0, 0],
+           y_upper=[0, 0])
+# max x  s.t.  x <= -1,  x >= 0: infeasible
+INF_LP = {"c": [1], "A_ub": [[1]], "b_ub": [-1], "bounds": (0, None)}
+INF = dict(status="infeasible", farkas=SimpleNamespace(y_ub=[1], y_eq=[], y_lower=[-1], y_upper=[0]))
+# max x1  s.t.  x2 - x1 <= 0,  x1 >= 0,  x2 <= 5: unbounded along (1, 0)
+UNB_LP = {"c": [1, 0], "A_ub": [[-1, 1]], "b_ub": [0], "bounds": ((0, None), (None, 5))}
+UNB = dict(status="unbounded", x=[0, 0], ray=[1, 0])
+
+
+def _lp(q, res, **change):
+    return check_lp(q, SimpleNamespace(**dict(res, **change)), explain=True)
+
+
+@pytest.mark.parametrize("q, res, change, reason", [
+    (LP, OPT, {}, "ok"),
+    (LP, OPT, dict(x=[2, 1, 0]), "x has length 3, expected 2"),
+    (LP, OPT, dict(x=[3, 2]), "x violates inequality row 0"),
+    (LP, OPT, dict(x=[1, 1]), "x violates equality row 0"),
+    (LP, OPT, dict(x=[-1, -2]), "x_0 is below its lower bound"),
+    (LP, OPT, dict(y_ub=[Fraction(-2, 3)]), "an inequality multiplier has the wrong sign"),
+    (LP, OPT, dict(y_lower=[Fraction(1, 2), 0]), "lower-bound multiplier 0 is wrong .*"),
+    (LP, OPT, dict(y_lower=[0, Fraction(-1, 2)]), "lower-bound multiplier 1 is wrong .*"),
+    (LP, OPT, dict(y_upper=[Fraction(1, 2), 0]), "upper-bound multiplier 0 is wrong .*"),
+    (LP, OPT, dict(y_upper=[0, Fraction(-1, 2)]), "upper-bound multiplier 1 is wrong .*"),
+    (LP, OPT, dict(y_eq=[0]), "the duals do not combine the constraints into c"),
+    (LP, OPT, dict(y_ub=[Fraction(4, 3)], y_eq=[Fraction(2, 3)]), "the duals do not combine the constraints into c"),
+    (LP, OPT, dict(x=[1, 0], value=1), "primal and dual objective values differ"),
+    (LP, OPT, dict(value=4), "the reported value is not c\\^T x"),
+    (LP, OPT, dict(y_ub=[1, 0]), "y_ub has length 2, expected 1"),
+    (LP, OPT, dict(y_eq=[0, 0]), "y_eq has length 2, expected 1"),
+    (LP, OPT, dict(y_lower=[0]), "y_lower has length 1, expected 2"),
+    (LP, OPT, dict(y_upper=[0, 0, 0]), "y_upper has length 3, expected 2"),
+    (INF_LP, INF, {}, "ok"),
+    (INF_LP, INF, dict(farkas=None), "no Farkas certificate"),
+    (INF_LP, INF, dict(farkas=SimpleNamespace(y_ub=[1], y_eq=[], y_lower=[0], y_upper=[0])),
+     "the Farkas combination of the constraint rows is not zero"),
+    (INF_LP, INF, dict(farkas=SimpleNamespace(y_ub=[0], y_eq=[], y_lower=[0], y_upper=[0])),
+     "the Farkas combination of the right-hand sides is not negative"),
+    (UNB_LP, UNB, {}, "ok"),
+    (UNB_LP, UNB, dict(ray=[1, 0, 0]), "ray has length 3, expected 2"),
+    (UNB_LP, UNB, dict(x=[0]), "x has length 1, expected 2"),
+    (UNB_LP, UNB, dict(ray=[1, Fraction(3, 2)]), "the ray leaves inequality row 0"),
+    (UNB_LP, UNB, dict(ray=[1, Fraction(1, 2)]), "the ray leaves the bounds of x_1"),
+    (UNB_LP, UNB, dict(ray=[-1, -2]), "the ray leaves the bounds of x_0"),
+    (UNB_LP, UNB, dict(ray=[0, -1]), "the ray does not improve the objective"),
+    (dict(UNB_LP, maximize=False), UNB, dict(ray=[Fraction(1, 2), 0]), "the ray does not improve the objective"),
+    (dict(UNB_LP, maximize=False), UNB, dict(ray=[0, -1]), "the ray does not improve the objective"),
+    (dict(UNB_LP, c=[-1, 0], maximize=False), UNB, {}, "ok"),
+], ids=lambda v: None)
+def test_check_lp_decides_each_condition_and_names_it(q, res, change, reason):
+    ok, why = _lp(q, res, **change)
+    assert ok is (reason == "ok") and re.fullmatch(reason, why), why
+
+
+def test_an_lp_ray_that_leaves_an_equation_is_rejected():
+    q = dict(UNB_LP, A_eq=[[0, 1]], b_eq=[0])
+    assert _lp(q, UNB) == (True, "ok")
+    assert _lp(q, UNB, ray=[1, Fraction(-1, 2)]) == (False, "the ray leaves equality row 0")
+
+
+@pytest.mark.parametrize("q, words", [
+    (dict(LP, c="ab"), "^c must be a sequence"),
+    (dict(LP, A_ub=[[1, 2], [1]]), "^A_ub row 1 has 1 entries, expected 2"),
+    (dict(LP, A_eq=[[1, 2, 3]]), "^A_eq row 0 has 3 entries, expected 2"),
+    (dict(LP, b_ub="x"), "^b_ub must be a sequence"),
+    (dict(LP, b_eq="x"), "^b_eq must be a sequence"),
+    (dict(LP, b_ub=[4, 5]), "the question's b_ub has length 2, expected 1"),
+    (dict(LP, b_eq=[]), "the question's b_eq has length 0, expected 1"),
+    (dict(LP, bounds=[(0, None)] * 3), "bounds has 3 pairs, expected 2"),
+    (dict(LP, maximize="yes"), "^maximize must be True or False"),
+], ids=["c", "A_ub", "A_eq", "b_ub", "b_eq", "b_ub-length", "b_eq-length", "bounds", "maximize"])
+def test_a_malformed_lp_question_is_a_format_error_naming_the_field(q, words):
+    """A right-hand side of the wrong length used to escape as the checker's private exception."""
+    with pytest.raises(CertificateFormatError, match=words):
+        check_lp(q, SimpleNamespace(**OPT))
+
+
+def test_an_unknown_lp_status_is_a_format_error():
+    with pytest.raises(CertificateFormatError, match="unknown LP status 'done' \\(expected optimal, infeasible"):
+        check_lp(LP, SimpleNamespace(**dict(OPT, status="done")))
+
+
+@pytest.mark.parametrize("bounds", [[None, (None, 5)], ((0, float("inf")), (-float("inf"), 5))],
+                         ids=["None-pair", "infinities"])
+def test_lp_bounds_without_a_side_are_no_bound(bounds):
+    q = dict(UNB_LP, bounds=bounds)
+    assert _lp(q, UNB) == (True, "ok")
+    assert _lp(q, UNB, ray=[1, 1]) == (False, "the ray leaves the bounds of x_1")
+
+
+def test_a_malformed_system_question_is_a_format_error():
+    with pytest.raises(CertificateFormatError, match="the question's strict_rhs has length 2, expected 1"):
+        check_feasibility({"n": 1, "strict": [[1]], "strict_rhs": [1, 2]}, {"feasible": True, "witness": [2]})

@@ -212,12 +212,21 @@ def _bounds(bounds, n: int) -> tuple:
     return lo, hi
 
 
+def _question_vec(v, name: str, length: int) -> list:
+    """A right-hand side of the question: one of the wrong length is a malformed question (a format error, not
+    a rejected certificate)."""
+    try:
+        return _vec(v, name, length)
+    except _Fail as e:
+        raise CertificateFormatError(f"the question's {e}") from None
+
+
 def _lp_question(q: dict) -> tuple:
     c = _vec(q["c"], "c")
     n = len(c)
     Aub, Aeq = _mat(q.get("A_ub"), "A_ub", n), _mat(q.get("A_eq"), "A_eq", n)
-    bub = _vec(q.get("b_ub"), "b_ub", len(Aub)) if Aub else []
-    beq = _vec(q.get("b_eq"), "b_eq", len(Aeq)) if Aeq else []
+    bub = _question_vec(q.get("b_ub"), "b_ub", len(Aub)) if Aub else []
+    beq = _question_vec(q.get("b_eq"), "b_eq", len(Aeq)) if Aeq else []
     lo, hi = _bounds(q.get("bounds"), n)
     return c, Aub, bub, Aeq, beq, lo, hi, _bool(q.get("maximize", True), "maximize")
 
@@ -341,7 +350,8 @@ def _system_question(q: dict) -> tuple:
         for i, r in enumerate(rows_):
             if len(r) != n:
                 raise CertificateFormatError(f"{k} row {i} has {len(r)} entries, expected {n}")
-    rhs = [_vec(q.get(k + "_rhs"), k + "_rhs", len(b)) for k, b in zip(("strict", "nonstrict", "equal"), blocks)]
+    rhs = [_question_vec(q.get(k + "_rhs"), k + "_rhs", len(b))
+           for k, b in zip(("strict", "nonstrict", "equal"), blocks)]
     return n, blocks, rhs
 
 
