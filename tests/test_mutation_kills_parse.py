@@ -5,14 +5,17 @@ maximal denominator), numpy scalars and 0-d arrays, and the error messages that 
 from __future__ import annotations
 
 import re
+from decimal import Decimal
+from fractions import Fraction
 
 import numpy as np
 import pytest
 import sympy
 from flint import fmpq, fmpz
 
-from exactchiral.errors import NotANumberError
-from exactchiral.parse import MAX_BINARY_EXPONENT, to_rational
+from exactchiral.errors import CertificateFormatError, NotANumberError
+from exactchiral.parse import (MAX_BINARY_EXPONENT, MAX_CERTIFICATE_BITS, MAX_DECIMAL_EXPONENT, certificate_index,
+                               certificate_number, certificate_vector, to_rational)
 
 
 def test_hexadecimal_exponents_up_to_the_limit_are_read_exactly():
@@ -66,3 +69,59 @@ def test_integers_beyond_the_int_string_digit_limit_are_read_exactly_with_their_
     n = int(fmpz(digits))
     assert to_rational("+" + digits) == n and to_rational("-" + digits) == -n and to_rational(digits) == n
     assert to_rational(f"+{digits}/3") == fmpq(n, 3)
+
+
+# --- the certificate readers every checker shares ----------------------------------------------------------------
+
+BIG = 2 ** MAX_CERTIFICATE_BITS          # one bit too many
+
+
+@pytest.mark.parametrize("x, words", [
+    (np.True_, "gordan\\[n_1\\]: a boolean"),
+    (True, "gordan\\[n_1\\]: a boolean"),
+    (BIG, "^gordan\\[n_1\\]"), (fmpz(BIG), "^gordan\\[n_1\\]"),
+    (Fraction(BIG, 3), "^gordan\\[n_1\\]"), (Fraction(1, BIG), "^gordan\\[n_1\\]"),
+    (fmpq(BIG, 3), "^gordan\\[n_1\\]"), (fmpq(1, BIG), "^gordan\\[n_1\\]"),
+    (sympy.Rational(1, BIG), "^gordan\\[n_1\\]"),
+    ("7" * 200_000, "gordan\\[n_1\\]: a string of 200000 characters is too long for a number"),
+    (Decimal(f"1e{MAX_DECIMAL_EXPONENT + 1}"), "gordan\\[n_1\\]: .* has a decimal exponent beyond"),
+    (np.array([1, 2]), "gordan\\[n_1\\]: expected a number, got a ndarray"),
+    ([1], "gordan\\[n_1\\]: expected a number, got a list"),
+], ids=["np.bool", "bool", "int", "fmpz", "Fraction-num", "Fraction-den", "fmpq-num", "fmpq-den", "sympy-den",
+        "long-string", "decimal-exponent", "array", "list"])
+def test_a_refused_certificate_number_names_the_entry(x, words):
+    with pytest.raises(CertificateFormatError, match=words):
+        certificate_number(x, "gordan[n_1]")
+
+
+def test_certificate_numbers_at_the_limits_are_read():
+    assert certificate_number(Decimal(f"1e{MAX_DECIMAL_EXPONENT}")) == fmpq(10) ** MAX_DECIMAL_EXPONENT
+    assert certificate_number(Decimal("0.5")) == fmpq(1, 2) and certificate_number(Decimal("0")) == 0
+    assert certificate_number(np.array(3)) == 3                                  # a 0-d array is a number
+    edge = 2 ** (MAX_CERTIFICATE_BITS - 1)
+    assert certificate_number(fmpq(1, edge)) == fmpq(1, edge) and certificate_number(Fraction(edge, 3)) * 3 == edge
+
+
+@pytest.mark.parametrize("v, words", [
+    (5, "y: expected a sequence of numbers, got int"),
+    (np.zeros((2, 2)), "y: expected a 1-dimensional array, got shape \\(2, 2\\)"),
+    (object(), "y: object is not a sequence of numbers"),
+    ([1, "x"], "y\\[1\\]: string 'x' is not a number"),
+    ([0] * (MAX_CERTIFICATE_BITS + 1), f"y: {MAX_CERTIFICATE_BITS + 1} entries \\(refused unread\\)"),
+], ids=["int", "2-d", "object", "entry", "too-many"])
+def test_a_refused_certificate_vector_names_the_field(v, words):
+    with pytest.raises(CertificateFormatError, match=words):
+        certificate_vector(v, "y")
+
+
+def test_certificate_vectors_at_the_limits_are_read():
+    assert len(certificate_vector([0] * MAX_CERTIFICATE_BITS, "y")) == MAX_CERTIFICATE_BITS
+    assert certificate_vector(np.array([1, 2]), "y") == [1, 2]
+
+
+def test_certificate_indices_up_to_64_bits():
+    assert certificate_index(2 ** 64 - 1) == 2 ** 64 - 1 and certificate_index(np.int64(3)) == 3
+    with pytest.raises(CertificateFormatError, match=f"camera: {2 ** 64} is not an index"):
+        certificate_index(2 ** 64, "camera")
+    with pytest.raises(CertificateFormatError, match="camera: expected an integer index, got 1.0"):
+        certificate_index(1.0, "camera")
