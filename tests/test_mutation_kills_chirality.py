@@ -273,3 +273,54 @@ def test_a_preimage_in_another_scale_with_its_lambdas_is_accepted():
     q3, lam3 = [3 * v for v in ans.preimage], [3 * v for v in lam]
     assert ji.check_joint_image_answer(arr, p, replace(ans, preimage=q3, lambdas=lam3))
     assert not ji.check_joint_image_answer(arr, p, replace(ans, preimage=q3, lambdas=lam))
+
+
+# --- check_chiral_closure_witness: both routes with exactly their keys, and the field names --------------------
+
+def _centre_witness():
+    arr = c4.stereo_pair()
+    p = ji.E_point(arr, 1, [1, 2, 3])
+    cx = ji.decide_chiral_closure(arr, p)
+    assert cx.inside and cx.route == "centre"
+    return arr, p, {k: cx.witness[k] for k in ("j", "d", "mu", "eps", "interior")}
+
+
+def _preimage_witness():
+    arr = c4.stereo_pair()
+    p = ji.phi(arr, Vector([1, 2, 3, 1]))
+    cq = ji.decide_chiral_closure(arr, p)
+    assert cq.inside and cq.route == "preimage"
+    return arr, p, {k: cq.witness[k] for k in ("q", "lambdas", "definition_1")}
+
+
+def test_closure_witnesses_with_exactly_their_keys_are_accepted():
+    arr, p, w = _centre_witness()
+    assert ji.check_chiral_closure_witness(arr, p, w)
+    assert not ji.check_chiral_closure_witness(arr, p, dict(w, d=list(w["d"])[:3]))        # another instance
+    assert not ji.check_chiral_closure_witness(arr, p, dict(w, interior=list(w["interior"])[:3]))
+    arr, p, w = _preimage_witness()
+    assert ji.check_chiral_closure_witness(arr, p, w)
+
+
+@pytest.mark.parametrize("route, change, words", [
+    ("centre", None, "a closure witness must be a mapping"),
+    ("centre", dict(drop="eps"), "a centre-route witness has j, d, mu, eps and interior"),
+    ("centre", dict(j="0"), "^j"),
+    ("centre", dict(d="abcd"), "^d"),
+    ("centre", dict(interior=5), "^interior"),
+    ("centre", dict(mu="x"), "^mu"),
+    ("centre", dict(eps=[1]), "^eps"),
+    ("preimage", dict(drop="definition_1"), "a preimage-route witness has q, lambdas and definition_1"),
+    ("preimage", dict(q="abcd"), "^q"),
+    ("preimage", dict(lambdas=5), "^lambdas"),
+], ids=["mapping", "centre-keys", "j", "d", "interior", "mu", "eps", "preimage-keys", "q", "lambdas"])
+def test_closure_witness_format_errors_name_the_field(route, change, words):
+    arr, p, w = _centre_witness() if route == "centre" else _preimage_witness()
+    if change is None:
+        w = [w]
+    elif "drop" in change:
+        w = {k: v for k, v in w.items() if k != change["drop"]}
+    else:
+        w = dict(w, **change)
+    with pytest.raises(CertificateFormatError, match=words):
+        ji.check_chiral_closure_witness(arr, p, w)
