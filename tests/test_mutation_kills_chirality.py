@@ -324,3 +324,22 @@ def test_closure_witness_format_errors_name_the_field(route, change, words):
         w = dict(w, **change)
     with pytest.raises(CertificateFormatError, match=words):
         ji.check_chiral_closure_witness(arr, p, w)
+
+
+# --- cheiral.check_reduction_at at tau = -1 and at h^T c_1 sigma_1 = 1 exactly ------------------------------------
+
+def test_the_reduction_holds_for_h_and_minus_h_and_at_unit_scale():
+    """S_1, S_2 are symmetric under h -> -h and T_j are not: the reduction goes through tau = sign(h^T sigma_1 c_1);
+    both signs of tau, and the scale where tau h^T c_1 sigma_1 is exactly 1, are checked."""
+    from exactchiral.chirality.cheiral import check_reduction_at, in_printed_S, make_chiral
+    from exactchiral.chirality.reconstruction import sign_reconstruction
+    from test_checkers_chirality import _orthogonal_to, chiral_rec
+
+    for seed in range(3):
+        rec = sign_reconstruction(chiral_rec(seed)).signed
+        h = make_chiral(rec).h
+        assert in_printed_S(rec, h, 1) or in_printed_S(rec, h, 2)
+        t = h.dot(rec.cameras.centers[0]) * rec.signs()[0]
+        assert t != 0
+        for g in (h, -h, h / t, -(h / t), _orthogonal_to(rec.cameras.centers[1], h)):
+            assert check_reduction_at(rec, g), (seed, g)
