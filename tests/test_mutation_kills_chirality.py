@@ -7,6 +7,7 @@ another positive scale (fractions, zero entries for the other forms) proves the 
 from __future__ import annotations
 
 from dataclasses import replace
+from fractions import Fraction
 
 import numpy as np
 import pytest
@@ -15,7 +16,7 @@ from flint import fmpq
 from exactchiral.chirality import joint_image as ji
 from exactchiral.chirality.euclidean import check_euclidean_answer
 from exactchiral.claims.chiral_domain import _joint_image as c4
-from exactchiral.errors import CertificateFormatError
+from exactchiral.errors import CertificateFormatError, ShapeError
 from exactchiral.numbers import Matrix, Vector
 
 from test_checkers_chirality import euclidean_rec
@@ -343,3 +344,77 @@ def test_the_reduction_holds_for_h_and_minus_h_and_at_unit_scale():
         assert t != 0
         for g in (h, -h, h / t, -(h / t), _orthogonal_to(rec.cameras.centers[1], h)):
             assert check_reduction_at(rec, g), (seed, g)
+
+
+# --- check_epipolar_segment: the same set written differently is accepted, its field names on refusal ---------
+
+def _segment():
+    from exactchiral.chirality import epipolar_segment as es
+
+    arr = c4.example_2()
+    p1 = [-4, 0, 1]
+    seg = es.chiral_epipolar_segment(arr[0], arr[1], p1)
+    assert es.check_epipolar_segment(arr[0], arr[1], p1, seg)
+    return es, arr, p1, seg
+
+
+def test_a_segment_with_a_redundant_point_arc_is_the_same_set():
+    """A point arc inside the closure, listed first, changes no set: accepted; the same point arc where the
+    closure does not reach adds a point: rejected."""
+    es, arr, p1, seg = _segment()
+    (cl,) = seg.closure
+    assert cl.kind == "arc" and cl.start.s is not None and cl.end.s is not None
+    inside_s = (cl.start.s.a + cl.end.s.a) / 2 if not cl.through_infinity else cl.start.s.a + 1
+    pt = es.P1Point(es.QNum(Fraction(inside_s)))
+    point = es.Arc("point", pt, pt, (True, True), False)
+    assert es.check_epipolar_segment(arr[0], arr[1], p1, replace(seg, closure=[point, cl]))
+    assert es.check_epipolar_segment(arr[0], arr[1], p1, replace(seg, closure=[cl, point]))
+    outside_s = cl.start.s.a - 1 if not cl.through_infinity else (cl.start.s.a + cl.end.s.a) / 2
+    far = es.P1Point(es.QNum(Fraction(outside_s)))
+    assert not es.check_epipolar_segment(arr[0], arr[1], p1,
+                                         replace(seg, closure=[es.Arc("point", far, far, (True, True), False), cl]))
+
+
+def test_a_segment_on_another_line_or_with_points_off_it_is_rejected():
+    es, arr, p1, seg = _segment()
+    A1, A2 = arr[0], arr[1]
+    assert not es.check_epipolar_segment(A1, A2, p1, replace(seg, o=list(seg.o) + [0]))
+    assert not es.check_epipolar_segment(A1, A2, p1, replace(seg, v=list(seg.v)[:2]))
+    assert not es.check_epipolar_segment(A1, A2, p1, replace(seg, line=list(seg.line) + [1]))
+    assert not es.check_epipolar_segment(A1, A2, p1, replace(seg, line=Vector([1, 2, 3])))
+    off = seg.o + seg.line                  # not on the line (line . line != 0)
+    assert not es.check_epipolar_segment(A1, A2, p1, replace(seg, o=off))
+    assert not es.check_epipolar_segment(A1, A2, p1, replace(seg, v=off))
+
+
+@pytest.mark.parametrize("change, words", [
+    ("json", "an epipolar segment answer is an EpipolarSegment, got dict"),
+    (dict(closure="everything"), "closure must be a list of Arc, got str"),
+    (dict(matches=[1]), "matches\\[0\\] must be an Arc of kind arc, point or line"),
+    ("kind", "closure\\[0\\] must be an Arc of kind arc, point or line"),
+    ("closed", "closure\\[0\\]: closed is a pair of bools, through_infinity a bool"),
+    ("thru", "closure\\[0\\]: closed is a pair of bools, through_infinity a bool"),
+    ("start", "closure\\[0\\].start must be a P1Point, got tuple"),
+    ("end-s", "closure\\[0\\].end.s must be a QNum or None, got float"),
+    (dict(o="abc"), "^o"),
+    (dict(v=[1, "x", 0]), "^v"),
+], ids=["type", "closure", "matches", "kind", "closed", "thru", "start", "end-s", "o", "v"])
+def test_epipolar_segment_format_errors_name_the_field(change, words):
+    es, arr, p1, seg = _segment()
+    (cl,) = seg.closure
+    if change == "json":
+        seg = seg.to_json()
+    elif isinstance(change, dict):
+        seg = replace(seg, **change)
+    else:
+        bad = {"kind": dict(kind="ray"), "closed": dict(closed=(True, 1)), "thru": dict(through_infinity=0),
+               "start": dict(start=(0, 1)), "end-s": dict(end=replace(cl.end, s=0.5))}[change]
+        seg = replace(seg, closure=[replace(cl, **bad)])
+    with pytest.raises(CertificateFormatError, match=words):
+        es.check_epipolar_segment(arr[0], arr[1], p1, seg)
+
+
+def test_an_image_point_of_the_wrong_shape_is_named():
+    es, arr, p1, seg = _segment()
+    with pytest.raises(ShapeError, match="image point p_1 of P\\^2 has 3 homogeneous coordinates, got 2"):
+        es.check_epipolar_segment(arr[0], arr[1], [1, 2], seg)
