@@ -222,3 +222,39 @@ def test_lp_bounds_without_a_side_are_no_bound(bounds):
 def test_a_malformed_system_question_is_a_format_error():
     with pytest.raises(CertificateFormatError, match="the question's strict_rhs has length 2, expected 1"):
         check_feasibility({"n": 1, "strict": [[1]], "strict_rhs": [1, 2]}, {"feasible": True, "witness": [2]})
+
+
+# --- Fourier-Motzkin witnesses: the simplest point of each interval (the documented choice) ----------------------
+
+@pytest.mark.parametrize("strict, strict_rhs, nonstrict, nonstrict_rhs, x", [
+    ([[1]], ["5/2"], [], [], 3), ([], [], [[1]], [3], 3), ([[1]], [3], [], [], 4),
+    ([[-1]], ["5/2"], [], [], -3), ([], [], [[-1]], [3], -3), ([[-1]], [3], [], [], -4),
+    ([[1], [-1]], [-1, -1], [], [], 0), ([[1]], ["-5/2"], [], [], 0),
+    ([[1], [-1]], ["1/3", "-2/3"], [], [], "1/2"), ([], [], [[1], [-1]], ["1/3", "-1/3"], "1/3"),
+    ([[1]], [2], [[-1]], [-3], 3), ([[-1]], [-3], [[1]], [2], 2),
+], ids=["x>5/2", "x>=3", "x>3", "x<-5/2", "x<=-3", "x<-3", "|x|<1", "x>-5/2", "1/3<x<2/3", "x=1/3",
+        "2<x<=3", "2<=x<3"])
+def test_fourier_motzkin_witness_is_the_simplest_point(strict, strict_rhs, nonstrict, nonstrict_rhs, x):
+    from flint import fmpq
+
+    from exactchiral.cones import fourier_motzkin as fm
+
+    q = lambda v: [fmpq(*map(int, str(t).split("/"))) if "/" in str(t) else fmpq(int(t)) for t in v]  # noqa: E731
+    r = fm.feasible(strict=strict or None, strict_rhs=q(strict_rhs) or None, nonstrict=nonstrict or None,
+                    nonstrict_rhs=q(nonstrict_rhs) or None, n=1)
+    assert r.feasible and list(r.witness) == q([x])
+    for chernikov in (True, False):
+        assert fm.feasible(strict=strict or None, strict_rhs=q(strict_rhs) or None, nonstrict=nonstrict or None,
+                           nonstrict_rhs=q(nonstrict_rhs) or None, n=1, chernikov=chernikov).witness == r.witness
+
+
+def test_fourier_motzkin_two_variables_back_substitute_exactly():
+    """x + y > 1, x - y >= 0, y >= 1/2: y is picked first (its interval [1/2, inf) gives 1), then x > 0, x >= 1."""
+    from exactchiral.cones import fourier_motzkin as fm
+    from exactchiral.cones.certificates import check_feasibility
+
+    q = {"n": 2, "strict": [[1, 1]], "strict_rhs": [1], "nonstrict": [[1, -1], [0, 2]], "nonstrict_rhs": [0, 1]}
+    r = fm.feasible(**q)
+    assert r.feasible and check_feasibility(q, {"feasible": True, "witness": list(r.witness)})
+    x, y = r.witness
+    assert x + y > 1 and x - y >= 0 and 2 * y >= 1

@@ -117,3 +117,23 @@ def test_a_nonfinite_point_is_refused_naming_its_row():
     pts = np.array([[1.0, 2.0, 3.0, 1.0], [0.0, 0.0, 1.0, 1.0], [np.nan, 0.0, 0.0, 1.0], [np.inf, 0, 0, 1]])
     with pytest.raises(NotANumberError, match=re.escape("row 2 of the points is not finite (NaN or infinity)")):
         mb.members(pts, arr)
+
+
+def test_forms_given_as_fmpq_fraction_int_float_or_exact_strings_prepare_alike():
+    """prepare_forms takes any exact scalar; the same rational in another type gives the same exact signs."""
+    import sympy
+
+    base = [[Fraction(1, 3), Fraction(-2, 7), 5, Fraction(1, 2)], [3, -1, 2, 7], [0, 0, 0, 0]]
+    variants = [
+        base,
+        [[fmpq(int(Fraction(x).numerator), int(Fraction(x).denominator)) for x in f] for f in base],
+        [[sympy.Rational(Fraction(x).numerator, Fraction(x).denominator) for x in f] for f in base],
+        [[x if Fraction(x).denominator != 1 else float(x) for x in f] for f in base],
+    ]
+    pts = np.array([[3.0, 7.0, 0.0, 2.0], [1.0, 2.0, 3.0, 4.0], [-1.0, 0.5, 0.25, 1.0]])   # the first on plane 0
+    want = np.array([[exact_dot(f, q) for f in base] for q in pts])
+    assert want[0, 0] == 0
+    for forms in variants:
+        F = pr.prepare_forms(forms)
+        assert np.array_equal(F.zero, [False, False, True])
+        assert np.array_equal(pr.form_signs(pts, F), want)
