@@ -258,3 +258,45 @@ def test_fourier_motzkin_two_variables_back_substitute_exactly():
     assert r.feasible and check_feasibility(q, {"feasible": True, "witness": list(r.witness)})
     x, y = r.witness
     assert x + y > 1 and x - y >= 0 and 2 * y >= 1
+
+
+# --- solve_lp: its input handling, and every status certified on bounded / free / mixed variables ---------------
+
+def _solve(q, **kw):
+    from exactchiral.cones.lp import solve_lp
+
+    return solve_lp(q["c"], A_ub=q.get("A_ub"), b_ub=q.get("b_ub"), A_eq=q.get("A_eq"), b_eq=q.get("b_eq"),
+                    bounds=q.get("bounds"), maximize=q.get("maximize", True), **kw)
+
+
+@pytest.mark.parametrize("q, status, value", [
+    (LP, "optimal", 3), (dict(LP, maximize=False, bounds=[(0, None), (-1, 3.0)]), "optimal", -1),
+    (INF_LP, "infeasible", None), (UNB_LP, "unbounded", None),
+    (dict(UNB_LP, bounds=[None, (float("-inf"), 5)]), "unbounded", None),
+    (dict(UNB_LP, bounds=((0, float("inf")), (-float("inf"), 5))), "unbounded", None),
+    (dict(UNB_LP, maximize=False), "optimal", 0), ({"c": [1, -1], "bounds": (0, 1)}, "optimal", 1),
+    ({"c": [1], "bounds": [(1, 0)]}, "infeasible", None),
+], ids=["optimal", "min", "infeasible", "unbounded", "None-pair", "infinities", "min-bounded", "one-pair",
+        "empty-interval"])
+def test_solve_lp_answers_carry_certificates_the_checker_accepts(q, status, value):
+    for hint in ("auto", None):
+        r = _solve(q, hint=hint)
+        assert r.status == status and (value is None or r.value == value)
+        assert check_lp(q, r, explain=True) == (True, "ok")
+
+
+@pytest.mark.parametrize("kw, words", [
+    (dict(c=[]), "c is empty"),
+    (dict(c=[1, 1], A_ub=[[1, 1]]), "b_ub is missing"),
+    (dict(c=[1, 1], A_eq=[[1, 1]]), "b_eq is missing"),
+    (dict(c=[1, 1], bounds=[(0, 1)] * 3), "bounds has 3 pairs, expected one \\(lo, hi\\) pair per variable \\(2\\)"),
+    (dict(c=[1, 1], bounds=[(0, 1), (0, 1, 2)]), "bounds\\[1\\] = \\(0, 1, 2\\) is not a \\(lo, hi\\) pair"),
+    (dict(c=[1, 1], bounds=[(0, 1), 5]), "bounds\\[1\\] = 5 is not a \\(lo, hi\\) pair"),
+    (dict(c=[1], hint="fast"), "hint must be 'auto', 'highs' or None, got 'fast'"),
+], ids=["empty", "A_ub", "A_eq", "pairs", "triple", "scalar", "hint"])
+def test_solve_lp_bad_input_is_named(kw, words):
+    from exactchiral.cones.lp import solve_lp
+    from exactchiral.errors import InputError
+
+    with pytest.raises(InputError, match=words):
+        solve_lp(**kw)
