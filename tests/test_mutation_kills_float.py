@@ -137,3 +137,24 @@ def test_forms_given_as_fmpq_fraction_int_float_or_exact_strings_prepare_alike()
         F = pr.prepare_forms(forms)
         assert np.array_equal(F.zero, [False, False, True])
         assert np.array_equal(pr.form_signs(pts, F), want)
+
+
+def test_members_of_decimal_points_use_their_exact_values():
+    """z = 0.3 lies on camera 1's principal plane 10 z = 3; its double lies just below it.  Read exactly the
+    point is in D_A (every form >= 0, one = 0); as the double it is not (n_1 < 0 < n_2)."""
+    from exactchiral.geometry import Arrangement, Camera
+
+    arr = Arrangement([Camera([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 10, -3]]),
+                       Camera([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]])])
+    pts = np.array([[0.5, 0.25, 0.3, 1.0], [0.5, 0.25, 0.5, 1.0]])
+    exact = [[Fraction("0.5"), Fraction("0.25"), Fraction("0.3"), Fraction(1)], [Fraction("0.5"), Fraction("0.25"),
+                                                                                 Fraction("0.5"), Fraction(1)]]
+    assert mb.members(pts, arr, exact_point=lambda k: exact[k]).inside.tolist() == [True, True]
+    assert mb.members(pts, arr).inside.tolist() == [False, True]
+
+
+def test_members_of_no_points():
+    from test_float_filter import arrangements
+
+    out = mb.members(np.zeros((0, 4)), arrangements()[1])
+    assert out.inside.shape == (0,)
