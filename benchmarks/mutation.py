@@ -1,22 +1,33 @@
 """Mutation testing of the trust core (issue 14), outside CI: mutmut on the checkers and what they rest on.
 
-The trust core is every function of the checker modules (``cones/certificates.py``, ``chirality/certify.py``),
-of the exact solvers the checkers' answers come from (``cones/lp.py``, ``cones/systems.py``,
-``cones/fourier_motzkin.py``), of the float filter (``chirality/membership.py``) and of the input parsers
-(``parse.py``), and the checker functions (with their helpers) of ``chirality/domain.py``, ``joint_image.py``,
-``euclidean.py``, ``reconstruction.py``, ``cheiral.py`` and ``epipolar_segment.py``.  mutmut's configuration
-(files, test selection, disabled mutation types) is in pyproject.toml, ``[tool.mutmut]``; its ``mutants/``
-directory is git-ignored.
+The trust core: every function of the checker modules (``cones/certificates.py``, ``chirality/certify.py``), of
+the float filter (``chirality/membership.py``, ``predicates.py``), of the input parsers (``parse.py``) and of
+``cones/systems.py``; the solvers' certificate paths (``cones/lp.py``: ``solve_lp``, its bounds, ``_solve_general``,
+``_split_multipliers``, ``_package``; ``cones/fourier_motzkin.py``: the rows' multiplier histories, the elimination
+steps, ``_certificate``, the back-substitution and ``feasible`` -- the simplex's pivoting, its constraint
+generation and Fourier-Motzkin's redundancy pruning only search, and what they find reaches the user as a
+certificate the checkers verify or a witness checked exactly); and the checker functions (with their helpers) of
+``chirality/domain.py``, ``joint_image.py``, ``euclidean.py``, ``reconstruction.py``, ``cheiral.py`` and
+``epipolar_segment.py``.  See :data:`TRUST_CORE`.
+
+What makes it fit the budget (``[tool.mutmut]`` in pyproject.toml): mutmut 3 runs, for each mutant, only the tests
+that call the mutated function (recorded in its stats run), fastest first and stopping at the first failure; the
+test selection is the trust core's own test files; every property test runs at most ``MUTATION_MAX_EXAMPLES``
+(20) hypothesis examples under mutation (``benchmarks/mutation_plugin.py``); a mutant whose tests run 3x longer
+than measured (+ 2 s each side) is stopped and counted as a timeout; string contents are not mutated.
+``mutants/`` is git-ignored.
 
 Prints, per module and in total: the number of mutants, killed, survived, timed out, not run; the **raw kill
 rate** (killed / run), the mutants marked equivalent (``benchmarks/mutation_equivalents.txt``: one mutant name per
 line, ``#`` and a one-line reason after it; at most 3% of all mutants) and the kill rate over the non-equivalent
-mutants (target >= 95%); then the survivors (``--show`` prints each survivor's diff).
+mutants (target >= 95%); then the survivors (``--show`` prints each survivor's diff), the wall time and the CPU
+time of the run (on a shared machine the CPU time / 2 is what the run takes on 2 free cores).
 
     pip install -e '.[mutation]'
     python benchmarks/mutation.py                      # everything, 60-minute budget, 2 workers
     python benchmarks/mutation.py --modules certify domain --budget 15
-    python benchmarks/mutation.py --report-only        # re-read the last results
+    python benchmarks/mutation.py --recheck            # after adding tests: re-run only the saved survivors
+    python benchmarks/mutation.py --report-only        # re-read the saved results
 """
 
 from __future__ import annotations
@@ -29,6 +40,7 @@ import json
 import os
 import pathlib
 import re
+import resource
 import subprocess
 import sys
 import time
@@ -192,6 +204,7 @@ def run_mutmut(names, jobs: int, budget: float, log) -> float:
     env.setdefault("MUTATION_MAX_EXAMPLES", "20")
     cmd = ["nice", "-n", "10", sys.executable, "-m", "mutmut", "run", "--max-children", str(jobs), *names]
     t0 = time.perf_counter()
+    cpu0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     out = open(log, "w", encoding="utf-8") if log else subprocess.DEVNULL
     try:
         subprocess.run(cmd, cwd=ROOT, timeout=budget * 60, stdout=out, stderr=subprocess.STDOUT, env=env)
@@ -201,6 +214,10 @@ def run_mutmut(names, jobs: int, budget: float, log) -> float:
     finally:
         if log:
             out.close()
+    cpu1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (cpu1.ru_utime - cpu0.ru_utime) + (cpu1.ru_stime - cpu0.ru_stime)
+    print(f"wall {(time.perf_counter() - t0) / 60:.1f} min, CPU {cpu / 60:.1f} min (mutmut and its workers): "
+          f"{cpu / 120:.1f} min on 2 free cores")
     return (time.perf_counter() - t0) / 60
 
 
