@@ -41,6 +41,7 @@ import os
 import pathlib
 import re
 import resource
+import signal
 import subprocess
 import sys
 import time
@@ -206,10 +207,19 @@ def run_mutmut(names, jobs: int, budget: float, log) -> float:
     t0 = time.perf_counter()
     cpu0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     out = open(log, "w", encoding="utf-8") if log else subprocess.DEVNULL
+    # its own session, so that at the budget mutmut and its forked workers stop together (SIGINT: mutmut stops
+    # its workers and keeps every verdict it has)
+    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=out, stderr=subprocess.STDOUT, env=env, start_new_session=True)
     try:
-        subprocess.run(cmd, cwd=ROOT, timeout=budget * 60, stdout=out, stderr=subprocess.STDOUT, env=env)
+        proc.wait(timeout=budget * 60)
         print(f"mutmut finished in {(time.perf_counter() - t0) / 60:.1f} min")
     except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGINT)
+        try:
+            proc.wait(timeout=120)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
         print(f"mutmut stopped at the {budget:.0f}-minute budget: the mutants not run are listed as such")
     finally:
         if log:
