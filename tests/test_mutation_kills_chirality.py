@@ -418,3 +418,37 @@ def test_an_image_point_of_the_wrong_shape_is_named():
     es, arr, p1, seg = _segment()
     with pytest.raises(ShapeError, match="image point p_1 of P\\^2 has 3 homogeneous coordinates, got 2"):
         es.check_epipolar_segment(arr[0], arr[1], [1, 2], seg)
+
+
+def _arc(es, a, b, closed=(True, True)):
+    return es.Arc("arc", es.P1Point(es.QNum(Fraction(a))), es.P1Point(es.QNum(Fraction(b))), closed, False)
+
+
+def test_a_segment_claiming_a_tiny_extra_arc_anywhere_is_rejected():
+    """The claimed closure is [-3/13, 10/13]; an extra arc [2, 2 + 1/1000] (listed first, or last) or a gap
+    (0, 1/2) cut out of it changes the set, and the checker samples every claimed end and every cell."""
+    es, arr, p1, seg = _segment()
+    (cl,) = seg.closure
+    assert (cl.start.s.a, cl.end.s.a) == (Fraction(-3, 13), Fraction(10, 13))
+    extra = _arc(es, 2, Fraction(2001, 1000))
+    for closure in ([extra, cl], [cl, extra], [_arc(es, -5, Fraction(-4999, 1000)), cl]):
+        assert not es.check_epipolar_segment(arr[0], arr[1], p1, replace(seg, closure=closure))
+    cut = [_arc(es, Fraction(-3, 13), 0), _arc(es, Fraction(1, 2), Fraction(10, 13))]
+    assert not es.check_epipolar_segment(arr[0], arr[1], p1, replace(seg, closure=cut))
+    split = [_arc(es, Fraction(-3, 13), 0), _arc(es, 0, Fraction(10, 13))]     # the same set in two pieces
+    assert es.check_epipolar_segment(arr[0], arr[1], p1, replace(seg, closure=split))
+
+
+def test_the_segment_checker_does_not_trust_the_closure_decision_it_calls(monkeypatch):
+    """It re-checks the closure answer for (p_1, e_21) it obtains; a wrong one makes it reject."""
+    es, arr, p1, seg = _segment()
+    real = ji.decide_chiral_closure
+
+    def wrong(a, p):
+        ans = real(a, p)
+        return replace(ans, inside=not ans.inside, witness={"j": 0, "d": [0, 0, 0, 0], "mu": 1, "eps": 1,
+                                                             "interior": [0, 0, 0, 1]},
+                       certificate={"domain_empty": [1] * len(ji.forms(a))})
+
+    monkeypatch.setattr(ji, "decide_chiral_closure", wrong)
+    assert not es.check_epipolar_segment(arr[0], arr[1], p1, seg)
