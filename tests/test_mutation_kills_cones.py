@@ -4,11 +4,14 @@ users hand them (issue 14, the survivors of the mutation run)."""
 from __future__ import annotations
 
 import re
+from decimal import Decimal
 from fractions import Fraction
 from types import SimpleNamespace
 
 import numpy as np
 import pytest
+import sympy
+from flint import fmpq, fmpz
 
 from exactchiral.cones.certificates import (check_cone_membership, check_dual_membership, check_dual_strict,
                                             check_feasibility, check_lp, check_remark1)
@@ -300,3 +303,33 @@ def test_solve_lp_bad_input_is_named(kw, words):
 
     with pytest.raises(InputError, match=words):
         solve_lp(**kw)
+
+
+# --- the cone checkers' own number reader: every exact type at its exact value --------------------------------
+
+HALF_SYS = {"n": 1, "nonstrict": [[2]], "nonstrict_rhs": [1], "strict": [[-1]], "strict_rhs": [-1]}   # 1/2 <= x < 1
+
+
+@pytest.mark.parametrize("x, ok", [
+    (Fraction(1, 2), True), ("1/2", True), ("0.5", True), (" 0.5 ", True), ("5e-1", True), ("0x1p-1", True),
+    (0.5, True), (np.float64(0.5), True), (np.float32(0.5), True), (Decimal("0.5"), True),
+    (fmpq(1, 2), True), (sympy.Rational(1, 2), True), (fmpq(1, 3), False), ("0x1.0000000000001p-1", True),
+    (np.float32(0.9999999), True), (np.int64(1), False), (fmpz(0), False), (np.array(0.5)[()], True),
+    (Decimal("0.4999999999999999999999999"), False), ("0.99999999999999999999", True),
+], ids=lambda v: repr(v)[:30])
+def test_witness_entries_are_read_at_their_exact_value(x, ok):
+    """1/2 <= x < 1: the boundary 1/2 is in, 1 is out, 1/3 is out; a float32 just below 1 is in, a decimal just
+    below 1/2 is out -- each read exactly, whatever its type."""
+    assert check_feasibility(HALF_SYS, {"feasible": True, "witness": [x]}) is ok
+
+
+@pytest.mark.parametrize("x, words", [
+    (np.True_, "boolean"), (float("nan"), "not a finite number"), (np.float32("inf"), "not a finite number"),
+    (Decimal("NaN"), "not a finite number"), (Decimal("1e999999999"), "exponent too large"),
+    ("1e99999999", "string .1e99999999. is not a number"), ("abc", "string 'abc' is not a number"), ("1/0", "is not a number"),
+    ("7" * 200_000, "characters is refused unread"), (object(), "object is not a number"),
+    (2 ** (1 << 18), "bits is refused unread"), (Fraction(1, 2 ** (1 << 18)), "bits is refused unread"),
+], ids=lambda v: type(v).__name__ if not isinstance(v, str) else None)
+def test_a_witness_entry_of_the_wrong_type_is_a_format_error_that_says_why(x, words):
+    with pytest.raises(CertificateFormatError, match=words):
+        check_feasibility(HALF_SYS, {"feasible": True, "witness": [x]})
