@@ -326,7 +326,7 @@ def test_witness_entries_are_read_at_their_exact_value(x, ok):
 @pytest.mark.parametrize("x, words", [
     (np.True_, "boolean"), (float("nan"), "not a finite number"), (np.float32("inf"), "not a finite number"),
     (Decimal("NaN"), "not a finite number"), (Decimal("1e999999999"), "exponent too large"),
-    ("1e99999999", "string .1e99999999. is not a number"), ("abc", "string 'abc' is not a number"), ("1/0", "is not a number"),
+    ("1e99999999", "string .1e99999999. has an exponent too large to read"), ("abc", "string 'abc' is not a number"), ("1/0", "is not a number"),
     ("7" * 200_000, "characters is refused unread"), (object(), "object is not a number"),
     (2 ** (1 << 18), "bits is refused unread"), (Fraction(1, 2 ** (1 << 18)), "bits is refused unread"),
 ], ids=lambda v: type(v).__name__ if not isinstance(v, str) else None)

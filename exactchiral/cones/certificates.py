@@ -78,8 +78,12 @@ def _num(x):
         try:
             if t.lower().lstrip("+-").startswith("0x"):
                 return _num(Fraction(float.fromhex(t)))
-            if "e" in t.lower() and abs(int(t.lower().split("e")[1])) > _MAX_CHARS:
-                raise CertificateFormatError(f"string {x!r} has an exponent too large to read")
+            too_large = "e" in t.lower() and abs(int(t.lower().split("e")[1])) > _MAX_CHARS
+        except (ValueError, ZeroDivisionError, OverflowError, IndexError):
+            raise CertificateFormatError(f"string {x!r} is not a number") from None
+        if too_large:   # outside the try: a CertificateFormatError is a ValueError, and this message is the reason
+            raise CertificateFormatError(f"string {x!r} has an exponent too large to read")
+        try:
             return _num(Fraction(t))
         except (ValueError, ZeroDivisionError, OverflowError, IndexError):
             raise CertificateFormatError(f"string {x!r} is not a number") from None
