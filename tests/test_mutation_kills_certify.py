@@ -131,3 +131,14 @@ def test_multipliers_for_an_unsignable_instance_prove_nothing():
     assert not sign_reconstruction(Reconstruction(arr, pts)).signable
     T = {"y_strict": [1, 1], "y_nonstrict": [0, 0], "y_equal": []}
     assert not certify.check_no(arr, pts, {"flips": [], "T1": T, "T2": T})
+
+
+def test_multipliers_of_another_length_are_another_instance():
+    """Trailing zeros make a vector of another instance: rejected, for either block."""
+    rec, ans = no_instance()
+    cert = ans.certificate
+    T1 = cert["T1"]
+    longer_B = SimpleNamespace(y_strict=list(T1.y_strict), y_nonstrict=list(T1.y_nonstrict) + [0], y_equal=[])
+    longer_S = SimpleNamespace(y_strict=list(T1.y_strict) + [0], y_nonstrict=list(T1.y_nonstrict), y_equal=[])
+    assert not certify.check_no(rec.cameras, rec.points, dict(cert, T1=longer_B))
+    assert not certify.check_no(rec.cameras, rec.points, dict(cert, T1=longer_S))

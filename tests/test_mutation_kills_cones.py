@@ -333,3 +333,17 @@ def test_witness_entries_are_read_at_their_exact_value(x, ok):
 def test_a_witness_entry_of_the_wrong_type_is_a_format_error_that_says_why(x, words):
     with pytest.raises(CertificateFormatError, match=words):
         check_feasibility(HALF_SYS, {"feasible": True, "witness": [x]})
+
+
+def test_linear_system_violated_names_each_violated_row_and_refuses_other_lengths():
+    from exactchiral.cones.systems import as_system
+    from exactchiral.errors import InputError
+
+    sy = as_system(strict=[[1, 0]], strict_rhs=[0], nonstrict=[[0, 1], [1, 1]], nonstrict_rhs=[0, 1],
+                   equal=[[1, -1]], equal_rhs=[0])
+    assert sy.violated([1, 1]) == []
+    assert sy.violated([0, 0]) == [("strict", 0), ("nonstrict", 1)]
+    assert sy.violated([-1, 2]) == [("strict", 0), ("equal", 0)]
+    assert sy.violated(["1/2", "1/2"]) == []
+    with pytest.raises(InputError, match="point"):
+        sy.violated([1, 1, 1])
