@@ -158,3 +158,20 @@ def test_members_of_no_points():
 
     out = mb.members(np.zeros((0, 4)), arrangements()[1])
     assert out.inside.shape == (0,)
+
+
+def test_a_callers_underflow_and_bound_factor_are_honoured():
+    """A threshold so large that stage 1 can decide nothing sends every sign to the exact stages: the signs stay
+    exact and the counters say so (the parameters are how the tests make the filter distrust itself)."""
+    forms, F = _forms_with_a_zero_form()
+    Q = hard_points(forms_for_tests(), seed=7)
+    want = np.array([[exact_dot(f, q) for f in forms] for q in Q])
+    for kw in (dict(underflow=1e300), dict(bound_factor=1e300)):
+        st = pr.SignStats()
+        assert np.array_equal(pr.form_signs(Q, F, stats=st, **kw), want)
+        assert st.float == F.zero.sum() * len(Q) and st.eft + st.exact > 0
+        st2 = pr.SignStats()
+        fi = np.repeat(np.arange(len(forms)), len(Q))
+        pi = np.tile(np.arange(len(Q)), len(forms))
+        assert np.array_equal(pr.pair_signs(F, Q, fi, pi, stats=st2, **kw), want.T.reshape(-1))
+        assert st2.float == F.zero.sum() * len(Q)
