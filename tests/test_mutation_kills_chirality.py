@@ -452,3 +452,32 @@ def test_the_segment_checker_does_not_trust_the_closure_decision_it_calls(monkey
 
     monkeypatch.setattr(ji, "decide_chiral_closure", wrong)
     assert not es.check_epipolar_segment(arr[0], arr[1], p1, seg)
+
+
+def test_the_printed_sets_are_cones_and_contain_their_boundary():
+    """S_1 and S_2 (eqs. (11), (12)) as printed, re-read here: (h^T q_k)(h^T c_i) sigma_ik >= 0 (resp. <= 0) and
+    (h^T c_i)(h^T c_j) sigma_ik sigma_jk > 0 for all i, j, k.  They are cones (h and t h, t > 0 however small, are in
+    the same sets) and contain the h with h^T q_k = 0 that satisfy the rest."""
+    from exactchiral.chirality.cheiral import in_printed_S, make_chiral
+    from exactchiral.chirality.reconstruction import sign_reconstruction
+    from test_checkers_chirality import _orthogonal_to, chiral_rec
+
+    def ref(rec, h, which):
+        S, cs = rec.sigma_matrix(), rec.cameras.centers
+        hq, hc = [h.dot(q) for q in rec.points], [h.dot(c) for c in cs]
+        sign = 1 if which == 1 else -1
+        return all(sign * hq[k] * hc[i] * S[i][k] >= 0 and all(hc[i] * hc[j] * S[i][k] * S[j][k] > 0
+                                                                for j in range(rec.m))
+                   for k in range(rec.n) for i in range(rec.m))
+
+    seen = set()
+    for seed in range(3):
+        rec = sign_reconstruction(chiral_rec(seed)).signed
+        h = make_chiral(rec).h
+        for g in (h, -h, _orthogonal_to(rec.points[0], h), _orthogonal_to(rec.points[-1], h)):
+            for which in (1, 2):
+                want = ref(rec, g, which)
+                seen.add(want)
+                for t in (1, fmpq(1, 10 ** 9), fmpq(7, 3)):
+                    assert in_printed_S(rec, g * t, which) == want, (seed, which, t)
+    assert seen == {True, False}

@@ -347,3 +347,40 @@ def test_linear_system_violated_names_each_violated_row_and_refuses_other_length
     assert sy.violated(["1/2", "1/2"]) == []
     with pytest.raises(InputError, match="point"):
         sy.violated([1, 1, 1])
+
+
+SYS = {"n": 2, "strict": [[1, 0]], "strict_rhs": [0], "nonstrict": [[0, 1]], "nonstrict_rhs": [0],
+       "equal": [[1, -1]], "equal_rhs": [0]}                     # x > 0, y >= 0, x = y
+
+
+@pytest.mark.parametrize("result, reason", [
+    ({"feasible": True, "witness": [1, 1]}, "ok"),
+    ({"feasible": True, "witness": [0, 0]}, "witness violates strict row 0"),
+    ({"feasible": True, "witness": [-1, -1]}, "witness violates strict row 0"),
+    ({"feasible": True, "witness": [1, 2]}, "witness violates equation 0"),
+    ({"feasible": True, "witness": [1, 1, 1]}, "witness has length 3, expected 2"),
+    ({"feasible": False, "certificate": None}, "infeasible answer without a certificate"),
+], ids=["ok", "strict", "both", "equation", "length", "no-certificate"])
+def test_check_feasibility_reasons(result, reason):
+    assert check_feasibility(SYS, result, explain=True) == (reason == "ok", reason)
+
+
+def test_check_feasibility_nonstrict_reason():
+    q = dict(SYS, equal=None, equal_rhs=None)
+    assert check_feasibility(q, {"feasible": True, "witness": [1, -1]}, explain=True) == \
+        (False, "witness violates nonstrict row 0")
+
+
+@pytest.mark.parametrize("result, words", [
+    ({"feasible": 1, "witness": [1, 1]}, "^feasible must be True or False"),
+    ({"feasible": True, "witness": "ab"}, "^witness must be a sequence"),
+    ({"feasible": False, "certificate": SimpleNamespace(y_strict="a", y_nonstrict=[0], y_equal=[0])},
+     "^y_strict must be a sequence"),
+    ({"feasible": False, "certificate": SimpleNamespace(y_strict=[1], y_nonstrict="a", y_equal=[0])},
+     "^y_nonstrict must be a sequence"),
+    ({"feasible": False, "certificate": SimpleNamespace(y_strict=[1], y_nonstrict=[0], y_equal="a")},
+     "^y_equal must be a sequence"),
+], ids=["feasible", "witness", "y_strict", "y_nonstrict", "y_equal"])
+def test_check_feasibility_format_errors_name_the_field(result, words):
+    with pytest.raises(CertificateFormatError, match=words):
+        check_feasibility(SYS, result)

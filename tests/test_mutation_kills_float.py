@@ -175,3 +175,18 @@ def test_a_callers_underflow_and_bound_factor_are_honoured():
         pi = np.tile(np.arange(len(Q)), len(forms))
         assert np.array_equal(pr.pair_signs(F, Q, fi, pi, stats=st2, **kw), want.T.reshape(-1))
         assert st2.float == F.zero.sum() * len(Q)
+
+
+def test_sum_signs_of_one_two_and_many_terms_are_exact():
+    """Column sums of 1, 2 and 30 doubles, with cancellations to exactly 0 and to one ulp."""
+    rng = np.random.default_rng(3)
+    for n in (1, 2, 3, 30):
+        X = rng.standard_normal((n, 40)) * 2.0 ** rng.integers(-40, 40, size=(n, 40))
+        if n > 1:
+            X[-1, :10] = -X[:-1, :10].sum(axis=0)          # rounded: the exact sum is tiny but maybe not 0
+            X[:, 10:12] = 0.0
+            X[0, 12], X[1, 12] = 1.0, -1.0
+            X[0, 13], X[1, 13] = 1.0, -(1.0 + 2.0 ** -52)
+        want = [(s > 0) - (s < 0) for s in (sum(Fraction(float(v)) for v in X[:, j]) for j in range(X.shape[1]))]
+        got = pr.sum_signs(X.copy())
+        assert got.dtype == np.int8 and got.tolist() == want, n
