@@ -13,9 +13,10 @@ import pytest
 import sympy
 from flint import fmpq, fmpz
 
-from exactchiral.errors import CertificateFormatError, NotANumberError
+from exactchiral.errors import CertificateFormatError, NotANumberError, ShapeError
+from exactchiral.numbers import Matrix
 from exactchiral.parse import (MAX_BINARY_EXPONENT, MAX_CERTIFICATE_BITS, MAX_DECIMAL_EXPONENT, certificate_index,
-                               certificate_number, certificate_vector, to_rational)
+                               certificate_number, certificate_vector, parse_vector, to_rational)
 
 
 def test_hexadecimal_exponents_up_to_the_limit_are_read_exactly():
@@ -125,3 +126,33 @@ def test_certificate_indices_up_to_64_bits():
         certificate_index(2 ** 64, "camera")
     with pytest.raises(CertificateFormatError, match="camera: expected an integer index, got 1.0"):
         certificate_index(1.0, "camera")
+
+
+# --- parse_vector on everything that is not a plain list of numbers ---------------------------------------------
+
+
+def test_column_and_row_matrices_are_vectors():
+    from flint import fmpq_mat
+
+    col, row = fmpq_mat(3, 1, [1, 2, fmpq(1, 3)]), fmpq_mat(1, 3, [1, 2, fmpq(1, 3)])
+    for M in (col, row, Matrix([[1], [2], [fmpq(1, 3)]]), Matrix([[1, 2, fmpq(1, 3)]])):
+        assert parse_vector(M, "b") == [1, 2, fmpq(1, 3)]
+    assert parse_vector(fmpq_mat(1, 1, [5]), "b") == [5]
+    assert parse_vector((fmpq(1, 2), "3", 0.25), "b") == [fmpq(1, 2), 3, fmpq(1, 4)]           # a tuple
+    assert parse_vector(np.array([fmpq(1, 3), 2], dtype=object), "b") == [fmpq(1, 3), 2]       # object array
+
+
+@pytest.mark.parametrize("v, words", [
+    (Matrix([[1, 2], [3, 4]]), "b: a 2x2 matrix is not a vector"),
+    (np.zeros((2, 2), dtype=object), "b: expected a 1-dimensional array, got shape \\(2, 2\\)"),
+    ({1: 2}, "b: a vector is built from an ordered sequence of numbers, not a dict"),
+    ({1, 2}, "b: a vector is built from an ordered sequence of numbers, not a set"),
+    ("12", "b: a vector is built from a sequence of numbers, not a string"),
+    (5, "b: 5 is not a sequence of numbers"),
+    ((1, (2, 3)), "b: vector entry 1 is itself a sequence"),
+    ((1, np.array([2, 3])), "b: vector entry 1 is itself a sequence"),
+    ((1, range(2)), "b: vector entry 1 is itself a sequence"),
+], ids=["2x2", "2-d", "dict", "set", "str", "int", "nested", "nested-array", "nested-range"])
+def test_a_vector_that_is_not_one_is_named(v, words):
+    with pytest.raises(ShapeError, match=words):
+        parse_vector(v, "b")
