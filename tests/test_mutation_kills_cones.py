@@ -285,6 +285,7 @@ def test_solve_lp_answers_carry_certificates_the_checker_accepts(q, status, valu
     for hint in ("auto", None):
         r = _solve(q, hint=hint)
         assert r.status == status and (value is None or r.value == value)
+        assert r.maximize is q.get("maximize", True) and isinstance(r.stats, dict)
         assert check_lp(q, r, explain=True) == (True, "ok")
 
 
