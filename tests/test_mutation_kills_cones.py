@@ -180,7 +180,7 @@ def _lp(q, res, **change):
     (dict(UNB_LP, maximize=False), UNB, dict(ray=[Fraction(1, 2), 0]), "the ray does not improve the objective"),
     (dict(UNB_LP, maximize=False), UNB, dict(ray=[0, -1]), "the ray does not improve the objective"),
     (dict(UNB_LP, c=[-1, 0], maximize=False), UNB, {}, "ok"),
-], ids=lambda v: None)
+], ids=[f"case{i}" for i in range(32)])
 def test_check_lp_decides_each_condition_and_names_it(q, res, change, reason):
     ok, why = _lp(q, res, **change)
     assert ok is (reason == "ok") and re.fullmatch(reason, why), why
