@@ -1,37 +1,57 @@
 """Mutation testing of the trust core (issue 14), outside CI: mutmut on the checkers and what they rest on.
 
-The trust core is every function of the checker modules (``cones/certificates.py``, ``chirality/certify.py``),
-of the exact solvers the checkers' answers come from (``cones/lp.py``, ``cones/systems.py``,
-``cones/fourier_motzkin.py``), of the float filter (``chirality/membership.py``) and of the input parsers
-(``parse.py``), and the checker functions (with their helpers) of ``chirality/domain.py``, ``joint_image.py``,
-``euclidean.py``, ``reconstruction.py``, ``cheiral.py`` and ``epipolar_segment.py``.  mutmut's configuration
-(files, test selection, disabled mutation types) is in pyproject.toml, ``[tool.mutmut]``; its ``mutants/``
-directory is git-ignored.
+The trust core: every function of the checker modules (``cones/certificates.py``, ``chirality/certify.py``), of
+the float filter (``chirality/membership.py``, ``predicates.py``), of the input parsers (``parse.py``) and of
+``cones/systems.py``; the solvers' certificate paths (``cones/lp.py``: ``solve_lp``, its bounds, ``_solve_general``,
+``_split_multipliers``, ``_package``; ``cones/fourier_motzkin.py``: the rows' multiplier histories, the elimination
+steps, ``_certificate``, the back-substitution and ``feasible`` -- the simplex's pivoting, its constraint
+generation and Fourier-Motzkin's redundancy pruning only search, and what they find reaches the user as a
+certificate the checkers verify or a witness checked exactly); and the checker functions (with their helpers) of
+``chirality/domain.py``, ``joint_image.py``, ``euclidean.py``, ``reconstruction.py``, ``cheiral.py`` and
+``epipolar_segment.py``.  See :data:`TRUST_CORE`.
+
+What makes it fit the budget (``[tool.mutmut]`` in pyproject.toml): mutmut 3 runs, for each mutant, only the tests
+that call the mutated function (recorded in its stats run), fastest first and stopping at the first failure; the
+test selection is the trust core's own test files; every property test runs at most ``MUTATION_MAX_EXAMPLES``
+(20) hypothesis examples under mutation (``benchmarks/mutation_plugin.py``); a mutant whose tests run 3x longer
+than measured (+ 2 s each side) is stopped and counted as a timeout; string contents are not mutated.
+``mutants/`` is git-ignored.
 
 Prints, per module and in total: the number of mutants, killed, survived, timed out, not run; the **raw kill
 rate** (killed / run), the mutants marked equivalent (``benchmarks/mutation_equivalents.txt``: one mutant name per
 line, ``#`` and a one-line reason after it; at most 3% of all mutants) and the kill rate over the non-equivalent
-mutants (target >= 95%); then the survivors (``--show`` prints each survivor's diff).
+mutants (target >= 95%); then the survivors (``--show`` prints each survivor's diff), the wall time and the CPU
+time of the run (on a shared machine the CPU time / 2 is what the run takes on 2 free cores).
 
     pip install -e '.[mutation]'
     python benchmarks/mutation.py                      # everything, 60-minute budget, 2 workers
     python benchmarks/mutation.py --modules certify domain --budget 15
-    python benchmarks/mutation.py --report-only        # re-read the last results
+    python benchmarks/mutation.py --recheck            # after adding tests: re-run only the saved survivors
+    python benchmarks/mutation.py --report-only        # re-read the saved results
 """
 
 from __future__ import annotations
 
 import argparse
+import ast
 import fnmatch
+import hashlib
+import json
 import os
 import pathlib
 import re
+import resource
+import signal
 import subprocess
 import sys
 import time
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 EQUIVALENTS = ROOT / "benchmarks" / "mutation_equivalents.txt"
+#: the verdicts of the last run (``--recheck`` updates the survivors' verdicts in place)
+SAVED = ROOT / "mutants" / "trust_core_results.json"
+#: statuses that count as survived (a mutant no test covers has survived too)
+SURVIVED = ("survived", "no tests", "suspicious")
 
 #: module key -> mutmut name patterns (mutmut names a mutant ``<module>.x_<function>__mutmut_<k>``, methods
 #: ``<module>.xǁ<Class>ǁ<method>__mutmut_<k>``)
@@ -39,10 +59,19 @@ TRUST_CORE = {
     "certificates": ["exactchiral.cones.certificates.*"],
     "certify": ["exactchiral.chirality.certify.*"],
     "membership": ["exactchiral.chirality.membership.*"],
+    "predicates": ["exactchiral.predicates.*"],
     "parse": ["exactchiral.parse.*"],
     "systems": ["exactchiral.cones.systems.*"],
-    "lp": ["exactchiral.cones.lp.*"],
-    "fourier_motzkin": ["exactchiral.cones.fourier_motzkin.*"],
+    # the solvers: the paths that turn a search result into the returned certificate (the simplex's pivoting, the
+    # constraint-generation loop and Fourier-Motzkin's redundancy pruning only search: whatever they find reaches
+    # the user through these functions, as a certificate the checkers verify, or as a witness checked exactly)
+    "lp": [f"exactchiral.cones.lp.x_{f}__*" for f in (
+        "solve_lp", "_parse_bound", "_parse_bounds", "_bound_rows", "_solve_general", "_split_multipliers",
+        "_package", "_resolve_hint")],
+    "fourier_motzkin": [f"exactchiral.cones.fourier_motzkin.{f}__*" for f in (
+        "xǁFMRowǁscaled", "xǁFMRowǁplus", "xǁFMRowǁis_contradiction", "x__normalise", "x__initial_rows",
+        "x__check_constant", "x__eliminate_equation", "x__eliminate_inequalities", "x__run", "x__certificate",
+        "x__parse", "x__pick", "x__back_substitute", "x_feasible")],
     "domain": [f"exactchiral.chirality.domain.x_{f}__*" for f in (
         "check_membership_witness", "check_membership_certificate", "check_emptiness_answer", "_mapping",
         "_sign_field", "eps_for")],
@@ -70,6 +99,34 @@ def read_equivalents() -> dict:
     return out
 
 
+def function_hashes(root: pathlib.Path, mutated: bool) -> dict:
+    """{mutmut function name (``module.x_f``, ``module.xǁCǁm``): hash of its code} for the trust-core files under
+    ``root``: the ``mutants/`` copy of the last run (``mutated``: the ``__mutmut_orig`` functions) or the source."""
+    out = {}
+    for path in sorted((root / "exactchiral").rglob("*.py")):
+        module = ".".join(path.relative_to(root).with_suffix("").parts)
+        if not any(p.startswith(module + ".") for ps in TRUST_CORE.values() for p in ps):
+            continue
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        for node in ast.walk(tree):
+            if not isinstance(node, (ast.Module, ast.ClassDef)):
+                continue
+            for fn in node.body:
+                if not isinstance(fn, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                    continue
+                if mutated:
+                    if not fn.name.endswith("__mutmut_orig"):
+                        continue
+                    name = fn.name[:-len("__mutmut_orig")]
+                elif isinstance(node, ast.ClassDef):
+                    name = f"x\u01c1{node.name}\u01c1{fn.name}"
+                else:
+                    name = f"x_{fn.name}"
+                code = ast.dump(ast.Module(body=fn.body, type_ignores=[])) + ast.dump(fn.args)
+                out[f"{module}.{name}"] = hashlib.sha256(code.encode()).hexdigest()[:16]
+    return out
+
+
 def results() -> dict:
     """{mutant name: status} from ``mutmut results --all true``."""
     out = subprocess.run([sys.executable, "-m", "mutmut", "results", "--all", "true"], cwd=ROOT,
@@ -90,7 +147,7 @@ def module_of(name: str, modules) -> str | None:
 
 
 def report(modules, show: bool) -> int:
-    res = results()
+    res = json.loads(SAVED.read_text(encoding="utf-8")) if SAVED.exists() else results()
     eq = read_equivalents()
     rows, survivors = {}, []
     for name, status in res.items():
@@ -102,7 +159,7 @@ def report(modules, show: bool) -> int:
         r["mutants"] += 1
         if status in ("killed", "segfault", "caught by type check"):
             r["killed"] += 1
-        elif status in ("survived", "no tests", "suspicious"):  # a mutant no test covers has survived too
+        elif status in SURVIVED:
             if name in eq:
                 r["equivalent"] += 1
             else:
@@ -141,24 +198,72 @@ def report(modules, show: bool) -> int:
     return 0
 
 
+def run_mutmut(names, jobs: int, budget: float, log) -> float:
+    """Run mutmut on ``names`` (patterns or mutant names) under ``nice -n 10``; returns the wall minutes."""
+    env = dict(os.environ, HYPOTHESIS_PROFILE="ci",
+               PYTHONPATH=os.pathsep.join(filter(None, [str(ROOT / "benchmarks"), os.environ.get("PYTHONPATH")])))
+    env.setdefault("MUTATION_MAX_EXAMPLES", "20")
+    cmd = ["nice", "-n", "10", sys.executable, "-m", "mutmut", "run", "--max-children", str(jobs), *names]
+    t0 = time.perf_counter()
+    cpu0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    out = open(log, "w", encoding="utf-8") if log else subprocess.DEVNULL
+    # its own session, so that at the budget mutmut and its forked workers stop together (SIGINT: mutmut stops
+    # its workers and keeps every verdict it has)
+    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=out, stderr=subprocess.STDOUT, env=env, start_new_session=True)
+    try:
+        proc.wait(timeout=budget * 60)
+        print(f"mutmut finished in {(time.perf_counter() - t0) / 60:.1f} min")
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGINT)
+        try:
+            proc.wait(timeout=120)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+        print(f"mutmut stopped at the {budget:.0f}-minute budget: the mutants not run are listed as such")
+    finally:
+        if log:
+            out.close()
+    cpu1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (cpu1.ru_utime - cpu0.ru_utime) + (cpu1.ru_stime - cpu0.ru_stime)
+    print(f"wall {(time.perf_counter() - t0) / 60:.1f} min, CPU {cpu / 60:.1f} min (mutmut and its workers): "
+          f"{cpu / 120:.1f} min on 2 free cores")
+    return (time.perf_counter() - t0) / 60
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--modules", nargs="*", default=list(TRUST_CORE), choices=list(TRUST_CORE))
     ap.add_argument("--budget", type=float, default=60.0, help="wall-clock minutes for the mutmut run")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--report-only", action="store_true")
+    ap.add_argument("--recheck", action="store_true",
+                    help="re-run only the survivors of the saved full run (after adding tests) and merge")
+    ap.add_argument("--log", help="write mutmut's own output to this file")
     ap.add_argument("--show", action="store_true", help="print each survivor's diff")
     a = ap.parse_args()
-    if not a.report_only:
-        patterns = [p for key in a.modules for p in TRUST_CORE[key]]
-        t0 = time.perf_counter()
-        cmd = ["nice", "-n", "19", sys.executable, "-m", "mutmut", "run", "--max-children", str(a.jobs), *patterns]
-        try:
-            subprocess.run(cmd, cwd=ROOT, timeout=a.budget * 60, stdout=subprocess.DEVNULL,
-                           env=dict(os.environ, HYPOTHESIS_PROFILE="ci"))
-            print(f"mutmut finished in {(time.perf_counter() - t0) / 60:.1f} min")
-        except subprocess.TimeoutExpired:
-            print(f"mutmut stopped at the {a.budget:.0f}-minute budget: the mutants not run are listed as such")
+    if a.recheck:
+        saved = json.loads(SAVED.read_text(encoding="utf-8"))
+        eq = read_equivalents()
+        # a function whose code changed since the saved run (a fixed bug) has other mutants now: all of them run
+        before, now = function_hashes(ROOT / "mutants", True), function_hashes(ROOT, False)
+        changed = sorted(f for f in before if f in now and before[f] != now[f]
+                         and module_of(f + "__mutmut_1", a.modules))
+        removed = {f for f in before if f not in now}           # dead code deleted since: its mutants are gone
+        names = sorted(n for n, st in saved.items() if st in SURVIVED and n not in eq and module_of(n, a.modules)
+                       and n.rsplit("__mutmut_", 1)[0] not in set(changed) | removed)
+        patterns = [f"{f}__mutmut_*" for f in changed]
+        print(f"re-running the {len(names)} survivors of the saved run and every mutant of the {len(changed)} "
+              f"functions changed since: {', '.join(changed)}; removed since: {', '.join(sorted(removed)) or '-'}")
+        run_mutmut(names + patterns, a.jobs, a.budget, a.log)
+        new = results()
+        merged = {n: st for n, st in saved.items() if n.rsplit("__mutmut_", 1)[0] not in set(changed) | removed}
+        merged.update({n: new[n] for n in names if new.get(n) not in (None, "not checked")})
+        merged.update({n: st for n, st in new.items() if n.rsplit("__mutmut_", 1)[0] in changed})
+        SAVED.write_text(json.dumps(merged, indent=0, sort_keys=True), encoding="utf-8")
+    elif not a.report_only:
+        run_mutmut([p for key in a.modules for p in TRUST_CORE[key]], a.jobs, a.budget, a.log)
+        SAVED.write_text(json.dumps(results(), indent=0, sort_keys=True), encoding="utf-8")
     return report(a.modules, a.show)
 
 

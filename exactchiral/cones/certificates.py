@@ -53,7 +53,7 @@ def _small(n: int, x) -> int:
 
 
 def _num(x):
-    if isinstance(x, bool) or type(x).__name__ == "bool_":
+    if isinstance(x, bool) or type(x).__name__ in ("bool_", "bool"):
         raise CertificateFormatError(f"boolean {x!r} is not a number")
     if isinstance(x, int):
         return _small(x, x)
@@ -78,8 +78,12 @@ def _num(x):
         try:
             if t.lower().lstrip("+-").startswith("0x"):
                 return _num(Fraction(float.fromhex(t)))
-            if "e" in t.lower() and abs(int(t.lower().split("e")[1])) > _MAX_CHARS:
-                raise CertificateFormatError(f"string {x!r} has an exponent too large to read")
+            too_large = "e" in t.lower() and abs(int(t.lower().split("e")[1])) > _MAX_CHARS
+        except (ValueError, ZeroDivisionError, OverflowError, IndexError):
+            raise CertificateFormatError(f"string {x!r} is not a number") from None
+        if too_large:   # outside the try: a CertificateFormatError is a ValueError, and this message is the reason
+            raise CertificateFormatError(f"string {x!r} has an exponent too large to read")
+        try:
             return _num(Fraction(t))
         except (ValueError, ZeroDivisionError, OverflowError, IndexError):
             raise CertificateFormatError(f"string {x!r} is not a number") from None
@@ -149,13 +153,13 @@ def _mat(M, name: str, ncols: int | None) -> list:
 
 
 def _bool(x, name: str) -> bool:
-    if not isinstance(x, bool) and type(x).__name__ != "bool_":
+    if not isinstance(x, bool) and type(x).__name__ not in ("bool_", "bool"):
         raise CertificateFormatError(f"{name} must be True or False, got {x!r}")
     return bool(x)
 
 
 def _index(i, name: str) -> int:
-    if isinstance(i, bool) or type(i).__name__ == "bool_" or not (isinstance(i, int) or "int" in type(i).__name__):
+    if isinstance(i, bool) or type(i).__name__ in ("bool_", "bool") or not (isinstance(i, int) or "int" in type(i).__name__):
         raise CertificateFormatError(f"{name} must be an integer index, got {i!r}")
     try:
         return int(i)
@@ -212,12 +216,21 @@ def _bounds(bounds, n: int) -> tuple:
     return lo, hi
 
 
+def _question_vec(v, name: str, length: int) -> list:
+    """A right-hand side of the question: one of the wrong length is a malformed question (a format error, not
+    a rejected certificate)."""
+    try:
+        return _vec(v, name, length)
+    except _Fail as e:
+        raise CertificateFormatError(f"the question's {e}") from None
+
+
 def _lp_question(q: dict) -> tuple:
     c = _vec(q["c"], "c")
     n = len(c)
     Aub, Aeq = _mat(q.get("A_ub"), "A_ub", n), _mat(q.get("A_eq"), "A_eq", n)
-    bub = _vec(q.get("b_ub"), "b_ub", len(Aub)) if Aub else []
-    beq = _vec(q.get("b_eq"), "b_eq", len(Aeq)) if Aeq else []
+    bub = _question_vec(q.get("b_ub"), "b_ub", len(Aub)) if Aub else []
+    beq = _question_vec(q.get("b_eq"), "b_eq", len(Aeq)) if Aeq else []
     lo, hi = _bounds(q.get("bounds"), n)
     return c, Aub, bub, Aeq, beq, lo, hi, _bool(q.get("maximize", True), "maximize")
 
@@ -341,7 +354,8 @@ def _system_question(q: dict) -> tuple:
         for i, r in enumerate(rows_):
             if len(r) != n:
                 raise CertificateFormatError(f"{k} row {i} has {len(r)} entries, expected {n}")
-    rhs = [_vec(q.get(k + "_rhs"), k + "_rhs", len(b)) for k, b in zip(("strict", "nonstrict", "equal"), blocks)]
+    rhs = [_question_vec(q.get(k + "_rhs"), k + "_rhs", len(b))
+           for k, b in zip(("strict", "nonstrict", "equal"), blocks)]
     return n, blocks, rhs
 
 
