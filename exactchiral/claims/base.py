@@ -161,6 +161,13 @@ class Claim:
     def summary(self) -> str:
         return " ".join(self.statement.split())
 
+    def missing_needs(self) -> list:
+        """The install hints of the optional packages in :attr:`needs` that this install lacks (empty: the check
+        can run)."""
+        from ..optional import missing_message, optional_module
+
+        return [missing_message(n) for n in self.needs if optional_module(n) is None]
+
 
 def claim(*, id: str, source: Source, kind: str, statement: str, check: Callable, **kw) -> Claim:
     """Build a :class:`Claim`, validating its fields."""

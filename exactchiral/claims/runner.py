@@ -47,7 +47,7 @@ def run_claim(c: Claim, seed=0, instances: int | None = None) -> dict:
         rec["erratum_kind"] = c.erratum.kind or None
     if c.directions is not None:
         rec["directions"] = {d: 0 for d in DIRECTIONS}
-    missing = _missing_needs(c)
+    missing = c.missing_needs()
     if missing:
         rec.update(status="skipped", detail="not checked on this install: " + "; ".join(missing))
         rec["seconds"] = round(time.perf_counter() - t0, 3)
@@ -60,13 +60,6 @@ def run_claim(c: Claim, seed=0, instances: int | None = None) -> dict:
         rec["evidence"] = {"traceback": traceback.format_exc(limit=8)}
     rec["seconds"] = round(time.perf_counter() - t0, 3)
     return rec
-
-
-def _missing_needs(c: Claim) -> list:
-    """The install hints of the optional packages the claim needs and this install lacks (see Claim.needs)."""
-    from ..optional import missing_message, optional_module
-
-    return [missing_message(n) for n in c.needs if optional_module(n) is None]
 
 
 def _float(c: Claim, inst, label, rec) -> None:

@@ -104,12 +104,12 @@ def closest_singular(F) -> np.ndarray:
 def isotropic_transform(p) -> np.ndarray:
     """T (3x3) of §2:3.4 "Isotropic Scaling": the centroid to the origin, then one scale factor so that the mean
     distance from the origin is sqrt 2."""
-    return _isotropic(pixels(p))[0]
+    return _isotropic_scale(pixels(p))[0]
 
 
-def _isotropic(x) -> tuple:
-    """(T, T u as (N, 3) homogeneous rows) for (N, 2) pixel coordinates x (:func:`isotropic_transform`): the
-    transformed points s (x - c) are formed directly, without the product with T."""
+def _isotropic_scale(x) -> tuple:
+    """(T, s, d) for (N, 2) pixel coordinates x: T of :func:`isotropic_transform`, its scale s and the centred
+    points d = x - c."""
     n = len(x)
     c = np.ones(n) @ x / n  # the centroid (a matrix-vector product: a column-wise mean of an (N, 2) array is slower)
     d = x - c
@@ -117,10 +117,17 @@ def _isotropic(x) -> tuple:
     if mean_dist == 0:
         raise ValueError("all points coincide: isotropic scaling is undefined")
     s = np.sqrt(2.0) / mean_dist
+    return np.array([[s, 0.0, -s * c[0]], [0.0, s, -s * c[1]], [0.0, 0.0, 1.0]]), s, d
+
+
+def _isotropic(x) -> tuple:
+    """(T, T u as (N, 3) homogeneous rows) for (N, 2) pixel coordinates x: the transformed points s (x - c) are
+    formed directly, without the product with T."""
+    T, s, d = _isotropic_scale(x)
     h = np.empty((len(x), 3))
     np.multiply(d, s, out=h[:, :2])
     h[:, 2] = 1.0
-    return np.array([[s, 0.0, -s * c[0]], [0.0, s, -s * c[1]], [0.0, 0.0, 1.0]]), h
+    return T, h
 
 
 def nonisotropic_transform(p) -> np.ndarray:
@@ -188,8 +195,6 @@ def eight_point(u1, u2, normalisation: str | None = "isotropic", stages: tuple =
     if not set(stages) <= {1, 2}:
         raise ValueError(f"stages are a subset of (1, 2), got {stages!r}")
     p1, p2 = pixels(u1), pixels(u2)
-    if len(p1) != len(p2):
-        raise ValueError(f"{len(p1)} points in image 1 against {len(p2)} in image 2")
     if stages:
         (T1, n1), (T2, n2) = _normalised(p1, normalisation), _normalised(p2, normalisation)
     if 1 in stages:

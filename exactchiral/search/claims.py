@@ -78,9 +78,7 @@ def claim_target(claim_id: str) -> Target:
     if c.generate is None:
         raise InputError(f"claim {claim_id!r} has no generator: it is checked on the paper's own examples only, "
                          "so there is nothing to search")
-    from ..optional import missing_message, optional_module
-
-    missing = [missing_message(n) for n in c.needs if optional_module(n) is None]
+    missing = c.missing_needs()
     if missing:
         raise InputError(f"claim {claim_id!r} cannot be checked on this install: " + "; ".join(missing))
     predicate, statement = _predicate(c)
