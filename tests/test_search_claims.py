@@ -206,3 +206,12 @@ def test_bad_conjecture_specs_are_one_line_errors(tmp_path):
     assert p.returncode == 2 and "defines no function 'nope'" in p.stderr
     with pytest.raises(InputError):
         conjecture_target(f"{bad}:nope")
+
+
+def test_the_command_lines_shrink_bound_is_the_librarys():
+    """`--shrink-evals` defaults to search.SHRINK_EVALS (the parser does not import the search layer, so the
+    literal is repeated there; this keeps the two equal)."""
+    from exactchiral import cli
+
+    args = cli._parser().parse_args(["search", "x"])
+    assert args.shrink_evals == S.SHRINK_EVALS
