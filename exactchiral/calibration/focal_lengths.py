@@ -20,6 +20,11 @@ for consistent data d = 0: (6.13) is 0/0, k and k' are not determined, only rela
 critical configuration: 0/0 again); k^2 or k'^2 <= 0 or infinite (no solution: F does not come from two cameras
 with the assumed calibration).
 
+Evaluation: :func:`focal_lengths` runs steps 2-5 in closed form (:func:`closed_form_6_13`: a, b, c, d and
+(6.13)-(6.14) as polynomials in the entries of the centred F and its epipoles) on Python ints, with the failure
+cases decided on the same quantities; :func:`focal_lengths_stepwise` forms the products with S, S' and re-checks
+(6.10) as printed, and is the reference the tests compare it with.
+
 Independent checks: :func:`focal_lengths_by_kruppa` solves the classical Kruppa equations
 ``F (x I~ + p p^T) F^T = lambda [e']_x (y I~ + p' p'^T) [e']_x^T`` (I~ = diag(1, 1, 0); the DIACs are
 ``K K^T = k^2 I~ + p p^T``) as a linear system in (x, lambda, lambda y): its unique solution (x, y) = (k^2, k'^2)
@@ -30,6 +35,7 @@ never uses (6.10)-(6.14); and the Kruppa equations (6.2) in the report's form ho
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from math import gcd, lcm
 
 from flint import fmpq, fmpz
 
@@ -40,10 +46,11 @@ from .absolute_conic import rational_sqrt
 from .kruppa import kruppa_holds
 
 __all__ = ["FocalLengths", "translation", "centred_fundamental", "normalising_similarity", "form_6_10",
-           "product_6_10", "focal_lengths", "focal_lengths_by_kruppa", "kruppa_confirms", "sqrt_interval",
+           "product_6_10", "closed_form_6_13", "focal_lengths", "focal_lengths_stepwise", "focal_lengths_by_kruppa", "kruppa_confirms", "sqrt_interval",
            "pinhole_diac", "meeting_relation", "I_TILDE"]
 
 I_TILDE = Matrix([[1, 0, 0], [0, 1, 0], [0, 0, 0]])
+_ZERO = fmpq(0)
 
 
 def _point(p, what: str) -> Vector:
@@ -153,24 +160,154 @@ def _primitive(v):
 
 def _integer_point(p, what: str):
     """(u, v, w) integers with w > 0 and p = (u / w, v / w) (p None: the origin)."""
-    from math import lcm
-
     if p is None:
         return 0, 0, 1
-    if isinstance(p, tuple) and len(p) == 2 and all(type(x) is int for x in p):
+    if type(p) is tuple and len(p) == 2 and type(p[0]) is int and type(p[1]) is int:
         return p[0], p[1], 1
     q = _point(p, what)
     w = lcm(int(q[0].q), int(q[1].q))
     return int(q[0].p) * (w // int(q[0].q)), int(q[1].p) * (w // int(q[1].q)), w
 
 
+def _verdict(abcd, raw) -> tuple:
+    """(reasons, notes, usable) for (a, b, c, d) of (6.10) and the raw values (k_n^2, k_n'^2) of (6.13)-(6.14)
+    (an fmpq, None for 0/0, "inf" for x/0): the failure cases of §6:5.4 (module docstring); ``usable[i]`` says
+    whether raw[i] is a focal length squared (finite, positive, not a critical configuration)."""
+    a, b, c, d = abcd
+    reasons, notes, usable = [], [], [False, False]
+    if a == 0 and d == 0:
+        reasons.append("the principal rays meet (F_33 = 0 in centred coordinates, so a = 0, and d = 0): k and k' "
+                       "are not determined by F, only related by b^2 (e'_1^2/k'^2 + e'_3^2) = c^2 (e_1^2/k^2 + e_3^2) "
+                       "(§6:5.4)")
+    elif b == 0 and c == 0:
+        reasons.append("b = c = 0 (§6:5.4 'Other configurations'): mu = 0 for every k, so k and k' are not "
+                       "determined by F")
+    else:
+        for slot, (val, name) in enumerate(zip(raw, ("k^2 (6.13)", "k'^2 (6.14)"))):
+            if val is None:
+                reasons.append(f"{name} is 0/0: not determined by F")
+            elif val == "inf":
+                reasons.append(f"{name} is infinite (zero denominator): no finite focal length fits F")
+            elif val <= 0:
+                reasons.append(f"{name} = {val} <= 0: no solution, F does not come from two cameras with zero "
+                               "skew, square pixels and these principal points (inconsistent data, §6:5.4)")
+            else:
+                usable[slot] = True
+        if a == 0:
+            notes.append("the principal rays meet (a = 0) but d != 0: the data are inconsistent")
+    return reasons, notes, usable
+
+
+def _epipole_ints(r0, r1, r2):
+    """The primitive null vector of the rank-2 integer matrix with rows r0, r1, r2: the first nonzero cross product
+    of rows (0, 1), (0, 2), (1, 2), divided by the gcd of its entries (same order and sign as
+    :func:`_null_of_rank2`); None when every cross product vanishes (rank < 2)."""
+    for a, b in ((r0, r1), (r0, r2), (r1, r2)):
+        x, y, z = a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]
+        if x or y or z:
+            g = gcd(x, y, z)
+            return (x // g, y // g, z // g) if g != 1 else (x, y, z)
+    return None
+
+
+def closed_form_6_13(m, e, e2) -> tuple:
+    """(a, b, c, d, rho^2, rho'^2, n, n_d, n', n'_d): (6.10)-(6.14) in closed form, k^2 = n / n_d, k'^2 = n' / n'_d.
+
+    ``m`` = F_0 (9 entries, row-major, 0-based m_ij), ``e`` = (e_1, e_2, e_3) and ``e2`` = e' its epipoles
+    (F_0 e = 0, F_0^T e' = 0), entries of any commutative ring (Python ints in :func:`focal_lengths`, sympy symbols
+    in the tests).  With S, S' the rational similarities of step 3 (rho^2 = e_1^2 + e_2^2, rho'^2 likewise), the
+    entries of F_n = S'^{-T} F_0 S^{-1} that (6.10) reads off give
+
+        a = m_22,   b = e_2 m_20 - e_1 m_21,   c = e'_2 m_02 - e'_1 m_12,
+        d = (-e'_2, e'_1) [[m_00, m_01], [m_10, m_11]] (-e_2, e_1)^T,
+
+    and (6.13)-(6.14) divided by rho^2 (k_n = rho k) are k^2 = -a c rho^2 / (a c e_3^2 + b d) and
+    k'^2 = -a b rho'^2 / (a b e'_3^2 + c d)."""
+    m00, m01, m02, m10, m11, m12, m20, m21, m22 = m
+    e0, e1, e3 = e
+    d0, d1, d3 = e2
+    b = e1 * m20 - e0 * m21
+    c = d1 * m02 - d0 * m12
+    d = d1 * (e1 * m00 - e0 * m01) - d0 * (e1 * m10 - e0 * m11)
+    rho2, rho22 = e0 * e0 + e1 * e1, d0 * d0 + d1 * d1
+    ac, ab = m22 * c, m22 * b
+    return m22, b, c, d, rho2, rho22, -ac * rho2, ac * e3 * e3 + b * d, -ab * rho22, ab * d3 * d3 + c * d
+
+
 def focal_lengths(F, p1=None, p2=None) -> FocalLengths:
     """k^2 and k'^2 from F by (6.10)-(6.14) (module docstring); principal points default to the image origins.
-    Plain fmpq arithmetic on the nine entries (the matrix layer's overhead dominated a 3 x 3 computation)."""
+
+    The steps of §6:5.3 in closed form (:func:`closed_form_6_13`; the products with the similarities are never
+    formed), evaluated in Python ints on F_0 scaled to primitive integers, one fmpq per result.  The same answers,
+    fields and failure cases as :func:`focal_lengths_stepwise`, which forms the products and re-checks (6.10)
+    (tests/test_calibration_focal_fast.py checks the closed form against the steps symbolically, and the two
+    functions against each other on random, near-critical and critical F)."""
+    if type(F) is Matrix and F._m.nrows() == 3 and F._m.ncols() == 3:
+        N = F._m.numer_denom()[0]
+    else:
+        N = as_matrix(F, (3, 3))._m.numer_denom()[0]
+    f00, f01, f02, f10, f11, f12, f20, f21, f22 = map(int, N.entries())
+    # F_0 ~ T'^T F T (step 1), with T = [[w, 0, u], [0, w, v], [0, 0, w]] for p = (u / w, v / w): a positive factor
+    u, v, w = _integer_point(p1, "principal point 1")
+    if w == 1:
+        f02, f12, f22 = u * f00 + v * f01 + f02, u * f10 + v * f11 + f12, u * f20 + v * f21 + f22
+    else:
+        f02, f12, f22 = u * f00 + v * f01 + w * f02, u * f10 + v * f11 + w * f12, u * f20 + v * f21 + w * f22
+        f00, f01, f10, f11, f20, f21 = w * f00, w * f01, w * f10, w * f11, w * f20, w * f21
+    u, v, w = _integer_point(p2, "principal point 2")
+    if w == 1:
+        f20, f21, f22 = u * f00 + v * f10 + f20, u * f01 + v * f11 + f21, u * f02 + v * f12 + f22
+    else:
+        f20, f21, f22 = u * f00 + v * f10 + w * f20, u * f01 + v * f11 + w * f21, u * f02 + v * f12 + w * f22
+        f00, f01, f02, f10, f11, f12 = w * f00, w * f01, w * f02, w * f10, w * f11, w * f12
+    g = gcd(f00, f01, f02, f10, f11, f12, f20, f21, f22)
+    if g > 1:
+        f00, f01, f02, f10, f11, f12, f20, f21, f22 = (x // g for x in (f00, f01, f02, f10, f11, f12, f20, f21, f22))
+    r0, r1, r2 = (f00, f01, f02), (f10, f11, f12), (f20, f21, f22)
+    e = _epipole_ints(r0, r1, r2)
+    if e is None or f20 * e[0] + f21 * e[1] + f22 * e[2] != 0:
+        F = F if isinstance(F, Matrix) else as_matrix(F, (3, 3))
+        raise InputError(f"F: a fundamental matrix has rank 2, this one has rank {F.rank()}")
+    e2 = _epipole_ints((f00, f10, f20), (f01, f11, f21), (f02, f12, f22))
+    if (e[0] == 0 and e[1] == 0) or (e2[0] == 0 and e2[1] == 0):
+        name = "first" if e[0] == 0 and e[1] == 0 else "second"
+        return FocalLengths(None, None, f"the epipole in the {name} image is at its principal point: one camera "
+                                        "lies on the principal ray of the other (§6:5.2 assumes it does not)",
+                            epipoles=(Vector._raw(tuple(fmpq(x) for x in e)), Vector._raw(tuple(fmpq(x) for x in e2))))
+    a, b, c, d, rho2, rho22, n1, m1, n2, m2 = closed_form_6_13((f00, f01, f02, f10, f11, f12, f20, f21, f22), e, e2)
+    f1, k_raw = _quotients(n1, m1, rho2)         # (6.13): k^2 and k_n^2 = rho^2 k^2
+    f2, k2_raw = _quotients(n2, m2, rho22)       # (6.14): k'^2 and k_n'^2
+    if a and (b or c) and type(k_raw) is fmpq and type(k2_raw) is fmpq and k_raw > 0 and k2_raw > 0:
+        reasons, notes, usable = (), [], (True, True)     # the generic case: what _verdict returns for it
+    else:
+        reasons, notes, usable = _verdict((a, b, c, d), (k_raw, k2_raw))
+    q_rho2, q_rho22 = fmpq(rho2), fmpq(rho22)
+    return FocalLengths(f1 if usable[0] else None, f2 if usable[1] else None,
+                        "; ".join(reasons) if reasons else None, (fmpq(a), fmpq(b), fmpq(c), fmpq(d)),
+                        (Vector._raw((q_rho2, _ZERO, fmpq(e[2]))), Vector._raw((q_rho22, _ZERO, fmpq(e2[2])))),
+                        (q_rho2, q_rho22), (k_raw, k2_raw), notes)
+
+
+def _quotients(n: int, m: int, rho2: int) -> tuple:
+    """(n / m, rho2 n / m) as fmpq, reduced in Python ints first (building an fmpz from a Python int of more than
+    64 bits is the slow step, and the reduced answers are small); (None, None) for 0/0, ("inf", "inf") for x/0."""
+    if not m:
+        r = None if n == 0 else "inf"
+        return r, r
+    g = gcd(n, m)
+    if m < 0:
+        g = -g
+    n, m = n // g, m // g
+    h = gcd(rho2, m)
+    return fmpq(n, m), fmpq(n * (rho2 // h), m // h)
+
+
+def focal_lengths_stepwise(F, p1=None, p2=None) -> FocalLengths:
+    """k^2 and k'^2 from F by the steps of §6:5.3 as printed (module docstring): the products with the similarities
+    S, S', the decomposition (6.10) re-checked entry by entry, then (6.13)-(6.14).  The same answers as
+    :func:`focal_lengths` (tests/test_calibration_focal_fast.py compares them); kept as its step-by-step reference."""
     F = F if isinstance(F, Matrix) and F.shape == (3, 3) else as_matrix(F, (3, 3))
     f = [int(x) for x in F.flint.numer_denom()[0].entries()]
-    from math import gcd
-
     g = gcd(*f) or 1
     M = [[x // g for x in f[i:i + 3]] for i in (0, 3, 6)]  # F times a positive factor, primitive Python ints
     det = (M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) - M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0])
@@ -210,30 +347,9 @@ def focal_lengths(F, p1=None, p2=None) -> FocalLengths:
     k2_raw = _ratio(-a * b * en2[0] ** 2, a * b * en2[2] ** 2 + c * d)
     out = FocalLengths(None, None, None, (a, b, c, d), (Vector._raw(tuple(en)), Vector._raw(tuple(en2))),
                        (rho2, rho22), (k_raw, k2_raw))
-    reasons = []
-    if a == 0 and d == 0:
-        reasons.append("the principal rays meet (F_33 = 0 in centred coordinates, so a = 0, and d = 0): k and k' "
-                       "are not determined by F, only related by b^2 (e'_1^2/k'^2 + e'_3^2) = c^2 (e_1^2/k^2 + e_3^2) "
-                       "(§6:5.4)")
-    elif b == 0 and c == 0:
-        reasons.append("b = c = 0 (§6:5.4 'Other configurations'): mu = 0 for every k, so k and k' are not "
-                       "determined by F")
-    else:
-        for val, name, slot in ((k_raw, "k^2 (6.13)", 0), (k2_raw, "k'^2 (6.14)", 1)):
-            if val is None:
-                reasons.append(f"{name} is 0/0: not determined by F")
-            elif val == "inf":
-                reasons.append(f"{name} is infinite (zero denominator): no finite focal length fits F")
-            elif val <= 0:
-                reasons.append(f"{name} = {val} <= 0: no solution, F does not come from two cameras with zero "
-                               "skew, square pixels and these principal points (inconsistent data, §6:5.4)")
-            else:
-                if slot == 0:
-                    out.f1_squared = val / rho2
-                else:
-                    out.f2_squared = val / rho22
-        if a == 0:
-            out.notes.append("the principal rays meet (a = 0) but d != 0: the data are inconsistent")
+    reasons, out.notes, usable = _verdict((a, b, c, d), (k_raw, k2_raw))
+    out.f1_squared = k_raw / rho2 if usable[0] else None
+    out.f2_squared = k2_raw / rho22 if usable[1] else None
     out.degenerate = "; ".join(reasons) if reasons else None
     return out
 
