@@ -4,7 +4,8 @@ error near the critical configurations (principal rays meeting), where the exact
 
     python benchmarks/calibration.py [--n 10000] [--sympy 200] [--seed 0]
 
-Prints the times, the ratios (sympy / exact must be >= 50; float / exact for scale) and the float error table.
+Prints the load average, the times, the ratios (sympy / exact must be >= 50; float / exact for scale; the
+step-by-step exact reference / exact) and the float error table.
 The sympy and float peers compute the same (6.10)-(6.14) quantities; sympy runs on a subset (it is slow) and its
 time is extrapolated per matrix, which the output says.
 """
@@ -12,6 +13,7 @@ time is extrapolated per matrix, which the output says.
 from __future__ import annotations
 
 import argparse
+import os
 import random
 import time
 
@@ -87,10 +89,16 @@ def main(argv=None) -> None:
     ap.add_argument("--sympy", type=int, default=200, help="how many of the n matrices sympy runs on")
     ap.add_argument("--seed", type=int, default=0)
     a = ap.parse_args(argv)
+    load = os.getloadavg() if hasattr(os, "getloadavg") else None
     data = instances(a.n, a.seed)
     t0 = time.perf_counter()
     exact = [fo.focal_lengths(F, p1, p2) for F, p1, p2, _, _ in data]
     t_exact = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    stepwise = [fo.focal_lengths_stepwise(F, p1, p2) for F, p1, p2, _, _ in data]
+    t_stepwise = time.perf_counter() - t0
+    same = sum(r == s for r, s in zip(exact, stepwise))
+    del stepwise
     wrong = sum((r.f1_squared, r.f2_squared) != (k1, k2) for r, (_, _, _, k1, k2) in zip(exact, data)
                 if r.degenerate is None)
     degenerate = sum(r.degenerate is not None for r in exact)
@@ -110,7 +118,13 @@ def main(argv=None) -> None:
     t_sympy = (time.perf_counter() - t0) / m * a.n
     print(f"focal lengths from {a.n} fundamental matrices (seed {a.seed}); {degenerate} critical, "
           f"{wrong} exact answers different from the truth (must be 0)")
-    print(f"  exact (flint)  {t_exact:8.3f} s   {1e6 * t_exact / a.n:8.1f} us per F")
+    if load is not None:
+        print(f"  load average at start {load[0]:.2f} {load[1]:.2f} {load[2]:.2f}, at the end "
+              + " ".join(f"{x:.2f}" for x in os.getloadavg()) + f" ({os.cpu_count()} cores)")
+    print(f"  exact (flint)  {t_exact:8.3f} s   {1e6 * t_exact / a.n:8.1f} us per F   (closed form, focal_lengths)")
+    print(f"  exact stepwise {t_stepwise:8.3f} s   {1e6 * t_stepwise / a.n:8.1f} us per F   (products and the (6.10) "
+          f"re-check, focal_lengths_stepwise; {same} of {a.n} results identical)   ratio stepwise/exact = "
+          f"{t_stepwise / t_exact:6.2f}x")
     print(f"  sympy          {t_sympy:8.3f} s   (measured on {m} non-critical F, extrapolated; {agree} agree with "
           f"the truth)   ratio sympy/exact = {t_sympy / t_exact:6.1f}x")
     print(f"  float (numpy)  {t_float:8.3f} s   ratio float/exact = {t_float / t_exact:6.2f}x; "

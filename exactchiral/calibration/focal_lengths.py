@@ -234,6 +234,22 @@ def closed_form_6_13(m, e, e2) -> tuple:
     return m22, b, c, d, rho2, rho22, -ac * rho2, ac * e3 * e3 + b * d, -ab * rho22, ab * d3 * d3 + c * d
 
 
+def _times_translation(f: tuple, p, what: str) -> tuple:
+    """M T for M given by its 9 entries (row-major ints) and T = [[w, 0, u], [0, w, v], [0, 0, w]], p = (u / w, v / w)
+    (the translation of step 1 times w > 0)."""
+    u, v, w = _integer_point(p, what)
+    f00, f01, f02, f10, f11, f12, f20, f21, f22 = f
+    if w == 1:
+        return f00, f01, u * f00 + v * f01 + f02, f10, f11, u * f10 + v * f11 + f12, f20, f21, u * f20 + v * f21 + f22
+    return (w * f00, w * f01, u * f00 + v * f01 + w * f02, w * f10, w * f11, u * f10 + v * f11 + w * f12,
+            w * f20, w * f21, u * f20 + v * f21 + w * f22)
+
+
+def _transpose(f: tuple) -> tuple:
+    """The transpose of a 3 x 3 matrix given by its 9 entries, row-major."""
+    return f[0], f[3], f[6], f[1], f[4], f[7], f[2], f[5], f[8]
+
+
 def focal_lengths(F, p1=None, p2=None) -> FocalLengths:
     """k^2 and k'^2 from F by (6.10)-(6.14) (module docstring); principal points default to the image origins.
 
@@ -246,35 +262,24 @@ def focal_lengths(F, p1=None, p2=None) -> FocalLengths:
         N = F._m.numer_denom()[0]
     else:
         N = as_matrix(F, (3, 3))._m.numer_denom()[0]
-    f00, f01, f02, f10, f11, f12, f20, f21, f22 = map(int, N.entries())
-    # F_0 ~ T'^T F T (step 1), with T = [[w, 0, u], [0, w, v], [0, 0, w]] for p = (u / w, v / w): a positive factor
-    u, v, w = _integer_point(p1, "principal point 1")
-    if w == 1:
-        f02, f12, f22 = u * f00 + v * f01 + f02, u * f10 + v * f11 + f12, u * f20 + v * f21 + f22
-    else:
-        f02, f12, f22 = u * f00 + v * f01 + w * f02, u * f10 + v * f11 + w * f12, u * f20 + v * f21 + w * f22
-        f00, f01, f10, f11, f20, f21 = w * f00, w * f01, w * f10, w * f11, w * f20, w * f21
-    u, v, w = _integer_point(p2, "principal point 2")
-    if w == 1:
-        f20, f21, f22 = u * f00 + v * f10 + f20, u * f01 + v * f11 + f21, u * f02 + v * f12 + f22
-    else:
-        f20, f21, f22 = u * f00 + v * f10 + w * f20, u * f01 + v * f11 + w * f21, u * f02 + v * f12 + w * f22
-        f00, f01, f02, f10, f11, f12 = w * f00, w * f01, w * f02, w * f10, w * f11, w * f12
-    g = gcd(f00, f01, f02, f10, f11, f12, f20, f21, f22)
+    # F_0 ~ T'^T F T (step 1) as primitive Python ints: (F T)^T T' = F_0^T, a positive factor of the true one
+    m_t = _times_translation(_transpose(_times_translation(tuple(map(int, N.entries())), p1, "principal point 1")),
+                             p2, "principal point 2")
+    g = gcd(*m_t)
     if g > 1:
-        f00, f01, f02, f10, f11, f12, f20, f21, f22 = (x // g for x in (f00, f01, f02, f10, f11, f12, f20, f21, f22))
-    r0, r1, r2 = (f00, f01, f02), (f10, f11, f12), (f20, f21, f22)
-    e = _epipole_ints(r0, r1, r2)
-    if e is None or f20 * e[0] + f21 * e[1] + f22 * e[2] != 0:
+        m_t = tuple(x // g for x in m_t)
+    m = _transpose(m_t)
+    e = _epipole_ints(m[0:3], m[3:6], m[6:9])
+    if e is None or m[6] * e[0] + m[7] * e[1] + m[8] * e[2] != 0:
         F = F if isinstance(F, Matrix) else as_matrix(F, (3, 3))
         raise InputError(f"F: a fundamental matrix has rank 2, this one has rank {F.rank()}")
-    e2 = _epipole_ints((f00, f10, f20), (f01, f11, f21), (f02, f12, f22))
+    e2 = _epipole_ints(m_t[0:3], m_t[3:6], m_t[6:9])
     if (e[0] == 0 and e[1] == 0) or (e2[0] == 0 and e2[1] == 0):
         name = "first" if e[0] == 0 and e[1] == 0 else "second"
         return FocalLengths(None, None, f"the epipole in the {name} image is at its principal point: one camera "
                                         "lies on the principal ray of the other (§6:5.2 assumes it does not)",
                             epipoles=(Vector._raw(tuple(fmpq(x) for x in e)), Vector._raw(tuple(fmpq(x) for x in e2))))
-    a, b, c, d, rho2, rho22, n1, m1, n2, m2 = closed_form_6_13((f00, f01, f02, f10, f11, f12, f20, f21, f22), e, e2)
+    a, b, c, d, rho2, rho22, n1, m1, n2, m2 = closed_form_6_13(m, e, e2)
     f1, k_raw = _quotients(n1, m1, rho2)         # (6.13): k^2 and k_n^2 = rho^2 k^2
     f2, k2_raw = _quotients(n2, m2, rho22)       # (6.14): k'^2 and k_n'^2
     if a and (b or c) and type(k_raw) is fmpq and type(k2_raw) is fmpq and k_raw > 0 and k2_raw > 0:
