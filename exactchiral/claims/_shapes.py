@@ -106,7 +106,7 @@ def per_instance(fn):
     return _last_instance_memo(fn)
 
 
-def checks_under(claim_id: str, source, kind: str, statement: str, *, hypothesis, **kw):
+def checks_under(claim_id: str, source, kind: str, statement: str | None = None, *, hypothesis, **kw):
     """Decorator: :func:`exactchiral.claims.base.checks` with the declared ``hypothesis``, returning the guarded
     check (the builder wraps every check with its hypothesis) so that the module-level name, too, answers
     vacuous outside the hypothesis and never claims ok there."""

@@ -44,7 +44,8 @@ from typing import Callable
 from ..outcome import DIRECTIONS, FloatOutcome, Outcome, jsonable
 
 __all__ = ["STATUSES", "KINDS", "EXPECTED", "ERRATUM_KINDS", "Source", "Outcome", "FloatOutcome", "Erratum", "Claim",
-           "claim", "checks", "register", "all_claims", "get_claim", "claim_modules", "jsonable", "REGISTRY"]
+           "claim", "checks", "docstring_statement", "register", "all_claims", "get_claim", "claim_modules", "jsonable",
+           "REGISTRY"]
 
 STATUSES = ("proved", "verified", "erratum", "refuted", "error", "skipped")
 #: statuses with which ``verify`` exits 0 (an erratum only when documented, which the status implies; ``skipped``:
@@ -228,11 +229,28 @@ def _guarded(check, hypothesis):
     return guarded
 
 
-def checks(id: str, source: Source, kind: str, statement: str, **kw):
+def docstring_statement(fn: Callable) -> str:
+    """The statement ``fn``'s docstring declares: its first paragraph (up to the first blank line), the lines
+    stripped and joined by single spaces."""
+    lines = (fn.__doc__ or "").strip().splitlines()
+    para = []
+    for line in lines:
+        if not line.strip():
+            break
+        para.append(line.strip())
+    if not para:
+        raise ValueError(f"{fn.__qualname__}: no statement given and no docstring to take it from")
+    return " ".join(para)
+
+
+def checks(id: str, source: Source, kind: str, statement: str | None = None, **kw):
     """Decorator: register the decorated function as the check of the claim ``id`` (see :func:`claim` for the
-    keywords); the function is returned unchanged, so it stays importable and testable by name."""
+    keywords); the function is returned unchanged, so it stays importable and testable by name.  Without
+    ``statement`` the claim's statement is the first paragraph of the function's docstring
+    (:func:`docstring_statement`); the rest of the docstring says how the check tests it."""
     def deco(fn):
-        register(claim(id=id, source=source, kind=kind, statement=statement, check=fn, **kw))
+        register(claim(id=id, source=source, kind=kind,
+                       statement=docstring_statement(fn) if statement is None else statement, check=fn, **kw))
         return fn
     return deco
 

@@ -43,10 +43,11 @@ def _transformed_matrix(A: Camera, H: Matrix) -> Matrix:
 
 
 @checks("chiral-domain/lemma-4/1", Source("000", SECTION, "Lemma 4 (1)"), "lemma",
-        "Under q -> H q, the plane h^T q = 0 (h the last row of H) maps to the plane at infinity.",
         proof="chiral_domain_lemma_4_1", **COMMON)
 def check_part1(inst) -> Outcome:
-    """(1) q -> H q sends the plane h^T q = 0 onto the plane at infinity: a basis of the plane maps into L_inf and
+    """Under q -> H q, the plane h^T q = 0 (h the last row of H) maps to the plane at infinity.
+
+    (1) q -> H q sends the plane h^T q = 0 onto the plane at infinity: a basis of the plane maps into L_inf and
     spans it (rank 3), and a point off the plane maps to a finite point."""
     H, q = inst["H"], inst["q"]
     h = last_row(H)
@@ -61,10 +62,11 @@ def check_part1(inst) -> Outcome:
 
 
 @checks("chiral-domain/lemma-4/2", Source("000", SECTION, "Lemma 4 (2)"), "lemma",
-        "A H^{-1} is finite iff h^T c_A != 0, and then its centre is H c_A / (h^T c_A).",
         proof="chiral_domain_lemma_4_2", directions={"if": 5, "only_if": 5}, **COMMON)
 def check_part2(inst) -> Outcome:
-    """(2) A H^{-1} is finite iff h^T c_A != 0 (both directions), and then c_{AH^{-1}} = H c_A / (h^T c_A)."""
+    """A H^{-1} is finite iff h^T c_A != 0, and then its centre is H c_A / (h^T c_A).
+
+    (2) A H^{-1} is finite iff h^T c_A != 0 (both directions), and then c_{AH^{-1}} = H c_A / (h^T c_A)."""
     A, H = inst["A"], inst["H"]
     h = last_row(H)
     hc = h.dot(A.center)
@@ -83,11 +85,12 @@ def check_part2(inst) -> Outcome:
 
 
 @checks("chiral-domain/lemma-4/3", Source("000", SECTION, "Lemma 4 (3)"), "lemma",
-        "n_{AH^{-1}} = delta (h^T c_A) H^{-T} n_A with delta = det(H^{-1}), hence "
-        "n_{AH^{-1}}^T (H q) = delta (h^T c_A)(n_A^T q) for all q.",
         proof="chiral_domain_lemma_4_3", float_check=lambda inst: float_part3(inst), **COMMON)
 def check_part3(inst) -> Outcome:
-    """(3) n_{AH^{-1}} = delta (h^T c_A) H^{-T} n_A and n_{AH^{-1}}^T (H q) = delta (h^T c_A)(n_A^T q), with the
+    """n_{AH^{-1}} = delta (h^T c_A) H^{-T} n_A with delta = det(H^{-1}), hence n_{AH^{-1}}^T (H q) = delta (h^T
+    c_A)(n_A^T q) for all q.
+
+    (3) n_{AH^{-1}} = delta (h^T c_A) H^{-T} n_A and n_{AH^{-1}}^T (H q) = delta (h^T c_A)(n_A^T q), with the
     principal ray n = det(G) A_{3,.}^T computed directly from A H^{-1} (zero when A H^{-1} is not finite)."""
     A, H, q = inst["A"], inst["H"], inst["q"]
     Hinv = H.inverse()

@@ -43,7 +43,7 @@ B_RESTATED_WITNESS = [[[2, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]], [[1, 0, 0, 1],
 
 
 @checks("chiral-domain/section-7/b-ij-restatement", source("Proofs from Section 4, first sentence"), "text claim",
-        "Recall from Definition 4 that b_ij = G_i^{-1} t_i - G_i^{-1} t_j.", generate=gen_arr, default_instances=5,
+        generate=gen_arr, default_instances=5,
         erratum=Erratum(
             printed="b_ij = G_i^{-1} t_i - p_i G_i^{-1} t_j (the p_i is an extraction artefact; the index of the "
                     "second G is i).",
@@ -51,7 +51,9 @@ B_RESTATED_WITNESS = [[[2, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]], [[1, 0, 0, 1],
             errata_id="E15 seed 000 §7: restatement of b_ij", kind="typo", printed_check=b_restated_printed,
             witness=lambda: {"arrangement": Arrangement([Camera(M) for M in B_RESTATED_WITNESS])}))
 def check_b_restated_corrected(inst) -> Outcome:
-    """The corrected restatement is Definition 4's b_ij = G_i^{-1} t_i - G_j^{-1} t_j = c~_j - c~_i (the check of
+    """Recall from Definition 4 that b_ij = G_i^{-1} t_i - G_i^{-1} t_j.
+
+    The corrected restatement is Definition 4's b_ij = G_i^{-1} t_i - G_j^{-1} t_j = c~_j - c~_i (the check of
     chiral-domain/definition-4/b-ij)."""
     return Outcome(baseline_directions_ok(inst["arrangement"], ji.baseline_direction), "", {})
 
@@ -103,10 +105,11 @@ def _pair_data(inst):
 
 
 @checks("chiral-domain/lemma-6", source("Lemma 6"), "lemma",
-        "a_1, a_2, b_12 are collinear in R^3 iff q is on the baseline l_12; then p_1 = e_12, p_2 = e_21.",
         generate=_pair_instance, default_instances=25, directions={"if": 6, "only_if": 6})
 def check_lemma_6(inst) -> Outcome:
-    """a_1, a_2, b_12 collinear in R^3 (rank [a_1 a_2 b_12] <= 1) iff q in l_12; then p_1 ~ e_12, p_2 ~ e_21."""
+    """a_1, a_2, b_12 are collinear in R^3 iff q is on the baseline l_12; then p_1 = e_12, p_2 = e_21.
+
+    a_1, a_2, b_12 collinear in R^3 (rank [a_1 a_2 b_12] <= 1) iff q in l_12; then p_1 ~ e_12, p_2 ~ e_21."""
     arr, q, lam, p, a, b = _pair_data(inst)
     on = _on_baseline(inst)
     coll = Matrix.from_rows([a[0], a[1], b]).rank() <= 1
@@ -157,10 +160,11 @@ for _n, (_statement, _) in LEMMA_7.items():
 
 
 @checks("chiral-domain/lemma-7/eq-25-28", source("proof of Lemma 7, (25)-(28)"), "lemma",
-        "lambda_1 a_1 - lambda_2 a_2 = q_4 b (25) and its cross products (26)-(28), as printed.",
         generate=_pair_instance, default_instances=20, proof="chiral_domain_lemma_7_eq25")
 def check_lemma_7_25_28(inst) -> Outcome:
-    """(25) lambda_1 a_1 - lambda_2 a_2 = q_4 b; (26) -lambda_2 (a_2 x a_1) = q_4 (b x a_1); (27) lambda_1 (a_1 x a_2)
+    """lambda_1 a_1 - lambda_2 a_2 = q_4 b (25) and its cross products (26)-(28), as printed.
+
+    (25) lambda_1 a_1 - lambda_2 a_2 = q_4 b; (26) -lambda_2 (a_2 x a_1) = q_4 (b x a_1); (27) lambda_1 (a_1 x a_2)
     = q_4 (b x a_2); (28) lambda_1 (b x a_1) = lambda_2 (b x a_2), exactly as printed (any q != c_1, c_2)."""
     arr, q, lam, p, a, b = _pair_data(inst)
     l1, l2, q4 = lam[0], lam[1], q[3]
@@ -196,12 +200,13 @@ def gen_remark_7(src):
 
 
 @checks("chiral-domain/remark-7", source("Remark 7"), "remark",
-        "w p_1 = G p_2 + rho t with w, rho > 0 iff lambda_1 p_1 = lambda_2 G p_2 + q_4 t with lambda_1 q_4, "
-        "lambda_2 q_4, lambda_1 lambda_2 > 0; the signs come from the image data (Lemma 7).",
         generate=gen_remark_7, hypothesis=_remark_7_off_baseline, default_instances=20,
         directions={"if": 5, "only_if": 5})
 def check_remark_7(inst) -> Outcome:
-    """[22, Thm 4]: w p_1 = G p_2 + rho t with w, rho > 0 (an exact LP with a Motzkin certificate when infeasible)
+    """w p_1 = G p_2 + rho t with w, rho > 0 iff lambda_1 p_1 = lambda_2 G p_2 + q_4 t with lambda_1 q_4, lambda_2 q_4,
+    lambda_1 lambda_2 > 0; the signs come from the image data (Lemma 7).
+
+    [22, Thm 4]: w p_1 = G p_2 + rho t with w, rho > 0 (an exact LP with a Motzkin certificate when infeasible)
     iff lambda_1 p_1 = lambda_2 G p_2 + q_4 t with lambda_1 q_4, lambda_2 q_4, lambda_1 lambda_2 > 0; for
     A_1 = [G | t], A_2 = [I | 0] this is (25), and by Lemma 7 the three signs are those of (22)-(24), computed from
     the image data.  Compared: LP feasibility vs. the three signs of Lemma 7 vs. the true signs (q off the
@@ -280,8 +285,6 @@ def eq_37_printed(inst) -> Outcome:
 
 
 @checks("chiral-domain/lemma-1/eq-35", source("proof of Lemma 1, (35), (37), (41)-(42)"), "lemma",
-        "(37): for q not on l_ij, sign(lambda_i q_4) = sign((a_i x a_j)^T (b_ij x a_i)); (35) is Definition "
-        "4's first inequality.",
         generate=gen_eq_37, hypothesis=_some_pair_off_baseline, default_instances=15,
         erratum=Erratum(
             printed="(35)/(37)/(41)-(42) use (a_i x a_j)^T (b_ij x a_i); Definition 4 has (b_ij x a_j).",
@@ -291,7 +294,10 @@ def eq_37_printed(inst) -> Outcome:
             printed_check=eq_37_printed,
             witness=lambda: {"arrangement": example_2(), "q": Vector([1, 0, 1, 1]), "lambdas": [fmpq(1), fmpq(-1)]}))
 def check_eq_37_corrected(inst) -> Outcome:
-    """Corrected (35)/(37)/(42): sign(lambda_i q_4) = sign((a_i x a_j)^T (b_ij x a_j)) (Lemma 7 (22), the first
+    """(37): for q not on l_ij, sign(lambda_i q_4) = sign((a_i x a_j)^T (b_ij x a_i)); (35) is Definition 4's first
+    inequality.
+
+    Corrected (35)/(37)/(42): sign(lambda_i q_4) = sign((a_i x a_j)^T (b_ij x a_j)) (Lemma 7 (22), the first
     family of Definition 4), for every ordered pair with q off l_ij (the hypothesis: at least one such pair)."""
     bad = [(ij, s, v) for ij, s, v in _eq_37_signs(inst, "a_j") if s != v]
     return Outcome(not bad, "" if not bad else f"pair {bad[0][0]}: signs {bad[0][1:]}",
@@ -315,11 +321,12 @@ def gen_eq_38(src):
 
 
 @checks("chiral-domain/lemma-1/eq-38-40", source("proof of Lemma 1, (38)-(40)"), "lemma",
-        "For q off l_ik and l_jk: sign(lambda_i lambda_j) = sign((b_ik x a_i)^T (b_ik x a_k)) * "
-        "sign((b_jk x a_j)^T (b_jk x a_k)).",
         generate=gen_eq_38, hypothesis=lambda inst: bool(_triples(inst)), default_instances=12)
 def check_eq_38_40(inst) -> Outcome:
-    """(38)-(40): for q off l_ik and l_jk (the hypothesis: m >= 3 and at least one such triple),
+    """For q off l_ik and l_jk: sign(lambda_i lambda_j) = sign((b_ik x a_i)^T (b_ik x a_k)) * sign((b_jk x a_j)^T (b_jk
+    x a_k)).
+
+    (38)-(40): for q off l_ik and l_jk (the hypothesis: m >= 3 and at least one such triple),
     sign(lambda_i lambda_j) = sign((b_ik x a_i)^T (b_ik x a_k)) * sign((b_jk x a_j)^T (b_jk x a_k)), every triple."""
     arr, q, lam = inst["arrangement"], inst["q"], inst["lambdas"]
     p = [(A.matrix @ q) / l for A, l in zip(arr, lam)]
@@ -341,10 +348,12 @@ def gen_lemma_8(src):
 
 
 @checks("chiral-domain/lemma-8", source("Lemma 8"), "lemma",
-        "For two cameras: if c_j has nonnegative depth in the other camera, E_j ⊆ C_A; otherwise (e_12, e_21) "
-        "is the only point of E_j in C_A.", generate=gen_lemma_8, default_instances=25)
+        generate=gen_lemma_8, default_instances=25)
 def check_lemma_8(inst) -> Outcome:
-    """Two cameras: if depth(c_j; A_i) >= 0 then E_j ⊆ C_A, otherwise (e_12, e_21) is the only point of E_j in
+    """For two cameras: if c_j has nonnegative depth in the other camera, E_j ⊆ C_A; otherwise (e_12, e_21) is the only
+    point of E_j in C_A.
+
+    Two cameras: if depth(c_j; A_i) >= 0 then E_j ⊆ C_A, otherwise (e_12, e_21) is the only point of E_j in
     C_A (tested pointwise on E_j points of every kind)."""
     arr, p, j = inst["arrangement"], inst["p"], inst["j"]
     nonneg = arr.rays[1 - j].dot(arr.centers[j]) >= 0
@@ -364,10 +373,12 @@ def gen_lemma_8_proof(src):
 
 
 @checks("chiral-domain/lemma-8/proof", source("proof of Lemma 8, (43)-(48)"), "lemma",
-        "s_1 = G_1 b = e_12, s_2 = -G_2 b = e_21; (43)-(46); (47); (48) depth(c_2; A_1) = det(G_1) s_13 / "
-        "(|det G_1| |G_1,3.|).", generate=gen_lemma_8_proof, default_instances=10)
+        generate=gen_lemma_8_proof, default_instances=10)
 def check_lemma_8_proof(inst) -> Outcome:
-    """The displays of Lemma 8's proof (j = 2): s_1 = G_1 c~_2 + t_1 = G_1 b = e_12, s_2 = G_2 c~_1 + t_2 = -G_2 b =
+    """s_1 = G_1 b = e_12, s_2 = -G_2 b = e_21; (43)-(46); (47); (48) depth(c_2; A_1) = det(G_1) s_13 / (|det G_1|
+    |G_1,3.|).
+
+    The displays of Lemma 8's proof (j = 2): s_1 = G_1 c~_2 + t_1 = G_1 b = e_12, s_2 = G_2 c~_1 + t_2 = -G_2 b =
     e_21; at p_1 = lambda_1 s_1 only (43) is not identically 0 and equals det(G_1) lambda_1^2 s_13 |b x a_2|^2
     ((44)-(45)); (47) b x a_2 = 0 iff p_2 ~ e_21; (48) depth(c_2; A_1) = det(G_1) s_13 / (|det G_1| |G_1,3.|)."""
     import sympy as sp

@@ -25,11 +25,12 @@ source = sources("§7 (proofs from Section 5.2)")
 # --- Definition 8 and the sign step -------------------------------------------------------------------------------
 
 @checks("chiral-domain/definition-8", source("Definition 8 and the text after it"), "definition",
-        "A = [U | t] is quasi-Euclidean if U U^T = I; multiplying each A_i of a chiral quasi-Euclidean "
-        "reconstruction by sign(det U_i) gives a chiral Euclidean reconstruction.",
         generate=gen_views, default_instances=12)
 def check_definition_8(inst) -> Outcome:
-    """Definition 8 and the text after it: each admissible A_i H_j^{-1} is quasi-Euclidean (U U^T = I, so
+    """A = [U | t] is quasi-Euclidean if U U^T = I; multiplying each A_i of a chiral quasi-Euclidean reconstruction by
+    sign(det U_i) gives a chiral Euclidean reconstruction.
+
+    Definition 8 and the text after it: each admissible A_i H_j^{-1} is quasi-Euclidean (U U^T = I, so
     det U = ±1); multiplying A_i by sign(det U_i) gives exactly [R | t] with R in SO(3) and does not change the
     chiral domain: every point has the same Definition 1 verdict before and after (also for a random nonzero
     scale), so a chiral quasi-Euclidean reconstruction becomes a chiral Euclidean one."""
@@ -96,12 +97,13 @@ def check_lemma_9(inst) -> Outcome:
 # --- the homographies (58)-(61) -----------------------------------------------------------------------------------
 
 @checks("chiral-domain/section-5.2/homographies-58-61", source("(58)-(61) and the text after them"), "text claim",
-        "(60)-(61) are the inverses of (58)-(59); they keep A_1 = [I | 0] and make A_2 quasi-Euclidean "
-        "(identity, reflection, the twisted pairs); a two-view Euclidean reconstruction can be made chiral "
-        "iff one of (A H_i^{-1}, H_i Q) is chiral (|delta| = 1 without loss).",
         generate=gen_two_views, default_instances=10, directions={"if": 2, "only_if": 2})
 def check_homographies(inst) -> Outcome:
-    """(58)-(61) as printed: H_j H_j^{-1} = I; det H_j^{-1} = ±1 (1, -1, 1, -1); A_1 H_j^{-1} = [I | 0] and
+    """(60)-(61) are the inverses of (58)-(59); they keep A_1 = [I | 0] and make A_2 quasi-Euclidean (identity,
+    reflection, the twisted pairs); a two-view Euclidean reconstruction can be made chiral iff one of (A H_i^{-1}, H_i
+    Q) is chiral (|delta| = 1 without loss).
+
+    (58)-(61) as printed: H_j H_j^{-1} = I; det H_j^{-1} = ±1 (1, -1, 1, -1); A_1 H_j^{-1} = [I | 0] and
     A_2 H_j^{-1} quasi-Euclidean; after the sign step camera 2 is [R' | t'] with [t']_x R' = ±[t]_x R, and the four
     (R', t') are (R, t), (R, -t), (R_a R, -t), (R_a R, t) with R_a = 2 t t^T/||t||^2 - I (the twisted pairs);
     the text after (61): the reconstruction can be made chiral by an admissible homography iff one of the four
@@ -141,10 +143,12 @@ def check_homographies(inst) -> Outcome:
 # --- Lemma 10 -----------------------------------------------------------------------------------------------------
 
 @checks("chiral-domain/lemma-10", source("Lemma 10"), "lemma",
-        "sigma_1 = sigma_2: h_1, h_2 in int K*_{sigma C} ∪ int K*_{-sigma C} and h_3, h_4 not; "
-        "sigma_1 != sigma_2: the reverse; with the values (62)-(65).", generate=gen_two_views, default_instances=20)
+        generate=gen_two_views, default_instances=20)
 def check_lemma_10(inst) -> Outcome:
-    """Lemma 10 with h_j the last rows of the printed (60)-(61): the values (62)-(65) of h_j^T sigma_i c_i exactly
+    """sigma_1 = sigma_2: h_1, h_2 in int K*_{sigma C} ∪ int K*_{-sigma C} and h_3, h_4 not; sigma_1 != sigma_2: the
+    reverse; with the values (62)-(65).
+
+    Lemma 10 with h_j the last rows of the printed (60)-(61): the values (62)-(65) of h_j^T sigma_i c_i exactly
     as printed (c_i the normalised centres), and (1) sigma_1 = sigma_2: h_1, h_2 in int K*_{sigma C} ∪
     int K*_{-sigma C}, h_3, h_4 not; (2) sigma_1 != sigma_2: the reverse — membership decided by the cone
     module (K_{sigma C} pointed, interior of the dual)."""
@@ -204,7 +208,6 @@ def h3_rows_evidence() -> Outcome:
 
 
 @checks("chiral-domain/theorem-10/proof-last-rows", source("proof of Theorem 10"), "text claim",
-        "In the proof of Theorem 10, h_3 = [-2/||t||^2 R^T t; 1] and h_4 = -h_3 are the last rows of H_3, H_4.",
         generate=gen_two_views, default_instances=10,
         erratum=Erratum(
             printed="h_3 = [-2/||t||^2 R^T t; 1] and h_4 = -[-2/||t||^2 R^T t; 1] (the last rows of H_3, H_4).",
@@ -217,7 +220,9 @@ def h3_rows_evidence() -> Outcome:
             witness=lambda: {"reconstruction": two_view(CAM_SAME, [(0, 0, 1, 1), (0, 1, 2, 1)])},
             evidence=h3_rows_evidence))
 def check_h3_rows(inst) -> Outcome:
-    """Corrected proof of Theorem 10: the last rows of the printed H_3, H_4 (61) are r' = (-v, 1) =
+    """In the proof of Theorem 10, h_3 = [-2/||t||^2 R^T t; 1] and h_4 = -h_3 are the last rows of H_3, H_4.
+
+    Corrected proof of Theorem 10: the last rows of the printed H_3, H_4 (61) are r' = (-v, 1) =
     [2 R^T t/||t||^2; 1] and -r' (so the plane sent to infinity is the perpendicular bisector of the centres:
     r'^T (c_1 + c_2)/2 = 0)."""
     rec = normalise(inst["reconstruction"]).reconstruction

@@ -67,9 +67,11 @@ def _dot(a, b):
 # ---------------------------------------------------------------------------------------------------------------
 
 @checks("chiral-domain/section-2/biduality", source("text after Fig. 2"), "text claim",
-        "Polyhedral cones are bidual: K_U = (K_U^*)^*.", generate=gen_cone)
+        generate=gen_cone)
 def check_biduality(inst) -> Outcome:
-    """K_U = (K_U^*)^*: every u_i satisfies the inequalities of K^** (g^T u_i >= 0 for the generators g of K^*),
+    """Polyhedral cones are bidual: K_U = (K_U^*)^*.
+
+    K_U = (K_U^*)^*: every u_i satisfies the inequalities of K^** (g^T u_i >= 0 for the generators g of K^*),
     and every generator of K^** is in K_U, with a checked nonnegative combination."""
     U = inst["U"]
     K = Cone(U)
@@ -86,10 +88,12 @@ def check_biduality(inst) -> Outcome:
 
 
 @checks("chiral-domain/section-2/pointed-iff-dual-full-dimensional", source("text after Fig. 2"), "text claim",
-        "K_U is pointed if and only if K_U^* is full-dimensional.", generate=gen_cone,
+        generate=gen_cone,
         directions={"if": 7, "only_if": 7})
 def check_pointed_iff_dual_full(inst) -> Outcome:
-    """K_U pointed (no lineality) <=> K_U^* full-dimensional (its dimension computed from its own generators);
+    """K_U is pointed if and only if K_U^* is full-dimensional.
+
+    K_U pointed (no lineality) <=> K_U^* full-dimensional (its dimension computed from its own generators);
     the instance decides the direction (shapes ``pointed`` and ``lines`` reach both)."""
     K = Cone(inst["U"])
     lin = K.lineality_space()
@@ -99,10 +103,12 @@ def check_pointed_iff_dual_full(inst) -> Outcome:
 
 
 @checks("chiral-domain/section-2/full-dimensional-iff-dual-pointed", source("text after Fig. 2"), "text claim",
-        "K_U is full-dimensional if and only if K_U^* is pointed (by biduality).", generate=gen_cone,
+        generate=gen_cone,
         directions={"if": 7, "only_if": 7})
 def check_full_iff_dual_pointed(inst) -> Outcome:
-    """K_U full-dimensional <=> K_U^* pointed (the lineality space of K_U^* computed from its generators)."""
+    """K_U is full-dimensional if and only if K_U^* is pointed (by biduality).
+
+    K_U full-dimensional <=> K_U^* pointed (the lineality space of K_U^* computed from its generators)."""
     K = Cone(inst["U"])
     D = K.dual()
     return iff(K.dim == inst["d"], not D.lineality_space(),
@@ -141,11 +147,12 @@ def _dual_full_dimensional(inst) -> bool:
 
 
 @checks("chiral-domain/section-2/interior-of-dual", source("text after Fig. 2"), "text claim",
-        "If K_U^* is full-dimensional then int K_U^* = {y : y^T u_i > 0 for all i} (generators u_i nonzero; "
-        "with a zero generator the right side is empty, see interior_formula_zero_generator).",
         generate=gen_cone, hypothesis=_dual_full_dimensional)
 def check_interior_formula(inst) -> Outcome:
-    """int K^* = {y : y^T u_i > 0 for all i} (hypothesis: K^* full-dimensional, u_i nonzero): on the sample
+    """If K_U^* is full-dimensional then int K_U^* = {y : y^T u_i > 0 for all i} (generators u_i nonzero; with a zero
+    generator the right side is empty, see interior_formula_zero_generator).
+
+    int K^* = {y : y^T u_i > 0 for all i} (hypothesis: K^* full-dimensional, u_i nonzero): on the sample
     points, strict membership comes with a checked interior / non-interior certificate."""
     U, d = inst["U"], inst["d"]
     K = Cone(U)
@@ -216,8 +223,6 @@ def split_dual_evidence() -> Outcome:
 
 
 @checks("chiral-domain/section-2/figure-3", source("Figure 3 and the text before it"), "figure",
-        "If K_U = L + K_W with K_W = cone(w_1..w_p) pointed and L^perp = ker A, then "
-        "K_U^* = L^perp ∩ K_W^* = {y : A y = 0, y^T w_j >= 0}; the strict version is relint K_U^*.",
         generate=gen_cone,
         erratum=Erratum(
             printed="K_U^* = L^perp ∩ K_W^* = {y : A y = 0, y^T w_j > 0 for all j = 1..p}.",
@@ -226,7 +231,10 @@ def split_dual_evidence() -> Outcome:
             errata_id="E4 seed 000 §2 (Fig. 3 text): K_U^* printed with a strict inequality", kind="typo",
             printed_check=figure_3_printed, witness=FIGURE_3_WITNESS, evidence=split_dual_evidence))
 def check_split_dual_corrected(inst) -> Outcome:
-    """Corrected Fig. 3 statement: with K_U = L + K_W (Cone.split), K_U^* = {y : A y = 0, y^T w_j >= 0} (A the
+    """If K_U = L + K_W with K_W = cone(w_1..w_p) pointed and L^perp = ker A, then K_U^* = L^perp ∩ K_W^* = {y : A y =
+    0, y^T w_j >= 0}; the strict version is relint K_U^*.
+
+    Corrected Fig. 3 statement: with K_U = L + K_W (Cone.split), K_U^* = {y : A y = 0, y^T w_j >= 0} (A the
     rows of a basis of L), and {y : A y = 0, y^T w_j > 0} = relint K_U^*.  Checked as equality of cones
     (L^perp ∩ K_W^* is the dual of cone(W ∪ L ∪ -L)) and pointwise on samples for the relative interior."""
     U, d = inst["U"], inst["d"]
@@ -252,12 +260,13 @@ def check_split_dual_corrected(inst) -> Outcome:
 # ---------------------------------------------------------------------------------------------------------------
 
 @checks("chiral-domain/remark-1", source("Remark 1"), "remark",
-        "The optimum of max{eps : A y = 0, eps <= 1, y^T w_j >= eps} is positive iff int K_U^* != {}, "
-        "with int read as the relative interior and the split K_U = L + K_W taken with no w_j in L "
-        "(topologically it holds iff K_U is pointed; see remark1_readings).",
         generate=gen_cone, directions={"only_if": 7})
 def check_remark1(inst) -> Outcome:
-    """Remark 1 under the relative-interior reading (the seed's "int"): with the split of Cone.split
+    """The optimum of max{eps : A y = 0, eps <= 1, y^T w_j >= eps} is positive iff int K_U^* != {}, with int read as the
+    relative interior and the split K_U = L + K_W taken with no w_j in L (topologically it holds iff K_U is pointed; see
+    remark1_readings).
+
+    Remark 1 under the relative-interior reading (the seed's "int"): with the split of Cone.split
     (w_j not in L) the LP optimum is positive iff relint K_U^* != {}; the LP answer is re-checked and its y is
     a checked point of relint K_U^*.  Under this reading both sides always hold (relint of a cone is never
     empty), so every instance exercises "only if" and the "if" direction has nothing to refute (its

@@ -132,11 +132,12 @@ def float_membership(inst) -> FloatOutcome:
 # --- Definition 1, Theorem 1 --------------------------------------------------------------------------------------
 
 @checks("chiral-domain/definition-1", source("Definition 1"), "definition",
-        "q is in D_A (chi(q; A) = 1) iff q is a limit in P^3 of finite points with positive depth in every "
-        "camera; decided directly with a witness segment or a certificate.",
         generate=gen_any, float_check=float_membership, default_instances=60, directions={"if": 15, "only_if": 15})
 def check_definition_1(inst) -> Outcome:
-    """The Definition 1 decision carries a witness (s q + ε d finite with positive depth in every camera for all
+    """q is in D_A (chi(q; A) = 1) iff q is a limit in P^3 of finite points with positive depth in every camera; decided
+    directly with a witness segment or a certificate.
+
+    The Definition 1 decision carries a witness (s q + ε d finite with positive depth in every camera for all
     0 < ε <= ε_0, re-checked form by form and, at ε_0 and ε_0/2^10, by the cameras' own depth signs: "only if")
     or a certificate that q is no such limit, which the independent checker accepts ("if")."""
     arr, q = inst["arrangement"], inst["q"]
@@ -155,11 +156,12 @@ def _has_point_in_front(inst) -> bool:
 
 
 @checks("chiral-domain/theorem-1", source("Theorem 1"), "theorem",
-        "If D_A is nonempty, D_A = {q : (n_inf^T q)(n_i^T q) >= 0, (n_i^T q)(n_j^T q) >= 0 for all i, j}.",
         generate=gen_nonempty, hypothesis=_has_point_in_front, float_check=float_membership, default_instances=80,
         directions={"if": 20, "only_if": 20})
 def check_theorem_1(inst) -> Outcome:
-    """Hypothesis D_A != {} (certified by a finite point of positive depth in every camera); then q in D_A by
+    """If D_A is nonempty, D_A = {q : (n_inf^T q)(n_i^T q) >= 0, (n_i^T q)(n_j^T q) >= 0 for all i, j}.
+
+    Hypothesis D_A != {} (certified by a finite point of positive depth in every camera); then q in D_A by
     Definition 1 iff q satisfies the quadratic inequalities (3)."""
     arr, q = inst["arrangement"], inst["q"]
     m = dom.decide_definition_1(q, arr)
@@ -171,10 +173,11 @@ def check_theorem_1(inst) -> Outcome:
 # --- Remark 2 -----------------------------------------------------------------------------------------------------
 
 @checks("chiral-domain/remark-2", source("Remark 2"), "remark",
-        "The chiral domain is nonempty iff it has nonempty interior.",
         generate=gen_emptiness, directions={"if": 7, "only_if": 7})
 def check_remark_2(inst) -> Outcome:
-    """D_A != {} iff D_A has nonempty interior.  Only if: the witness x of Theorem 2 has an explicit box
+    """The chiral domain is nonempty iff it has nonempty interior.
+
+    D_A != {} iff D_A has nonempty interior.  Only if: the witness x of Theorem 2 has an explicit box
     neighbourhood |v_k - x_k| < r of finite points with positive depth in every camera (its 16 corners checked
     exactly; every form is affine, so the box lies in D_A).  If: when the solver says D_A = {}, its Gordan
     certificate is re-checked (then the interior is empty too).  The generator draws empty and nonempty domains
@@ -215,11 +218,12 @@ def gen_remark_3(src) -> dict:
 
 
 @checks("chiral-domain/remark-3", source("Remark 3 and Fig. 4"), "remark",
-        "For the train-track cameras of Fig. 4, chi(q; A_1) = -chi(q; A_2) for finite q off the principal "
-        "planes and D_A is empty, yet the points of L_inf ∩ L_A1 satisfy the inequalities (3).",
         generate=gen_remark_3, hypothesis=_finite_off_planes)
 def check_remark_3(inst) -> Outcome:
-    """Fig. 4 train-track cameras: for finite q off the principal planes (the hypothesis) chi(q; A_1) =
+    """For the train-track cameras of Fig. 4, chi(q; A_1) = -chi(q; A_2) for finite q off the principal planes and D_A
+    is empty, yet the points of L_inf ∩ L_A1 satisfy the inequalities (3).
+
+    Fig. 4 train-track cameras: for finite q off the principal planes (the hypothesis) chi(q; A_1) =
     -chi(q; A_2); D_A is empty (certified) although the instance's point of L_inf ∩ L_A1 satisfies the
     inequalities (3) (and Definition 1 puts it outside D_A)."""
     arr, q, line_pt = train_track(), inst["q"], inst["line_point"]
@@ -255,11 +259,12 @@ def gen_remark_3_general(src) -> dict:
 
 
 @checks("chiral-domain/remark-3/general", source("Remark 3, last sentence"), "remark",
-        "The non-strict inequalities (3) admit all points that lie on the principal planes of some "
-        "cameras and have nonnegative depth in the others.",
         generate=gen_remark_3_general, hypothesis=_on_some_plane_nonneg)
 def check_remark_3_general(inst) -> Outcome:
-    """Remark 3, last sentence: a finite point on the principal planes of some cameras with nonnegative depth in
+    """The non-strict inequalities (3) admit all points that lie on the principal planes of some cameras and have
+    nonnegative depth in the others.
+
+    Remark 3, last sentence: a finite point on the principal planes of some cameras with nonnegative depth in
     the others (the hypothesis) satisfies the non-strict inequalities (3)."""
     arr, q = inst["arrangement"], inst["q"]
     t1, pair = dom.in_theorem_1_set(q, arr)
@@ -323,7 +328,6 @@ def remark_4_evidence() -> Outcome:
 
 
 @checks("chiral-domain/remark-4", source("Remark 4"), "remark",
-        "D_A is the projectivisation of the cone Q = {q : q_4 >= 0, n_i^T q >= 0}.",
         generate=gen_remark_4, hypothesis=_domain_nonempty, default_instances=60,
         directions={"if": 15, "only_if": 15},
         erratum=Erratum(
@@ -335,7 +339,9 @@ def remark_4_evidence() -> Outcome:
             printed_check=remark_4_printed, witness=lambda: {"arrangement": train_track(), "q": Vector([1, 0, 0, 0])},
             evidence=remark_4_evidence))
 def check_remark_4_corrected(inst) -> Outcome:
-    """Corrected Remark 4 (hypothesis D_A != {} declared): q in D_A iff q or -q is in
+    """D_A is the projectivisation of the cone Q = {q : q_4 >= 0, n_i^T q >= 0}.
+
+    Corrected Remark 4 (hypothesis D_A != {} declared): q in D_A iff q or -q is in
     Q = {q_4 >= 0, n_i^T q >= 0}; Q is full-dimensional and its V-description (generators) and its irredundant
     H-description (facets) describe the same set, checked at q."""
     arr, q = inst["arrangement"], inst["q"]
@@ -365,10 +371,11 @@ def gen_remark_5(src) -> dict:
 
 
 @checks("chiral-domain/remark-5", source("Remark 5"), "remark",
-        "For one camera, D_{A} = {q : (n_A^T q)(n_inf^T q) >= 0}; so chi(q; {A}) = 1 on L_inf ∪ L_A.",
         generate=gen_remark_5, directions={"if": 7, "only_if": 7})
 def check_remark_5(inst) -> Outcome:
-    """One camera: q in D_{A} (Definition 1) iff (n_A^T q)(n_inf^T q) >= 0, and q in D_{A} whenever it lies on
+    """For one camera, D_{A} = {q : (n_A^T q)(n_inf^T q) >= 0}; so chi(q; {A}) = 1 on L_inf ∪ L_A.
+
+    One camera: q in D_{A} (Definition 1) iff (n_A^T q)(n_inf^T q) >= 0, and q in D_{A} whenever it lies on
     L_inf ∪ L_A."""
     arr, q = inst["arrangement"], inst["q"]
     n = arr[0].principal_ray
@@ -385,11 +392,12 @@ def gen_one_camera_approach(src) -> dict:
 
 
 @checks("chiral-domain/section-3/one-camera-approach", source("text before Definition 1"), "text claim",
-        "For one camera, every point of L_inf ∪ L_A is the limit of q_t = a/t + q (after choosing the sign "
-        "of q), points of positive depth.",
         generate=gen_one_camera_approach)
 def check_text_one_camera_approach(inst) -> Outcome:
-    """§3 text before Def. 1: for one camera, a point q of L_inf with n_A^T q >= 0, or of L_A \\ L_inf with
+    """For one camera, every point of L_inf ∪ L_A is the limit of q_t = a/t + q (after choosing the sign of q), points
+    of positive depth.
+
+    §3 text before Def. 1: for one camera, a point q of L_inf with n_A^T q >= 0, or of L_A \\ L_inf with
     q_4 > 0, is the limit of q_t = a/t + q (a finite with positive depth), which has positive depth for all
     t > 0 (checked for t = 1, 10^3, 10^9 and through the affine-in-1/t argument)."""
     arr, q, a = inst["arrangement"], inst["q"], inst["a"]
@@ -408,10 +416,11 @@ def check_text_one_camera_approach(inst) -> Outcome:
 # --- Theorem 2 and its corollary ----------------------------------------------------------------------------------
 
 @checks("chiral-domain/theorem-2", source("Theorem 2"), "theorem",
-        "D_A is nonempty iff the row space of N = [n_1 ... n_m n_inf] meets the positive orthant.",
         generate=gen_emptiness, default_instances=40, directions={"if": 10, "only_if": 10})
 def check_theorem_2(inst) -> Outcome:
-    """D_A != {} iff the row space of N meets R^{m+1}_{++}: the left side independently by Fourier–Motzkin on
+    """D_A is nonempty iff the row space of N = [n_1 ... n_m n_inf] meets the positive orthant.
+
+    D_A != {} iff the row space of N meets R^{m+1}_{++}: the left side independently by Fourier–Motzkin on
     {x in R^3 : n_i^T (x, 1) > 0}, the right side by the exact simplex (a certified q with N^T q > 0 or a Gordan
     vector y >= 0, N y = 0); both directions compared (empty and nonempty domains drawn about equally often)."""
     arr = inst["arrangement"]
@@ -435,10 +444,11 @@ def gen_corollary(src) -> dict:
 
 
 @checks("chiral-domain/theorem-2/corollary", source("Theorem 2, second sentence"), "corollary",
-        "For m <= 3 cameras whose rays n_1, ..., n_m and n_inf are linearly independent, D_A is nonempty.",
         generate=gen_corollary, hypothesis=_independent_rays)
 def check_theorem_2_corollary(inst) -> Outcome:
-    """m <= 3 and n_inf, n_1, ..., n_m linearly independent (the hypothesis, by rank) => D_A != {} (the
+    """For m <= 3 cameras whose rays n_1, ..., n_m and n_inf are linearly independent, D_A is nonempty.
+
+    m <= 3 and n_inf, n_1, ..., n_m linearly independent (the hypothesis, by rank) => D_A != {} (the
     solver's point re-checked)."""
     arr = inst["arrangement"]
     e = dom.nonempty(arr)
@@ -449,10 +459,11 @@ def check_theorem_2_corollary(inst) -> Outcome:
 # --- Example 1 and Fig. 5 -----------------------------------------------------------------------------------------
 
 @checks("chiral-domain/example-1", source("Example 1"), "example",
-        "The four printed principal rays give a full-rank N whose row space misses R^5_{++}: D_A is empty.",
         examples={"printed rays": {}})
 def check_example_1(inst) -> Outcome:
-    """Example 1: cameras built with the printed rays; N (built) equals the printed N, has full rank 4, and D_A is
+    """The four printed principal rays give a full-rank N whose row space misses R^5_{++}: D_A is empty.
+
+    Example 1: cameras built with the printed rays; N (built) equals the printed N, has full rank 4, and D_A is
     empty with a Gordan certificate y >= 0, N y = 0 (the row space misses R^5_{++})."""
     arr = example_1()
     printed_N = Matrix([[-1, 1, 0, 0, 0], [0, -1, 1, 0, 0], [0, 0, -1, 1, 0], [0, 0, 0, -1, 1]])
@@ -473,9 +484,11 @@ def gen_infinity(src) -> dict:
 
 
 @checks("chiral-domain/figure-5/A", source("Fig. 5a-b"), "figure",
-        "For n_1 = (0,0,1,0), n_2 = (0,0,1,-1) every point at infinity is in D_A.", generate=gen_infinity)
+        generate=gen_infinity)
 def check_fig5_A(inst) -> Outcome:
-    """Fig. 5a/5b: with n_1 = (0,0,1,0), n_2 = (0,0,1,-1) every point at infinity is in D_A; the principal
+    """For n_1 = (0,0,1,0), n_2 = (0,0,1,-1) every point at infinity is in D_A.
+
+    Fig. 5a/5b: with n_1 = (0,0,1,0), n_2 = (0,0,1,-1) every point at infinity is in D_A; the principal
     planes are parallel and distinct and meet L_inf in a line (rank [n_1 n_2 n_inf] = 2)."""
     arr, q = fig5_A(), inst["q"]
     m = dom.decide_definition_1(q, arr)
@@ -485,10 +498,11 @@ def check_fig5_A(inst) -> Outcome:
 
 
 @checks("chiral-domain/figure-5/B", source("Fig. 5c-d"), "figure",
-        "For n_B1 = (0,0,1,0), n_B2 = (0,0,-1,1) the only points at infinity in D_B are those of "
-        "L_inf ∩ L_B1 ∩ L_B2.", generate=gen_infinity, directions={"if": 7, "only_if": 7})
+        generate=gen_infinity, directions={"if": 7, "only_if": 7})
 def check_fig5_B(inst) -> Outcome:
-    """Fig. 5c/5d: with n_B1 = (0,0,1,0), n_B2 = (0,0,-1,1) a point at infinity is in D_B iff it lies on
+    """For n_B1 = (0,0,1,0), n_B2 = (0,0,-1,1) the only points at infinity in D_B are those of L_inf ∩ L_B1 ∩ L_B2.
+
+    Fig. 5c/5d: with n_B1 = (0,0,1,0), n_B2 = (0,0,-1,1) a point at infinity is in D_B iff it lies on
     L_inf ∩ L_B1 ∩ L_B2 (both directions, certificates checked)."""
     arr, q = fig5_B(), inst["q"]
     m = dom.decide_definition_1(q, arr)
@@ -502,11 +516,12 @@ def gen_not_intersection(src) -> dict:
 
 
 @checks("chiral-domain/section-3/not-intersection", source("text after Fig. 5"), "text claim",
-        "D_{B1,B2} is not the intersection of the one-camera domains: L_inf lies in D_{B1} and D_{B2} but "
-        "only partly in D_B; relaxing depth > 0 to (n_inf^T q)(n_i^T q) >= 0 admits all of L_inf.",
         generate=gen_not_intersection)
 def check_not_intersection(inst) -> Outcome:
-    """§3 text: D_{B1,B2} is not the intersection D_{B1} ∩ D_{B2} (Fig. 5c): a point of L_inf off L_B1 (every
+    """D_{B1,B2} is not the intersection of the one-camera domains: L_inf lies in D_{B1} and D_{B2} but only partly in
+    D_B; relaxing depth > 0 to (n_inf^T q)(n_i^T q) >= 0 admits all of L_inf.
+
+    §3 text: D_{B1,B2} is not the intersection D_{B1} ∩ D_{B2} (Fig. 5c): a point of L_inf off L_B1 (every
     draw) lies in both one-camera domains but not in D_B (certified); and relaxing depth > 0 to
     (n_inf^T q)(n_i^T q) >= 0 admits every point of L_inf."""
     arr, q = fig5_B(), inst["q"]

@@ -37,10 +37,11 @@ def gen_definition_2(src):
 
 
 @checks("chiral-domain/definition-2", source("Definition 2"), "definition",
-        "X_A = phi_A(D_A), decided exactly with a preimage in D_A or a certificate.",
         generate=gen_definition_2, default_instances=20)
 def check_definition_2(inst) -> Outcome:
-    """X_A = phi_A(D_A): the exact decision carries a witness (a non-centre preimage with a Definition 1 witness) or
+    """X_A = phi_A(D_A), decided exactly with a preimage in D_A or a certificate.
+
+    X_A = phi_A(D_A): the exact decision carries a witness (a non-centre preimage with a Definition 1 witness) or
     a certificate, both re-checked; for images of points q the answer agrees with q in D_A where q is the unique
     preimage."""
     arr, p = inst["arrangement"], inst["p"]
@@ -58,10 +59,11 @@ def gen_definition_3(src):
 
 
 @checks("chiral-domain/definition-3", source("Definition 3"), "definition",
-        "E_j = e_1j x .. P^2_j .. x e_mj with e_ij = A_i c_j, E_A = union of the E_j; E_A lies in the closure "
-        "of J_A.", generate=gen_definition_3, default_instances=15)
+        generate=gen_definition_3, default_instances=15)
 def check_definition_3(inst) -> Outcome:
-    """E_j = e_1j x .. P^2_j .. x e_mj with e_ij = A_i c_j: the point built is in E_j (and the closure of J_A
+    """E_j = e_1j x .. P^2_j .. x e_mj with e_ij = A_i c_j, E_A = union of the E_j; E_A lies in the closure of J_A.
+
+    E_j = e_1j x .. P^2_j .. x e_mj with e_ij = A_i c_j: the point built is in E_j (and the closure of J_A
     contains it, kernel vector (c_j, lambda) with lambda_j = 0); E_A is the union (E_indices lists j)."""
     arr, p, j = inst["arrangement"], inst["p"], inst["j"]
     ok = ji.in_E(arr, p, j) and j in ji.E_indices(arr, p)
@@ -93,10 +95,11 @@ def _curve_limit_ok(arr, p, j) -> bool:
 
 
 @checks("chiral-domain/theorem-3", source("Theorem 3"), "theorem",
-        "For distinct centres, the Zariski closure of J_A is J_A ∪ E_A.",
         generate=gen_point_instance, default_instances=20)
 def check_theorem_3(inst) -> Outcome:
-    """J_A ∪ E_A is the Zariski closure: (i) it is the zero set V of the maximal minors of M(p) (ker M(p) != 0 iff
+    """For distinct centres, the Zariski closure of J_A is J_A ∪ E_A.
+
+    J_A ∪ E_A is the Zariski closure: (i) it is the zero set V of the maximal minors of M(p) (ker M(p) != 0 iff
     p in J_A or p in some E_j, decided with a preimage / kernel vector or a left-inverse certificate), and it
     equals the zero set of the epipolar and trifocal constraints (both directions); (ii) each point of E_j is a
     limit of J_A points along the curve of Theorem 4's proof (exact).  V is Zariski closed and contains J_A,
@@ -123,10 +126,11 @@ def gen_multiview(src):
 
 
 @checks("chiral-domain/section-4/multiview-constraints", source("text before Definition 3"), "text claim",
-        "The epipolar and trifocal constraints cut out the joint image variety.",
         generate=gen_multiview, default_instances=15)
 def check_multiview_text(inst) -> Outcome:
-    """§4: "the epipolar and trifocal constraints cut out the joint image variety": the constraint decision
+    """The epipolar and trifocal constraints cut out the joint image variety.
+
+    §4: "the epipolar and trifocal constraints cut out the joint image variety": the constraint decision
     equals the rank decision (the check of Theorem 3).  The evidence marks the points built on a trifocal plane
     that satisfy every epipolar constraint and are still off the variety (only a trifocal constraint excludes
     them; by the equality just checked, one of them is nonzero)."""
@@ -140,10 +144,11 @@ def check_multiview_text(inst) -> Outcome:
 
 
 @checks("chiral-domain/theorem-4", source("Theorem 4"), "theorem",
-        "The Euclidean closure of J_A equals its Zariski closure J_A ∪ E_A (the proof's curve v(s)).",
         generate=gen_definition_3, default_instances=15)
 def check_theorem_4(inst) -> Outcome:
-    """Theorem 4's proof, displayed formulas exactly: for p in E_j, A_i v(s) = s G_i G_j^{-1} p_j + e_ij and
+    """The Euclidean closure of J_A equals its Zariski closure J_A ∪ E_A (the proof's curve v(s)).
+
+    Theorem 4's proof, displayed formulas exactly: for p in E_j, A_i v(s) = s G_i G_j^{-1} p_j + e_ij and
     A_j v(s) = s p_j, hence p is a limit of points of J_A (v(s) is not a centre for small s != 0)."""
     arr, p, j = inst["arrangement"], inst["p"], inst["j"]
     ok = _curve_limit_ok(arr, p, j)
@@ -158,10 +163,12 @@ def check_theorem_4(inst) -> Outcome:
 # --- Remark 6 -----------------------------------------------------------------------------------------------------
 
 @checks("chiral-domain/remark-6", source("Remark 6"), "remark",
-        "(a:b) -> (a^3+ab^2 : a^2b+b^3 : a^3) has image on y^2 z = x^2 (x - z), which has an isolated real "
-        "point (0:0:1) not in the closure of the image.", examples={"printed map": {}})
+        examples={"printed map": {}})
 def check_remark_6(inst) -> Outcome:
-    """(a:b) -> (a^3 + a b^2 : a^2 b + b^3 : a^3): the image lies on y^2 z = x^2 (x - z) (polynomial identity); the
+    """(a:b) -> (a^3+ab^2 : a^2b+b^3 : a^3) has image on y^2 z = x^2 (x - z), which has an isolated real point (0:0:1)
+    not in the closure of the image.
+
+    (a:b) -> (a^3 + a b^2 : a^2 b + b^3 : a^3): the image lies on y^2 z = x^2 (x - z) (polynomial identity); the
     cubic is irreducible over Q; (0:0:1) lies on it and is an isolated real point (on the chart z = 1,
     y^2 = x^2 (x - 1) <= 0 for x < 1, so only x = y = 0 near the origin); it is not in the real image (x = 0 forces
     a = 0 over R, then z = 0) nor in its closure (on z != 0 the image has x/z = (a^2 + b^2)/a^2 >= 1); over C it is
@@ -192,10 +199,11 @@ def gen_def4_scaled(src):
 
 
 @checks("chiral-domain/definition-4/well-defined", source("Definition 4, text after"), "definition",
-        "The inequalities of C_A are well defined on (P^2)^m (even degree in every factor).",
         generate=gen_def4_scaled, default_instances=20)
 def check_def4_well_defined(inst) -> Outcome:
-    """Each polynomial of Definition 4 has even degree in every P^2 factor: under p_k -> mu_k p_k its value is
+    """The inequalities of C_A are well defined on (P^2)^m (even degree in every factor).
+
+    Each polynomial of Definition 4 has even degree in every P^2 factor: under p_k -> mu_k p_k its value is
     multiplied by mu_i^2 mu_j^2 (exactly), so its sign is well defined on (P^2)^m."""
     arr, p, mu = inst["arrangement"], inst["p"], inst["mu"]
     t0 = ji.definition_4_terms(arr, p)
@@ -205,9 +213,11 @@ def check_def4_well_defined(inst) -> Outcome:
 
 
 @checks("chiral-domain/definition-4/degree", source("Definition 4, text after"), "definition",
-        "The inequalities of C_A are biquadratic: of degree (2, 2).", generate=gen_arr, default_instances=4)
+        generate=gen_arr, default_instances=4)
 def check_def4_degree(inst) -> Outcome:
-    """With p_i, p_j symbolic and the cameras fixed, each inequality polynomial is bihomogeneous of degree (2, 2)
+    """The inequalities of C_A are biquadratic: of degree (2, 2).
+
+    With p_i, p_j symbolic and the cameras fixed, each inequality polynomial is bihomogeneous of degree (2, 2)
     in (p_i, p_j) (every monomial checked), and is not identically zero (so the degree is attained)."""
     import sympy as sp
 
@@ -238,10 +248,11 @@ def gen_def4_perm(src):
 
 
 @checks("chiral-domain/definition-4/order-independent", source("Definition 4, text after"), "definition",
-        "The sign conditions do not depend on the order of the cameras (relabelling permutes them).",
         generate=gen_def4_perm, default_instances=15)
 def check_def4_order(inst) -> Outcome:
-    """Relabelling the cameras by a permutation pi permutes the inequalities: C_{pi A} = pi(C_A), and every
+    """The sign conditions do not depend on the order of the cameras (relabelling permutes them).
+
+    Relabelling the cameras by a permutation pi permutes the inequalities: C_{pi A} = pi(C_A), and every
     inequality value of (pi A, pi p) equals the value of the corresponding (relabelled) inequality of (A, p)."""
     arr, p, perm = inst["arrangement"], inst["p"], inst["perm"]
     arr2 = Arrangement([arr[k] for k in perm])
@@ -271,10 +282,11 @@ def baseline_directions_ok(arr, b_ij) -> bool:
 
 
 @checks("chiral-domain/definition-4/b-ij", source("Definition 4"), "definition",
-        "b_ij = G_i^{-1} t_i - G_j^{-1} t_j is a direction of the baseline connecting c_i and c_j.",
         generate=gen_arr, default_instances=15)
 def check_def4_baseline(inst) -> Outcome:
-    """b_ij = G_i^{-1} t_i - G_j^{-1} t_j = c~_j - c~_i: a direction of the baseline (Definition 4); b_ji = -b_ij;
+    """b_ij = G_i^{-1} t_i - G_j^{-1} t_j is a direction of the baseline connecting c_i and c_j.
+
+    b_ij = G_i^{-1} t_i - G_j^{-1} t_j = c~_j - c~_i: a direction of the baseline (Definition 4); b_ji = -b_ij;
     (b_ij, 0) is the baseline's point at infinity (Lemma 6's proof: it lies on span(c_i, c_j))."""
     return Outcome(baseline_directions_ok(inst["arrangement"], ji.baseline_direction), "", {})
 
@@ -295,11 +307,12 @@ def gen_example_2(src):
 
 
 @checks("chiral-domain/example-2", source("Example 2, Figs. 6-7"), "example",
-        "For A_1 = [I | 0], A_2 = [I | (1,1,1)], the inequalities of C_A clip the epipolar line of p_1 to the "
-        "chiral segment; with p_23 = 1 one inequality is quadratic in p_2 and two are linear.",
         generate=gen_example_2, default_instances=8, examples={"p_1 = (-4, 0, 1)": {"p1": Vector([-4, 0, 1])}})
 def check_example_2(inst) -> Outcome:
-    """Example 2 / Figs. 6-7 (printed cameras): for p_1 on the documented line (u, 0, 1) and random p_1, the
+    """For A_1 = [I | 0], A_2 = [I | (1,1,1)], the inequalities of C_A clip the epipolar line of p_1 to the chiral
+    segment; with p_23 = 1 one inequality is quadratic in p_2 and two are linear.
+
+    Example 2 / Figs. 6-7 (printed cameras): for p_1 on the documented line (u, 0, 1) and random p_1, the
     epipolar segment computed from Definition 4's inequalities (sympy roots) equals the one computed from D_A
     (preimage ray and Definition 1) up to the epipole e_21, and with p_1 fixed and p_23 = 1 the three
     inequalities have degrees 2, 1, 1 in (p_21, p_22) ("one quadratic and two linear", said of any fixed p_1);

@@ -89,7 +89,6 @@ def _lemma_1_witness() -> dict:
 
 
 @checks("chiral-domain/lemma-1", source("Lemma 1 (6)"), "lemma",
-        "If D_A is nonempty and the centres are not collinear, X_A = J_A ∩ C_A.",
         generate=gen_lemma_1, hypothesis=_lemma_1_hypothesis, default_instances=20,
         erratum=Erratum(
             printed="Let D_A be nonempty. If the centres of A are not collinear, then X_A = J_A ∩ C_A (6).",
@@ -99,7 +98,9 @@ def _lemma_1_witness() -> dict:
             errata_id="E10 seed 000 Lemma 1 (6): J_A ∩ C_A is larger than X_A", kind="error",
             printed_check=lemma_1_printed, witness=_lemma_1_witness, evidence=lemma_1_evidence))
 def check_lemma_1_corrected(inst) -> Outcome:
-    """Corrected Lemma 1 (6) (hypothesis: D_A != {}, centres not collinear): X_A = (J_A ∩ C_A) \\ B_A with B_A the
+    """If D_A is nonempty and the centres are not collinear, X_A = J_A ∩ C_A.
+
+    Corrected Lemma 1 (6) (hypothesis: D_A != {}, centres not collinear): X_A = (J_A ∩ C_A) \\ B_A with B_A the
     images of the baselines' points at infinity that are not in D_A.  Compared pointwise with the independent X_A
     decision (its answer re-checked)."""
     arr, p = inst["arrangement"], inst["p"]
@@ -129,10 +130,11 @@ def gen_lemma_1_collinear(src):
 
 
 @checks("chiral-domain/lemma-1/collinear", source("Lemma 1 (7)"), "lemma",
-        "If D_A is nonempty and the centres are collinear, X_A \\ {e} = (J_A ∩ C_A) \\ {e}.",
         generate=gen_lemma_1_collinear, hypothesis=_lemma_1_collinear_hypothesis, default_instances=20)
 def check_lemma_1_collinear(inst) -> Outcome:
-    """Lemma 1 (7) (hypothesis: D_A != {}, centres collinear, p != e): p in X_A iff p in J_A ∩ C_A (pointwise,
+    """If D_A is nonempty and the centres are collinear, X_A \\ {e} = (J_A ∩ C_A) \\ {e}.
+
+    Lemma 1 (7) (hypothesis: D_A != {}, centres collinear, p != e): p in X_A iff p in J_A ∩ C_A (pointwise,
     the independent X_A decision re-checked)."""
     arr, p = inst["arrangement"], inst["p"]
     x = ji.decide_chiral_joint_image(arr, p)
@@ -154,10 +156,11 @@ def gen_in_closure(src):
 
 
 @checks("chiral-domain/lemma-1/closure-in-C", source("Lemma 1, last sentence"), "lemma",
-        "In both cases the closure of X_A is contained in C_A.",
         generate=gen_in_closure, hypothesis=_in_closure_of_X, default_instances=20)
 def check_lemma_1_closure(inst) -> Outcome:
-    """Lemma 1, last sentence: a point of the closure of X_A (the hypothesis, decided independently) lies in
+    """In both cases the closure of X_A is contained in C_A.
+
+    Lemma 1, last sentence: a point of the closure of X_A (the hypothesis, decided independently) lies in
     C_A; the closure witness is re-checked."""
     arr, p = inst["arrangement"], inst["p"]
     cx = ji.decide_chiral_closure(arr, p)
@@ -200,7 +203,6 @@ def lemma_2_evidence() -> Outcome:
 
 
 @checks("chiral-domain/lemma-2", source("Lemma 2"), "lemma",
-        "If the centres are not collinear, E_A ∩ C_A = E_A^+; otherwise E_A ∩ C_A = E_A^+ ∪ {e}.",
         generate=gen_lemma_2, default_instances=25,
         erratum=Erratum(
             printed="Let A be an arrangement of finite cameras. If the centres are not collinear then "
@@ -213,7 +215,9 @@ def lemma_2_evidence() -> Outcome:
                              "j": 0},
             evidence=lemma_2_evidence))
 def check_lemma_2_corrected(inst) -> Outcome:
-    """Corrected Lemma 2 (any arrangement, D_A possibly empty): for p in E_A, p in C_A iff p in E^{>=} (c_j of
+    """If the centres are not collinear, E_A ∩ C_A = E_A^+; otherwise E_A ∩ C_A = E_A^+ ∪ {e}.
+
+    Corrected Lemma 2 (any arrangement, D_A possibly empty): for p in E_A, p in C_A iff p in E^{>=} (c_j of
     nonnegative depth in every camera, for some j with p in E_j) or (centres collinear and p = e).  When
     D_A != {}, E^{>=} = E^+ (so Lemma 2 as printed holds)."""
     arr, p = inst["arrangement"], inst["p"]
@@ -240,10 +244,12 @@ def gen_lemma_3(src):
                          "plusplus", example_2, 0)
 
 
-@checks("chiral-domain/lemma-3", source("Lemma 3"), "lemma", "E_A^{++} is contained in the closure of X_A.",
+@checks("chiral-domain/lemma-3", source("Lemma 3"), "lemma",
         generate=gen_lemma_3, hypothesis=_in_E_plusplus, default_instances=12)
 def check_lemma_3(inst) -> Outcome:
-    """E^{++} ⊆ closure of X_A: for p in E_j with c_j of positive depth in every other camera (the hypothesis),
+    """E_A^{++} is contained in the closure of X_A.
+
+    E^{++} ⊆ closure of X_A: for p in E_j with c_j of positive depth in every other camera (the hypothesis),
     the independent closure decision says inside with a witness that re-checks; and the proof's curve
     v(s) = (s G_j^{-1} p_j, 0) + c_j is in D_A for small s of one sign (checked at s = +-2^-20 by Definition 1)."""
     arr, p, j = inst["arrangement"], inst["p"], inst["j"]
@@ -259,10 +265,12 @@ def check_lemma_3(inst) -> Outcome:
 # --- the sets E^+, E^{++}, E^0 and the text around Theorem 5 ----------------------------------------------------------
 
 @checks("chiral-domain/section-4/E-sets", source("text before Theorem 5"), "text claim",
-        "E^+ is divided into E^{++} and E^0.", generate=lambda src: {"arrangement": any_arrangement(src)},
+        generate=lambda src: {"arrangement": any_arrangement(src)},
         default_instances=20)
 def check_e_sets(inst) -> Outcome:
-    """§4: E^{++} ⊆ E^+ (positive depth in every other camera puts c_j in D_A), and when D_A != {}:
+    """E^+ is divided into E^{++} and E^0.
+
+    §4: E^{++} ⊆ E^+ (positive depth in every other camera puts c_j in D_A), and when D_A != {}:
     E^+ = E^{++} ∪ E^0 (disjoint as index sets), with c_j in D_A iff c_j has nonnegative depth in every camera."""
     es = ji.e_sets(inst["arrangement"])
     ok = set(es.plusplus) <= set(es.plus)
@@ -285,9 +293,11 @@ def gen_e0_points(src):
 
 
 @checks("chiral-domain/section-4/E0-in-C", source("text before Theorem 5"), "text claim",
-        "E^0_A is always contained in C_A.", generate=gen_e0_points, hypothesis=_in_E_zero, default_instances=15)
+        generate=gen_e0_points, hypothesis=_in_E_zero, default_instances=15)
 def check_e0_in_C(inst) -> Outcome:
-    """§4: E^0 is always contained in C_A (points of E_j, j in E^0)."""
+    """E^0_A is always contained in C_A.
+
+    §4: E^0 is always contained in C_A (points of E_j, j in E^0)."""
     return Outcome(ji.in_C(inst["arrangement"], inst["p"])[0], "", {"j": inst["j"]})
 
 
@@ -365,8 +375,6 @@ def e0_text_evidence() -> Outcome:
 
 
 @checks("chiral-domain/section-4/E0-closure", source("text before and after Theorem 5"), "text claim",
-        "E^0_A may intersect (but not be contained in) the closure of X_A; for the stereo pair and the planar "
-        "camera array only parts of E^0_A are in the closure.",
         generate=gen_e0_refined, hypothesis=_in_E_zero, default_instances=12,
         erratum=Erratum(
             printed="E^0 may intersect (but not be contained in) the closure of X_A; ... only parts of E^0 are "
@@ -381,7 +389,10 @@ def e0_text_evidence() -> Outcome:
             witness=lambda: {"arrangement": stereo_pair(), "p": ji.E_point(stereo_pair(), 1, [1, 2, 3]), "j": 1},
             evidence=e0_text_evidence))
 def check_e0_refined(inst) -> Outcome:
-    """Corrected text claim (E^0 decided exactly; hypothesis j in E^0): E_j ⊆ closure(X_A) iff the restricted
+    """E^0_A may intersect (but not be contained in) the closure of X_A; for the stereo pair and the planar camera array
+    only parts of E^0_A are in the closure.
+
+    Corrected text claim (E^0 decided exactly; hypothesis j in E^0): E_j ⊆ closure(X_A) iff the restricted
     active forms n_i[1:3] (i with c_j on L_i) are positive multiples of one vector; otherwise an explicit point of
     E_j with mixed signs (built here) is certified outside the closure, and it lies in C_A.  The instance's own
     closure answer is re-checked (witness / Motzkin certificate)."""
@@ -527,7 +538,6 @@ def _lemma_1_point(arr) -> dict:
 
 
 @checks("chiral-domain/theorem-5/eq-8", source("Theorem 5 (8)"), "theorem",
-        "D_A nonempty, E^0_A empty (and the centres not collinear): closure(J_A) ∩ C_A = closure(X_A).",
         **theorem_5_part(8),
         erratum=Erratum(
             printed="If the camera centres are in general position, i.e. E^0_A = {}, then closure(J_A) ∩ C_A = "
@@ -538,7 +548,9 @@ def _lemma_1_point(arr) -> dict:
             printed_check=theorem_5_eq8_printed, witness=lambda: _lemma_1_point(lemma_1_counterexample()),
             evidence=theorem_5_eq8_evidence))
 def check_theorem_5_eq8(inst) -> Outcome:
-    """Corrected (8) (hypothesis D_A != {}, E^0 = {}, centres not collinear): p in (closure(J) ∩ C_A) \\ B_A iff p
+    """D_A nonempty, E^0_A empty (and the centres not collinear): closure(J_A) ∩ C_A = closure(X_A).
+
+    Corrected (8) (hypothesis D_A != {}, E^0 = {}, centres not collinear): p in (closure(J) ∩ C_A) \\ B_A iff p
     in closure(X_A), both sides decided independently."""
     s = _theorem_5_sides(inst)
     return _theorem_5_outcome(s, s["lhs"] and not s["in_B"], (s["closure_X"],))
@@ -563,8 +575,6 @@ def theorem_5_eq8_collinear_evidence() -> Outcome:
 
 
 @checks("chiral-domain/theorem-5/eq-8/collinear", source("Theorem 5 (8), collinear centres"), "theorem",
-        "D_A nonempty, E^0_A empty and the centres collinear (for instance two cameras): closure(J_A) ∩ C_A = "
-        "closure(X_A) ∪ {e}.",
         **theorem_5_part("8-collinear", 16),
         erratum=Erratum(
             printed="If the camera centres are in general position, i.e. E^0_A = {}, then closure(J_A) ∩ C_A = "
@@ -579,7 +589,10 @@ def theorem_5_eq8_collinear_evidence() -> Outcome:
                              "p": ji.point_of_epipoles(collinear_e_outside())},
             evidence=theorem_5_eq8_collinear_evidence))
 def check_theorem_5_eq8_collinear(inst) -> Outcome:
-    """(8) for collinear centres read as (10) (hypothesis D_A != {}, E^0 = {}, centres collinear): p in
+    """D_A nonempty, E^0_A empty and the centres collinear (for instance two cameras): closure(J_A) ∩ C_A = closure(X_A)
+    ∪ {e}.
+
+    (8) for collinear centres read as (10) (hypothesis D_A != {}, E^0 = {}, centres collinear): p in
     closure(J) ∩ C_A iff p in closure(X_A) or p = e, both sides decided independently."""
     s = _theorem_5_sides(inst)
     return _theorem_5_outcome(s, s["lhs"], (s["closure_X"] or s["is_e"],))
@@ -612,8 +625,6 @@ def theorem_5_eq9_evidence() -> Outcome:
 
 
 @checks("chiral-domain/theorem-5/eq-9", source("Theorem 5 (9)"), "theorem",
-        "D_A nonempty, E^0_A nonempty, centres not collinear: closure(J_A) ∩ C_A = X_A ∪ E^+_A = "
-        "closure(X_A) ∪ E^0_A.",
         **theorem_5_part(9),
         erratum=Erratum(
             printed="closure(J_A) ∩ C_A = X_A ∪ E_A^+ = closure(X_A) ∪ E_A^0 (9).",
@@ -623,7 +634,9 @@ def theorem_5_eq9_evidence() -> Outcome:
             printed_check=theorem_5_eq9_printed, witness=lambda: _lemma_1_point(lemma_1_counterexample_e0()),
             evidence=theorem_5_eq9_evidence))
 def check_theorem_5_eq9(inst) -> Outcome:
-    """Corrected (9) (hypothesis D_A != {}, E^0 != {}, centres not collinear): p in (closure(J) ∩ C_A) \\ B_A iff
+    """D_A nonempty, E^0_A nonempty, centres not collinear: closure(J_A) ∩ C_A = X_A ∪ E^+_A = closure(X_A) ∪ E^0_A.
+
+    Corrected (9) (hypothesis D_A != {}, E^0 != {}, centres not collinear): p in (closure(J) ∩ C_A) \\ B_A iff
     p in X_A ∪ E^+ iff p in closure(X_A) ∪ E^0, all decided independently."""
     s = _theorem_5_sides(inst)
     rhs = (s["X"] or s["in_plus"], s["closure_X"] or s["in_zero"])
@@ -631,10 +644,11 @@ def check_theorem_5_eq9(inst) -> Outcome:
 
 
 @checks("chiral-domain/theorem-5/eq-10", source("Theorem 5 (10)"), "theorem",
-        "D_A nonempty, centres collinear: closure(J_A) ∩ C_A = X_A ∪ E^+_A ∪ {e} = closure(X_A) ∪ E^0_A ∪ {e}.",
         **theorem_5_part(10))
 def check_theorem_5_eq10(inst) -> Outcome:
-    """(10) as printed (hypothesis D_A != {}, centres collinear): p in closure(J) ∩ C_A iff p in X_A ∪ E^+ ∪ {e}
+    """D_A nonempty, centres collinear: closure(J_A) ∩ C_A = X_A ∪ E^+_A ∪ {e} = closure(X_A) ∪ E^0_A ∪ {e}.
+
+    (10) as printed (hypothesis D_A != {}, centres collinear): p in closure(J) ∩ C_A iff p in X_A ∪ E^+ ∪ {e}
     iff p in closure(X_A) ∪ E^0 ∪ {e}, all decided independently."""
     s = _theorem_5_sides(inst)
     return _theorem_5_outcome(s, s["lhs"], (s["X"] or s["in_plus"] or s["is_e"],

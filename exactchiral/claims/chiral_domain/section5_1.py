@@ -72,10 +72,11 @@ def gen_two_views(src) -> dict:
 # --- the text after Lemma 4, Definition 6, Lemma 5 ---------------------------------------------------------------
 
 @checks("chiral-domain/section-5.1/depth-identity", source("text after Lemma 4"), "text claim",
-        "In a projective reconstruction, n_i^T q_k = det(G_i) w_ik, so no q_k lies on a principal plane.",
         generate=gen_reconstruction)
 def check_identity(inst) -> Outcome:
-    """n_i^T q_k = det(G_i) w_ik with A_i q_k = w_ik p^_ik (text after Lemma 4); hence n_i^T q_k != 0."""
+    """In a projective reconstruction, n_i^T q_k = det(G_i) w_ik, so no q_k lies on a principal plane.
+
+    n_i^T q_k = det(G_i) w_ik with A_i q_k = w_ik p^_ik (text after Lemma 4); hence n_i^T q_k != 0."""
     rec = inst["reconstruction"]
     for i, A in enumerate(rec.cameras):
         for k, q in enumerate(rec.points):
@@ -88,10 +89,12 @@ def check_identity(inst) -> Outcome:
 
 
 @checks("chiral-domain/definition-6", source("Definition 6"), "definition",
-        "A reconstruction can be signed iff the sign products sigma_ik sigma_jk are constant in k; signing "
-        "changes only the signs of points.", generate=gen_signing, directions={"if": 7, "only_if": 7})
+        generate=gen_signing, directions={"if": 7, "only_if": 7})
 def check_definition_6(inst) -> Outcome:
-    """Definition 6: (A, Q) can be signed iff for each pair i, j the product sigma_ik sigma_jk is constant in k;
+    """A reconstruction can be signed iff the sign products sigma_ik sigma_jk are constant in k; signing changes only
+    the signs of points.
+
+    Definition 6: (A, Q) can be signed iff for each pair i, j the product sigma_ik sigma_jk is constant in k;
     the signed reconstruction changes only the signs of points (same cameras) and has constant sigma_i; an
     unsignable one comes with a certificate (four signs whose products differ) that is re-checked."""
     rec = inst["reconstruction"]
@@ -164,10 +167,11 @@ def gen_theorem_6(src) -> dict:
 
 
 @checks("chiral-domain/theorem-6", source("Theorem 6"), "theorem",
-        "Some H makes (A H^{-1}, H Q) chiral iff S_1 (11) or S_2 (12) is nonempty.",
         generate=gen_theorem_6, default_instances=25, directions={"if": 6, "only_if": 6})
 def check_theorem_6(inst) -> Outcome:
-    """Theorem 6, checked three ways: (a) the solver's answer is certified independently (an H verified chiral
+    """Some H makes (A H^{-1}, H Q) chiral iff S_1 (11) or S_2 (12) is nonempty.
+
+    Theorem 6, checked three ways: (a) the solver's answer is certified independently (an H verified chiral
     from the instance, or a certificate rebuilt against it) and says whether S_1 or S_2 is nonempty (its h, or
     Motzkin certificates for both); (b) at sampled H (random, and random completions of the solver's h),
     (A H^{-1}, H Q) is chiral — decided by Definition 1 — iff h is in S_1 (delta > 0) or S_2 (delta < 0) exactly
@@ -202,9 +206,11 @@ def gen_completion(src) -> dict:
 
 
 @checks("chiral-domain/theorem-6/completion", source("proof of Theorem 6, last sentence"), "text claim",
-        "Any (h, delta) completes to H in GL_4 with last row h and det(H^{-1}) = delta.", generate=gen_completion)
+        generate=gen_completion)
 def check_completion(inst) -> Outcome:
-    """Theorem 6, last sentence: any (h, delta) with h != 0, delta != 0 completes to H in GL_4 with last row h
+    """Any (h, delta) completes to H in GL_4 with last row h and det(H^{-1}) = delta.
+
+    Theorem 6, last sentence: any (h, delta) with h != 0, delta != 0 completes to H in GL_4 with last row h
     and det(H^{-1}) = delta."""
     h, delta = inst["h"], inst["delta"]
     H = complete_to_homography(h, delta)
@@ -233,11 +239,12 @@ def _has_chiral_reconstruction(inst) -> bool:
 
 
 @checks("chiral-domain/theorem-8/remark-strict", source("remark after Theorem 8"), "remark",
-        "An h on the boundary of K_Q^* can be replaced by one in its interior: if P has a chiral "
-        "reconstruction it has one with all points finite and off every principal plane.",
         generate=gen_reconstruction, hypothesis=_has_chiral_reconstruction)
 def check_strict_replacement(inst) -> Outcome:
-    """Remark after Theorem 8 (hypothesis: a chiral reconstruction exists): if h solves the non-strict systems
+    """An h on the boundary of K_Q^* can be replaced by one in its interior: if P has a chiral reconstruction it has one
+    with all points finite and off every principal plane.
+
+    Remark after Theorem 8 (hypothesis: a chiral reconstruction exists): if h solves the non-strict systems
     (h on the boundary of K_Q^*), then h + eps sigma_1 n_1 solves the strict ones for an explicit eps > 0, giving
     a chiral reconstruction with all points finite and off every principal plane (verified from the instance),
     for every feasible system."""
@@ -278,11 +285,13 @@ def theorem_9_construction(rs: Reconstruction) -> tuple:
 
 
 @checks("chiral-domain/theorem-9", source("Theorem 9"), "theorem",
-        "A two-view reconstruction can be made chiral iff (n_1^T q_k)(n_2^T q_k) has the same sign for all "
-        "k; the proof's h near sigma_1 n_1 works.", generate=gen_two_views, default_instances=40,
+        generate=gen_two_views, default_instances=40,
         directions={"if": 10, "only_if": 10})
 def check_theorem_9(inst) -> Outcome:
-    """Theorem 9 (two views, both directions): (A, Q) can be made chiral (the certified solver: a verified H, or
+    """A two-view reconstruction can be made chiral iff (n_1^T q_k)(n_2^T q_k) has the same sign for all k; the proof's
+    h near sigma_1 n_1 works.
+
+    Theorem 9 (two views, both directions): (A, Q) can be made chiral (the certified solver: a verified H, or
     a certificate that none exists) iff (n_1^T q_k)(n_2^T q_k) has the same sign for all k; when the sign
     condition holds, the proof's h = sigma_1 n_1 + eps w (w with w^T (±sigma_i c_i) = 1) is in S_1 or S_2 as
     printed and completes to a verified chiral H."""
@@ -354,7 +363,6 @@ def example_3_evidence() -> Outcome:
 
 
 @checks("chiral-domain/example-3", source("Example 3"), "example",
-        "The printed three-camera signed reconstruction is not projectively equivalent to a chiral one.",
         examples={"corrected A_2": lambda: {"reconstruction": example_3(corrected=True)}},
         erratum=Erratum(
             printed="(A, Q) with A_2 = [[1,0,0,1],[0,0,-1,1],[0,1,0,0]] (and A_1, A_3, q_1, q_2 as printed) is not "
@@ -366,7 +374,9 @@ def example_3_evidence() -> Outcome:
             printed_check=example_3_printed, witness=lambda: {"reconstruction": example_3()},
             evidence=example_3_evidence))
 def check_example_3_corrected(inst) -> Outcome:
-    """Example 3 with A_2 corrected: signed with sigma = (1, 1, 1); q_1 not in D_A ((n_inf^T q_1)(n_i^T q_1) < 0
+    """The printed three-camera signed reconstruction is not projectively equivalent to a chiral one.
+
+    Example 3 with A_2 corrected: signed with sigma = (1, 1, 1); q_1 not in D_A ((n_inf^T q_1)(n_i^T q_1) < 0
     for all i); M^± built from the cameras equal the printed M^±, and the printed v^± > 0 are in their kernels
     (their rank is 3, not full: erratum E3); the solver's certificate that no H exists verifies against the
     instance."""
@@ -411,8 +421,7 @@ def example_3_kernel_evidence() -> Outcome:
 
 
 @checks("chiral-domain/example-3/kernel-argument", source("Example 3"), "example",
-        "M^± have strictly positive kernel vectors v^± and full rank, so {h != 0 : h^T M^± >= 0} is "
-        "empty, hence K_Q^* ∩ int K*_{±C} = {}.", examples={"printed M and v": _printed_m_and_v},
+        examples={"printed M and v": _printed_m_and_v},
         erratum=Erratum(
             printed="As M^+ has full rank, y = h^T M^+ != 0; so {h : h != 0, h^T M^± >= 0} is infeasible.",
             corrected="M^± have rank 3 and the sets {h != 0 : h^T M^± >= 0} contain h = (1, 1, -1, 0); what the "
@@ -421,7 +430,10 @@ def example_3_kernel_evidence() -> Outcome:
             errata_id="E3 seed 000 Example 3: M^± do not have full rank", kind="error",
             printed_check=example_3_kernel_printed, witness=_printed_m_and_v, evidence=example_3_kernel_evidence))
 def check_example_3_kernel_corrected(inst) -> Outcome:
-    """Corrected argument: M^± v^± = 0 with v^± > 0 (as printed), so no h has h^T M^± >= 0 with its first three
+    """M^± have strictly positive kernel vectors v^± and full rank, so {h != 0 : h^T M^± >= 0} is empty, hence K_Q^* ∩
+    int K*_{±C} = {}.
+
+    Corrected argument: M^± v^± = 0 with v^± > 0 (as printed), so no h has h^T M^± >= 0 with its first three
     entries (h^T (±c_i)) strictly positive — y = h^T M^± would be nonzero with y^T v^± > 0 — i.e.
     K_Q^* ∩ int K*_{±C} = {} for the corrected cameras; the strict systems' infeasibility is re-derived by the
     exact solver (Motzkin certificates checked)."""

@@ -52,11 +52,12 @@ def _pointed(rec) -> bool:
 # --- Theorems 7 and 8 ---------------------------------------------------------------------------------------------
 
 @checks("chiral-domain/theorem-7", source("Theorem 7"), "theorem",
-        "A signed reconstruction can be made chiral iff K_Q^* ∩ (int K*_{sigma C} ∪ int K*_{-sigma C}) != {0} "
-        "(int the interior of the dual cone, as the theorem states).",
         generate=gen_signed, default_instances=40, directions={"if": 10, "only_if": 10})
 def check_theorem_7(inst) -> Outcome:
-    """Theorem 7 with "int" the interior (as its statement says): the certified solver (Theorem 6) makes the
+    """A signed reconstruction can be made chiral iff K_Q^* ∩ (int K*_{sigma C} ∪ int K*_{-sigma C}) != {0} (int the
+    interior of the dual cone, as the theorem states).
+
+    Theorem 7 with "int" the interior (as its statement says): the certified solver (Theorem 6) makes the
     reconstruction chiral iff (19) holds.  The evidence records what the relative-interior reading would say."""
     rec = inst["reconstruction"]
     ans = certified_make_chiral(rec)
@@ -118,8 +119,6 @@ def theorem_8_relint_evidence() -> Outcome:
 
 
 @checks("chiral-domain/theorem-8", source("Theorem 8 with Definition 7"), "theorem",
-        "A signed reconstruction has a chiral one iff some H is quasi-affine w.r.t. Q and strictly "
-        "quasi-affine w.r.t. sigma C (Definition 7).",
         generate=gen_signed, default_instances=40, directions={"if": 10, "only_if": 10},
         erratum=Erratum(
             printed="Definition 7: H is strictly quasi-affine w.r.t. X if h in int K*_X ∪ int K*_{-X}, with 'int' "
@@ -133,7 +132,10 @@ def theorem_8_relint_evidence() -> Outcome:
             witness=lambda: {"reconstruction": _theorem_8_relint_counterexample()[1]},
             evidence=theorem_8_relint_evidence))
 def check_theorem_8_interior(inst) -> Outcome:
-    """Theorem 8 with strictly quasi-affine read with the interior (or the strict set, equal here): a chiral
+    """A signed reconstruction has a chiral one iff some H is quasi-affine w.r.t. Q and strictly quasi-affine w.r.t.
+    sigma C (Definition 7).
+
+    Theorem 8 with strictly quasi-affine read with the interior (or the strict set, equal here): a chiral
     reconstruction exists (certified solver) iff some h is quasi-affine w.r.t. Q and strictly quasi-affine w.r.t.
     sigma C, under both readings."""
     rec = inst["reconstruction"]
@@ -164,10 +166,12 @@ def gen_21_3(src) -> dict:
 
 
 @checks("chiral-domain/section-5.1.1/hartley-definition-21.3", source("text before Definition 7"), "text claim",
-        "For X with last coordinates 1, H is quasi-affine w.r.t. X (no point of conv X sent to infinity) "
-        "iff h lies in int K*_X or int K*_{-X}.", generate=gen_21_3, directions={"if": 7, "only_if": 7})
+        generate=gen_21_3, directions={"if": 7, "only_if": 7})
 def check_hartley_21_3(inst) -> Outcome:
-    """Hartley's Def. 21.3 as restated: for X with last coordinates 1, no point of conv(X) is sent to infinity by
+    """For X with last coordinates 1, H is quasi-affine w.r.t. X (no point of conv X sent to infinity) iff h lies in int
+    K*_X or int K*_{-X}.
+
+    Hartley's Def. 21.3 as restated: for X with last coordinates 1, no point of conv(X) is sent to infinity by
     H iff h in int K*_X ∪ int K*_{-X} (both sides decided exactly; h drawn random, or through a point of X)."""
     r = quasi_affine_def_21_3(inst["X"], inst["h"])
     return iff(r["hull_avoids_plane"], r["h_in_int_dual"], "", r)
@@ -185,10 +189,11 @@ def gen_nister(src) -> dict:
 
 
 @checks("chiral-domain/theorem-8/nister", source("remark after Theorem 8"), "remark",
-        "Quasi-affineness with respect to the camera centres is a necessary condition for chirality (and not "
-        "sufficient).", generate=gen_nister, hypothesis=_chiral_H_exists)
+        generate=gen_nister, hypothesis=_chiral_H_exists)
 def check_nister(inst) -> Outcome:
-    """Remark after Theorem 8 (Nistér): quasi-affineness with respect to the camera centres is necessary for
+    """Quasi-affineness with respect to the camera centres is a necessary condition for chirality (and not sufficient).
+
+    Remark after Theorem 8 (Nistér): quasi-affineness with respect to the camera centres is necessary for
     chirality — the last row h of the chiral H found (the hypothesis: one exists) has sign(h^T sigma_i c_i)
     constant and nonzero — and it is not sufficient (Example 3 with the corrected A_2: some h has h^T c_i > 0
     for all i, yet no chiral H)."""
@@ -271,8 +276,6 @@ def sigma_n_nonpointed_evidence() -> Outcome:
 
 
 @checks("chiral-domain/example-3/sigma-n-argument", source("text after Example 3"), "text claim",
-        "K_{sigma N} ⊆ K_Q^* for any signed reconstruction, and the two-view argument works for any number of "
-        "cameras if K_{sigma N} meets K*_{sigma C} or K*_{-sigma C}.",
         generate=gen_sigma_n, hypothesis=_sigma_n_hypothesis, default_instances=40,
         erratum=Erratum(
             printed="This argument works for any number of cameras if K_{sigma N} intersects K*_{sigma C} or "
@@ -285,7 +288,10 @@ def sigma_n_nonpointed_evidence() -> Outcome:
             witness=lambda: {"reconstruction": _sigma_n_nonpointed_counterexample()[1]},
             evidence=sigma_n_nonpointed_evidence))
 def check_sigma_n_argument(inst) -> Outcome:
-    """Text after Example 3: K_{sigma N} ⊆ K_Q^* (sigma_i n_i^T q_k > 0 for all i, k), and, under the
+    """K_{sigma N} ⊆ K_Q^* for any signed reconstruction, and the two-view argument works for any number of cameras if
+    K_{sigma N} meets K*_{sigma C} or K*_{-sigma C}.
+
+    Text after Example 3: K_{sigma N} ⊆ K_Q^* (sigma_i n_i^T q_k > 0 for all i, k), and, under the
     hypotheses of the corrected statement (K_{sigma C} pointed, K_{sigma N} meets K*_{sigma C} or K*_{-sigma C}),
     the reconstruction can be made chiral (certified solver)."""
     rec = inst["reconstruction"]
@@ -352,8 +358,6 @@ def example_3_regions_evidence() -> Outcome:
 
 
 @checks("chiral-domain/example-3/regions", source("text after Example 3"), "text claim",
-        "In Example 3, K_{sigma N} and even all of K_Q^* lie in a region of mixed signs of the hyperplanes "
-        "with normals sigma_i c_i, forcing K_Q^* ∩ (int K*_{sigma C} ∪ int K*_{-sigma C}) = {}.",
         examples={"Example 3, corrected A_2": lambda: {"reconstruction": example_3(corrected=True)}},
         erratum=Erratum(
             printed="For m > 2 cameras, it can be that K_sigmaN, and even all of K_Q^*, lies in a region of mixed "
@@ -367,7 +371,10 @@ def example_3_regions_evidence() -> Outcome:
             printed_check=example_3_regions_printed,
             witness=lambda: {"reconstruction": example_3(corrected=True)}, evidence=example_3_regions_evidence))
 def check_example_3_regions(inst) -> Outcome:
-    """Explanation after Example 3 (corrected A_2), read as "in the closure of the mixed-sign regions": K_Q^*
+    """In Example 3, K_{sigma N} and even all of K_Q^* lie in a region of mixed signs of the hyperplanes with normals
+    sigma_i c_i, forcing K_Q^* ∩ (int K*_{sigma C} ∪ int K*_{-sigma C}) = {}.
+
+    Explanation after Example 3 (corrected A_2), read as "in the closure of the mixed-sign regions": K_Q^*
     avoids the open all-plus and all-minus regions of the hyperplanes with normals sigma_i c_i (certified: the
     strict systems are infeasible), while it meets two different mixed-sign regions — h = (1, -1, 0, 0) and -h,
     both in K_Q^* — and contains h = (1, 1, -1, 0) on all three hyperplanes.  K_{sigma N}, the other half of the

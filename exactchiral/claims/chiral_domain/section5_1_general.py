@@ -69,14 +69,15 @@ def gen_lemma_4(src) -> dict:
 
 @checks("chiral-domain/any-rank-3-cameras/lemma-4", Source("000", SECTION, "Lemma 4 (2)-(3) for det G = 0; "
                                                                         "seed 002 §4:7"), "lemma",
-        "For any rank-3 camera A (det G = 0 allowed) with Cramer centre c, H in GL_4 with last row h, "
-        "delta = det(H^{-1}), and q with w = (A q)_3: det G' of A H^{-1} is delta h^T c, A H^{-1} (H q) = A q and "
-        "(H q)_4 = h^T q; so A H^{-1} is finite iff h^T c != 0, and then the depth sign of a finite H q in "
-        "A H^{-1} (seed 000 eq. (2)) is sign(w delta (h^T c)(h^T q)).",
         generate=gen_lemma_4, default_instances=40, expected="proved", proof="chiral_domain_lemma_4_any_camera",
         directions={"if": 5, "only_if": 5})
 def check_lemma_4_any_camera(inst) -> Outcome:
-    """Computed directly from A' = A H^{-1}: its Cramer centre is delta H c (so det G' = delta h^T c), A'(H q) =
+    """For any rank-3 camera A (det G = 0 allowed) with Cramer centre c, H in GL_4 with last row h, delta = det(H^{-1}),
+    and q with w = (A q)_3: det G' of A H^{-1} is delta h^T c, A H^{-1} (H q) = A q and (H q)_4 = h^T q; so A H^{-1} is
+    finite iff h^T c != 0, and then the depth sign of a finite H q in A H^{-1} (seed 000 eq. (2)) is sign(w delta (h^T
+    c)(h^T q)).
+
+    Computed directly from A' = A H^{-1}: its Cramer centre is delta H c (so det G' = delta h^T c), A'(H q) =
     A q, and A' is finite iff h^T c != 0 (both directions); where A' and H q are finite, the depth sign of H q in
     A' (Camera.depth_sign, seed 000 eq. (2)) equals sign(w delta (h^T c)(h^T q)) (:func:`depth_sign_after`)."""
     A, H, q = inst["A"], inst["H"], inst["q"]
@@ -124,12 +125,13 @@ def _finite_version(inst):
 
 @checks("chiral-domain/any-rank-3-cameras/definition-6", Source("000", SECTION, "Definition 6 / Lemma 5"),
         "definition",
-        "A reconstruction with any rank-3 cameras can be signed iff sign(w_ik) sign(w_jk) is constant in k; this "
-        "is seed 000's Definition 6 on (A G^{-1}, G Q) for any G making every camera finite, the two sign "
-        "matrices differing by one sign per camera.",
         generate=gen_signing_any_frame, default_instances=25, directions={"if": 5, "only_if": 5})
 def check_definition_6_any_cameras(inst) -> Outcome:
-    """The general signing (sigma_ik = e_i sign(w_ik)) answers as the sign-product rule says (an unsignable answer's
+    """A reconstruction with any rank-3 cameras can be signed iff sign(w_ik) sign(w_jk) is constant in k; this is seed
+    000's Definition 6 on (A G^{-1}, G Q) for any G making every camera finite, the two sign matrices differing by one
+    sign per camera.
+
+    The general signing (sigma_ik = e_i sign(w_ik)) answers as the sign-product rule says (an unsignable answer's
     four indices re-checked), and as Definition 6 on the finite frame (A G^{-1}, G Q), whose signs are
     sign(n'_i^T G q_k) = sign(delta_G g^T c_i) sign(w_ik) (Lemma 4): the sign matrices differ by the camera signs
     s_i = e_i sign(delta_G g^T c_i), and the signed points are the same up to one global sign."""
@@ -160,12 +162,13 @@ def gen_theorem_6_any_frame(src) -> dict:
 
 @checks("chiral-domain/any-rank-3-cameras/theorem-6", Source("000", SECTION, "Theorem 6; seed 002 §4:7"),
         "theorem",
-        "For a reconstruction with any rank-3 cameras, some H makes (A H^{-1}, H Q) chiral iff S_1 (11) or S_2 (12), "
-        "read with sigma_ik = e_i sign(w_ik) and the oriented centres o_i, is nonempty; the answer is the one of "
-        "(A G^{-1}, G Q) for any G making every camera finite, and H works for (A, Q) iff H G^{-1} works there.",
         generate=gen_theorem_6_any_frame, default_instances=20, directions={"if": 5, "only_if": 5})
 def check_theorem_6_any_cameras(inst) -> Outcome:
-    """(a) The solver's answer on the general reconstruction is re-checked by the independent checker from the
+    """For a reconstruction with any rank-3 cameras, some H makes (A H^{-1}, H Q) chiral iff S_1 (11) or S_2 (12), read
+    with sigma_ik = e_i sign(w_ik) and the oriented centres o_i, is nonempty; the answer is the one of (A G^{-1}, G Q)
+    for any G making every camera finite, and H works for (A, Q) iff H G^{-1} works there.
+
+    (a) The solver's answer on the general reconstruction is re-checked by the independent checker from the
     instance (a chiral H, or the Motzkin / unsignability certificate); (b) it equals the answer on the finite
     frame (A G^{-1}, G Q), also re-checked, and the homographies correspond: H G^{-1} makes the finite version
     chiral and H_f G makes the general one chiral; (c) at sampled H (random, and the solver's), (A H^{-1}, H Q) is

@@ -97,8 +97,6 @@ def _counterexample(name: str) -> dict:
 
 
 @checks("chiral-domain/theorem-10", source("Theorem 10"), "theorem",
-        "A signed two-view Euclidean reconstruction (A_1 = [I | 0], distinct centres) can be made chiral "
-        "Euclidean iff n_inf in K_Q^* ∪ K_{-Q}^* or r = [-2 R^T t/||t||^2; 1] in K_Q^* ∪ K_{-Q}^*.",
         **theorem_10_part(12),
         erratum=Erratum(
             printed="There exists a chiral Euclidean reconstruction iff n_inf in K_Q^* ∪ K_{-Q}^* or "
@@ -112,7 +110,10 @@ def _counterexample(name: str) -> dict:
             witness=lambda: _counterexample("E-a1 sigma_1 != sigma_2, printed r misses a chiral reconstruction"),
             evidence=theorem_10_evidence))
 def check_theorem_10_corrected(inst) -> Outcome:
-    """Corrected Theorem 10 against the brute force (and Theorem 6 per H_j, the user-facing answer and the
+    """A signed two-view Euclidean reconstruction (A_1 = [I | 0], distinct centres) can be made chiral Euclidean iff
+    n_inf in K_Q^* ∪ K_{-Q}^* or r = [-2 R^T t/||t||^2; 1] in K_Q^* ∪ K_{-Q}^*.
+
+    Corrected Theorem 10 against the brute force (and Theorem 6 per H_j, the user-facing answer and the
     projective solver): chiral Euclidean iff [sigma_1 = sigma_2 and n_inf in K_Q^* ∪ K_{-Q}^*] or
     [sigma_1 != sigma_2 and r' in K_Q^* ∪ K_{-Q}^*], r' = [2 R^T t/||t||^2; 1].  Records the printed verdict."""
     rec = inst["reconstruction"]
@@ -157,8 +158,6 @@ def exactly_one_evidence() -> Outcome:
 
 
 @checks("chiral-domain/theorem-10/equivalently", source("Theorem 10, second sentence"), "theorem",
-        "Equivalently, a chiral Euclidean reconstruction exists iff exactly one of 'q_i4 >= 0 for all i', "
-        "'q_i4 <= 0 for all i', 'r^T q_i >= 0 for all i', 'r^T q_i <= 0 for all i' holds.",
         **theorem_10_part(10),
         erratum=Erratum(
             printed="Equivalently, if exactly one of the following holds for all q_i: q_i4 >= 0 or q_i4 <= 0 or "
@@ -172,7 +171,10 @@ def exactly_one_evidence() -> Outcome:
                 "two of the four hold (q_4 > 0 and r^T q > 0), chiral by H_1"])},
             evidence=exactly_one_evidence))
 def check_exactly_one_corrected(inst) -> Outcome:
-    """Corrected "equivalently" form: a chiral Euclidean reconstruction exists iff at least one of
+    """Equivalently, a chiral Euclidean reconstruction exists iff exactly one of 'q_i4 >= 0 for all i', 'q_i4 <= 0 for
+    all i', 'r^T q_i >= 0 for all i', 'r^T q_i <= 0 for all i' holds.
+
+    Corrected "equivalently" form: a chiral Euclidean reconstruction exists iff at least one of
     q_k4 >= 0 (all k), q_k4 <= 0 (all k) holds when sigma_1 = sigma_2, resp. at least one of r'^T q_k >= 0,
     r'^T q_k <= 0 (all k) when sigma_1 != sigma_2 — against the brute force; also records the literal count of the
     printed four statements."""
@@ -188,11 +190,12 @@ def check_exactly_one_corrected(inst) -> Outcome:
 # --- Theorem 11 ---------------------------------------------------------------------------------------------------
 
 @checks("chiral-domain/theorem-11", source("Theorem 11"), "theorem",
-        "A signed Euclidean reconstruction with m > 2 cameras, distinct centres and A_1 = [I | 0] can be made "
-        "chiral Euclidean iff all sigma_i are equal and q_i4 >= 0 for all i or q_i4 <= 0 for all i.",
         generate=gen_multi, default_instances=10, directions={"if": 2, "only_if": 2})
 def check_theorem_11(inst) -> Outcome:
-    """Theorem 11 (m > 2, A_1 = [I | 0], distinct centres) against the brute force (common solutions of all
+    """A signed Euclidean reconstruction with m > 2 cameras, distinct centres and A_1 = [I | 0] can be made chiral
+    Euclidean iff all sigma_i are equal and q_i4 >= 0 for all i or q_i4 <= 0 for all i.
+
+    Theorem 11 (m > 2, A_1 = [I | 0], distinct centres) against the brute force (common solutions of all
     cameras), Theorem 6 per H_j and the answer; and the proof's step: the v_i = -2 R_i^T t_i/||t_i||^2 are pairwise
     distinct, so the brute force's common set is {0}; ±n_inf is in int K*_{sigma C} ∪ int K*_{-sigma C} iff all
     sigma_i are equal."""
@@ -278,10 +281,11 @@ def gen_no_finite(src) -> dict:
 
 
 @checks("chiral-domain/section-5.2/no-finite-reconstruction", source("text before Theorem 10"), "text claim",
-        "Unlike for projective reconstructions, a Euclidean reconstruction need not have a finite one.",
         generate=gen_no_finite, examples=NO_FINITE_EXAMPLES, default_instances=6)
 def check_no_finite(inst) -> Outcome:
-    """The text's claim: a Euclidean reconstruction need not have a finite one.  On the instance: a Euclidean
+    """Unlike for projective reconstructions, a Euclidean reconstruction need not have a finite one.
+
+    The text's claim: a Euclidean reconstruction need not have a finite one.  On the instance: a Euclidean
     reconstruction (of its own image data) with a point at infinity such that every Euclidean reconstruction
     projectively equivalent to it (Lemma 9 / brute force) keeps that point at infinity — while some projective
     homography makes it finite (the projective statement [9])."""
@@ -317,10 +321,13 @@ def gen_general(src) -> dict:
 
 
 @checks("chiral-domain/section-5.2/normalisation", source("text before Theorem 10 (Proposition 10 of [6])"),
-        "text claim", "A similarity makes A_1 = [I | 0] without affecting chirality.", generate=gen_general,
+        "text claim",
+                      generate=gen_general,
         default_instances=15)
 def check_normalisation(inst) -> Outcome:
-    """Proposition 10 of [6] as §5.2 uses it: the similarity S = [[s R_1, s t_1], [0, 1]] (s > 0) gives
+    """A similarity makes A_1 = [I | 0] without affecting chirality.
+
+    Proposition 10 of [6] as §5.2 uses it: the similarity S = [[s R_1, s t_1], [0, 1]] (s > 0) gives
     A_1 S^{-1} s = [I | 0] exactly, keeps every camera exactly Euclidean, and changes no chirality: every point's
     Definition 1 verdict, every sigma_ik and every sign of q_k4 are unchanged (points at infinity included).
     Contrast: composing with the reflection diag(1, 1, -1, 1) (det < 0) reverses the verdict of every finite point

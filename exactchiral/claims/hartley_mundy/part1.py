@@ -72,12 +72,12 @@ def _z_nonzero(inst) -> bool:
 
 
 @checks("hartley-mundy/equation-1.1", _src("(1.1)"), "text claim",
-        "The line from the centre (the origin) through x = (x, y, z) meets the focal plane z = f at "
-        "(f x/z, f y/z, f) (similar triangles); dropping the last coordinate gives the central projection "
-        "(x, y, z) -> (f x/z, f y/z).",
         generate=gen_projection, default_instances=20, hypothesis=_z_nonzero)
 def check_equation_1_1(inst) -> Outcome:
-    """The intersection lambda x of the line with the plane z = f (lambda from the plane equation) lies on the line
+    """The line from the centre (the origin) through x = (x, y, z) meets the focal plane z = f at (f x/z, f y/z, f)
+    (similar triangles); dropping the last coordinate gives the central projection (x, y, z) -> (f x/z, f y/z).
+
+    The intersection lambda x of the line with the plane z = f (lambda from the plane equation) lies on the line
     (rank [x; q] = 1) and on the plane (q_3 = f), and its first two coordinates are (1.1)."""
     f, x = inst["f"], inst["x"]
     q = cm.focal_plane_intersection(f, x)
@@ -87,12 +87,12 @@ def check_equation_1_1(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-1.2", _src("(1.2)"), "text claim",
-        "In homogeneous coordinates central projection is linear: (x, y, z, 1) -> (f x, f y, z) = "
-        "diag(f, f, 1) [I | 0] (x, y, z, 1)^T, whose dehomogenisation is (1.1); u = diag(f, f, 1)[I | 0] x for "
-        "every homogeneous x.",
         generate=gen_projection, default_instances=20, hypothesis=_z_nonzero)
 def check_equation_1_2(inst) -> Outcome:
-    """``diag(f, f, 1) [I | 0]`` (the text's own form of the garbled printed matrix) maps (x, y, z, 1) to exactly
+    """In homogeneous coordinates central projection is linear: (x, y, z, 1) -> (f x, f y, z) = diag(f, f, 1) [I | 0]
+    (x, y, z, 1)^T, whose dehomogenisation is (1.1); u = diag(f, f, 1)[I | 0] x for every homogeneous x.
+
+    ``diag(f, f, 1) [I | 0]`` (the text's own form of the garbled printed matrix) maps (x, y, z, 1) to exactly
     (f x, f y, z), dehomogenises to (1.1), and maps the homogeneous t (x, y, z, 1) to the same image point."""
     f, x, t = inst["f"], inst["x"], inst["t"]
     D = Matrix([[f, 0, 0], [0, f, 0], [0, 0, 1]])
@@ -133,8 +133,6 @@ def _printed_13(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-1.3", _src("(1.3)"), "text claim",
-        "With principal point offset, (x, y, z) -> (f x/z + p_u, f y/z + p_v); homogeneously (x, y, z, 1) -> "
-        "(f x + z p_u, f y + z p_v, z) = [[f, 0, p_u, 0], [0, f, p_v, 0], [0, 0, 1, 0]] (x, y, z, 1)^T.",
         generate=gen_projection, default_instances=20, hypothesis=_z_nonzero,
         erratum=Erratum(
             printed="(x, y, z, 1)^T -> (f x + p_u, f y + p_v, z)^T = [f p_u 0; f p_v 0; 1 0] (x, y, z, 1)^T (1.3)",
@@ -143,7 +141,10 @@ def _printed_13(inst) -> Outcome:
             errata_id="E60 seed 002 (1.3)", kind="typo", printed_check=_printed_13,
             witness={"f": fmpq(2), "p": Vector([3, 5]), "x": Vector([1, 1, 2]), "t": 1}))
 def check_equation_1_3(inst) -> Outcome:
-    """Corrected (1.3): the matrix maps (x, y, z, 1) to exactly (f x + z p_u, f y + z p_v, z), which
+    """With principal point offset, (x, y, z) -> (f x/z + p_u, f y/z + p_v); homogeneously (x, y, z, 1) -> (f x + z p_u,
+    f y + z p_v, z) = [[f, 0, p_u, 0], [0, f, p_v, 0], [0, 0, 1, 0]] (x, y, z, 1)^T.
+
+    Corrected (1.3): the matrix maps (x, y, z, 1) to exactly (f x + z p_u, f y + z p_v, z), which
     dehomogenises to the inhomogeneous map (f x/z + p_u, f y/z + p_v)."""
     f, p, x = inst["f"], inst["p"], inst["x"]
     u = cm.principal_offset_matrix(f, p[0], p[1]) @ Vector(list(x) + [1])
@@ -166,10 +167,11 @@ def gen_pinhole(src) -> dict:
 
 
 @checks("hartley-mundy/section-1.3/world-to-camera", _src("camera rotation and translation"), "text claim",
-        "World and camera frames are related by x' = R (x - c) (R a rotation, c the centre), in homogeneous "
-        "coordinates (x', 1) = [[R, -R c], [0, 1]] (x, 1); the change of frame is Euclidean (distances kept).",
         generate=gen_pinhole, default_instances=15)
 def check_world_to_camera(inst) -> Outcome:
+    """World and camera frames are related by x' = R (x - c) (R a rotation, c the centre), in homogeneous coordinates
+    (x', 1) = [[R, -R c], [0, 1]] (x, 1); the change of frame is Euclidean (distances kept).
+    """
     R, c, x, y = cm.cayley_rotation(inst["w"]), inst["c"], inst["x"], inst["y"]
     T = cm.world_to_camera(R, c)
     xp = R @ (x - c)
@@ -181,11 +183,12 @@ def check_world_to_camera(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-1.4", _src("(1.4)"), "text claim",
-        "Composing the frame change with (1.3): a world point x maps to K R [I | -c] (x, 1) with "
-        "K = [[f, 0, p_u], [0, f, p_v], [0, 0, 1]], which is (1.3) applied to the camera coordinates R (x - c).",
         generate=gen_pinhole, default_instances=15)
 def check_equation_1_4(inst) -> Outcome:
-    """The camera K R [I | -c] sends x to the (1.3) image of x' = R (x - c) (equality in P^2; x' with z' = 0 goes
+    """Composing the frame change with (1.3): a world point x maps to K R [I | -c] (x, 1) with K = [[f, 0, p_u], [0, f,
+    p_v], [0, 0, 1]], which is (1.3) applied to the camera coordinates R (x - c).
+
+    The camera K R [I | -c] sends x to the (1.3) image of x' = R (x - c) (equality in P^2; x' with z' = 0 goes
     to the line at infinity, where (1.3) is undefined)."""
     f, p, c, x = inst["f"], inst["p"], inst["c"], inst["x"]
     R = cm.cayley_rotation(inst["w"])
@@ -201,10 +204,11 @@ def check_equation_1_4(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-1.5", _src("(1.5)"), "definition",
-        "With K = [[f, 0, p_u], [0, f, p_v], [0, 0, 1]] (1.5), the matrix of (1.3) is K [I | 0] and the mapping (1.4) "
-        "is x -> K R [I | -c] x, i.e. K R [I | -c] = (K [I | 0]) [[R, -R c], [0, 1]].",
         generate=gen_pinhole, default_instances=10)
 def check_equation_1_5(inst) -> Outcome:
+    """With K = [[f, 0, p_u], [0, f, p_v], [0, 0, 1]] (1.5), the matrix of (1.3) is K [I | 0] and the mapping (1.4) is x
+    -> K R [I | -c] x, i.e. K R [I | -c] = (K [I | 0]) [[R, -R c], [0, 1]].
+    """
     f, p, c = inst["f"], inst["p"], inst["c"]
     R = cm.cayley_rotation(inst["w"])
     K = cm.pinhole_calibration(f, p[0], p[1])
@@ -222,12 +226,13 @@ def _dof_check(model: str, expected: int, point: dict) -> Outcome:
 
 
 @checks("hartley-mundy/equation-1.6", _src("(1.5)-(1.6)"), "text claim",
-        "The pinhole camera u = K R [I | -c] x with K = [[f, 0, p_u], [0, f, p_v], [0, 0, 1]] (1.5) has 9 degrees "
-        "of freedom: its parametrisation (f, p_u, p_v, R, c) has a 9-dimensional image in P^11; it is a pinhole "
-        "camera of the hierarchy.",
         generate=gen_pinhole, default_instances=15)
 def check_equation_1_6(inst) -> Outcome:
-    """The exact tangent dimension at the instance's parameters (rank [J | vec P] - 1 = 9, with J the Jacobian of
+    """The pinhole camera u = K R [I | -c] x with K = [[f, 0, p_u], [0, f, p_v], [0, 0, 1]] (1.5) has 9 degrees of
+    freedom: its parametrisation (f, p_u, p_v, R, c) has a 9-dimensional image in P^11; it is a pinhole camera of the
+    hierarchy.
+
+    The exact tangent dimension at the instance's parameters (rank [J | vec P] - 1 = 9, with J the Jacobian of
     the Cayley-parametrised map; rank 9 at one point and 9 parameters prove the count), and the camera
     lambda K R [I | -c] is classified as a pinhole camera (not calibrated: f = 1 and p = 0 are excluded then)."""
     f, p, w, c = inst["f"], inst["p"], inst["w"], inst["c"]
@@ -249,11 +254,12 @@ def gen_ccd(src) -> dict:
 
 
 @checks("hartley-mundy/equation-1.7", _src("(1.7)"), "text claim",
-        "A CCD camera multiplies (1.5) on the left by diag(m_u, m_v, 1): K = [[k_u, 0, p_u], [0, k_v, p_v], "
-        "[0, 0, 1]] with k_u = f m_u, k_v = f m_v (and the principal point in pixels); a CCD camera has 10 degrees "
-        "of freedom and zero skew.",
         generate=gen_ccd, default_instances=15)
 def check_equation_1_7(inst) -> Outcome:
+    """A CCD camera multiplies (1.5) on the left by diag(m_u, m_v, 1): K = [[k_u, 0, p_u], [0, k_v, p_v], [0, 0, 1]]
+    with k_u = f m_u, k_v = f m_v (and the principal point in pixels); a CCD camera has 10 degrees of freedom and zero
+    skew.
+    """
     f, p, m, w, c = inst["f"], inst["p"], inst["m"], inst["w"], inst["c"]
     K = cm.ccd_calibration(f, m[0], m[1], p[0], p[1])
     ok = K == cm.calibration_matrix(f * m[0], f * m[1], m[0] * p[0], m[1] * p[1], 0)
@@ -267,11 +273,11 @@ def check_equation_1_7(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-1.8", _src("(1.8)"), "text claim",
-        "A projective camera P = K R [I | -c] with K = [[k_u, s, p_u], [0, k_v, p_v], [0, 0, 1]] (skew s) has 11 "
-        "degrees of freedom, the same number as a 3x4 matrix defined up to scale (12 - 1); for s != 0 it is not a "
-        "zero-skew camera.",
         generate=gen_ccd, default_instances=15)
 def check_equation_1_8(inst) -> Outcome:
+    """A projective camera P = K R [I | -c] with K = [[k_u, s, p_u], [0, k_v, p_v], [0, 0, 1]] (skew s) has 11 degrees
+    of freedom, the same number as a 3x4 matrix defined up to scale (12 - 1); for s != 0 it is not a zero-skew camera.
+    """
     f, p, m, w, c, s = inst["f"], inst["p"], inst["m"], inst["w"], inst["c"], inst["s"]
     ku, kv = f * m[0], f * m[1]
     point = {"ku": ku, "kv": kv, "s": s, "pu": p[0], "pv": p[1], "w1": w[0], "w2": w[1], "w3": w[2],
@@ -311,9 +317,6 @@ def _printed_finite_kr(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-1.3/finite-camera-kr", _src("Finite Projective Camera"), "definition",
-        "A finite camera P = [M | -M c] (M non-singular, c its centre) decomposes as P = lambda K R [I | -c] with "
-        "K upper triangular with positive diagonal (K_33 = 1), R a rotation and lambda = sign(det M) "
-        "sqrt((M M^T)_33): for det M < 0 it is the decomposition of -P, the same camera.",
         generate=gen_finite_camera, default_instances=15, float_check=lambda inst: float_finite_kr(inst),
         erratum=Erratum(
             printed="The camera matrix P may be written in the form P = [M | -M c] where c is the camera centre and M "
@@ -324,7 +327,11 @@ def _printed_finite_kr(inst) -> Outcome:
             errata_id="E61 seed 002 §1:3 finite camera", kind="reading", printed_check=_printed_finite_kr,
             witness=lambda: {"P": Camera([[-1, 0, 0, 0], [0, -1, 0, 0], [0, 0, -1, 0]]), "symbolic": False}))
 def check_finite_camera_kr(inst) -> Outcome:
-    """The exact decomposition (:func:`exactchiral.estimation.kr.kr_decomposition`): its rational certificate
+    """A finite camera P = [M | -M c] (M non-singular, c its centre) decomposes as P = lambda K R [I | -c] with K upper
+    triangular with positive diagonal (K_33 = 1), R a rotation and lambda = sign(det M) sqrt((M M^T)_33): for det M < 0
+    it is the decomposition of -P, the same camera.
+
+    The exact decomposition (:func:`exactchiral.estimation.kr.kr_decomposition`): its rational certificate
     (``U D^{-1} U^T = M M^T / a33``, rows of R orthonormal, ``det R = +1``), ``P = [M | -M c]`` with c the
     camera centre (``P (c; 1) = 0``), the sign ``sigma = sign(det M)``; on a third of the instances also the sympy
     check of ``lambda K R = M``, ``R R^T = I``, ``det R = 1`` in Q(sqrt d1, sqrt d2, sqrt a33)."""
@@ -360,12 +367,13 @@ def gen_general_camera(src) -> dict:
 
 
 @checks("hartley-mundy/equation-1.9", _src("(1.9)"), "definition",
-        "A general projective camera is a 3x4 matrix P of rank 3 acting by u = P x, defined up to a nonzero "
-        "factor; its centre (the 1-dimensional kernel) is at infinity iff the left 3x3 block M is singular, and "
-        "the cameras with a finite centre are exactly the P = [M | -M c], M non-singular, c the centre.",
         generate=gen_general_camera, default_instances=20)
 def check_equation_1_9(inst) -> Outcome:
-    """lambda P gives the same image points (projectively); the kernel of P is 1-dimensional and spanned by the
+    """A general projective camera is a 3x4 matrix P of rank 3 acting by u = P x, defined up to a nonzero factor; its
+    centre (the 1-dimensional kernel) is at infinity iff the left 3x3 block M is singular, and the cameras with a finite
+    centre are exactly the P = [M | -M c], M non-singular, c the centre.
+
+    lambda P gives the same image points (projectively); the kernel of P is 1-dimensional and spanned by the
     Cramer centre, whose c_4 = det M, so the centre is at infinity iff det M = 0; for det M != 0,
     P = [M | -M c] with c the normalised centre."""
     P, x, lam = inst["P"], inst["x"], inst["lam"]
@@ -414,11 +422,12 @@ def gen_hierarchy(src) -> dict:
 
 
 @checks("hartley-mundy/section-1.3/hierarchy", _src("the hierarchy of camera models"), "definition",
-        "General projective (rank 3) ⊃ finite (M non-singular) ⊃ zero-skew (K of form (1.7)) ⊃ pinhole (zero skew, "
-        "k_u = k_v) ⊃ calibrated (P = [R | -R c], K = I), each a property of the camera up to scale.",
         generate=gen_hierarchy, default_instances=25)
 def check_hierarchy(inst) -> Outcome:
-    """The exact predicates (rational conditions on M M^T) put the camera exactly at the level it was built at,
+    """General projective (rank 3) ⊃ finite (M non-singular) ⊃ zero-skew (K of form (1.7)) ⊃ pinhole (zero skew, k_u =
+    k_v) ⊃ calibrated (P = [R | -R c], K = I), each a property of the camera up to scale.
+
+    The exact predicates (rational conditions on M M^T) put the camera exactly at the level it was built at,
     each finer predicate implies the coarser ones, and they agree with the exact KR decomposition
     (K_12 = 0 iff b12 = 0; k_u = k_v iff d1 = d2; K = I iff d1 = d2 = 1 and b12 = 0 and p = 0)."""
     P, level = inst["P"], inst["level"]

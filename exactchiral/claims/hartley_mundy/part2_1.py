@@ -130,12 +130,13 @@ def _other(src_seed, n: int) -> list:
 
 @checks("hartley-mundy/section-2.1.1/normal-equations", _src(S1, "Newton iteration, normal equations"),
         "text claim",
-        "The Delta minimising ||eps_0 - J Delta|| is where J Delta - eps_0 is orthogonal to the columns of J: the "
-        "normal equations J^T J Delta = J^T eps_0.  (With §2:1.5's redundant parameters J^T J is singular; over a "
-        "maximal set of independent columns it is not.)",
         generate=gen_plain, default_instances=6)
 def check_normal_equations(inst) -> Outcome:
-    """Exact, on the pivot columns of J (the rest held fixed): Delta solves the normal equations, J^T (J Delta -
+    """The Delta minimising ||eps_0 - J Delta|| is where J Delta - eps_0 is orthogonal to the columns of J: the normal
+    equations J^T J Delta = J^T eps_0.  (With §2:1.5's redundant parameters J^T J is singular; over a maximal set of
+    independent columns it is not.)
+
+    Exact, on the pivot columns of J (the rest held fixed): Delta solves the normal equations, J^T (J Delta -
     eps) = 0, and for another Delta' on the same columns ||eps - J Delta'||^2 = ||eps - J Delta||^2 +
     ||J (Delta' - Delta)||^2 (so Delta is the minimiser); on all columns J^T J has nullity n - rank J > 0."""
     rec = inst["rec"]
@@ -184,13 +185,14 @@ def gen_newton(src) -> dict:
 
 
 @checks("hartley-mundy/section-2.1.1/newton-iteration", _src(S1, "Newton iteration"), "text claim",
-        "Newton iteration x_{i+1} = x_i + Delta_i (Delta_i from the normal equations) refines an estimate near the "
-        "solution, but the iteration may fail to converge and depends strongly on the initial estimate: from a "
-        "far start a Newton step can increase the error (where an LM iteration decreases it).",
         generate=gen_newton, default_instances=6,
         examples={"far start": {"rec": _triangulation_problem((-3, -2, 3)), "start": "far"}})
 def check_newton(inst) -> Outcome:
-    """Exact costs (2.2): near starts, two Newton steps decrease the error each time; on the far start the Newton
+    """Newton iteration x_{i+1} = x_i + Delta_i (Delta_i from the normal equations) refines an estimate near the
+    solution, but the iteration may fail to converge and depends strongly on the initial estimate: from a far start a
+    Newton step can increase the error (where an LM iteration decreases it).
+
+    Exact costs (2.2): near starts, two Newton steps decrease the error each time; on the far start the Newton
     step increases it (4.29 -> 15.37) while one LM iteration (§2:1.2, lambda from 10^-3) decreases it."""
     rec = inst["rec"]
     c = [ba.cost(rec)]
@@ -214,12 +216,13 @@ def gen_lm(src) -> dict:
 
 
 @checks("hartley-mundy/section-2.1.2/levenberg-marquardt", _src(S2, "Levenberg-Marquardt iteration"), "algorithm",
-        "LM replaces N = J^T J by N' with N'_ii = (1 + lambda) N_ii; starting from lambda = 10^-3, lambda is divided "
-        "by 10 after a step that reduces the error and multiplied by 10 (and the equations solved again) after one "
-        "that does not, until the error decreases: one LM iteration.",
         generate=gen_lm, default_instances=4)
 def check_lm(inst) -> Outcome:
-    """Exact: N' is positive definite for lambda = 10^-3, 1, 10^3 although N is singular (redundant parameters,
+    """LM replaces N = J^T J by N' with N'_ii = (1 + lambda) N_ii; starting from lambda = 10^-3, lambda is divided by 10
+    after a step that reduces the error and multiplied by 10 (and the equations solved again) after one that does not,
+    until the error decreases: one LM iteration.
+
+    Exact: N' is positive definite for lambda = 10^-3, 1, 10^3 although N is singular (redundant parameters,
     missing rows); the LM iteration (sparse solve) ends with a lower error, its accepted lambda is the last one
     tried, each retry multiplied lambda by 10, and the next lambda is the accepted one / 10."""
     rec, w = inst["rec"], inst["weights"]
@@ -249,12 +252,13 @@ def _fd_relative_error(rec: ba.Reconstruction) -> float:
 
 
 @checks("hartley-mundy/section-2.1.3/numerical-derivative", _src(S3, "numerical differentiation"), "text claim",
-        "Incrementing each x_i to x_i + delta with delta = max(|10^-4 x_i|, 10^-6) and taking the ratio (a forward "
-        "difference) gives a good approximation to the derivative: here, within 1% of each column's largest "
-        "entry of the exact Jacobian.",
         generate=gen_plain, default_instances=6)
 def check_numerical_derivative(inst) -> Outcome:
-    """The forward-difference Jacobian (float64, §2:1.3's increment) against the exact Jacobian (rounded): the
+    """Incrementing each x_i to x_i + delta with delta = max(|10^-4 x_i|, 10^-6) and taking the ratio (a forward
+    difference) gives a good approximation to the derivative: here, within 1% of each column's largest entry of the
+    exact Jacobian.
+
+    The forward-difference Jacobian (float64, §2:1.3's increment) against the exact Jacobian (rounded): the
     largest difference relative to each column's largest exact entry is below 10^-2.  (A statement about a float
     approximation: its verdict is a measured accuracy, reported in the evidence.)"""
     err = _fd_relative_error(inst["rec"])
@@ -269,11 +273,12 @@ def gen_weighted(src) -> dict:
 
 
 @checks("hartley-mundy/section-2.1.3/weighted-normal-equations", _src(S3, "weights"), "text claim",
-        "With a weight matrix C^{-1} (diagonal, or the inverse covariance of y) the normal equations become "
-        "J^T C^{-1} J Delta = J^T C^{-1} eps, whose solution minimises (eps - J Delta)^T C^{-1} (eps - J Delta).",
         generate=gen_weighted, default_instances=5)
 def check_weighted(inst) -> Outcome:
-    """Exact, on the pivot columns of J: Delta solves the weighted normal equations and the weighted Pythagoras
+    """With a weight matrix C^{-1} (diagonal, or the inverse covariance of y) the normal equations become J^T C^{-1} J
+    Delta = J^T C^{-1} eps, whose solution minimises (eps - J Delta)^T C^{-1} (eps - J Delta).
+
+    Exact, on the pivot columns of J: Delta solves the weighted normal equations and the weighted Pythagoras
     identity holds for another Delta' (C^{-1} block-diagonal, 2 x 2 blocks, symmetric positive definite)."""
     rec = inst["rec"]
     J, e = ba.jacobian(rec), ba.residuals(rec)
@@ -294,14 +299,14 @@ def check_weighted(inst) -> Outcome:
 # =================================================================================================================
 
 @checks("hartley-mundy/equation-2.4", _src(S4, "(2.3)-(2.4)"), "text claim",
-        "The normal equations J^T J Delta = J^T eps have the block form [[U, W], [W^T, V]] (Delta(P); Delta(X)) = "
-        "(eps(P); eps(X)) with U_i = sum_j D(u_j^i, P_i)^T D(u_j^i, P_i), V_j = sum_i D(u_j^i, x_j)^T D(u_j^i, x_j), "
-        "W_ij = D(u_j^i, P_i)^T D(u_j^i, x_j), eps(P_i) = sum_j D(u_j^i, P_i)^T eps(u_j^i), eps(x_j) = sum_i "
-        "D(u_j^i, x_j)^T eps(u_j^i) (sums over the observed pairs; fixed cameras have no block); with weights and "
-        "priors the same with the weights inserted.",
         generate=gen_problem, default_instances=4)
 def check_2_4(inst) -> Outcome:
-    """Exact: the blocks (2.4), put together, are J^T C J and J^T C eps of the dense Jacobian (priors as rows),
+    """The normal equations J^T J Delta = J^T eps have the block form [[U, W], [W^T, V]] (Delta(P); Delta(X)) = (eps(P);
+    eps(X)) with U_i = sum_j D(u_j^i, P_i)^T D(u_j^i, P_i), V_j = sum_i D(u_j^i, x_j)^T D(u_j^i, x_j), W_ij = D(u_j^i,
+    P_i)^T D(u_j^i, x_j), eps(P_i) = sum_j D(u_j^i, P_i)^T eps(u_j^i), eps(x_j) = sum_i D(u_j^i, x_j)^T eps(u_j^i) (sums
+    over the observed pairs; fixed cameras have no block); with weights and priors the same with the weights inserted.
+
+    Exact: the blocks (2.4), put together, are J^T C J and J^T C eps of the dense Jacobian (priors as rows),
     entry for entry; and the dense Jacobian agrees with §2:1.5's Jacobian of the gauge module (columns permuted)
     on the fully observed problem."""
     rec, w, pr = inst["rec"], inst["weights"], inst["priors"]
@@ -332,11 +337,12 @@ def _dense_blocks(inst):
 
 
 @checks_under("hartley-mundy/equation-2.5", _src(S4, "(2.5)"), "text claim",
-              "If V is invertible, multiplying (2.3) on the left by [[I, -W V^{-1}], [0, I]] gives [[U - W V^{-1} "
-              "W^T, 0], [W^T, V]] (Delta(P); Delta(X)) = (eps(P) - W V^{-1} eps(X); eps(X)).",
               hypothesis=_V_invertible, generate=gen_problem, default_instances=5)
 def check_2_5(inst) -> Outcome:
-    """Exact matrix products with the dense blocks (unaugmented)."""
+    """If V is invertible, multiplying (2.3) on the left by [[I, -W V^{-1}], [0, I]] gives [[U - W V^{-1} W^T, 0], [W^T,
+    V]] (Delta(P); Delta(X)) = (eps(P) - W V^{-1} eps(X); eps(X)).
+
+    Exact matrix products with the dense blocks (unaugmented)."""
     U, W, V, eP, eX = _dense_blocks(inst)
     Vi = V.inverse()
     k, n = U.nrows, V.nrows
@@ -354,12 +360,13 @@ def check_2_5(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-2.6", _src(S4, "(2.6)-(2.7)"), "text claim",
-        "(2.6) (U - W V^{-1} W^T) Delta(P) = eps(P) - W V^{-1} eps(X), then (2.7) Delta(X) = V^{-1}(eps(X) - W^T "
-        "Delta(P)), solve the normal equations (2.3) (LM-augmented here: with §2:1.5's redundant parameters the "
-        "unaugmented system is singular).",
         generate=gen_problem, default_instances=3)
 def check_2_6(inst) -> Outcome:
-    """Exact: the sparse solution equals the dense solution of the augmented (2.3) (lambda = 10^-3), weights and
+    """(2.6) (U - W V^{-1} W^T) Delta(P) = eps(P) - W V^{-1} eps(X), then (2.7) Delta(X) = V^{-1}(eps(X) - W^T
+    Delta(P)), solve the normal equations (2.3) (LM-augmented here: with §2:1.5's redundant parameters the unaugmented
+    system is singular).
+
+    Exact: the sparse solution equals the dense solution of the augmented (2.3) (lambda = 10^-3), weights and
     priors included; and it satisfies N' Delta = g."""
     s = _solutions(inst)
     d = s["sparse"].vector(inst["rec"])
@@ -368,12 +375,13 @@ def check_2_6(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-2.8", _src(S4, "(2.8)-(2.9)"), "text claim",
-        "A = U - W V^{-1} W^T has blocks A_ik = delta_ik U_i - sum_j W_ij V_j^{-1} W_kj^T (2.8), and b = eps(P) - W "
-        "V^{-1} eps(X) has blocks b_i = eps(P_i) - sum_j W_ij V_j^{-1} eps(x_j) (2.9): both computed from (2.4) "
-        "without forming J or (2.3).",
         generate=gen_problem, default_instances=3)
 def check_2_8(inst) -> Outcome:
-    """Exact: the blockwise A and b (augmented blocks) equal the dense U' - W V'^{-1} W^T and eps(P) - W V'^{-1}
+    """A = U - W V^{-1} W^T has blocks A_ik = delta_ik U_i - sum_j W_ij V_j^{-1} W_kj^T (2.8), and b = eps(P) - W V^{-1}
+    eps(X) has blocks b_i = eps(P_i) - sum_j W_ij V_j^{-1} eps(x_j) (2.9): both computed from (2.4) without forming J or
+    (2.3).
+
+    Exact: the blockwise A and b (augmented blocks) equal the dense U' - W V'^{-1} W^T and eps(P) - W V'^{-1}
     eps(X) from the assembled augmented (2.3)."""
     s = _solutions(inst)
     rec = inst["rec"]
@@ -388,11 +396,11 @@ def check_2_8(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-2.10", _src(S4, "(2.10)"), "text claim",
-        "The back-substitution (2.7) is done point by point: Delta(x_j) = V_j^{-1}(eps(x_j) - sum_i W_ij^T "
-        "Delta(P_i)).",
         generate=gen_problem, default_instances=3)
 def check_2_10(inst) -> Outcome:
-    """Exact: the blockwise Delta(x_j) equal V'^{-1}(eps(X) - W^T Delta(P)) computed densely."""
+    """The back-substitution (2.7) is done point by point: Delta(x_j) = V_j^{-1}(eps(x_j) - sum_i W_ij^T Delta(P_i)).
+
+    Exact: the blockwise Delta(x_j) equal V'^{-1}(eps(X) - W^T Delta(P)) computed densely."""
     s = _solutions(inst)
     rec = inst["rec"]
     N, g = s["Na"], s["g"]
@@ -414,11 +422,12 @@ def gen_augmentation(src) -> dict:
 
 
 @checks("hartley-mundy/section-2.1.4/augmentation", _src(S4, "extension to LM"), "text claim",
-        "For LM one augments J^T J, which amounts to augmenting the U_i and V_j; this makes the V_j invertible even "
-        "where V_j is singular, which is why over-parametrisation need not be avoided.",
         generate=gen_augmentation, default_instances=2)
 def check_augmentation(inst) -> Outcome:
-    """Exact, on problems with a point seen by P_0 only (its V_j has rank <= 2): augmenting the assembled (2.3)
+    """For LM one augments J^T J, which amounts to augmenting the U_i and V_j; this makes the V_j invertible even where
+    V_j is singular, which is why over-parametrisation need not be avoided.
+
+    Exact, on problems with a point seen by P_0 only (its V_j has rank <= 2): augmenting the assembled (2.3)
     equals assembling the augmented blocks; that V_j is singular and its augmented form invertible (every
     diagonal entry of V_j is positive); N is singular and N' positive definite, so the step is unique."""
     rec, w, pr = inst["rec"], inst["weights"], inst["priors"]
@@ -436,12 +445,13 @@ def check_augmentation(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-2.1.4/extensions", _src(S4, "extensions 1 and 2"), "text claim",
-        "The method extends to (1) different weights for the measured points and (2) estimated values, with "
-        "confidence weights, for individual camera or point parameters: the block formulas with the weights, and "
-        "the priors' information added to U_i or V_j, still solve the normal equations.",
         generate=gen_problem, default_instances=5)
 def check_extensions(inst) -> Outcome:
-    """Exact: with the instance's weights and priors (generated on most instances), the sparse solution equals
+    """The method extends to (1) different weights for the measured points and (2) estimated values, with confidence
+    weights, for individual camera or point parameters: the block formulas with the weights, and the priors' information
+    added to U_i or V_j, still solve the normal equations.
+
+    Exact: with the instance's weights and priors (generated on most instances), the sparse solution equals
     the dense augmented solution of J^T C J Delta = J^T C eps with the priors as extra rows."""
     s = _solutions(inst)
     ok = s["sparse"].vector(inst["rec"]) == s["dense"]
@@ -457,12 +467,13 @@ def _duplicated(rec: ba.Reconstruction) -> ba.Reconstruction:
 
 
 @checks("hartley-mundy/section-2.1.4/linear-cost", _src(S4, "cost of the sparse method"), "text claim",
-        "A and b are computed without J or (2.3), and the back-substitution point by point: the work is linear in "
-        "the number of points and of observed points (the reduced system has the cameras' size only); with more "
-        "than 5000 points the dense (2.3) would be larger than 15000 x 15000.",
         generate=gen_plain, default_instances=3)
 def check_linear_cost(inst) -> Outcome:
-    """Exact counts of block operations: n V_j inversions, sum_j c_j^2 products in (2.8) (c_j the free cameras
+    """A and b are computed without J or (2.3), and the back-substitution point by point: the work is linear in the
+    number of points and of observed points (the reduced system has the cameras' size only); with more than 5000 points
+    the dense (2.3) would be larger than 15000 x 15000.
+
+    Exact counts of block operations: n V_j inversions, sum_j c_j^2 products in (2.8) (c_j the free cameras
     observing x_j), sum_j c_j in (2.10); duplicating every point (and its observations) doubles each count and
     keeps the reduced dimension 12 (m - 1); the dense size is 3 n + 12 (m - 1) (checked on the instance, and so
     > 15000 for n > 5000)."""
@@ -525,11 +536,12 @@ def _finite_in_p0_frame(inst) -> bool:
 
 @checks_under("hartley-mundy/section-2.1.5/first-camera", _src(S5, "P_0 = [I | 0] without loss of generality"),
               "text claim",
-              "Without loss of generality, and without changing the value of the error (2.2), the first camera may be "
-              "taken to be P_0 = [I | 0]: (P_i, x_j) -> (P_i H^{-1}, H x_j) with P_0 H^{-1} = [I | 0].",
               hypothesis=_finite_in_p0_frame, generate=gen_first_camera, default_instances=5)
 def check_first_camera(inst) -> Outcome:
-    """Exact: a reconstruction with an arbitrary rank-3 first camera P0 (finite or not) is moved by H (P0 = [I | 0]
+    """Without loss of generality, and without changing the value of the error (2.2), the first camera may be taken to
+    be P_0 = [I | 0]: (P_i, x_j) -> (P_i H^{-1}, H x_j) with P_0 H^{-1} = [I | 0].
+
+    Exact: a reconstruction with an arbitrary rank-3 first camera P0 (finite or not) is moved by H (P0 = [I | 0]
     H up to scale, H completing P0) to one with P_0 = [I | 0]; the error (2.2) is the same rational number."""
     cams, pts, H = _moved(inst)
     rec = inst["rec"]
@@ -588,11 +600,12 @@ def float_projective_lm(inst) -> FloatOutcome:
 
 
 @checks("hartley-mundy/section-2.1.5/projective-lm", _src(S5, "projective reconstruction by LM"), "algorithm",
-        "Projective reconstruction by LM: the unknowns are the 3D points and the entries of P_i, i > 0, with P_0 = "
-        "[I | 0] fixed; the remaining freedom (redundant parameters) is no problem for LM.",
         generate=gen_projective_lm, default_instances=2, float_check=float_projective_lm)
 def check_projective_lm(inst) -> Outcome:
-    """Exact, on a small rational problem of the same shape (m cameras, P_0 = [I | 0], 8 points): the Jacobian has
+    """Projective reconstruction by LM: the unknowns are the 3D points and the entries of P_i, i > 0, with P_0 = [I | 0]
+    fixed; the remaining freedom (redundant parameters) is no problem for LM.
+
+    Exact, on a small rational problem of the same shape (m cameras, P_0 = [I | 0], 8 points): the Jacobian has
     nullity 4 + (m - 1), spanned by the gauge directions (:mod:`exactchiral.estimation.gauge`), while every diagonal
     entry of J^T J is positive, so N' = J^T J + lambda diag(J^T J) is positive definite (x^T N' x = |J x|^2 +
     lambda sum N_ii x_i^2) and the augmented step is unique despite the redundancy; the float check runs the
@@ -629,12 +642,12 @@ def gen_plane_check(src) -> dict:
 
 @checks("hartley-mundy/section-2.1.5/plane-at-infinity-check", _src(S5, "constraining the solution"),
         "text claim",
-        "Three points (none the centre of P_0 = [I | 0]) are non-collinear and not coplanar with that centre iff "
-        "their images in P_0 are not collinear -- the easy check the report gives before placing them on the "
-        "plane at infinity.",
         generate=gen_plane_check, default_instances=12, directions={"if": 3, "only_if": 3})
 def check_plane_check(inst) -> Outcome:
-    """Exact ranks: left side rank[x1; x2; x3; C_0] = 4 (C_0 = (0, 0, 0, 1)), right side det[P_0 x1, P_0 x2,
+    """Three points (none the centre of P_0 = [I | 0]) are non-collinear and not coplanar with that centre iff their
+    images in P_0 are not collinear -- the easy check the report gives before placing them on the plane at infinity.
+
+    Exact ranks: left side rank[x1; x2; x3; C_0] = 4 (C_0 = (0, 0, 0, 1)), right side det[P_0 x1, P_0 x2,
     P_0 x3] != 0."""
     X = inst["points"]
     left = Matrix.from_rows(X + [Vector([0, 0, 0, 1])]).rank() == 4

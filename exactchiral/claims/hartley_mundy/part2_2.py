@@ -60,11 +60,6 @@ def _printed_215(inst) -> Outcome:
 
 @checks("hartley-mundy/section-2.1.5/free-parameters", _src("§2:1.5", "projective reconstruction, P_0 = [I | 0]"),
         "text claim",
-        "Fixing P_0 = [I | 0] leaves 4 = 15 - 11 projective degrees of freedom: the plane at infinity (3) and a "
-        "scaling about the first centre (1), H = [[I, 0], [v^T, k]].  In the LM parametrisation of §2:1.5 (3D "
-        "points and the 12 entries of each P_i, i > 0) the Jacobian's null space is spanned by these 4 gauge "
-        "directions and one scale per free camera; fixing the plane at infinity leaves the 1-dimensional "
-        "diag(1, 1, 1, k), which fixes every point at infinity.",
         generate=gen_ba, default_instances=8,
         erratum=Erratum(
             printed="Setting P_0 = [I | 0] still leaves three degrees of freedom. ... If desired, however, it is "
@@ -79,7 +74,12 @@ def _printed_215(inst) -> Outcome:
                              "points": [Vector(v) for v in ([1, 2, 3], [2, -1, 1], [0, 1, 4], [3, 3, 1],
                                                             [-1, 2, 2], [1, -3, 5], [2, 2, -1], [4, 0, 3])]}))
 def check_free_parameters(inst) -> Outcome:
-    """Exactly: the stabiliser {G : [I | 0] G = lambda [I | 0]} is 5-dimensional (4 up to scale); the exact
+    """Fixing P_0 = [I | 0] leaves 4 = 15 - 11 projective degrees of freedom: the plane at infinity (3) and a scaling
+    about the first centre (1), H = [[I, 0], [v^T, k]].  In the LM parametrisation of §2:1.5 (3D points and the 12
+    entries of each P_i, i > 0) the Jacobian's null space is spanned by these 4 gauge directions and one scale per free
+    camera; fixing the plane at infinity leaves the 1-dimensional diag(1, 1, 1, k), which fixes every point at infinity.
+
+    Exactly: the stabiliser {G : [I | 0] G = lambda [I | 0]} is 5-dimensional (4 up to scale); the exact
     Jacobian of §2:1.5's residuals has nullity 4 + (m - 1), its null space spanned by the explicit gauge
     directions (J g = 0, rank of the g's = nullity); the homographies keeping [I | 0] and the plane at infinity
     are diag(lambda, lambda, lambda, k) (2-dimensional, 1 up to scale), and diag(1, 1, 1, 2) fixes the points at
@@ -118,8 +118,6 @@ def _printed_general_form(inst) -> Outcome:
 
 @checks("hartley-mundy/section-2.2.2/general-form-of-H", _src("§2:2.2", "normal form, the general form of H"),
         "text claim",
-        "The 4x4 matrices H with [I | 0] H^{-1} = [I | 0] are exactly H = [[I, 0], [v^T, k]], k != 0; the "
-        "choice of (v, k) is the choice of the plane at infinity: H maps x to infinity iff (v^T, k) x = 0.",
         generate=gen_plane_homography, default_instances=15,
         erratum=Erratum(
             printed="It may be easily verified that a matrix of the type H = [[I, 0], [v^T, 1]] is the general form "
@@ -130,7 +128,10 @@ def _printed_general_form(inst) -> Outcome:
             witness={"v": Vector([0, 0, 0]), "k": fmpq(2), "X": Vector([0, 0, 0, 1]), "on_plane": False,
                      "idx": 0}))
 def check_general_form_of_H(inst) -> Outcome:
-    """Both inclusions: [[I, 0], [v^T, k]] satisfies [I | 0] H^{-1} = [I | 0]; conversely the solutions G = H^{-1}
+    """The 4x4 matrices H with [I | 0] H^{-1} = [I | 0] are exactly H = [[I, 0], [v^T, k]], k != 0; the choice of (v, k)
+    is the choice of the plane at infinity: H maps x to infinity iff (v^T, k) x = 0.
+
+    Both inclusions: [[I, 0], [v^T, k]] satisfies [I | 0] H^{-1} = [I | 0]; conversely the solutions G = H^{-1}
     of [I | 0] G = lambda [I | 0] (a linear system, :func:`~exactchiral.estimation.gauge.canonical_stabiliser`) are
     5-dimensional with top block lambda [I | 0], so those with lambda = 1 are [[I, 0], [w^T, kappa]] and their
     inverses [[I, 0], [-w^T / kappa, 1 / kappa]]: every k occurs.  And H x is at infinity iff (v^T, k) x = 0,
@@ -167,8 +168,6 @@ def _printed_211(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-2.11", _src("§2:2", "(2.11)"), "definition",
-        "[t]_x = [[0, -t_z, t_y], [t_z, 0, -t_x], [-t_y, t_x, 0]], so that [t]_x v = t x v; then t x M = [t]_x M "
-        "(cross product with the columns of M) and M x t = M [t]_x (each row of M crossed with t).",
         generate=gen_cross, default_instances=15,
         erratum=Erratum(
             printed="[t]_x = [[0, -t_x, t_y], [t_x, 0, -t_z], [-t_y, t_z, 0]] (2.11)",
@@ -176,7 +175,10 @@ def _printed_211(inst) -> Outcome:
             errata_id="E62 seed 002 (2.11)", kind="typo", printed_check=_printed_211,
             witness={"t": Vector([2, 3, 5]), "v": Vector([7, -1, 4]), "M": identity(3)}))
 def check_equation_2_11(inst) -> Outcome:
-    """[t]_x v equals the cross product; the column-wise and row-wise cross products (computed as cross
+    """[t]_x = [[0, -t_z, t_y], [t_z, 0, -t_x], [-t_y, t_x, 0]], so that [t]_x v = t x v; then t x M = [t]_x M (cross
+    product with the columns of M) and M x t = M [t]_x (each row of M crossed with t).
+
+    [t]_x v equals the cross product; the column-wise and row-wise cross products (computed as cross
     products) equal [t]_x M and M [t]_x; [t]_x is skew with kernel t."""
     t, v, M = inst["t"], inst["v"], inst["M"]
     S = skew(t)
@@ -194,10 +196,11 @@ def gen_essential(src) -> dict:
 
 @checks("hartley-mundy/section-2.2/essential-matrix", _src("§2:2", "Longuet-Higgins' essential matrix"),
         "text claim",
-        "For calibrated cameras [I | 0] and [R | -R c] = [R | t] the essential matrix Q = t x R satisfies "
-        "u'^T Q u = 0 for every pair of corresponding points.",
         generate=gen_essential, default_instances=12)
 def check_essential_matrix(inst) -> Outcome:
+    """For calibrated cameras [I | 0] and [R | -R c] = [R | t] the essential matrix Q = t x R satisfies u'^T Q u = 0 for
+    every pair of corresponding points.
+    """
     R, c, X = inst["R"], inst["c"], inst["X"]
     t = -(R @ c)
     Q = ft.essential_matrix(R, t)
@@ -219,12 +222,12 @@ def _u_not_epipole(inst) -> bool:
 
 
 @checks("hartley-mundy/equation-2.12", _src("§2:2.1", "(2.12)"), "text claim",
-        "For finite P = [M | -M c], P' = [M' | -M' c'], the ray of u passes through (c; 1) and (M^{-1} u; 0); "
-        "P' maps them to M'(c - c') and M' M^{-1} u, so the epipolar line of u is M'(c - c') x M' M^{-1} u, a line "
-        "through the epipole M'(c - c') (the image of the first centre) containing the image of every point of the "
-        "ray.",
         generate=gen_finite_pair, default_instances=20, hypothesis=_u_not_epipole)
 def check_equation_2_12(inst) -> Outcome:
+    """For finite P = [M | -M c], P' = [M' | -M' c'], the ray of u passes through (c; 1) and (M^{-1} u; 0); P' maps them
+    to M'(c - c') and M' M^{-1} u, so the epipolar line of u is M'(c - c') x M' M^{-1} u, a line through the epipole
+    M'(c - c') (the image of the first centre) containing the image of every point of the ray.
+    """
     P, Q, X = inst["P"], inst["Q"], inst["X"]
     u = _image(P, X)
     M, c = P.G, P.center_affine
@@ -240,11 +243,12 @@ def check_equation_2_12(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-2.13", _src("§2:2.1", "(2.13)"), "text claim",
-        "F = [M'(c - c')]_x M' M^{-1} gives the epipolar line (2.12) as F u, and u'^T F u = 0 for every pair of "
-        "matched points u = P x, u' = P' x; it is the fundamental matrix of the pair (equal up to scale to (5.19): "
-        "F_(5.19) = -det(M) F_(2.13)).",
         generate=gen_finite_pair, default_instances=20, hypothesis=_distinct_centres)
 def check_equation_2_13(inst) -> Outcome:
+    """F = [M'(c - c')]_x M' M^{-1} gives the epipolar line (2.12) as F u, and u'^T F u = 0 for every pair of matched
+    points u = P x, u' = P' x; it is the fundamental matrix of the pair (equal up to scale to (5.19): F_(5.19) = -det(M)
+    F_(2.13)).
+    """
     P, Q, X = inst["P"], inst["Q"], inst["X"]
     F = ft.fundamental_213(P, Q)
     u, u2 = _image(P, X), _image(Q, X)
@@ -256,15 +260,16 @@ def check_equation_2_13(inst) -> Outcome:
 
 @checks("hartley-mundy/equation-2.13/oriented", _src("§2:2.1 (2.13) with §4:4", "oriented epipolar constraint"),
         "text claim",
-        "The chirality form of F: for any cameras P, P' (finite or not), F = F_(5.19) and e' = P' c_P (c_P the "
-        "Cramer centre) satisfy F P = -[e']_x P', so for x with P x = w u, P' x = w' u' (u' not the epipole) "
-        "sign((e' x u') . F u) = -sign(w w'); for normalised cameras (det M > 0) and finite x with u, u' scaled "
-        "to last coordinate 1, the sign is -1 exactly when x is in front of both cameras or behind both.",
         generate=gen_general_pair, default_instances=20, hypothesis=_distinct_centres,
         proof="hartley_mundy_equation_2_13_oriented", expected="proved",
         float_check=lambda inst: float_oriented(inst))
 def check_equation_2_13_oriented(inst) -> Outcome:
-    """The 3x4 identity F P = kappa [e']_x P' with kappa = -1 (:func:`~exactchiral.estimation.oriented_epipolar.
+    """The chirality form of F: for any cameras P, P' (finite or not), F = F_(5.19) and e' = P' c_P (c_P the Cramer
+    centre) satisfy F P = -[e']_x P', so for x with P x = w u, P' x = w' u' (u' not the epipole) sign((e' x u') . F u) =
+    -sign(w w'); for normalised cameras (det M > 0) and finite x with u, u' scaled to last coordinate 1, the sign is -1
+    exactly when x is in front of both cameras or behind both.
+
+    The 3x4 identity F P = kappa [e']_x P' with kappa = -1 (:func:`~exactchiral.estimation.oriented_epipolar.
     camera_kappa`); for the image vectors u = P x, u' = P' x (w = w' = 1) and for random positive and negative
     rescalings of u and u' the sign relation; for finite cameras normalised to det M > 0 and finite x (u, u' with
     last coordinate 1) the sign is -1 iff chi(x; P) chi(x; P') > 0."""
@@ -319,10 +324,11 @@ def _prop21(part: str) -> Source:
 
 
 @checks("hartley-mundy/proposition-2.1/1", _prop21("1"), "proposition",
-        "The fundamental matrix of two cameras with distinct centres is a 3x3 matrix of rank 2.",
         generate=gen_general_pair, default_instances=20, hypothesis=_distinct_centres)
 def check_prop_2_1_1(inst) -> Outcome:
-    """rank F = 2 for (2.13) / Proposition 2.5's F, and for (5.19)'s (coincident centres give F = 0: vacuous)."""
+    """The fundamental matrix of two cameras with distinct centres is a 3x3 matrix of rank 2.
+
+    rank F = 2 for (2.13) / Proposition 2.5's F, and for (5.19)'s (coincident centres give F = 0: vacuous)."""
     P, Q = inst["P"], inst["Q"]
     r, r2 = _F(P, Q).rank(), fundamental_matrix(P, Q).rank()
     ok = r == 2 == r2
@@ -330,19 +336,20 @@ def check_prop_2_1_1(inst) -> Outcome:
 
 
 @checks("hartley-mundy/proposition-2.1/2", _prop21("2"), "proposition",
-        "If u <-> u' are matching points (u = P x, u' = P' x), then u'^T F u = 0.",
         generate=gen_general_pair, default_instances=20, hypothesis=_distinct_centres)
 def check_prop_2_1_2(inst) -> Outcome:
+    """If u <-> u' are matching points (u = P x, u' = P' x), then u'^T F u = 0."""
     P, Q, X = inst["P"], inst["Q"], inst["X"]
     r = _image(Q, X).dot(_F(P, Q) @ _image(P, X))
     return Outcome(r == 0, "" if r == 0 else f"residual {r}", {"residual": r, "point_kind": inst["point_kind"]})
 
 
 @checks("hartley-mundy/proposition-2.1/3", _prop21("3"), "proposition",
-        "If F is the fundamental matrix of the pair (J, J'), then F^T is the fundamental matrix of (J', J).",
         generate=gen_general_pair, default_instances=20, hypothesis=_distinct_centres)
 def check_prop_2_1_3(inst) -> Outcome:
-    """F(J', J) is proportional to F(J, J')^T (computed independently by the same route), and (5.19) gives
+    """If F is the fundamental matrix of the pair (J, J'), then F^T is the fundamental matrix of (J', J).
+
+    F(J', J) is proportional to F(J, J')^T (computed independently by the same route), and (5.19) gives
     exactly the transpose."""
     P, Q = inst["P"], inst["Q"]
     ok = proportional(_F(Q, P), _F(P, Q).T) and fundamental_matrix(Q, P) == fundamental_matrix(P, Q).T
@@ -362,8 +369,6 @@ def _printed_prop_214(inst) -> Outcome:
 
 
 @checks("hartley-mundy/proposition-2.1/4", _prop21("4"), "proposition",
-        "If p and p' are the two epipoles (p = P c' in image 1, p' = P' c in image 2), then F p = 0 and "
-        "p'^T F = 0.",
         generate=gen_general_pair, default_instances=20, hypothesis=_distinct_centres,
         erratum=Erratum(
             printed="If p and p' are the two epipoles, then p^T F = F p = 0.",
@@ -371,6 +376,7 @@ def _printed_prop_214(inst) -> Outcome:
             errata_id="E63 seed 002 Proposition 2.1 (4) and (6)", kind="typo", printed_check=_printed_prop_214,
             witness=lambda: _witness_pair()))
 def check_prop_2_1_4(inst) -> Outcome:
+    """If p and p' are the two epipoles (p = P c' in image 1, p' = P' c in image 2), then F p = 0 and p'^T F = 0."""
     P, Q = inst["P"], inst["Q"]
     F = _F(P, Q)
     p, p2 = _epipoles(P, Q)
@@ -380,11 +386,12 @@ def check_prop_2_1_4(inst) -> Outcome:
 
 
 @checks("hartley-mundy/proposition-2.1/5", _prop21("5"), "proposition",
-        "F u is the epipolar line in the second image of the point u of the first image (u not the epipole): "
-        "the image of the ray of u, a line through the epipole p'.",
         generate=gen_general_pair, default_instances=20, hypothesis=_u_not_epipole)
 def check_prop_2_1_5(inst) -> Outcome:
-    """F u != 0 contains p' and the images of two points of the ray {x : P x ~ u} (its centre and a particular
+    """F u is the epipolar line in the second image of the point u of the first image (u not the epipole): the image of
+    the ray of u, a line through the epipole p'.
+
+    F u != 0 contains p' and the images of two points of the ray {x : P x ~ u} (its centre and a particular
     solution of P x = u), for cameras finite or not."""
     P, Q, X = inst["P"], inst["Q"], inst["X"]
     u = _image(P, X)
@@ -407,7 +414,6 @@ def _printed_prop_216(inst) -> Outcome:
 
 
 @checks("hartley-mundy/proposition-2.1/6", _prop21("6"), "proposition",
-        "F factors as F = p' x M = [p']_x M with M non-singular, p' the epipole of the second image.",
         generate=gen_general_pair, default_instances=20, hypothesis=_distinct_centres,
         erratum=Erratum(
             printed="F factors as a product F = p^T x M, where M is non-singular.",
@@ -415,7 +421,9 @@ def _printed_prop_216(inst) -> Outcome:
             errata_id="E63 seed 002 Proposition 2.1 (4) and (6)", kind="typo", printed_check=_printed_prop_216,
             witness=lambda: _witness_pair()))
 def check_prop_2_1_6(inst) -> Outcome:
-    """:func:`~exactchiral.estimation.fundamental_theory.factor_into_cameras` gives F = [t]_x M exactly with M
+    """F factors as F = p' x M = [p']_x M with M non-singular, p' the epipole of the second image.
+
+    :func:`~exactchiral.estimation.fundamental_theory.factor_into_cameras` gives F = [t]_x M exactly with M
     non-singular and t proportional to p'."""
     P, Q = inst["P"], inst["Q"]
     F = _F(P, Q)
@@ -429,13 +437,14 @@ def check_prop_2_1_6(inst) -> Outcome:
 # =================================================================================================================
 
 @checks("hartley-mundy/proposition-2.2", _src("§2:2.1", "Proposition 2.2"), "proposition",
-        "For P = [M | -M c], P' = [M' | -M' c'] (finite cameras), F = [M'(c' - c)]_x M'M^{-1} = "
-        "M'^{-T}[c' - c]_x M^{-1} = (M'M^{-1})^{-T}[M(c' - c)]_x, equal as projective matrices: the first is "
-        "det(M') times the second and the third det(M) times the second.",
         generate=gen_finite_pair, default_instances=20, hypothesis=_distinct_centres,
         proof="hartley_mundy_proposition_2_2", expected="proved")
 def check_prop_2_2(inst) -> Outcome:
-    """The three forms with the exact factors det M' and det M, and equal to (2.13) times -1 (c - c' against
+    """For P = [M | -M c], P' = [M' | -M' c'] (finite cameras), F = [M'(c' - c)]_x M'M^{-1} = M'^{-T}[c' - c]_x M^{-1} =
+    (M'M^{-1})^{-T}[M(c' - c)]_x, equal as projective matrices: the first is det(M') times the second and the third
+    det(M) times the second.
+
+    The three forms with the exact factors det M' and det M, and equal to (2.13) times -1 (c - c' against
     c' - c)."""
     P, Q = inst["P"], inst["Q"]
     f1, f2, f3 = ft.proposition_22_forms(P, Q)
@@ -446,12 +455,13 @@ def check_prop_2_2(inst) -> Outcome:
 
 
 @checks("hartley-mundy/proposition-2.2/identity", _src("§2:2.1", "after Proposition 2.2"), "text claim",
-        "M^* [t]_x = [M t]_x M for every 3x3 matrix M and vector t, where M^* is the cofactor matrix "
-        "(det(M) M^{-T} for invertible M).",
         generate=gen_identity, default_instances=15, proof="hartley_mundy_proposition_2_2_identity",
         expected="proved")
 def check_prop_2_2_identity(inst) -> Outcome:
-    """The identity with the cofactor matrix, for singular M too; whether the adjugate reading (M^* = adj M =
+    """M^* [t]_x = [M t]_x M for every 3x3 matrix M and vector t, where M^* is the cofactor matrix (det(M) M^{-T} for
+    invertible M).
+
+    The identity with the cofactor matrix, for singular M too; whether the adjugate reading (M^* = adj M =
     cof(M)^T) holds is recorded per instance (it fails on generic M)."""
     M, t = inst["M"], inst["t"]
     lhs, rhs = ft.cofactor(M) @ skew(t), skew(M @ t) @ M

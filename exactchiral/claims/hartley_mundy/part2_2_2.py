@@ -52,12 +52,13 @@ def gen_candidate_F(src) -> dict:
 
 
 @checks("hartley-mundy/proposition-2.3", _src("§2:2.2", "Proposition 2.3"), "proposition",
-        "A matrix F satisfies u'^T F u = 0 for all matched points of the cameras P, P' iff P'^T F P is "
-        "skew-symmetric ((P, P') is then a realisation of F).",
         generate=gen_candidate_F, default_instances=20, hypothesis=_distinct_centres,
         directions={"if": 5, "only_if": 5})
 def check_prop_2_3(inst) -> Outcome:
-    """only_if: P'^T F P skew => the residual vanishes at every point (checked on the instance's point and on
+    """A matrix F satisfies u'^T F u = 0 for all matched points of the cameras P, P' iff P'^T F P is skew-symmetric ((P,
+    P') is then a realisation of F).
+
+    only_if: P'^T F P skew => the residual vanishes at every point (checked on the instance's point and on
     random points x^T A x for A = P'^T F P, which is 0 for skew A).  if: P'^T F P not skew => a witness point x
     (a unit vector or a sum of two) with x^T S x != 0, S the symmetric part, whose images violate the
     constraint (and P x, P' x are image points: neither is 0)."""
@@ -96,8 +97,6 @@ def _printed_ambiguity(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-2.2.2/realisation-ambiguity", _src("§2:2.2", "after Proposition 2.3"), "text claim",
-        "If P'^T F P is skew-symmetric then so is H^T P'^T F P H for every non-singular H, so (P, P') and (PH, P'H) "
-        "are both realisations of F.",
         generate=gen_realisation_ambiguity, default_instances=15, hypothesis=_distinct_centres,
         erratum=Erratum(
             printed="This shows that (P, P') and (P'H, PH) are both realizations of the matrix F.",
@@ -105,6 +104,9 @@ def _printed_ambiguity(inst) -> Outcome:
             errata_id="E64 seed 002 §2:2.2 (P'H, PH)", kind="typo", printed_check=_printed_ambiguity,
             witness=lambda: _witness_pair(H=identity(4))))
 def check_realisation_ambiguity(inst) -> Outcome:
+    """If P'^T F P is skew-symmetric then so is H^T P'^T F P H for every non-singular H, so (P, P') and (PH, P'H) are
+    both realisations of F.
+    """
     P, Q, H = inst["P"], inst["Q"], inst["H"]
     F = _F(P, Q)
     ok = ft.is_realisation(F, P, Q) and ft.is_realisation(F, Camera(P.matrix @ H), Camera(Q.matrix @ H))
@@ -113,21 +115,22 @@ def check_realisation_ambiguity(inst) -> Outcome:
 
 @checks("hartley-mundy/section-2.2.2/projective-transform", _src("§2:2.2", "projective transform of a reconstruction"),
         "text claim",
-        "Replacing P by P H^{-1} and x by H x leaves the image point u = P x unchanged, for every non-singular H.",
         generate=gen_realisation_ambiguity, default_instances=12)
 def check_projective_transform(inst) -> Outcome:
+    """Replacing P by P H^{-1} and x by H x leaves the image point u = P x unchanged, for every non-singular H."""
     P, X, H = inst["P"], inst["X"], inst["H"]
     ok = (P.matrix @ H.inverse()) @ (H @ X) == P.matrix @ X
     return Outcome(ok, "" if ok else "image changed", {})
 
 
 @checks("hartley-mundy/section-2.2.2/uniqueness-of-F", _src("§2:2.2", "uniqueness of F given (P, P')"), "text claim",
-        "P and P' determine F uniquely (up to scale) iff their centres differ: in the normal form P H^{-1} = [I | 0], "
-        "P' H^{-1} = [M | -M c] (c != 0, M non-singular) the skew condition reads M^T F = [c]_x, F = M^{-T} x c; "
-        "for coincident centres the realisations form a 3-dimensional space.",
         generate=gen_general_pair, default_instances=20, directions={"if": 3, "only_if": 10})
 def check_uniqueness_of_F(inst) -> Outcome:
-    """The exact space {F : P'^T F P skew}: dimension 1 iff the centres differ (only_if), 3 when they coincide
+    """P and P' determine F uniquely (up to scale) iff their centres differ: in the normal form P H^{-1} = [I | 0], P'
+    H^{-1} = [M | -M c] (c != 0, M non-singular) the skew condition reads M^T F = [c]_x, F = M^{-T} x c; for coincident
+    centres the realisations form a 3-dimensional space.
+
+    The exact space {F : P'^T F P skew}: dimension 1 iff the centres differ (only_if), 3 when they coincide
     (if).  With distinct centres: the normal form of Proposition 2.4, the block form
     H^{-T} P'^T F P H^{-1} = [[M^T F, 0], [-c^T M^T F, 0]], M^T F proportional to [c]_x and F to M^{-T} [c]_x and to
     the pair's F."""
@@ -169,12 +172,13 @@ def gen_cameras_24(src) -> dict:
 
 
 @checks("hartley-mundy/proposition-2.4", _src("§2:2.2", "Proposition 2.4"), "proposition",
-        "For cameras P_0, ..., P_N there is a 4x4 H with P_0 H^{-1} = [I | 0] and no centre of P_i H^{-1} (i >= 1) "
-        "at infinity: H = H' [P_0; r] with H' = [[I, 0], [v^T, 1]] for a plane (v^T, 1) through none of the centres "
-        "(and not through (0, 0, 0, 1)).",
         generate=gen_cameras_24, default_instances=15)
 def check_prop_2_4(inst) -> Outcome:
-    """The construction of the proof (:func:`~exactchiral.estimation.fundamental_theory.normal_form`):
+    """For cameras P_0, ..., P_N there is a 4x4 H with P_0 H^{-1} = [I | 0] and no centre of P_i H^{-1} (i >= 1) at
+    infinity: H = H' [P_0; r] with H' = [[I, 0], [v^T, 1]] for a plane (v^T, 1) through none of the centres (and not
+    through (0, 0, 0, 1)).
+
+    The construction of the proof (:func:`~exactchiral.estimation.fundamental_theory.normal_form`):
     P_0 H^{-1} = [I | 0] exactly, every other transformed Cramer centre has c_4 != 0, H' c'_i is the centre of
     P'_i H'^{-1}, [I | 0] H'^{-1} = [I | 0], and (v^T, 1) (0, 0, 0, 1) = 1 != 0."""
     cs = inst["cameras"]
@@ -191,10 +195,11 @@ def check_prop_2_4(inst) -> Outcome:
 
 @checks("hartley-mundy/proposition-2.4/make-centres-finite", _src("§2:2.2 and §4:5", "Proposition 2.4, second step"),
         "algorithm",
-        "chirality.realizations.make_centres_finite returns H' = [[I, 0], [v^T, 1]] with (v^T, 1) c_j != 0 for every "
-        "camera, so that every P_j H'^{-1} has a finite centre (the step of Proposition 2.4 used by §4:5).",
         generate=gen_cameras_24, default_instances=15)
 def check_make_centres_finite(inst) -> Outcome:
+    """chirality.realizations.make_centres_finite returns H' = [[I, 0], [v^T, 1]] with (v^T, 1) c_j != 0 for every
+    camera, so that every P_j H'^{-1} has a finite centre (the step of Proposition 2.4 used by §4:5).
+    """
     cs = inst["cameras"]
     H = rz.make_centres_finite(cs)
     Hi = H.inverse()
@@ -221,12 +226,13 @@ def gen_canonical(src) -> dict:
 
 
 @checks("hartley-mundy/proposition-2.5", _src("§2:2.2", "Proposition 2.5"), "proposition",
-        "The fundamental matrix of P = [I | 0] and P' = [M | t] (M possibly singular: cameras at infinity allowed) "
-        "is F = t x M = [t]_x M.",
         generate=gen_canonical, default_instances=20, hypothesis=_distinct_centres,
         proof="hartley_mundy_proposition_2_5", expected="proved")
 def check_prop_2_5(inst) -> Outcome:
-    """P'^T F P = [[M^T [t]_x M, 0], [0, 0]] is skew (Proposition 2.3), F spans the realisation space, equals (5.19)
+    """The fundamental matrix of P = [I | 0] and P' = [M | t] (M possibly singular: cameras at infinity allowed) is F =
+    t x M = [t]_x M.
+
+    P'^T F P = [[M^T [t]_x M, 0], [0, 0]] is skew (Proposition 2.3), F spans the realisation space, equals (5.19)
     up to scale and satisfies the constraint at the instance's point."""
     M, t, P, Q, X = inst["M"], inst["t"], inst["P"], inst["Q"], inst["X"]
     F = ft.fundamental_canonical(M, t)
@@ -251,12 +257,13 @@ def gen_svd(src) -> dict:
 
 @checks("hartley-mundy/section-2.2.2/factorisation", _src("§2:2.2", "factorisation of the fundamental matrix"),
         "text claim",
-        "For the SVD F = U diag(r, s, 0) V^T: F = S M with S = U Z U^T skew-symmetric, S = [t]_x, and "
-        "M = U E diag(r, s, alpha) V^T (alpha arbitrary; M non-singular iff alpha != 0), so P = [I | 0], "
-        "P' = [M | t] is a pair of cameras with fundamental matrix F.",
         generate=gen_svd, default_instances=15, float_check=lambda inst: float_svd(inst))
 def check_svd_factorisation(inst) -> Outcome:
-    """Exactly, with rational orthogonal U, V: S M = F, S skew with t = -det(U) u_3 (the left kernel of F),
+    """For the SVD F = U diag(r, s, 0) V^T: F = S M with S = U Z U^T skew-symmetric, S = [t]_x, and M = U E diag(r, s,
+    alpha) V^T (alpha arbitrary; M non-singular iff alpha != 0), so P = [I | 0], P' = [M | t] is a pair of cameras with
+    fundamental matrix F.
+
+    Exactly, with rational orthogonal U, V: S M = F, S skew with t = -det(U) u_3 (the left kernel of F),
     Z E = diag(1, 1, 0), M singular iff alpha = 0, and ([I | 0], [M | t]) a realisation of F."""
     U, V, r, s, alpha = inst["U"], inst["V"], inst["r"], inst["s"], inst["alpha"]
     F, S, M = ft.svd_factorisation(U, r, s, V, alpha)
@@ -286,12 +293,13 @@ def gen_rank2_F(src) -> dict:
 
 @checks("hartley-mundy/section-2.2.2/factorisation/rational", _src("§2:2.2", "factorisation of the fundamental matrix"),
         "text claim",
-        "Conversely, every fundamental matrix (rank 2) factors as F = t x M with M non-singular, and "
-        "P = [I | 0], P' = [M | t] realise it (Proposition 2.5): the package's rational factorisation "
-        "(tensors.factorisation.factor_fundamental), and every other M for the same F is related by Lemma 2.6.",
         generate=gen_rank2_F, default_instances=15)
 def check_rational_factorisation(inst) -> Outcome:
-    """[t]_x M = F exactly, M non-singular, t the left kernel, ([I | 0], [M | t]) a realisation of F; its Triggs
+    """Conversely, every fundamental matrix (rank 2) factors as F = t x M with M non-singular, and P = [I | 0], P' = [M
+    | t] realise it (Proposition 2.5): the package's rational factorisation (tensors.factorisation.factor_fundamental),
+    and every other M for the same F is related by Lemma 2.6.
+
+    [t]_x M = F exactly, M non-singular, t the left kernel, ([I | 0], [M | t]) a realisation of F; its Triggs
     form u v'^T - v u'^T is the same F; another factorisation (t2, M2) = (2 t, (M_0 + t a^T) / 2) for a fixed
     a gives t2 = k t, M2 = (M + t a^T) / k (Lemma 2.6), found exactly."""
     F = inst["F"]
@@ -320,12 +328,12 @@ def gen_two_factorisations(src) -> dict:
 
 
 @checks("hartley-mundy/lemma-2.6", _src("§2:2.2", "Lemma 2.6"), "lemma",
-        "If the rank-2 matrix F factors as F = t x M = t' x M', then t' = k t and M' = k^{-1}(M + t a^T) for some "
-        "k != 0 and vector a (the printed t = t', M' = M + t a^T hold up to that scale, the report's '=' for "
-        "homogeneous objects).",
         generate=gen_two_factorisations, default_instances=15)
 def check_lemma_2_6(inst) -> Outcome:
-    """Two factorisations (the rational one and (k t, (M + t a^T)/k) for random k, a): both are factorisations of
+    """If the rank-2 matrix F factors as F = t x M = t' x M', then t' = k t and M' = k^{-1}(M + t a^T) for some k != 0
+    and vector a (the printed t = t', M' = M + t a^T hold up to that scale, the report's '=' for homogeneous objects).
+
+    Two factorisations (the rational one and (k t, (M + t a^T)/k) for random k, a): both are factorisations of
     the same F, :func:`~exactchiral.estimation.fundamental_theory.lemma_26_relation` recovers exactly (k, a), and
     t' = k t is proportional to t.  (The literal t = t' fails when k != 1: recorded.)"""
     F, k, a = inst["F"], inst["k"], inst["a"]
@@ -359,11 +367,12 @@ def _both_distinct(inst) -> bool:
 
 
 @checks("hartley-mundy/theorem-2.7", _src("§2:2.2", "Theorem 2.7"), "theorem",
-        "Two camera pairs (P_1, P'_1), (P_2, P'_2) (each with distinct centres) have the same fundamental matrix iff "
-        "there is a non-singular H with P_1 H^{-1} = P_2 and P'_1 H^{-1} = P'_2 (as cameras, up to scale).",
         generate=gen_theorem_27, default_instances=20, hypothesis=_both_distinct, directions={"if": 5, "only_if": 8})
 def check_theorem_2_7(inst) -> Outcome:
-    """only_if: proportional F's => the constructive H (:func:`~exactchiral.estimation.fundamental_theory.
+    """Two camera pairs (P_1, P'_1), (P_2, P'_2) (each with distinct centres) have the same fundamental matrix iff there
+    is a non-singular H with P_1 H^{-1} = P_2 and P'_1 H^{-1} = P'_2 (as cameras, up to scale).
+
+    only_if: proportional F's => the constructive H (:func:`~exactchiral.estimation.fundamental_theory.
     relating_homography`: both pairs to [I | 0], Lemma 2.6 with its scales, H^{-1} = H_1^{-1} G H_2) with
     P_1 H^{-1} = P_2 exactly and P'_1 H^{-1} = rho P'_2.  if: F's not proportional => no H exists, certified by
     P'_2^T F_1 P_2 not skew (with such an H it would be rho H^{-T} P'_1^T F_1 P_1 H^{-1}, skew); the
@@ -416,10 +425,6 @@ def _printed_unique(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-2.2.3/point-reconstruction", _src("§2:2.3", "point set reconstruction"), "text claim",
-        "For a realisation P = [I | 0], P' = [M' | t'] of F = t' x M' and a match u = P x, u' = P' x: if x is not on "
-        "the baseline, M' u = beta u' - alpha t' has a unique solution with beta != 0, x = (u; alpha) satisfies "
-        "P x = u, P' x = beta u', and it is the only point imaged at (u, u'); if x is on the baseline (u, u' the "
-        "epipoles), every point of the baseline is imaged there, so x is not determined.",
         generate=gen_reconstruction_point, default_instances=20, directions={"if": 3, "only_if": 10},
         erratum=Erratum(
             printed="Given a pair of camera matrices P and P' and a pair of matched points u <-> u' it is evident "
@@ -430,7 +435,12 @@ def _printed_unique(inst) -> Outcome:
             errata_id="E67 seed 002 §2:2.3 point reconstruction", kind="reading", printed_check=_printed_unique,
             witness=lambda: _baseline_witness()))
 def check_point_reconstruction(inst) -> Outcome:
-    """The true point in the realisation's frame is x = H X (H of Theorem 2.7 relating the true pair to the
+    """For a realisation P = [I | 0], P' = [M' | t'] of F = t' x M' and a match u = P x, u' = P' x: if x is not on the
+    baseline, M' u = beta u' - alpha t' has a unique solution with beta != 0, x = (u; alpha) satisfies P x = u, P' x =
+    beta u', and it is the only point imaged at (u, u'); if x is on the baseline (u, u' the epipoles), every point of
+    the baseline is imaged there, so x is not determined.
+
+    The true point in the realisation's frame is x = H X (H of Theorem 2.7 relating the true pair to the
     realisation).  only_if (off the baseline): :func:`~exactchiral.estimation.fundamental_theory.reconstruct_point`
     gives x_rec with P x_rec = u, P' x_rec = beta u' (beta != 0), x_rec proportional to H X, and a 1-dimensional
     solution space.  if (on the baseline): the solution space is 2-dimensional and the construction raises
@@ -510,9 +520,6 @@ def _printed_28(inst) -> Outcome:
 
 
 @checks("hartley-mundy/theorem-2.8", _src("§2:2.3", "Theorem 2.8"), "theorem",
-        "Given correspondences sufficient to determine F, the points x_i not on the baseline are computed up to a "
-        "collineation of P^3: the reconstruction of §2:2.3's algorithm is H x_i for one H (with [I | 0] = P H^{-1}, "
-        "[M | t] = rho P' H^{-1}); a point on the baseline is not determined by its images.",
         generate=gen_theorem_28, default_instances=10,
         erratum=Erratum(
             printed="Given a set of image correspondences {u_i} <-> {u'_i} sufficient to determine the fundamental "
@@ -523,7 +530,11 @@ def _printed_28(inst) -> Outcome:
             errata_id="E68 seed 002 Theorem 2.8", kind="reading", printed_check=_printed_28,
             witness=lambda: _witness_28()))
 def check_theorem_2_8(inst) -> Outcome:
-    """The pipeline from the true images only (F by the exact 8-point null vector, the rational factorisation,
+    """Given correspondences sufficient to determine F, the points x_i not on the baseline are computed up to a
+    collineation of P^3: the reconstruction of §2:2.3's algorithm is H x_i for one H (with [I | 0] = P H^{-1}, [M | t] =
+    rho P' H^{-1}); a point on the baseline is not determined by its images.
+
+    The pipeline from the true images only (F by the exact 8-point null vector, the rational factorisation,
     the §2:2.3 reconstruction); the true pair is related to the realisation by H (Theorem 2.7), every point off
     the baseline has a 1-dimensional solution space and its reconstruction is proportional to H X_i; the baseline
     point's space is 2-dimensional."""

@@ -32,12 +32,13 @@ from ._part2_3_common import (S31, S32, S33, _fl, _ivec, _pixel, _src, gen_ident
 # ---------------------------------------------------------------------------------------------------------------
 
 @checks("hartley-mundy/equation-2.15", _src(S31, "(2.15)-(2.16)"), "text claim",
-        "The match (u, v, 1) <-> (u', v', 1) gives the equation uu'f11 + uv'f21 + uf31 + vu'f12 + vv'f22 + vf32 + "
-        "u'f13 + v'f23 + f33 = 0 (2.15), i.e. the row (uu', uv', u, vu', vv', v, u', v', 1) (2.16) times the "
-        "column-major vector of F is u'^T F u.",
         generate=gen_identity, default_instances=20)
 def check_equation_2_15(inst) -> Outcome:
-    """(2.15) term by term, (2.16) as :func:`design_row` in column-major order, each equal to u'^T F u for the point
+    """The match (u, v, 1) <-> (u', v', 1) gives the equation uu'f11 + uv'f21 + uf31 + vu'f12 + vv'f22 + vf32 + u'f13 +
+    v'f23 + f33 = 0 (2.15), i.e. the row (uu', uv', u, vu', vv', v, u', v', 1) (2.16) times the column-major vector of F
+    is u'^T F u.
+
+    (2.15) term by term, (2.16) as :func:`design_row` in column-major order, each equal to u'^T F u for the point
     normalised to w = w' = 1 (points at infinity are rescaled by 1 when w = 0: the homogeneous row kron(u, u')),
     and the row-major row kron(u', u) against vec(F) row-major."""
     u, u2, F = inst["u"], inst["u2"], inst["F"]
@@ -58,12 +59,13 @@ def check_equation_2_15(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-2.3.1/rank-of-A", _src(S31, "rank of A (2.17)"), "text claim",
-        "For exact matches of a two-camera scene (N >= 8) A has rank at most 8 and F spans its null space; 'except "
-        "for exceptional configurations' (here: coplanar scene points) the rank is exactly 8; with inaccurate "
-        "matches A has rank 9 (no nonzero solution of A f = 0).",
         generate=gen_scene, default_instances=16)
 def check_rank_of_A(inst) -> Outcome:
-    """The exact rank of A (:func:`solve_linear`, certified by a nonzero minor and the null basis), against the
+    """For exact matches of a two-camera scene (N >= 8) A has rank at most 8 and F spans its null space; 'except for
+    exceptional configurations' (here: coplanar scene points) the rank is exactly 8; with inaccurate matches A has rank
+    9 (no nonzero solution of A f = 0).
+
+    The exact rank of A (:func:`solve_linear`, certified by a nonzero minor and the null basis), against the
     statement for each kind: generic -> 8 and the null vector is the F of (5.19); coplanar -> < 8 with F in the
     null space; noisy (N >= 9) -> 9."""
     cams, pairs, kind = inst["cameras"], inst["pairs"], inst["kind"]
@@ -101,8 +103,6 @@ def _printed_example() -> dict:
 
 
 @checks("hartley-mundy/section-2.3.1/least-eigenvector", _src(S31, "least eigenvector"), "text claim",
-        "The f minimising ||A f|| subject to ||f|| = 1 is the unit eigenvector of A^T A for its least eigenvalue; "
-        "A^T A is symmetric positive semi-definite, so its eigenvalues are real and non-negative.",
         generate=gen_noisy_scaled, default_instances=10, examples={"pixel-like": _printed_example},
         float_check=lambda inst: float_least_eigenvector(inst),
         erratum=Erratum(
@@ -114,7 +114,10 @@ def _printed_example() -> dict:
             errata_id="E70 seed 002 §2:3.1: eigenvectors for eigenvalues", kind="typo",
             printed_check=_eigen_printed, witness=_printed_example))
 def check_least_eigenvector(inst) -> Outcome:
-    """Corrected form, exactly: the characteristic polynomial of X = A^T A has 9 real roots counted with
+    """The f minimising ||A f|| subject to ||f|| = 1 is the unit eigenvector of A^T A for its least eigenvalue; A^T A is
+    symmetric positive semi-definite, so its eigenvalues are real and non-negative.
+
+    Corrected form, exactly: the characteristic polynomial of X = A^T A has 9 real roots counted with
     multiplicity (Sturm: as many distinct real roots as the square-free part has degree) and none below 0."""
     from flint import fmpq_poly
 
@@ -168,11 +171,12 @@ def gen_svd(src) -> dict:
 
 
 @checks("hartley-mundy/section-2.3.1/closest-singular-matrix", _src(S31, "constraint enforcement"), "text claim",
-        "For F = U diag(r, s, t) V^T (SVD, r >= s >= t), F' = U diag(r, s, 0) V^T minimises ||F - F'|| (Frobenius) "
-        "subject to det F' = 0 (Tsai and Huang).",
         generate=gen_svd, default_instances=20, float_check=lambda inst: float_closest_singular(inst))
 def check_closest_singular(inst) -> Outcome:
-    """On exact SVDs: det F' = 0, rank F' <= 2, ||F - F'||^2 = t^2, and ||F - G||^2 >= t^2 for the drawn singular
+    """For F = U diag(r, s, t) V^T (SVD, r >= s >= t), F' = U diag(r, s, 0) V^T minimises ||F - F'|| (Frobenius) subject
+    to det F' = 0 (Tsai and Huang).
+
+    On exact SVDs: det F' = 0, rank F' <= 2, ||F - F'||^2 = t^2, and ||F - G||^2 >= t^2 for the drawn singular
     G (a random rank-2 matrix, or F' plus a small singular perturbation)."""
     U, V, sig, G = inst["U"], inst["V"], inst["sigmas"], inst["G"]
     D = Matrix([[sig[i] if i == j else 0 for j in range(3)] for i in range(3)])
@@ -205,11 +209,12 @@ def float_closest_singular(inst) -> FloatOutcome:
 # ---------------------------------------------------------------------------------------------------------------
 
 @checks("hartley-mundy/section-2.3.2/transformed-residual", _src(S32, "u^'^T F^ u^ = u'^T F u"), "text claim",
-        "With u^ = T u, u^' = T' u' and F^ = T'^{-T} F T^{-1}: u^'^T F^ u^ = u'^T F u, and F = T'^T F^ T (step 3).",
         generate=gen_transform, default_instances=20, proof="hartley_mundy_section_2_3_2_residual",
         expected="proved")
 def check_transformed_residual(inst) -> Outcome:
-    """Both identities exactly on rational T, T' (affine and projective), F, u, u'."""
+    """With u^ = T u, u^' = T' u' and F^ = T'^{-T} F T^{-1}: u^'^T F^ u^ = u'^T F u, and F = T'^T F^ T (step 3).
+
+    Both identities exactly on rational T, T' (affine and projective), F, u, u'."""
     u, u2, F, T, T2 = inst["u"], inst["u2"], inst["F"], inst["T"], inst["T2"]
     Fh = e8.transformed_fundamental(F, T, T2)
     lhs, rhs = e8.epipolar_residual(Fh, T @ u, T2 @ u2), e8.epipolar_residual(F, u, u2)
@@ -218,11 +223,12 @@ def check_transformed_residual(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-2.3.2/equation-matrix", _src(S32, "A^ = A S"), "text claim",
-        "Under u^ = T u, u^' = T' u' the equation matrix becomes A^ = A S with S a 9 x 9 matrix written in terms of "
-        "T and T'; the map f^ -> S f^ is F^ -> T'^T F^ T.",
         generate=lambda src: {**gen_transform(src), **gen_scene(src)}, default_instances=15)
 def check_equation_matrix(inst) -> Outcome:
-    """S = kron(T', T)^T (row-major) and kron(T, T')^T (column-major, the order of (2.16)): A(T u, T' u') = A(u, u') S
+    """Under u^ = T u, u^' = T' u' the equation matrix becomes A^ = A S with S a 9 x 9 matrix written in terms of T and
+    T'; the map f^ -> S f^ is F^ -> T'^T F^ T.
+
+    S = kron(T', T)^T (row-major) and kron(T, T')^T (column-major, the order of (2.16)): A(T u, T' u') = A(u, u') S
     exactly in both orders, and S vec(F^) = vec(T'^T F^ T)."""
     pairs, T, T2, F = inst["pairs"], inst["T"], inst["T2"], inst["F"]
     out = {}
@@ -241,11 +247,12 @@ PRINTED_STS = [10 ** 4, 10 ** 4, 10 ** 2, 10 ** 4, 10 ** 4, 10 ** 2, 10 ** 2, 10
 
 
 @checks("hartley-mundy/section-2.3.2/example-diag-10", _src(S32, "T = T' = diag(10, 10, 1)"), "example",
-        "For T = T' = diag(10, 10, 1), S = diag(10^2, 10^2, 10, 10^2, 10^2, 10, 10, 10, 1) (f row-major) and "
-        "S^T S = diag(10^4, 10^4, 10^2, 10^4, 10^4, 10^2, 10^2, 10^2, 1).",
         examples={"printed": {"T": Matrix([[10, 0, 0], [0, 10, 0], [0, 0, 1]])}})
 def check_example_diag_10(inst) -> Outcome:
-    """S computed from T, T' (:func:`transformation_matrix`) against the printed diagonals, in the printed row-major
+    """For T = T' = diag(10, 10, 1), S = diag(10^2, 10^2, 10, 10^2, 10^2, 10, 10, 10, 1) (f row-major) and S^T S =
+    diag(10^4, 10^4, 10^2, 10^4, 10^4, 10^2, 10^2, 10^2, 1).
+
+    S computed from T, T' (:func:`transformation_matrix`) against the printed diagonals, in the printed row-major
     order and in the column-major order of (2.16) (the same diagonal: S is symmetric under i <-> j here)."""
     T = inst["T"]
     res = {}
@@ -268,14 +275,15 @@ def _groups(S: Matrix) -> list:
 
 
 @checks("hartley-mundy/section-2.3.2/non-invariance", _src(S32, "S^{-1} f is not an eigenvector"), "text claim",
-        "For noisy matches (A of rank 9) and T = diag(s, s, 1), T' = diag(s', s', 1) not both the identity, "
-        "S^{-1} f is not the least eigenvector of (AS)^T (AS) — in fact not an eigenvector at all — since "
-        "(AS)^T AS S^{-1} f = lambda S^T S S^{-1} f; so normalising changes the 8-point solution.",
         generate=gen_noisy_scaled, default_instances=10,
         hypothesis=lambda inst: solve_linear(inst["pairs"]).rank == 9,
         float_check=lambda inst: float_non_invariance(inst))
 def check_non_invariance(inst) -> Outcome:
-    """For diagonal S, S^{-1} f is an eigenvector of S^T X S (X = A^T A, X f = lambda f, lambda > 0) iff S^2 f is
+    """For noisy matches (A of rank 9) and T = diag(s, s, 1), T' = diag(s', s', 1) not both the identity, S^{-1} f is
+    not the least eigenvector of (AS)^T (AS) — in fact not an eigenvector at all — since (AS)^T AS S^{-1} f = lambda S^T
+    S S^{-1} f; so normalising changes the 8-point solution.
+
+    For diagonal S, S^{-1} f is an eigenvector of S^T X S (X = A^T A, X f = lambda f, lambda > 0) iff S^2 f is
     parallel to f iff f lies in one eigenspace of S^T S, a coordinate subspace span(e_g).  No eigenvector of X lies
     in one: for each group g the block X[not g, g] has full column rank (exact), so X f_g = lambda f_g forces
     f_g = 0.  Also checked: the identity S^T X S S^{-1} v = S^T X v for the rational v = e_1 (the derivation's
@@ -331,15 +339,16 @@ def gen_image_200(src) -> dict:
 
 
 @checks("hartley-mundy/section-2.3.3/condition-bound", _src(S33, "interlacing bound"), "text claim",
-        "With X = A^T A, lambda_8(X) <= lambda_1(X_2) <= trace(X_2) (X_r the trailing r x r block, by interlacing) "
-        "and lambda_1(X) >= max_i X_ii, so kappa = lambda_1 / lambda_8 >= max_i X_ii / trace(X_2); for the "
-        "diagonal (10^8, 10^8, 10^4, 10^8, 10^8, 10^4, 10^4, 10^4, 1) that is 10^8 / (10^4 + 1).",
         generate=gen_image_200, default_instances=10,
         examples={"printed diagonal": {"diagonal": [10 ** 8, 10 ** 8, 10 ** 4, 10 ** 8, 10 ** 8, 10 ** 4, 10 ** 4,
                                                      10 ** 4, 1]}},
         float_check=lambda inst: float_condition(inst))
 def check_condition_bound(inst) -> Outcome:
-    """Exact: both inequalities certified by Descartes' rule on the characteristic polynomial of X (real-rooted):
+    """With X = A^T A, lambda_8(X) <= lambda_1(X_2) <= trace(X_2) (X_r the trailing r x r block, by interlacing) and
+    lambda_1(X) >= max_i X_ii, so kappa = lambda_1 / lambda_8 >= max_i X_ii / trace(X_2); for the diagonal (10^8, 10^8,
+    10^4, 10^8, 10^8, 10^4, 10^4, 10^4, 1) that is 10^8 / (10^4 + 1).
+
+    Exact: both inequalities certified by Descartes' rule on the characteristic polynomial of X (real-rooted):
     at least one eigenvalue >= max X_ii and at most 7 > trace(X_2).  The printed example: the bound of its diagonal
     is 10^8 / (10^4 + 1) exactly."""
     if "diagonal" in inst:
@@ -390,8 +399,6 @@ def _rotation_printed(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-2.3.3/perturbation-rotation", _src(S33, "theta = arctan(2 eps / d_8)"), "text claim",
-        "The perturbed block [[d_8, eps], [eps, 0]] is restored to diagonal form by V^T . V with V the rotation by "
-        "theta, tan 2 theta = 2 eps / d_8 (printed: theta = arctan(2 eps / d_8)).",
         generate=gen_rotation_tan, default_instances=20,
         erratum=Erratum(
             printed="'In order to restore this matrix to diagonal form we need to multiply left and right by V^T and "
@@ -400,7 +407,10 @@ def _rotation_printed(inst) -> Outcome:
             errata_id="E71 seed 002 §2:3.3: the Jacobi angle is half of arctan(2 eps/d_8)", kind="error",
             printed_check=_rotation_printed, witness={"d8": fmpq(1), "t": fmpq(1, 2)}))
 def check_perturbation_rotation(inst) -> Outcome:
-    """Corrected form, exactly, with t = tan theta rational: tan 2 theta = 2t/(1 - t^2) = 2 eps / d_8 gives
+    """The perturbed block [[d_8, eps], [eps, 0]] is restored to diagonal form by V^T . V with V the rotation by theta,
+    tan 2 theta = 2 eps / d_8 (printed: theta = arctan(2 eps / d_8)).
+
+    Corrected form, exactly, with t = tan theta rational: tan 2 theta = 2t/(1 - t^2) = 2 eps / d_8 gives
     eps = t d_8 / (1 - t^2), and the rotated off-diagonal entry vanishes; any other eps leaves it nonzero (the
     angle is unique in (-pi/4, pi/4))."""
     d8, t = inst["d8"], inst["t"]

@@ -35,13 +35,14 @@ def gen_point_cloud(src) -> dict:
 
 
 @checks("hartley-mundy/section-2.3.4/nonisotropic-scaling", _src(S34, "Non-isotropic Scaling"), "text claim",
-        "sum_i u_i u_i^T is symmetric positive definite, so sum u_i u_i^T = N K K^T with K upper triangular "
-        "(Choleski); u^_i = K^{-1} u_i has sum u^ u^^T = N I: centroid at the origin, both principal moments 1; "
-        "K^{-1} is upper triangular, hence affine.  (Positive definite iff the points are not collinear.)",
         generate=gen_point_cloud, default_instances=24, directions={"if": 4, "only_if": 8},
         float_check=lambda inst: float_nonisotropic(inst))
 def check_nonisotropic(inst) -> Outcome:
-    """Exactly, through K = U D^{1/2} (:func:`choleski_form`, U unit upper triangular, D diagonal rational): the
+    """sum_i u_i u_i^T is symmetric positive definite, so sum u_i u_i^T = N K K^T with K upper triangular (Choleski);
+    u^_i = K^{-1} u_i has sum u^ u^^T = N I: centroid at the origin, both principal moments 1; K^{-1} is upper
+    triangular, hence affine.  (Positive definite iff the points are not collinear.)
+
+    Exactly, through K = U D^{1/2} (:func:`choleski_form`, U unit upper triangular, D diagonal rational): the
     pivots D are all > 0 iff the points are not collinear (the 'if' direction: collinear points, a zero pivot);
     then D[2, 2] = 1 (K^{-1} = D^{-1/2} U^{-1} has last row (0, 0, 1)), the points U^{-1} u_i have centroid 0 and
     scatter N D (diagonal), so K^{-1} u_i = D^{-1/2} U^{-1} u_i have scatter N I."""
@@ -86,12 +87,13 @@ def float_nonisotropic(inst) -> FloatOutcome | None:
 
 
 @checks("hartley-mundy/section-2.3.4/isotropic-scaling", _src(S34, "Isotropic Scaling"), "algorithm",
-        "The isotropic normalisation translates each image's points so that their centroid is at the origin and "
-        "scales them (one factor for u and v) so that their average distance from the origin is sqrt 2.",
         generate=lambda src: {"points": [_pixel(src, 0, 512) for _ in range(draw_int(src, 3, 30))]},
         default_instances=15)
 def check_isotropic(inst) -> Outcome:
-    """The float transform of :func:`~exactchiral.floating.eight_point.isotropic_transform` against the definition:
+    """The isotropic normalisation translates each image's points so that their centroid is at the origin and scales
+    them (one factor for u and v) so that their average distance from the origin is sqrt 2.
+
+    The float transform of :func:`~exactchiral.floating.eight_point.isotropic_transform` against the definition:
     its translation is -s c with c the exact centroid (rational, compared to 1e-12 relative), it scales u and v by
     the same s, and the transformed points have centroid 0 and mean distance sqrt 2 (to 1e-12)."""
     import numpy as np
@@ -122,14 +124,15 @@ PRINTED_219 = [[fmpq(1, 10 ** 4), fmpq(1, 10 ** 4), fmpq(1, 100)], [fmpq(1, 10 *
 
 
 @checks("hartley-mundy/equation-2.19", _src(S35, "(2.19)"), "text claim",
-        "Scaling the coordinates of u_i and u'_i by 100 multiplies the first two rows and the first two columns of F "
-        "by 10^{-2} (the top-left 2 x 2 block by 10^{-4}); from normalised entries of magnitude 1 F has the orders "
-        "of magnitude (2.19).",
         generate=lambda src: {"F": gen_identity(src)["F"], "s": draw_int(src, 2, 200)},
         examples={"printed (s = 100)": {"F": Matrix([[1, 1, 1], [1, 1, 1], [1, 1, 1]]), "s": 100}},
         default_instances=15)
 def check_equation_2_19(inst) -> Outcome:
-    """F^ = T^{-T} F T^{-1} with T = diag(s, s, 1): entry (i, j) multiplied by w_i w_j, w = (1/s, 1/s, 1), exactly;
+    """Scaling the coordinates of u_i and u'_i by 100 multiplies the first two rows and the first two columns of F by
+    10^{-2} (the top-left 2 x 2 block by 10^{-4}); from normalised entries of magnitude 1 F has the orders of magnitude
+    (2.19).
+
+    F^ = T^{-T} F T^{-1} with T = diag(s, s, 1): entry (i, j) multiplied by w_i w_j, w = (1/s, 1/s, 1), exactly;
     for s = 100 and the all-ones F this is the printed (2.19)."""
     F, s = inst["F"], inst["s"]
     T = Matrix([[s, 0, 0], [0, s, 0], [0, 0, 1]])
@@ -149,12 +152,13 @@ def _perm(p) -> Matrix:
 
 
 @checks("hartley-mundy/section-2.3.5/permutation", _src(S35, "permuting homogeneous coordinates"), "text claim",
-        "Permuting the three homogeneous coordinates in either or both images gives another realizable set of "
-        "matches, whose fundamental matrix is the original one with rows and/or columns permuted.",
         generate=lambda src: {**gen_scene(src), "p": src.choice(PERMUTATIONS), "p2": src.choice(PERMUTATIONS)},
         default_instances=15)
 def check_permutation(inst) -> Outcome:
-    """P u <-> P' u' are the images of the same world points under the cameras P A, P' B (realizable), and
+    """Permuting the three homogeneous coordinates in either or both images gives another realizable set of matches,
+    whose fundamental matrix is the original one with rows and/or columns permuted.
+
+    P u <-> P' u' are the images of the same world points under the cameras P A, P' B (realizable), and
     F(P A, P' B) is P' F P^T up to scale (rows permuted by p', columns by p), exactly."""
     from ...geometry import Camera
 
@@ -172,12 +176,13 @@ def check_permutation(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-2.3.5/most-important-entries", _src(S35, "the undesirable condition"), "text claim",
-        "The most important entries in the fundamental matrix are precisely those that are subject to the largest "
-        "relative perturbation when enforcing the singularity constraint without prior normalization; after "
-        "normalization no entry is more important than another in computing epipolar lines.",
         generate=lambda src: {"seed": src.integer(0, 2 ** 31 - 1)}, default_instances=2)
 def check_most_important_entries(inst) -> Outcome:
-    """Float, on the house analogue (512 x 512, coordinates ~(256, 256, 1)), 8 subsets of 30 matches, the linear
+    """The most important entries in the fundamental matrix are precisely those that are subject to the largest relative
+    perturbation when enforcing the singularity constraint without prior normalization; after normalization no entry is
+    more important than another in computing epipolar lines.
+
+    Float, on the house analogue (512 x 512, coordinates ~(256, 256, 1)), 8 subsets of 30 matches, the linear
     solution F (unit norm) and its closest singular matrix F': (1) the median relative change |F'_ij - F_ij| /
     |F_ij| of each top-left 2 x 2 entry (the entries multiplied by the largest coordinates) is at least 100 times the
     largest median relative change of the other five; (2) those four entries carry at least 99% of the change of the
@@ -235,12 +240,13 @@ def _half_ulp(s: str) -> fmpq:
 
 
 @checks("hartley-mundy/equation-2.20", _src(S35, "(2.20) and Fig. 2.1"), "example",
-        "The house images' fundamental matrix (2.20), printed to 4 digits, is singular to printing precision, more "
-        "unbalanced than (2.19) predicts (the image is 512 x 512), and its epipoles are a long way from the image "
-        "centre (Fig. 2.1).",
         examples={"printed": {"F": PRINTED_220}})
 def check_equation_2_20(inst) -> Outcome:
-    """Exact: (1) det is affine in each entry, so over the box of the rounding intervals (each entry +- half a unit in
+    """The house images' fundamental matrix (2.20), printed to 4 digits, is singular to printing precision, more
+    unbalanced than (2.19) predicts (the image is 512 x 512), and its epipoles are a long way from the image centre
+    (Fig. 2.1).
+
+    Exact: (1) det is affine in each entry, so over the box of the rounding intervals (each entry +- half a unit in
     its last printed digit) its extremes are at the 512 vertices: their min <= 0 <= max means a singular matrix
     rounds to (2.20); (2) the geometric-mean magnitude of the top-left 2 x 2 block divided by |F_33| is below the
     10^{-4} of (2.19); (3) the null vectors of the row pairs / column pairs (the epipoles of (2.20) taken as rank 2)
@@ -306,9 +312,6 @@ def _distance_printed(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-2.3.6/epipolar-distance", _src(S36, "Iterative Linear: d(u', F u)"), "text claim",
-        "With F u = (lambda, mu, nu), the distance of u' (w' = 1) from the epipolar line F u is "
-        "|u'^T F u| / sqrt(lambda^2 + mu^2); weighting the equation u'^T F u = 0 by 1 / sqrt(lambda^2 + mu^2) makes "
-        "it measure that distance.",
         generate=gen_distance, default_instances=20,
         erratum=Erratum(
             printed="'Writing F u_i = (lambda, mu, nu)^T, the distance d(u'_i, F u_i) is equal to u'_i^T F u_i / "
@@ -321,7 +324,10 @@ def _distance_printed(inst) -> Outcome:
             printed_check=_distance_printed,
             witness={"F": Matrix([[1, 0, 0], [0, 1, 0], [0, 0, 1]]), "u": Vector([1, 2, 1]), "u2": Vector([3, 1, 1])}))
 def check_epipolar_distance(inst) -> Outcome:
-    """Corrected form: d^2 = (u'^T F u)^2 / (lambda^2 + mu^2) equals |u' - q|^2 for the foot q of the perpendicular
+    """With F u = (lambda, mu, nu), the distance of u' (w' = 1) from the epipolar line F u is |u'^T F u| / sqrt(lambda^2
+    + mu^2); weighting the equation u'^T F u = 0 by 1 / sqrt(lambda^2 + mu^2) makes it measure that distance.
+
+    Corrected form: d^2 = (u'^T F u)^2 / (lambda^2 + mu^2) equals |u' - q|^2 for the foot q of the perpendicular
     from u' to F u (computed independently), and the weighted residual squared (u'^T F u)^2 / (lambda^2 + mu^2) is
     that d^2."""
     F, u, u2 = inst["F"], inst["u"], inst["u2"]
@@ -332,12 +338,13 @@ def check_epipolar_distance(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-2.3.6/iterative-linear-weight", _src(S36, "Iterative Linear: w_i"), "text claim",
-        "Multiplying u'_i^T F u_i = 0 by w_i = ((lambda^2 + mu^2 + lambda'^2 + mu'^2) / ((lambda^2 + mu^2)"
-        "(lambda'^2 + mu'^2)))^{1/2} (F u = (lambda, mu, nu), F^T u' = (lambda', mu', nu')) makes it measure "
-        "sqrt(d(u'_i, F u_i)^2 + d(u_i, F^T u'_i)^2).",
         generate=gen_distance, default_instances=20, float_check=lambda inst: float_bz_weight(inst))
 def check_iterative_linear_weight(inst) -> Outcome:
-    """Exactly, squared: w_i^2 (u'^T F u)^2 = d(u', F u)^2 + d(u, F^T u')^2, the distances from the foot of the
+    """Multiplying u'_i^T F u_i = 0 by w_i = ((lambda^2 + mu^2 + lambda'^2 + mu'^2) / ((lambda^2 + mu^2)(lambda'^2 +
+    mu'^2)))^{1/2} (F u = (lambda, mu, nu), F^T u' = (lambda', mu', nu')) makes it measure sqrt(d(u'_i, F u_i)^2 +
+    d(u_i, F^T u'_i)^2).
+
+    Exactly, squared: w_i^2 (u'^T F u)^2 = d(u', F u)^2 + d(u, F^T u')^2, the distances from the foot of the
     perpendicular (points with w = 1)."""
     F, u, u2 = inst["F"], inst["u"], inst["u2"]
     eps = e8.epipolar_residual(F, u / u[2], u2 / u2[2])
@@ -379,13 +386,14 @@ def _float_pairs(pairs):
 
 
 @checks("hartley-mundy/section-2.3.4/normalised-8-point", _src(S34, "the normalized 8-point algorithm"), "algorithm",
-        "The normalized 8-point algorithm (Normalization, Solution, Constraint enforcement, Denormalization) "
-        "returns a rank-2 matrix, and from exact matches of a scene it returns the scene's fundamental matrix.",
         generate=gen_exact_matches, default_instances=12, hypothesis=lambda inst: all(
             u[2] != 0 and v[2] != 0 for u, v in inst["pairs"]),
         float_check=lambda inst: float_opencv(inst))
 def check_normalised_8_point(inst) -> Outcome:
-    """The float algorithm (:func:`~exactchiral.floating.eight_point.eight_point`, isotropic, both stages) on the
+    """The normalized 8-point algorithm (Normalization, Solution, Constraint enforcement, Denormalization) returns a
+    rank-2 matrix, and from exact matches of a scene it returns the scene's fundamental matrix.
+
+    The float algorithm (:func:`~exactchiral.floating.eight_point.eight_point`, isotropic, both stages) on the
     exact matches converted to float: its F is within 1e-8 (projective distance of unit-norm matrices) of the
     exact F of (5.19), and its smallest singular value is below 1e-12 of the largest."""
     import numpy as np
@@ -449,13 +457,13 @@ def gen_eight_noisy(src) -> dict:
 
 
 @checks("hartley-mundy/section-2.3.6/graph-2/n-8", _src(S36, "Graph 2, N = 8"), "text claim",
-        "For N = 8 normalization has no effect on stage 1 (the equations are solved, not a least-squares "
-        "problem): the unnormalised and stage-1-normalised algorithms give the same F, and so do the stage-2 and "
-        "both-stage ones.",
         generate=gen_eight_noisy, default_instances=10, hypothesis=lambda inst: solve_linear(inst["pairs"]).rank == 8,
         float_check=lambda inst: float_n_8(inst))
 def check_graph_2_n_8(inst) -> Outcome:
-    """Exactly: A has rank 8, so its null vector f is unique, and the null vector of A S (the transformed equations,
+    """For N = 8 normalization has no effect on stage 1 (the equations are solved, not a least-squares problem): the
+    unnormalised and stage-1-normalised algorithms give the same F, and so do the stage-2 and both-stage ones.
+
+    Exactly: A has rank 8, so its null vector f is unique, and the null vector of A S (the transformed equations,
     S from T, T') is S^{-1} f: denormalising the transformed solution, T'^T F^ T, gives F up to scale — the
     Solution step commutes with the normalisation.  (The float methods then differ only in Constraint
     enforcement: methods 0 = 1 and 2 = 3.)"""

@@ -93,11 +93,12 @@ def _curves(sc, matches, methods, Ns, k, rng) -> dict:
 # ---------------------------------------------------------------------------------------------------------------
 
 @checks("hartley-mundy/section-2.3.6/graph-1", _src(S36, "Graph 1"), "figure",
-        "On the house images, normalisation improves the condition number kappa = d_1/d_8 of the linear equations "
-        "by approximately 10^8 (the base-10 logarithm of kappa, plotted against the number of points N).",
         generate=gen_seed, default_instances=3)
 def check_graph_1(inst) -> Outcome:
-    """House analogue, N in {8, 12, 20, 40, 90}, 3 subsets each: the mean over N of log10 kappa(unnormalised) -
+    """On the house images, normalisation improves the condition number kappa = d_1/d_8 of the linear equations by
+    approximately 10^8 (the base-10 logarithm of kappa, plotted against the number of points N).
+
+    House analogue, N in {8, 12, 20, 40, 90}, 3 subsets each: the mean over N of log10 kappa(unnormalised) -
     log10 kappa(normalised) is between 7 and 9 ("approximately 10^8"), and at least 6 at every N."""
     sc, m, rng = _scene(inst, "house")
     Ns = [8, 12, 20, 40, 90]
@@ -109,12 +110,13 @@ def check_graph_1(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-2.3.6/graph-2", _src(S36, "Graph 2"), "figure",
-        "On the house images: normalisation has the greatest effect on stage 1 (Solution), normalisation for stage "
-        "2 (Constraint enforcement) has a significant effect as well, and the best results are had by normalising "
-        "in both stages.",
         generate=gen_seed, default_instances=2)
 def check_graph_2(inst) -> Outcome:
-    """House analogue, N in {10, 14, 20, 30, 45, 70, 90}, 6 subsets each, methods 0-3 of Graph 2 (m0 none, m1
+    """On the house images: normalisation has the greatest effect on stage 1 (Solution), normalisation for stage 2
+    (Constraint enforcement) has a significant effect as well, and the best results are had by normalising in both
+    stages.
+
+    House analogue, N in {10, 14, 20, 30, 45, 70, 90}, 6 subsets each, methods 0-3 of Graph 2 (m0 none, m1
     stage 1, m2 stage 2, m3 both): m3 is the best at every N; mean(m1) < mean(m2) (stage 1 matters most); stage 2
     is significant: after stage-1 normalisation the mean over N of m1/m3 exceeds 1.1, and alone it helps on average
     (mean of m0/m2 > 1; the unnormalised solutions' heavy tails make this ratio noisy, 1.03-1.37 over seeds, 1.21
@@ -148,12 +150,13 @@ def _typical_gain(sc, matches, Ns, rng, k: int = 5) -> float:
 
 
 @checks("hartley-mundy/section-2.3.6/graph-3", _src(S36, "Graph 3"), "figure",
-        "In all cases (house, statue, museum, calibration, corridor) the normalised algorithm performs better than "
-        "the unnormalised one; with very accurate matches (calibration, corridor) the effect is not so great, with "
-        "less accurate matches the advantage of normalisation is dramatic.",
         generate=gen_seed, default_instances=1)
 def check_graph_3(inst) -> Outcome:
-    """Every analogue, N in {12, total/4, 3 total/4}, 4 subsets: the normalised algorithm's mean error is below the
+    """In all cases (house, statue, museum, calibration, corridor) the normalised algorithm performs better than the
+    unnormalised one; with very accurate matches (calibration, corridor) the effect is not so great, with less accurate
+    matches the advantage of normalisation is dramatic.
+
+    Every analogue, N in {12, total/4, 3 total/4}, 4 subsets: the normalised algorithm's mean error is below the
     unnormalised one's.  The cause the report gives (accuracy of the matches), on the same geometry: for the corridor
     and calibration analogues the typical advantage (the median over subsets of unnormalised - normalised error,
     pixels, mean over N in {total/4, 3 total/4}: the unnormalised algorithm's occasional blow-ups, which occur even
@@ -180,12 +183,13 @@ def check_graph_3(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-2.3.6/graph-4", _src(S36, "Graph 4"), "figure",
-        "In all cases the normalised 8-point algorithm performs almost as well as the optimal algorithm "
-        "(minimisation of point displacement).  Checked here: on the house, statue, museum and corridor analogues; "
-        "on the calibration analogue only within three times the noise level.",
         generate=gen_seed, default_instances=1)
 def check_graph_4(inst) -> Outcome:
-    """Every analogue, N in {20, 30}, 3 subsets: "almost as well" = the normalised 8-point's mean error is on
+    """In all cases the normalised 8-point algorithm performs almost as well as the optimal algorithm (minimisation of
+    point displacement).  Checked here: on the house, statue, museum and corridor analogues; on the calibration analogue
+    only within three times the noise level.
+
+    Every analogue, N in {20, 30}, 3 subsets: "almost as well" = the normalised 8-point's mean error is on
     average (over N) within 50% of the optimal algorithm's, on the house, statue, museum and corridor analogues.
 
     Not reproduced on the calibration analogue (very accurate matches, 0.05 px, on two planes of a cube): there
@@ -210,11 +214,11 @@ def check_graph_4(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-2.3.6/graph-5", _src(S36, "Graph 5"), "figure",
-        "The 8-point algorithm with isotropic and with non-isotropic scaling: the two graphs are almost "
-        "indistinguishable.",
         generate=gen_seed, default_instances=1)
 def check_graph_5(inst) -> Outcome:
-    """Every analogue, N in {12, total/4, 3 total/4}, 4 subsets (the same for both): the mean over N of the ratio
+    """The 8-point algorithm with isotropic and with non-isotropic scaling: the two graphs are almost indistinguishable.
+
+    Every analogue, N in {12, total/4, 3 total/4}, 4 subsets (the same for both): the mean over N of the ratio
     of the non-isotropic to the isotropic error is within 10% of 1 ("almost indistinguishable")."""
     ratios = {}
     for name in es.SCENES:
@@ -230,12 +234,13 @@ def check_graph_5(inst) -> Outcome:
 # ---------------------------------------------------------------------------------------------------------------
 
 @checks("hartley-mundy/section-2.3.6/graph-6", _src(S36, "Graph 6"), "figure",
-        "Normalised 8-point, optimal algorithm and Luong's epipolar-distance minimisation: the normalised 8-point "
-        "and the optimal algorithm perform best, the epipolar-distance algorithm no better (the report: 'slightly "
-        "less well'); with 8 points only the optimal algorithm performs well.",
         examples=FIXED, needs=("scipy",))
 def check_graph_6(inst) -> Outcome:
-    """House analogue (the report's Graphs 1-2 pair), N in {12, 20, 30} with one run each (the report: one run
+    """Normalised 8-point, optimal algorithm and Luong's epipolar-distance minimisation: the normalised 8-point and the
+    optimal algorithm perform best, the epipolar-distance algorithm no better (the report: 'slightly less well'); with 8
+    points only the optimal algorithm performs well.
+
+    House analogue (the report's Graphs 1-2 pair), N in {12, 20, 30} with one run each (the report: one run
     per N) and N = 8 with 7 runs: for N > 8 the normalised 8-point performs almost as well as the optimal algorithm
     (as in graph-4: on average within 50%); the epipolar-distance minimiser does not beat the optimal algorithm by
     more than 2%; at N = 8 the optimal algorithm's error is below the normalised 8-point's in at least 4 of the 7
@@ -263,14 +268,14 @@ def check_graph_6(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-2.3.6/graph-7", _src(S36, "Graph 7"), "figure",
-        "Normalised 8-point, optimal, Beardsley-Zisserman 'Approximate Calibration' and 'Iterative Linear', one test "
-        "per data set with N > 20 but less than half the points: except for one case the results were comparable.  "
-        "Checked here: Iterative Linear comparable with the normalised 8-point on every analogue, and all four "
-        "comparable on at least three of the five (Approximate Calibration is not comparable on the calibration "
-        "analogue).",
         examples=FIXED)
 def check_graph_7(inst) -> Outcome:
-    """Every analogue, N = 40% of the matches, 2 subsets (the report: one test): "comparable" = the largest of the
+    """Normalised 8-point, optimal, Beardsley-Zisserman 'Approximate Calibration' and 'Iterative Linear', one test per
+    data set with N > 20 but less than half the points: except for one case the results were comparable.  Checked here:
+    Iterative Linear comparable with the normalised 8-point on every analogue, and all four comparable on at least three
+    of the five (Approximate Calibration is not comparable on the calibration analogue).
+
+    Every analogue, N = 40% of the matches, 2 subsets (the report: one test): "comparable" = the largest of the
     mean errors is at most 1.5 times the smallest.  Iterative Linear and the normalised 8-point are comparable on
     all five analogues; with the optimal algorithm and Approximate Calibration (origin at the image centre,
     coordinates divided by the nominal focal length, :data:`~exactchiral.estimation.eight_point_experiments.
@@ -309,12 +314,13 @@ def check_graph_7(inst) -> Outcome:
 # ---------------------------------------------------------------------------------------------------------------
 
 @checks("hartley-mundy/section-2.3.6/reconstruction-accuracy", _src(S36, "reconstruction accuracy"), "figure",
-        "Reconstruction accuracy on the calibration images (128 points, Gaussian noise, projective reconstruction "
-        "aligned to the Euclidean model): the normalised 8-point algorithm is almost indistinguishable from the "
-        "optimal algorithm, the unnormalised one very much worse.",
         generate=gen_seed, default_instances=1)
 def check_reconstruction_accuracy(inst) -> Outcome:
-    """Calibration-cube analogue, sigma in {1, 2} px (the report does not give its noise levels; below about
+    """Reconstruction accuracy on the calibration images (128 points, Gaussian noise, projective reconstruction aligned
+    to the Euclidean model): the normalised 8-point algorithm is almost indistinguishable from the optimal algorithm,
+    the unnormalised one very much worse.
+
+    Calibration-cube analogue, sigma in {1, 2} px (the report does not give its noise levels; below about
     0.5 px all three are close on this analogue: see the example script), 1 trial, linear (DLT) alignment: mean 3-D
     error of the normalised 8-point within 20% of the optimal algorithm's (without scipy: of the reconstruction
     from the true F), and the unnormalised algorithm's at least 3 times the normalised one's, at each sigma."""
@@ -334,12 +340,13 @@ def check_reconstruction_accuracy(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-2.3.7/conclusions", _src(S37, "Conclusions"), "text claim",
-        "Without normalisation of the inputs the 8-point algorithm performs quite badly, often with errors as large "
-        "as 10 pixels; with normalisation it performs almost as well as the best iterative algorithms (Graph 4) and "
-        "isotropic scaling performs as well as non-isotropic (Graph 5).",
         examples=FIXED)
 def check_conclusions(inst) -> Outcome:
-    """Every analogue, N in {8, 10, 14, 20}, 4 subsets: "errors as large as 10 pixels" = the unnormalised
+    """Without normalisation of the inputs the 8-point algorithm performs quite badly, often with errors as large as 10
+    pixels; with normalisation it performs almost as well as the best iterative algorithms (Graph 4) and isotropic
+    scaling performs as well as non-isotropic (Graph 5).
+
+    Every analogue, N in {8, 10, 14, 20}, 4 subsets: "errors as large as 10 pixels" = the unnormalised
     algorithm's mean error reaches 10 px in at least two analogues; "quite badly" = for N in {14, 20} its error is
     at least twice the normalised algorithm's (ratio of the means over those N) in at least three of the five.
     (The comparisons with the iterative algorithms and between the scalings are the claims graph-4 and graph-5;

@@ -86,10 +86,11 @@ def _ray_system(P: Camera, u: Vector) -> Matrix:
 
 
 @checks("hartley-mundy/equation-2.21", _src(S2, "(2.21)"), "text claim",
-        "The rays of u (camera P) and u' (camera P') meet in space iff u'^T F u = 0.",
         generate=gen_rays, default_instances=30, directions={"if": 8, "only_if": 8})
 def check_equation_2_21(inst) -> Outcome:
-    """Left side: the rays {X : P X ~ u} and {X : P' X ~ u'} (the 2-dimensional null spaces of [u]_x P and
+    """The rays of u (camera P) and u' (camera P') meet in space iff u'^T F u = 0.
+
+    Left side: the rays {X : P X ~ u} and {X : P' X ~ u'} (the 2-dimensional null spaces of [u]_x P and
     [u']_x P') share a point of P^3, i.e. the stacked 6 x 4 system has rank < 4 (exact); right side: u'^T F u = 0
     with F of (5.19) (u'^T F u = 0, seed 002 §2:2).  Both directions."""
     A = Matrix(_ray_system(inst["P1"], inst["u1"]).rows() + _ray_system(inst["P2"], inst["u2"]).rows())
@@ -124,13 +125,14 @@ def _pair_cost(u1, u2, x1, x2) -> fmpq:
 
 
 @checks("hartley-mundy/equation-2.23", _src(S3, "(2.22)-(2.23)"), "text claim",
-        "The minimum of (2.22), d(u, x)^2 + d(u', x')^2 subject to x'^T F x = 0, equals the minimum of (2.23), "
-        "d(u, lambda)^2 + d(u', lambda')^2 over corresponding epipolar lines, and is attained at the feet of the "
-        "perpendiculars from u and u' to the optimal pair of lines.",
         generate=gen_correspondence, default_instances=20, expected="proved", proof="hartley_mundy_equation_2_23",
         float_check=_float_cost)
 def check_equation_2_23(inst) -> Outcome:
-    """On the certified optimum: (i) the corrected pair satisfies x2^T F x1 = 0 (exactly at a rational t; at an
+    """The minimum of (2.22), d(u, x)^2 + d(u', x')^2 subject to x'^T F x = 0, equals the minimum of (2.23), d(u,
+    lambda)^2 + d(u', lambda')^2 over corresponding epipolar lines, and is attained at the feet of the perpendiculars
+    from u and u' to the optimal pair of lines.
+
+    On the certified optimum: (i) the corrected pair satisfies x2^T F x1 = 0 (exactly at a rational t; at an
     irrational t the polynomial x^2(t)^T F x^1(t) of the feet vanishes identically); (ii) the feet realise the
     line distances (|u - x^|^2 W^2 = W N identically); (iii) no rational feasible pair on a grid of lines, beside
     the optimum, at t = oo, or with x1 = e1 costs less than the certified lower bound."""
@@ -198,13 +200,14 @@ def _params(inst) -> tuple:
 
 
 @checks("hartley-mundy/equation-2.24", _src(S3, "(2.24)"), "text claim",
-        "With u = u' = (0, 0, 1) and epipoles (1, 0, f), (1, 0, f'), F has the special form "
-        "[[ff'd, -f'c, -f'd], [-fb, a, b], [-fd, c, d]]; lambda(t) = (0, t, 1) x (1, 0, f) = (tf, 1, -t), "
-        "d(u, lambda(t))^2 = t^2 / (1 + (tf)^2), lambda'(t) = F (0, t, 1)^T = (-f'(ct+d), at+b, ct+d), and "
-        "s(t) = t^2/(1 + f^2t^2) + (ct+d)^2/((at+b)^2 + f'^2(ct+d)^2).",
         generate=gen_normal_form, default_instances=20, expected="proved", proof="hartley_mundy_equation_2_24")
 def check_equation_2_24(inst) -> Outcome:
-    """A random rank-2 F with the two epipoles is the special form of its (F22, F23, F32, F33); the line through
+    """With u = u' = (0, 0, 1) and epipoles (1, 0, f), (1, 0, f'), F has the special form [[ff'd, -f'c, -f'd], [-fb, a,
+    b], [-fd, c, d]]; lambda(t) = (0, t, 1) x (1, 0, f) = (tf, 1, -t), d(u, lambda(t))^2 = t^2 / (1 + (tf)^2),
+    lambda'(t) = F (0, t, 1)^T = (-f'(ct+d), at+b, ct+d), and s(t) = t^2/(1 + f^2t^2) + (ct+d)^2/((at+b)^2 +
+    f'^2(ct+d)^2).
+
+    A random rank-2 F with the two epipoles is the special form of its (F22, F23, F32, F33); the line through
     (0, t, 1) and the epipole, F (0, t, 1)^T, the squared distances (from the exact feet of the perpendiculars)
     and their sum are the printed ones at the instance's t."""
     a, b, c, d, f, fp = _params(inst)
@@ -232,10 +235,11 @@ def check_equation_2_24(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-2.25", _src(S3, "(2.25)"), "text claim",
-        "s'(t) = 2t/(1 + f^2t^2)^2 - 2(ad - bc)(at + b)(ct + d)/((at + b)^2 + f'^2(ct + d)^2)^2.",
         generate=gen_normal_form, default_instances=20, expected="proved", proof="hartley_mundy_equation_2_25")
 def check_equation_2_25(inst) -> Outcome:
-    """The derivative of (2.24), by the quotient rule on the exact polynomials, equals the printed (2.25) as a
+    """s'(t) = 2t/(1 + f^2t^2)^2 - 2(ad - bc)(at + b)(ct + d)/((at + b)^2 + f'^2(ct + d)^2)^2.
+
+    The derivative of (2.24), by the quotient rule on the exact polynomials, equals the printed (2.25) as a
     rational function (numerators cross-multiplied), and at the instance's t."""
     p = _params(inst)
     cost = tri.special_cost(*p)
@@ -253,13 +257,14 @@ def check_equation_2_25(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-2.26", _src(S3, "(2.26)"), "text claim",
-        "The critical points of s are the roots of f(t) = t((at+b)^2 + f'^2(ct+d)^2)^2 - (ad-bc)(1+f^2t^2)^2"
-        "(at+b)(ct+d) (2.26), a polynomial of degree 6 (exactly 6 iff a c f (ad - bc) != 0; when it drops, t = oo "
-        "is a critical point or a pole of s).",
         generate=gen_normal_form, default_instances=20, expected="proved", proof="hartley_mundy_equation_2_26",
         directions={"if": 5, "only_if": 5})
 def check_equation_2_26(inst) -> Outcome:
-    """2 f(t) is the numerator of s' over (Q1 Q2)^2 (equal to the critical polynomial computed from (2.24)); its
+    """The critical points of s are the roots of f(t) = t((at+b)^2 + f'^2(ct+d)^2)^2 - (ad-bc)(1+f^2t^2)^2(at+b)(ct+d)
+    (2.26), a polynomial of degree 6 (exactly 6 iff a c f (ad - bc) != 0; when it drops, t = oo is a critical point or a
+    pole of s).
+
+    2 f(t) is the numerator of s' over (Q1 Q2)^2 (equal to the critical polynomial computed from (2.24)); its
     degree is 6 iff a c f (ad - bc) != 0 (both directions); when lower, t = oo is listed as critical (or a pole)
     by the exact landscape."""
     a, b, c, d, f, fp = p = _params(inst)
@@ -326,11 +331,12 @@ def _substitute(N: fmpq_poly, P: fmpq_poly, Q: fmpq_poly) -> fmpq_poly:
 
 @checks("hartley-mundy/section-2.4.3/rigid-normalisation", _src(S3, "Details of Minimization, paragraph 2"),
         "text claim",
-        "A rigid transformation of each image places u and u' at the origin and the epipoles at (1, 0, f) and "
-        "(1, 0, f'), without changing (2.22); the problem is then the minimisation of (2.24) for the special form.",
         generate=gen_rigid, default_instances=15)
 def check_rigid_normalisation(inst) -> Outcome:
-    """With rational rotations (Pythagorean directions from u_k to e_k): T_k u_k = 0, T_k e_k ~ (1, 0, f_k);
+    """A rigid transformation of each image places u and u' at the origin and the epipoles at (1, 0, f) and (1, 0, f'),
+    without changing (2.22); the problem is then the minimisation of (2.24) for the special form.
+
+    With rational rotations (Pythagorean directions from u_k to e_k): T_k u_k = 0, T_k e_k ~ (1, 0, f_k);
     F' = T2^{-T} F T1^{-1} is (a multiple of) the special form; and the cost of the pencil of F (this package's
     parameterisation) equals, term by term, (2.24) composed with the Moebius map t -> tau(t) sending lambda(t) to
     (0, tau, 1) x (1, 0, f): an identity of rational functions, so both have the same minimum and the same

@@ -60,12 +60,13 @@ def _not_constant(inst) -> bool:
 
 @checks("hartley-mundy/section-2.4.3/at-most-three-minima", _src(S3, "Local Minima, first sentence"),
         "text claim",
-        "Since f(t) has degree 6, s(t) has at most 6 real critical points, hence at most three minima (and three "
-        "maxima); three minima do occur.",
         generate=gen_correspondence, default_instances=25, examples={"three minima": _three_minima_example},
         hypothesis=_not_constant)
 def check_three_minima(inst) -> Outcome:
-    """Over the projective line (t = oo included, poles counted as maxima) the number of local minima is <= 3
+    """Since f(t) has degree 6, s(t) has at most 6 real critical points, hence at most three minima (and three maxima);
+    three minima do occur.
+
+    Over the projective line (t = oo included, poles counted as maxima) the number of local minima is <= 3
     and equals the number of maxima (they alternate around the circle); on the example with three minima it is
     exactly 3.  (A constant s, e.g. both points at the epipoles, has no strict extrema: outside the hypothesis.)"""
     land = _landscape_of(inst)
@@ -116,9 +117,6 @@ def _fig_2_6_evidence() -> Outcome:
 
 
 @checks("hartley-mundy/figure-2.6", _src(S3, "Fig. 2.6 and the text before it"), "figure",
-        "With f = f' = 1 and F = [[3, -4, -3], [-2, 3, 2], [-3, 4, 3]], s(t) = t^2/(1+t^2) + (4t+3)^2/((3t+2)^2 + "
-        "(4t+3)^2) has exactly two local minima over the projective line (at t ~ -0.7488, the global minimum "
-        "s ~ 0.35964, and at t ~ 0.03263, s ~ 0.69115), not three.",
         examples={"printed": _fig26_instance},
         erratum=Erratum(
             printed="Setting f = f' = 1 and F = [[3, -4, -3], [-2, 3, 2], [-3, 4, 3]] gives a function s(t) = t^2/(1+t^2)"
@@ -131,7 +129,11 @@ def _fig_2_6_evidence() -> Outcome:
             errata_id="E81 seed 002 §2:4.3 Fig. 2.6", kind="error",
             printed_check=_fig_2_6_printed, witness=_fig26_instance, evidence=_fig_2_6_evidence))
 def check_figure_2_6(inst) -> Outcome:
-    """The printed F is the special form of (a, b, c, d) = (3, 2, 4, 3) with f = f' = 1 and the printed s(t) is
+    """With f = f' = 1 and F = [[3, -4, -3], [-2, 3, 2], [-3, 4, 3]], s(t) = t^2/(1+t^2) + (4t+3)^2/((3t+2)^2 +
+    (4t+3)^2) has exactly two local minima over the projective line (at t ~ -0.7488, the global minimum s ~ 0.35964, and
+    at t ~ 0.03263, s ~ 0.69115), not three.
+
+    The printed F is the special form of (a, b, c, d) = (3, 2, 4, 3) with f = f' = 1 and the printed s(t) is
     its (2.24); the exact landscape has two minima, two maxima, oo not critical, the global minimum at the left
     minimum."""
     p = inst["params"]
@@ -154,12 +156,12 @@ FIG_2_7 = {"F_printed": Matrix([[0, -1, 0], [1, 2, -1], [0, 1, 0]]), "params": (
 
 
 @checks("hartley-mundy/figure-2.7", _src(S3, "Fig. 2.7 and the text before it"), "figure",
-        "With f = f' = 1 and F = [[0, -1, 0], [1, 2, -1], [0, 1, 0]], s(t) = t^2/(t^2+1) + t^2/(t^2 + (2t-1)^2); "
-        "u'^T F u = 0 (a perfect match); s has the absolute minimum at t = 0 and a second local minimum at t = 1, "
-        "so two minima.",
         examples={"printed": lambda: dict(FIG_2_7)})
 def check_figure_2_7(inst) -> Outcome:
-    """The printed F is the special form of (2, -1, 1, 0), f = f' = 1; the printed s(t) is its (2.24); u = u' = 0
+    """With f = f' = 1 and F = [[0, -1, 0], [1, 2, -1], [0, 1, 0]], s(t) = t^2/(t^2+1) + t^2/(t^2 + (2t-1)^2); u'^T F u
+    = 0 (a perfect match); s has the absolute minimum at t = 0 and a second local minimum at t = 1, so two minima.
+
+    The printed F is the special form of (2, -1, 1, 0), f = f' = 1; the printed s(t) is its (2.24); u = u' = 0
     satisfy u'^T F u = F_33 = 0; exactly two local minima, at the rational roots t = 0 (s = 0, the global
     minimum) and t = 1 (s = 1)."""
     p = inst["params"]
@@ -240,14 +242,15 @@ def _start_point(inst) -> tuple:
 
 
 @checks("hartley-mundy/section-2.4.3/local-minimum-trap", _src(S3, "Local Minima, last paragraph"), "text claim",
-        "An algorithm that minimises (2.22) (equivalently (2.23)) by an iterative search from an arbitrary initial "
-        "point is in danger of finding a local minimum, even in the case of perfect point matches.",
         generate=gen_trap, default_instances=12, hypothesis=_trap_hypothesis,
         examples={"figure 2.7": lambda: {"F": FIG_2_7["F_printed"], "u1": Vector([0, 0, 1]),
                                          "u2": Vector([0, 0, 1]), "normal_form": FIG_2_7["params"]}},
         float_check=lambda inst: float_trap(inst))
 def check_local_minimum_trap(inst) -> Outcome:
-    """For a local minimum that is not global, a rational start t0 is constructed with s(t0) below both
+    """An algorithm that minimises (2.22) (equivalently (2.23)) by an iterative search from an arbitrary initial point
+    is in danger of finding a local minimum, even in the case of perfect point matches.
+
+    For a local minimum that is not global, a rational start t0 is constructed with s(t0) below both
     neighbouring maxima (poles count as +oo) and no critical point between t0 and the minimum: the component of
     {s <= s(t0)} containing t0 then holds only that minimum, so a descent from t0 ends there, at a cost strictly
     above the global minimum (exact)."""
@@ -316,8 +319,6 @@ def _has_f(inst) -> bool:
 
 
 @checks("hartley-mundy/section-2.4.3/t-infinity", _src(S3, "after (2.26)"), "text claim",
-        "One must also check s at t = oo, which corresponds to the epipolar line f u = 1 of the first image "
-        "(lambda(t)/t -> (f, 0, -1)); its partner is (-f'c, a, c) and s(oo) = 1/f^2 + c^2/(a^2 + f'^2 c^2).",
         generate=gen_normal_form, default_instances=15, hypothesis=_has_f,
         erratum=Erratum(printed="One should also check the asymptotic value of s(t) as t -> oo to see if the minimum "
                                 "distance occurs when t = oo, corresponding to an epipolar line -fu = 1 in the first "
@@ -328,7 +329,10 @@ def _has_f(inst) -> bool:
                         printed_check=_printed_line_at_infinity,
                         witness=lambda: {"abcd": (3, 2, 4, 3), "f": fmpq(1), "fp": fmpq(1), "t": fmpq(0)}))
 def check_t_infinity(inst) -> Outcome:
-    """lambda(t) = t (f, 0, -1) + (0, 1, 0), so lambda(oo) = (f, 0, -1), through (1, 0, f); F (0, 1, 0)^T =
+    """One must also check s at t = oo, which corresponds to the epipolar line f u = 1 of the first image (lambda(t)/t
+    -> (f, 0, -1)); its partner is (-f'c, a, c) and s(oo) = 1/f^2 + c^2/(a^2 + f'^2 c^2).
+
+    lambda(t) = t (f, 0, -1) + (0, 1, 0), so lambda(oo) = (f, 0, -1), through (1, 0, f); F (0, 1, 0)^T =
     (-f'c, a, c) = lambda'(oo); s(oo) (the limit of (2.24)) equals the printed asymptote and the cost of that pair
     of lines computed geometrically (feet of the perpendiculars from the origin)."""
     a, b, c, d, f, fp = p = _params(inst)
@@ -396,11 +400,12 @@ def float_opencv(inst):
 
 
 @checks("hartley-mundy/section-2.4.3/polynomial-method", _src(S3, "after (2.26)"), "algorithm",
-        "The absolute minimum of s(t) is found by evaluating s at the real roots of (2.26) and at t = oo; "
-        "equivalently (more simply) at the real part of every root, real or complex, and at t = oo.",
         generate=gen_correspondence, default_instances=20, float_check=float_opencv)
 def check_polynomial_method(inst) -> Outcome:
-    """The certified global minimum (from the classified local minima only) is the least of the enclosures of s
+    """The absolute minimum of s(t) is found by evaluating s at the real roots of (2.26) and at t = oo; equivalently
+    (more simply) at the real part of every root, real or complex, and at t = oo.
+
+    The certified global minimum (from the classified local minima only) is the least of the enclosures of s
     at all real roots of g and at oo; s at the real part of each complex root (Arb enclosure) is not below it;
     s on a rational grid (and at oo) is not below it; and the global minimum is attained at a local minimum."""
     from flint import fmpz_poly
@@ -458,11 +463,12 @@ def gen_degenerate(src) -> dict:
 
 @checks("hartley-mundy/section-2.4.3/degenerate-epipoles", _src(S3, "Details of Minimization, first paragraph"),
         "text claim",
-        "If both image points are the epipoles, the space point lies on the line joining the camera centres and "
-        "cannot be determined; if only one is at an epipole, the space point is the other camera centre.",
         generate=gen_degenerate, default_instances=15)
 def check_degenerate_epipoles(inst) -> Outcome:
-    """The points X with P X ~ u and P' X ~ u' (X may be a centre, where P X = 0) are the null space of
+    """If both image points are the epipoles, the space point lies on the line joining the camera centres and cannot be
+    determined; if only one is at an epipole, the space point is the other camera centre.
+
+    The points X with P X ~ u and P' X ~ u' (X may be a centre, where P X = 0) are the null space of
     [[u]_x P; [u']_x P']: for both at the epipoles it is the span of the two Cramer centres (the baseline); for u
     at the epipole of image 1 it is spanned by the centre of the second camera (and conversely).  The certified
     optimum then has cost 0, and the triangulated point is that centre (or undetermined)."""
@@ -503,11 +509,12 @@ def gen_invariance(src) -> dict:
 @checks("hartley-mundy/section-2.4.1/polynomial-method-invariant", _src("§2:4.1, §2:4 intro",
                                                                        "transformational invariance"),
         "text claim",
-        "The Polynomial method is invariant under projective transformations: tau(u, u', P, P') = "
-        "H^{-1} tau(u, u', P H^{-1}, P' H^{-1}), so it is equally valid for affine and projective reconstruction.",
         generate=gen_invariance, default_instances=12)
 def check_invariance(inst) -> Outcome:
-    """F(P H^{-1}, P' H^{-1}) is a multiple of F(P, P'), so the pencil and s(t) are the same and so is the
+    """The Polynomial method is invariant under projective transformations: tau(u, u', P, P') = H^{-1} tau(u, u', P
+    H^{-1}, P' H^{-1}), so it is equally valid for affine and projective reconstruction.
+
+    F(P H^{-1}, P' H^{-1}) is a multiple of F(P, P'), so the pencil and s(t) are the same and so is the
     optimum t; the triangulation polynomials satisfy X_H(t) ~ H X(t) identically (every 2x2 minor of
     [X_H(t), H X(t)] is the zero polynomial), so the triangulated points correspond for every t, the optimum
     included (exact)."""

@@ -99,14 +99,14 @@ def _exact_configuration_2():
 
 
 @checks("hartley-mundy/figure-2.8", _src(S5, "Fig. 2.8 and Configurations 1-2"), "figure",
-        "Configuration 1: two cameras with K = diag(700, 700, 1) one unit apart on their common optical axis; "
-        "the epipoles are at the image centres, and the centre of the sphere of points (radius 0.05) lies on the "
-        "baseline, 0.15 or 0.55 units in front of the front camera.  Configuration 2: nearly parallel cameras "
-        "(our numbers: baseline 1 across the optical axes, a rotation of about 2 degrees), epipoles far outside the "
-        "700 x 700 image.",
         examples={"the report's numbers": {}})
 def check_figure_2_8(inst) -> Outcome:
-    """Exact (rational cameras): the Cramer centres, the baseline length 1, the epipoles P c' and P' c (the image
+    """Configuration 1: two cameras with K = diag(700, 700, 1) one unit apart on their common optical axis; the epipoles
+    are at the image centres, and the centre of the sphere of points (radius 0.05) lies on the baseline, 0.15 or 0.55
+    units in front of the front camera.  Configuration 2: nearly parallel cameras (our numbers: baseline 1 across the
+    optical axes, a rotation of about 2 degrees), epipoles far outside the 700 x 700 image.
+
+    Exact (rational cameras): the Cramer centres, the baseline length 1, the epipoles P c' and P' c (the image
     centre (0, 0, 1) for Configuration 1), the sphere centres on the baseline at the stated distances from the
     front camera, in front of both cameras; for Configuration 2 the angle between the principal axes is small
     (cos > 0.999) and both epipoles lie outside the image (|x| > 350 pixels) -- at infinity here."""
@@ -138,93 +138,103 @@ def check_figure_2_8(inst) -> Outcome:
 # =================================================================================================================
 
 @checks("hartley-mundy/section-2.4.5/graph-1", _src(S5, "Graph 1"), "figure",
-        "3D error (RMS), Euclidean reconstruction, near points: Mid-point, Linear-LS and Iterative-LS are almost "
-        "indistinguishable and marginally the best.  (\"All perform almost equally\" and \"Polynomial marginally "
-        "worse\" are checked at full size by the example only: see the module docstring.)",
         examples=SEEDED)
 def check_graph_1(inst) -> Outcome:
+    """3D error (RMS), Euclidean reconstruction, near points: Mid-point, Linear-LS and Iterative-LS are almost
+    indistinguishable and marginally the best.  ("All perform almost equally" and "Polynomial marginally worse" are
+    checked at full size by the example only: see the module docstring.)
+    """
     return _outcome(te.graph_1(near_run(inst["seed"])),
                     {"Mid-point, Linear-LS and Iterative-LS are almost indistinguishable",
                      "they are (marginally) the best"})
 
 
 @checks("hartley-mundy/section-2.4.5/graph-2", _src(S5, "Graph 2"), "figure",
-        "3D error (RMS), Euclidean reconstruction, far points: from the bottom Linear-LS (Mid-point and "
-        "Iterative-LS identical with it), then Poly-Abs, then Poly and Linear-Eigen (Iterative-Eigen identical "
-        "with Linear-Eigen).  (Whether Poly and Linear-Eigen cross is not checked.)",
         examples=SEEDED)
 def check_graph_2(inst) -> Outcome:
+    """3D error (RMS), Euclidean reconstruction, far points: from the bottom Linear-LS (Mid-point and Iterative-LS
+    identical with it), then Poly-Abs, then Poly and Linear-Eigen (Iterative-Eigen identical with
+    Linear-Eigen).  (Whether Poly and Linear-Eigen cross is not checked.)
+    """
     return _outcome(te.graph_2(far_run(inst["seed"])))
 
 
 @checks("hartley-mundy/section-2.4.5/graph-3", _src(S5, "Graph 3"), "figure",
-        "Average 2D error, Euclidean reconstruction, near points: Poly-Abs performs best; Poly, Iterative-LS and "
-        "Iterative-Eigen are almost indistinguishable; Linear-Eigen, Linear-LS and Mid-point are very bad (2D and "
-        "3D error are not well correlated).",
         examples=SEEDED)
 def check_graph_3(inst) -> Outcome:
+    """Average 2D error, Euclidean reconstruction, near points: Poly-Abs performs best; Poly, Iterative-LS and
+    Iterative-Eigen are almost indistinguishable; Linear-Eigen, Linear-LS and Mid-point are very bad (2D and 3D error
+    are not well correlated).
+    """
     return _outcome(te.graph_3(near_run(inst["seed"])))
 
 
 @checks("hartley-mundy/section-2.4.5/graph-4", _src(S5, "Graph 4"), "figure",
-        "Iterative-Eigen is almost projective-invariant (its Euclidean and projective 2D error curves, over the "
-        "converged trials, are almost the same); it fails to converge occasionally in unstable situations; Poly is "
-        "exactly projective-invariant.",
         examples=SEEDED)
 def check_graph_4(inst) -> Outcome:
+    """Iterative-Eigen is almost projective-invariant (its Euclidean and projective 2D error curves, over the converged
+    trials, are almost the same); it fails to converge occasionally in unstable situations; Poly is exactly
+    projective-invariant.
+    """
     return _outcome(te.graph_4(near_run(inst["seed"])))
 
 
 @checks("hartley-mundy/section-2.4.5/graph-5", _src(S5, "Graph 5"), "figure",
-        "2D error (RMS), projective reconstruction, near points: Poly is the bottom curve, below Iterative-Eigen "
-        "and Iterative-LS; Poly-Abs performs almost identically with Poly; full Y-scale 20 pixels.  (The order of "
-        "Iterative-Eigen and Iterative-LS is not reproduced: see the module docstring.)",
         examples=SEEDED)
 def check_graph_5(inst) -> Outcome:
+    """2D error (RMS), projective reconstruction, near points: Poly is the bottom curve, below Iterative-Eigen and
+    Iterative-LS; Poly-Abs performs almost identically with Poly; full Y-scale 20 pixels.  (The order of Iterative-Eigen
+    and Iterative-LS is not reproduced: see the module docstring.)
+    """
     return _outcome(te.graph_5(near_run(inst["seed"])))
 
 
 @checks("hartley-mundy/section-2.4.5/graph-6", _src(S5, "Graph 6"), "figure",
-        "Average 2D error, projective reconstruction, near points: from the bottom Poly-Abs, Linear-Eigen, "
-        "Linear-LS, Mid-point -- non-invariance under transformations is a serious problem.",
         examples=SEEDED)
 def check_graph_6(inst) -> Outcome:
+    """Average 2D error, projective reconstruction, near points: from the bottom Poly-Abs, Linear-Eigen, Linear-LS,
+    Mid-point -- non-invariance under transformations is a serious problem.
+    """
     return _outcome(te.graph_6(near_run(inst["seed"])))
 
 
 @checks("hartley-mundy/section-2.4.5/graph-8", _src(S5, "Graph 8"), "figure",
-        "3D error, projective reconstruction, near points: Mid-point is the top curve, far above Poly-Abs from the "
-        "lowest noise level on (median 3D error, which the report says leads to the same conclusions; the RMS form "
-        "and the bottom curve are checked at full size by the example).",
         examples=SEEDED)
 def check_graph_8(inst) -> Outcome:
+    """3D error, projective reconstruction, near points: Mid-point is the top curve, far above Poly-Abs from the lowest
+    noise level on (median 3D error, which the report says leads to the same conclusions; the RMS form and the bottom
+    curve are checked at full size by the example).
+    """
     return _outcome(te.graph_8(near_run(inst["seed"]), stat="median3"),
                     {"Mid-point is the top curve, far above from the lowest noise level on"})
 
 
 @checks("hartley-mundy/section-2.4.5/graph-9", _src(S5, "Graph 9"), "figure",
-        "Affine invariance: Iterative-LS is precisely affine-invariant (its Euclidean and affine curves are "
-        "superimposed), Iterative-Eigen is not (but almost).",
         examples=SEEDED)
 def check_graph_9(inst) -> Outcome:
+    """Affine invariance: Iterative-LS is precisely affine-invariant (its Euclidean and affine curves are superimposed),
+    Iterative-Eigen is not (but almost).
+    """
     return _outcome(te.graph_9(near_run(inst["seed"])))
 
 
 @checks("hartley-mundy/section-2.4.5/configuration-2", _src(S5, "Configuration 2"), "text claim",
-        "Configuration 2 (nearly parallel cameras) is fairly benign: most of the methods work relatively well "
-        "(Euclidean frame, RMS 3D error).",
         examples=SEEDED)
 def check_configuration_2(inst) -> Outcome:
+    """Configuration 2 (nearly parallel cameras) is fairly benign: most of the methods work relatively well (Euclidean
+    frame, RMS 3D error).
+    """
     return _outcome(te.configuration_2_benign(configuration_2_run(inst["seed"])))
 
 
 @checks("hartley-mundy/section-2.4.6/graph-10", _src("§2:4.6", "Graph 10 (synthetic stand-in)"), "figure",
-        "Triangulating in a projective frame computed once from noiseless data (a synthetic calibration-jig "
-        "stand-in for the report's real images): Mid-point has a larger reconstruction error than Poly; Linear-LS, "
-        "Linear-Eigen, Iterative-LS and Iterative-Eigen are close to Poly; at the matches' own accuracy (0.02 "
-        "pixels) the error is small and it grows with the noise.",
         examples=SEEDED)
 def check_graph_10(inst) -> Outcome:
+    """Triangulating in a projective frame computed once from noiseless data (a synthetic calibration-jig stand-in for
+    the report's real images): Mid-point has a larger reconstruction error than Poly; Linear-LS, Linear-Eigen,
+    Iterative-LS and Iterative-Eigen are close to Poly; at the matches' own accuracy (0.02 pixels) the error is small
+    and it grows with the noise.
+    """
     return _outcome(te.graph_10(stand_in_run(inst["seed"])))
 
 
@@ -260,10 +270,6 @@ def _printed_timing(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-2.4.7/timing", _src("§2:4.7, §2:4.8", "the timing table and its discussion"), "table",
-        "The table's values are relative run times (larger is slower; the heading says 'relative speeds'): by it "
-        "Poly is 2.8 to 7 times slower than the non-polynomial methods, Poly-Abs 6 to 15 times, and Iterative-LS "
-        "is 14/3 times as fast as Poly.  (The measured order of the run times is benchmarks/triangulation_methods.py's, "
-        "not a timed test.)",
         examples={"the printed table": {"table": TIMING_TABLE}},
         erratum=Erratum(
             printed="Poly, Poly-Abs: 'They are a bit slower that the other methods, but by a factor of 2 or 3 only' "
@@ -274,7 +280,11 @@ def _printed_timing(inst) -> Outcome:
             errata_id="E131 seed 002 §2:4.8 timing", kind="error", printed_check=_printed_timing,
             witness={"table": TIMING_TABLE}))
 def check_timing(inst) -> Outcome:
-    """Exact ratios of the printed numbers; and the table read as run times is the only reading consistent with
+    """The table's values are relative run times (larger is slower; the heading says 'relative speeds'): by it Poly is
+    2.8 to 7 times slower than the non-polynomial methods, Poly-Abs 6 to 15 times, and Iterative-LS is 14/3 times as
+    fast as Poly.  (The measured order of the run times is benchmarks/triangulation_methods.py's, not a timed test.)
+
+    Exact ratios of the printed numbers; and the table read as run times is the only reading consistent with
     the text's 'they [Poly, Poly-Abs] are a bit slower': as times, Poly-Abs and Poly are the two largest."""
     r = _ratios(inst["table"])
     T = inst["table"]

@@ -60,12 +60,13 @@ def gen_2_27(src) -> dict:
 
 
 @checks("hartley-mundy/equation-2.27", _src(S4, "(2.27), Linear Triangulation"), "text claim",
-        "Writing u = w (u, v, 1)^T = P x and eliminating w = p_3^T x gives u p_3^T x - p_1^T x = 0 and "
-        "v p_3^T x - p_2^T x = 0; with the same for P', u' this is A x = 0 for a 4 x 4 matrix A, and x solves it iff "
-        "P x ~ u and P' x ~ u' (or P x = 0, P' x = 0).  Under P -> P H^{-1} the matrix becomes A H^{-1}.",
         generate=gen_2_27, default_instances=16, directions={"if": 4, "only_if": 4})
 def check_2_27(inst) -> Outcome:
-    """Exact: A x = 0 iff (P x = 0 or P x ~ u) and (P' x = 0 or P' x ~ u') (the right side computed from the
+    """Writing u = w (u, v, 1)^T = P x and eliminating w = p_3^T x gives u p_3^T x - p_1^T x = 0 and v p_3^T x - p_2^T x
+    = 0; with the same for P', u' this is A x = 0 for a 4 x 4 matrix A, and x solves it iff P x ~ u and P' x ~ u' (or P
+    x = 0, P' x = 0).  Under P -> P H^{-1} the matrix becomes A H^{-1}.
+
+    Exact: A x = 0 iff (P x = 0 or P x ~ u) and (P' x = 0 or P' x ~ u') (the right side computed from the
     images, not from A); and A(P H^{-1}, P' H^{-1}) = A H^{-1} entry by entry."""
     P1, P2, u1, u2, x, H = (inst[k] for k in ("P1", "P2", "u1", "u2", "x", "H"))
     A = tm.linear_equations(P1, P2, u1, u2)
@@ -124,12 +125,13 @@ def float_noise_free(inst) -> FloatOutcome:
 
 
 @checks("hartley-mundy/section-2.4/noise-free", _src("§2:4", "introduction"), "text claim",
-        "In the absence of noise, triangulation is trivial: the two rays meet, and every method (Linear-LS, "
-        "Linear-Eigen, Iterative-LS, Mid-point, Poly, Poly-Abs; Iterative-Eigen in float) returns the true point "
-        "(Linear-LS, Iterative-LS and Mid-point only when it is finite: they write x = (x, y, z, 1)).",
         generate=gen_noise_free, default_instances=5, float_check=float_noise_free)
 def check_noise_free(inst) -> Outcome:
-    """Exact answers compared with the true X projectively; Poly's certified minimum is 0 with the triangulated
+    """In the absence of noise, triangulation is trivial: the two rays meet, and every method (Linear-LS, Linear-Eigen,
+    Iterative-LS, Mid-point, Poly, Poly-Abs; Iterative-Eigen in float) returns the true point (Linear-LS, Iterative-LS
+    and Mid-point only when it is finite: they write x = (x, y, z, 1)).
+
+    Exact answers compared with the true X projectively; Poly's certified minimum is 0 with the triangulated
     point exactly X; Poly-Abs's certified minimum is 0."""
     pts = _exact_points(inst)
     p = Parts({"at_infinity": inst["X"][3] == 0})
@@ -178,33 +180,35 @@ def gen_projective(src) -> dict:
 
 @checks("hartley-mundy/section-2.4.4/linear-ls-affine-invariant", _src(S4, "Linear-LS, Discussion"),
         "text claim",
-        "Linear-LS is affine-invariant: for an affine H, x = (x, y, z, 1) and H x = (x', y', z', 1) give the same "
-        "error ||A x|| = ||(A H^{-1})(H x)||, so the minimisers correspond.",
         generate=gen_affine, default_instances=10)
 def check_linear_ls_affine(inst) -> Outcome:
-    """Exact: Linear-LS in the frame (P H^{-1}, P' H^{-1}) returns exactly H x (rational vectors)."""
+    """Linear-LS is affine-invariant: for an affine H, x = (x, y, z, 1) and H x = (x', y', z', 1) give the same error
+    ||A x|| = ||(A H^{-1})(H x)||, so the minimisers correspond.
+
+    Exact: Linear-LS in the frame (P H^{-1}, P' H^{-1}) returns exactly H x (rational vectors)."""
     return _verdict_outcome(inst, {"Linear-LS": True})
 
 
 @checks_under("hartley-mundy/section-2.4.4/linear-not-projective-invariant", _src(S4, "Linear-LS, Discussion"),
               "text claim",
-              "Neither linear method is projective-invariant: for noisy data and a projective H, neither ||x|| = 1 "
-              "(Linear-Eigen) nor x = (x, y, z, 1) (Linear-LS) is preserved, and the transformed problem's solution "
-              "is not H x.",
               hypothesis=ins.noisy, generate=gen_projective, default_instances=8)
 def check_linear_not_projective(inst) -> Outcome:
-    """Exact certificates: Linear-LS's rational answers differ projectively; for Linear-Eigen x is not an
+    """Neither linear method is projective-invariant: for noisy data and a projective H, neither ||x|| = 1
+    (Linear-Eigen) nor x = (x, y, z, 1) (Linear-LS) is preserved, and the transformed problem's solution is not H x.
+
+    Exact certificates: Linear-LS's rational answers differ projectively; for Linear-Eigen x is not an
     eigenvector of H^T H (a 2 x 2 minor nonzero in Q(lambda)), so H x is not an eigenvector of N_H."""
     return _verdict_outcome(inst, {"Linear-LS": False, "Linear-Eigen": False})
 
 
 @checks_under("hartley-mundy/section-2.4.4/linear-eigen-not-affine-invariant", _src(S4, "Linear-LS, Discussion"),
               "text claim",
-              "Linear-Eigen is not affine-invariant (||x|| = 1 is not preserved by an affine H); it is invariant "
-              "exactly when H^T H is a multiple of I (the answer is then H x), e.g. a rotation about the origin.",
               hypothesis=ins.noisy, generate=gen_affine_rotation, default_instances=8)
 def check_linear_eigen_affine(inst) -> Outcome:
-    """Exact: on the generated affine H, x is not an eigenvector of H^T H; on a scaled rotation O = 3 [[R, 0], [0,
+    """Linear-Eigen is not affine-invariant (||x|| = 1 is not preserved by an affine H); it is invariant exactly when
+    H^T H is a multiple of I (the answer is then H x), e.g. a rotation about the origin.
+
+    Exact: on the generated affine H, x is not an eigenvector of H^T H; on a scaled rotation O = 3 [[R, 0], [0,
     1]] (O^T O = 9 I) the transformed least eigenvector is O x (a root of N_O's characteristic polynomial,
     isolated as its least root)."""
     out = _verdict_outcome(inst, {"Linear-Eigen": False})
@@ -220,12 +224,13 @@ def gen_infinity(src) -> dict:
 
 @checks("hartley-mundy/section-2.4.4/linear-ls-points-at-infinity", _src(S4, "Linear-LS, Discussion"),
         "text claim",
-        "Linear-LS assumes the solution is not at infinity: for a point at infinity seen without noise, "
-        "Linear-Eigen returns it exactly, while Linear-LS has no exact solution (A x = 0 has none with x_4 = 1) and "
-        "not even a unique least-squares one (A_3 d = 0 for the point's direction d).",
         generate=gen_infinity, default_instances=8)
 def check_points_at_infinity(inst) -> Outcome:
-    """Exact: A X = 0 for the true X = (d, 0) and the kernel of A is the line of X, so no (y, 1) solves A x = 0;
+    """Linear-LS assumes the solution is not at infinity: for a point at infinity seen without noise, Linear-Eigen
+    returns it exactly, while Linear-LS has no exact solution (A x = 0 has none with x_4 = 1) and not even a unique
+    least-squares one (A_3 d = 0 for the point's direction d).
+
+    Exact: A X = 0 for the true X = (d, 0) and the kernel of A is the line of X, so no (y, 1) solves A x = 0;
     A_3 d = 0, so A_3 has rank <= 2 and the least-squares solutions of A_3 y = -a_4 form a line or more; one of them
     (the normal equations solved with free variables 0) has a nonzero residual."""
     P1, P2, u1, u2, X = (inst[k] for k in ("P1", "P2", "u1", "u2", "X"))
@@ -253,11 +258,12 @@ def check_points_at_infinity(inst) -> Outcome:
 
 @checks("hartley-mundy/section-2.4.4/iterative-ls-affine-invariant", _src(S4, "Iterative Linear Methods"),
         "text claim",
-        "Iterative-LS is affine-invariant, just as Linear-LS is: the weights w = p_3^T x are unchanged "
-        "((p_3^T H^{-1})(H x) = p_3^T x) and each weighted step is Linear-LS.",
         generate=gen_affine, default_instances=8)
 def check_iterative_ls_affine(inst) -> Outcome:
-    """Exact: the iterates x_0 .. x_3 of both frames correspond one by one, and so do the weights."""
+    """Iterative-LS is affine-invariant, just as Linear-LS is: the weights w = p_3^T x are unchanged ((p_3^T H^{-1})(H
+    x) = p_3^T x) and each weighted step is Linear-LS.
+
+    Exact: the iterates x_0 .. x_3 of both frames correspond one by one, and so do the weights."""
     out = _verdict_outcome(inst, {"Iterative-LS": True})
     P1, P2, u1, u2, H = (inst[k] for k in ("P1", "P2", "u1", "u2", "H"))
     it = tm.iterative_ls(P1, P2, u1, u2, 2)
@@ -269,10 +275,11 @@ def check_iterative_ls_affine(inst) -> Outcome:
 
 @checks_under("hartley-mundy/section-2.4.4/iterative-not-projective-invariant", _src(S4, "Iterative Linear Methods"),
               "text claim",
-              "Iterative-LS and Iterative-Eigen are not projective-invariant.",
               hypothesis=ins.noisy, generate=gen_projective, default_instances=8)
 def check_iterative_projective(inst) -> Outcome:
-    """Iterative-LS exactly (an iterate does not correspond); Iterative-Eigen in float64 (the back-transformed
+    """Iterative-LS and Iterative-Eigen are not projective-invariant.
+
+    Iterative-LS exactly (an iterate does not correspond); Iterative-Eigen in float64 (the back-transformed
     answers differ by more than 1e-6, rounding being ~1e-13)."""
     return _verdict_outcome(inst, {"Iterative-LS": False, "Iterative-Eigen": False})
 
@@ -289,12 +296,13 @@ def _off_principal_planes(inst) -> bool:
 
 
 @checks_under("hartley-mundy/section-2.4.4/iterative-weights", _src(S4, "Iterative Linear Methods"), "text claim",
-              "Dividing the equations (2.27) of view k by w_k = p_3^(k)T x turns their residuals at x into the image "
-              "errors: (u p_3^T x - p_1^T x) / w = -(p_1^T x / p_3^T x - u); so at a fixed point of the iteration the "
-              "weighted error is precisely the image error of (2.22).",
               hypothesis=_off_principal_planes, generate=gen_weights, default_instances=10)
 def check_iterative_weights(inst) -> Outcome:
-    """Exact: the weighted A, evaluated at x with the weights of x, equals minus the reprojection residuals, and
+    """Dividing the equations (2.27) of view k by w_k = p_3^(k)T x turns their residuals at x into the image errors: (u
+    p_3^T x - p_1^T x) / w = -(p_1^T x / p_3^T x - u); so at a fixed point of the iteration the weighted error is
+    precisely the image error of (2.22).
+
+    Exact: the weighted A, evaluated at x with the weights of x, equals minus the reprojection residuals, and
     its squared norm is d(u, P x)^2 + d(u', P' x)^2."""
     P1, P2, u1, u2, x = (inst[k] for k in ("P1", "P2", "u1", "u2", "x"))
     w = tm.view_weights(P1, P2, x)
@@ -376,11 +384,12 @@ def gen_distinct(src) -> dict:
 
 @checks_under("hartley-mundy/section-2.4.4/iterative-methods-distinct", _src(S4, "Iterative Linear Methods"),
               "text claim",
-              "Iterative-LS, Iterative-Eigen and LM (direct minimisation of (2.22)) are three distinct methods: the "
-              "minimiser of (2.22) is a fixed point of neither iteration.",
               hypothesis=_finite_optimum, generate=gen_distinct, default_instances=5, float_check=float_distinct)
 def check_distinct(inst) -> Outcome:
-    """Certified (Arb intervals around the exactly certified optimum of (2.22)): Iterative-LS's weighted normal
+    """Iterative-LS, Iterative-Eigen and LM (direct minimisation of (2.22)) are three distinct methods: the minimiser of
+    (2.22) is a fixed point of neither iteration.
+
+    Certified (Arb intervals around the exactly certified optimum of (2.22)): Iterative-LS's weighted normal
     equations and Iterative-Eigen's eigenvector condition both fail at the optimum (:func:`fixed_point_certificates`);
     the float check compares the two iterations' fixed points."""
     c = fixed_point_certificates(inst)
@@ -401,12 +410,13 @@ def gen_mid_point(src) -> dict:
 
 
 @checks("hartley-mundy/section-2.4.4/mid-point-common-perpendicular", _src(S4, "Mid-point method"), "text claim",
-        "Writing P = [M | -M c], the ray of u is c + alpha M^{-1} u; the least-squares solution of alpha M^{-1} u - "
-        "alpha' M'^{-1} u' = c' - c minimises the squared distance between the two rays, so its two points are the "
-        "feet of the common perpendicular, whose mid-point the method returns.",
         generate=gen_mid_point, default_instances=10)
 def check_mid_point(inst) -> Outcome:
-    """Exact: every point of the ray projects to u (P (c + alpha d; 1) = alpha u); q' - q is orthogonal to both
+    """Writing P = [M | -M c], the ray of u is c + alpha M^{-1} u; the least-squares solution of alpha M^{-1} u - alpha'
+    M'^{-1} u' = c' - c minimises the squared distance between the two rays, so its two points are the feet of the
+    common perpendicular, whose mid-point the method returns.
+
+    Exact: every point of the ray projects to u (P (c + alpha d; 1) = alpha u); q' - q is orthogonal to both
     directions; and for other (alpha, alpha') the squared distance is larger by exactly |(alpha - a) d -
     (alpha' - a') d'|^2 (the least-squares Pythagoras identity)."""
     P1, P2, u1, u2 = (inst[k] for k in ("P1", "P2", "u1", "u2"))
@@ -439,11 +449,12 @@ def _mid_point_defined(inst) -> bool:
 
 
 @checks_under("hartley-mundy/section-2.4.4/mid-point-not-invariant", _src(S4, "Mid-point method"), "text claim",
-              "The Mid-point method is neither affine nor projective invariant (perpendicular and mid-point are not "
-              "affine concepts).",
               hypothesis=_mid_point_defined, generate=gen_mid_point_invariance, default_instances=8)
 def check_mid_point_not_invariant(inst) -> Outcome:
-    """Exact: the rational mid-points of the two frames do not correspond (H affine or projective)."""
+    """The Mid-point method is neither affine nor projective invariant (perpendicular and mid-point are not affine
+    concepts).
+
+    Exact: the rational mid-points of the two frames do not correspond (H affine or projective)."""
     try:
         return _verdict_outcome(inst, {"Mid-point": False})
     except CameraError as e:  # unreachable under the hypothesis
@@ -463,13 +474,14 @@ def gen_abs_normal_form(src) -> dict:
 
 
 @checks("hartley-mundy/section-2.4.4/poly-abs-derivative", _src(S4, "Poly-Abs, s_2'(t)"), "text claim",
-        "For s_2(t) = |t| / sqrt(1 + f^2 t^2) + |ct + d| / sqrt((at + b)^2 + f'^2 (ct + d)^2), away from t = 0 and "
-        "ct + d = 0: s_2'(t) = omega_1 / (1 + f^2 t^2)^(3/2) - omega_2 (ad - bc)(at + b) / ((at + b)^2 + "
-        "f'^2 (ct + d)^2)^(3/2), omega_1, omega_2 the signs of t and ct + d.",
         generate=gen_abs_normal_form, default_instances=10, expected="proved",
         proof="hartley_mundy_section_2_4_4_poly_abs_derivative")
 def check_abs_derivative(inst) -> Outcome:
-    """On the instance: the printed bases are D_1 = 1 + f^2 t^2 and D_2, and the printed numerators are the
+    """For s_2(t) = |t| / sqrt(1 + f^2 t^2) + |ct + d| / sqrt((at + b)^2 + f'^2 (ct + d)^2), away from t = 0 and ct + d
+    = 0: s_2'(t) = omega_1 / (1 + f^2 t^2)^(3/2) - omega_2 (ad - bc)(at + b) / ((at + b)^2 + f'^2 (ct + d)^2)^(3/2),
+    omega_1, omega_2 the signs of t and ct + d.
+
+    On the instance: the printed bases are D_1 = 1 + f^2 t^2 and D_2, and the printed numerators are the
     general B_k = n_k' D_k - n_k D_k'/2 (:mod:`~exactchiral.estimation.triangulation_abs`) of the normal form, where
     n_1 = -t (so omega_1 = sign(t) = -sign(n_1) and the printed 1 is -B_1 = 1) and n_2 = ct + d.  The derivative
     identity itself is the proof's."""
@@ -482,14 +494,15 @@ def check_abs_derivative(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-2.4.4/poly-abs-octic", _src(S4, "Poly-Abs, the squared equation"), "text claim",
-        "Setting s_2' = 0, separating the terms and squaring gives 1/(1 + f^2 t^2)^3 = (ad - bc)^2 (at + b)^2 / "
-        "((at + b)^2 + f'^2 (ct + d)^2)^3, i.e. the polynomial ((at+b)^2 + f'^2 (ct+d)^2)^3 - (ad-bc)^2 (at+b)^2 "
-        "(1 + f^2 t^2)^3 of degree 8 (exactly 8 iff a f (ad - bc) != 0; leading coefficient -a^2 f^6 (ad - bc)^2), "
-        "which is B_1^2 D_2^3 - B_2^2 D_1^3 of the general pencil.",
         generate=gen_abs_normal_form, default_instances=10, expected="proved",
         proof="hartley_mundy_section_2_4_4_poly_abs_octic")
 def check_abs_octic(inst) -> Outcome:
-    """On the instance: the printed octic equals B_1^2 D_2^3 - B_2^2 D_1^3 of the normal form's s_2; its t^8
+    """Setting s_2' = 0, separating the terms and squaring gives 1/(1 + f^2 t^2)^3 = (ad - bc)^2 (at + b)^2 / ((at +
+    b)^2 + f'^2 (ct + d)^2)^3, i.e. the polynomial ((at+b)^2 + f'^2 (ct+d)^2)^3 - (ad-bc)^2 (at+b)^2 (1 + f^2 t^2)^3 of
+    degree 8 (exactly 8 iff a f (ad - bc) != 0; leading coefficient -a^2 f^6 (ad - bc)^2), which is B_1^2 D_2^3 - B_2^2
+    D_1^3 of the general pencil.
+
+    On the instance: the printed octic equals B_1^2 D_2^3 - B_2^2 D_1^3 of the normal form's s_2; its t^8
     coefficient is -a^2 f^6 (ad - bc)^2 and its degree is 8 iff a f (ad - bc) != 0."""
     a, b, c, d, f, fp = (inst[k] for k in ("a", "b", "c", "d", "f", "fp"))
     g = tabs.special_octic(a, b, c, d, f, fp)
@@ -535,9 +548,6 @@ def _printed_abs(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-2.4.4/poly-abs-algorithm", _src(S4, "Poly-Abs, last sentence"), "algorithm",
-        "The global minimum of s_2 over the projective line of t is its least value at the real roots of the octic, "
-        "at the points where s_2 is not differentiable (t = 0 and t = -d/c: u or u' on the epipolar line, a "
-        "correction that leaves one point where it is) and at t = oo.",
         generate=gen_abs, default_instances=14,
         erratum=Erratum(
             printed="We evaluate s_2(t) at the roots of this polynomial to find the global minimum of s_2(t).",
@@ -548,7 +558,11 @@ def _printed_abs(inst) -> Outcome:
             witness={"normal_form": {"a": fmpq(3), "b": fmpq(2), "c": fmpq(4), "d": fmpq(3), "f": fmpq(1),
                                      "fp": fmpq(1)}}))
 def check_abs_algorithm(inst) -> Outcome:
-    """The certified minimum over the candidates (roots, kinks, oo; Arb enclosures, exact comparison of kinks) is
+    """The global minimum of s_2 over the projective line of t is its least value at the real roots of the octic, at the
+    points where s_2 is not differentiable (t = 0 and t = -d/c: u or u' on the epipolar line, a correction that leaves
+    one point where it is) and at t = oo.
+
+    The certified minimum over the candidates (roots, kinks, oo; Arb enclosures, exact comparison of kinks) is
     not above s_2 anywhere on a rational grid of 61 points (enclosures), and s_2 is monotone between consecutive
     candidates because s_2' vanishes only at roots of the octic (the argument in
     :mod:`exactchiral.estimation.triangulation_abs`)."""
@@ -598,13 +612,13 @@ def _table_defined(inst) -> bool:
 
 
 @checks_under("hartley-mundy/section-2.4.8/invariance", _src("§2:4.8", "summary of the methods"), "text claim",
-              "Poly and Poly-Abs are affine- and projective-invariant; Linear-LS and Iterative-LS are affine- but not "
-              "projective-invariant; Linear-Eigen, Iterative-Eigen and Mid-point are neither.  (Not in the seed: "
-              "under the report's Euclidean transformations -- similarities -- all are invariant except Linear-Eigen "
-              "and Iterative-Eigen.)",
               hypothesis=_table_defined, generate=gen_table, default_instances=3)
 def check_table(inst) -> Outcome:
-    """Each of the 21 (class, method) cells on one noisy instance with a random H of each class, by
+    """Poly and Poly-Abs are affine- and projective-invariant; Linear-LS and Iterative-LS are affine- but not
+    projective-invariant; Linear-Eigen, Iterative-Eigen and Mid-point are neither.  (Not in the seed: under the report's
+    Euclidean transformations -- similarities -- all are invariant except Linear-Eigen and Iterative-Eigen.)
+
+    Each of the 21 (class, method) cells on one noisy instance with a random H of each class, by
     :func:`~exactchiral.estimation.triangulation_invariance.invariance_verdict` (exact but Iterative-Eigen)."""
     p = Parts()
     table = {}

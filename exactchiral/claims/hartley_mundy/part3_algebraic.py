@@ -41,11 +41,12 @@ def gen_lines_two_views(src) -> dict:
 
 
 @checks("hartley-mundy/equation-3.14", _src("(3.14)"), "text claim",
-        "For four lines seen as l_i <-> l'_i in two views, with u_ij = l_i x l_j and u'_ij = l'_i x l'_j, "
-        "|l_i l_j| = k u'_ij^T F u_ij with a constant k (Carlsson).",
         generate=gen_lines_two_views, default_instances=10, proof="hartley_mundy_equation_3_14", expected="proved")
 def check_3_14(inst) -> Outcome:
-    """With F = (5.19)(P, P') and each 3-D line given by its back-projected planes (P^T l_i, P'^T l'_i) in the order
+    """For four lines seen as l_i <-> l'_i in two views, with u_ij = l_i x l_j and u'_ij = l'_i x l'_j, |l_i l_j| = k
+    u'_ij^T F u_ij with a constant k (Carlsson).
+
+    With F = (5.19)(P, P') and each 3-D line given by its back-projected planes (P^T l_i, P'^T l'_i) in the order
     of (3.3), |l_i l_j| = -u'_ij^T F u_ij for all six pairs (k = -1), also after rescaling every image line by a
     random factor (both sides are linear in each image line)."""
     P, P2 = inst["P"].matrix, inst["P2"].matrix
@@ -64,11 +65,12 @@ def check_3_14(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-3.3/image-invariant", _src("image form of (3.7)"), "text claim",
-        "The invariant (3.7) can be written entirely in image coordinates and F: I = (u'12^T F u12 u'34^T F u34, "
-        "u'13^T F u13 u'24^T F u24, u'14^T F u14 u'23^T F u23).",
         generate=gen_lines_two_views, default_instances=10)
 def check_image_invariant(inst) -> Outcome:
-    """The image formula (with F from (5.19), image lines and F rescaled at random) is proportional to (3.7)
+    """The invariant (3.7) can be written entirely in image coordinates and F: I = (u'12^T F u12 u'34^T F u34, u'13^T F
+    u13 u'24^T F u24, u'14^T F u14 u'23^T F u23).
+
+    The image formula (with F from (5.19), image lines and F rescaled at random) is proportional to (3.7)
     computed from the 3-D lines' points (nonzero unless the configuration is degenerate)."""
     F = fundamental_matrix(inst["P"], inst["P2"]) * inst["scales"][0]
     l1 = [pair[0] * inst["scales"][k] for k, pair in enumerate(inst["images"])]
@@ -93,8 +95,6 @@ def printed_3_15(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-3.15", _src("(3.15)"), "text claim",
-        "For six points and l_ij the line x_i x_j, I_1(l12, l45, l13, l46) = |l12 l45||l13 l46| / (|l12 l46||l13 l45|) "
-        "is a projective invariant.",
         generate=gen_six_two_views, default_instances=10,
         erratum=Erratum(
             printed="I_1(l12, l45, l13, l46) = |l12 l45||l13 l46| / (|l12 l46||l13 l45|) (3.15)",
@@ -105,7 +105,10 @@ def printed_3_15(inst) -> Outcome:
             witness=lambda: {"points": [Vector(v) for v in ([1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1],
                                                             [1, 1, 1, 1], [1, 2, 3, 4])]}))
 def check_3_15(inst) -> Outcome:
-    """The corrected statement: the ratio equals I_2(l12, l45, l13, l46) and I_1(l12, l45, l46, l13), is unchanged
+    """For six points and l_ij the line x_i x_j, I_1(l12, l45, l13, l46) = |l12 l45||l13 l46| / (|l12 l46||l13 l45|) is
+    a projective invariant.
+
+    The corrected statement: the ratio equals I_2(l12, l45, l13, l46) and I_1(l12, l45, l46, l13), is unchanged
     by a collineation, and equals b/c."""
     pts = inst["points"]
     L = da.six_point_lines(pts)
@@ -121,12 +124,13 @@ def check_3_15(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-3.16", _src("(3.16)"), "text claim",
-        "The six-point invariant (3.15) in image coordinates: with u_{ij:kl} = (u_i x u_j) x (u_k x u_l), "
-        "I(x_1..x_6) = [u'_{12:45}^T F u_{12:45} u'_{13:46}^T F u_{13:46}] / [u'_{12:46}^T F u_{12:46} "
-        "u'_{13:45}^T F u_{13:45}] (formula (30) of Carlsson).",
         generate=gen_six_two_views, default_instances=10)
 def check_3_16(inst) -> Outcome:
-    """(3.16) from the images (F by (5.19), image points rescaled) equals (3.15) computed from the 3-D points."""
+    """The six-point invariant (3.15) in image coordinates: with u_{ij:kl} = (u_i x u_j) x (u_k x u_l), I(x_1..x_6) =
+    [u'_{12:45}^T F u_{12:45} u'_{13:46}^T F u_{13:46}] / [u'_{12:46}^T F u_{12:46} u'_{13:45}^T F u_{13:45}] (formula
+    (30) of Carlsson).
+
+    (3.16) from the images (F by (5.19), image points rescaled) equals (3.15) computed from the 3-D points."""
     A, B = inst["P"], inst["P2"]
     us = [(A.matrix @ x) * (k + 2) for k, x in enumerate(inst["points"])]
     vs = [(B.matrix @ x) * (3 - k if k != 3 else 7) for k, x in enumerate(inst["points"])]
@@ -154,11 +158,12 @@ def _all_ratios(x):
 
 
 @checks("hartley-mundy/section-3.3/six-point-count", _src("after (3.16)"), "text claim",
-        "Since l12, l13 meet (in x_1) and l45, l46 meet (in x_4), the four lines of (3.15) carry only one invariant; "
-        "other ways of joining the points give more, three independent invariants of six points in total.",
         generate=gen_six_two_views, default_instances=3)
 def check_count(inst) -> Outcome:
-    """The vector (3.7) of (l12, l45, l13, l46) has its middle component |l12 l13||l45 l46| = 0 and the other two
+    """Since l12, l13 meet (in x_1) and l45, l46 meet (in x_4), the four lines of (3.15) carry only one invariant; other
+    ways of joining the points give more, three independent invariants of six points in total.
+
+    The vector (3.7) of (l12, l45, l13, l46) has its middle component |l12 l13||l45 l46| = 0 and the other two
     nonzero (one ratio); the 60 ratios of (3.15)'s shape over all choices of the two meeting pairs have Jacobian
     rank 3 in the 24 coordinates."""
     L = da.six_point_lines(inst["points"])

@@ -30,11 +30,11 @@ def gen_any_configuration(src) -> dict:
 
 
 @checks("hartley-mundy/equation-3.1", Source("002", S31, "(3.1)"), "text claim",
-        "The number of invariants of a configuration of points and lines in P^3 is at least 3 #points + 4 #lines - "
-        "15.",
         generate=gen_any_configuration, default_instances=12)
 def check_bound(inst) -> Outcome:
-    """The exact count dim - rank(orbit Jacobian) at the drawn configuration is compared with (3.1); the count
+    """The number of invariants of a configuration of points and lines in P^3 is at least 3 #points + 4 #lines - 15.
+
+    The exact count dim - rank(orbit Jacobian) at the drawn configuration is compared with (3.1); the count
     at a random configuration is the generic one when the rank is 15 (and a lower bound otherwise)."""
     p, l = inst["p"], inst["l"]
     count = invariant_count(inst["points"], inst["lines"])
@@ -53,11 +53,12 @@ def check_listed_configurations(_inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-3.1/configurations", Source("002", S31, "text after (3.1)"), "text claim",
-        "By (3.1), invariants exist for 6 points, 4 points + a line, 3 points + 2 lines, 2 points + 3 lines or 4 "
-        "lines: exactly the configurations with a positive bound none of whose sub-configurations has one.",
         examples={"printed list": {}})
 def check_configurations(inst) -> Outcome:
-    """Enumerate (points, lines) up to (8, 6) with 3p + 4l - 15 > 0 and keep the minimal ones."""
+    """By (3.1), invariants exist for 6 points, 4 points + a line, 3 points + 2 lines, 2 points + 3 lines or 4 lines:
+    exactly the configurations with a positive bound none of whose sub-configurations has one.
+
+    Enumerate (points, lines) up to (8, 6) with 3p + 4l - 15 > 0 and keep the minimal ones."""
     return check_listed_configurations(inst)
 
 
@@ -68,12 +69,12 @@ def gen_table_configuration(src) -> dict:
 
 @checks("hartley-mundy/section-3.1/invariant-counts", Source("002", "§3:1, §3:1.1, §3:1.2, §3:2",
                                                           "numbers of invariants"), "text claim",
-        "The actual numbers of independent invariants: 6 points 3, 4 points + 1 line 1, 3 points + 2 lines 2, "
-        "4 lines 2 (one more than (3.1), because of an isotropy); 2 points + 3 lines is not discussed (its count "
-        "is 3).",
         generate=gen_table_configuration, default_instances=10)
 def check_counts(inst) -> Outcome:
-    """The exact count at a random configuration of the drawn type equals the stated number (for 2 points +
+    """The actual numbers of independent invariants: 6 points 3, 4 points + 1 line 1, 3 points + 2 lines 2, 4 lines 2
+    (one more than (3.1), because of an isotropy); 2 points + 3 lines is not discussed (its count is 3).
+
+    The exact count at a random configuration of the drawn type equals the stated number (for 2 points +
     3 lines, the computed 3 equals the bound); the orbit rank is 15, or 14 for four lines."""
     p, l = inst["p"], inst["l"]
     count = invariant_count(inst["points"], inst["lines"])
@@ -90,9 +91,10 @@ def gen_planar(src) -> dict:
 
 
 @checks("hartley-mundy/section-3.1.1/planar-count", Source("002", "§3:1.1", "5 points in P^2"), "text claim",
-        "Five points in general position in P^2 have two independent invariants (the planar analogue: 10 "
-        "parameters, 8 for PGL(3)).",
         generate=gen_planar, default_instances=6)
 def check_planar_count(inst) -> Outcome:
+    """Five points in general position in P^2 have two independent invariants (the planar analogue: 10 parameters, 8 for
+    PGL(3)).
+    """
     count = invariant_count(inst["points"], n=2)
     return Outcome(count == 2, "" if count == 2 else f"count {count}", {"count": count})

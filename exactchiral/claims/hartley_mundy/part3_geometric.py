@@ -72,11 +72,12 @@ def gen_coplanarity(src) -> dict:
 
 
 @checks("hartley-mundy/proposition-3.4", Source("002", S, "Proposition 3.4"), "proposition",
-        "Four points x_i seen as u_i <-> u'_i in two views with epipoles p, p' (no image point an epipole) lie in a "
-        "plane iff a 2D projective transformation takes u_1, u_2, u_3, u_4, p to u'_1, u'_2, u'_3, u'_4, p'.",
         generate=gen_coplanarity, default_instances=16, hypothesis=_hypothesis, directions={"if": 4, "only_if": 4})
 def check_prop_3_4(inst) -> Outcome:
-    """T is the unique map with T u_i ≈ u'_i (i = 1, 2, 3) and T p ≈ p'; the test (T u_4) x u'_4 = 0 against
+    """Four points x_i seen as u_i <-> u'_i in two views with epipoles p, p' (no image point an epipole) lie in a plane
+    iff a 2D projective transformation takes u_1, u_2, u_3, u_4, p to u'_1, u'_2, u'_3, u'_4, p'.
+
+    T is the unique map with T u_i ≈ u'_i (i = 1, 2, 3) and T p ≈ p'; the test (T u_4) x u'_4 = 0 against
     the 3-D truth det[x_1; x_2; x_3; x_4] = 0, both ways."""
     im = _images(inst)
     try:
@@ -94,11 +95,12 @@ def gen_fig31(src) -> dict:
 
 
 @checks("hartley-mundy/figure-3.1", _src("Fig. 3.1"), "figure",
-        "With T the transfer u_i -> u'_i, p -> p' of three points, the intersection of lambda' with the "
-        "transferred line T lambda is the image in view 2 of the point where L meets the plane of the three points.",
         generate=gen_fig31, default_instances=10, hypothesis=_hypothesis_transfer)
 def check_fig_3_1(inst) -> Outcome:
-    """lambda' x T^{-T} lambda ≈ P' (L ∩ plane(x_1, x_2, x_3)), the latter computed in P^3."""
+    """With T the transfer u_i -> u'_i, p -> p' of three points, the intersection of lambda' with the transferred line T
+    lambda is the image in view 2 of the point where L meets the plane of the three points.
+
+    lambda' x T^{-T} lambda ≈ P' (L ∩ plane(x_1, x_2, x_3)), the latter computed in P^3."""
     im = _images(inst)
     try:
         q = gq.line_meets_plane_image(im["us"], im["vs"], im["p"], im["pp"], im["l1"][0], im["l2"][0])
@@ -115,12 +117,13 @@ def gen_fig32(src) -> dict:
 
 
 @checks("hartley-mundy/figure-3.2", _src("Fig. 3.2 (three points and two lines)"), "figure",
-        "For three points and two lines: u'_1, u'_2, u'_3, A' ∩ A'' and B' ∩ B'' (A'', B'' the lines A, B "
-        "transferred by H) are the images of five coplanar points, and their two 2D projective invariants are "
-        "invariants of the three points and two lines.",
         generate=gen_fig32, default_instances=10, hypothesis=_hypothesis_transfer)
 def check_fig_3_2(inst) -> Outcome:
-    """The five image points are the images of x_1, x_2, x_3, A ∩ pi, B ∩ pi (pi the plane of x_1, x_2, x_3);
+    """For three points and two lines: u'_1, u'_2, u'_3, A' ∩ A'' and B' ∩ B'' (A'', B'' the lines A, B transferred by
+    H) are the images of five coplanar points, and their two 2D projective invariants are invariants of the three points
+    and two lines.
+
+    The five image points are the images of x_1, x_2, x_3, A ∩ pi, B ∩ pi (pi the plane of x_1, x_2, x_3);
     their five planar pencil cross ratios equal those of the five coplanar points of P^3 (brackets
     det[p; q; r; x_4], x_4 off the plane), so they do not depend on the views."""
     im = _images(inst)
@@ -141,12 +144,13 @@ def gen_fig33(src) -> dict:
 
 
 @checks("hartley-mundy/figure-3.3", _src("Fig. 3.3 (four points and one line)"), "figure",
-        "For four points and a line: mapping A by the transfers H_j (p -> p', u_i -> u'_i for i != j) gives lines "
-        "A''_j whose intersections with A' have a cross ratio that is an invariant of the four points and the line: "
-        "the cross ratio of the points where the line meets the four planes of three of the points.",
         generate=gen_fig33, default_instances=10, hypothesis=_hypothesis_transfer)
 def check_fig_3_3(inst) -> Outcome:
-    """q_j = A' x H_j^{-T} A ≈ P' Q_j with Q_j = L ∩ plane(x_i, i != j); cr(q_1, q_2; q_3, q_4) equals the 3-D
+    """For four points and a line: mapping A by the transfers H_j (p -> p', u_i -> u'_i for i != j) gives lines A''_j
+    whose intersections with A' have a cross ratio that is an invariant of the four points and the line: the cross ratio
+    of the points where the line meets the four planes of three of the points.
+
+    q_j = A' x H_j^{-T} A ≈ P' Q_j with Q_j = L ∩ plane(x_i, i != j); cr(q_1, q_2; q_3, q_4) equals the 3-D
     cr(Q_1, Q_2; Q_3, Q_4)."""
     im = _images(inst)
     try:
@@ -180,11 +184,12 @@ def _six_line_affine(x):
 
 
 @checks("hartley-mundy/section-3.2/six-points", _src("Six Points"), "text claim",
-        "For six points, the line through two of them reduces to four points and one line; with the two points "
-        "defining the line this gives six points on A', from which three independent cross ratios are extracted.",
         generate=gen_six, default_instances=8, hypothesis=_hypothesis_transfer)
 def check_six_points(inst) -> Outcome:
-    """The six points q_1..q_4, u'_5, u'_6 on A' (A = u_5 x u_6): the cross ratios cr(u'_5, u'_6; q_j, q_k) equal
+    """For six points, the line through two of them reduces to four points and one line; with the two points defining
+    the line this gives six points on A', from which three independent cross ratios are extracted.
+
+    The six points q_1..q_4, u'_5, u'_6 on A' (A = u_5 x u_6): the cross ratios cr(u'_5, u'_6; q_j, q_k) equal
     their 3-D counterparts on the line x_5 x_6, and three of them have Jacobian rank 3 in the 24 point
     coordinates (exact)."""
     im = _images(inst)

@@ -34,12 +34,12 @@ def gen_lemma_3_1(src) -> dict:
 
 
 @checks("hartley-mundy/lemma-3.1", _src("Lemma 3.1, (3.2)"), "lemma",
-        "The points of P^3 mapped by P onto the image line l form the plane pi = P^T l, which passes through the "
-        "camera centre and contains the line lambda imaged as l; the lines of two views are the intersections "
-        "P^T l ∩ P'^T l'.",
         generate=gen_lemma_3_1, default_instances=16, directions={"if": 4, "only_if": 4})
 def check_lemma_3_1(inst) -> Outcome:
-    """For the image l = (P a) x (P b) of lambda = ab: pi = P^T l contains a, b and the Cramer centre of P; a
+    """The points of P^3 mapped by P onto the image line l form the plane pi = P^T l, which passes through the camera
+    centre and contains the line lambda imaged as l; the lines of two views are the intersections P^T l ∩ P'^T l'.
+
+    For the image l = (P a) x (P b) of lambda = ab: pi = P^T l contains a, b and the Cramer centre of P; a
     point x (drawn on pi or at random) maps onto l iff pi . x = 0 (both directions, x tested by projecting it:
     l . (P x) = 0); the plane pair (P^T l, P'^T l') spans the same line as (a, b)."""
     P, P2, (a, b) = inst["P"], inst["P2"], inst["line"]
@@ -79,11 +79,12 @@ def gen_pair(src) -> dict:
 
 
 @checks("hartley-mundy/equation-3.3", _src("(3.3) and Degenerate Cases"), "definition",
-        "|l_i l_j| = det[a_i; b_i; a_j; b_j] vanishes if and only if the four points are coplanar, that is, exactly "
-        "when the two lines meet.",
         generate=gen_pair, default_instances=16, directions={"if": 4, "only_if": 4})
 def check_3_3(inst) -> Outcome:
-    """Witnesses both ways: a zero bracket comes with a common point (the kernel of the four planes through the
+    """|l_i l_j| = det[a_i; b_i; a_j; b_j] vanishes if and only if the four points are coplanar, that is, exactly when
+    the two lines meet.
+
+    Witnesses both ways: a zero bracket comes with a common point (the kernel of the four planes through the
     two lines, re-checked on both lines) and a common plane; a nonzero bracket with the four planes spanning
     P^3* (no common point)."""
     l1, l2 = inst["lines"]
@@ -112,13 +113,14 @@ def _transformed(inst) -> list:
 
 
 @checks("hartley-mundy/equation-3.4", _src("(3.4), (3.5) and their proof"), "proposition",
-        "I_1 = |l1 l2||l3 l4| / (|l1 l3||l2 l4|) and I_2 = |l1 l2||l3 l4| / (|l1 l4||l2 l3|) do not depend on the "
-        "points chosen on each line and are unchanged by collineations of P^3: changing the points by D_i "
-        "multiplies |l_i l_j| by det D_i det D_j, a collineation H multiplies it by det H.",
         generate=gen_four, default_instances=12, proof="hartley_mundy_equation_3_4", expected="proved",
         float_check=lambda inst: float_3_4(inst))
 def check_3_4(inst) -> Outcome:
-    """On each instance the bracket factors are checked one by one (det D_i det D_j det H), and I_1, I_2 (where
+    """I_1 = |l1 l2||l3 l4| / (|l1 l3||l2 l4|) and I_2 = |l1 l2||l3 l4| / (|l1 l4||l2 l3|) do not depend on the points
+    chosen on each line and are unchanged by collineations of P^3: changing the points by D_i multiplies |l_i l_j| by
+    det D_i det D_j, a collineation H multiplies it by det H.
+
+    On each instance the bracket factors are checked one by one (det D_i det D_j det H), and I_1, I_2 (where
     defined) are equal before and after."""
     ls, rp, H = inst["lines"], inst["reparametrised"], inst["H"]
     new = _transformed(inst)
@@ -166,11 +168,12 @@ def gen_meeting_12(src) -> dict:
 
 
 @checks("hartley-mundy/equation-3.6", _src("(3.6)"), "text claim",
-        "I_3 = |l1 l4||l2 l3| / (|l1 l3||l2 l4|) = I_1 / I_2; if |l1 l2| = 0 then I_1 = I_2 = 0 while I_3 is in "
-        "general nonzero, so I_3 cannot always be deduced from I_1 and I_2.",
         generate=gen_meeting_12, default_instances=12, directions={"if": 3, "only_if": 3})
 def check_3_6(inst) -> Outcome:
-    """Where I_1, I_2, I_3 are defined and I_2 != 0, I_3 = I_1 / I_2; on instances where lines 1 and 2 meet and
+    """I_3 = |l1 l4||l2 l3| / (|l1 l3||l2 l4|) = I_1 / I_2; if |l1 l2| = 0 then I_1 = I_2 = 0 while I_3 is in general
+    nonzero, so I_3 cannot always be deduced from I_1 and I_2.
+
+    Where I_1, I_2, I_3 are defined and I_2 != 0, I_3 = I_1 / I_2; on instances where lines 1 and 2 meet and
     no other pair does, I_1 = I_2 = 0 and I_3 is defined and nonzero ("in general": with another pair meeting,
     I_3 may vanish or be undefined too)."""
     ls = inst["lines"]
@@ -187,12 +190,13 @@ def check_3_6(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-3.7", _src("(3.7)"), "definition",
-        "The homogeneous vector I = (|l1 l2||l3 l4|, |l1 l3||l2 l4|, |l1 l4||l2 l3|) is invariant up to scale (and is "
-        "the same whether the lines are given by pairs of points or dually by pairs of planes); it stays defined "
-        "where a denominator of (3.4) or (3.5) vanishes.",
         generate=gen_four, default_instances=12)
 def check_3_7(inst) -> Outcome:
-    """I of the transformed, reparametrised lines is proportional to I; I computed from the plane pairs through
+    """The homogeneous vector I = (|l1 l2||l3 l4|, |l1 l3||l2 l4|, |l1 l4||l2 l3|) is invariant up to scale (and is the
+    same whether the lines are given by pairs of points or dually by pairs of planes); it stays defined where a
+    denominator of (3.4) or (3.5) vanishes.
+
+    I of the transformed, reparametrised lines is proportional to I; I computed from the plane pairs through
     the lines (nullspaces of [a_i; b_i]) is proportional to I computed from the points; on instances where I_1 or
     I_2 is undefined, I is still nonzero (unless the configuration is degenerate, which gen_four does not draw)."""
     ls = inst["lines"]
@@ -216,11 +220,12 @@ def gen_generic_four(src) -> dict:
 
 
 @checks("hartley-mundy/section-3.1.2/I1-and-I2-independent", _src("after (3.7)"), "text claim",
-        "I_1 cannot be obtained from I_2 by some simple arithmetic combination: the two invariants are "
-        "functionally independent.",
         generate=gen_generic_four, default_instances=6)
 def check_independent(inst) -> Outcome:
-    """The Jacobian of (I_1, I_2) with respect to the 32 point coordinates has rank 2 (exact, dual numbers), so
+    """I_1 cannot be obtained from I_2 by some simple arithmetic combination: the two invariants are functionally
+    independent.
+
+    The Jacobian of (I_1, I_2) with respect to the 32 point coordinates has rank 2 (exact, dual numbers), so
     no relation f(I_1, I_2) = 0 holds near the configuration."""
     x = [c for l in inst["lines"] for p in l for c in p]
     r = jacobian(_I12, x).rank()
@@ -270,8 +275,6 @@ def _concurrent_witness() -> dict:
 
 
 @checks("hartley-mundy/section-3.1.2/degenerate-cases", _src("Degenerate Cases"), "text claim",
-        "I = (0, 0, 0) (undefined) in exactly two essentially different configurations: three of the lines lie "
-        "in a plane, or one of the lines meets all the other three.",
         generate=gen_patterns, default_instances=21, directions={"if": 6, "only_if": 6},
         erratum=Erratum(
             printed="If all three components of I vanish ... there are two essentially different configurations: "
@@ -282,7 +285,10 @@ def _concurrent_witness() -> dict:
             errata_id="E91 seed 002 §3:1.2", kind="error", printed_check=printed_degenerate,
             witness=_concurrent_witness))
 def check_degenerate(inst) -> Outcome:
-    """The corrected statement, both ways: I = 0 iff (three coplanar) or (three concurrent) or (a star), the cases
+    """I = (0, 0, 0) (undefined) in exactly two essentially different configurations: three of the lines lie in a plane,
+    or one of the lines meets all the other three.
+
+    The corrected statement, both ways: I = 0 iff (three coplanar) or (three concurrent) or (a star), the cases
     found from the meeting pairs and told apart by rank; :func:`~exactchiral.invariants.four_lines.degeneracy`
     names the case."""
     ls = inst["lines"]
@@ -311,11 +317,12 @@ def gen_one_meets_two(src) -> dict:
 
 
 @checks("hartley-mundy/section-3.1.2/one-line-meets-two", _src("Degenerate Cases, last paragraph"), "text claim",
-        "When one line meets two of the others the invariant is not degenerate but two components of I vanish, so "
-        "such configurations cannot be distinguished; in fact any two of them are equivalent under collineation.",
         generate=gen_one_meets_two, default_instances=8)
 def check_one_meets_two(inst) -> Outcome:
-    """Line 1 meets lines 2 and 3 (and no other pair meets) in two random configurations: I ∝ (0, 0, 1) for both,
+    """When one line meets two of the others the invariant is not degenerate but two components of I vanish, so such
+    configurations cannot be distinguished; in fact any two of them are equivalent under collineation.
+
+    Line 1 meets lines 2 and 3 (and no other pair meets) in two random configurations: I ∝ (0, 0, 1) for both,
     and a collineation taking each line of the first onto the same-numbered line of the second is found and
     re-checked (det != 0, both points of every line land on the image line)."""
     from ...invariants.equivalence import find_collineation, maps_configuration

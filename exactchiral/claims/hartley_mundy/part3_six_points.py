@@ -69,11 +69,12 @@ def _frame_affine(x, k: int = 3):
 
 
 @checks("hartley-mundy/section-3.1.1/frame-invariants", _src("frame coordinates of the sixth point"), "text claim",
-        "In the frame in which the first five points are e_1, e_2, e_3, e_4 and (1, 1, 1, 1), the coordinates of the "
-        "sixth point give three independent projective invariants of the six points.",
         generate=gen_six, default_instances=8, float_check=lambda inst: float_frame(inst))
 def check_frame(inst) -> Outcome:
-    """The frame matrix B (B e_i ≈ x_i, B (1,1,1,1) ≈ x_5) is re-checked; the coordinates B^{-1} x_6 are the
+    """In the frame in which the first five points are e_1, e_2, e_3, e_4 and (1, 1, 1, 1), the coordinates of the sixth
+    point give three independent projective invariants of the six points.
+
+    The frame matrix B (B e_i ≈ x_i, B (1,1,1,1) ≈ x_5) is re-checked; the coordinates B^{-1} x_6 are the
     same for H x_i with every point rescaled; the chart (y1/y4, y2/y4, y3/y4) has Jacobian rank 3 in the 24
     coordinates."""
     pts = inst["points"]
@@ -99,12 +100,13 @@ def float_frame(inst) -> FloatOutcome:
 
 
 @checks("hartley-mundy/section-3.1.1/pencil-cross-ratio", _src("pencil of planes"), "text claim",
-        "For base points x_0, x_1, the four planes through the line x_0 x_1 and x_2, .., x_5 have a cross ratio, "
-        "equal to the cross ratio of the points where any line skew to x_0 x_1 meets them; it is a projective "
-        "invariant of the six points.",
         generate=gen_six, default_instances=12)
 def check_pencil(inst) -> Outcome:
-    """For every base pair: the bracket formula [ijk1k2][ijk3k4]/([ijk1k3][ijk2k4]) equals the cross ratio of
+    """For base points x_0, x_1, the four planes through the line x_0 x_1 and x_2, .., x_5 have a cross ratio, equal to
+    the cross ratio of the points where any line skew to x_0 x_1 meets them; it is a projective invariant of the six
+    points.
+
+    For every base pair: the bracket formula [ijk1k2][ijk3k4]/([ijk1k3][ijk2k4]) equals the cross ratio of
     the intersection points with two random lines (skew to the axis), and is unchanged by H and rescaling."""
     pts = inst["points"]
     crs = sp.pencil_cross_ratios(pts)
@@ -129,11 +131,12 @@ def _pencils_affine(x):
 
 
 @checks("hartley-mundy/section-3.1.1/three-invariants", _src("equality and independence"), "text claim",
-        "The frame coordinates and the pencil cross ratios describe the same invariants: each family has exactly "
-        "three independent members, and together they still have three.",
         generate=gen_six, default_instances=4)
 def check_three(inst) -> Outcome:
-    """Exact Jacobian ranks at the drawn configuration: frame chart 3, the 15 pencil cross ratios 3, both
+    """The frame coordinates and the pencil cross ratios describe the same invariants: each family has exactly three
+    independent members, and together they still have three.
+
+    Exact Jacobian ranks at the drawn configuration: frame chart 3, the 15 pencil cross ratios 3, both
     together 3 (so each family is a function of the other near the configuration)."""
     x = _flat(inst["points"])
     y = sp.frame_coordinates(inst["points"])
@@ -158,12 +161,13 @@ def _chord_parameter(pts, k, fixed, chord):
 
 
 @checks("hartley-mundy/section-3.1.1/twisted-cubic", _src("twisted cubic"), "text claim",
-        "Six points in general position lie on a twisted cubic, which can be parametrised so that three of the "
-        "points have parameters 0, 1 and infinity; the parameters alpha, beta, gamma of the other three are "
-        "(independent) projective invariants of the six points.",
         generate=gen_six, default_instances=8)
 def check_twisted_cubic(inst) -> Outcome:
-    """The curve B X(theta) (:mod:`exactchiral.invariants.normal_curves`) passes through the six points, has a
+    """Six points in general position lie on a twisted cubic, which can be parametrised so that three of the points have
+    parameters 0, 1 and infinity; the parameters alpha, beta, gamma of the other three are (independent) projective
+    invariants of the six points.
+
+    The curve B X(theta) (:mod:`exactchiral.invariants.normal_curves`) passes through the six points, has a
     rank-4 coefficient matrix (a twisted cubic, not in a plane) and lies on a net (dimension 3) of the four
     quadrics through the points; with points 1, 2, 3 at 0, 1, infinity, the parameters of points 4, 5, 6 equal
     the cross ratios of the planes through the chord of the two other points (computed from brackets in the
@@ -208,11 +212,12 @@ def _planar_pencils(x):
 
 
 @checks("hartley-mundy/section-3.1.1/planar-pencil", _src("5 points in a plane"), "text claim",
-        "For five points of P^2, joining one of them, x_0, to the other four gives four lines whose cross ratio is "
-        "a projective invariant of the five points (two of them are independent).",
         generate=gen_five, default_instances=10)
 def check_planar_pencil(inst) -> Outcome:
-    """The five pencil cross ratios are unchanged by a random 3x3 H and rescaling, equal the cross ratio of the
+    """For five points of P^2, joining one of them, x_0, to the other four gives four lines whose cross ratio is a
+    projective invariant of the five points (two of them are independent).
+
+    The five pencil cross ratios are unchanged by a random 3x3 H and rescaling, equal the cross ratio of the
     points where a line meets the four joining lines, and have Jacobian rank 2 in the 15 coordinates."""
     pts = inst["points"]
     crs = sp.planar_pencil_cross_ratios(pts)
@@ -235,12 +240,12 @@ def check_planar_pencil(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-3.1.1/conic-parameters", _src("conic through 5 points"), "text claim",
-        "Five points in general position in the plane define a unique conic; parametrised with three of the "
-        "points at 0, 1 and infinity, the parameters alpha, beta of the other two are independent invariants of "
-        "the five points.",
         generate=gen_five, default_instances=10)
 def check_conic(inst) -> Outcome:
-    """The conics through the points form a one-dimensional space (unique conic); the parametrised curve
+    """Five points in general position in the plane define a unique conic; parametrised with three of the points at 0, 1
+    and infinity, the parameters alpha, beta of the other two are independent invariants of the five points.
+
+    The conics through the points form a one-dimensional space (unique conic); the parametrised curve
     B X(theta) lies on it (Q(X(theta)), of degree 4, vanishes at 5 parameter values) and passes through the
     points; alpha, beta (points 1, 2, 3 at 0, 1, infinity) equal the cross ratios of the lines from a fourth point
     of the conic (Steiner), are unchanged by H and rescaling, and have Jacobian rank 2."""
@@ -316,8 +321,6 @@ def _footnote_witness() -> dict:
 
 
 @checks("hartley-mundy/footnote-5", Source("002", S, "footnote 5"), "remark",
-        "Both definitions of the six-point invariants (the frame, the pencil of planes about x_0 x_1) fail if three "
-        "of the points are collinear.",
         generate=gen_collinear, default_instances=15,
         erratum=Erratum(
             printed="Both these definitions of invariants fail if three of the points happen to be collinear",
@@ -328,7 +331,10 @@ def _footnote_witness() -> dict:
             errata_id="E94 seed 002 footnote 5", kind="reading", printed_check=printed_footnote_5,
             witness=_footnote_witness))
 def check_footnote_5(inst) -> Outcome:
-    """The corrected statement: the frame fails exactly when the triple lies among the first five points (and
+    """Both definitions of the six-point invariants (the frame, the pencil of planes about x_0 x_1) fail if three of the
+    points are collinear.
+
+    The corrected statement: the frame fails exactly when the triple lies among the first five points (and
     then a reason naming collinear points is given); the pencil about points 1, 2 is 0/0 exactly when the triple
     contains points 1 and 2."""
     st = _footnote_state(inst["points"])

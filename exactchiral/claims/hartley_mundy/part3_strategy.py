@@ -54,12 +54,13 @@ def _invariants(points, lines) -> dict:
 
 
 @checks("hartley-mundy/section-3.1/strategy", Source("002", "§3:1", "the general strategy"), "algorithm",
-        "Projective invariants of the 3-D structure computed from a projective reconstruction (from two views) have "
-        "the same values as if computed from the actual scene: (1) compute a projective reconstruction, (2) compute "
-        "the invariant in P^3.",
         generate=gen_strategy, default_instances=8, float_check=lambda inst: float_strategy(inst))
 def check_strategy(inst) -> Outcome:
-    """From F (by (5.19), rescaled) and the rescaled image points and lines alone: the realization reproduces F
+    """Projective invariants of the 3-D structure computed from a projective reconstruction (from two views) have the
+    same values as if computed from the actual scene: (1) compute a projective reconstruction, (2) compute the invariant
+    in P^3.
+
+    From F (by (5.19), rescaled) and the rescaled image points and lines alone: the realization reproduces F
     and the images exactly; the six-point frame coordinates and pencil cross ratios, the four-line vector (3.7)
     (lines as back-projected plane pairs) and the transversal quadratic equal those of the true scene, also after
     moving the reconstruction by a random collineation (another frame)."""

@@ -74,12 +74,13 @@ def gen_317(src) -> dict:
 
 
 @checks("hartley-mundy/equation-3.17", Source("002", "§3:4.1", "(3.17)"), "definition",
-        "d(v1, v2) = (1 - |v1 . v2| / (||v1|| ||v2||))^(1/2) is a distance between homogeneous vectors up to scale "
-        "and sign; for any v1, v2 it lies between 0 and 1 (and it is 0 exactly for proportional vectors).",
         generate=gen_317, default_instances=16, directions={"if": 4, "only_if": 4},
         float_check=lambda inst: float_317(inst))
 def check_317(inst) -> Outcome:
-    """Exactly, with c^2 = (v1 . v2)^2 / (|v1|^2 |v2|^2) (rational): 0 <= c^2 <= 1 (Cauchy-Schwarz), so
+    """d(v1, v2) = (1 - |v1 . v2| / (||v1|| ||v2||))^(1/2) is a distance between homogeneous vectors up to scale and
+    sign; for any v1, v2 it lies between 0 and 1 (and it is 0 exactly for proportional vectors).
+
+    Exactly, with c^2 = (v1 . v2)^2 / (|v1|^2 |v2|^2) (rational): 0 <= c^2 <= 1 (Cauchy-Schwarz), so
     1 - |c| is in [0, 1] and so is d; c^2 is unchanged by scaling either vector by any nonzero rational (either
     sign); d = 0 iff c^2 = 1 iff v1, v2 are proportional (both ways)."""
     v1, v2 = inst["v1"], inst["v2"]
@@ -104,12 +105,13 @@ def float_317(inst) -> FloatOutcome:
 # --- table (3.18) ---------------------------------------------------------------------------------------------------
 
 @checks("hartley-mundy/table-3.18", Source("002", "§3:4.2", "table (3.18)"), "table",
-        "Six-point invariants from images 1-2 against images 2-3: the diagonal entries are close to 0 (matches), the "
-        "matrix is approximately symmetric, and the off-diagonal entries are not close to zero except the (2, 3) "
-        "entry, which is still greater than the diagonal entries.",
         examples={"printed table": {"table": TABLE_3_18}})
 def check_318(inst) -> Outcome:
-    """With the criteria of the module docstring: no bad diagonal entry; max |T - T^T| <= 0.05; every
+    """Six-point invariants from images 1-2 against images 2-3: the diagonal entries are close to 0 (matches), the
+    matrix is approximately symmetric, and the off-diagonal entries are not close to zero except the (2, 3) entry, which
+    is still greater than the diagonal entries.
+
+    With the criteria of the module docstring: no bad diagonal entry; max |T - T^T| <= 0.05; every
     off-diagonal entry other than (2, 3) and its mirror (3, 2) at least 0.2; (2, 3) above every diagonal entry."""
     T = table(inst["table"])
     n = len(T)
@@ -135,8 +137,6 @@ def printed_319(inst) -> Outcome:
 
 
 @checks("hartley-mundy/table-3.19", Source("002", "§3:4.3", "table (3.19)"), "table",
-        "Four-line invariants from images 1-2 against images 2-3: the only bad entry is (4, 4), caused by three "
-        "coplanar lines (B, D, E), which make the invariant (0, 0, 0).",
         examples={"printed table": {"table": TABLE_3_19}},
         erratum=Erratum(
             printed="The only bad entry in this matrix is in the position (4, 4).",
@@ -147,7 +147,10 @@ def printed_319(inst) -> Outcome:
             errata_id="E93 seed 002 table (3.19)", kind="error", printed_check=printed_319,
             witness={"table": TABLE_3_19}))
 def check_319(inst) -> Outcome:
-    """The corrected statement on the printed table: exactly (3, 3) and (4, 4) are bad; the other four diagonal
+    """Four-line invariants from images 1-2 against images 2-3: the only bad entry is (4, 4), caused by three coplanar
+    lines (B, D, E), which make the invariant (0, 0, 0).
+
+    The corrected statement on the printed table: exactly (3, 3) and (4, 4) are bad; the other four diagonal
     entries are matches."""
     bad = bad_diagonal(table(inst["table"]))
     ok = bad == [(3, 3), (4, 4)]
@@ -161,11 +164,12 @@ def gen_coplanar(src) -> dict:
 
 @checks("hartley-mundy/section-3.4.3/three-coplanar-lines", Source("002", "§3:4.3", "text after table (3.19)"),
         "text claim",
-        "Four lines of which three are coplanar have the indeterminate invariant (0, 0, 0), so such instances must "
-        "be detected and avoided.",
         generate=gen_coplanar, default_instances=10, float_check=lambda inst: float_coplanar(inst))
 def check_coplanar(inst) -> Outcome:
-    """I = 0 exactly, and :func:`~exactchiral.invariants.four_lines.degeneracy` names the coplanar lines."""
+    """Four lines of which three are coplanar have the indeterminate invariant (0, 0, 0), so such instances must be
+    detected and avoided.
+
+    I = 0 exactly, and :func:`~exactchiral.invariants.four_lines.degeneracy` names the coplanar lines."""
     I = fl.invariant_vector(inst["lines"])
     reason = fl.degeneracy(inst["lines"])
     ok = I.is_zero() and reason is not None and "plane" in reason
@@ -226,14 +230,15 @@ def synthetic_statistics(seed: int, trials: int) -> dict:
 
 @checks("hartley-mundy/section-3.4/synthetic-experiment", Source("002", "§3:4", "tables (3.18), (3.19), in "
                                                              "distribution"), "table",
-        "Reproduced on synthetic data built to §3:4's description (two block houses, three views, F from the "
-        "point matches): the six-point and four-line invariants from images 1-2 and 2-3 match (the diagonal of "
-        "the (3.17) tables is close to 0 and the row minimum), discriminate between different sets (off-diagonal "
-        "entries are not close to 0), the six-point table is approximately symmetric, and a set of four lines with "
-        "three coplanar lines gives the bad entry (its invariant is indeterminate).",
         generate=gen_synthetic, default_instances=2)
 def check_synthetic(inst) -> Outcome:
-    """Over 15 seeded trials: six points — the row minimum is on the diagonal in >= 90% of rows, the median
+    """Reproduced on synthetic data built to §3:4's description (two block houses, three views, F from the point
+    matches): the six-point and four-line invariants from images 1-2 and 2-3 match (the diagonal of the (3.17) tables is
+    close to 0 and the row minimum), discriminate between different sets (off-diagonal entries are not close to 0), the
+    six-point table is approximately symmetric, and a set of four lines with three coplanar lines gives the bad entry
+    (its invariant is indeterminate).
+
+    Over 15 seeded trials: six points — the row minimum is on the diagonal in >= 90% of rows, the median
     diagonal entry <= 0.05, the median off-diagonal entry >= 0.3, the median asymmetry <= 0.1; four lines (the
     five sets without coplanar lines) — the row minimum on the diagonal in >= 80% of rows, median diagonal <= 0.1;
     the coplanar set — median diagonal entry >= 0.1 and the largest; exactly, that set's I is (0, 0, 0)."""

@@ -74,11 +74,12 @@ def gen_lemma_3_2(src) -> dict:
 
 
 @checks("hartley-mundy/lemma-3.2", _src("Lemma 3.2 and its proof"), "lemma",
-        "Three lines in general position lie on a unique quadric surface S, and S is the locus of the points x "
-        "through which a line meeting the three lines passes (the planes <x, l_i> then share a line: rank 2).",
         generate=gen_lemma_3_2, default_instances=14, directions={"if": 4, "only_if": 4})
 def check_lemma_3_2(inst) -> Outcome:
-    """Uniqueness: the nine linear conditions on the ten coefficients have a one-dimensional solution space.  The
+    """Three lines in general position lie on a unique quadric surface S, and S is the locus of the points x through
+    which a line meeting the three lines passes (the planes <x, l_i> then share a line: rank 2).
+
+    Uniqueness: the nine linear conditions on the ten coefficients have a one-dimensional solution space.  The
     proof's construction (3.8)-(3.12) run with polynomials gives R with every division det P^(j) / (±x_j)
     exact, R proportional to the unique quadric, and each line on R = 0.  The locus, both ways: for x drawn on S
     (on a transversal through a point of l_1) or at random, rank P(x) = 2 iff R(x) = 0."""
@@ -101,13 +102,14 @@ def check_lemma_3_2(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-3.12", _src("(3.9)-(3.12)"), "text claim",
-        "For the planes p_i through x and the lines l_i (3.8): x p_i1 + y p_i2 + z p_i3 + t p_i4 = 0 (3.9); "
-        "x det P^(4) = -t det P^(1) (3.11) and det P^(1)/x = -det P^(2)/y = det P^(3)/z = -det P^(4)/t = R, a "
-        "quadric (3.12), on which the three lines lie.",
         generate=lambda src: {"lines": gi.skew_lines(src, 3)}, default_instances=6,
         proof="hartley_mundy_equation_3_12", expected="proved")
 def check_3_12(inst) -> Outcome:
-    """On each instance: the divisions are exact with one common quotient R of degree 2, and R(s a_i + t b_i)
+    """For the planes p_i through x and the lines l_i (3.8): x p_i1 + y p_i2 + z p_i3 + t p_i4 = 0 (3.9); x det P^(4) =
+    -t det P^(1) (3.11) and det P^(1)/x = -det P^(2)/y = det P^(3)/z = -det P^(4)/t = R, a quadric (3.12), on which the
+    three lines lie.
+
+    On each instance: the divisions are exact with one common quotient R of degree 2, and R(s a_i + t b_i)
     vanishes identically for each line (the symbolic proof covers generic lines)."""
     lem = tr.lemma_3_2_construction(inst["lines"])
     deg = lem.R.total_degree()
@@ -124,12 +126,13 @@ def _on_quadric(S, pts) -> bool:
 
 
 @checks("hartley-mundy/theorem-3.3", Source("002", S, "Theorem 3.3"), "theorem",
-        "Four lines in general position have exactly two transversals (complex or double solutions allowed); for "
-        "four real lines they are two real lines or two complex conjugate lines, and the cross ratios on two "
-        "conjugate transversals are complex conjugates.",
         generate=gen_transversal_kinds, default_instances=15)
 def check_theorem_3_3(inst) -> Outcome:
-    """The proof's algorithm: S (Lemma 3.2) restricted to l_4 is a nonzero binary quadratic; its roots (in Q or
+    """Four lines in general position have exactly two transversals (complex or double solutions allowed); for four real
+    lines they are two real lines or two complex conjugate lines, and the cross ratios on two conjugate transversals are
+    complex conjugates.
+
+    The proof's algorithm: S (Lemma 3.2) restricted to l_4 is a nonzero binary quadratic; its roots (in Q or
     Q(sqrt D)) give two transversals, each meeting all four lines and lying on S, distinct when D != 0.  The
     Plücker method (an independent computation: the pencil of lines meeting l_1..l_4 and the Klein quadric) has a
     discriminant in the same square class.  Real (D > 0) or complex (D < 0); for D < 0 the second transversal
@@ -165,11 +168,12 @@ def rank_of_lines(T) -> bool:
 
 @checks("hartley-mundy/section-3.1.2/dual-construction", _src("Geometric Formulation, dual construction"),
         "text claim",
-        "The cross ratio of the four planes <tau_1, l_i> through a transversal tau_1 equals the cross ratio of the "
-        "points l_i ∩ tau_2 on the other transversal, so the dual construction gives no new invariant.",
         generate=gen_transversal_kinds, default_instances=12)
 def check_dual(inst) -> Outcome:
-    """For each transversal tau (points q_1, q_2 on it) the planes <tau, l_i> contain a point p_i of l_i off tau
+    """The cross ratio of the four planes <tau_1, l_i> through a transversal tau_1 equals the cross ratio of the points
+    l_i ∩ tau_2 on the other transversal, so the dual construction gives no new invariant.
+
+    For each transversal tau (points q_1, q_2 on it) the planes <tau, l_i> contain a point p_i of l_i off tau
     (a_i or b_i); their pencil cross ratio [q1 q2 p1 p2][q1 q2 p3 p4] / ([q1 q2 p1 p3][q1 q2 p2 p4]) equals the
     point cross ratio on the other transversal (in Q or Q(sqrt D))."""
     T = _T(inst)
@@ -207,12 +211,13 @@ def gen_two_pairs(src) -> dict:
 
 
 @checks("hartley-mundy/section-3.1.2/degenerate-transversals", Source("002", S, "after Theorem 3.3"), "text claim",
-        "If l_1, l_2 meet and l_3, l_4 meet, one transversal joins the two intersection points and has cross-ratio "
-        "invariant 0; the other is the intersection of the planes <l_1, l_2> and <l_3, l_4>, whose invariant is in "
-        "general nonzero, as for the algebraic invariants.",
         generate=gen_two_pairs, default_instances=8)
 def check_degenerate_transversals(inst) -> Outcome:
-    """Both lines are built as described and each meets the four lines; they are the only transversals (the
+    """If l_1, l_2 meet and l_3, l_4 meet, one transversal joins the two intersection points and has cross-ratio
+    invariant 0; the other is the intersection of the planes <l_1, l_2> and <l_3, l_4>, whose invariant is in general
+    nonzero, as for the algebraic invariants.
+
+    Both lines are built as described and each meets the four lines; they are the only transversals (the
     Plücker pencil's quadratic has exactly these two roots: both satisfy <T, L_i> = 0 and the quadratic is
     nonzero with nonzero discriminant); cross ratios 0 and beta != 0, and both roots of the (corrected (3.13))
     quadratic of I, which has I_1 = 0."""
@@ -253,12 +258,12 @@ def _member_on(T, tau) -> int:
 
 
 @checks("hartley-mundy/section-3.1.2/independence", _src("Independence and Completeness"), "text claim",
-        "The two geometric invariants are independent: joining points a_i on a line tau_1 with any chosen cross "
-        "ratio to points b_i on a skew line tau_2 with any other chosen cross ratio gives four lines having these "
-        "two invariants.",
         generate=gen_independence, default_instances=10)
 def check_independence(inst) -> Outcome:
-    """The seed's construction with random alpha != beta (rational), random skew tau_1, tau_2 and a random
+    """The two geometric invariants are independent: joining points a_i on a line tau_1 with any chosen cross ratio to
+    points b_i on a skew line tau_2 with any other chosen cross ratio gives four lines having these two invariants.
+
+    The seed's construction with random alpha != beta (rational), random skew tau_1, tau_2 and a random
     Möbius reparametrisation of each: the transversals found from the four lines alone (Theorem 3.3) are tau_1
     and tau_2, with cross ratios alpha on tau_1 and beta on tau_2."""
     T = _T(inst)
@@ -278,11 +283,12 @@ def gen_completeness(src) -> dict:
 
 
 @checks("hartley-mundy/section-3.1.2/completeness", _src("Independence and Completeness"), "text claim",
-        "The two geometric invariants completely characterise four lines up to collineation: two sets of four "
-        "lines with the same invariants are related by a collineation.",
         generate=gen_completeness, default_instances=10)
 def check_completeness(inst) -> Outcome:
-    """The seed's construction: B' diag(H_1, H_2) B^{-1} with B, B' two points on each transversal and H_j the
+    """The two geometric invariants completely characterise four lines up to collineation: two sets of four lines with
+    the same invariants are related by a collineation.
+
+    The seed's construction: B' diag(H_1, H_2) B^{-1} with B, B' two points on each transversal and H_j the
     1-D homographies (:func:`~exactchiral.invariants.transversals.completeness_collineation`); the witness is
     re-checked: det != 0 and each line onto the same-numbered line."""
     H = tr.completeness_collineation(inst["lines"], inst["other"])
@@ -291,12 +297,13 @@ def check_completeness(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-3.1.2/isotropy", _src("Existence of an Isotropy"), "text claim",
-        "A collineation fixes four given lines iff it fixes the two transversals pointwise; in a frame where they "
-        "are x = y = 0 and z = t = 0 these are the matrices diag(k_1, k_1, k_2, k_2), a one-parameter subgroup "
-        "(modulo scale), so the group acts on four lines with 14 degrees of freedom and there are two invariants.",
         generate=gen_independence, default_instances=8)
 def check_isotropy(inst) -> Outcome:
-    """The matrices fixing the four lines (linear system) form a 2-dimensional space; in the transversal frame
+    """A collineation fixes four given lines iff it fixes the two transversals pointwise; in a frame where they are x =
+    y = 0 and z = t = 0 these are the matrices diag(k_1, k_1, k_2, k_2), a one-parameter subgroup (modulo scale), so the
+    group acts on four lines with 14 degrees of freedom and there are two invariants.
+
+    The matrices fixing the four lines (linear system) form a 2-dimensional space; in the transversal frame
     B = [p, q, r, w] every basis element is block-scalar diag(k_1, k_1, k_2, k_2) and both block identities
     occur; the matrices fixing six points on each transversal form the same space; the orbit map has rank 14."""
     ls = inst["lines"]
@@ -375,9 +382,6 @@ def printed_3_13(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-3.13", _src("(3.13)"), "text claim",
-        "For four lines with geometric invariants alpha and beta (transversals x = y = 0, z = t = 0 and the printed "
-        "intersection points), I = (alpha beta, 1, 1 + alpha beta - alpha - beta); so I follows from alpha, beta "
-        "and alpha, beta are found from I by solving (3.13).",
         generate=gen_3_13, default_instances=16,
         float_check=lambda inst: float_3_13(inst),
         erratum=Erratum(
@@ -393,7 +397,11 @@ def printed_3_13(inst) -> Outcome:
             witness=lambda: {"lines": printed_points(2, 3), "alpha": fmpq(2), "beta": fmpq(3),
                              "drawn": "printed points"}))
 def check_3_13(inst) -> Outcome:
-    """The corrected statement, for rational, irrational and complex transversals: the two cross ratios computed
+    """For four lines with geometric invariants alpha and beta (transversals x = y = 0, z = t = 0 and the printed
+    intersection points), I = (alpha beta, 1, 1 + alpha beta - alpha - beta); so I follows from alpha, beta and alpha,
+    beta are found from I by solving (3.13).
+
+    The corrected statement, for rational, irrational and complex transversals: the two cross ratios computed
     on the transversals (Theorem 3.3, in Q(sqrt D)) are the roots of I_2 z^2 - (I_1 + I_2 - I_3) z + I_1, and on
     the printed points I ∝ (alpha beta, (alpha - 1)(beta - 1), 1)."""
     I = fl.invariant_vector(inst["lines"])
@@ -439,12 +447,13 @@ def float_3_13(inst) -> FloatOutcome | None:
 
 @checks("hartley-mundy/section-3.1.2/algebraic-invariant-complete", _src("Relationship of Geometric to Algebraic "
                                                                         "Invariants"), "text claim",
-        "For real lines the algebraic invariant I is real while the geometric invariants may be complex (so they are "
-        "not the same), yet I determines alpha and beta, so (3.7) is complete: four lines with proportional I are "
-        "related by a collineation.",
         generate=gen_transversal_kinds, default_instances=12)
 def check_complete(inst) -> Outcome:
-    """I is rational; for the complex draws the cross ratios are non-real (b != 0) conjugates; the relabelled
+    """For real lines the algebraic invariant I is real while the geometric invariants may be complex (so they are not
+    the same), yet I determines alpha and beta, so (3.7) is complete: four lines with proportional I are related by a
+    collineation.
+
+    I is rational; for the complex draws the cross ratios are non-real (b != 0) conjugates; the relabelled
     configuration (l_2, l_1, l_4, l_3), whose I is the same, is mapped onto the original by a collineation found
     by the linear system and re-checked."""
     ls = inst["lines"]

@@ -55,11 +55,12 @@ def gen_camera(src) -> dict:
 
 
 @checks("hartley-mundy/section-6.1/iac", _src("§6:1", "the DIAC and calibration"), "definition",
-        "For P = K [R | -R t] a point (x, y, z, 0) of the absolute conic x^T x = 0 maps to u = K R x, and u lies on the "
-        "conic K^{-T} K^{-1} (the IAC) iff x^T x = 0; the dual C = K K^T (the DIAC) depends only on K, not on R or t.",
         generate=gen_camera, default_instances=20)
 def check_iac(inst) -> Outcome:
-    """(K R)^T omega (K R) = I for omega = K^{-T} K^{-1} (so u^T omega u = x^T x for u = K R x, any complex x), and
+    """For P = K [R | -R t] a point (x, y, z, 0) of the absolute conic x^T x = 0 maps to u = K R x, and u lies on the
+    conic K^{-T} K^{-1} (the IAC) iff x^T x = 0; the dual C = K K^T (the DIAC) depends only on K, not on R or t.
+
+    (K R)^T omega (K R) = I for omega = K^{-T} K^{-1} (so u^T omega u = x^T x for u = K R x, any complex x), and
     M M^T for P = [M | m] (any scale) is a positive multiple of K K^T, the same for a second camera with the same K
     and another pose."""
     K, P, P2 = inst["K"], inst["P"], inst["P2"]
@@ -87,11 +88,12 @@ def gen_symmetric(src) -> dict:
 
 
 @checks("hartley-mundy/section-6.1/choleski", _src("§6:1", "Choleski factorization of C"), "text claim",
-        "A symmetric 3x3 matrix C factors as K K^T with K upper triangular with positive diagonal entries iff it is "
-        "positive definite, and then the factor (normalised K_33 = 1) is unique; for C = K K^T it returns K.",
         generate=gen_symmetric, default_instances=30, directions={"if": 5, "only_if": 5})
 def check_choleski(inst) -> Outcome:
-    """Exact: the entries of the reversed Cholesky factor are forced (k13 = c13, k23 = c23, k22^2, k12 k22, k11^2
+    """A symmetric 3x3 matrix C factors as K K^T with K upper triangular with positive diagonal entries iff it is
+    positive definite, and then the factor (normalised K_33 = 1) is unique; for C = K K^T it returns K.
+
+    Exact: the entries of the reversed Cholesky factor are forced (k13 = c13, k23 = c23, k22^2, k12 k22, k11^2
     rational functions of C / c33), they rebuild C / c33 exactly, and both squares are positive iff C is positive
     definite (Sylvester); for a DIAC of a rational K the factor is K itself."""
     C = inst["C"]
@@ -125,10 +127,11 @@ def gen_image_point(src) -> dict:
 
 
 @checks("hartley-mundy/equation-6.1", _src("§6:2", "(6.1)"), "definition",
-        "E = [[0, -1, 0], [1, 0, 0], [0, 0, 0]] is a fundamental matrix whose two epipoles are at the origin and whose "
-        "corresponding epipolar lines are identical: the epipolar line E u of u is the line through u and the origin.",
         generate=gen_image_point, default_instances=20)
 def check_6_1(inst) -> Outcome:
+    """E = [[0, -1, 0], [1, 0, 0], [0, 0, 0]] is a fundamental matrix whose two epipoles are at the origin and whose
+    corresponding epipolar lines are identical: the epipolar line E u of u is the line through u and the origin.
+    """
     E, u, up = kr.E_SPECIAL, inst["u"], inst["up"]
     o = Vector([0, 0, 1])
     epipoles = (E @ o).is_zero() and (E.T @ o).is_zero() and E.rank() == 2
@@ -142,11 +145,12 @@ def check_6_1(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-6.2", _src("§6:2", "(6.2) Kruppa's equations"), "theorem",
-        "For two cameras with the same calibration (DIAC C) and any non-singular A, A' with F = A'^T E A, the conics "
-        "D = A C A^T and D' = A' C A'^T satisfy d_11 / d'_11 = d_12 / d'_12 = d_22 / d'_22.",
         generate=_pair, default_instances=25)
 def check_6_2(inst) -> Outcome:
-    """Exact, for the rational factorisation of F and for a second factorisation (A, A') -> (G A, G'^{-T}... ) obtained
+    """For two cameras with the same calibration (DIAC C) and any non-singular A, A' with F = A'^T E A, the conics D = A
+    C A^T and D' = A' C A'^T satisfy d_11 / d'_11 = d_12 / d'_12 = d_22 / d'_22.
+
+    Exact, for the rational factorisation of F and for a second factorisation (A, A') -> (G A, G'^{-T}... ) obtained
     by the symmetries of E (A -> diag(l, l, m) Rot A, A' -> diag(l', l', m') Rot A' with l l' = 1); the 2 x 3 matrix
     [[d11, d12, d22], [d'11, d'12, d'22]] has rank 1 (its minors vanish).  A perturbed C fails (the check can fail)."""
     F, C = inst["F"], ac.diac(inst["K"])
@@ -164,11 +168,12 @@ def check_6_2(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-6.3", _src("§6:2", "(6.3)"), "theorem",
-        "A maps the conic envelope C to A C A^T (a line l is tangent to C iff A^{-T} l is tangent to A C A^T), so "
-        "d_ij = a_i^T C a_j for the rows a_i of A, and Kruppa's equations read a_1^T C a_1 / a'_1^T C a'_1 = "
-        "a_1^T C a_2 / a'_1^T C a'_2 = a_2^T C a_2 / a'_2^T C a'_2.",
         generate=_pair, default_instances=20)
 def check_6_3(inst) -> Outcome:
+    """A maps the conic envelope C to A C A^T (a line l is tangent to C iff A^{-T} l is tangent to A C A^T), so d_ij =
+    a_i^T C a_j for the rows a_i of A, and Kruppa's equations read a_1^T C a_1 / a'_1^T C a'_1 = a_1^T C a_2 / a'_1^T C
+    a'_2 = a_2^T C a_2 / a'_2^T C a'_2.
+    """
     F, C = inst["F"], ac.diac(inst["K"])
     A, Ap = kr.rational_factorisation(F)
     rows, rowsp = A.rows(), Ap.rows()
@@ -192,12 +197,13 @@ def gen_svd(src) -> dict:
 
 
 @checks("hartley-mundy/equation-6.4", _src("§6:2", "(6.4)"), "theorem",
-        "With the SVD F = U diag(r, s, 0) V^T, A' = diag(r, s, 1) U^T (rows r u_1^T, s u_2^T, u_3^T) and A = W V^T "
-        "(rows v_2^T, -v_1^T, v_3^T) factor F = A'^T E A, and Kruppa's equations become v_2^T C v_2 / (r^2 u_1^T C u_1) "
-        "= -v_2^T C v_1 / (r s u_1^T C u_2) = v_1^T C v_1 / (s^2 u_2^T C u_2).",
         generate=gen_svd, default_instances=15, float_check=lambda inst: float_6_4(inst))
 def check_6_4(inst) -> Outcome:
-    """Exact on an exact SVD (Cayley U, V): U diag(r, s, 1) E W V^T = F, the rows of A' and A are as printed, and
+    """With the SVD F = U diag(r, s, 0) V^T, A' = diag(r, s, 1) U^T (rows r u_1^T, s u_2^T, u_3^T) and A = W V^T (rows
+    v_2^T, -v_1^T, v_3^T) factor F = A'^T E A, and Kruppa's equations become v_2^T C v_2 / (r^2 u_1^T C u_1) = -v_2^T C
+    v_1 / (r s u_1^T C u_2) = v_1^T C v_1 / (s^2 u_2^T C u_2).
+
+    Exact on an exact SVD (Cayley U, V): U diag(r, s, 1) E W V^T = F, the rows of A' and A are as printed, and
     (6.4) is (6.3) for this factorisation (so (6.2) holds whenever it holds for any factorisation: checked on the
     scene's F through the rational factorisation).  The SVD of a true F is irrational: the float check runs (6.4)
     with numpy's SVD."""
@@ -221,11 +227,12 @@ def float_6_4(inst) -> FloatOutcome:
 
 @checks("hartley-mundy/section-6.2.1/two-quadratics", _src("§6:2.1", "consequences of Kruppa's equations"),
         "text claim",
-        "Numerator and denominator of (6.3) are linear in C, so Kruppa's equations are quadratic in C; one pair of "
-        "views gives two independent quadratic equations, not enough for the five degrees of freedom of C.",
         generate=_pair, default_instances=20)
 def check_two_quadratics(inst) -> Outcome:
-    """The residuals are homogeneous of degree 2 in C (r(2C) = 4 r(C) on a random symmetric C), and their Jacobian
+    """Numerator and denominator of (6.3) are linear in C, so Kruppa's equations are quadratic in C; one pair of views
+    gives two independent quadratic equations, not enough for the five degrees of freedom of C.
+
+    The residuals are homogeneous of degree 2 in C (r(2C) = 4 r(C) on a random symmetric C), and their Jacobian
     with respect to the six entries of C at the true C has rank exactly 2 (two independent equations)."""
     F, C = inst["F"], ac.diac(inst["K"])
     Z = ac.symmetric_from_entries([1, 2, -1, 3, 1, 2])
@@ -236,11 +243,12 @@ def check_two_quadratics(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-6.2.1/three-views", _src("§6:2.1", "three views (Luong, empirically)"), "text claim",
-        "From three views (three fundamental matrices) one obtains six quadratic equations in the five degrees of "
-        "freedom of C, sufficient (with noise-free data) to determine C, at least locally.",
         generate=_triple, default_instances=15)
 def check_three_views(inst) -> Outcome:
-    """Exact: all nine residuals vanish at the true C and their Jacobian there has rank 5 (the maximum: C is only
+    """From three views (three fundamental matrices) one obtains six quadratic equations in the five degrees of freedom
+    of C, sufficient (with noise-free data) to determine C, at least locally.
+
+    Exact: all nine residuals vanish at the true C and their Jacobian there has rank 5 (the maximum: C is only
     defined up to scale), so the true C is an isolated solution up to scale (locally unique, the Maybank-Faugeras
     statement; the global count of solutions is not claimed)."""
     C = ac.diac(inst["K"])
@@ -260,11 +268,12 @@ def gen_calibrated(src) -> dict:
 
 
 @checks("hartley-mundy/section-6.2.1/calibrated", _src("§6:2.1", "calibrated cameras"), "text claim",
-        "With K = I (C = I) Kruppa's equations reduce to 1/r^2 = 0/0 = 1/s^2, i.e. r = s: a fundamental matrix "
-        "satisfies Kruppa's equations with C = I iff its two nonzero singular values are equal (Faugeras-Huang).",
         generate=gen_calibrated, default_instances=20, directions={"if": 5, "only_if": 5})
 def check_calibrated(inst) -> Outcome:
-    """Exact both ways: Kruppa with C = I (rational factorisation) holds iff (F F^T)^2 = (tr F F^T / 2) F F^T
+    """With K = I (C = I) Kruppa's equations reduce to 1/r^2 = 0/0 = 1/s^2, i.e. r = s: a fundamental matrix satisfies
+    Kruppa's equations with C = I iff its two nonzero singular values are equal (Faugeras-Huang).
+
+    Exact both ways: Kruppa with C = I (rational factorisation) holds iff (F F^T)^2 = (tr F F^T / 2) F F^T
     (equal singular values); for F of two cameras with K = I both hold."""
     F = inst["F"]
     kr_ok = kr.kruppa_holds(F, identity(3))
@@ -360,11 +369,12 @@ def gen_translation(src) -> dict:
 
 
 @checks("hartley-mundy/section-6.2.1/translation", _src("§6:2.1", "translatory motion"), "text claim",
-        "For cameras K [I | 0], K [I | t] the fundamental matrix F = K^{-T} [t]_x K^{-1} is skew-symmetric, it factors "
-        "as F = A^T E A with A' = A, Kruppa's equations become 1 = 1 = 1 and impose no constraint on the calibration.",
         generate=gen_translation, default_instances=20)
 def check_translation(inst) -> Outcome:
-    """Exact: the project's F of the two cameras is a multiple of K^{-T}[t]_x K^{-1} (Prop. 2.2) and skew; with
+    """For cameras K [I | 0], K [I | t] the fundamental matrix F = K^{-T} [t]_x K^{-1} is skew-symmetric, it factors as
+    F = A^T E A with A' = A, Kruppa's equations become 1 = 1 = 1 and impose no constraint on the calibration.
+
+    Exact: the project's F of the two cameras is a multiple of K^{-T}[t]_x K^{-1} (Prop. 2.2) and skew; with
     a_1, a_2 such that a_1 x a_2 = f ([t]_x-vector of F) the same A serves as A and A'; the linear forms of D and D'
     in C coincide, so every C (here a random positive definite one) satisfies (6.2)."""
     K, t = inst["K"], inst["t"]

@@ -46,13 +46,14 @@ def gen_frame(src, m: int | None = None, n: int = 6) -> dict:
 # --- §6:3.1 ------------------------------------------------------------------------------------------------------
 
 @checks("hartley-mundy/section-6.3.1/direct-lm", _src("§6:3.1", "direct Levenberg-Marquardt"), "algorithm",
-        "Euclidean reconstruction as y = f(x): the parameters are K, the rotations R_i (three incremental Eulerian "
-        "angles each, R_i = X_i Delta) and the points; the true parameters reproduce the images, LM converges from a "
-        "close initial estimate, and from random guesses it usually fails: it refines, it cannot be used alone.",
         generate=lambda src: {**gen_frame(src, m=3, n=6), "float_run": src.integer(0, 1) == 0}, default_instances=4,
         float_check=lambda i: float_direct_lm(i))
 def check_direct_lm(inst) -> Outcome:
-    """Exact part: the model K R_i (x_j - c_i) with R_i = X_i Delta(0, 0, 0) = X_i reproduces every image point of
+    """Euclidean reconstruction as y = f(x): the parameters are K, the rotations R_i (three incremental Eulerian angles
+    each, R_i = X_i Delta) and the points; the true parameters reproduce the images, LM converges from a close initial
+    estimate, and from random guesses it usually fails: it refines, it cannot be used alone.
+
+    Exact part: the model K R_i (x_j - c_i) with R_i = X_i Delta(0, 0, 0) = X_i reproduces every image point of
     the Euclidean scene (projectively equal to P_i x_j), and the problem has 5 + 3 (m - 1) + 3 n unknowns (with
     camera 0 fixed) against 2 m n measurements."""
     K, Rs, cs, pts = inst["K"], inst["rotations"], inst["centres"], inst["points"]
@@ -99,12 +100,13 @@ def float_direct_lm(inst) -> FloatOutcome:
 # --- (6.5)-(6.9) -------------------------------------------------------------------------------------------------
 
 @checks("hartley-mundy/equation-6.5", _src("§6:4", "(6.5)"), "definition",
-        "Two reconstructions with first camera [I | 0] (projective) and K [I | 0] (Euclidean) differ by H^{-1} = "
-        "[[K, 0], [v^T, alpha]], which with alpha = 1 is [[K, 0], [-v^T K, 1]] = [[I, 0], [-v^T, 1]] [[K, 0], [0, 1]]; "
-        "H = [[K^{-1}, 0], [0, 1]] [[I, 0], [v^T, 1]] and (v^T, 1) is the plane H sends to infinity.",
         generate=gen_frame, default_instances=15)
 def check_6_5(inst) -> Outcome:
-    """Exact: the product form of (6.5), H H^{-1} = I, the first projective camera [I | 0], every point of the plane
+    """Two reconstructions with first camera [I | 0] (projective) and K [I | 0] (Euclidean) differ by H^{-1} = [[K, 0],
+    [v^T, alpha]], which with alpha = 1 is [[K, 0], [-v^T K, 1]] = [[I, 0], [-v^T, 1]] [[K, 0], [0, 1]]; H = [[K^{-1},
+    0], [0, 1]] [[I, 0], [v^T, 1]] and (v^T, 1) is the plane H sends to infinity.
+
+    Exact: the product form of (6.5), H H^{-1} = I, the first projective camera [I | 0], every point of the plane
     (v^T, 1) x = 0 (a basis of it) maps to infinity, and every Euclidean camera is P_i H^{-1} up to its scale."""
     K, v, fr = inst["K"], inst["v"], inst["frame"]
     Hi = eu.upgrade_inverse(K, v)
@@ -120,11 +122,12 @@ def check_6_5(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-6.6", _src("§6:4", "(6.6)"), "proposition",
-        "Writing the projective cameras P_i = [A_i | -A_i t_i], the upgrade requires A_i (I + t_i v^T) K ~ K R_i with "
-        "R_i a rotation, for every i.",
         generate=gen_frame, default_instances=15)
 def check_6_6(inst) -> Outcome:
-    """Exact at the true (K, v): K^{-1} A_i (I + t_i v^T) K = lambda_i R_i with R_i R_i^T = I, det R_i = 1 (lambda_i
+    """Writing the projective cameras P_i = [A_i | -A_i t_i], the upgrade requires A_i (I + t_i v^T) K ~ K R_i with R_i
+    a rotation, for every i.
+
+    Exact at the true (K, v): K^{-1} A_i (I + t_i v^T) K = lambda_i R_i with R_i R_i^T = I, det R_i = 1 (lambda_i
     rational, of either sign with the camera's scale); and the rotation is the scene's R_i."""
     K, v = inst["K"], inst["v"]
     Ki = K.inverse()
@@ -139,12 +142,13 @@ def check_6_6(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-6.8", _src("§6:4", "(6.7)-(6.8)"), "algorithm",
-        "With A_i (I + t_i v^T) K = K'_i R_i (QR) and X_i = K^{-1} K'_i, alpha_i X_i normalised (squared diagonal "
-        "summing to 3, positive determinant), the 8-parameter cost sum_{i>0} ||alpha_i X_i - I||^2 over the 6(N - 1) "
-        "entries of the upper triangles vanishes at the true (K, v) and LM minimises it from a good initial guess.",
         generate=gen_frame, default_instances=12, float_check=lambda i: float_6_8(i))
 def check_6_8(inst) -> Outcome:
-    """Exact at the truth: A_i (I + t_i v^T) K = lambda_i K R_i, so the RQ factor is K'_i = |lambda_i| K (unique with
+    """With A_i (I + t_i v^T) K = K'_i R_i (QR) and X_i = K^{-1} K'_i, alpha_i X_i normalised (squared diagonal summing
+    to 3, positive determinant), the 8-parameter cost sum_{i>0} ||alpha_i X_i - I||^2 over the 6(N - 1) entries of the
+    upper triangles vanishes at the true (K, v) and LM minimises it from a good initial guess.
+
+    Exact at the truth: A_i (I + t_i v^T) K = lambda_i K R_i, so the RQ factor is K'_i = |lambda_i| K (unique with
     positive diagonal), X_i = |lambda_i| I, alpha_i = 1 / |lambda_i| and alpha_i X_i - I = 0; the residual vector
     has 6 (N - 1) entries."""
     K, v = inst["K"], inst["v"]
@@ -181,12 +185,13 @@ def float_6_8(inst) -> FloatOutcome:
 
 
 @checks("hartley-mundy/equation-6.9", _src("§6:4.1", "(6.9)"), "proposition",
-        "With B_i = alpha_i A_i (I + t_i v^T) (det B_i = 1), (K K^T) B_i^{-T} = B_i (K K^T): nine linear equations in "
-        "the six entries of C = K K^T per view, not enough for one B_i, enough (C up to scale) for two or more; K "
-        "is then the Choleski factor of C.",
         generate=gen_frame, default_instances=15)
 def check_6_9(inst) -> Outcome:
-    """Exact: KK^T solves the system of every B_i; for one B_i the null space has dimension 2 (spanned by KK^T and
+    """With B_i = alpha_i A_i (I + t_i v^T) (det B_i = 1), (K K^T) B_i^{-T} = B_i (K K^T): nine linear equations in the
+    six entries of C = K K^T per view, not enough for one B_i, enough (C up to scale) for two or more; K is then the
+    Choleski factor of C.
+
+    Exact: KK^T solves the system of every B_i; for one B_i the null space has dimension 2 (spanned by KK^T and
     (K r)(K r)^T, r the rotation axis); for all the B_i (distinct axes) it is one-dimensional and its element with
     c_33 = 1 is KK^T, whose reversed Cholesky factor is K exactly."""
     K, v, cams = inst["K"], inst["v"], inst["proj_cameras"]
@@ -271,12 +276,13 @@ checks("hartley-mundy/section-6.4.1/affine-constraints", _src("§6:4.1", "Euclid
 
 @checks("hartley-mundy/section-6.4.2/cheiral-bound", _src("§6:4.2-6:4.3", "quasi-affine reconstruction"),
         "text claim",
-        "The true plane at infinity (v^T, 1) satisfies the cheiral inequalities of the projective reconstruction "
-        "(§4:7): it lies in the convex region of v they define, which the LP of step 2 finds a point of and which "
-        "bounds the entries of v.",
         generate=lambda src: gen_frame(src, n=7), default_instances=10)
 def check_cheiral_bound(inst) -> Outcome:
-    """Exact, with the Part IV solver: signed reconstruction -> strict systems T_1 / T_2 in h, rewritten in v with
+    """The true plane at infinity (v^T, 1) satisfies the cheiral inequalities of the projective reconstruction (§4:7):
+    it lies in the convex region of v they define, which the LP of step 2 finds a point of and which bounds the entries
+    of v.
+
+    Exact, with the Part IV solver: signed reconstruction -> strict systems T_1 / T_2 in h, rewritten in v with
     h_4 fixed by the first camera; the true v satisfies every inequality of one of them strictly, the solver's h
     gives a v satisfying one of them, and the exact LP bounds on v_j over that region (where they are finite)
     contain the true v_j."""
@@ -317,12 +323,13 @@ def gen_common_axis(src) -> dict:
 
 
 @checks("hartley-mundy/section-6.4.4/common-axis", _src("§6:4.4", "solution with real data"), "text claim",
-        "When all the camera rotations are about a common axis the problem is not well posed (the scene may be "
-        "expanded along the axis): (6.9) then leaves a pencil K K^T + t (K r)(K r)^T of solutions, while rotations "
-        "about different axes determine C.",
         generate=gen_common_axis, default_instances=16, directions={"if": 5, "only_if": 5})
 def check_common_axis(inst) -> Outcome:
-    """Exact both ways (three views): the null space of (6.9) at the true v has dimension 2 iff the two rotations
+    """When all the camera rotations are about a common axis the problem is not well posed (the scene may be expanded
+    along the axis): (6.9) then leaves a pencil K K^T + t (K r)(K r)^T of solutions, while rotations about different
+    axes determine C.
+
+    Exact both ways (three views): the null space of (6.9) at the true v has dimension 2 iff the two rotations
     share their axis r, and then it is spanned by K K^T and (K r)(K r)^T (dimension 1 otherwise)."""
     Bs = eu.b_matrices(inst["proj_cameras"], inst["v"])
     ans = eu.calibration_from_conjugates(Bs)

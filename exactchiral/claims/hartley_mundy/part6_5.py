@@ -123,11 +123,12 @@ def _at_principal_point(inst) -> bool:
 # --- (6.10)-(6.14) -----------------------------------------------------------------------------------------------
 
 @checks("hartley-mundy/equation-6.10", _src("§6:5.2", "(6.10)"), "proposition",
-        "A fundamental matrix with epipoles e = (e_1, 0, e_3) and e' = (e'_1, 0, e'_3) has the form "
-        "diag(e'_3, 1, -e'_1) [[a, b, a], [c, d, c], [a, b, a]] diag(e_3, 1, -e_1) for real a, b, c, d.",
         generate=gen_focal, default_instances=25, hypothesis=lambda i: not _at_principal_point(i))
 def check_6_10(inst) -> Outcome:
-    """Exact: after centring and the rational similarities that put both epipoles on the u-axis, (a, b, c, d) read
+    """A fundamental matrix with epipoles e = (e_1, 0, e_3) and e' = (e'_1, 0, e'_3) has the form diag(e'_3, 1, -e'_1)
+    [[a, b, a], [c, d, c], [a, b, a]] diag(e_3, 1, -e_1) for real a, b, c, d.
+
+    Exact: after centring and the rational similarities that put both epipoles on the u-axis, (a, b, c, d) read
     from four entries rebuild all nine entries of F_n."""
     F0 = fo.centred_fundamental(inst["F"], inst["p1"], inst["p2"])
     e, e2 = F0.nullspace()[0], F0.T.nullspace()[0]
@@ -140,14 +141,15 @@ def check_6_10(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-6.11", _src("§6:5.2", "(6.11)-(6.12)"), "proposition",
-        "The polar of (e_1, 0, e_3) for the IAC diag(1, 1, k^2) is (e_1, 0, k^2 e_3); the tangent points are "
-        "u = (-k^2 e_3, i k Delta, e_1) (Delta^2 = e_1^2 + k^2 e_3^2) and its conjugate; F u ~ (-e'_3, mu + i nu, e'_1) "
-        "with mu = (-a c Delta^2 - b d k^2) / (a^2 Delta^2 + b^2 k^2), and the symmetry of the second IAC about the "
-        "u-axis forces mu = 0 (6.12).",
         generate=lambda src: gen_focal(src, "generic"), default_instances=20, proof="hartley_mundy_equation_6_11",
         expected="proved", hypothesis=lambda i: not _at_principal_point(i))
 def check_6_11(inst) -> Outcome:
-    """Exact on instances, with the true k (normalised coordinates): the rational parts of the identities proved
+    """The polar of (e_1, 0, e_3) for the IAC diag(1, 1, k^2) is (e_1, 0, k^2 e_3); the tangent points are u = (-k^2
+    e_3, i k Delta, e_1) (Delta^2 = e_1^2 + k^2 e_3^2) and its conjugate; F u ~ (-e'_3, mu + i nu, e'_1) with mu = (-a c
+    Delta^2 - b d k^2) / (a^2 Delta^2 + b^2 k^2), and the symmetry of the second IAC about the u-axis forces mu = 0
+    (6.12).
+
+    Exact on instances, with the true k (normalised coordinates): the rational parts of the identities proved
     symbolically — the polar line contains both tangent points (-k^2 e_3 e_1 + k^2 e_3 e_1 = 0), they lie on the IAC
     (k^4 e_3^2 - k^2 Delta^2 + k^2 e_1^2 = 0), and the numerator of mu, -a c (e_1^2 + k^2 e_3^2) - b d k^2, is 0
     (6.12); its denominator a^2 Delta^2 + b^2 k^2 is nonzero."""
@@ -174,27 +176,29 @@ def _generic_recovered(inst, which: int) -> Outcome:
 
 
 @checks("hartley-mundy/equation-6.13", _src("§6:5.2", "(6.13)"), "proposition",
-        "k^2 = -a c e_1^2 / (a c e_3^2 + b d): the focal length of the first camera from F (principal points known, "
-        "zero skew, square pixels).",
         generate=lambda src: gen_focal(src, "generic"), default_instances=25, hypothesis=_noncritical)
 def check_6_13(inst) -> Outcome:
-    """Exact: (6.13) in the normalised coordinates, divided by rho^2 of the rational similarity, is the true k^2."""
+    """k^2 = -a c e_1^2 / (a c e_3^2 + b d): the focal length of the first camera from F (principal points known, zero
+    skew, square pixels).
+
+    Exact: (6.13) in the normalised coordinates, divided by rho^2 of the rational similarity, is the true k^2."""
     return _generic_recovered(inst, 1)
 
 
 @checks("hartley-mundy/equation-6.14", _src("§6:5.2", "(6.14)"), "proposition",
-        "k'^2 = -a b e'_1^2 / (a b e'_3^2 + c d) (F transposed: b and c exchanged): the second camera's focal length.",
         generate=lambda src: gen_focal(src, "generic"), default_instances=25, hypothesis=_noncritical)
 def check_6_14(inst) -> Outcome:
+    """k'^2 = -a b e'_1^2 / (a b e'_3^2 + c d) (F transposed: b and c exchanged): the second camera's focal length."""
     return _generic_recovered(inst, 2)
 
 
 @checks("hartley-mundy/section-6.5.3/algorithm", _src("§6:5.3", "algorithm outline"), "algorithm",
-        "Epipoles, rotation of both epipoles onto the u-axis (F -> T'^{-T} F T^{-1}), (6.10), (6.13)-(6.14) give the "
-        "magnifications; then Q = diag(k', k', 1)^T F diag(k, k, 1) is an essential matrix for identity calibrations.",
         generate=lambda src: gen_focal(src, "generic"), default_instances=20, hypothesis=_noncritical)
 def check_algorithm(inst) -> Outcome:
-    """Exact: both k^2 recovered; the independent Kruppa-linear solution agrees; Kruppa's equations (report form and
+    """Epipoles, rotation of both epipoles onto the u-axis (F -> T'^{-T} F T^{-1}), (6.10), (6.13)-(6.14) give the
+    magnifications; then Q = diag(k', k', 1)^T F diag(k, k, 1) is an essential matrix for identity calibrations.
+
+    Exact: both k^2 recovered; the independent Kruppa-linear solution agrees; Kruppa's equations (report form and
     classical) hold with the recovered K, K'; Q (in centred coordinates) has two equal singular values and is
     projectively [t]_x R of the true relative placement."""
     F, p1, p2 = inst["F"], inst["p1"], inst["p2"]
@@ -223,11 +227,12 @@ def gen_no_solution(src) -> dict:
 
 
 @checks("hartley-mundy/section-6.5.4/no-solution", _src("§6:5.4", "no solution possible"), "text claim",
-        "If the right side of (6.13) or (6.14) is not positive there is no solution: F does not come from cameras "
-        "with the assumed calibration (the data are faulty); F of such cameras gives positive k^2 and k'^2.",
         generate=gen_no_solution, default_instances=30, directions={"if": 4, "only_if": 10}, hypothesis=_noncritical)
 def check_no_solution(inst) -> Outcome:
-    """Both ways on the non-critical instances: for consistent F both values are positive (and equal the truth);
+    """If the right side of (6.13) or (6.14) is not positive there is no solution: F does not come from cameras with the
+    assumed calibration (the data are faulty); F of such cameras gives positive k^2 and k'^2.
+
+    Both ways on the non-critical instances: for consistent F both values are positive (and equal the truth);
     when a value is <= 0 or infinite, the independent Kruppa-linear system confirms that no pair of pinhole
     cameras with these principal points fits F (it is inconsistent, or its solution is not positive)."""
     F, p1, p2 = inst["F"], inst["p1"], inst["p2"]
@@ -250,12 +255,13 @@ def check_no_solution(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-6.5.4/principal-rays-meet", _src("§6:5.4", "the principal rays meet"), "text claim",
-        "If the principal rays meet, the (3, 3) entry of F is zero (centred coordinates), a = 0, and then d = 0: k "
-        "and k' cannot be determined; they may vary freely subject to b^2 (1 + k'^{-2}) = c^2 (1 + k^{-2}) (epipoles "
-        "scaled to (1, 0, 1)).",
         generate=lambda src: gen_focal(src, "meet"), default_instances=15, hypothesis=_finite_epipoles)
 def check_meet(inst) -> Outcome:
-    """Exact: F_0[2, 2] = 0, a = d = 0, the true (k, k') satisfy the relation in the coordinates where both
+    """If the principal rays meet, the (3, 3) entry of F is zero (centred coordinates), a = 0, and then d = 0: k and k'
+    cannot be determined; they may vary freely subject to b^2 (1 + k'^{-2}) = c^2 (1 + k^{-2}) (epipoles scaled to (1,
+    0, 1)).
+
+    Exact: F_0[2, 2] = 0, a = d = 0, the true (k, k') satisfy the relation in the coordinates where both
     epipoles are (1, 0, 1) (an isotropic scaling by e_3 / e_1 of each normalised image, which scales k by the same
     factor; needs e_3 != 0), and so does a second pair (k~, k~') solved from it, for which Kruppa's equations hold
     as well: F does not determine the focal lengths."""
@@ -295,11 +301,12 @@ def check_meet(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-6.5.4/other-configurations", _src("§6:5.4", "other configurations"), "text claim",
-        "A similar failure occurs when b = 0: then (6.12) forces c = 0 and mu = 0 holds for every k.",
         generate=lambda src: gen_focal(src, "b-zero"), default_instances=15,
         hypothesis=lambda i: fo.focal_lengths(i["F"], i["p1"], i["p2"]).abcd is not None)
 def check_b_zero(inst) -> Outcome:
-    """Exact on the configurations with b = 0: c = 0, a != 0, and the numerator of mu, -a c Delta^2 - b d k^2,
+    """A similar failure occurs when b = 0: then (6.12) forces c = 0 and mu = 0 holds for every k.
+
+    Exact on the configurations with b = 0: c = 0, a != 0, and the numerator of mu, -a c Delta^2 - b d k^2,
     vanishes identically in k (both coefficients zero); Kruppa's equations hold for the true and for another k."""
     F, p1, p2 = inst["F"], inst["p1"], inst["p2"]
     r = fo.focal_lengths(F, p1, p2)
@@ -310,14 +317,15 @@ def check_b_zero(inst) -> Outcome:
 
 
 @checks("hartley-mundy/theorem-6.1", _src("§6:5.4", "Theorem 6.1"), "theorem",
-        "For almost all configurations of two pinhole cameras with known principal points, the focal lengths and the "
-        "relative orientation are determined uniquely by the point correspondences; the exceptions form a critical "
-        "set of lower dimension (the principal rays meet, or b = c = 0).",
         generate=lambda src: gen_focal(src, src.choice(("generic", "generic", "meet", "b-zero"))),
         default_instances=24, directions={"if": 6, "only_if": 8},
         hypothesis=lambda i: fo.focal_lengths(i["F"], i["p1"], i["p2"]).abcd is not None and _visible(i))
 def check_theorem_6_1(inst) -> Outcome:
-    """Checked on its own (without (6.10)-(6.14)), both ways: the classical Kruppa equations, linear in
+    """For almost all configurations of two pinhole cameras with known principal points, the focal lengths and the
+    relative orientation are determined uniquely by the point correspondences; the exceptions form a critical set of
+    lower dimension (the principal rays meet, or b = c = 0).
+
+    Checked on its own (without (6.10)-(6.14)), both ways: the classical Kruppa equations, linear in
     (k^2, lambda, lambda k'^2), have a unique solution iff the configuration is not critical (a = d = 0 or
     b = c = 0); when unique it is the true pair.  Then the relative orientation: E = K'^T F K ~ [t]_x R, and of the
     four decompositions (R, +-t), (H_t R, +-t) (H_t = 2 t t^T / |t|^2 - I) exactly one puts a scene point in front of
@@ -372,11 +380,12 @@ def _deg(x: arb) -> arb:
 
 
 @checks("hartley-mundy/section-6.5.5/field-of-view", _src("§6:5.5", "experiments"), "text claim",
-        "A 35 mm camera with a 28 mm lens has a field of view of approximately 64 degrees; pixels of 70 microns give "
-        "500 pixels across the 35 mm width, and the focal length is 400 pixels.",
         examples={"printed": {"width_mm": fmpq(35), "focal_mm": fmpq(28), "pixel_mm": fmpq(7, 100)}})
 def check_fov_6_5(inst) -> Outcome:
-    """Exact rationals (35 / 0.07 = 500, 28 / 0.07 = 400) and a rigorous arb enclosure of 2 atan(17.5 / 28)."""
+    """A 35 mm camera with a 28 mm lens has a field of view of approximately 64 degrees; pixels of 70 microns give 500
+    pixels across the 35 mm width, and the focal length is 400 pixels.
+
+    Exact rationals (35 / 0.07 = 500, 28 / 0.07 = 400) and a rigorous arb enclosure of 2 atan(17.5 / 28)."""
     w, f, px = inst["width_mm"], inst["focal_mm"], inst["pixel_mm"]
     fov = _deg(2 * arb(w / (2 * f)).atan())
     ok = w / px == 500 and f / px == 400 and abs(fov - 64) < 0.5

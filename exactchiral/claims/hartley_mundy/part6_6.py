@@ -42,10 +42,11 @@ def _generic_axis(R) -> bool:
 # --- Props 6.2, 6.3 and §6:6.3 ----------------------------------------------------------------------------------
 
 @checks("hartley-mundy/proposition-6.2", _src("§6:6.1", "Proposition 6.2"), "proposition",
-        "Two images taken from the same place by cameras with the same interior parameters are related by the "
-        "projective transformation P = K R K^{-1} (R a rotation), which has determinant 1.",
         generate=lambda src: gen_rotating(src, N=2), default_instances=20)
 def check_prop_6_2(inst) -> Outcome:
+    """Two images taken from the same place by cameras with the same interior parameters are related by the projective
+    transformation P = K R K^{-1} (R a rotation), which has determinant 1.
+    """
     K, R, P = inst["K"], inst["rotations"][1], inst["homographies"][1]
     maps = all(projectively_equal(P @ ims[0], ims[1]) for ims in inst["images"])
     ok = maps and P.det() == 1 and P == rt.inter_image_homography(K, R) and ac.is_rotation(R)
@@ -53,10 +54,11 @@ def check_prop_6_2(inst) -> Outcome:
 
 
 @checks("hartley-mundy/proposition-6.3", _src("§6:6.1", "Proposition 6.3"), "proposition",
-        "For images J_0..J_N from one place with one calibration there are transforms P_j = K R_j K^{-1} taking J_0 to "
-        "J_j, and the camera matrix of the j-th camera is M_j = K R_j = P_j K.",
         generate=gen_rotating, default_instances=15)
 def check_prop_6_3(inst) -> Outcome:
+    """For images J_0..J_N from one place with one calibration there are transforms P_j = K R_j K^{-1} taking J_0 to
+    J_j, and the camera matrix of the j-th camera is M_j = K R_j = P_j K.
+    """
     K = inst["K"]
     ok = all(P @ K == K @ R and all(projectively_equal(P @ ims[0], ims[j]) for ims in inst["images"])
              for j, (P, R) in enumerate(zip(inst["homographies"], inst["rotations"])))
@@ -77,12 +79,13 @@ def gen_dlt(src) -> dict:
 
 @checks("hartley-mundy/section-6.6.3/dlt", _src("§6:6.3", "linear determination of P; computing all the "
                                                           "transforms"), "algorithm",
-        "Each match gives two linear equations in P; four matches (eight equations) determine P up to scale, more are "
-        "solved in least squares; a match u^k <-> u^j with P_k known is the match P_k^{-1} u^k <-> u^j with J_0, so "
-        "all transforms follow from overlapping images even when no point is seen in every image.",
         generate=gen_dlt, default_instances=15)
 def check_dlt(inst) -> Outcome:
-    """Exact: four matches of image 0 and 1 (no three collinear) give a design of rank 8 whose null vector is P_1;
+    """Each match gives two linear equations in P; four matches (eight equations) determine P up to scale, more are
+    solved in least squares; a match u^k <-> u^j with P_k known is the match P_k^{-1} u^k <-> u^j with J_0, so all
+    transforms follow from overlapping images even when no point is seen in every image.
+
+    Exact: four matches of image 0 and 1 (no three collinear) give a design of rank 8 whose null vector is P_1;
     P_2 is found from matches of image 2 with images 0 and 1 only (five of them through P_1^{-1}), and equals the
     true P_2 up to scale."""
     m = inst["matches"]
@@ -103,12 +106,13 @@ def check_dlt(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-6.16", _src("§6:6.3", "(6.15)-(6.16) refining the transforms"), "algorithm",
-        "The maximum-likelihood transforms minimise sum d(u_i^j, u^_i^j)^2 (6.15) subject to u^_i^j = P_j P_k^{-1} u^_i^k "
-        "(6.16); with x_i = P_j^{-1} u^_i^j (the same for every j) it becomes an unconstrained problem in P_j (P_0 = I) "
-        "and x_i, solved by LM.",
         generate=gen_dlt, default_instances=10, float_check=lambda i: float_6_16(i))
 def check_6_16(inst) -> Outcome:
-    """Exact: on exact data P_j^{-1} u_i^j is the same point of image 0 for every view j that sees point i (so the
+    """The maximum-likelihood transforms minimise sum d(u_i^j, u^_i^j)^2 (6.15) subject to u^_i^j = P_j P_k^{-1} u^_i^k
+    (6.16); with x_i = P_j^{-1} u^_i^j (the same for every j) it becomes an unconstrained problem in P_j (P_0 = I) and
+    x_i, solved by LM.
+
+    Exact: on exact data P_j^{-1} u_i^j is the same point of image 0 for every view j that sees point i (so the
     substitution x_i = P_j^{-1} u^_i^j is well defined and (6.16) holds); the float check runs the LM on noisy
     matches (scipy)."""
     Ps = inst["homographies"]
@@ -137,11 +141,12 @@ def float_6_16(inst) -> FloatOutcome | None:
 # --- (6.17), the conic form, 6:6.6 -------------------------------------------------------------------------------
 
 @checks("hartley-mundy/equation-6.17", _src("§6:6.4", "(6.17)"), "proposition",
-        "(K K^T) P_j^{-T} = P_j (K K^T) for every transform P_j (det 1): nine linear equations in the six entries of "
-        "C = K K^T; one transform is not enough, two or more determine C up to scale, and K follows by Choleski.",
         generate=lambda src: gen_rotating(src, N=src.choice((3, 4))), default_instances=15)
 def check_6_17(inst) -> Outcome:
-    """Exact: K K^T solves the system of each P_j; one P_j leaves a two-dimensional space spanned by K K^T and h h^T
+    """(K K^T) P_j^{-T} = P_j (K K^T) for every transform P_j (det 1): nine linear equations in the six entries of C = K
+    K^T; one transform is not enough, two or more determine C up to scale, and K follows by Choleski.
+
+    Exact: K K^T solves the system of each P_j; one P_j leaves a two-dimensional space spanned by K K^T and h h^T
     (P h = h); all of them (distinct random axes) leave only K K^T, and the reversed Cholesky returns K."""
     K, Ps = inst["K"], inst["homographies"][1:]
     C = ac.diac(K)
@@ -163,11 +168,12 @@ def gen_conic(src) -> dict:
 
 @checks("hartley-mundy/section-6.6.5/conic-form", _src("§6:6.5", "interpretation with the absolute conic"),
         "text claim",
-        "P_j preserves the image of the absolute conic, P_j^{-T} (K K^T)^{-1} P_j^{-1} = (K K^T)^{-1}, and this is the "
-        "same equation as (6.17).",
         generate=gen_conic, default_instances=20, directions={"if": 5, "only_if": 5})
 def check_conic_form(inst) -> Outcome:
-    """Both ways on a positive definite C (the true DIAC, or the DIAC of another K): the conic form holds iff (6.17)
+    """P_j preserves the image of the absolute conic, P_j^{-T} (K K^T)^{-1} P_j^{-1} = (K K^T)^{-1}, and this is the
+    same equation as (6.17).
+
+    Both ways on a positive definite C (the true DIAC, or the DIAC of another K): the conic form holds iff (6.17)
     holds, and both hold for the true one."""
     P, C = inst["homographies"][1], inst["C"]
     conic = rt.preserves_iac(P, C)
@@ -179,11 +185,12 @@ def check_conic_form(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-6.6.6/initial-points", _src("§6:6.6", "iterative estimation of K"), "algorithm",
-        "Given P_j with P_0 = I, points x_i with P_j x_i = u_i^j and P_j = K R_j K^{-1}, the points x'_i = K^{-1} x_i "
-        "satisfy K R_j x'_i = P_j K K^{-1} x_i = u_i^j: an initial estimate for the LM on u_i^j = K R_j x_i + eps "
-        "(the LM itself runs in the Table 6.4 / 6.7 reproductions).",
         generate=gen_rotating, default_instances=15)
 def check_initial_points(inst) -> Outcome:
+    """Given P_j with P_0 = I, points x_i with P_j x_i = u_i^j and P_j = K R_j K^{-1}, the points x'_i = K^{-1} x_i
+    satisfy K R_j x'_i = P_j K K^{-1} x_i = u_i^j: an initial estimate for the LM on u_i^j = K R_j x_i + eps (the LM
+    itself runs in the Table 6.4 / 6.7 reproductions).
+    """
     K, Ki = inst["K"], inst["K"].inverse()
     ok = True
     for ims in inst["images"]:
@@ -200,12 +207,13 @@ def gen_lmeds(src) -> dict:
 
 
 @checks("hartley-mundy/section-6.6.7/least-median", _src("§6:6.7", "finding matched points"), "algorithm",
-        "With at most 25% outliers a random set of four matches is outlier-free with probability about 32%, so 100 "
-        "trials all fail with inconceivably small probability; the least-median-of-distances transform from sets of "
-        "four (one point from each quadrant NW, NE, SW, SE) then removes the outliers (distance > 3 x median).",
         generate=gen_lmeds, default_instances=3)
 def check_least_median(inst) -> Outcome:
-    """Exact arithmetic for the probabilities: 0.75^4 = 81/256 = 0.316..., (1 - 81/256)^100 < 10^-16.  The algorithm
+    """With at most 25% outliers a random set of four matches is outlier-free with probability about 32%, so 100 trials
+    all fail with inconceivably small probability; the least-median-of-distances transform from sets of four (one point
+    from each quadrant NW, NE, SW, SE) then removes the outliers (distance > 3 x median).
+
+    Exact arithmetic for the probabilities: 0.75^4 = 81/256 = 0.316..., (1 - 81/256)^100 < 10^-16.  The algorithm
     (numpy, seeded): 100 matches of a known homography (k = 1000 camera, 10-degree pan), 0.5-pixel noise, 25 random
     gross outliers (30-200 pixels off); every outlier is rejected and at least 95% of the inliers are kept."""
     p = fmpq(3, 4) ** 4
@@ -258,12 +266,13 @@ def gen_hrx(src) -> dict:
 
 
 @checks("hartley-mundy/proposition-6.4", _src("§6:6.9", "Proposition 6.4"), "proposition",
-        "If P = H R_x H^{-1} (R_x a rotation about the x axis) and H = K R is the QR decomposition of H, then K is a "
-        "calibration matrix consistent with P, and every other consistent K' is K K'' with K'' R'' the QR "
-        "decomposition of R diag(alpha, 1, 1) for some alpha.",
         generate=gen_hrx, default_instances=20)
 def check_prop_6_4(inst) -> Outcome:
-    """Exact, in DIAC space: K^{-1} P K = R R_x R^T is a rotation; the consistent DIACs (the null space of (6.17))
+    """If P = H R_x H^{-1} (R_x a rotation about the x axis) and H = K R is the QR decomposition of H, then K is a
+    calibration matrix consistent with P, and every other consistent K' is K K'' with K'' R'' the QR decomposition of R
+    diag(alpha, 1, 1) for some alpha.
+
+    Exact, in DIAC space: K^{-1} P K = R R_x R^T is a rotation; the consistent DIACs (the null space of (6.17))
     form exactly the pencil spanned by K K^T and (K r_1)(K r_1)^T, and (K K'')(K K'')^T = K R diag(alpha^2, 1, 1) R^T
     K^T = K K^T + (alpha^2 - 1) (K r_1)(K r_1)^T sweeps it (t = alpha^2 - 1, positive definite iff t > -1)."""
     K, R, Rx, P = inst["K0"], inst["R0"], inst["Rx"], inst["P"]
@@ -288,11 +297,12 @@ def gen_commutant(src) -> dict:
 
 
 @checks("hartley-mundy/section-6.6.9/commutant", _src("§6:6.9", "other solutions H'"), "text claim",
-        "If R_x is not a rotation through 0 or pi, every matrix commuting with R_x is diag(alpha_1, alpha_2, alpha_2) "
-        "R'_x for a rotation R'_x about the x axis.",
         generate=gen_commutant, default_instances=12, directions={"if": 2, "only_if": 6})
 def check_commutant(inst) -> Outcome:
-    """Exact both ways: for theta != 0, pi the commutant is the 3-dimensional span of diag(1, 0, 0), diag(0, 1, 1)
+    """If R_x is not a rotation through 0 or pi, every matrix commuting with R_x is diag(alpha_1, alpha_2, alpha_2) R'_x
+    for a rotation R'_x about the x axis.
+
+    Exact both ways: for theta != 0, pi the commutant is the 3-dimensional span of diag(1, 0, 0), diag(0, 1, 1)
     and the x-axis generator, i.e. {diag(a1, 0, 0) + b I_yz + c J_yz} = {diag(a1, rho, rho) R_x(phi)}; for theta = pi
     it is larger (dimension 5): the exception is real."""
     basis = rt.commutant(inst["Rx"])
@@ -311,13 +321,14 @@ def gen_r_alpha(src) -> dict:
 
 
 @checks("hartley-mundy/equation-6.20", _src("§6:6.9", "(6.20)"), "proposition",
-        "R diag(alpha, 1, 1) = K'' R'' with K'' = (1 / sqrt(AB)) [[alpha sqrt(A), (alpha^2 - 1) r11 r21, (alpha^2 - 1) "
-        "r11 r31 sqrt(B)], [0, B, (alpha^2 - 1) r21 r31 sqrt(B)], [0, 0, A sqrt(B)]], A = (1 - r31^2) + alpha^2 r31^2, "
-        "B = r11^2 + alpha^2 (1 - r11^2); verified through K'' K''^T = I + (alpha^2 - 1) r_1 r_1^T.",
         generate=gen_r_alpha, default_instances=20, proof="hartley_mundy_equation_6_20", expected="proved",
         float_check=lambda i: float_6_20(i))
 def check_6_20(inst) -> Outcome:
-    """Exact on instances: R diag(alpha^2, 1, 1) R^T = I + (alpha^2 - 1) r_1 r_1^T, and the squares of the diagonal
+    """R diag(alpha, 1, 1) = K'' R'' with K'' = (1 / sqrt(AB)) [[alpha sqrt(A), (alpha^2 - 1) r11 r21, (alpha^2 - 1) r11
+    r31 sqrt(B)], [0, B, (alpha^2 - 1) r21 r31 sqrt(B)], [0, 0, A sqrt(B)]], A = (1 - r31^2) + alpha^2 r31^2, B = r11^2
+    + alpha^2 (1 - r11^2); verified through K'' K''^T = I + (alpha^2 - 1) r_1 r_1^T.
+
+    Exact on instances: R diag(alpha^2, 1, 1) R^T = I + (alpha^2 - 1) r_1 r_1^T, and the squares of the diagonal
     of K'' (alpha^2 / B, B / A, A, from (6.20)) are the reversed-Cholesky squares of that Gram matrix."""
     R, al = inst["R"], inst["alpha"]
     G = R @ Matrix([[al * al, 0, 0], [0, 1, 0], [0, 0, 1]]) @ R.T
@@ -348,11 +359,12 @@ def gen_pencil(src) -> dict:
 
 
 @checks("hartley-mundy/proposition-6.5", _src("§6:6.9", "Proposition 6.5"), "proposition",
-        "With P = H R_x H^{-1} and H = K R, every calibration matrix consistent with P is K K'' with K'' of the form "
-        "(6.20) for some alpha > 0.",
         generate=gen_pencil, default_instances=24, directions={"if": 4, "only_if": 8})
 def check_prop_6_5(inst) -> Outcome:
-    """Exact both ways on the pencil of consistent DIACs C(t) = K K^T + t h h^T (h = K r, r the axis, |r| = 1 after
+    """With P = H R_x H^{-1} and H = K R, every calibration matrix consistent with P is K K'' with K'' of the form
+    (6.20) for some alpha > 0.
+
+    Exact both ways on the pencil of consistent DIACs C(t) = K K^T + t h h^T (h = K r, r the axis, |r| = 1 after
     scaling t): C(t) is positive definite (a calibration matrix exists) iff t > -|h_r|^2-normalised bound, i.e. iff
     C(t) = K R' diag(alpha^2, 1, 1) R'^T K^T for alpha^2 = 1 + t |r|^2 > 0 (R' any rotation with first column
     r / |r|): the consistent calibrations are exactly the K K'' with alpha > 0."""
@@ -396,12 +408,13 @@ def gen_skewed_pair(src) -> dict:
 
 
 @checks("hartley-mundy/equation-6.21", _src("§6:6.9", "(6.21) zero skew"), "proposition",
-        "The skew of K K'' is zero exactly when k11 (alpha^2 - 1) r11 r21 + k12 B = 0, i.e. alpha^2 = (k11 r11 r21 - "
-        "k12 r11^2) / (k11 r11 r21 - k12 (r11^2 - 1)): from a skewed consistent K (H = K R, P = H R_x H^{-1}) it gives "
-        "the consistent calibration with zero skew.",
         generate=gen_skewed_pair, default_instances=15, hypothesis=lambda inst: _den_6_21(inst) != 0)
 def check_6_21(inst) -> Outcome:
-    """Exact: alpha^2 = (6.21) (rational); C = K (I + (alpha^2 - 1) r_1 r_1^T) K^T = (K K'')(K K'')^T has
+    """The skew of K K'' is zero exactly when k11 (alpha^2 - 1) r11 r21 + k12 B = 0, i.e. alpha^2 = (k11 r11 r21 - k12
+    r11^2) / (k11 r11 r21 - k12 (r11^2 - 1)): from a skewed consistent K (H = K R, P = H R_x H^{-1}) it gives the
+    consistent calibration with zero skew.
+
+    Exact: alpha^2 = (6.21) (rational); C = K (I + (alpha^2 - 1) r_1 r_1^T) K^T = (K K'')(K K'')^T has
     c12 c33 - c13 c23 = 0 (zero skew) and C P^{-T} = P C, it is the zero-skew member of the pencil of consistent
     DIACs found independently (linear in t), and it is positive definite when alpha^2 > 0."""
     K, R, P = inst["K0"], inst["R0"], inst["P"]
@@ -503,10 +516,11 @@ checks("hartley-mundy/section-6.6.9/square-pixels", _src("§6:6.9", "square pixe
 
 
 @checks("hartley-mundy/section-6.6.9/square-pixel-pencil", _src("§6:6.9", "square pixels"), "text claim",
-        "Under the square-pixel constraint two views determine K up to the at most two roots of the (corrected) "
-        "quadratic, one of which is the true calibration.",
         generate=gen_square, default_instances=12)
 def check_square_pencil(inst) -> Outcome:
+    """Under the square-pixel constraint two views determine K up to the at most two roots of the (corrected) quadratic,
+    one of which is the true calibration.
+    """
     return check_square(inst)
 
 
@@ -520,12 +534,13 @@ def gen_exceptional(src) -> dict:
 
 
 @checks("hartley-mundy/section-6.6.10/exceptional-rotations", _src("§6:6.10", "exceptional cases"), "text claim",
-        "For a rotation about the x axis every K diag(alpha, 1, 1) is consistent (only k_u changes, the skew does not: "
-        "zero skew cannot fix k_u); about the y axis K diag(1, alpha, 1) (k_v undetermined); about the z axis "
-        "K diag(alpha, alpha, 1) (k_u, k_v and skew scaled; only the principal point and k_u / k_v determined).",
         generate=gen_exceptional, default_instances=18)
 def check_exceptional(inst) -> Outcome:
-    """Exact: the pencil of consistent DIACs equals {K D^2 K^T} with D the stated diagonal family (two members at
+    """For a rotation about the x axis every K diag(alpha, 1, 1) is consistent (only k_u changes, the skew does not:
+    zero skew cannot fix k_u); about the y axis K diag(1, alpha, 1) (k_v undetermined); about the z axis K diag(alpha,
+    alpha, 1) (k_u, k_v and skew scaled; only the principal point and k_u / k_v determined).
+
+    Exact: the pencil of consistent DIACs equals {K D^2 K^T} with D the stated diagonal family (two members at
     alpha = 2, 1/3 and KK^T span it); for x the skew c12 c33 - c13 c23 ... of K D is the skew of K and the zero-skew
     condition has zero t-coefficient; for z every member has the principal point and k_u / k_v of K."""
     K, P, axis = inst["K"], inst["P"], inst["axis"]
@@ -551,11 +566,12 @@ def check_exceptional(inst) -> Outcome:
 
 @checks("hartley-mundy/section-6.6.9/two-view-algorithm", _src("§6:6.9", "calibration from only two views"),
         "algorithm",
-        "The six-step algorithm (det P = 1; theta from the eigenvalues; H from (6.18)-(6.19); H = K R; alpha from "
-        "(6.21); QR of H diag(alpha, 1, 1)) returns the calibration matrix from two views under zero skew.",
         generate=gen_zero_skew, default_instances=10, float_check=lambda i: float_two_view(i))
 def check_two_view(inst) -> Outcome:
-    """Exact part: the DIAC-space zero-skew member of the pencil is K K^T and K is its reversed Cholesky factor
+    """The six-step algorithm (det P = 1; theta from the eigenvalues; H from (6.18)-(6.19); H = K R; alpha from (6.21);
+    QR of H diag(alpha, 1, 1)) returns the calibration matrix from two views under zero skew.
+
+    Exact part: the DIAC-space zero-skew member of the pencil is K K^T and K is its reversed Cholesky factor
     (the same answer the algorithm must give); the float check runs the report's six steps in numpy."""
     C = rt.zero_skew_diac(inst["homographies"][1])
     ok = C is not None and ac.calibration_from_diac(C) == inst["K"]

@@ -44,12 +44,12 @@ def gen_small(src):
 
 
 @checks("triggs/appendix-a/antisymmetrisation", _src("§2, App. A.1", "D3"), "definition",
-        "T^{[a b .. c]} is the average over all permutations with the sign of odd ones: T^{[ab]} = (T^{ab} - "
-        "T^{ba})/2, T^{[abc]} = (1/3!)(T^{abc} - T^{bac} + T^{bca} - T^{cba} + T^{cab} - T^{acb}); "
-        "(...) the same with all signs +.",
         generate=gen_small, default_instances=6)
 def check_antisym(inst) -> Outcome:
-    """D3: T^{[ab]} = (T^{ab} - T^{ba})/2; the printed six-term expansion of T^{[abc]} (with 1/3!); antisymmetrising
+    """T^{[a b .. c]} is the average over all permutations with the sign of odd ones: T^{[ab]} = (T^{ab} - T^{ba})/2,
+    T^{[abc]} = (1/3!)(T^{abc} - T^{bac} + T^{bca} - T^{cba} + T^{cab} - T^{acb}); (...) the same with all signs +.
+
+    D3: T^{[ab]} = (T^{ab} - T^{ba})/2; the printed six-term expansion of T^{[abc]} (with 1/3!); antisymmetrising
     twice changes nothing; over more indices (3) than the dimension (2) it vanishes; symmetrisation likewise."""
     T2, T3 = inst["T2"], inst["T3"]
     A2 = ex.antisymmetrize(T2)
@@ -70,11 +70,12 @@ def _sq(src):
 
 
 @checks("triggs/appendix-a/determinant", _src("App. A.1", "D4"), "definition",
-        "Det(T) = (1/n!) eps_{a_1..a_n} T^{a_1}_{b_1} .. T^{a_n}_{b_n} eps^{b_1..b_n}; the epsilon components "
-        "rescale by the determinant under a change of basis.",
         generate=lambda src: _sq(src), default_instances=6)
 def check_det_eps(inst) -> Outcome:
-    """D4 (App. A.1): Det(T) = (1/n!) eps_{a_1..a_n} T^{a_1}_{b_1} .. T^{a_n}_{b_n} eps^{b_1..b_n}, summed
+    """Det(T) = (1/n!) eps_{a_1..a_n} T^{a_1}_{b_1} .. T^{a_n}_{b_n} eps^{b_1..b_n}; the epsilon components rescale by
+    the determinant under a change of basis.
+
+    D4 (App. A.1): Det(T) = (1/n!) eps_{a_1..a_n} T^{a_1}_{b_1} .. T^{a_n}_{b_n} eps^{b_1..b_n}, summed
     literally; and eps_{a..} L^a_{b_1} .. L^a_{b_n} = Det(L) eps_{b..} (the components rescale by the determinant)."""
     M, L = inst["M"], inst["L"]
     n = M.nrows
@@ -100,12 +101,13 @@ def check_det_eps(inst) -> Outcome:
 
 
 @checks("triggs/section-2/duality", _src("§2, App. A.1", "D5"), "definition",
-        "An antisymmetric k+1 index contravariant tensor dualises to (*T)_{a_{k+1}..a_d} = (1/(k+1)!) "
-        "eps_{a_{k+1}..a_d b_0..b_k} T^{b_0..b_k}, and T^{a_0..a_k} = (1/(d-k)!) (*T)_{b_{k+1}..b_d} "
-        "eps^{b_{k+1}..b_d a_0..a_k}, without losing information.",
         generate=gen_small, default_instances=8)
 def check_duality(inst) -> Outcome:
-    """D5 (§2, App. A.1): (*T)_{a_{k+1}..a_d} = (1/(k+1)!) eps_{a_{k+1}..a_d b_0..b_k} T^{b_0..b_k} and
+    """An antisymmetric k+1 index contravariant tensor dualises to (*T)_{a_{k+1}..a_d} = (1/(k+1)!) eps_{a_{k+1}..a_d
+    b_0..b_k} T^{b_0..b_k}, and T^{a_0..a_k} = (1/(d-k)!) (*T)_{b_{k+1}..b_d} eps^{b_{k+1}..b_d a_0..a_k}, without
+    losing information.
+
+    D5 (§2, App. A.1): (*T)_{a_{k+1}..a_d} = (1/(k+1)!) eps_{a_{k+1}..a_d b_0..b_k} T^{b_0..b_k} and
     T = (1/(d-k)!) (*T)_{b..} eps^{b.. a..}, summed literally over full tensors, agree with hodge_dual /
     hodge_inverse; the round trip returns T exactly; both have C(n, k) independent components."""
     G = inst["alt"]
@@ -157,12 +159,13 @@ def _combination(src, vs) -> Vector:
 
 
 @checks("triggs/section-5/grassmann-coordinates", _src("§5, App. A.2", "D6"), "definition",
-        "x^{a_0..a_k} = x_0^{[a_0} .. x_k^{a_k]} characterises the span: its components are, up to a constant, "
-        "the (k+1)x(k+1) minors; a basis change rescales it by Det(Lambda); y lies in the span iff "
-        "x^{[a_0..a_k} y^{a_{k+1}]} = 0; the space of k-subspaces has dimension k(d-k).",
         generate=gen_span, default_instances=10, directions={"if": 2, "only_if": 2})
 def check_grassmann_coords(inst) -> Outcome:
-    """D6 (§5, App. A.2): the components of x_0^{[a_0} .. x_k^{a_k]} (antisymmetrised literally, full tensor) are the
+    """x^{a_0..a_k} = x_0^{[a_0} .. x_k^{a_k]} characterises the span: its components are, up to a constant, the
+    (k+1)x(k+1) minors; a basis change rescales it by Det(Lambda); y lies in the span iff x^{[a_0..a_k} y^{a_{k+1}]} =
+    0; the space of k-subspaces has dimension k(d-k).
+
+    D6 (§5, App. A.2): the components of x_0^{[a_0} .. x_k^{a_k]} (antisymmetrised literally, full tensor) are the
     (k+1)-minors divided by (k+1)!; a basis change x_i -> L_i^j x_j multiplies the tensor by Det(L); y is in the
     span iff x^{[a_0..a_k} y^{b]} = 0 (both directions: the test vector y is in the span, decided by rank, in
     about half the draws); distinct subspaces have non-proportional tensors; the
@@ -214,14 +217,15 @@ def _joint_image_nonzero(inst) -> bool:
 
 
 @checks_under("triggs/section-9/grassmann-relations", _src("§5, §9, App. A.2", "C12, N27"), "text claim",
-              "The joint image Grassmannian satisfies the quadratic Grassmann simplicity relations 0 = "
-              "I^{alpha_0..alpha_{d-1}[beta_0} I^{beta_1..beta_{d+1}]} = (1/(d+2)) sum_a (-1)^a "
-              "I^{alpha_0..alpha_{d-1} beta_a} I^{beta_0..^beta_a..beta_{d+1}}; antisymmetric tensors satisfy them "
-              "iff they are simple (dually: Sigma_{a_{k+1}..a_{d-1} c} Sigma^{c b_2..b_k} = 0).",
               generate=gen_relations, hypothesis=_joint_image_nonzero, proof="triggs_grassmann_relations",
               expected="proved", default_instances=4, directions={"if": 1, "only_if": 1})
 def check_relations(inst) -> Outcome:
-    """C12 (§5, §9, App. A.2): the joint image Grassmannian satisfies every Grassmann relation exactly (all of them
+    """The joint image Grassmannian satisfies the quadratic Grassmann simplicity relations 0 =
+    I^{alpha_0..alpha_{d-1}[beta_0} I^{beta_1..beta_{d+1}]} = (1/(d+2)) sum_a (-1)^a I^{alpha_0..alpha_{d-1} beta_a}
+    I^{beta_0..^beta_a..beta_{d+1}}; antisymmetric tensors satisfy them iff they are simple (dually:
+    Sigma_{a_{k+1}..a_{d-1} c} Sigma^{c b_2..b_k} = 0).
+
+    C12 (§5, §9, App. A.2): the joint image Grassmannian satisfies every Grassmann relation exactly (all of them
     for m = 2, those with alphas in images 1-2 for m = 3) and is simple; a wedge of vectors satisfies all of them;
     and, both directions, the test tensor satisfies every relation iff it is simple, simplicity decided apart from
     the relations (by :func:`exactchiral.tensors.exterior.simple_factors`: the Grassmann coordinates of vectors
@@ -272,12 +276,12 @@ def gen_join_meet(src):
 
 
 @checks("triggs/appendix-a/union-intersection", _src("App. A.2", "D6 (union, intersection)"), "text claim",
-        "The union of two independent subspaces is Sigma^{[a_1..a_k} Gamma^{b_1..b_l]} and the intersection of "
-        "two minimally intersecting subspaces is Sigma_{[a_1..a_k} Gamma_{b_1..b_l]} (the extraction garbles "
-        "the brackets).",
         generate=gen_join_meet, default_instances=8)
 def check_join_meet(inst) -> Outcome:
-    """App. A.2: the union of independent subspaces is Sigma^{[a..} Gamma^{b..]} (proportional to the Grassmann
+    """The union of two independent subspaces is Sigma^{[a_1..a_k} Gamma^{b_1..b_l]} and the intersection of two
+    minimally intersecting subspaces is Sigma_{[a_1..a_k} Gamma_{b_1..b_l]} (the extraction garbles the brackets).
+
+    App. A.2: the union of independent subspaces is Sigma^{[a..} Gamma^{b..]} (proportional to the Grassmann
     coordinates of the joined bases); the intersection of minimally intersecting subspaces is
     Sigma_{[a..} Gamma_{b..]} in dual coordinates (proportional to the Grassmann coordinates of the intersection)."""
     v = inst["vectors"]
@@ -309,12 +313,12 @@ def _covariant_line(X, Y):
 
 
 @checks("triggs/appendix-a/projective-subspaces", _src("App. A.3, §7.1, §7.6", "D7"), "text claim",
-        "Lines, planes and points as Grassmann tensors: lines x_{[ab]}, y_{[ab]} meet iff x_{ab} y_{cd} "
-        "eps^{abcd} = 0; a plane meets a line at p_a L_{bc} eps^{abcd}; in 2D x^a = u_b v_c eps^{abc} is the "
-        "intersection of the lines u and v.",
         generate=gen_lines, default_instances=10, directions={"if": 2, "only_if": 2})
 def check_projective(inst) -> Outcome:
-    """D7 (App. A.3, §7.1, §7.6): two 3D lines x_{[ab]}, y_{[ab]} meet iff x_{ab} y_{cd} eps^{abcd} = 0 (both
+    """Lines, planes and points as Grassmann tensors: lines x_{[ab]}, y_{[ab]} meet iff x_{ab} y_{cd} eps^{abcd} = 0; a
+    plane meets a line at p_a L_{bc} eps^{abcd}; in 2D x^a = u_b v_c eps^{abc} is the intersection of the lines u and v.
+
+    D7 (App. A.3, §7.1, §7.6): two 3D lines x_{[ab]}, y_{[ab]} meet iff x_{ab} y_{cd} eps^{abcd} = 0 (both
     directions: the test pair P0P1, P2Q meets, decided by the rank of its four points, in about half the draws;
     and two lines through the point m meet); a plane p and a (covariant) line L meet at X^d ~ p_a L_{bc} eps^{abcd};
     in 2D the lines u, v meet at x^a = u_b v_c eps^{abc} = u x v."""
@@ -354,12 +358,13 @@ def gen_rank(src):
 
 
 @checks("triggs/section-4/joint-image-dimension", _src("§3, §4, §6", "C2, C6"), "text claim",
-        "If P^alpha has rank d+1 the homogeneous joint image is (d+1)-dimensional and P^alpha a bijection "
-        "onto it; for 2D images of 3D space the rank is 4 as soon as two centres are distinct; the projection "
-        "of the joint image to each image deletes coordinates.",
         generate=gen_rank, default_instances=12, directions={"if": 3, "only_if": 3})
 def check_rank(inst) -> Outcome:
-    """C2, C6 (§3, §4, §6): rank P^alpha = 4 iff at least two centres are distinct (each camera rank 3), and then
+    """If P^alpha has rank d+1 the homogeneous joint image is (d+1)-dimensional and P^alpha a bijection onto it; for 2D
+    images of 3D space the rank is 4 as soon as two centres are distinct; the projection of the joint image to each
+    image deletes coordinates.
+
+    C2, C6 (§3, §4, §6): rank P^alpha = 4 iff at least two centres are distinct (each camera rank 3), and then
     P^alpha is injective (a bijection onto the 4-dimensional joint image), I != 0, and the projection of I^alpha to
     each image deletes coordinates; if all centres coincide rank P^alpha = 3, I = 0 and every component of every
     matching tensor vanishes."""
@@ -388,12 +393,13 @@ def gen_def(src):
 
 
 @checks_under("triggs/section-5/joint-image-grassmannian", _src("§5", "D10, D11, N4"), "definition",
-              "I^{alpha_0..alpha_d} = (1/(d+1)!) P^{alpha_0}_{a_0} .. P^{alpha_d}_{a_d} eps^{a_0..a_d} ~ "
-              "P_0^{[alpha_0} .. P_d^{alpha_d]}: an intrinsic, antisymmetric tensor with C(D+m, d+1) components "
-              "characterising the joint image; the columns of P^alpha and their sum form a projective basis of it.",
               generate=gen_def, hypothesis=distinct_centres, default_instances=8, directions={"if": 2, "only_if": 2})
 def check_definition(inst) -> Outcome:
-    """D11 (§5): I^{alpha_0..alpha_3} = (1/4!) P P P P eps (summed literally) equals P_0^{[alpha_0} .. P_3^{alpha_3]}
+    """I^{alpha_0..alpha_d} = (1/(d+1)!) P^{alpha_0}_{a_0} .. P^{alpha_d}_{a_d} eps^{a_0..a_d} ~ P_0^{[alpha_0} ..
+    P_d^{alpha_d]}: an intrinsic, antisymmetric tensor with C(D+m, d+1) components characterising the joint image; the
+    columns of P^alpha and their sum form a projective basis of it.
+
+    D11 (§5): I^{alpha_0..alpha_3} = (1/4!) P P P P eps (summed literally) equals P_0^{[alpha_0} .. P_3^{alpha_3]}
     (equal, not only proportional); C(3m, 4) independent components; x is in the joint image iff
     I^{[alpha_0..alpha_3} x^{beta]} = 0 (both directions: the test point y is in the joint image, decided by
     rank, in about half the draws); I depends only on the span (P Lambda gives
@@ -433,12 +439,13 @@ def gen_cov(src):
 
 
 @checks("triggs/section-5/covariance", _src("§4, §5", "C7, C8, C9"), "text claim",
-        "Under a world basis change P -> P Lambda the joint image does not move and I -> Det(Lambda) I; "
-        "rescaling the projections P_i -> lambda_i P_i moves the joint image bodily (I scales by the product "
-        "of the lambdas of its indices); image coordinate changes act tensorially.",
         generate=gen_cov, default_instances=8)
 def check_covariance(inst) -> Outcome:
-    """C7-C9 (§4, §5): P -> P Lambda multiplies I and every matching tensor by Det(Lambda); P_i -> s_i P_i
+    """Under a world basis change P -> P Lambda the joint image does not move and I -> Det(Lambda) I; rescaling the
+    projections P_i -> lambda_i P_i moves the joint image bodily (I scales by the product of the lambdas of its
+    indices); image coordinate changes act tensorially.
+
+    C7-C9 (§4, §5): P -> P Lambda multiplies I and every matching tensor by Det(Lambda); P_i -> s_i P_i
     multiplies I^{alpha_0..alpha_3} by prod s_{image(alpha_t)}, hence F^{(ij)} by s_i^2 s_j^2, G^{(i;j,k)} by
     s_i^2 s_j s_k and e_i^{(j)} by s_i^3 s_j; P_i -> T_i P_i pushes I forward by diag(T_i) (Cauchy-Binet) and gives
     F' = det T_i det T_j T_i^{-T} F T_j^{-1}, G' with det T_i T_i^{-T} on the covariant slot and T_j, T_k on the
@@ -492,12 +499,13 @@ def _generic_jacobian(inst) -> bool:
 
 
 @checks_under("triggs/section-5/degrees-of-freedom", _src("§5", "C10, N5, N6"), "text claim",
-              "The projective geometry of m cameras has sum_i ((D_i+1)(d+1)-1) - ((d+1)^2-1) = (D+m-d-1)(d+1) - m + 1 "
-              "degrees of freedom (11m - 15 for 2D cameras in 3D): the dimension (D+m-d-1)(d+1) of the space of "
-              "joint image locations minus the m - 1 relative image scales.",
               generate=gen_dof, hypothesis=_generic_jacobian, default_instances=8)
 def check_dof(inst) -> Outcome:
-    """C10 (§5): sum_i ((D_i+1)(d+1) - 1) - ((d+1)^2 - 1) = (D+m-d-1)(d+1) - m + 1 (11m - 15 for 2D images of 3D
+    """The projective geometry of m cameras has sum_i ((D_i+1)(d+1)-1) - ((d+1)^2-1) = (D+m-d-1)(d+1) - m + 1 degrees of
+    freedom (11m - 15 for 2D cameras in 3D): the dimension (D+m-d-1)(d+1) of the space of joint image locations minus
+    the m - 1 relative image scales.
+
+    C10 (§5): sum_i ((D_i+1)(d+1) - 1) - ((d+1)^2 - 1) = (D+m-d-1)(d+1) - m + 1 (11m - 15 for 2D images of 3D
     space); the exact Jacobian rank of P -> I is the Grassmannian dimension (D+m-d-1)(d+1) plus 1 (overall
     scale), and subtracting the m image scalings (inside the span) leaves the physical count.  Hypothesis: the
     rig is generic enough, i.e. the Jacobian rank is at least the generic value (it is maximal on an open set);
@@ -516,12 +524,13 @@ def check_dof(inst) -> Outcome:
 
 
 @checks("triggs/section-5/linear-independence", _src("§5, §7.2, §7.9", "C11, C22"), "text claim",
-        "The antisymmetric Grassmann tensor I^{alpha_0..alpha_d} has C(D+m, d+1) linearly independent "
-        "components (the quadratic Grassmann relations cut the algebraically independent ones down).",
         examples={"m = 2": {"m": 2, "seed": 11}, "m = 3": {"m": 3, "seed": 12},
                    "m = 4": {"m": 4, "seed": 13}})
 def check_linear_independence(inst) -> Outcome:
-    """C11, C22 (§5, §7.2): I has C(3m, 4) linearly independent components, i.e. no linear relation holds on
+    """The antisymmetric Grassmann tensor I^{alpha_0..alpha_d} has C(D+m, d+1) linearly independent components (the
+    quadratic Grassmann relations cut the algebraically independent ones down).
+
+    C11, C22 (§5, §7.2): I has C(3m, 4) linearly independent components, i.e. no linear relation holds on
     every rig: the vectors I(P) of C(3m,4) + 5 random rigs span the whole space (rank over GF(2^31 - 1), a lower
     bound for the rank over Q, reaches C(3m, 4)); hence no linear relation among the epipole, F, G, H components."""
     from itertools import combinations as _comb
@@ -557,12 +566,13 @@ def gen_epi(src):
 
 
 @checks("triggs/section-7.9/epipoles", _src("§7.9, §3", "D8, C35"), "definition",
-        "e_i^{A_j} = (1/d!) eps_{A_i B_i .. C_i} I^{A_j A_i B_i .. C_i}, I^{A_j A_i B_i .. C_i} = e_i^{A_j} "
-        "eps^{A_i B_i .. C_i}; the centre is the vector of d x d minors; the joint image meets {x^{A_i} = 0} at "
-        "the joint image epipole (e_i^{A_1}, .., 0, .., e_i^{A_m}).",
         generate=gen_epi, default_instances=6)
 def check_epipoles(inst) -> Outcome:
-    """C35 (§7.9, §3): e_i^{A_j} = (1/3!) eps I^{A_j A_i B_i C_i} (summed literally) = I^{A_j 0_i 1_i 2_i}
+    """e_i^{A_j} = (1/d!) eps_{A_i B_i .. C_i} I^{A_j A_i B_i .. C_i}, I^{A_j A_i B_i .. C_i} = e_i^{A_j} eps^{A_i B_i
+    .. C_i}; the centre is the vector of d x d minors; the joint image meets {x^{A_i} = 0} at the joint image epipole
+    (e_i^{A_1}, .., 0, .., e_i^{A_m}).
+
+    C35 (§7.9, §3): e_i^{A_j} = (1/3!) eps I^{A_j A_i B_i C_i} (summed literally) = I^{A_j 0_i 1_i 2_i}
     = P_j c_i / 24 with c_i^a = eps^{abcd} P^0_b P^1_c P^2_d (the §7.9 centre eps P P P eps equals 3! c_i);
     I^{A_j A_i B_i C_i} = e_i^{A_j} eps^{A_i B_i C_i} for all index values; the joint epipole lies in the joint
     image and in {x^{A_i} = 0} (the centre's lower stratum of FP^alpha); §3: e^A = P^A e^{a'} is e_2^{(1)} up to
@@ -600,12 +610,13 @@ def check_epipoles(inst) -> Outcome:
 
 
 @checks("triggs/section-7.9/grassmannian-tensor-bijection", _src("§7.9, §5", "C36, N20"), "text claim",
-        "C(3m,4) = 81 C(m,4) + 27*3 C(m,3) + 9 C(m,2) + 3 m(m-1): the quadrilinear, trilinear, bilinear and "
-        "epipole components are linearly equivalent to the components of I, so the joint image Grassmannian is "
-        "reconstructed linearly from the (appropriately scaled) matching tensors, and they from it.",
         generate=gen_epi, default_instances=6)
 def check_bijection(inst) -> Outcome:
-    """C36 (§7.9): the components of I split by image pattern into epipoles (3,1), F (2,2), G (2,1,1), H (1,1,1,1),
+    """C(3m,4) = 81 C(m,4) + 27*3 C(m,3) + 9 C(m,2) + 3 m(m-1): the quadrilinear, trilinear, bilinear and epipole
+    components are linearly equivalent to the components of I, so the joint image Grassmannian is reconstructed linearly
+    from the (appropriately scaled) matching tensors, and they from it.
+
+    C36 (§7.9): the components of I split by image pattern into epipoles (3,1), F (2,2), G (2,1,1), H (1,1,1,1),
     3m(m-1) + 9 C(m,2) + 81 C(m,3) + 81 C(m,4) = C(3m, 4); the tensors read off I equal those of the tensors layer
     (reference recipes, Triggs convention), and I is rebuilt linearly from them (both directions, exactly)."""
     cams = inst["cameras"]

@@ -49,12 +49,13 @@ def _correspond_by_transfer(cams, ls) -> bool:
 
 
 @checks_under("triggs/section-7.4/line-constraints", _src("§7.4, §8", "C29, C30, C39, D18"), "text claim",
-              "Two image lines always come from a unique 3D line l_{ab} = l_{A1} l_{A2} P^{A1}_{[a} P^{A2}_{b]}; m "
-              "lines correspond iff the m x 4 pulled-back plane matrix has rank 2, i.e. l_{A1} l_{A2} l_{A3} "
-              "I^{alpha A1 A2 A3} = 0 for all alpha; line transfer l_{A1} ~ l_{A2} l_{A3} G_{A1}^{A2A3}.",
               generate=gen_lines, hypothesis=distinct_centres, default_instances=6, directions={"if": 1, "only_if": 1})
 def check_lines(inst) -> Outcome:
-    """C29-C31, C39 (§7.4, §8): the images of a 3D line XY have a rank-2 plane matrix; both directions on the four test
+    """Two image lines always come from a unique 3D line l_{ab} = l_{A1} l_{A2} P^{A1}_{[a} P^{A2}_{b]}; m lines
+    correspond iff the m x 4 pulled-back plane matrix has rank 2, i.e. l_{A1} l_{A2} l_{A3} I^{alpha A1 A2 A3} = 0 for
+    all alpha; line transfer l_{A1} ~ l_{A2} l_{A3} G_{A1}^{A2A3}.
+
+    C29-C31, C39 (§7.4, §8): the images of a 3D line XY have a rank-2 plane matrix; both directions on the four test
     lines (the images of a world line, or random lines): they correspond, decided by reconstructing the line from views
     1-2 and projecting it into views 3-4, iff their plane matrix has rank 2 iff every Grassmannian line constraint l l l
     I^{alpha A1 A2 A3} vanishes; two views never constrain: l_{ab} = l l P_{[a} P_{b]} is the (covariant) line, and its
@@ -96,11 +97,12 @@ def check_lines(inst) -> Outcome:
 
 
 @checks("triggs/section-7.4/line-constraint-counts", _src("§7.4", "C31, N19"), "text claim",
-        "For each triple of lines the naive 3m trilinear constraints contain at most 4 linearly independent "
-        "ones; only 2m - 4 are algebraically independent.",
         generate=gen_lines, default_instances=3, weight=0.7)
 def check_line_counts(inst) -> Outcome:
-    """C31 (§7.4): for each line triple the 3m constraints l l l I^{alpha ...} are contractions of 4 world
+    """For each triple of lines the naive 3m trilinear constraints contain at most 4 linearly independent ones; only 2m
+    - 4 are algebraically independent.
+
+    C31 (§7.4): for each line triple the 3m constraints l l l I^{alpha ...} are contractions of 4 world
     constraints, so over many (random) triples they span at most 4 dimensions (exactly 4 generically); the
     Jacobian rank of all 3x3 minors of the plane matrix at corresponding lines is 2m - 4 (m = 3, 4)."""
     cams = inst["cameras"]
@@ -137,12 +139,12 @@ def check_line_counts(inst) -> Outcome:
 
 
 @checks("triggs/section-7.5/k-subspace-constraints", _src("§7.5, §8", "D19"), "text claim",
-        "Matching constraints for k-subspaces: contract d + 1 - k covariant indices of the image Grassmann "
-        "tensors with I, leaving k free indices; dropping one index gives the reconstruction of the subspace in "
-        "another image.",
         generate=gen_lines, default_instances=3, weight=0.7)
 def check_k_subspaces(inst) -> Outcome:
-    """D19 (§7.5, §8): the covariant k-subspace constraint for k = 0 (points as x_{AB} = eps_{ABC} x^C, any choice
+    """Matching constraints for k-subspaces: contract d + 1 - k covariant indices of the image Grassmann tensors with I,
+    leaving k free indices; dropping one index gives the reconstruction of the subspace in another image.
+
+    D19 (§7.5, §8): the covariant k-subspace constraint for k = 0 (points as x_{AB} = eps_{ABC} x^C, any choice
     of d + 1 = 4 contracted indices from 2 or 3 images) and k = 1 (lines, 3 contracted indices, 1 free alpha)
     vanishes for matching data and not for non-matching data; dropping one index (k = 1, two images) gives the
     line in the third image: l l I^{B3 C3 A1 A2} ~ eps^{A3 B3 C3} l_{A3}.  k = 2 (planes): the image of a plane not
@@ -230,11 +232,12 @@ def gen_line_total(src):
 
 
 @checks_under("triggs/section-7.4/line-constraint-total", _src("§7.4", "C31, N19 (4 C(m,3))"), "text claim",
-              "For m matching images of lines there are 4 C(m,3) linearly independent trilinear line constraints "
-              "(the 3m naive constraints of each triple are contractions of its 4 underlying world constraints).",
               generate=gen_line_total, hypothesis=distinct_centres, default_instances=3, weight=0.7)
 def check_line_total(inst) -> Outcome:
-    """§7.4: over m images the trilinear line constraints (all 3m alpha for every triple) span exactly 4 C(m,3)
+    """For m matching images of lines there are 4 C(m,3) linearly independent trilinear line constraints (the 3m naive
+    constraints of each triple are contractions of its 4 underlying world constraints).
+
+    §7.4: over m images the trilinear line constraints (all 3m alpha for every triple) span exactly 4 C(m,3)
     dimensions as polynomials in the lines, the same span as the 4 C(m,3) minors of the plane matrix, which are
     linearly independent (m = 3..5 by default, 6 in the tests)."""
     cams = inst["cameras"]
@@ -270,13 +273,13 @@ def gen_epipolar_line(src):
 
 
 @checks("triggs/section-11.1/lines-in-epipolar-plane", _src("§11.1", "X6"), "text claim",
-        "For lines lying in an epipolar plane of two images the constraints mediated by trivalent tensors are "
-        "vacuous (there is still enough information to reconstruct the 3D line unless it lies in the trifocal "
-        "plane or the optical centres are aligned) and those mediated by quadrivalent tensors are rank "
-        "deficient.",
         generate=gen_epipolar_line, default_instances=6)
 def check_epipolar_line(inst) -> Outcome:
-    """§11.1 (X6): a line in an epipolar plane of images 1, 2: the trivalent-tensor constraints of the triple
+    """For lines lying in an epipolar plane of two images the constraints mediated by trivalent tensors are vacuous
+    (there is still enough information to reconstruct the 3D line unless it lies in the trifocal plane or the optical
+    centres are aligned) and those mediated by quadrivalent tensors are rank deficient.
+
+    §11.1 (X6): a line in an epipolar plane of images 1, 2: the trivalent-tensor constraints of the triple
     (1, 2, 3) (alpha in images 1-3), as linear forms in l_3, are all zero (vacuous: rank 0; rank 2 for a line in no
     epipolar plane), so is the transfer l_1 l_2 G_{A3}^{A1A2}; the quadrivalent ones of that triple (alpha in image
     4) are rank deficient (rank 0 < 2); the constraints of a triple without the pair (1, 3, 4) keep rank 2; the

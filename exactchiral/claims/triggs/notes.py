@@ -87,13 +87,14 @@ def gen_note2(src):
 
 
 @checks_under("triggs/note-2/transfer-through-a-line", _src("Note 2", "C21"), "text claim",
-              "For fixed x^{A_1} and any line l_{A_2} there is a 'solution' x^{A_3}(x^{A_1}, l_{A_2}) ~ l_{A_2} "
-              "G_{A_1}^{A_2 A_3} x^{A_1}: the intersection of the image 3 epipolar line of x^{A_1} with the image 3 "
-              "epipolar line of the intersection of l_{A_2} and the image 2 epipolar line of x^{A_1}, i.e. the "
-              "transfer of the only point on l_{A_2} that could be a correct match.",
               generate=gen_note2, hypothesis=_generic_triple, default_instances=24)
 def check_transfer_through_line(inst) -> Outcome:
-    """x3 = l2 G x1 is 0 exactly when l2 is the epipolar line of x1 in image 2 (then there is no intersection point);
+    """For fixed x^{A_1} and any line l_{A_2} there is a 'solution' x^{A_3}(x^{A_1}, l_{A_2}) ~ l_{A_2} G_{A_1}^{A_2
+    A_3} x^{A_1}: the intersection of the image 3 epipolar line of x^{A_1} with the image 3 epipolar line of the
+    intersection of l_{A_2} and the image 2 epipolar line of x^{A_1}, i.e. the transfer of the only point on l_{A_2}
+    that could be a correct match.
+
+    x3 = l2 G x1 is 0 exactly when l2 is the epipolar line of x1 in image 2 (then there is no intersection point);
     otherwise y = l2 x (epipolar line of x1) is the only point of l2 that could match x1, x3 lies on the epipolar
     line of x1 in image 3 and equals P_3 Y for the world point Y reconstructed from (x1, y) - the transfer of that
     candidate match - and, where the two image-3 epipolar lines are distinct, their intersection; if l2 passes
@@ -122,13 +123,14 @@ def check_transfer_through_line(inst) -> Outcome:
 
 
 @checks_under("triggs/note-2/line-of-solutions", _src("Note 2", "X7"), "text claim",
-              "If x^{A_1} and x^{A_2} are not matching points, the transfer equations trace out an entire line of "
-              "mutually inconsistent 'solutions' as [A_2 B_2] or C_2 vary; as l_{A_2} traces out the pencil of lines "
-              "through x^{A_2} the 'solutions' trace out the entire epipolar line of x^{A_1} in image 3; the line of "
-              "'solutions' collapses to a point only when x^{A_2} lies on the epipolar line of x^{A_1}.",
               generate=gen_note2, hypothesis=_generic_triple, default_instances=24, directions={"if": 6, "only_if": 6})
 def check_line_of_solutions(inst) -> Outcome:
-    """iff: x2 on the epipolar line of x1 <=> the transfers of the pencil through x2 (l = x2 x e_k, k = 1..3) span one
+    """If x^{A_1} and x^{A_2} are not matching points, the transfer equations trace out an entire line of mutually
+    inconsistent 'solutions' as [A_2 B_2] or C_2 vary; as l_{A_2} traces out the pencil of lines through x^{A_2} the
+    'solutions' trace out the entire epipolar line of x^{A_1} in image 3; the line of 'solutions' collapses to a point
+    only when x^{A_2} lies on the epipolar line of x^{A_1}.
+
+    iff: x2 on the epipolar line of x1 <=> the transfers of the pencil through x2 (l = x2 x e_k, k = 1..3) span one
     point.  Otherwise they span exactly the epipolar line of x1 in image 3 (rank 2, all on it: the whole line), and
     the three point transfers eps_{C_2 A_2 B_2} x^{A_1} x^{A_2} G_{A_1}^{B_2 A_3} (C_2 = 0, 1, 2) are mutually
     inconsistent (rank 2); on the epipolar line they all give one point (rank 1), P_3 X for the true match."""
@@ -222,9 +224,6 @@ def witness_prediction() -> dict:
 
 
 @checks_under("triggs/note-2/epipolar-intersection", _src("Note 2", "X7 (epipolar prediction)"), "text claim",
-              "x^{A_3} could be predicted as the intersection of the epipolar lines of x^{A_1} and x^{A_2} in "
-              "P^{A_3}; this intersection always exists, but it is not structurally meaningful if x^{A_1} and x^{A_2} "
-              "do not correspond: it is dangerous to use only some of the available equations for transfer.",
               generate=gen_prediction, hypothesis=_generic_triple, default_instances=28,
               directions={"if": 6, "only_if": 6},
               erratum=Erratum(
@@ -239,7 +238,11 @@ def witness_prediction() -> dict:
                   errata_id="E123 seed 001 Note 2: the epipolar intersection does not always exist", kind="reading",
                   printed_check=printed_prediction, witness=witness_prediction))
 def check_epipolar_intersection(inst) -> Outcome:
-    """Corrected, as an iff: the prediction (F_13^T x1) x (F_23^T x2) is 0 <=> x1 ~ e_3^{A_1}, or x2 ~ e_3^{A_2}, or
+    """x^{A_3} could be predicted as the intersection of the epipolar lines of x^{A_1} and x^{A_2} in P^{A_3}; this
+    intersection always exists, but it is not structurally meaningful if x^{A_1} and x^{A_2} do not correspond: it is
+    dangerous to use only some of the available equations for transfer.
+
+    Corrected, as an iff: the prediction (F_13^T x1) x (F_23^T x2) is 0 <=> x1 ~ e_3^{A_1}, or x2 ~ e_3^{A_2}, or
     both lie on their trifocal lines.  Where it exists it satisfies the two epipolar constraints used to build it;
     for a true match (off the trifocal plane) it is P_3 X; for a non-matching pair (x1^T F_12 x2 != 0) the triple
     (x1, x2, prediction) fails the image-1 trilinear constraint: the prediction is not structurally meaningful."""
@@ -297,12 +300,12 @@ def _has_kernel(inst) -> bool:
 
 
 @checks_under("triggs/section-11.1/det-f", _src("§11.1", "C44"), "text claim",
-              "The quadratic epipolar relation F_{A_1 A_2} e_1^{A_2} = 0 (e != 0) implies the cubic constraint "
-              "Det(F) = 0.",
               generate=gen_det_f, hypothesis=_has_kernel, default_instances=20,
               proof="triggs_section_11_1_det_f", expected="proved")
 def check_det_f(inst) -> Outcome:
-    """On the instance: F e = 0 with e != 0, and det F = 0 (with adj(F) F = det(F) I, the identity of the proof); the
+    """The quadratic epipolar relation F_{A_1 A_2} e_1^{A_2} = 0 (e != 0) implies the cubic constraint Det(F) = 0.
+
+    On the instance: F e = 0 with e != 0, and det F = 0 (with adj(F) F = det(F) I, the identity of the proof); the
     relation F e is bilinear in (F, e) (degree 2) and det F cubic in F."""
     F, e = inst["F"], inst["e"]
     adj = Matrix([[(-1) ** (i + j) * Matrix([[F[r, c] for c in range(3) if c != i] for r in range(3) if r != j]).det()
@@ -334,11 +337,12 @@ def _determined(inst) -> bool:
 
 
 @checks_under("triggs/section-11.1/linear-f", _src("§11.1", "C44 (linear estimation)"), "text claim",
-              "Even for a single fundamental matrix there is a nonlinear constraint (Det F = 0, implied by F e = 0) "
-              "that can not be expressed within the linear framework: a linear estimate of F need not satisfy it.",
               generate=gen_linear_f, hypothesis=_determined, default_instances=12, directions={"if": 3, "only_if": 3})
 def check_linear_f(inst) -> Outcome:
-    """iff, for 8 pairs determining F linearly (rank-8 design): the pairs are consistent (exact matches of two
+    """Even for a single fundamental matrix there is a nonlinear constraint (Det F = 0, implied by F e = 0) that can not
+    be expressed within the linear framework: a linear estimate of F need not satisfy it.
+
+    iff, for 8 pairs determining F linearly (rank-8 design): the pairs are consistent (exact matches of two
     cameras) <=> the linear estimate has det F = 0 (and then an epipole e != 0 with F e = 0, the true one); for
     random pairs the unique linear solution has det F != 0: no epipole exists, the cubic constraint is violated."""
     F = estimate_fundamental(inst["pairs"]).tensor
@@ -374,13 +378,14 @@ def gen_coincident(src):
 
 
 @checks("triggs/section-3/coincident-centres", _src("§3, §4, §6", "X4"), "text claim",
-        "When the centres of projection coincide (P_2 = M P_1) the joint projection has rank 3: the joint image is "
-        "not 4-dimensional and the reconstruction is not unique; every 4x4 minor of the joint projection vanishes, so "
-        "the Grassmannian I, the fundamental matrices and all the epipoles (and the trilinear and quadrilinear "
-        "tensors) are identically zero.",
         generate=gen_coincident, default_instances=12)
 def check_coincident_centres(inst) -> Outcome:
-    """rank P^alpha = 3; every component of I vanishes, hence F_ij, e_i^{A_j}, G (m >= 3) and H (m = 4); the basic
+    """When the centres of projection coincide (P_2 = M P_1) the joint projection has rank 3: the joint image is not
+    4-dimensional and the reconstruction is not unique; every 4x4 minor of the joint projection vanishes, so the
+    Grassmannian I, the fundamental matrices and all the epipoles (and the trilinear and quadrilinear tensors) are
+    identically zero.
+
+    rank P^alpha = 3; every component of I vanishes, hence F_ij, e_i^{A_j}, G (m >= 3) and H (m = 4); the basic
     reconstruction system of the images of X has a null space of dimension >= 2 containing (c; 0, .., 0) with c the
     common centre (X + t c gives the same images: not unique), and the images are related by the homographies
     x_k ~ M_k x_1 (M_k solved from P_k = M_k P_1)."""

@@ -80,9 +80,6 @@ EPIPOLE_WITNESS = {"cameras": GOLDEN[:2], "kind": "golden (catalogue X1)", "X": 
 
 
 @checks_under("triggs/section-3/epipolar-geometry", _src("§3", "C1"), "text claim",
-              "With distinct centres F_{AA'} is 3x3 of rank 2, l_{A'} ~ F_{AA'} x^A is the epipolar line, F_{AA'} e^A "
-              "= F_{AA'} e^{A'} = 0, and two image points correspond (could be the projections of one world point) iff "
-              "F_{AA'} x^A x^{A'} = 0.",
               generate=gen_pair, hypothesis=distinct_centres, default_instances=12, directions={"if": 3, "only_if": 3},
               erratum=Erratum(
                   printed="Two image points correspond in the sense that they could be the projections of a single "
@@ -94,7 +91,11 @@ EPIPOLE_WITNESS = {"cameras": GOLDEN[:2], "kind": "golden (catalogue X1)", "X": 
                   errata_id="E20 seed 001 §3: the epipolar 'iff' fails at the epipoles", kind="error",
                   printed_check=printed_epipolar, witness=EPIPOLE_WITNESS))
 def check_epipolar(inst) -> Outcome:
-    """C1 (§3): with distinct centres F is rank 2; F_{AA'} e^A = 0 and F_{AA'} e^{A'} = 0 (e^A the image of the
+    """With distinct centres F_{AA'} is 3x3 of rank 2, l_{A'} ~ F_{AA'} x^A is the epipolar line, F_{AA'} e^A = F_{AA'}
+    e^{A'} = 0, and two image points correspond (could be the projections of one world point) iff F_{AA'} x^A x^{A'} =
+    0.
+
+    C1 (§3): with distinct centres F is rank 2; F_{AA'} e^A = 0 and F_{AA'} e^{A'} = 0 (e^A the image of the
     second centre in image 1); projections satisfy F x x' = 0; the epipolar line l_{A'} = F_{AA'} x^A passes through
     the epipole; and (corrected 'iff') the test pair corresponds iff F x x' = 0 when neither point is an epipole or
     both are (a match or a point of the epipolar line exercises "only if", a random pair "if"), while exactly one
@@ -136,14 +137,15 @@ def gen_factor(src):
 
 
 @checks_under("triggs/section-3/factorised-joint-image", _src("§3, App. B (2)", "C3"), "text claim",
-              "A factorisation F_{AA'} = u_A v_{A'} - v_A u_{A'} defines a 4D I^alpha by u.x + u'.x' = v.x + v'.x' = "
-              "0; its points satisfy the epipolar constraint, a pair can be rescaled into it iff F x x' = 0, and for "
-              "compatible nonsingular projections a constant rescaling (lambda P, lambda' P') makes the two joint "
-              "images coincide (the symmetric part of F P P' vanishes).",
               generate=gen_factor, hypothesis=distinct_centres, default_instances=10,
               directions={"if": 2, "only_if": 2})
 def check_factor(inst) -> Outcome:
-    """C3 (§3, App. B (2)): for a factorisation F = u v' - v u' the covectors cut a 4-dimensional I^alpha whose
+    """A factorisation F_{AA'} = u_A v_{A'} - v_A u_{A'} defines a 4D I^alpha by u.x + u'.x' = v.x + v'.x' = 0; its
+    points satisfy the epipolar constraint, a pair can be rescaled into it iff F x x' = 0, and for compatible
+    nonsingular projections a constant rescaling (lambda P, lambda' P') makes the two joint images coincide (the
+    symmetric part of F P P' vanishes).
+
+    C3 (§3, App. B (2)): for a factorisation F = u v' - v u' the covectors cut a 4-dimensional I^alpha whose
     points satisfy F x x' = 0; (lambda x, lambda' x') can be put in I^alpha with (lambda, lambda') != 0 iff
     F x x' = Det[[u.x, u'.x'], [v.x, v'.x']] = 0 (both directions: x' on the epipolar line of x, or not); for any
     compatible rank-3 pair (the given cameras, transformed by a world homography and rescaled) P^T F P' is
@@ -200,13 +202,14 @@ def _independent_factorisation(kF: Matrix, N: Matrix):
 
 
 @checks_under("triggs/appendix-b/refactorisation", _src("§3, App. B (1)", "C4"), "theorem",
-              "The most general redefinition of the u's and v's leaving F unchanged up to scale is Lambda [[u_A, "
-              "u_A'], [v_A, v_A']] diag(1/lambda, 1/lambda'); Lambda mixes the constraints without moving I^alpha, "
-              "lambda and lambda' rescale the images; Lambda = -Det(Lambda) J Lambda^{-T} J.",
               generate=gen_factor, hypothesis=distinct_centres, proof="triggs_appendix_b", expected="proved",
               default_instances=10)
 def check_refactor(inst) -> Outcome:
-    """C4 (App. B (1)): Lambda [[u, u'], [v, v']] diag(1/lambda, 1/lambda') leaves I^alpha's location unchanged
+    """The most general redefinition of the u's and v's leaving F unchanged up to scale is Lambda [[u_A, u_A'], [v_A,
+    v_A']] diag(1/lambda, 1/lambda'); Lambda mixes the constraints without moving I^alpha, lambda and lambda' rescale
+    the images; Lambda = -Det(Lambda) J Lambda^{-T} J.
+
+    C4 (App. B (1)): Lambda [[u, u'], [v, v']] diag(1/lambda, 1/lambda') leaves I^alpha's location unchanged
     for lambda = lambda' and gives F_new = Det(Lambda)/(lambda lambda') F; an independently obtained factorisation of
     a multiple of F (another rank factorisation) is of this form (the 'most general' claim); and the 2x2 identity
     Lambda = -Det(Lambda) J Lambda^{-T} J holds."""
@@ -231,11 +234,12 @@ def check_refactor(inst) -> Outcome:
 
 
 @checks_under("triggs/note-1/epipolar-line-pairs", _src("§3, Note 1", "C5"), "text claim",
-              "In F = u v' - v u', u_A and v_A are epipolar lines (u.e = v.e = 0, from F e = 0 and the independence of "
-              "u', v'), and u <-> u', v <-> v' are pairs of corresponding epipolar lines.",
               generate=gen_factor, hypothesis=distinct_centres, default_instances=10)
 def check_note1(inst) -> Outcome:
-    """C5 (Note 1): u_A e^A = v_A e^A = 0 (u, v are epipolar lines), and for x on u, F_{AA'} x^A =
+    """In F = u v' - v u', u_A and v_A are epipolar lines (u.e = v.e = 0, from F e = 0 and the independence of u', v'),
+    and u <-> u', v <-> v' are pairs of corresponding epipolar lines.
+
+    C5 (Note 1): u_A e^A = v_A e^A = 0 (u, v are epipolar lines), and for x on u, F_{AA'} x^A =
     -(v.x) u_{A'} ~ u_{A'}: u and u' correspond."""
     J = JointImage(inst["cameras"])
     kF = J.fundamental(0, 1) * inst["k"]

@@ -54,12 +54,13 @@ def gen_rig(m: int):
 # ---------------------------------------------------------------------------------------------------------------
 
 @checks("triggs/section-7/minor-constants", _src("§7, §7.1-7.3", "C16"), "text claim",
-        "The maximal minors of the basic reconstruction system are the matching constraints: "
-        "det(6x6) = 24 F x x; 7x7 = -24 (-1)^{C2+C3} [eps eps G x x x]_{C2C3}; "
-        "8x8 = 24 (-1)^{C1+..+C4} [eps^4 x^4 H]_{C1..C4} (constants with I = det/24).",
         generate=gen_rig(4), default_instances=2, weight=0.5)
 def check_minor_constants(inst) -> Outcome:
-    """Polynomial identities for the fixed cameras (checked on all basis-vector tuples; the minors are linear in
+    """The maximal minors of the basic reconstruction system are the matching constraints: det(6x6) = 24 F x x; 7x7 =
+    -24 (-1)^{C2+C3} [eps eps G x x x]_{C2C3}; 8x8 = 24 (-1)^{C1+..+C4} [eps^4 x^4 H]_{C1..C4} (constants with I =
+    det/24).
+
+    Polynomial identities for the fixed cameras (checked on all basis-vector tuples; the minors are linear in
     each image point): det(6x6) = 24 F_{A1A2} x^{A1} x^{A2}; the 7x7 minor (all of image 1, image 2 without row
     C2, image 3 without C3) = -24 (-1)^{C2+C3} eps eps G x x x; the 8x8 minor (image i without row C_i) =
     24 (-1)^{C1+..+C4} eps^4 x^4 H."""
@@ -109,12 +110,12 @@ def gen_three_types(src):
 
 
 @checks("triggs/section-7/three-types", _src("§7", "C17"), "theorem",
-        "Every minor needs a row from each image and factorises if it takes one row from an image, so the "
-        "irreducible constraints are bilinear (3,3), trilinear (3,2,2) and quadrilinear (2,2,2,2); none for "
-        "more than 4 images.",
         generate=gen_three_types, default_instances=2, weight=0.5)
 def check_three_types(inst) -> Outcome:
-    """Combinatorics for m = 2..8: the irreducible patterns are (3,3), (3,2,2), (2,2,2,2) and none for m >= 5.
+    """Every minor needs a row from each image and factorises if it takes one row from an image, so the irreducible
+    constraints are bilinear (3,3), trilinear (3,2,2) and quadrilinear (2,2,2,2); none for more than 4 images.
+
+    Combinatorics for m = 2..8: the irreducible patterns are (3,3), (3,2,2), (2,2,2,2) and none for m >= 5.
     Numerics (m = 4, all 495 8x8 minors at random image points): a minor with an image missing vanishes, and a
     minor with one row A from image k equals +-x_k^A times the minor of the other images (Laplace, exact)."""
     expected = {2: {(3, 3)}, 3: {(3, 2, 2)}, 4: {(2, 2, 2, 2)}}
@@ -216,12 +217,13 @@ def gen_counts(src):
 
 
 @checks("triggs/section-7/constraint-counts", _src("§7, §7.2, §7.3", "C15, C19, C23, C26, C27"), "text claim",
-        "1 / 4 / 16 linearly independent bilinear / trilinear / quadrilinear equations per correspondence; "
-        "for m = 3, 12 trilinear + 3 bilinear = 15 linearly independent, 2m - 3 = 3 algebraically; for "
-        "m = 4, 16 + 48 + 6 = 70 linearly independent, 5 algebraically.",
         generate=gen_counts, default_instances=1, weight=0.3)
 def check_counts(inst) -> Outcome:
-    """Per correspondence: F, G, H equations of rank 1, 4, 16 in the tensor entries.  As linear forms on the
+    """1 / 4 / 16 linearly independent bilinear / trilinear / quadrilinear equations per correspondence; for m = 3, 12
+    trilinear + 3 bilinear = 15 linearly independent, 2m - 3 = 3 algebraically; for m = 4, 16 + 48 + 6 = 70 linearly
+    independent, 5 algebraically.
+
+    Per correspondence: F, G, H equations of rank 1, 4, 16 in the tensor entries.  As linear forms on the
     Grassmann coordinates at a matching tuple: m = 3, 27 trilinear forms of rank 12, with the 3 bilinear ones 15;
     m = 4, bilinear 6, trilinear 48, quadrilinear 16, all together 70.  Algebraically independent: 2m - 3 = 3
     (m = 3) and 5 (m = 4), the Jacobian rank of all the minors at a match."""
@@ -255,11 +257,12 @@ def gen_estimation(src):
 
 
 @checks("triggs/section-11.1/linear-estimation", _src("§11.1", "C47"), "text claim",
-        "Linear estimation needs at least 8 point pairs for F, 7 triples for each trilinear tensor and 6 "
-        "quadruples for the quadrilinear tensor.",
         generate=gen_estimation, default_instances=3, weight=0.5)
 def check_estimation(inst) -> Outcome:
-    """F from 8 pairs (rank 8 of 9; 7 give 7), each G from 7 triples (26 of 27; 6 give 24), H from 6 quadruples
+    """Linear estimation needs at least 8 point pairs for F, 7 triples for each trilinear tensor and 6 quadruples for
+    the quadrilinear tensor.
+
+    F from 8 pairs (rank 8 of 9; 7 give 7), each G from 7 triples (26 of 27; 6 give 24), H from 6 quadruples
     (80 of 81; 5 give only 70): these are the minimal numbers, and the null space is the true tensor."""
     cams, mt = inst["cameras"], inst["matches"]
     ranks = {"F": [design_fundamental([c[:2] for c in mt[:n]]).rank() for n in (7, 8)],
@@ -276,11 +279,12 @@ def gen_component(src):
 
 
 @checks("triggs/section-7.9/component-count", _src("§7.9", "C36"), "text claim",
-        "C(3m,4) = 81 C(m,4) + 27*3 C(m,3) + 9 C(m,2) + 3 m(m-1): the Grassmann coordinates are exactly the "
-        "quadrilinear, trilinear, bilinear and epipole components.",
         generate=gen_component, default_instances=7)
 def check_component(inst) -> Outcome:
-    """C(3m, 4) = 81 C(m,4) + 27*3 C(m,3) + 9 C(m,2) + 3 m(m-1), the Grassmann coordinates split by row pattern
+    """C(3m,4) = 81 C(m,4) + 27*3 C(m,3) + 9 C(m,2) + 3 m(m-1): the Grassmann coordinates are exactly the quadrilinear,
+    trilinear, bilinear and epipole components.
+
+    C(3m, 4) = 81 C(m,4) + 27*3 C(m,3) + 9 C(m,2) + 3 m(m-1), the Grassmann coordinates split by row pattern
     (1,1,1,1) / (2,1,1) / (2,2) / (3,1) into quadrifocal / trifocal / fundamental / epipole components."""
     m = inst["m"]
     c = component_count(m)
@@ -314,11 +318,12 @@ def gen_trifocal_plane(src):
 
 
 @checks("triggs/section-7.2/trifocal-plane", _src("§7.2", "X2"), "text claim",
-        "If three image points satisfy the three epipolar constraints but their rays do not meet in one point, "
-        "the rays lie in the trifocal plane: there the epipolar constraints hold and the trilinear ones do not.",
         generate=gen_trifocal_plane, default_instances=20)
 def check_trifocal_plane(inst) -> Outcome:
-    """Images of three points of the trifocal plane whose rays do not meet in one point (basic system of rank 7,
+    """If three image points satisfy the three epipolar constraints but their rays do not meet in one point, the rays
+    lie in the trifocal plane: there the epipolar constraints hold and the trilinear ones do not.
+
+    Images of three points of the trifocal plane whose rays do not meet in one point (basic system of rank 7,
     the hypothesis, ensured by the generator): all three epipolar constraints hold, the trilinear constraints
     fail, and each x_i lies on the trifocal line e_j^{(i)} x e_k^{(i)}."""
     cams, xs = inst["cameras"], inst["points"]
@@ -338,11 +343,12 @@ def gen_centre_stratum(src):
 
 
 @checks("triggs/section-7/centre-stratum", _src("§4, §7.2", "X3"), "text claim",
-        "Triples (e_2^{(1)}, x_2, e_2^{(3)}) satisfy every bilinear and trilinear constraint for any x_2; they "
-        "are points of the lower stratum (centre 2 with lambda_2 = 0), not projections of a world point.",
         generate=gen_centre_stratum, default_instances=20)
 def check_centre_stratum(inst) -> Outcome:
-    """(e_2^{(1)}, x_2, e_2^{(3)}) with x_2 arbitrary satisfies all three epipolar and all 27 trilinear
+    """Triples (e_2^{(1)}, x_2, e_2^{(3)}) satisfy every bilinear and trilinear constraint for any x_2; they are points
+    of the lower stratum (centre 2 with lambda_2 = 0), not projections of a world point.
+
+    (e_2^{(1)}, x_2, e_2^{(3)}) with x_2 arbitrary satisfies all three epipolar and all 27 trilinear
     constraints, yet it is not the projection of a world point: the basic system has rank 6 and its null vector
     is (c_2; lambda_1, 0, lambda_3), the centre of camera 2 with lambda_2 = 0 (a lower stratum of FPI)."""
     A, B, C = inst["cameras"]
@@ -395,11 +401,12 @@ def _trilinear_transfer_ok(cams, xs) -> bool:
 
 
 @checks("triggs/section-11.1/collinear-centres", _src("§11.1", "C48 / X5"), "text claim",
-        "Bilinear (epipolar) transfer breaks down when the optical centres are aligned; trilinear transfer "
-        "continues to work.",
         generate=gen_collinear, default_instances=20)
 def check_collinear(inst) -> Outcome:
-    """§11.1 (Faugeras-Mourrain): with collinear centres the epipolar transfer (F13 x1) x (F23 x2) is the zero
+    """Bilinear (epipolar) transfer breaks down when the optical centres are aligned; trilinear transfer continues to
+    work.
+
+    §11.1 (Faugeras-Mourrain): with collinear centres the epipolar transfer (F13 x1) x (F23 x2) is the zero
     vector, while trilinear transfer (5.9) still returns x3."""
     cams, xs = inst["cameras"], inst["points"]
     et = _epipolar_transfer(cams, xs)
@@ -418,11 +425,11 @@ def gen_plane_point(src):
 
 
 @checks("triggs/section-11.1/trifocal-plane-transfer", _src("§11.1", "C48"), "text claim",
-        "Bilinear transfer breaks down when the 3D point lies in the trifocal plane; trilinear transfer "
-        "continues to work.",
         generate=gen_plane_point, default_instances=20)
 def check_plane_point(inst) -> Outcome:
-    """§11.1: for a world point in the trifocal plane the epipolar transfer is the zero vector, trilinear
+    """Bilinear transfer breaks down when the 3D point lies in the trifocal plane; trilinear transfer continues to work.
+
+    §11.1: for a world point in the trifocal plane the epipolar transfer is the zero vector, trilinear
     transfer returns x3."""
     cams, xs = inst["cameras"], inst["points"]
     et = _epipolar_transfer(cams, xs)
@@ -457,11 +464,12 @@ def _system_in_x3(G, x1, x2) -> Matrix:
 
 
 @checks("triggs/section-7.2/trilinear-implies-matching", _src("§7.2", "C24"), "text claim",
-        "The image-1 trilinear constraint alone implies that the three rays meet: for fixed (x1, x2) its "
-        "equations in x3 have rank 2 (solution P3 X) at a match and rank 3 otherwise.",
         generate=gen_implication, default_instances=20, directions={"if": 5, "only_if": 5})
 def check_implication(inst) -> Outcome:
-    """§7.2: the image-1 trilinear constraint alone forces matching, both directions on the test pair (x1, x2'):
+    """The image-1 trilinear constraint alone implies that the three rays meet: for fixed (x1, x2) its equations in x3
+    have rank 2 (solution P3 X) at a match and rank 3 otherwise.
+
+    §7.2: the image-1 trilinear constraint alone forces matching, both directions on the test pair (x1, x2'):
     when the rays of x1 and x2' meet (x2' on the epipolar line of x1, decided by F), the 9 equations, linear in x3,
     have rank 2 and their solution is the image in view 3 of the point where the rays meet (reconstructed from the
     basic system of views 1-2); otherwise they have rank 3 (only x3 = 0)."""

@@ -41,13 +41,13 @@ def gen_plane(src):
 
 
 @checks("triggs/section-7.6/plane-homographies", _src("§7.6", "C32, D20, D11 (plane)"), "text claim",
-        "For 2D images of a plane p_a x^a = 0: I^{alpha beta gamma} = (1/3!) P_A P_B P_C eps^{ABC} ~ (1/4!) p_a "
-        "P_b P_c P_d eps^{abcd}; bilinear and trilinear planar constraints; the homography H_{A1}^{A2} = p_a "
-        "eps_{A1B1C1} P^{B1}_b P^{C1}_c P^{A2}_d eps^{abcd} maps x_1 to x_2, and H_{A2}^{A1} H_{A3}^{A2} ~ "
-        "H_{A3}^{A1}.",
         generate=gen_plane, default_instances=6)
 def check_plane(inst) -> Outcome:
-    """C32 (§7.6): the plane Grassmannian (1/3!) P_A P_B P_C eps^{ABC} is proportional to (1/4!) p_a P P P eps^{abcd}
+    """For 2D images of a plane p_a x^a = 0: I^{alpha beta gamma} = (1/3!) P_A P_B P_C eps^{ABC} ~ (1/4!) p_a P_b P_c
+    P_d eps^{abcd}; bilinear and trilinear planar constraints; the homography H_{A1}^{A2} = p_a eps_{A1B1C1} P^{B1}_b
+    P^{C1}_c P^{A2}_d eps^{abcd} maps x_1 to x_2, and H_{A2}^{A1} H_{A3}^{A2} ~ H_{A3}^{A1}.
+
+    C32 (§7.6): the plane Grassmannian (1/3!) P_A P_B P_C eps^{ABC} is proportional to (1/4!) p_a P P P eps^{abcd}
     with one constant for all components; x_2 ~ H_{A1}^{A2} x_1 for points of the plane; the planar bilinear
     (free C2) and trilinear (free C1C2C3) constraints vanish for on-plane points and the bilinear one fails for a
     point off the plane (hypothesis: off the plane and not on the line through camera 1's centre ... checked by the
@@ -96,13 +96,13 @@ def gen_1d(src):
 
 
 @checks("triggs/section-7.7/1d-cameras", _src("§7.7", "C33, D21, N25"), "text claim",
-        "With 1D cameras, constraints needing three rows of a 1D image disappear: for all-1D rigs the only "
-        "irreducible constraint is the scalar quadrilinear 0 = H_{A1A2A3A4} x x x x = (eps x P)(eps x P)"
-        "(eps x P)(eps x P) eps^{abcd} (the four pulled-back planes meet); a 2D and two 1D cameras give a "
-        "scalar trilinear constraint.",
         generate=gen_1d, default_instances=8)
 def check_1d(inst) -> Outcome:
-    """C33 (§7.7): four 1D cameras: the four pulled-back planes of matching points are dependent (the scalar
+    """With 1D cameras, constraints needing three rows of a 1D image disappear: for all-1D rigs the only irreducible
+    constraint is the scalar quadrilinear 0 = H_{A1A2A3A4} x x x x = (eps x P)(eps x P)(eps x P)(eps x P) eps^{abcd}
+    (the four pulled-back planes meet); a 2D and two 1D cameras give a scalar trilinear constraint.
+
+    C33 (§7.7): four 1D cameras: the four pulled-back planes of matching points are dependent (the scalar
     quadrilinear vanishes) and random points give a nonzero value; with the natural H_{A1..A4} = eps..eps I (the
     paper leaves H undefined), H x x x x = det(planes)/24; one 2D and two 1D cameras: the 7x7 basic determinant (a
     scalar trilinear) vanishes at matches only; the irreducible row patterns for all-1D rigs exist only for m = 4
@@ -157,13 +157,14 @@ def gen_3d2d(src):
 
 
 @checks("triggs/section-7.8/3d-to-2d", _src("§7.8", "C34, D22, N23"), "text claim",
-        "x^{[A} P^{B]}_a x^a = 0 <=> eps_{ABC} x^A P^B_a x^a = 0 (three bilinear equations, two independent); a "
-        "world line and a corresponding image line satisfy l_A P^A_{[a} l_{bc]} = 0 <=> l_A P^A_a l_{bc} "
-        "eps^{abcd} = 0, or dually l_A P^A_a l^{ab} = 0 (four equations, two linearly independent); for "
-        "l^{ab} ~ x^{[a} y^{b]} they reduce to l_A P^A_a x^a = l_A P^A_a y^a = 0.",
         generate=gen_3d2d, default_instances=10, directions={"if": 2, "only_if": 2})
 def check_3d2d(inst) -> Outcome:
-    """C34 (§7.8): x^{[A} P^{B]} X = 0 iff eps_{ABC} x^A P^B X = 0 iff x ~ P X (both directions); its three
+    """x^{[A} P^{B]}_a x^a = 0 <=> eps_{ABC} x^A P^B_a x^a = 0 (three bilinear equations, two independent); a world line
+    and a corresponding image line satisfy l_A P^A_{[a} l_{bc]} = 0 <=> l_A P^A_a l_{bc} eps^{abcd} = 0, or dually l_A
+    P^A_a l^{ab} = 0 (four equations, two linearly independent); for l^{ab} ~ x^{[a} y^{b]} they reduce to l_A P^A_a x^a
+    = l_A P^A_a y^a = 0.
+
+    C34 (§7.8): x^{[A} P^{B]} X = 0 iff eps_{ABC} x^A P^B X = 0 iff x ~ P X (both directions); its three
     equations have rank 2 (as linear forms in X, and in x); an image line l through the images of X and Y and the
     world line: l_A P^A_a l_{bc} eps^{abcd} = 0 and l_A P^A_a l^{ab} = 0 (with l_{bc} = (1/2) eps l^{de}); four
     equations of rank 2 as forms in l_A; for l^{ab} ~ x^{[a} y^{b]} they reduce to l P x = l P y = 0; a line not
@@ -246,10 +247,6 @@ MINIMAL_WITNESS = {"cameras": GOLDEN, "X": Vector([1, 2, -1, 3]), "kind": "golde
 
 
 @checks("triggs/section-8/minimal-reconstruction", _src("§8, Note 3", "C37, C38, D23"), "text claim",
-        "A rank-k k x (k+1) system has the minor vector as unique solution; minimal reconstructions "
-        "x^a ~ P^{a[B_i..]} x^{A_i}..: for 2D images of 3D, x^a ~ (eps x_1 P P)(eps x_2 P^{C2}_d) eps^{abcd} "
-        "and x^a ~ (eps x_1 P^{C1}_b)(eps x_2 P^{C2}_c)(eps x_3 P^{C2}_d) eps^{abcd}; for matching points "
-        "every value of the free indices gives a vector parallel to x^a.",
         generate=gen_minimal, default_instances=6,
         erratum=Erratum(
             printed="x^a ~ (eps_{A1B1C1} x^{A1} P_b^{C1})(eps_{A2B2C2} x^{A2} P_c^{C2})(eps_{A3B3C3} x^{A3} "
@@ -258,7 +255,12 @@ MINIMAL_WITNESS = {"cameras": GOLDEN, "X": Vector([1, 2, -1, 3]), "kind": "golde
             errata_id="E21 seed 001 §8: the three-view minimal reconstruction's last factor", kind="typo",
             printed_check=printed_minimal, witness=MINIMAL_WITNESS))
 def check_minimal(inst) -> Outcome:
-    """C37, C38 (§8, Note 3): the signed-minor vector of a rank-k k x (k+1) system solves it (det[r; A] = r.v), an
+    """A rank-k k x (k+1) system has the minor vector as unique solution; minimal reconstructions x^a ~ P^{a[B_i..]}
+    x^{A_i}..: for 2D images of 3D, x^a ~ (eps x_1 P P)(eps x_2 P^{C2}_d) eps^{abcd} and x^a ~ (eps x_1 P^{C1}_b)(eps
+    x_2 P^{C2}_c)(eps x_3 P^{C2}_d) eps^{abcd}; for matching points every value of the free indices gives a vector
+    parallel to x^a.
+
+    C37, C38 (§8, Note 3): the signed-minor vector of a rank-k k x (k+1) system solves it (det[r; A] = r.v), an
     extra row keeps a solution iff it is orthogonal to the minor vector; every nonzero two-view (free B_2) and
     three-view (free B_1B_2B_3, last factor P^{C3}) candidate is parallel to X for matching points; for a
     non-matching pair the two-view candidates are not all parallel; P^{a[alpha_1 alpha_2 alpha_3]} of three camera
@@ -357,8 +359,6 @@ def evidence_3d2d_lines() -> Outcome:
 
 
 @checks("triggs/section-7.8/line-equation-count", _src("§7.8", "D22, N23"), "text claim",
-        "Each form (l_A P^A_a l_{bc} eps^{abcd} = 0, or l_A P^A_a l^{ab} = 0) contains four bilinear "
-        "equations, only two of which are linearly independent for any given image line.",
         generate=gen_3d2d_lines, default_instances=10,
         erratum=Erratum(
             printed="Each form contains four bilinear equations, only two of which are linearly independent for any "
@@ -370,7 +370,10 @@ def evidence_3d2d_lines() -> Outcome:
             errata_id="E50 seed 001 §7.8: three of the four line equations are linearly independent, not two",
             kind="reading", printed_check=printed_3d2d_lines, witness=line_count_witness))
 def check_3d2d_lines(inst) -> Outcome:
-    """Corrected §7.8 count: for a given image line l the four equations (either form) have rank 3 as linear forms
+    """Each form (l_A P^A_a l_{bc} eps^{abcd} = 0, or l_A P^A_a l^{ab} = 0) contains four bilinear equations, only two
+    of which are linearly independent for any given image line.
+
+    Corrected §7.8 count: for a given image line l the four equations (either form) have rank 3 as linear forms
     in the six Plücker coordinates; their common zeros are exactly the Plücker vectors of the lines in the
     pulled-back plane w = l_A P^A_a (the 3-dimensional span of x ^ y for x, y in the plane); restricted to the
     tangent space of the Klein quadric at a line of that plane they have rank 2 (two conditions on a line: the
@@ -420,12 +423,13 @@ def gen_types(src):
 
 
 @checks("triggs/section-7.6/constraint-types", _src("§7.6, §7.7", "N24, N25"), "text claim",
-        "For 2D images of a planar scene there are only bilinear and trilinear matching constraints; with all "
-        "cameras 1D the only irreducible constraint is the scalar quadrilinear; one 2D and two 1D cameras "
-        "give a scalar trilinear constraint.",
         generate=gen_types, default_instances=6)
 def check_types(inst) -> Outcome:
-    """§7.6: 2D images of a plane (3 columns, 3 rows per image): irreducible minors exist for m = 2 (bilinear) and
+    """For 2D images of a planar scene there are only bilinear and trilinear matching constraints; with all cameras 1D
+    the only irreducible constraint is the scalar quadrilinear; one 2D and two 1D cameras give a scalar trilinear
+    constraint.
+
+    §7.6: 2D images of a plane (3 columns, 3 rows per image): irreducible minors exist for m = 2 (bilinear) and
     m = 3 (trilinear) only, m = 2..8; §7.7: all-1D cameras in 3D (4 columns, 2 rows): only m = 4 (the scalar
     quadrilinear, one minor); a 2D camera with two 1D cameras: one scalar 7 x 7 minor; and the constraints that
     exist are nontrivial: for a planar rig the 5 x 5 minors of the 6 x 5 two-view system and the (2,2,2) 6 x 6

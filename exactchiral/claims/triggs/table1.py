@@ -191,14 +191,15 @@ def printed_trace(inst) -> Outcome:
 
 
 @checks("triggs/section-9/trace-identity", _src("§9 text", "C41"), "text claim",
-        "F_{A2A3} G_{A1}^{A2A3} = 2 F_{A1A2} e_3^{A2}, which follows by tracing [112, 22233].",
         generate=gen_triple, default_instances=10, erratum=Erratum(
             printed="F_{A2A3} G_{A1}^{A2A3} = 2 F_{A1A2} e_3^{A2} follows from tracing [112, 22233] (e as in §7.9)",
             corrected="F_{A2A3} G_{A1}^{A2A3} = 2 F_{A1A2} hat e_3^{A2} = -2 F_{A1A2} e_3^{A2}: the trace B2 = A2 "
                       "of T12 [112, 22333]",
             errata_id=ERRATUM_SIGN, kind="error", printed_check=printed_trace, witness=GOLDEN_RIG))
 def check_trace(inst) -> Outcome:
-    """Corrected: F_{A2A3} G_{A1}^{A2A3} = 2 F_{A1A2} hat e_3^{A2}, and it is the trace B2 = A2 of T12
+    """F_{A2A3} G_{A1}^{A2A3} = 2 F_{A1A2} e_3^{A2}, which follows by tracing [112, 22233].
+
+    Corrected: F_{A2A3} G_{A1}^{A2A3} = 2 F_{A1A2} hat e_3^{A2}, and it is the trace B2 = A2 of T12
     [112, 22333] (checked: the trace of the T12 residual is this residual)."""
     t, how = _tensors(inst["cameras"])
     r = _trace(t, t.ehat)
@@ -217,10 +218,11 @@ def _symmetrised_T8(t) -> dict:
 
 
 @checks("triggs/section-9/symmetrised-T8", _src("§9 text", "C42"), "text claim",
-        "F_{A3(A1} G_{B1)}^{A2A3} = 0, from symmetrising [112, 11333].",
         generate=gen_triple, default_instances=10)
 def check_symmetrised(inst) -> Outcome:
-    """F_{A3(A1} G_{B1)}^{A2A3} = 0: the symmetrisation over A1 B1 of T8 [112, 11333] (the epsilon term is
+    """F_{A3(A1} G_{B1)}^{A2A3} = 0, from symmetrising [112, 11333].
+
+    F_{A3(A1} G_{B1)}^{A2A3} = 0: the symmetrisation over A1 B1 of T8 [112, 11333] (the epsilon term is
     antisymmetric); independent of the epipole sign."""
     t, _ = _tensors(inst["cameras"])
     return residual_outcome("F_{A3(A1} G_{B1)}^{A2A3}", _symmetrised_T8(t), {"kind": inst["kind"]})
@@ -276,8 +278,6 @@ def printed_linear_G(inst) -> Outcome:
 
 
 @checks_under("triggs/section-9/G-from-F-and-epipoles", _src("§9 text", "C43"), "text claim",
-              "G_{A1}^{A2A3} follows linearly from F_{A1A2}, F_{A1A3} and the epipoles e_1^{A2}, e_3^{A1}, e_3^{A2} "
-              "by applying [112, 11333] and [112, 22333].",
               generate=lambda src: rig(src, 3, "generic"), hypothesis=_generic_rig, default_instances=6,
               erratum=Erratum(
                   printed="G_{A1}^{A2A3} follows linearly from F_{A1A2}, F_{A1A3} and the corresponding epipoles "
@@ -289,7 +289,10 @@ def printed_linear_G(inst) -> Outcome:
                   printed_check=printed_linear_G,
                   witness=lambda: {"cameras": generic_cameras(random.Random(43), 3), "kind": "generic"}))
 def check_linear_G(inst) -> Outcome:
-    """Corrected statement: with F_12, F_13, F_23 and hat e_3^{(1)}, hat e_1^{(2)}, hat e_3^{(2)} (one coherent
+    """G_{A1}^{A2A3} follows linearly from F_{A1A2}, F_{A1A3} and the epipoles e_1^{A2}, e_3^{A1}, e_3^{A2} by applying
+    [112, 11333] and [112, 22333].
+
+    Corrected statement: with F_12, F_13, F_23 and hat e_3^{(1)}, hat e_1^{(2)}, hat e_3^{(2)} (one coherent
     scaling), the 54 equations of [112, 11333] (T8) and [112, 22333] (T12) are linear in G_{A1}^{A2A3}, have rank
     27 and their unique solution is G.  Hypothesis: a generic rig (the rank drops on special configurations)."""
     t, _ = _tensors(inst["cameras"])

@@ -137,12 +137,13 @@ def gen_lambda(src):
 
 
 @checks("triggs/section-10/scale-factors", _src("§10", "C45"), "text claim",
-        "Given the Grassmannian and matching image points, the joint image reconstruction system (redundant, linear "
-        "in the lambda_i) recovers the scale factors up to one overall scale and places sum_i lambda_i x^{A_i} in "
-        "the joint image; m - 1 equations suffice (R1: one ratio).",
         generate=gen_lambda, default_instances=6)
 def check_lambda(inst) -> Outcome:
-    """§10: given I and a matching set of image points, the joint image reconstruction system
+    """Given the Grassmannian and matching image points, the joint image reconstruction system (redundant, linear in the
+    lambda_i) recovers the scale factors up to one overall scale and places sum_i lambda_i x^{A_i} in the joint image; m
+    - 1 equations suffice (R1: one ratio).
+
+    §10: given I and a matching set of image points, the joint image reconstruction system
     I^{[alpha..} (sum lambda_i x_i)^{beta]} = 0 determines the lambdas up to one overall scale (they are the true
     scale factors), and the reconstructed point sum lambda_i x_i lies in the joint image.  The R1 formula
     lambda_2/lambda_1 = (F^T x_1).(e x x_2)/|e x x_2|^2 (stated e) gives the true ratio exactly."""
@@ -175,12 +176,12 @@ def gen_joint_equations(src):
 
 
 @checks("triggs/section-6/joint-image-equations", _src("§6, §10", "D15, C46"), "text claim",
-        "The basic reconstruction system is equivalent to the joint image reconstruction equations "
-        "I^{[alpha..gamma} (sum_i lambda_i x^{A_i})^{delta]} = 0: the span of the image vectors meets I^alpha "
-        "exactly at the reconstruction.",
         generate=gen_joint_equations, default_instances=8, directions={"if": 2, "only_if": 2})
 def check_joint_equations(inst) -> Outcome:
-    """§6/§10 (C46), both directions: the basic system has a nonzero solution iff the joint image equations do
+    """The basic reconstruction system is equivalent to the joint image reconstruction equations I^{[alpha..gamma}
+    (sum_i lambda_i x^{A_i})^{delta]} = 0: the span of the image vectors meets I^alpha exactly at the reconstruction.
+
+    §6/§10 (C46), both directions: the basic system has a nonzero solution iff the joint image equations do
     (a match exercises "only if", a perturbed tuple "if"), a match always has one, and the joint image solution is
     P^alpha X (up to scale) for the X of the basic system."""
     cams, pts = inst["cameras"], inst["points"]
@@ -213,12 +214,13 @@ def gen_basic(src):
 
 
 @checks("triggs/section-6/basic-reconstruction", _src("§6", "C13, N8"), "text claim",
-        "Any nonzero solution of the (D+m) x (d+1+m) basic reconstruction equations gives the world point and the "
-        "scale factors; D < d or rank P^alpha < d+1 rules out a unique solution, and D > d overdetermines the "
-        "system (a solution exists only when the matching constraints hold).",
         generate=gen_basic, default_instances=8)
 def check_basic(inst) -> Outcome:
-    """C13: at a match the (3m) x (m+4) basic system has rank m+3 and its null vector is (X; -lambda) with the
+    """Any nonzero solution of the (D+m) x (d+1+m) basic reconstruction equations gives the world point and the scale
+    factors; D < d or rank P^alpha < d+1 rules out a unique solution, and D > d overdetermines the system (a solution
+    exists only when the matching constraints hold).
+
+    C13: at a match the (3m) x (m+4) basic system has rank m+3 and its null vector is (X; -lambda) with the
     true scale factors; at random points it has full rank m+4 (no solution: matching constraints violated); with
     one camera (D = 2 < d = 3) the solution is not unique; with all centres equal (rank P^alpha = 3 < d+1) the
     null space is at least 2-dimensional."""
@@ -257,12 +259,12 @@ def gen_reduced(src):
 
 
 @checks("triggs/section-6/reduced-reconstruction", _src("§6", "C14, N9"), "text claim",
-        "With x^{0_i} != 0, lambda_i = (P^{A_i}_a x^a)/x^{0_i} and the D x (d+1) reduced equations "
-        "(x^{0_i} P^{A_i}_a - x^{A_i} P^{0_i}_a) x^a = 0 are equivalent to the basic ones (from "
-        "x^{[A_i} P^{B_i]}_a x^a = 0 with B_i = 0_i).",
         generate=gen_reduced, default_instances=10)
 def check_reduced(inst) -> Outcome:
-    """C14: the 2m x 4 reduced system has rank 3 at a match (unique X) and rank 4 at random points; when every
+    """With x^{0_i} != 0, lambda_i = (P^{A_i}_a x^a)/x^{0_i} and the D x (d+1) reduced equations (x^{0_i} P^{A_i}_a -
+    x^{A_i} P^{0_i}_a) x^a = 0 are equivalent to the basic ones (from x^{[A_i} P^{B_i]}_a x^a = 0 with B_i = 0_i).
+
+    C14: the 2m x 4 reduced system has rank 3 at a match (unique X) and rank 4 at random points; when every
     x^{0_i} != 0 it is equivalent to the basic system (same X; lambda_i = P^{0_i} X / x^{0_i} are the true scale
     factors), and x^{[A} P^{B]} X = 0 holds for every pair (A, B).  With some x^{0_i} = 0 the literal system is
     refused (the paper's assumption) and the relabelled one is used."""

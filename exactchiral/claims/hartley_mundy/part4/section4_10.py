@@ -38,11 +38,12 @@ def quasi_affine_off_plane(inst) -> bool:
 
 
 @checks_under("hartley-mundy/proposition-4.23", _src(S410, "Proposition 4.23"), "proposition",
-              "Quasi-affine maps preserve the separation of two points by a plane.",
               generate=gen_prop_4_23, hypothesis=quasi_affine_off_plane, default_instances=30,
               directions={"if": 7, "only_if": 7})
 def check_proposition_4_23(inst) -> Outcome:
-    """Prop. 4.23 (both directions): for H q.a. w.r.t. {x0, x1} and a plane v through neither point, x0 and x1 are
+    """Quasi-affine maps preserve the separation of two points by a plane.
+
+    Prop. 4.23 (both directions): for H q.a. w.r.t. {x0, x1} and a plane v through neither point, x0 and x1 are
     on the same side of v iff x0', x1' are on the same side of v' = H^{-T} v; the proof's identity
     v'^T x^'_i = v^T x^_i / w_i (with H x^_i = w_i x^'_i)."""
     H, pts, v = inst["H"], inst["points"][:2], inst["v"]
@@ -120,12 +121,13 @@ def eta_nonzero(inst) -> bool:
 
 
 @checks_under("hartley-mundy/theorem-4.24", _src(S4101, "Theorem 4.24"), "theorem",
-              "With all eta_i != 0, h is quasi-affine iff eta_i ≐ eps eta'_i for one eps = ±1.",
               generate=lambda src: gen_sequence(src, zero_eta=False), hypothesis=eta_nonzero,
               float_check=float_sequence,
               default_instances=40, directions={"if": 10, "only_if": 10})
 def check_theorem_4_24(inst) -> Outcome:
-    """Thm 4.24 (both directions): with all eta_i != 0, h is q.a. (Def. 4.4 and Thm 4.5 agree) iff the cheiral
+    """With all eta_i != 0, h is quasi-affine iff eta_i ≐ eps eta'_i for one eps = ±1.
+
+    Thm 4.24 (both directions): with all eta_i != 0, h is q.a. (Def. 4.4 and Thm 4.5 agree) iff the cheiral
     sequences of {x_i} and {h(x_i)} agree up to one global sign; the proof's identity eta_i = eta'_i w_i with
     G = G' H.  Also (4.5): the value is invariant under q.a. maps."""
     pts, H = inst["points"], inst["H"]
@@ -166,11 +168,12 @@ def some_eta_zero(inst) -> bool:
 
 
 @checks_under("hartley-mundy/theorem-4.24/eta-zero", _src(S4101, "text after Theorem 4.24"), "text claim",
-              "Theorem 4.24 is not true without the assumption eta_i != 0.",
               generate=lambda src: gen_sequence(src, zero_eta=True), hypothesis=some_eta_zero,
               examples={"E5": {"e5": True}}, default_instances=40)
 def check_eta_zero(inst) -> Outcome:
-    """Without eta_i != 0: on the example E5 the converse fails (same sequence, not q.a.); on generated instances
+    """Theorem 4.24 is not true without the assumption eta_i != 0.
+
+    Without eta_i != 0: on the example E5 the converse fails (same sequence, not q.a.); on generated instances
     with some eta_i = 0 the forward direction survives (q.a. => same sequence up to sign, zeros included, since
     eta_i = eta'_i w_i) and the zeros are common to both sequences."""
     if inst.get("e5"):
@@ -185,11 +188,12 @@ def check_eta_zero(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-4.10.1/cheiral-sequence", _src(S4101, "definition, (4.5)"), "definition",
-        "With G mapping the first n+2 points to the basis, G x^_i = eta_i e^_i; the cheiral sequence is "
-        "(sign eta_i), coded by (4.5) = |sum sign(eta_i) 3^{i-1}|.",
         generate=gen_sequence, default_instances=25)
 def check_cheiral_sequence_definition(inst) -> Outcome:
-    """§4:10.1: G maps x_1..x_{n+2} to the basis; eta_i is the last coordinate of G x^_i (G x^_i = eta_i e^_i, with
+    """With G mapping the first n+2 points to the basis, G x^_i = eta_i e^_i; the cheiral sequence is (sign eta_i),
+    coded by (4.5) = |sum sign(eta_i) 3^{i-1}|.
+
+    §4:10.1: G maps x_1..x_{n+2} to the basis; eta_i is the last coordinate of G x^_i (G x^_i = eta_i e^_i, with
     e^_i = g(x_i) for i > n+2); eta_i = 0 iff g(x_i) is at infinity; (4.5) codes the sequence injectively up to
     the global sign (balanced ternary); the binary display puts 0 for 'same side as x_1'."""
     pts = inst["points"]
@@ -226,11 +230,12 @@ def gen_four_points(src) -> dict:
 
 
 @checks("hartley-mundy/section-4.10.2/construction", _src(S4102, "Rothwell's construction"), "text claim",
-        "pi = <p_1234, p_1324> is pi_inf = h^{-1}(L_inf) (L_inf for the canonical basis), and the sides of pi "
-        "give the cheiral sequence.",
         generate=gen_four_points, default_instances=30)
 def check_construction_2d(inst) -> Outcome:
-    """§4:10.2: pi = <p_1234, p_1324> is pi_inf = g^{-1}(L_inf) (proportional to the last row of G), it is L_inf
+    """pi = <p_1234, p_1324> is pi_inf = h^{-1}(L_inf) (L_inf for the canonical basis), and the sides of pi give the
+    cheiral sequence.
+
+    §4:10.2: pi = <p_1234, p_1324> is pi_inf = g^{-1}(L_inf) (proportional to the last row of G), it is L_inf
     itself for the canonical basis, and the side signs xi_i are the cheiral sequence (also for points beyond the
     first four)."""
     us = inst["points"]
@@ -279,11 +284,12 @@ def _count_check(n: int, printed_classes: int | None, printed_missing: int | Non
 
 
 @checks("hartley-mundy/section-4.10.2/seven-configurations", _src(S4102, "Fig. 4.11"), "figure",
-        "Four labelled points in the plane have 7 quasi-affine classes, all distinguished by the cheiral "
-        "sequence; one of the 8 sequences never occurs.",
         examples={"n = 2": {}})
 def check_seven(inst) -> Outcome:
-    """§4:10.2 / Fig. 4.11: 4 labelled points in the plane (no three collinear) fall into 7 quasi-affine classes
+    """Four labelled points in the plane have 7 quasi-affine classes, all distinguished by the cheiral sequence; one of
+    the 8 sequences never occurs.
+
+    §4:10.2 / Fig. 4.11: 4 labelled points in the plane (no three collinear) fall into 7 quasi-affine classes
     (3 convex quadrilaterals by their diagonals, 4 with one point inside), distinguished by the cheiral sequence;
     of the 8 sequences up to sign one never occurs ((+,-,-,+), '0110', for the report's basis): a witness point
     set for each of the 7, a Gordan certificate for the 8th; the classes decided geometrically (hull LPs)."""
@@ -291,11 +297,12 @@ def check_seven(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-4.10.3/fifteen-configurations", _src(S4103, "5 points in R^3"), "text claim",
-        "Five points in R^3 (no four coplanar) have 15 = 5 + 10 quasi-affine classes, distinguished by the "
-        "cheiral sequence; one of the 16 sequences cannot occur.",
         examples={"n = 3": {}})
 def check_fifteen(inst) -> Outcome:
-    """§4:10.3: 5 points in R^3, no four coplanar: 15 = 5 + 10 classes (one point interior to the tetrahedron of the
+    """Five points in R^3 (no four coplanar) have 15 = 5 + 10 quasi-affine classes, distinguished by the cheiral
+    sequence; one of the 16 sequences cannot occur.
+
+    §4:10.3: 5 points in R^3, no four coplanar: 15 = 5 + 10 classes (one point interior to the tetrahedron of the
     others, or a bipyramid with 6 faces, 9 edges and vertex degrees (4,4,4,3,3), chosen by its two apexes), all
     distinguished by the cheiral sequence, and one of the 16 sequences never occurs ((+,-,-,-,+) for the basis
     0, e1, e2, e3, (1,1,1))."""
@@ -305,10 +312,11 @@ def check_fifteen(inst) -> Outcome:
 @checks("hartley-mundy/section-4.10.3/higher-dimensions",
         _src(S4103, "'Does this observation hold in higher "
                                                                     "dimensions?'"), "text claim",
-        "For n+2 points in R^n exactly one cheiral sequence (up to sign) never occurs: 2^{n+1} - 1 classes.",
         examples={f"n = {n}": {"n": n} for n in (2, 3, 4, 5)})
 def check_higher(inst) -> Outcome:
-    """§4:10.3's question 'Does this observation hold in higher dimensions?': yes.  For n+2 points of R^n exactly
+    """For n+2 points in R^n exactly one cheiral sequence (up to sign) never occurs: 2^{n+1} - 1 classes.
+
+    §4:10.3's question 'Does this observation hold in higher dimensions?': yes.  For n+2 points of R^n exactly
     2^{n+1} - 1 sequences occur up to sign and exactly one never does (±sign(mu), mu the dependency of the basis),
     decided by exact LP for each sign vector (witness point sets / Gordan certificates); instance n = 2..5; the
     general proof is in the docstring of exactchiral.chirality.cheiral_sequences."""
@@ -316,11 +324,12 @@ def check_higher(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-4.10.3/radon-form", _src(S4103, "the count, general n (our proof)"), "text claim",
-        "For n+2 points sign(eta_i) = eps sign(lambda_i) sign(mu_i) (lambda the Radon dependence of the "
-        "points, mu the basis's), so the sequence ±sign(mu) never occurs.",
         generate=gen_sequence, default_instances=30)
 def check_radon(inst) -> Outcome:
-    """The general-n argument on instances: for n+2 points, sign(eta_i) = eps sign(lambda_i) sign(mu_i) with
+    """For n+2 points sign(eta_i) = eps sign(lambda_i) sign(mu_i) (lambda the Radon dependence of the points, mu the
+    basis's), so the sequence ±sign(mu) never occurs.
+
+    The general-n argument on instances: for n+2 points, sign(eta_i) = eps sign(lambda_i) sign(mu_i) with
     lambda the affine (Radon) dependence of the points (sum lambda_i = 0) and mu the basis's; so sign(eta) is never
     ±sign(mu)."""
     pts = inst["points"][:inst["n"] + 2]
@@ -391,11 +400,12 @@ def some_set_nondegenerate(inst) -> bool:
 
 
 @checks_under("hartley-mundy/section-4.10.3/algorithm", _src(S4103, "four steps"), "algorithm",
-              "Projective reconstruction with P = [I | 0], swap to a quasi-affine reconstruction, map to the "
-              "basis, eta: the cheiral sequence of a point set from two views.",
               generate=gen_experiment, hypothesis=some_set_nondegenerate, default_instances=6)
 def check_algorithm(inst) -> Outcome:
-    """§4:10.3's four steps (projective reconstruction with P = [I | 0] from F estimated linearly from the image
+    """Projective reconstruction with P = [I | 0], swap to a quasi-affine reconstruction, map to the basis, eta: the
+    cheiral sequence of a point set from two views.
+
+    §4:10.3's four steps (projective reconstruction with P = [I | 0] from F estimated linearly from the image
     matches, quasi-affine reconstruction by the swap, map to the basis, eta) give the cheiral sequence of the true
     points (Thm 4.24: the reconstruction is q.a. equivalent to the truth), on every non-degenerate set."""
     return sequences_agree(inst, _truth_and_views_12(inst), ("the true points", "views 1-2"))

@@ -21,10 +21,11 @@ def some_set_nondegenerate(inst) -> bool:
 
 
 @checks_under("hartley-mundy/section-4.11/view-pairs-agree", _src(S411, "experimental results"), "text claim",
-              "The cheiral sequences computed from the first and from the second pair of views agree.",
               generate=gen_experiment, hypothesis=some_set_nondegenerate, default_instances=6)
 def check_view_pairs(inst) -> Outcome:
-    """§4:11: 'these invariant values were the same whether computed using the first pair of views or the second
+    """The cheiral sequences computed from the first and from the second pair of views agree.
+
+    §4:11: 'these invariant values were the same whether computed using the first pair of views or the second
     pair' (Thm 4.13 + Thm 4.24), on a synthetic three-view scene (the report's images are not available), for every
     non-degenerate 6-point set."""
     return sequences_agree(inst, _views_12_and_23(inst), ("views 1-2", "views 2-3"))

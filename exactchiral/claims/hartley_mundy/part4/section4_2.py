@@ -20,11 +20,12 @@ def finite_camera_and_point(inst) -> bool:
 
 
 @checks_under("hartley-mundy/definition-4.1", _src(S42, "Definition 4.1"), "definition",
-              "P = [M | v] is normalised iff det M > 0; then x is in front iff P x^ = w u^ with w > 0; any P is "
-              "normalised by multiplying by -1; [I | 0] sees points with z > 0 in front.",
               generate=gen_camera_point, hypothesis=finite_camera_and_point, default_instances=30)
 def check_definition_4_1(inst) -> Outcome:
-    """Definition 4.1 (for a finite camera and point): P normalised iff det M > 0; -P is normalised when det M < 0; with
+    """P = [M | v] is normalised iff det M > 0; then x is in front iff P x^ = w u^ with w > 0; any P is normalised by
+    multiplying by -1; [I | 0] sees points with z > 0 in front.
+
+    Definition 4.1 (for a finite camera and point): P normalised iff det M > 0; -P is normalised when det M < 0; with
     the convention, [I | 0] sees points with z > 0 in front; and 'in front' (w > 0 for normalised P, x^) agrees with
     seed 000's depth."""
     P, x = inst["P"], inst["x"]
@@ -48,11 +49,12 @@ def float_chi(inst):
 
 
 @checks("hartley-mundy/definition-4.2", _src(S42, "Definition 4.2"), "definition",
-        "chi(x; P) = (det M)^{1/3} t / w is independent of the representatives of x and P; chi ≐ t det M / w; "
-        "chi = 0 at infinity and for a camera at infinity; for normalised P and x = x^, chi ≐ w.",
         generate=gen_camera_point, float_check=float_chi, default_instances=40)
 def check_definition_4_2(inst) -> Outcome:
-    """Definition 4.2 and the text after Prop. 4.3: chi(x; P) = (det M)^{1/3} t / w is unchanged by x -> lam x and
+    """chi(x; P) = (det M)^{1/3} t / w is independent of the representatives of x and P; chi ≐ t det M / w; chi = 0 at
+    infinity and for a camera at infinity; for normalised P and x = x^, chi ≐ w.
+
+    Definition 4.2 and the text after Prop. 4.3: chi(x; P) = (det M)^{1/3} t / w is unchanged by x -> lam x and
     P -> k P (checked on chi^3 = det M t^3 / w^3 exactly); chi ≐ t det M / w; chi = 0 on the plane at infinity
     and for a camera at infinity; for normalised P and x = x^, chi ≐ w."""
     P, x, k, lam = inst["P"], inst["x"], inst["k"], inst["lam"]
@@ -67,11 +69,12 @@ def check_definition_4_2(inst) -> Outcome:
 
 
 @checks_under("hartley-mundy/proposition-4.3", _src(S42, "Proposition 4.3"), "proposition",
-              "x lies in front of P iff chi(x; P) > 0 (chi infinite on the principal plane).",
               generate=gen_camera_point, hypothesis=finite_camera_and_point, default_instances=30,
               directions={"if": 7, "only_if": 7})
 def check_proposition_4_3(inst) -> Outcome:
-    """Prop. 4.3: x (finite, camera finite) lies in front of P (Definition 4.1, decided on the normalised camera)
+    """x lies in front of P iff chi(x; P) > 0 (chi infinite on the principal plane).
+
+    Prop. 4.3: x (finite, camera finite) lies in front of P (Definition 4.1, decided on the normalised camera)
     iff chi(x; P) > 0 (both directions: points in front and behind); on the principal plane chi is infinite (an
     error is raised)."""
     P, x = inst["P"], inst["x"]

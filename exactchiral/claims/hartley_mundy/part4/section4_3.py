@@ -25,12 +25,13 @@ def float_theorem_4_5(inst):
 
 
 @checks("hartley-mundy/theorem-4.5", _src(S43, "Definition 4.4, Theorem 4.5"), "theorem",
-        "H is quasi-affine w.r.t. finite B (pi_inf misses conv B, Def. 4.4) iff the w_i with H x^_i = "
-        "w_i x^'_i all have one sign.",
         generate=gen_quasi_affine, float_check=float_theorem_4_5, default_instances=40,
         directions={"if": 10, "only_if": 10})
 def check_theorem_4_5(inst) -> Outcome:
-    """Definition 4.4 (pi_inf misses the convex hull, decided by exact LP with a witness or a Motzkin certificate
+    """H is quasi-affine w.r.t. finite B (pi_inf misses conv B, Def. 4.4) iff the w_i with H x^_i = w_i x^'_i all have
+    one sign.
+
+    Definition 4.4 (pi_inf misses the convex hull, decided by exact LP with a witness or a Motzkin certificate
     checked independently) and Theorem 4.5 (all w_i = h_last^T x^_i of one sign), both directions: the two
     independent decisions agree.  Points on pi_inf (outside Theorem 4.5's hypothesis) are not q.a. by Def. 4.4."""
     H, pts = inst["H"], inst["points"]
@@ -57,11 +58,12 @@ def quasi_affine_h(inst) -> bool:
 
 
 @checks_under("hartley-mundy/section-4.3/inverse-and-composition", _src(S43, "text after Definition 4.4"), "text claim",
-              "If h is q.a. w.r.t. B then h^{-1} is q.a. w.r.t. h(B); if g is q.a. w.r.t. h(B) then g o h is q.a. "
-              "w.r.t. B; q.a. maps w.r.t. a fixed B do not form a group.",
               generate=gen_composition, hypothesis=quasi_affine_h, default_instances=30)
 def check_composition_inverse(inst) -> Outcome:
-    """§4:3: if h is q.a. w.r.t. B then h^{-1} is q.a. w.r.t. h(B); if moreover g is q.a. w.r.t. h(B) then g o h is
+    """If h is q.a. w.r.t. B then h^{-1} is q.a. w.r.t. h(B); if g is q.a. w.r.t. h(B) then g o h is q.a. w.r.t. B; q.a.
+    maps w.r.t. a fixed B do not form a group.
+
+    §4:3: if h is q.a. w.r.t. B then h^{-1} is q.a. w.r.t. h(B); if moreover g is q.a. w.r.t. h(B) then g o h is
     q.a. w.r.t. B (decided by Def. 4.4 and Thm 4.5)."""
     H, pts = inst["H"], inst["points"]
     hB = [hm.hat(H @ p) for p in pts]
@@ -80,10 +82,11 @@ def gen_hull(src):
 
 
 @checks("hartley-mundy/section-4.3/convex-hull", _src(S43, "text after Def. 4.4; after Prop. 4.23"), "text claim",
-        "A projectivity q.a. w.r.t. B is precisely one that preserves the convex hull of B.",
         generate=gen_hull, default_instances=30, directions={"if": 7, "only_if": 7})
 def check_hull_preserved(inst) -> Outcome:
-    """§4:3 / after Prop. 4.23: a q.a. h maps conv(B) onto conv(h(B)) (a hull point z = sum lambda_i x^_i goes to
+    """A projectivity q.a. w.r.t. B is precisely one that preserves the convex hull of B.
+
+    §4:3 / after Prop. 4.23: a q.a. h maps conv(B) onto conv(h(B)) (a hull point z = sum lambda_i x^_i goes to
     the hull point with coefficients lambda_i w_i / sum lambda_j w_j; and the Def. 4.4 witness of a non-q.a. h is a
     hull point sent to infinity, so the hull is not preserved); both directions, q.a. or not."""
     H, pts = inst["H"], inst["points"]
@@ -133,11 +136,11 @@ def _camera_facing(src, x):
 
 
 @checks("hartley-mundy/theorem-4.6", _src(S43, "Theorem 4.6"), "theorem",
-        "If B lies in an object plane and entirely in front of a camera, the plane-to-image map is q.a. "
-        "w.r.t. B.",
         generate=gen_planar, default_instances=25)
 def check_theorem_4_6(inst) -> Outcome:
-    """Thm 4.6: B in an object plane and entirely in front of P => the plane-to-image map A = P E is q.a. w.r.t. B
+    """If B lies in an object plane and entirely in front of a camera, the plane-to-image map is q.a. w.r.t. B.
+
+    Thm 4.6: B in an object plane and entirely in front of P => the plane-to-image map A = P E is q.a. w.r.t. B
     (decided by the hull LP of Def. 4.4, certified).  Instances with B on both sides of the principal plane check
     the proof's converse reasoning: the line L = h^{-1}(L_inf) (principal plane ∩ object plane) then meets the
     hull; instances with B entirely behind the camera check the proof's other side: B is still on one side of L,
@@ -196,10 +199,11 @@ def visible_in_general_position(inst) -> bool:
 
 
 @checks_under("hartley-mundy/proposition-4.7", _src(S43, "Proposition 4.7"), "proposition",
-              "For two views of planar points there is H with H u^_i = w_i u^'_i and all w_i of one sign.",
               generate=gen_two_planar, hypothesis=visible_in_general_position, default_instances=15)
 def check_proposition_4_7(inst) -> Outcome:
-    """Prop. 4.7: for two views of planar points (visible in both), the H computed from four image correspondences
+    """For two views of planar points there is H with H u^_i = w_i u^'_i and all w_i of one sign.
+
+    Prop. 4.7: for two views of planar points (visible in both), the H computed from four image correspondences
     maps every u^_i to w_i u^'_i with all w_i of one sign."""
     us, vs = _image_points(inst)
     H = hm.planar_homography(us, vs)
@@ -211,11 +215,12 @@ def check_proposition_4_7(inst) -> Outcome:
 
 @checks("hartley-mundy/definition-4.4/agrees-with-chiral-domain-definition-7",
         _src(S43, "Definition 4.4 = seed 000 Definition 7 (strict)"), "definition",
-        "Hartley's quasi-affinity w.r.t. points of R^n is seed 000's strict quasi-affinity: the last row h "
-        "lies in int K*_X ∪ int K*_{-X}.",
         generate=gen_quasi_affine, default_instances=25, directions={"if": 6, "only_if": 6})
 def check_link_definition_7(inst) -> Outcome:
-    """Hartley's Def. 4.4 (points of R^n, x^ with last coordinate 1) is seed 000's *strict* quasi-affinity
+    """Hartley's quasi-affinity w.r.t. points of R^n is seed 000's strict quasi-affinity: the last row h lies in int
+    K*_X ∪ int K*_{-X}.
+
+    Hartley's Def. 4.4 (points of R^n, x^ with last coordinate 1) is seed 000's *strict* quasi-affinity
     (Definition 7: h in int K*_X ∪ int K*_{-X}), decided by the cone machinery independently: Hartley q.a. iff
     {h : ...} ... i.e. iff the strict system {x^_i^T y > 0} or {-x^_i^T y > 0} holds at y = h (membership of h in the
     interior of the dual cone, via exactchiral.cones.cone.Cone.dual_interior_contains)."""
@@ -231,9 +236,11 @@ def check_link_definition_7(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-4.3/not-a-group", _src(S43, "text after Definition 4.4"), "text claim",
-        "Quasi-affine projectivities w.r.t. a fixed B do not form a group.", examples={"B = {0, 1} in R^1": {}})
+        examples={"B = {0, 1} in R^1": {}})
 def check_not_a_group(inst) -> Outcome:
-    """§4:3: q.a. maps w.r.t. one fixed B do not form a group: B = {0, 1} in R^1 and h: x -> x / (1 - x/2)
+    """Quasi-affine projectivities w.r.t. a fixed B do not form a group.
+
+    §4:3: q.a. maps w.r.t. one fixed B do not form a group: B = {0, 1} in R^1 and h: x -> x / (1 - x/2)
     (pi_inf at x = 2) is q.a. w.r.t. B, but h o h (pi_inf at x = 1, a point of B) is not (both decisions)."""
     B = [Vector([0, 1]), Vector([1, 1])]
     h = Matrix([[1, 0], [fmpq(-1, 2), 1]])

@@ -23,11 +23,11 @@ from ._common import (S44, S441, S442, FRAME_MODES, _feasible_truth, _map_betwee
 
 
 @checks("hartley-mundy/definition-4.8", _src(S44, "Definition 4.8"), "definition",
-        "c_P with c_i = (-1)^i det P^(i) satisfies det(P / v^T) = v^T c_P for all v, P c_P = 0 and "
-        "c_4 = det M.",
         generate=gen_signed_centre, proof="hartley_mundy_definition_4_8", expected="proved", default_instances=30)
 def check_definition_4_8(inst) -> Outcome:
-    """Definition 4.8: c_i = (-1)^i det P^(i); det(P / v^T) = v^T c_P for every v; P c_P = 0; c_4 = det M; it
+    """c_P with c_i = (-1)^i det P^(i) satisfies det(P / v^T) = v^T c_P for all v, P c_P = 0 and c_4 = det M.
+
+    Definition 4.8: c_i = (-1)^i det P^(i); det(P / v^T) = v^T c_P for every v; P c_P = 0; c_4 = det M; it
     equals seed 000's Cramer centre; c_{-P} = -c_P."""
     P, v = inst["P"], inst["v"]
     c = hm.signed_centre(P)
@@ -38,10 +38,11 @@ def check_definition_4_8(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-4.1", _src(S44, "(4.1)"), "text claim",
-        "chi(x; P) ≐ (e_4^T x)(e_4^T c_P) / w.",
         generate=gen_camera_point, default_instances=30)
 def check_equation_4_1(inst) -> Outcome:
-    """(4.1): chi(x; P) ≐ (e_4^T x)(e_4^T c_P) / w."""
+    """chi(x; P) ≐ (e_4^T x)(e_4^T c_P) / w.
+
+    (4.1): chi(x; P) ≐ (e_4^T x)(e_4^T c_P) / w."""
     P, x = inst["P"], inst["x"]
     c = hm.signed_centre(P)
     pred = sign(x[3] * c[3] * hm.camera_w(P, x))
@@ -49,10 +50,11 @@ def check_equation_4_1(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-4.2", _src(S441, "(4.2)"), "text claim",
-        "c_{P H^{-1}} = H c_P det H^{-1}.",
         generate=gen_signed_centre, proof="hartley_mundy_equation_4_2", expected="proved", default_instances=30)
 def check_equation_4_2(inst) -> Outcome:
-    """(4.2): c_{P H^{-1}} = H c_P det H^{-1}, exactly (not only up to scale)."""
+    """c_{P H^{-1}} = H c_P det H^{-1}.
+
+    (4.2): c_{P H^{-1}} = H c_P det H^{-1}, exactly (not only up to scale)."""
     P, H = inst["P"], inst["H"]
     lhs = hm.signed_centre(Camera(P.matrix @ H.inverse()))
     rhs = (H @ hm.signed_centre(P)) / H.det()
@@ -60,10 +62,11 @@ def check_equation_4_2(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-4.3", _src(S441, "(4.3)"), "text claim",
-        "chi(H x; P H^{-1}) ≐ delta (h_4^T x)(h_4^T c) / w, delta = sign det H.",
         generate=gen_signed_centre, proof="hartley_mundy_equation_4_3", expected="proved", default_instances=30)
 def check_equation_4_3(inst) -> Outcome:
-    """(4.3): chi(H x; P H^{-1}) ≐ delta (h_4^T x)(h_4^T c_P) / w, delta = sign det H, w = (P x)_3 unchanged."""
+    """chi(H x; P H^{-1}) ≐ delta (h_4^T x)(h_4^T c) / w, delta = sign det H.
+
+    (4.3): chi(H x; P H^{-1}) ≐ delta (h_4^T x)(h_4^T c_P) / w, delta = sign det H, w = (P x)_3 unchanged."""
     P, x, H = inst["P"], inst["x"], inst["H"]
     P2 = Camera(P.matrix @ H.inverse())
     ok = hm.camera_w(P2, H @ x) == hm.camera_w(P, x)
@@ -93,12 +96,13 @@ def finite_camera(inst) -> bool:
 
 @checks_under("hartley-mundy/equation-4.2/agrees-with-chiral-domain-lemma-4",
               _src(S441, "(4.2) = seed 000 Lemma 4"), "text claim",
-              "For finite cameras (4.2) is seed 000 Lemma 4 (2): A H^{-1} is finite iff h^T c_A != 0 and its "
-              "normalised centre is H c_A / (h^T c_A).",
               generate=gen_lemma_4_link, hypothesis=finite_camera, default_instances=30,
               directions={"if": 7, "only_if": 7})
 def check_equation_4_2_link(inst) -> Outcome:
-    """Link: (4.2) is seed 000 Lemma 4 (2) for finite cameras: with c_A the normalised centre and c_P = det(M) c_A,
+    """For finite cameras (4.2) is seed 000 Lemma 4 (2): A H^{-1} is finite iff h^T c_A != 0 and its normalised centre
+    is H c_A / (h^T c_A).
+
+    Link: (4.2) is seed 000 Lemma 4 (2) for finite cameras: with c_A the normalised centre and c_P = det(M) c_A,
     the normalised centre of A H^{-1} is H c_A / (h^T c_A), and A H^{-1} is finite iff h^T c_A != 0 (both
     directions: h^T c_A = 0 in about a third of the draws)."""
     P, H = inst["P"], inst["H"]
@@ -146,9 +150,6 @@ def strong_typo_witness() -> dict:
 
 @checks("hartley-mundy/section-4.4/realizations",
         _src(S44, "epipolar configuration, weak/strong realization"), "definition",
-        "(F, {u}, {u'}) with rank F = 2 and u'^T F u = 0 is an epipolar configuration; a weak realization "
-        "(P, P', {x}) realises F and the matches; a strong one has chi(x_i; P) > 0 and chi(x_i; P') > 0, "
-        "which forces the points and the centres to be finite.",
         generate=gen_two_view, float_check=float_sign_condition, default_instances=25,
         directions={"if": 6, "only_if": 6}, erratum=Erratum(
             printed="A strong realization is a weak realization with 'chi(x_i; P) > 0 and chi(x_i; P) > 0 for all i. "
@@ -157,7 +158,11 @@ def strong_typo_witness() -> dict:
             errata_id="E22 seed 002 §4:4: strong realization printed with chi(x_i; P) twice", kind="typo",
             printed_check=printed_strong, witness=strong_typo_witness, evidence=strong_typo_evidence))
 def check_realizations(inst) -> Outcome:
-    """§4:4 definitions: (F, {u}, {u'}) is an epipolar configuration (rank F = 2, u'^T F u = 0); the frame-changed
+    """(F, {u}, {u'}) with rank F = 2 and u'^T F u = 0 is an epipolar configuration; a weak realization (P, P', {x})
+    realises F and the matches; a strong one has chi(x_i; P) > 0 and chi(x_i; P') > 0, which forces the points and the
+    centres to be finite.
+
+    §4:4 definitions: (F, {u}, {u'}) is an epipolar configuration (rank F = 2, u'^T F u = 0); the frame-changed
     cameras and points are a weak realization; the truth is a strong realization iff every point is in front of
     both cameras (both directions: scenes with and without points behind a camera); and chi(x; P) > 0,
     chi(x; P') > 0 force finite points and finite centres."""
@@ -195,10 +200,11 @@ def gen_affine_or_projective(src, affine: bool) -> dict:
 
 
 @checks("hartley-mundy/proposition-4.9", _src(S441, "Proposition 4.9"), "proposition",
-        "An affine H with det H > 0 preserves the cheirality of every point; with det H < 0 it reverses it.",
         generate=lambda src: gen_affine_or_projective(src, True), default_instances=30)
 def check_proposition_4_9(inst) -> Outcome:
-    """Prop. 4.9: an affine H with det H > 0 preserves the cheirality of every point, with det H < 0 reverses it
+    """An affine H with det H > 0 preserves the cheirality of every point; with det H < 0 it reverses it.
+
+    Prop. 4.9: an affine H with det H > 0 preserves the cheirality of every point, with det H < 0 reverses it
     (chi(x; P) ≐ chi(H x; P H^{-1}) det H)."""
     P, x, H = inst["P"], inst["x"], inst["H"]
     a = hm.chi_sign(x, P)
@@ -213,12 +219,12 @@ def off_pi_inf(inst) -> bool:
 
 
 @checks_under("hartley-mundy/proposition-4.10", _src(S441, "Proposition 4.10"), "proposition",
-              "For det H > 0 the cheirality of x is preserved iff x lies on the same side of pi_inf as the camera "
-              "centre.",
               generate=lambda src: gen_affine_or_projective(src, False), hypothesis=off_pi_inf, default_instances=40,
               directions={"if": 10, "only_if": 10})
 def check_proposition_4_10(inst) -> Outcome:
-    """Prop. 4.10: det H > 0, x and the centre finite and off pi_inf: cheirality preserved iff x and c lie on the
+    """For det H > 0 the cheirality of x is preserved iff x lies on the same side of pi_inf as the camera centre.
+
+    Prop. 4.10: det H > 0, x and the centre finite and off pi_inf: cheirality preserved iff x and c lie on the
     same side of pi_inf (h_4^T x^ ≐ h_4^T c^)."""
     P, x, H = inst["P"], inst["x"], inst["H"]
     h = H.row(3)
@@ -236,12 +242,12 @@ def two_strong_realizations(inst) -> bool:
 
 
 @checks_under("hartley-mundy/theorem-4.11", _src(S442, "Theorem 4.11"), "theorem",
-              "Two strong realizations of one epipolar configuration are related by a projectivity q.a. w.r.t. the "
-              "points.",
               generate=lambda src: gen_two_view(src, ((), ((-1, -1),)), (5, 7)), hypothesis=two_strong_realizations,
               default_instances=12)
 def check_theorem_4_11(inst) -> Outcome:
-    """Thm 4.11: two strong realizations of one epipolar configuration are related by a projectivity that is q.a.
+    """Two strong realizations of one epipolar configuration are related by a projectivity q.a. w.r.t. the points.
+
+    Thm 4.11: two strong realizations of one epipolar configuration are related by a projectivity that is q.a.
     w.r.t. the points (the map is recomputed from five point pairs; q.a. decided by Def. 4.4 and Thm 4.5)."""
     ans, frames = _strong_frames(inst)
     if len(frames) < 2:
@@ -260,11 +266,12 @@ def check_theorem_4_11(inst) -> Outcome:
 
 
 @checks_under("hartley-mundy/corollary-4.12", _src(S442, "Corollary 4.12"), "corollary",
-              "If the true points are in front of both true cameras, any strong realization is related to the "
-              "truth by a quasi-affine map.",
               generate=gen_two_view, hypothesis=_feasible_truth, default_instances=15)
 def check_corollary_4_12(inst) -> Outcome:
-    """Cor. 4.12: if the true points are in front of both true cameras, every strong realization (each feasible
+    """If the true points are in front of both true cameras, any strong realization is related to the truth by a
+    quasi-affine map.
+
+    Cor. 4.12: if the true points are in front of both true cameras, every strong realization (each feasible
     delta, and the constructive one) is related to the truth by a q.a. map (the composite H H0 is known; its q.a.
     property w.r.t. the true points is decided both ways)."""
     ans, frames = _strong_frames(inst)
@@ -298,10 +305,11 @@ def _no_point_at_an_epipole(inst) -> bool:
 
 
 @checks_under("hartley-mundy/theorem-4.13", _src(S442, "Theorem 4.13"), "theorem",
-              "Strong realizations from different image pairs of one point set are related by a q.a. map.",
               generate=gen_three_view, hypothesis=_no_point_at_an_epipole, default_instances=8)
 def check_theorem_4_13(inst) -> Outcome:
-    """Thm 4.13: strong realizations computed from two different image pairs (views 1-2 and 2-3, each from the
+    """Strong realizations from different image pairs of one point set are related by a q.a. map.
+
+    Thm 4.13: strong realizations computed from two different image pairs (views 1-2 and 2-3, each from the
     images through F and the normal form) are related by a q.a. map of the points."""
     sc = inst["scene"]
     cams, pts = sc["cameras"], sc["points"]
@@ -350,12 +358,13 @@ def some_finite_frame(inst) -> bool:
 
 @checks_under("hartley-mundy/section-4.4/strong-realization-is-finite-chiral-reconstruction",
               _src(S44, "strong realization = seed 000 §5.1 finite chiral reconstruction"), "definition",
-              "Hartley's strong realization is seed 000's finite chiral reconstruction (every point finite and in "
-              "the chiral domain D_A, Definitions 1 and 5).",
               generate=gen_strong_link, hypothesis=some_finite_frame, default_instances=20,
               directions={"if": 5, "only_if": 5})
 def check_link_strong_is_chiral(inst) -> Outcome:
-    """Hartley's strong realization = seed 000's finite chiral reconstruction (Definition 5 with finite points):
+    """Hartley's strong realization is seed 000's finite chiral reconstruction (every point finite and in the chiral
+    domain D_A, Definitions 1 and 5).
+
+    Hartley's strong realization = seed 000's finite chiral reconstruction (Definition 5 with finite points):
     for finite cameras, chi(x_i; P) > 0 and chi(x_i; P') > 0 for all i iff every x_i is finite and in D_A
     (decided by Definition 1); checked on the given frame (the true scene in about half the draws) and on the
     solver's strong realizations, those with finite cameras; the direction is that of the first such frame."""

@@ -20,10 +20,11 @@ from ._common import (S45, E2_P2, E3_P2, _certified, _example, _src, _strong_fra
 
 
 @checks_under("hartley-mundy/proposition-4.14", _src(S45, "Proposition 4.14"), "proposition",
-              "In a realization of a feasible epipolar configuration w_i w'_i has the same sign for all i.",
               generate=gen_two_view, hypothesis=feasible_configuration, default_instances=15)
 def check_proposition_4_14(inst) -> Outcome:
-    """Prop. 4.14: a realization of a feasible configuration has w_i w'_i of one sign (in every frame: the
+    """In a realization of a feasible epipolar configuration w_i w'_i has the same sign for all i.
+
+    Prop. 4.14: a realization of a feasible configuration has w_i w'_i of one sign (in every frame: the
     given weak realization, the normal form, and the strong realizations found)."""
     _, frames = _strong_frames(inst)
     cands = [(inst["P"], inst["P2"], inst["xs"])]
@@ -36,12 +37,13 @@ def check_proposition_4_14(inst) -> Outcome:
 
 
 @checks("hartley-mundy/theorem-4.16", _src(S45, "Condition 4.15, Theorem 4.16"), "theorem",
-        "Under Condition 4.15 (automatic for finitely many finite image points) an epipolar configuration is "
-        "feasible iff w_i w'_i has the same sign for all i, in any realization.",
         generate=gen_two_view, float_check=float_sign_condition, default_instances=30,
         directions={"if": 7, "only_if": 7}, examples={"E2 (stereo)": _example(E2_P2), "E3 (facing)": _example(E3_P2)})
 def check_theorem_4_16(inst) -> Outcome:
-    """Thm 4.16 (both directions): the configuration is feasible iff w_i w'_i has one sign.  Feasible: the solver's
+    """Under Condition 4.15 (automatic for finitely many finite image points) an epipolar configuration is feasible iff
+    w_i w'_i has the same sign for all i, in any realization.
+
+    Thm 4.16 (both directions): the configuration is feasible iff w_i w'_i has one sign.  Feasible: the solver's
     H (for each feasible delta) gives a realization verified strong by chi and by the independent checker.
     Infeasible: either two products of opposite signs (Prop. 4.14), or (never, by the theorem) Motzkin
     certificates for (4.4) with both delta, checked against the printed system rebuilt from the instance."""
@@ -78,13 +80,13 @@ def gen_constructive(src) -> dict:
 
 @checks_under("hartley-mundy/theorem-4.16/constructive-proof", _src(S45, "proof of Theorem 4.16, Figs 4.4-4.7"),
               "text claim",
-              "The two-step construction (pi_inf through the line of the principal planes; then a plane separating "
-              "the centres but not X, or diag(-1,-1,-1,1)) turns any weak realization satisfying the sign "
-              "condition into a strong one.",
               generate=gen_constructive, hypothesis=sign_condition, default_instances=30,
               examples={"E2": _example(E2_P2), "E3": _example(E3_P2)})
 def check_constructive_proof(inst) -> Outcome:
-    """The proof of Thm 4.16 (§4:5, Figs 4.4-4.7) carried out exactly: step 1 puts X on one side of each camera,
+    """The two-step construction (pi_inf through the line of the principal planes; then a plane separating the centres
+    but not X, or diag(-1,-1,-1,1)) turns any weak realization satisfying the sign condition into a strong one.
+
+    The proof of Thm 4.16 (§4:5, Figs 4.4-4.7) carried out exactly: step 1 puts X on one side of each camera,
     step 2 (case by the position of the second centre) ends with a strong realization (verified by chi and the
     independent checker); the construction's intermediate plane of step 2 separates the centres and not X."""
     P, P2, xs = inst["P"], inst["P2"], inst["xs"]
@@ -131,12 +133,12 @@ def gen_step_two(src) -> dict:
 
 
 @checks("hartley-mundy/theorem-4.16/figures-4.5-4.7", _src(S45, "Figs 4.5, 4.6, 4.7 (captions)"), "figure",
-        "If X is in front of the first camera and behind the second, a plane just behind / just in front of / "
-        "oblique through the first principal plane (second centre behind / in front of / on it) separates "
-        "the centres but not X.",
         generate=gen_step_two, default_instances=30)
 def check_step_two(inst) -> Outcome:
-    """The captions of Figs 4.5-4.7: with X in front of the first camera and behind the second, a plane just behind
+    """If X is in front of the first camera and behind the second, a plane just behind / just in front of / oblique
+    through the first principal plane (second centre behind / in front of / on it) separates the centres but not X.
+
+    The captions of Figs 4.5-4.7: with X in front of the first camera and behind the second, a plane just behind
     (4.5) / just in front of (4.6, closer to the centre than X) / oblique through (4.7) the first principal plane
     separates the two centres but not X; sending it to infinity (det > 0), then diag(-1,-1,-1,1) if needed, gives
     a strong realization.  The plane's separation properties are re-checked from H's last row."""
@@ -177,11 +179,12 @@ def gen_counterexample(src) -> dict:
 
 
 @checks("hartley-mundy/section-4.5/epipolar-constraint-not-sufficient", _src(S45, "opening of §4:5"), "text claim",
-        "The epipolar constraint u'^T F u = 0 (rank F = 2) is not sufficient for a set of correspondences to "
-        "be realizable by a real scene.",
         generate=gen_counterexample, examples={"E1": e1_instance}, default_instances=8)
 def check_counterexample(inst) -> Outcome:
-    """§4:5 'that condition is not sufficient': an epipolar configuration (rank F = 2, every u'^T F u = 0 exactly)
+    """The epipolar constraint u'^T F u = 0 (rank F = 2) is not sufficient for a set of correspondences to be realizable
+    by a real scene.
+
+    §4:5 'that condition is not sufficient': an epipolar configuration (rank F = 2, every u'^T F u = 0 exactly)
     that is not feasible: the sign test fails in the normal-form realization computed from (F, u, u') alone, the
     solver finds no strong realization (Lemma 5 certificate: two products of opposite sign), and the printed
     (4.4) cannot even be normalised; dropping the offending point makes it feasible."""
@@ -215,14 +218,14 @@ def gen_condition_4_15(src) -> dict:
 
 
 @checks("hartley-mundy/condition-4.15", _src(S45, "Condition 4.15 and the text after it"), "condition",
-        "For finite point sets both conditions of 4.15 hold trivially (finitely many finite image points are "
-        "bounded; a finite set has no limit point, and no x_i is a camera centre since a centre cannot be "
-        "imaged); the first is independent of the weak realization (image coordinates are unchanged under "
-        "a homography: (P H^-1)(H x) = P x), and so is the second (c_{P H^-1} = H c_P det H^-1, and "
-        "H x_i ≈ H c_P iff x_i ≈ c_P).",
         generate=gen_condition_4_15, default_instances=20)
 def check_condition_4_15(inst) -> Outcome:
-    """Condition 4.15 and the text after it, for the finite X of an instance.  (1) 'image coordinates are
+    """For finite point sets both conditions of 4.15 hold trivially (finitely many finite image points are bounded; a
+    finite set has no limit point, and no x_i is a camera centre since a centre cannot be imaged); the first is
+    independent of the weak realization (image coordinates are unchanged under a homography: (P H^-1)(H x) = P x), and
+    so is the second (c_{P H^-1} = H c_P det H^-1, and H x_i ≈ H c_P iff x_i ≈ c_P).
+
+    Condition 4.15 and the text after it, for the finite X of an instance.  (1) 'image coordinates are
     unchanged under transformation': (P H^{-1})(H x_i) = P x_i as vectors (so w_i and u^_i are the same), for both
     cameras; the image points are the configuration's u^_i (finite), so their coordinates are bounded, by the same
     bound in both realizations.  (2) a camera centre is not a limit point of X: a finite set has no accumulation
@@ -268,11 +271,12 @@ def check_condition_4_15(inst) -> Outcome:
 
 @checks_under("hartley-mundy/theorem-4.16/agrees-with-chiral-domain-theorem-9",
               _src(S45, "Theorem 4.16 = seed 000 Theorem 9"), "theorem",
-              "Hartley's Theorem 4.16 and seed 000's Theorem 9 give the same verdicts on the same instances.",
               generate=gen_two_view, hypothesis=finite_cameras, default_instances=20,
               directions={"if": 5, "only_if": 5})
 def check_link_theorem_9(inst) -> Outcome:
-    """Hartley's Thm 4.16 and seed 000's Thm 9 give the same verdict on the same instance (finite cameras): the
+    """Hartley's Theorem 4.16 and seed 000's Theorem 9 give the same verdicts on the same instances.
+
+    Hartley's Thm 4.16 and seed 000's Thm 9 give the same verdict on the same instance (finite cameras): the
     sign of w_i w'_i is constant iff (n_1^T q_k)(n_2^T q_k) is (n_i^T q = det(G_i) w_i), and both agree with the
     solver; on feasible and on infeasible configurations (the direction is the solver's verdict)."""
     P, P2, xs = inst["P"], inst["P2"], inst["xs"]

@@ -46,11 +46,12 @@ def gen_corollary_4_19(src) -> dict:
 
 
 @checks("hartley-mundy/corollary-4.19", _src(S46, "Corollary 4.19"), "corollary",
-        "A q.a. map of P^2 w.r.t. {u_i} is orientation-preserving at all u_i or reversing at all; with "
-        "det H > 0 it is preserving iff all w_i > 0 (two images from the same side of a planar object).",
         generate=gen_corollary_4_19, default_instances=12, directions={"if": 3, "only_if": 3})
 def check_corollary_4_19(inst) -> Outcome:
-    """Cor. 4.19 and its example: the image-to-image map H (from four correspondences, normalised det H > 0) of a
+    """A q.a. map of P^2 w.r.t. {u_i} is orientation-preserving at all u_i or reversing at all; with det H > 0 it is
+    preserving iff all w_i > 0 (two images from the same side of a planar object).
+
+    Cor. 4.19 and its example: the image-to-image map H (from four correspondences, normalised det H > 0) of a
     planar object is orientation-preserving at every u_i or reversing at every u_i (Prop. 4.18: w det H > 0,
     cross-checked with the exact Jacobian), and preserving iff all w_i > 0; for real cameras on the same side of
     the plane it is preserving, on opposite sides reversing."""
@@ -104,21 +105,22 @@ def _check_jacobian(inst) -> Outcome:
 
 
 @checks("hartley-mundy/proposition-4.17", _src(S46, "Proposition 4.17"), "proposition",
-        "det J = det H / w^4 in P^3, so h is orientation-preserving at every point of R^3 - pi_inf iff "
-        "det H > 0.",
         generate=lambda src: gen_jacobian(src, 3), proof="hartley_mundy_proposition_4_17", expected="proved",
         default_instances=4, directions={"if": 1, "only_if": 1})
 def check_proposition_4_17(inst) -> Outcome:
-    """Prop. 4.17 (n = 3): see :func:`_check_jacobian`."""
+    """det J = det H / w^4 in P^3, so h is orientation-preserving at every point of R^3 - pi_inf iff det H > 0.
+
+    Prop. 4.17 (n = 3): see :func:`_check_jacobian`."""
     return _check_jacobian(inst)
 
 
 @checks("hartley-mundy/proposition-4.18", _src(S46, "Proposition 4.18"), "proposition",
-        "det J = det H / w^3 in P^2, so h is orientation-preserving at u iff w det H > 0.",
         generate=lambda src: gen_jacobian(src, 2), proof="hartley_mundy_proposition_4_18", expected="proved",
         default_instances=5, directions={"if": 1, "only_if": 1})
 def check_proposition_4_18(inst) -> Outcome:
-    """Prop. 4.18 (n = 2): see :func:`_check_jacobian`."""
+    """det J = det H / w^3 in P^2, so h is orientation-preserving at u iff w det H > 0.
+
+    Prop. 4.18 (n = 2): see :func:`_check_jacobian`."""
     return _check_jacobian(inst)
 
 
@@ -194,15 +196,16 @@ def float_orientation(inst):
 
 
 @checks("hartley-mundy/section-4.6/p3-orientable", _src(S46, "text after Proposition 4.17"), "text claim",
-        "P^3 is orientable -- the charts U_k = {x_k != 0}, psi_k = (eps_k x_j1, x_j2, x_j3) / x_k with "
-        "eps_k = (-1)^k, form an oriented atlas (transition Jacobians 1/w^4 > 0) -- and h is orientation-"
-        "preserving on the whole of P^3 iff det H > 0 (det J = det(H)/w^4 in every pair of charts); P^2 is "
-        "different: its analogous transition Jacobians (-1)^(k+l)/w^3 take both signs on every overlap "
-        "whatever the chart signs, and det J = det(H)/w^3 changes sign with w (Prop. 4.18).",
         generate=gen_orientation, float_check=float_orientation, proof="hartley_mundy_section_4_6_orientable",
         expected="proved", default_instances=6, directions={"if": 1, "only_if": 1})
 def check_p3_orientable(inst) -> Outcome:
-    """§4:6 after Prop. 4.17 (both directions) and the P^2 contrast, on instances (the proof covers all points):
+    """P^3 is orientable -- the charts U_k = {x_k != 0}, psi_k = (eps_k x_j1, x_j2, x_j3) / x_k with eps_k = (-1)^k,
+    form an oriented atlas (transition Jacobians 1/w^4 > 0) -- and h is orientation-preserving on the whole of P^3 iff
+    det H > 0 (det J = det(H)/w^4 in every pair of charts); P^2 is different: its analogous transition Jacobians
+    (-1)^(k+l)/w^3 take both signs on every overlap whatever the chart signs, and det J = det(H)/w^3 changes sign with w
+    (Prop. 4.18).
+
+    §4:6 after Prop. 4.17 (both directions) and the P^2 contrast, on instances (the proof covers all points):
     (i) transition maps of the oriented atlas (eps_k = (-1)^k) have det = 1 / w^4 > 0, w = x_l / x_k, at points of
     every overlap, while with the natural charts (eps = 1) the pairs with k + l odd have det < 0; (ii) at points of
     every chart, for every chart l containing h(x), det D(psi_l o h o psi_k^{-1}) (differentiated exactly; by sympy
@@ -291,13 +294,14 @@ def sympy_rational(q):
 
 
 @checks_under("hartley-mundy/theorem-4.20", _src(S46, "Theorem 4.20"), "theorem",
-              "An oppositely oriented strong realization exists iff some plane has both centres on one side and "
-              "all points on the other.",
               generate=gen_feasible_two_view, hypothesis=feasible_configuration, default_instances=20,
               directions={"if": 5, "only_if": 5},
               examples={"E2 (both orientations)": _example(E2_P2), "E3 (unique)": _example(E3_P2)})
 def check_theorem_4_20(inst) -> Outcome:
-    """Thm 4.20 (both directions: configurations with one orientation and with two): given a strong realization, an
+    """An oppositely oriented strong realization exists iff some plane has both centres on one side and all points on
+    the other.
+
+    Thm 4.20 (both directions: configurations with one orientation and with two): given a strong realization, an
     oppositely oriented one exists iff some plane has both centres on one side and all points on the other (decided by
     exact LP in the strong realization, certified); equivalently both delta are feasible in (4.4).  For '<=' the proof's
     H = A G (G sends the separating plane to infinity, det G > 0, det A < 0 affine) is built and verified strong with

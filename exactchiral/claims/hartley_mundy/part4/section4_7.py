@@ -23,12 +23,13 @@ from ._common import (S47, S471, E2_P2, E3_P2, _certified, _example, _feasible_t
 
 
 @checks_under("hartley-mundy/equation-4.4", _src(S47, "(4.4)"), "text claim",
-              "A weak realization (normalised w_i, w'_i > 0) becomes strong under H (last row h_4, sign det H = "
-              "delta) iff x_i^T h_4 > 0, delta c^T h_4 > 0, delta c'^T h_4 > 0; solve for delta = +1 and -1.",
               generate=gen_feasible_two_view, hypothesis=sign_condition, default_instances=20,
               directions={"if": 5, "only_if": 5}, examples={"E2": _example(E2_P2), "E3": _example(E3_P2)})
 def check_equation_4_4(inst) -> Outcome:
-    """(4.4) for delta = +1 and -1, as printed (after w_i, w'_i > 0): a solution h_4 completed to H with last row
+    """A weak realization (normalised w_i, w'_i > 0) becomes strong under H (last row h_4, sign det H = delta) iff x_i^T
+    h_4 > 0, delta c^T h_4 > 0, delta c'^T h_4 > 0; solve for delta = +1 and -1.
+
+    (4.4) for delta = +1 and -1, as printed (after w_i, w'_i > 0): a solution h_4 completed to H with last row
     h_4 and sign det H = delta gives a strong realization (chi > 0 in both cameras), and a strong realization's H
     has its last row solving (4.4) for delta = sign det H (both directions, through (4.3)).  Each system is
     decided exactly (witness or certified Motzkin multipliers) and agrees with cheiral.py's decision.  Every
@@ -84,13 +85,14 @@ def float_printed_lp(inst):
 
 
 @checks_under("hartley-mundy/section-4.7/linear-program", _src(S47, "Solving the Cheiral Inequalities"), "algorithm",
-              "Maximise d subject to a^T h_4 >= d for the rows a of (4.4) and -1 <= v_i <= 1; a solution with "
-              "d > 0 is a desired solution.",
               generate=gen_feasible_two_view, hypothesis=sign_condition, float_check=float_printed_lp,
               default_instances=15,
               directions={"if": 4, "only_if": 4}, examples={"E2": _example(E2_P2), "E3": _example(E3_P2)})
 def check_printed_lp(inst) -> Outcome:
-    """§4:7 'Solving the cheiral inequalities': maximise d with a^T h_4 >= d (a the rows of (4.4)) in the box
+    """Maximise d subject to a^T h_4 >= d for the rows a of (4.4) and -1 <= v_i <= 1; a solution with d > 0 is a desired
+    solution.
+
+    §4:7 'Solving the cheiral inequalities': maximise d with a^T h_4 >= d (a the rows of (4.4)) in the box
     -1 <= v_i <= 1; 'if a solution is found for which d > 0 then this will be a desired solution' — and d* > 0 iff
     (4.4) is solvable.  The LP optimum is certified (primal and dual) by check_lp; d* > 0 is compared with the
     exact feasibility decision, and the maximiser completes to a strong realization (both directions: an
@@ -115,10 +117,11 @@ def check_printed_lp(inst) -> Outcome:
 
 
 @checks_under("hartley-mundy/section-4.7/simple-form", _src(S47, "text after (4.4)"), "text claim",
-              "If the last component of h_4 is nonzero, H can be chosen with first three rows ±[I | 0].",
               generate=gen_feasible_two_view, hypothesis=sign_condition, default_instances=15)
 def check_simple_form(inst) -> Outcome:
-    """§4:7: 'If the last component of h_4 is non-zero, then H can be chosen ... first three rows ±[I | 0]': with
+    """If the last component of h_4 is nonzero, H can be chosen with first three rows ±[I | 0].
+
+    §4:7: 'If the last component of h_4 is non-zero, then H can be chosen ... first three rows ±[I | 0]': with
     s = delta sign(v_4), H = [s [I | 0]; h_4^T] has det H = s v_4 ≐ delta and gives the strong realization.  For each
     feasible delta the LP's solution h_4 is used; when its v_4 is 0 it is moved to h_4 + eps e_4, still a solution
     (the inequalities are strict), so the hypothesis "v_4 != 0" can always be met."""
@@ -161,11 +164,12 @@ def finite_with_sign_condition(inst) -> bool:
 
 @checks_under("hartley-mundy/equation-4.4/is-chiral-domain-theorem-7", _src(S47, "(4.4) = seed 000 Theorem 7"),
               "text claim",
-              "The cheiral inequalities (4.4) for delta = +1 / -1 are seed 000's cone conditions (Theorem 7) with "
-              "K_Q^* replaced by its interior: the strict systems T_1 / T_2 of the signed reconstruction.",
               generate=gen_feasible_two_view, hypothesis=finite_with_sign_condition, default_instances=20)
 def check_equation_4_4_link(inst) -> Outcome:
-    """Link to seed 000 Theorem 7: for finite cameras, (4.4) with delta = +1 (-1) is the strict system T_1 (T_2)
+    """The cheiral inequalities (4.4) for delta = +1 / -1 are seed 000's cone conditions (Theorem 7) with K_Q^* replaced
+    by its interior: the strict systems T_1 / T_2 of the signed reconstruction.
+
+    Link to seed 000 Theorem 7: for finite cameras, (4.4) with delta = +1 (-1) is the strict system T_1 (T_2)
     of cheiral.py (rows sigma_i c_i and ±q_k of the signed reconstruction): every printed row is a positive
     multiple of eps times the corresponding T row, for one global eps = ±1 (h -> eps h)."""
     P, P2, xs = inst["P"], inst["P2"], inst["xs"]
@@ -198,12 +202,12 @@ def gen_qa_reconstruction(src) -> dict:
 
 
 @checks_under("hartley-mundy/section-4.7.1/quasi-affine-reconstruction", _src(S471, "§4:7.1"), "text claim",
-              "Solving only x_i^T h_4 > 0 (e.g. h_4 = alpha p_3 + (1 - alpha) p'_3) gives a quasi-affine "
-              "reconstruction; all points then lie on one side of each camera (behind the first if "
-              "delta c^T h_4 < 0).",
               generate=gen_qa_reconstruction, hypothesis=_feasible_truth, default_instances=20)
 def check_quasi_affine_reconstruction(inst) -> Outcome:
-    """§4:7.1: solving only x_i^T h_4 > 0 — h_4 = alpha p_3 + (1 - alpha) p'_3, 0 <= alpha <= 1 — gives a
+    """Solving only x_i^T h_4 > 0 (e.g. h_4 = alpha p_3 + (1 - alpha) p'_3) gives a quasi-affine reconstruction; all
+    points then lie on one side of each camera (behind the first if delta c^T h_4 < 0).
+
+    §4:7.1: solving only x_i^T h_4 > 0 — h_4 = alpha p_3 + (1 - alpha) p'_3, 0 <= alpha <= 1 — gives a
     reconstruction related to the truth by a q.a. map (both decisions); all points then lie on one side of each
     camera (chi constant per camera, when the centre stays finite), behind camera 1 when delta c^T h_4 < 0
     (printed 'delta c^T h_4^T < 0')."""
@@ -252,11 +256,12 @@ def swap_hypothesis(inst) -> bool:
 
 
 @checks_under("hartley-mundy/section-4.7.1/swap", _src(S471, "the algorithm for P = [I | 0]"), "algorithm",
-              "For a projective reconstruction with P = [I | 0], swapping the last two coordinates of every point "
-              "and the last two columns of every camera gives a quasi-affine reconstruction.",
               generate=lambda src: gen_two_view(src, ((),), (5, 8)), hypothesis=swap_hypothesis, default_instances=15)
 def check_swap(inst) -> Outcome:
-    """§4:7.1 algorithm: for a projective reconstruction with P = [I | 0] (the normal form computed from F and the
+    """For a projective reconstruction with P = [I | 0], swapping the last two coordinates of every point and the last
+    two columns of every camera gives a quasi-affine reconstruction.
+
+    §4:7.1 algorithm: for a projective reconstruction with P = [I | 0] (the normal form computed from F and the
     images), swapping the last two coordinates of the points and the last two columns of the cameras gives a q.a.
     reconstruction: the map from the truth is q.a. w.r.t. the true points; camera 1's centre goes to infinity
     (h_4 = p_3 passes through it), so it is never a strong realization."""

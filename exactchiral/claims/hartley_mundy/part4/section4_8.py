@@ -33,11 +33,12 @@ def gen_visibility(src) -> dict:
 
 
 @checks("hartley-mundy/proposition-4.21", _src(S48, "Proposition 4.21"), "proposition",
-        "w^1_j w^3_j has the same sign for all points visible in the third view (and, with one reference "
-        "point known visible, this decides visibility).",
         generate=gen_visibility, default_instances=20, directions={"if": 5, "only_if": 5})
 def check_proposition_4_21(inst) -> Outcome:
-    """Prop. 4.21: w^1_j w^3_j has one sign over the points visible in view 3 (in any realization of views 1-2 and
+    """w^1_j w^3_j has the same sign for all points visible in the third view (and, with one reference point known
+    visible, this decides visibility).
+
+    Prop. 4.21: w^1_j w^3_j has one sign over the points visible in view 3 (in any realization of views 1-2 and
     the third camera in its frame), and, as an iff with one reference point j0 known to be visible: x_j is
     visible in view 3 iff sign(w^1_j w^3_j) = sign(w^1_j0 w^3_j0), visibility taken from the true scene (both
     directions on every point; the direction reported is that of the instance's test point j)."""

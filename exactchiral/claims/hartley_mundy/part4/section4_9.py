@@ -39,11 +39,12 @@ def gen_ray_pair(src) -> dict:
 
 
 @checks("hartley-mundy/proposition-4.22", _src(S49, "Proposition 4.22, Fig. 4.10"), "proposition",
-        "Of two points with the same image, the one nearer the front has the greater chi in a frame of the "
-        "true orientation and the smaller chi in a frame of the opposite orientation.",
         generate=gen_ray_pair, proof="hartley_mundy_proposition_4_22", expected="proved", default_instances=30)
 def check_proposition_4_22(inst) -> Outcome:
-    """Prop. 4.22: of two points on a ray through the centre, the one nearer the front of the camera in the true
+    """Of two points with the same image, the one nearer the front has the greater chi in a frame of the true
+    orientation and the smaller chi in a frame of the opposite orientation.
+
+    Prop. 4.22: of two points on a ray through the centre, the one nearer the front of the camera in the true
     scene has the greater chi in a frame of the same orientation (det H > 0), the smaller chi otherwise; exact
     form: sign(chi'(x1) - chi'(x2)) = sign(det H) sign(chi(x1) - chi(x2)).  'Nearer the front' is decided in the
     true frame: for points both in front, the smaller depth; in general the order along the ray starting at the
@@ -74,13 +75,14 @@ def no_separating_plane(inst) -> bool:
 
 @checks_under("hartley-mundy/section-4.9/orientation-determined", _src(S49, "text after Proposition 4.22"),
               "text claim",
-              "Unless a plane separates the camera centres from the points, the orientation of a projective "
-              "reconstruction (the sign of det of its map to the truth) is determined, by the LPs of §4:7.",
               generate=lambda src: gen_two_view(src, ((),), (3, 7),
                                                 kind=src.choice(("surrounding", "surrounding", None))),
               hypothesis=no_separating_plane, default_instances=20)
 def check_orientation_determined(inst) -> Outcome:
-    """§4:9 (text after Prop. 4.22): when no plane separates the centres from the points (decided in the true
+    """Unless a plane separates the camera centres from the points, the orientation of a projective reconstruction (the
+    sign of det of its map to the truth) is determined, by the LPs of §4:7.
+
+    §4:9 (text after Prop. 4.22): when no plane separates the centres from the points (decided in the true
     frame), the orientation of the frame is determined: exactly one delta is feasible in (4.4), and the map from
     the frame to the true scene has det of sign delta (checked against the known H0: frame = H0 truth)."""
     o = rz.frame_orientation(inst["P"], inst["P2"], inst["xs"])

@@ -28,11 +28,12 @@ from ._common import _rig, _src, _vec, gen_table
 # ---------------------------------------------------------------------------------------------------------------
 
 @checks("hartley-mundy/equation-5.5/line-transfer", _src("§5:2.3, §5:3.2", "(5.5), (5.34)"), "text claim",
-        "lambda_p ~ lambda'_q lambda''_r T_p^{qr} for corresponding lines (line transfer); (5.6) holds for "
-        "the points of lambda.",
         generate=gen_table(3), default_instances=20)
 def check_line_transfer(inst) -> Outcome:
-    """(5.5)/(5.34): l'_q l''_r T_p^{qr} is a nonzero multiple of the true image line l in view 1; (5.6) holds for
+    """lambda_p ~ lambda'_q lambda''_r T_p^{qr} for corresponding lines (line transfer); (5.6) holds for the points of
+    lambda.
+
+    (5.5)/(5.34): l'_q l''_r T_p^{qr} is a nonzero multiple of the true image line l in view 1; (5.6) holds for
     points of l."""
     cams, us, ls = inst["cameras"], inst["points"], inst["lines"]
     T = trifocal_tensor(*cams[:3])
@@ -42,10 +43,11 @@ def check_line_transfer(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-5.9/point-transfer", _src("§5:2.4", "(5.9)"), "text claim",
-        "u''^l ~ u^k (u'^i T_k^{jl} - u'^j T_k^{il}) for each pair i != j (point transfer).",
         generate=gen_table(3), default_instances=20)
 def check_point_transfer(inst) -> Outcome:
-    """(5.9): for each pair i != j, u^k (u'^i T_k^{jl} - u'^j T_k^{il}) is a nonzero multiple of u''."""
+    """u''^l ~ u^k (u'^i T_k^{jl} - u'^j T_k^{il}) for each pair i != j (point transfer).
+
+    (5.9): for each pair i != j, u^k (u'^i T_k^{jl} - u'^j T_k^{il}) is a nonzero multiple of u''."""
     cams, us = inst["cameras"], inst["points"]
     T = trifocal_tensor(*cams[:3])
     out = {}
@@ -66,12 +68,13 @@ def gen_retrieval(src):
 
 
 @checks("hartley-mundy/section-5.2.6/retrieval", _src("§5:2.6, §5:2.8", "camera retrieval"), "algorithm",
-        "The epipoles a_4, b_4 are the common perpendiculars of the left / right null spaces of T_1, T_2, T_3; "
-        "the cameras M', M'' follow linearly from (5.4) with the gauge a_j^i a_4^i = 0, and the "
-        "reconstruction is unique up to projectivity.",
         generate=gen_retrieval, default_instances=8)
 def check_retrieval(inst) -> Outcome:
-    """§5:2.6: from T estimated linearly from 7 exact point triples, the epipoles are the common normals of the
+    """The epipoles a_4, b_4 are the common perpendiculars of the left / right null spaces of T_1, T_2, T_3; the cameras
+    M', M'' follow linearly from (5.4) with the gauge a_j^i a_4^i = 0, and the reconstruction is unique up to
+    projectivity.
+
+    §5:2.6: from T estimated linearly from 7 exact point triples, the epipoles are the common normals of the
     slices' null vectors, the cameras ([I|0], M', M'') solve (5.4) in the gauge a_j . a_4 = 0, the tensor
     recomputed from them by (5.30) equals T, and they equal the true cameras up to a world homography."""
     from ....tensors.estimation import estimate_trifocal
@@ -138,8 +141,6 @@ def witness_512() -> dict:
 
 
 @checks("hartley-mundy/equation-5.12", _src("§5:2.6", "(5.12) closed form"), "text claim",
-        "(5.12) a_j^i = sum_l (T_j^{il} - a_4^i a_4^k T_j^{kl}) b_4^l, b_j^i = -sum_k T_j^{ki} a_4^k "
-        "retrieves cameras of T, provided |a_4| = |b_4| = 1.",
         generate=gen_512, default_instances=10,
         erratum=Erratum(
             printed="(5.12) as printed, with a_4, b_4 'found as common perpendiculars' (no scale fixed).",
@@ -148,7 +149,10 @@ def witness_512() -> dict:
             errata_id="E6 seed 002 (5.12): unstated normalisation |a_4| = |b_4| = 1", kind="reading",
             printed_check=printed_512, witness=witness_512))
 def check_512_corrected(inst) -> Outcome:
-    """(5.12) with |a_4| = |b_4| = 1 returns cameras whose tensor (5.4) is exactly T; the scale-free variant
+    """(5.12) a_j^i = sum_l (T_j^{il} - a_4^i a_4^k T_j^{kl}) b_4^l, b_j^i = -sum_k T_j^{ki} a_4^k retrieves cameras of
+    T, provided |a_4| = |b_4| = 1.
+
+    (5.12) with |a_4| = |b_4| = 1 returns cameras whose tensor (5.4) is exactly T; the scale-free variant
     (divide by |a_4|^2, |b_4|^2) does so for any scale of the epipoles (the instance's, and (3, -2))."""
     a4, b4 = inst["a4"], inst["b4"]
     k, kp = inst["scales"]
@@ -237,8 +241,6 @@ def evidence_5_7() -> Outcome:
 
 
 @checks_under("hartley-mundy/equation-5.7", _src("§5:2.4", "(5.7)"), "text claim",
-              "For M = [I | 0] and x = (u; t): t = u^k (u'^i a^j_k - u'^j a^i_k) / (u'^j a^i_4 - u'^i a^j_4), one "
-              "estimate per pair i != j, and x ~ ((u'^j a^i_4 - u'^i a^j_4) u ; u^k (u'^i a^j_k - u'^j a^i_k)).",
               generate=gen_5_7, hypothesis=_has_estimate, default_instances=30,
               erratum=Erratum(
                   printed="t = u^k (u'^i a^j_k - u'^j a^i_k) / (u'^j a^j_4 - u'^i a^j_4)   (5.7)",
@@ -247,7 +249,10 @@ def evidence_5_7() -> Outcome:
                   errata_id="E51 seed 002 (5.7): the denominator of t", kind="typo", printed_check=printed_5_7,
                   witness=witness_5_7))
 def check_5_7(inst) -> Outcome:
-    """§5:2.4 corrected (5.7): for each pair i != j with u'^j a^i_4 - u'^i a^j_4 != 0, t = u^k (u'^i a^j_k -
+    """For M = [I | 0] and x = (u; t): t = u^k (u'^i a^j_k - u'^j a^i_k) / (u'^j a^i_4 - u'^i a^j_4), one estimate per
+    pair i != j, and x ~ ((u'^j a^i_4 - u'^i a^j_4) u ; u^k (u'^i a^j_k - u'^j a^i_k)).
+
+    §5:2.4 corrected (5.7): for each pair i != j with u'^j a^i_4 - u'^i a^j_4 != 0, t = u^k (u'^i a^j_k -
     u'^j a^i_k) / (u'^j a^i_4 - u'^i a^j_4) is the 4th coordinate of x = (u; t) (all pairs agree: 'three separate
     estimates'); where the denominator is 0 the equation reads 0 = 0 (numerator 0 too); x is the next display
     ((u'^j a^i_4 - u'^i a^j_4) u ; u^k (u'^i a^j_k - u'^j a^i_k)) ~ X; and x projects to u' in view 2."""
@@ -291,9 +296,6 @@ def printed_projection(inst) -> Outcome:
 
 @checks_under("hartley-mundy/section-5.2.4/projection-into-view-2", _src("§5:2.4", "display before (5.7)"),
               "text claim",
-              "Projecting x = (u; t) into the second image by u'^i ~ a^i_j x_j gives u'^i ~ a^i_k u^k + a^i_4 t; "
-              "eliminating the scale, u'^i (a^j_k u^k + a^j_4 t) = u'^j (a^i_k u^k + a^i_4 t) for each choice of i, j, "
-              "and of the three resulting equations only two are independent.",
               generate=gen_5_7, hypothesis=_seen, default_instances=20,
               erratum=Erratum(
                   printed="u'^i ~ a^i_k u^k + a^i_4 u^k   (the display before (5.7))",
@@ -302,7 +304,11 @@ def printed_projection(inst) -> Outcome:
                   errata_id="E140 seed 002 §5:2.4: the display before (5.7) has a^i_4 u^k for a^i_4 t", kind="typo",
                   printed_check=printed_projection, witness=witness_5_7))
 def check_projection(inst) -> Outcome:
-    """The corrected display before (5.7): M' (u; t) = a^i_k u^k + a^i_4 t is a nonzero multiple of u'; the
+    """Projecting x = (u; t) into the second image by u'^i ~ a^i_j x_j gives u'^i ~ a^i_k u^k + a^i_4 t; eliminating the
+    scale, u'^i (a^j_k u^k + a^j_4 t) = u'^j (a^i_k u^k + a^i_4 t) for each choice of i, j, and of the three resulting
+    equations only two are independent.
+
+    The corrected display before (5.7): M' (u; t) = a^i_k u^k + a^i_4 t is a nonzero multiple of u'; the
     eliminated equations u'^i (a^j_k u^k + a^j_4 t) = u'^j (a^i_k u^k + a^i_4 t) hold for every i, j; and the three
     equations (i < j), as linear forms in x = (u; t), have rank 2 (only two independent)."""
     B, u, u1, t = inst["B"], inst["u"], inst["u1"], inst["t"]

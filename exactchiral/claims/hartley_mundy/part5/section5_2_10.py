@@ -127,11 +127,6 @@ def float_line_fit(inst):
 
 
 @checks_under("hartley-mundy/section-5.2.10/line-from-points", _src("§5:2.10", "(5.13)"), "algorithm",
-              "For points u_i (u^3 = 1) and lines with lambda_1^2 + lambda_2^2 = 1, the sum of squared distances is "
-              "lambda^T E lambda, E = sum u_i u_i^T positive-definite and symmetric; the best line is the null vector "
-              "of E - xi_0 J for the minimum root xi_0 of det(E - xi J) = 0; E - xi_0 J = V diag(r, s, 0) V^T with r, "
-              "s > 0, so sum (u_i^T lambda)^2 = xi_0 + (sqrt(r) v_1^T lambda)^2 + (sqrt(s) v_2^T lambda)^2 and the "
-              "line equations (5.6) may use the two weighted points (5.13).",
               generate=gen_points, hypothesis=_unique_line, default_instances=24,
               float_check=float_line_fit,
               erratum=Erratum(
@@ -142,7 +137,13 @@ def float_line_fit(inst):
                   errata_id="E121 seed 002 §5:2.10: E is not positive definite for collinear points", kind="reading",
                   printed_check=printed_pd, witness=witness_pd))
 def check_line_from_points(inst) -> Outcome:
-    """Exactly, in Q(sqrt(Delta)): xi_0 = (-c_1 - sqrt(Delta)) / (2 c_2) is a root of det(E - xi J) and the smaller
+    """For points u_i (u^3 = 1) and lines with lambda_1^2 + lambda_2^2 = 1, the sum of squared distances is lambda^T E
+    lambda, E = sum u_i u_i^T positive-definite and symmetric; the best line is the null vector of E - xi_0 J for the
+    minimum root xi_0 of det(E - xi J) = 0; E - xi_0 J = V diag(r, s, 0) V^T with r, s > 0, so sum (u_i^T lambda)^2 =
+    xi_0 + (sqrt(r) v_1^T lambda)^2 + (sqrt(s) v_2^T lambda)^2 and the line equations (5.6) may use the two weighted
+    points (5.13).
+
+    Exactly, in Q(sqrt(Delta)): xi_0 = (-c_1 - sqrt(Delta)) / (2 c_2) is a root of det(E - xi J) and the smaller
     one; R = E - xi_0 J has trace > 0, e_2 > 0, det 0 (positive semi-definite of rank 2: r, s > 0); its null vector
     lambda_0 attains lambda_0^T E lambda_0 = xi_0 lambda_0^T J lambda_0 and every probe line has a larger sum of
     squared distances (the minimum); R = d_1 l_1 l_1^T + d_2 l_2 l_2^T with d_1, d_2 > 0, so for every line

@@ -179,12 +179,13 @@ def conclusions_graph_1(runs, parts) -> None:
 
 
 @checks("hartley-mundy/section-5.2.9/graph-1", _src("§5:2.9", "Graph 1"), "figure",
-        "Residual error for 10 points in three views: the upper curve is the linear algorithm, the lower the "
-        "iterative refinement; the residual errors are substantially smaller than the injected noise; the "
-        "algorithm works well with as much as 10 pixels noise in each axial direction.",
         examples={"seeded campaign": CAMPAIGNS["graph-1"]}, float_check=_float_skip)
 def check_graph_1(inst) -> Outcome:
-    """Statistics (medians over the runs, residuals in pixels, sigma = the noise per coordinate): in every run the
+    """Residual error for 10 points in three views: the upper curve is the linear algorithm, the lower the iterative
+    refinement; the residual errors are substantially smaller than the injected noise; the algorithm works well with as
+    much as 10 pixels noise in each axial direction.
+
+    Statistics (medians over the runs, residuals in pixels, sigma = the noise per coordinate): in every run the
     refined residual is at most the linear one (the lower curve); the refined residual is below 0.75 sigma
     ('substantially smaller than the injected noise'); at the largest noise level (10 px in the small and the full
     version) the linear residual stays below 1.25 sigma and the refined below 0.75 sigma ('works well').  The
@@ -216,12 +217,13 @@ def conclusions_graph_2(runs, parts) -> None:
 
 
 @checks("hartley-mundy/section-5.2.9/graph-2", _src("§5:2.9", "Graph 2"), "figure",
-        "7 points and 10 lines: from the bottom, iterative line errors, iterative point errors, then linear line "
-        "and point errors overlapping; after refinement the residual error is substantially less than the injected "
-        "noise; the linear algorithm does not do quite so well but is good, especially for noise below 4 pixels.",
         examples={"seeded campaign": CAMPAIGNS["graph-2"]}, float_check=_float_skip)
 def check_graph_2(inst) -> Outcome:
-    """Statistics (medians over the runs): refined line error < refined point error (the bottom curve); refined
+    """7 points and 10 lines: from the bottom, iterative line errors, iterative point errors, then linear line and point
+    errors overlapping; after refinement the residual error is substantially less than the injected noise; the linear
+    algorithm does not do quite so well but is good, especially for noise below 4 pixels.
+
+    Statistics (medians over the runs): refined line error < refined point error (the bottom curve); refined
     errors below 0.8 sigma; linear errors above the refined ones (points and lines: median ratio > 1); the linear
     line and point errors overlap (median line / point ratio in [0.7, 1.4]); below 4 px the linear errors stay
     below 1.25 sigma; plus the exact zero-noise reconstruction."""
@@ -242,10 +244,11 @@ def conclusions_graph_3(runs, parts) -> None:
 
 
 @checks("hartley-mundy/section-5.2.9/graph-3", _src("§5:2.9", "Graph 3"), "figure",
-        "Synthetic house data, linear algorithm: the bottom curve is the line error, the top curve the point error.",
         examples={"house stand-in": HOUSE}, float_check=_float_skip)
 def check_graph_3(inst) -> Outcome:
-    """Statistics on the house stand-in (13 points, 15 lines): the median over runs of linear line error / linear
+    """Synthetic house data, linear algorithm: the bottom curve is the line error, the top curve the point error.
+
+    Statistics on the house stand-in (13 points, 15 lines): the median over runs of linear line error / linear
     point error is < 1 (lines below points), and at every noise level the median line error is below the median
     point error; plus the exact zero-noise reconstruction.  (The report's 'hiccup' at 8 px is one run of its own
     data: not reproducible in distribution.)"""
@@ -267,11 +270,12 @@ def conclusions_graph_4(runs, parts) -> None:
 
 
 @checks("hartley-mundy/section-5.2.9/graph-4", _src("§5:2.9", "Graph 4"), "figure",
-        "Synthetic house data after refining the linear result with Levenberg-Marquardt: the bottom curve is the "
-        "line error; the results are very good, and the glitch is removed.",
         examples={"house stand-in": HOUSE}, float_check=_float_skip)
 def check_graph_4(inst) -> Outcome:
-    """Statistics on the house stand-in after refinement: line error < point error (median ratio < 1 and at every
+    """Synthetic house data after refining the linear result with Levenberg-Marquardt: the bottom curve is the line
+    error; the results are very good, and the glitch is removed.
+
+    Statistics on the house stand-in after refinement: line error < point error (median ratio < 1 and at every
     level); 'very good': the refined errors are below the injected noise (median / sigma < 1 for points and lines);
     no glitch: at every level the median refined point error / sigma is within 25 % of its median over all runs;
     plus the exact zero-noise reconstruction."""
@@ -289,12 +293,13 @@ def conclusions_graph_5(runs, parts) -> None:
 
 
 @checks("hartley-mundy/section-5.2.9/graph-5", _src("§5:2.9", "Graph 5"), "figure",
-        "Synthetic house data, comparison: the iterative method is lower than the linear one, but (except for the "
-        "8 pixel glitch) there is very little difference: the linear algorithm is very nearly as good as the "
-        "optimum least-squares solution.",
         examples={"house stand-in": HOUSE}, float_check=_float_skip)
 def check_graph_5(inst) -> Outcome:
-    """Statistics on the house stand-in, the RMS over all residual components (points and lines): the refined
+    """Synthetic house data, comparison: the iterative method is lower than the linear one, but (except for the 8 pixel
+    glitch) there is very little difference: the linear algorithm is very nearly as good as the optimum least-squares
+    solution.
+
+    Statistics on the house stand-in, the RMS over all residual components (points and lines): the refined
     error is below the linear one in every run (the lower curve), and the median ratio linear / refined is at most
     1.25 ('very little difference'); plus the exact zero-noise reconstruction."""
     return _statistics(inst, conclusions_graph_5)

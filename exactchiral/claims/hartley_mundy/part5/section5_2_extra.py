@@ -103,10 +103,6 @@ def witness_510():
 
 
 @checks("hartley-mundy/equation-5.10", _src("§5:2.4", "(5.10)"), "text claim",
-        "u^k (u'^i u''^m T_k^{jl} - u'^j u''^m T_k^{il}) = u^k (u'^i u''^l T_k^{jm} - u'^j u''^l T_k^{im}) for "
-        "corresponding points, one equation for each i != j and l != m; interchanging i and j, or l and m, gives the "
-        "same relation, so i < j and l < m: 9 equations, of which (only two of the three pairs (i, j), and of (l, m), "
-        "being independent) 4 are independent.",
         generate=gen_point_kinds, default_instances=20,
         erratum=Erratum(
             printed="Since we get the same relation by interchanging i and l, or l and m, we may assume that i < j and "
@@ -116,7 +112,12 @@ def witness_510():
             errata_id="E120 seed 002 (5.10): interchanging i and j, not i and l", kind="typo",
             printed_check=printed_510_interchange, witness=witness_510))
 def check_510(inst) -> Outcome:
-    """(5.10) at a true correspondence: all 81 index choices (the trilinear residual of
+    """u^k (u'^i u''^m T_k^{jl} - u'^j u''^m T_k^{il}) = u^k (u'^i u''^l T_k^{jm} - u'^j u''^l T_k^{im}) for
+    corresponding points, one equation for each i != j and l != m; interchanging i and j, or l and m, gives the same
+    relation, so i < j and l < m: 9 equations, of which (only two of the three pairs (i, j), and of (l, m), being
+    independent) 4 are independent.
+
+    (5.10) at a true correspondence: all 81 index choices (the trilinear residual of
     :func:`exactchiral.tensors.constraints.trilinear_510`) vanish, and each equals the row
     u (x) (u'^i e_j - u'^j e_i) (x) (u''^m e_l - u''^l e_m) applied to T; as linear forms in T (at the
     correspondence and at an arbitrary triple) interchanging i <-> j or l <-> m negates the equation, i = j or
@@ -159,12 +160,13 @@ def _finite_images(inst) -> bool:
 
 
 @checks_under("hartley-mundy/equation-5.11", _src("§5:2.4", "(5.11)"), "text claim",
-              "Choosing j = m = 3 and setting u^3 = u'^3 = u''^3 = 1, (5.10) becomes u^k (u'^i u''^l T_k^{33} - "
-              "u''^l T_k^{i3} - u'^i T_k^{3l} + T_k^{il}) = 0; the four choices i, l = 1, 2 give four different "
-              "(independent) equations in the observed image coordinates.",
               generate=gen_point_kinds, hypothesis=_finite_images, default_instances=20)
 def check_511(inst) -> Outcome:
-    """(5.11) is (5.10) at (i, 3, l, 3) up to sign: as linear forms in T, the four rows of (5.11) are the negatives of
+    """Choosing j = m = 3 and setting u^3 = u'^3 = u''^3 = 1, (5.10) becomes u^k (u'^i u''^l T_k^{33} - u''^l T_k^{i3} -
+    u'^i T_k^{3l} + T_k^{il}) = 0; the four choices i, l = 1, 2 give four different (independent) equations in the
+    observed image coordinates.
+
+    (5.11) is (5.10) at (i, 3, l, 3) up to sign: as linear forms in T, the four rows of (5.11) are the negatives of
     the (5.10) rows (i, 3, l, 3) of the points scaled to third coordinate 1 (at the correspondence and at an
     arbitrary triple of finite points); they vanish on T at the correspondence, and they have rank 4."""
     cams, us = inst["cameras"], inst["points"]
@@ -204,11 +206,11 @@ def general_position(inst) -> bool:
 
 
 @checks_under("hartley-mundy/section-5.2.4/seven-points", _src("§5:2.4", "text after (5.11)"), "text claim",
-              "Given 7 point correspondences, the 28 equations (5.11) are enough to solve for the tensor T_i^{jk} "
-              "(up to scale).",
               generate=gen_seven, hypothesis=general_position, default_instances=6)
 def check_seven(inst) -> Outcome:
-    """The 28 x 27 system of (5.11) for 7 generic correspondences has rank 26, so its null space is the line
+    """Given 7 point correspondences, the 28 equations (5.11) are enough to solve for the tensor T_i^{jk} (up to scale).
+
+    The 28 x 27 system of (5.11) for 7 generic correspondences has rank 26, so its null space is the line
     spanned by T; with 6 correspondences (24 equations) the rank is at most 24 (24 generically; 23 was drawn once,
     for a special configuration of small integer points) and the tensor is not determined."""
     T = trifocal_tensor(*inst["cameras"]).flat()
@@ -257,13 +259,14 @@ def gen_mixed(src):
 
 @checks_under("hartley-mundy/section-5.2.5/lines-and-points", _src("§5:2.5, §5:2.8", "2 #lines + 4 #points >= 26"),
               "text claim",
-              "Each line correspondence gives two linear equations (5.6) in T and each point correspondence four "
-              "(5.11); provided 2 #lines + 4 #points >= 26 (#lines + 2 #points >= 13) there are enough matches to "
-              "solve for T, found up to a common scale.",
               generate=gen_mixed, hypothesis=general_position, default_instances=16,
               directions={"if": 5, "only_if": 5})
 def check_mixed(inst) -> Outcome:
-    """iff, on generic data: 2L + 4P >= 26 <=> the stacked equations (two (5.6) per line, one per end point of the
+    """Each line correspondence gives two linear equations (5.6) in T and each point correspondence four (5.11);
+    provided 2 #lines + 4 #points >= 26 (#lines + 2 #points >= 13) there are enough matches to solve for T, found up to
+    a common scale.
+
+    iff, on generic data: 2L + 4P >= 26 <=> the stacked equations (two (5.6) per line, one per end point of the
     view-1 segment; four (5.11) per point) have a 1-dimensional null space, spanned by T.  Their rank is
     min(2L + 4P, 26): each line adds 2 and each point 4 independent equations, and T is always a solution."""
     T = trifocal_tensor(*inst["cameras"]).flat()

@@ -102,11 +102,12 @@ def _rows_as_printed(rows) -> Outcome:
 
 
 @checks_under("hartley-mundy/table-5.1", _src("§5:3.2", "Table 1 (Trilinear Relations)"), "table",
-              "Three points / two points and a line / a point and two lines / three lines give 4 / 2 / 1 / 2 "
-              "linearly independent equations in the entries of T_i^{qr}.",
               generate=gen_table(3), hypothesis=generic_rig, float_check=float_table_1, default_instances=20)
 def check_table_1(inst) -> Outcome:
-    """Each row: the relation vanishes on the true T at a correspondence of that type (point on the 3-D line whose
+    """Three points / two points and a line / a point and two lines / three lines give 4 / 2 / 1 / 2 linearly
+    independent equations in the entries of T_i^{qr}.
+
+    Each row: the relation vanishes on the true T at a correspondence of that type (point on the 3-D line whose
     images are the lines), and its equations have exactly the printed rank in the 27 entries of T."""
     cams, us, ls = inst["cameras"], inst["points"], inst["lines"]
     T = trifocal_tensor(*cams)
@@ -119,11 +120,12 @@ def check_table_1(inst) -> Outcome:
 
 
 @checks_under("hartley-mundy/table-5.2", _src("§5:3.3", "Table 2 (Quadrilinear Relations)"), "table",
-              "4 points / 3 points, 1 line / 2 points, 2 lines / 1 point, 3 lines / 4 lines give 16 / 8 / 4 / 2 / 1 "
-              "linearly independent equations in the entries of Q^{pqrs}.",
               generate=gen_table(4), hypothesis=generic_rig, default_instances=10)
 def check_table_2(inst) -> Outcome:
-    """Each row of Table 2 (points in the first views, lines in the rest): the relation vanishes on the true Q and
+    """4 points / 3 points, 1 line / 2 points, 2 lines / 1 point, 3 lines / 4 lines give 16 / 8 / 4 / 2 / 1 linearly
+    independent equations in the entries of Q^{pqrs}.
+
+    Each row of Table 2 (points in the first views, lines in the rest): the relation vanishes on the true Q and
     has the printed rank in the 81 entries of Q."""
     cams, us, ls = inst["cameras"], inst["points"], inst["lines"]
     Q = quadrifocal_tensor(*cams)
@@ -145,10 +147,11 @@ def gen_vector(src):
 
 
 @checks("hartley-mundy/lemma-5.4", _src("§5:3.4", "Lemma 5.4"), "lemma",
-        "A 3x3 skew-symmetric matrix (nonzero) has two equal non-zero singular values.",
         generate=gen_vector, default_instances=40)
 def check_lemma_5_4(inst) -> Outcome:
-    """S = [u]_x (u != 0): the characteristic polynomial of S S^T is x (x - |u|^2)^2, so the singular values are
+    """A 3x3 skew-symmetric matrix (nonzero) has two equal non-zero singular values.
+
+    S = [u]_x (u != 0): the characteristic polynomial of S S^T is x (x - |u|^2)^2, so the singular values are
     0, |u|, |u| (two equal nonzero ones)."""
     u = inst["u"]
     S = skew(u)
@@ -168,11 +171,12 @@ def _equal_singular_values(A: Matrix, rank: int, c) -> tuple:
 
 
 @checks_under("hartley-mundy/proposition-5.3", _src("§5:3.4", "Proposition 5.3"), "proposition",
-              "One point correspondence in four views gives 81 equations (5.39) in Q of rank 16, whose 16 non-zero "
-              "singular values are equal.",
               generate=gen_correspondence(4), hypothesis=generic_rig, default_instances=5, weight=0.5)
 def check_prop_5_3(inst) -> Outcome:
-    """The 81x81 matrix of (5.39) at one correspondence has rank 16 and (A A^T)^2 = c A A^T with
+    """One point correspondence in four views gives 81 equations (5.39) in Q of rank 16, whose 16 non-zero singular
+    values are equal.
+
+    The 81x81 matrix of (5.39) at one correspondence has rank 16 and (A A^T)^2 = c A A^T with
     c = |u|^2 |u'|^2 |u''|^2 |u'''|^2: its 16 nonzero singular values all equal |u||u'||u''||u'''|."""
     us = inst["points"]
     A = design_quadrifocal([us])
@@ -185,11 +189,12 @@ def check_prop_5_3(inst) -> Outcome:
 
 
 @checks_under("hartley-mundy/proposition-5.6", _src("§5:3.4", "Proposition 5.6"), "proposition",
-              "One point correspondence in three views gives 9 equations (5.29) in T of rank 4, with 4 equal "
-              "non-zero singular values.",
               generate=gen_correspondence(3), hypothesis=generic_rig, default_instances=20)
 def check_prop_5_6(inst) -> Outcome:
-    """The 9x27 matrix (5.48) has rank 4 and (A A^T)^2 = |u|^2 |u'|^2 |u''|^2 A A^T (4 equal singular values)."""
+    """One point correspondence in three views gives 9 equations (5.29) in T of rank 4, with 4 equal non-zero singular
+    values.
+
+    The 9x27 matrix (5.48) has rank 4 and (A A^T)^2 = |u|^2 |u'|^2 |u''|^2 A A^T (4 equal singular values)."""
     us = inst["points"]
     A = design_trifocal([us])
     c = us[0].dot(us[0]) * us[1].dot(us[1]) * us[2].dot(us[2])
@@ -218,11 +223,12 @@ def _quads(pts):
 
 
 @checks_under("hartley-mundy/proposition-5.2", _src("§5:3.4", "Proposition 5.2"), "proposition",
-              "It is not possible to determine the positions of 4 (or any number of) cameras from the images of "
-              "5 points (each camera's 10 DLT equations leave a 1-parameter family).",
               generate=gen_prop_5_2, hypothesis=generic_rig, default_instances=10)
 def check_prop_5_2(inst) -> Outcome:
-    """For 5 world points with no 4 coplanar, each camera's 10x12 DLT system (2 equations per point) has a
+    """It is not possible to determine the positions of 4 (or any number of) cameras from the images of 5 points (each
+    camera's 10 DLT equations leave a 1-parameter family).
+
+    For 5 world points with no 4 coplanar, each camera's 10x12 DLT system (2 equations per point) has a
     2-dimensional null space containing a rank-3 camera not proportional to the true one: the cameras are not
     determined by the images of 5 points (in a fixed projective basis)."""
     pts = inst["world_points"]
@@ -271,11 +277,11 @@ def gen_prop_5_5(src):
 
 
 @checks_under("hartley-mundy/proposition-5.5", _src("§5:3.4", "Proposition 5.5"), "proposition",
-              "The equations (5.39) from n general point correspondences across four views have rank "
-              "16n - C(n, 2) for n <= 5.",
               generate=gen_prop_5_5, hypothesis=generic_rig, default_instances=3, weight=0.3)
 def check_prop_5_5(inst) -> Outcome:
-    """For n = 1..5 (the whole range stated), the equations (5.39) of n general correspondences have rank
+    """The equations (5.39) from n general point correspondences across four views have rank 16n - C(n, 2) for n <= 5.
+
+    For n = 1..5 (the whole range stated), the equations (5.39) of n general correspondences have rank
     16n - C(n, 2): for exact correspondences and for arbitrary (inconsistent) image points."""
     ranks = {"exact": [], "random": []}
     for kind in ("exact", "random"):
@@ -309,8 +315,6 @@ def witness_prop_5_5_six() -> dict:
 
 
 @checks_under("hartley-mundy/proposition-5.5/six-points", _src("§5:3.4", "text after Proposition 5.5"), "text claim",
-              "For n = 6 exact correspondences the rank is 80 (Q is determined up to scale), not "
-              "16n - C(n, 2) = 81; it stays 80 for n = 7, 8.",
               generate=gen_prop_5_5_six, hypothesis=generic_rig, default_instances=2, weight=0.2,
               erratum=Erratum(
                   printed="For n = 6 points, 16n - C(n, 2) = 81, and we have enough equations to solve for the 81 "
@@ -321,7 +325,10 @@ def witness_prop_5_5_six() -> dict:
                   errata_id="E5 seed 002 §5:3.4 text after Proposition 5.5: rank 80, not 81", kind="error",
                   printed_check=printed_prop_5_5_six, witness=witness_prop_5_5_six))
 def check_prop_5_5_six_corrected(inst) -> Outcome:
-    """Corrected text after Prop. 5.5: for n = 6, 7, 8 exact correspondences the rank is 80 (Q spans the null
+    """For n = 6 exact correspondences the rank is 80 (Q is determined up to scale), not 16n - C(n, 2) = 81; it stays 80
+    for n = 7, 8.
+
+    Corrected text after Prop. 5.5: for n = 6, 7, 8 exact correspondences the rank is 80 (Q spans the null
     space), not 16n - C(n, 2) = 81, 91, 100."""
     Q = quadrifocal_tensor(*inst["cameras"])
     ranks = []
@@ -367,12 +374,13 @@ def _polynomial_span(cams) -> dict:
 
 @checks_under("hartley-mundy/section-5.3.2/27-trilinear-relations",
               _src("§5:3.2", "27 relations, 12 independent"), "text claim",
-              "There are 27 trilinear relations (3 choices of the camera giving 3 rows x 9 choices of rows omitted), "
-              "of which 12 are linearly independent (4 per trifocal tensor) - as linear equations in the tensor "
-              "entries at a given correspondence.",
               generate=gen_correspondence(3), hypothesis=generic_rig, default_instances=5, weight=0.5)
 def check_27(inst) -> Outcome:
-    """At a fixed generic correspondence, the 27 relations (3 distinguished views x 9 choices of omitted rows) are
+    """There are 27 trilinear relations (3 choices of the camera giving 3 rows x 9 choices of rows omitted), of which 12
+    are linearly independent (4 per trifocal tensor) - as linear equations in the tensor entries at a given
+    correspondence.
+
+    At a fixed generic correspondence, the 27 relations (3 distinguished views x 9 choices of omitted rows) are
     linear equations in the 81 entries of the three trifocal tensors with rank 12 (4 per tensor).  The evidence also
     records the other reading, as polynomials in the image coordinates, where the spans are smaller."""
     cams, us = inst["cameras"], inst["points"]
@@ -393,10 +401,11 @@ def check_27(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-5.18", _src("§5:3.1", "(5.17)-(5.19)"), "text claim",
-        "det of the 6x6 matrix X of (5.17) equals u'^T F u with F_{ji} = (-1)^{i+j} det[~a^i; ~b^j].",
         generate=gen_table(2), float_check=float_5_18, default_instances=20)
 def check_5_18(inst) -> Outcome:
-    """(5.17)-(5.18): det X = u'^T F u as a polynomial identity in (u, u') (checked on all 9 pairs of basis
+    """det of the 6x6 matrix X of (5.17) equals u'^T F u with F_{ji} = (-1)^{i+j} det[~a^i; ~b^j].
+
+    (5.17)-(5.18): det X = u'^T F u as a polynomial identity in (u, u') (checked on all 9 pairs of basis
     vectors, which suffices since det X is bilinear), with F from (5.19)."""
     A, B = inst["cameras"][:2]
     F = fundamental_matrix(A, B)
@@ -408,10 +417,11 @@ def check_5_18(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-5.30", _src("§5:3.2", "(5.28), (5.30), (5.31)"), "definition",
-        "(5.28) = (5.30); for A = [I | 0], (5.30) = (5.31) T_i^{qr} = b_i^q c_4^r - b_4^q c_i^r.",
         generate=gen_table(3), default_instances=20)
 def check_5_30(inst) -> Outcome:
-    """(5.28) = (5.30) entrywise; with A moved to [I | 0] by a world homography, (5.30) = (5.31) = (5.4)."""
+    """(5.28) = (5.30); for A = [I | 0], (5.30) = (5.31) T_i^{qr} = b_i^q c_4^r - b_4^q c_i^r.
+
+    (5.28) = (5.30) entrywise; with A moved to [I | 0] by a world homography, (5.30) = (5.31) = (5.4)."""
     A, B, C = inst["cameras"][:3]
     T = trifocal_tensor(A, B, C)
     if T != trifocal_hm_528(A, B, C):
@@ -483,11 +493,12 @@ def gen_5_23(src):
 
 
 @checks_under("hartley-mundy/equation-5.23", _src("§5:3.1", "(5.22), (5.23)"), "text claim",
-              "I_ij = det[A^T l_i, A^T l_j, B^T l'_i, B^T l'_j] = (l'_i x l'_j)^T F (l_i x l_j), and "
-              "I = (I_12 I_34, I_13 I_24, I_14 I_23) is a projective invariant of the four world lines (Carlsson).",
               generate=gen_5_23, hypothesis=_invariant_defined, default_instances=10)
 def check_5_23(inst) -> Outcome:
-    """(5.22) exactly: (l'_i x l'_j)^T F (l_i x l_j) = det[A^T l_i, A^T l_j, B^T l'_i, B^T l'_j] for the printed F
+    """I_ij = det[A^T l_i, A^T l_j, B^T l'_i, B^T l'_j] = (l'_i x l'_j)^T F (l_i x l_j), and I = (I_12 I_34, I_13 I_24,
+    I_14 I_23) is a projective invariant of the four world lines (Carlsson).
+
+    (5.22) exactly: (l'_i x l'_j)^T F (l_i x l_j) = det[A^T l_i, A^T l_j, B^T l'_i, B^T l'_j] for the printed F
     (5.19); (5.23) I = (I_12 I_34, I_13 I_24, I_14 I_23) is unchanged as a homogeneous vector (compared
     projectively) under a 3-D projectivity (A -> A H^{-1}, B -> B H^{-1}, the same world lines moved by H), under
     independent image homographies (A -> K A, lines -> K^{-T} l), under rescaling of the cameras and of each image

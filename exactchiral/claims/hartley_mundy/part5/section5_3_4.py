@@ -72,12 +72,13 @@ def _columns(u, pair) -> Matrix:
 
 
 @checks("hartley-mundy/section-5.3.4/two-of-three-lines", _src("§5:3.4", "Choosing equations"), "text claim",
-        "Selecting just two lines through u' (two values of x in lambda'_{qx} = u'^j eps_{jqx}), the two columns are "
-        "not orthogonal and the 3x2 matrix does not have equal singular values (in general), and may be nearly "
-        "rank-deficient; with all three choices of x the matrix is skew-symmetric with two equal singular values.",
         generate=gen_two_lines, default_instances=40, directions={"if": 10, "only_if": 4})
 def check_two_lines(inst) -> Outcome:
-    """iff: the 3x2 matrix N of columns x1, x2 has equal singular values (N^T N = c I) <=> u'^{x1} = u'^{x2} = 0; with
+    """Selecting just two lines through u' (two values of x in lambda'_{qx} = u'^j eps_{jqx}), the two columns are not
+    orthogonal and the 3x2 matrix does not have equal singular values (in general), and may be nearly rank-deficient;
+    with all three choices of x the matrix is skew-symmetric with two equal singular values.
+
+    iff: the 3x2 matrix N of columns x1, x2 has equal singular values (N^T N = c I) <=> u'^{x1} = u'^{x2} = 0; with
     the exact identities behind it: column inner product -u'^{x1} u'^{x2}, squared norms |u'|^2 - (u'^x)^2,
     det N^T N = (u'^z)^2 |u'|^2 (rank 2 iff u'^z != 0); the four equations of the pair (rows u (x) N' (x) N'')
     have A A^T = |u|^2 (N'^T N') (x) (N''^T N''): equal singular values iff both Gram matrices are scalar; the full
@@ -191,9 +192,6 @@ def witness_householder():
 
 
 @checks("hartley-mundy/section-5.3.4/householder-equations", _src("§5:3.4", "Recommended method"), "algorithm",
-        "Given u <-> u' <-> u'': find Householder matrices h', h'' with u'^q h'_{qx} = delta_{3x}, u''^r h''_{ry} = "
-        "delta_{3y}; for x, y = 1, 2 set lambda'_{qx} = h'_{qx}, lambda''_{ry} = h''_{ry}; then u^i lambda'_{qx} "
-        "lambda''_{ry} T_i^{qr} = 0_{xy} (x, y = 1, 2) is a set of four orthonormal equations in the entries of T.",
         generate=gen_householder, default_instances=15,
         erratum=Erratum(
             printed="1. Find Householder matrix h'_{qx} and h''_{ry} such that u'^q h'_{qx} = delta_{3x} and "
@@ -205,7 +203,11 @@ def witness_householder():
             errata_id="E122 seed 002 §5:3.4 recommended method: the points must be scaled to unit length",
             kind="reading", printed_check=printed_householder, witness=witness_householder))
 def check_householder(inst) -> Outcome:
-    """The corrected method, exactly (the instance's points have rational norms): for w = u'/|u'| (and u''), h is
+    """Given u <-> u' <-> u'': find Householder matrices h', h'' with u'^q h'_{qx} = delta_{3x}, u''^r h''_{ry} =
+    delta_{3y}; for x, y = 1, 2 set lambda'_{qx} = h'_{qx}, lambda''_{ry} = h''_{ry}; then u^i lambda'_{qx}
+    lambda''_{ry} T_i^{qr} = 0_{xy} (x, y = 1, 2) is a set of four orthonormal equations in the entries of T.
+
+    The corrected method, exactly (the instance's points have rational norms): for w = u'/|u'| (and u''), h is
     symmetric, orthogonal, w^T h = e_3^T; its columns 1, 2 are lines through u' (h_{.x} . u' = 0) and orthonormal;
     the four equations A have A A^T = |u|^2 I_4 (independent, orthogonal, norm |u|; orthonormal for u scaled to
     unit length), and T of the cameras satisfies them."""
@@ -282,12 +284,13 @@ def gen_conditioning(src):
 
 
 @checks("hartley-mundy/section-5.3.4/condition-number", _src("§5:3.4", "Choosing equations"), "text claim",
-        "Numerical examples show that the condition (sigma_1 / sigma_n, n the number of linearly independent "
-        "equations) of the equations derived from several point correspondences is substantially better when all 9 "
-        "equations are included for each correspondence; the four Householder equations are the alternative.",
         generate=gen_conditioning, default_instances=1)
 def check_conditioning(inst) -> Outcome:
-    """Float statistic over seeded noise-free configurations (n = 26: 7 or more exact correspondences): in at least
+    """Numerical examples show that the condition (sigma_1 / sigma_n, n the number of linearly independent equations) of
+    the equations derived from several point correspondences is substantially better when all 9 equations are included
+    for each correspondence; the four Householder equations are the alternative.
+
+    Float statistic over seeded noise-free configurations (n = 26: 7 or more exact correspondences): in at least
     80 % of the configurations the nine equations give a smaller condition than the four (5.11) (not in all: one
     drawn configuration had ratio 0.968 in normalised coordinates; the text's claim is about typical examples);
     substantially: median

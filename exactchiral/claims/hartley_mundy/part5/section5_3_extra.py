@@ -49,11 +49,12 @@ def gen_pair(src):
 
 
 @checks("hartley-mundy/equation-5.20", _src("§5:3.1", "(5.20)"), "text claim",
-        "F_{ji} = (1/4) eps_{ipq} eps_{jrs} det[a^p; a^q; b^r; b^s]: of the sum over p, q, r, s only 4 terms are "
-        "nonzero, all equal to the single term (-1)^{i+j} det[~a^i; ~b^j] of (5.19).",
         generate=gen_pair, default_instances=20)
 def check_520(inst) -> Outcome:
-    """(5.20) summed literally over p, q, r, s equals F of (5.19) entrywise (exactly, not up to scale); for each
+    """F_{ji} = (1/4) eps_{ipq} eps_{jrs} det[a^p; a^q; b^r; b^s]: of the sum over p, q, r, s only 4 terms are nonzero,
+    all equal to the single term (-1)^{i+j} det[~a^i; ~b^j] of (5.19).
+
+    (5.20) summed literally over p, q, r, s equals F of (5.19) entrywise (exactly, not up to scale); for each
     (j, i) the nonzero products eps_{ipq} eps_{jrs} are exactly 4 and each of the 4 terms eps eps det equals
     (-1)^{i+j} det[~a^i; ~b^j]."""
     A, B = inst["cameras"]
@@ -70,10 +71,11 @@ def check_520(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-5.21", _src("§5:3.1", "(5.21)"), "text claim",
-        "F_{ji} eps^{ipq} eps^{jrs} = det[a^p; a^q; b^r; b^s] for all p, q, r, s.",
         generate=gen_pair, default_instances=20)
 def check_521(inst) -> Outcome:
-    """(5.21) for all 81 index choices (p, q, r, s): the contraction of F (5.19) with the two epsilons equals the
+    """F_{ji} eps^{ipq} eps^{jrs} = det[a^p; a^q; b^r; b^s] for all p, q, r, s.
+
+    (5.21) for all 81 index choices (p, q, r, s): the contraction of F (5.19) with the two epsilons equals the
     4x4 determinant of the rows a^p, a^q, b^r, b^s (zero when p = q or r = s on both sides)."""
     A, B = inst["cameras"]
     L, R = contract_521(fundamental_matrix(A, B)), minors_521(A, B)
@@ -87,13 +89,14 @@ def check_521(inst) -> Outcome:
 # ---------------------------------------------------------------------------------------------------------------
 
 @checks("hartley-mundy/equation-5.24", _src("§5:3.2", "(5.24)"), "text claim",
-        "For corresponding points the 9x7 matrix X = [[A, u, 0, 0], [B, 0, u', 0], [C, 0, 0, u'']] has the non-zero "
-        "solution (x; -k; -k'; -k''), so its rank is at most 6 and every 7x7 minor vanishes; there are two types of "
-        "7x7 minor: three rows from each of two cameras and one from the third, or three rows from one camera and "
-        "two from each of the others.",
         generate=gen_point_kinds, default_instances=15)
 def check_524(inst) -> Outcome:
-    """At the correspondence (image points P_v X exactly, so k = 1): X (x; -1; -1; -1) = 0, rank X = 6 (generic
+    """For corresponding points the 9x7 matrix X = [[A, u, 0, 0], [B, 0, u', 0], [C, 0, 0, u'']] has the non-zero
+    solution (x; -k; -k'; -k''), so its rank is at most 6 and every 7x7 minor vanishes; there are two types of 7x7
+    minor: three rows from each of two cameras and one from the third, or three rows from one camera and two from each
+    of the others.
+
+    At the correspondence (image points P_v X exactly, so k = 1): X (x; -1; -1; -1) = 0, rank X = 6 (generic
     cameras: the null space is that one vector) and all 36 maximal minors vanish; they split into 9 of the first
     type (both omitted rows from one camera) and 27 of the second; at an arbitrary triple of image points some
     minor of the second type is nonzero (rank 7: no solution, the points do not correspond)."""
@@ -124,11 +127,12 @@ def gen_rig(src):
 
 
 @checks("hartley-mundy/equation-5.25", _src("§5:3.2", "(5.25)"), "text claim",
-        "A 7x7 minor with three rows from each of two cameras and one row c^i from the third equals u''^i times the "
-        "6x6 determinant of the other two views, which is the bilinear relation of the fundamental matrix.",
         generate=gen_rig, default_instances=3)
 def check_525(inst) -> Outcome:
-    """As polynomials in (u, u', u'') (the 27 basis triples): each of the 9 first-type minors (both omitted rows
+    """A 7x7 minor with three rows from each of two cameras and one row c^i from the third equals u''^i times the 6x6
+    determinant of the other two views, which is the bilinear relation of the fundamental matrix.
+
+    As polynomials in (u, u', u'') (the 27 basis triples): each of the 9 first-type minors (both omitted rows
     from view v, row w of view v kept) equals u_v^w det(6x6 of the other two views) = u_v^w (u_b^T F_ab u_a), with
     F_ab of (5.19) for the two other views a < b, and sign +1 (the rows kept in their order)."""
     cams = inst["cameras"]
@@ -158,12 +162,12 @@ def _other_sign(distinguished: int, x: int, y: int) -> int:
 
 
 @checks("hartley-mundy/equation-5.27", _src("§5:3.2", "(5.26), (5.27), (5.29)"), "text claim",
-        "The 7x7 minor with all rows of A and the rows of B and C other than x and y is det X = +-(1/2) u^i u'^j u''^k "
-        "eps_{ilm} eps_{jqx} eps_{kry} det[a^l; a^m; b^q; c^r], i.e. +- u^i u'^j u''^k eps_{jqx} eps_{kry} "
-        "T_i^{qr} (5.29).",
         generate=gen_rig, default_instances=3)
 def check_527(inst) -> Outcome:
-    """As polynomials in (u, u', u'') (the 27 basis triples): the minor (5.26) omitting row x of B and row y of C
+    """The 7x7 minor with all rows of A and the rows of B and C other than x and y is det X = +-(1/2) u^i u'^j u''^k
+    eps_{ilm} eps_{jqx} eps_{kry} det[a^l; a^m; b^q; c^r], i.e. +- u^i u'^j u''^k eps_{jqx} eps_{kry} T_i^{qr} (5.29).
+
+    As polynomials in (u, u', u'') (the 27 basis triples): the minor (5.26) omitting row x of B and row y of C
     equals (-1)^{x+y+1} times (5.27) summed literally, which equals (5.29) with T of (5.30); and the 18 other
     second-type minors (all rows of B, or of C) are the same signed relations (5.29) of the trifocal tensor with
     that view distinguished (sign (-1)^{x+y} for B, (-1)^{x+y+1} for C): the 27 trilinear relations of §5:3.2."""
@@ -197,14 +201,14 @@ def check_527(inst) -> Outcome:
 # ---------------------------------------------------------------------------------------------------------------
 
 @checks("hartley-mundy/equation-5.37", _src("§5:3.2", "(5.37)"), "text claim",
-        "With lambda'_{qx} = u'^j eps_{jqx} and lambda''_{ry} = u''^k eps_{kry}, (5.29) becomes u^i lambda'_{qx} "
-        "lambda''_{ry} T_i^{qr} = 0_{xy}; each lambda'_{.x} is a line through u' (x = 1 parallel with the first "
-        "coordinate axis, x = 2 with the second, x = 3 through the origin); any lines lambda', lambda'' through u', "
-        "u'' give u^i lambda'_j lambda''_k T_i^{jk} = 0 (5.33), and two lines through each point give four "
-        "independent relations.",
         generate=gen_point_kinds, default_instances=20)
 def check_537(inst) -> Outcome:
-    """lines_through(u') = (u'^j eps_{jqx}) has columns (0, -u'^3, u'^2), (u'^3, 0, -u'^1), (-u'^2, u'^1, 0): each
+    """With lambda'_{qx} = u'^j eps_{jqx} and lambda''_{ry} = u''^k eps_{kry}, (5.29) becomes u^i lambda'_{qx}
+    lambda''_{ry} T_i^{qr} = 0_{xy}; each lambda'_{.x} is a line through u' (x = 1 parallel with the first coordinate
+    axis, x = 2 with the second, x = 3 through the origin); any lines lambda', lambda'' through u', u'' give u^i
+    lambda'_j lambda''_k T_i^{jk} = 0 (5.33), and two lines through each point give four independent relations.
+
+    lines_through(u') = (u'^j eps_{jqx}) has columns (0, -u'^3, u'^2), (u'^3, 0, -u'^1), (-u'^2, u'^1, 0): each
     contains u', the first the point at infinity (1, 0, 0) of the first axis, the second (0, 1, 0), the third the
     origin (0, 0, 1); u^i lambda'_{qx} lambda''_{ry} T_i^{qr} equals (5.29) entrywise (at the correspondence and
     at an arbitrary triple: an identity); at the correspondence (5.33) vanishes for two random lines through u'
