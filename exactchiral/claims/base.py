@@ -68,6 +68,20 @@ class Source:
         return f"seed {self.seed} {self.section} {self.number}"
 
 
+def docstring_statement(fn: Callable) -> str:
+    """The statement ``fn``'s docstring declares: its first paragraph (up to the first blank line), the lines
+    stripped and joined by single spaces."""
+    lines = (fn.__doc__ or "").strip().splitlines()
+    para = []
+    for line in lines:
+        if not line.strip():
+            break
+        para.append(line.strip())
+    if not para:
+        raise ValueError(f"{fn.__qualname__}: no statement given and no docstring to take it from")
+    return " ".join(para)
+
+
 #: the kinds of an erratum (issue 15): false under every reasonable reading; a misprint whose intended form is
 #: clear; false as literally printed but true under the intended reading (e.g. a hypothesis stated elsewhere)
 ERRATUM_KINDS = ("error", "typo", "reading")
@@ -77,8 +91,9 @@ ERRATUM_KINDS = ("error", "typo", "reading")
 class Erratum:
     """A documented error of the seed.
 
-    ``printed``: the statement as printed; ``corrected``: the corrected statement (or "" if unknown);
-    ``errata_id``: the heading of the entry in ERRATA.md; ``kind``: one of :data:`ERRATUM_KINDS`.
+    ``printed``: the statement as printed (omitted: the first paragraph of ``printed_check``'s docstring, the
+    statement that predicate tests, see :func:`docstring_statement`); ``corrected``: the corrected statement (or ""
+    if unknown); ``errata_id``: the heading of the entry in ERRATA.md; ``kind``: one of :data:`ERRATUM_KINDS`.
 
     ``printed_check(instance) -> Outcome``: the printed statement tested on one instance (``ok`` iff it holds
     there); counterexample search refutes it on the claim's own generator.  ``witness``: an instance (or a
@@ -88,15 +103,22 @@ class Erratum:
     least one is required.
     """
 
-    printed: str
-    corrected: str
-    errata_id: str
+    printed: str | None = None
+    corrected: str = ""
+    errata_id: str = ""
     kind: str = ""
     printed_check: Callable | None = None
     witness: object = None
     evidence: Callable | None = None
 
     def __post_init__(self):
+        if not self.errata_id:
+            raise ValueError("an erratum needs the errata_id of its ERRATA.md entry")
+        if self.printed is None:
+            if self.printed_check is None:
+                raise ValueError(f"erratum {self.errata_id!r}: give the printed statement, or a printed_check whose "
+                                 "docstring states it")
+            self.printed = docstring_statement(self.printed_check)
         if self.kind and self.kind not in ERRATUM_KINDS:
             raise ValueError(f"erratum {self.errata_id!r}: kind {self.kind!r} is not one of {ERRATUM_KINDS}")
         if self.evidence is None and (self.printed_check is None or self.witness is None):
@@ -227,20 +249,6 @@ def _guarded(check, hypothesis):
         return check(inst)
     guarded._guarded = True
     return guarded
-
-
-def docstring_statement(fn: Callable) -> str:
-    """The statement ``fn``'s docstring declares: its first paragraph (up to the first blank line), the lines
-    stripped and joined by single spaces."""
-    lines = (fn.__doc__ or "").strip().splitlines()
-    para = []
-    for line in lines:
-        if not line.strip():
-            break
-        para.append(line.strip())
-    if not para:
-        raise ValueError(f"{fn.__qualname__}: no statement given and no docstring to take it from")
-    return " ".join(para)
 
 
 def checks(id: str, source: Source, kind: str, statement: str | None = None, **kw):

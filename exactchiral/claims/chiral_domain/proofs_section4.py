@@ -30,7 +30,9 @@ def _b_printed(arr, i, j) -> Vector:
 
 
 def b_restated_printed(inst) -> Outcome:
-    """The §7 restatement on one arrangement: G_i^{-1} t_i - G_i^{-1} t_j is a baseline direction for every pair
+    """b_ij = G_i^{-1} t_i - p_i G_i^{-1} t_j (the p_i is an extraction artefact; the index of the second G is i).
+
+    The §7 restatement on one arrangement: G_i^{-1} t_i - G_i^{-1} t_j is a baseline direction for every pair
     (the test of Definition 4's b_ij, applied to the printed formula)."""
     arr = inst["arrangement"]
     ok = baseline_directions_ok(arr, _b_printed)
@@ -45,8 +47,6 @@ B_RESTATED_WITNESS = [[[2, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]], [[1, 0, 0, 1],
 @checks("chiral-domain/section-7/b-ij-restatement", source("Proofs from Section 4, first sentence"), "text claim",
         generate=gen_arr, default_instances=5,
         erratum=Erratum(
-            printed="b_ij = G_i^{-1} t_i - p_i G_i^{-1} t_j (the p_i is an extraction artefact; the index of the "
-                    "second G is i).",
             corrected="b_ij = G_i^{-1} t_i - G_j^{-1} t_j, as in Definition 4 (and as used in (25) and Lemma 8).",
             errata_id="E15 seed 000 §7: restatement of b_ij", kind="typo", printed_check=b_restated_printed,
             witness=lambda: {"arrangement": Arrangement([Camera(M) for M in B_RESTATED_WITNESS])}))
@@ -272,7 +272,9 @@ def _eq_37_signs(inst, cross_with: str) -> list:
 
 
 def eq_37_printed(inst) -> Outcome:
-    """(37) as printed on one instance: sign(lambda_i q_4) = sign((a_i x a_j)^T (b_ij x a_i)) for every ordered pair
+    """(35)/(37)/(41)-(42) use (a_i x a_j)^T (b_ij x a_i); Definition 4 has (b_ij x a_j).
+
+    (37) as printed on one instance: sign(lambda_i q_4) = sign((a_i x a_j)^T (b_ij x a_i)) for every ordered pair
     with q off l_ij; the evidence has (35)'s values next to Definition 4's."""
     bad = [(ij, s, v) for ij, s, v in _eq_37_signs(inst, "a_i") if s != v]
     arr, q, lam = inst["arrangement"], inst["q"], inst["lambdas"]
@@ -287,7 +289,6 @@ def eq_37_printed(inst) -> Outcome:
 @checks("chiral-domain/lemma-1/eq-35", source("proof of Lemma 1, (35), (37), (41)-(42)"), "lemma",
         generate=gen_eq_37, hypothesis=_some_pair_off_baseline, default_instances=15,
         erratum=Erratum(
-            printed="(35)/(37)/(41)-(42) use (a_i x a_j)^T (b_ij x a_i); Definition 4 has (b_ij x a_j).",
             corrected="sign(lambda_i q_4) = sign((a_i x a_j)^T (b_ij x a_j)) (Lemma 7 (22)); (a_i x a_j)^T "
                       "(b_ij x a_i) has the sign of lambda_j q_4 (Lemma 7 (23)). (35) should read as Definition 4.",
             errata_id="E11 seed 000 Lemma 1 proof (35)/(37): a_i for a_j", kind="error",

@@ -173,7 +173,9 @@ def check_lemma_10(inst) -> Outcome:
 # --- the last rows of H_3, H_4 in the proof of Theorem 10 ---------------------------------------------------------
 
 def h3_rows_printed(inst) -> Outcome:
-    """The proof's h_3 = [-2/||t||^2 R^T t; 1] = (v, 1) and h_4 = -h_3 = (-v, -1), on one reconstruction: are
+    """h_3 = [-2/||t||^2 R^T t; 1] and h_4 = -[-2/||t||^2 R^T t; 1] (the last rows of H_3, H_4).
+
+    The proof's h_3 = [-2/||t||^2 R^T t; 1] = (v, 1) and h_4 = -h_3 = (-v, -1), on one reconstruction: are
     they the last rows of H_3 and H_4 of (61)?"""
     A2 = normalise(inst["reconstruction"]).reconstruction.cameras[1]
     P = printed_58_61(A2)
@@ -210,7 +212,6 @@ def h3_rows_evidence() -> Outcome:
 @checks("chiral-domain/theorem-10/proof-last-rows", source("proof of Theorem 10"), "text claim",
         generate=gen_two_views, default_instances=10,
         erratum=Erratum(
-            printed="h_3 = [-2/||t||^2 R^T t; 1] and h_4 = -[-2/||t||^2 R^T t; 1] (the last rows of H_3, H_4).",
             corrected="By (61) the last rows are h_3 = (-v, 1) = [2/||t||^2 R^T t; 1] and h_4 = (v, -1) = -h_3.  The "
                       "printed h_3 = (v, 1) is the last row of H_3^{-1}; the printed h_4 = (-v, -1) is the last row of "
                       "neither H_4 nor H_4^{-1} (H_4 = H_4^{-1}, last row (v, -1)).  h_3^T x = 0 is the perpendicular "

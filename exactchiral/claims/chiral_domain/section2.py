@@ -189,7 +189,9 @@ def _in_printed_set(Lr: list, W: list, y) -> bool:
 
 
 def figure_3_printed(inst) -> Outcome:
-    """The printed K_U^* = {y : A y = 0, y^T w_j > 0} on one cone: compared with K_U^* (membership re-checked
+    """K_U^* = L^perp ∩ K_W^* = {y : A y = 0, y^T w_j > 0 for all j = 1..p}.
+
+    The printed K_U^* = {y : A y = 0, y^T w_j > 0} on one cone: compared with K_U^* (membership re-checked
     from the generators u_i) at the sample points (0 among them) and at the generators of K_U^*."""
     U, d = inst["U"], inst["d"]
     K = Cone(U)
@@ -225,7 +227,6 @@ def split_dual_evidence() -> Outcome:
 @checks("chiral-domain/section-2/figure-3", source("Figure 3 and the text before it"), "figure",
         generate=gen_cone,
         erratum=Erratum(
-            printed="K_U^* = L^perp ∩ K_W^* = {y : A y = 0, y^T w_j > 0 for all j = 1..p}.",
             corrected="K_U^* = {y : A y = 0, y^T w_j >= 0}; {y : A y = 0, y^T w_j > 0} is relint K_U^* (for w_j "
                       "not in L), which is what Remark 1 and the later theorems use.",
             errata_id="E4 seed 000 §2 (Fig. 3 text): K_U^* printed with a strict inequality", kind="typo",

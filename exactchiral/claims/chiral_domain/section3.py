@@ -301,7 +301,9 @@ def _domain_nonempty(inst) -> bool:
 
 
 def remark_4_printed(inst) -> Outcome:
-    """Remark 4 as printed (no hypothesis): D_A = P(Q), compared at q and at the generators of Q — each point x
+    """D_A is the projectivization of the polyhedral cone Q defined by q_4 >= 0 and n_i^T q >= 0 (no hypothesis stated).
+
+    Remark 4 as printed (no hypothesis): D_A = P(Q), compared at q and at the generators of Q — each point x
     is in D_A (Definition 1) iff x or -x lies in Q."""
     arr, q = inst["arrangement"], inst["q"]
     for x in _remark_4_points(arr, q):
@@ -331,8 +333,6 @@ def remark_4_evidence() -> Outcome:
         generate=gen_remark_4, hypothesis=_domain_nonempty, default_instances=60,
         directions={"if": 15, "only_if": 15},
         erratum=Erratum(
-            printed="D_A is the projectivization of the polyhedral cone Q defined by q_4 >= 0 and n_i^T q >= 0 "
-                    "(no hypothesis stated).",
             corrected="If D_A is nonempty, D_A is the projectivization of Q (the hypothesis of Theorem 1, whose "
                       "proof the remark cites, is needed).",
             errata_id="E1 seed 000 Remark 4: missing hypothesis D_A != {}", kind="reading",

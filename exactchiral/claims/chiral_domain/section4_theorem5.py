@@ -53,7 +53,9 @@ def gen_lemma_1(src, kinds=("generic", "facing-generic", "center-on-principal-pl
 
 
 def lemma_1_printed(inst) -> Outcome:
-    """Lemma 1 (6) as printed on one instance: under its hypotheses (D_A != {}, centres not collinear; otherwise
+    """Let D_A be nonempty. If the centres of A are not collinear, then X_A = J_A ∩ C_A (6).
+
+    Lemma 1 (6) as printed on one instance: under its hypotheses (D_A != {}, centres not collinear; otherwise
     it says nothing and holds), p is in X_A (decided independently, answer re-checked) iff p is in J_A ∩ C_A."""
     if not _lemma_1_hypothesis(inst):
         return printed_holds(True, "", {"hypothesis": False})
@@ -91,7 +93,6 @@ def _lemma_1_witness() -> dict:
 @checks("chiral-domain/lemma-1", source("Lemma 1 (6)"), "lemma",
         generate=gen_lemma_1, hypothesis=_lemma_1_hypothesis, default_instances=20,
         erratum=Erratum(
-            printed="Let D_A be nonempty. If the centres of A are not collinear, then X_A = J_A ∩ C_A (6).",
             corrected="X_A = (J_A ∩ C_A) \\ B_A, B_A = {phi_A((b_ij, 0)) : i < j, (b_ij, 0) not in D_A}: the only "
                       "points of J_A ∩ C_A outside X_A are images of baseline points at infinity q = (b_ij, 0) with "
                       "(n_i^T q)(n_j^T q) < 0 that lie on L_k for every camera k with c_k off l_ij.",
@@ -179,7 +180,10 @@ def gen_lemma_2(src):
 
 
 def lemma_2_printed(inst) -> Outcome:
-    """Lemma 2 as printed (no hypothesis D_A != {}) on one point p of E_A: p in C_A iff p in E_A^+ (c_j in D_A
+    """Let A be an arrangement of finite cameras. If the centres are not collinear then E_A ∩ C_A = E_A^+; otherwise E_A
+    ∩ C_A = E_A^+ ∪ {e} (no hypothesis D_A != {}).
+
+    Lemma 2 as printed (no hypothesis D_A != {}) on one point p of E_A: p in C_A iff p in E_A^+ (c_j in D_A
     for some j with p in E_j), or, for collinear centres, p = e."""
     arr, p = inst["arrangement"], inst["p"]
     es = ji.e_sets(arr)
@@ -205,8 +209,6 @@ def lemma_2_evidence() -> Outcome:
 @checks("chiral-domain/lemma-2", source("Lemma 2"), "lemma",
         generate=gen_lemma_2, default_instances=25,
         erratum=Erratum(
-            printed="Let A be an arrangement of finite cameras. If the centres are not collinear then "
-                    "E_A ∩ C_A = E_A^+; otherwise E_A ∩ C_A = E_A^+ ∪ {e} (no hypothesis D_A != {}).",
             corrected="Replace E_A^+ by E_A^{>=} (the E_j with c_j of nonnegative depth in every camera); it equals "
                       "E_A^+ when D_A != {} (so Lemma 2 holds under Theorem 5's hypothesis D_A != {}).",
             errata_id="E12 seed 000 Lemma 2: needs D_A != {}", kind="error",
@@ -327,7 +329,10 @@ def gen_e0_refined(src):
 
 
 def e0_closure_printed(inst) -> Outcome:
-    """The §4 text as printed on one instance: E^0 "may intersect (but not be contained in)" the closure of X_A,
+    """E^0 may intersect (but not be contained in) the closure of X_A; ... only parts of E^0 are included in the closed
+    set ... particularly relevant for ... the stereo pair and the planar camera array.
+
+    The §4 text as printed on one instance: E^0 "may intersect (but not be contained in)" the closure of X_A,
     i.e. for j in E^0 the set E_j is not contained in it.  Decided by the sign rule of the closure theorem
     (:mod:`exactchiral.chirality.joint_image`): E_j ⊆ closure(X_A) iff the restricted active forms at c_j are
     positive multiples of one another; when they are not, the point built with mixed signs is certified outside
@@ -377,9 +382,6 @@ def e0_text_evidence() -> Outcome:
 @checks("chiral-domain/section-4/E0-closure", source("text before and after Theorem 5"), "text claim",
         generate=gen_e0_refined, hypothesis=_in_E_zero, default_instances=12,
         erratum=Erratum(
-            printed="E^0 may intersect (but not be contained in) the closure of X_A; ... only parts of E^0 are "
-                    "included in the closed set ... particularly relevant for ... the stereo pair and the planar "
-                    "camera array.",
             corrected="For j in E^0, p in E_j is in the closure of X_A iff the signs of n_i^T (G_j^{-1} p_j, 0) over "
                       "the cameras i with c_j on L_i (j included) are not both +1 and -1; E_j ⊆ closure iff these "
                       "restricted forms are positive multiples of one another — true for the stereo pair and planar "
@@ -506,7 +508,9 @@ def gen_theorem_5(case):
 
 
 def theorem_5_eq8_printed(inst) -> Outcome:
-    """(8) as printed, for noncollinear centres (the reading of "general position" that E13's first part keeps;
+    """If the camera centres are in general position, i.e. E^0_A = {}, then closure(J_A) ∩ C_A = closure(X_A) (8).
+
+    (8) as printed, for noncollinear centres (the reading of "general position" that E13's first part keeps;
     the collinear part is chiral-domain/theorem-5/eq-8/collinear): with D_A != {} and E^0 = {},
     p in closure(J_A) ∩ C_A iff p in closure(X_A)."""
     if not t5_hypothesis(8)(inst):
@@ -540,8 +544,6 @@ def _lemma_1_point(arr) -> dict:
 @checks("chiral-domain/theorem-5/eq-8", source("Theorem 5 (8)"), "theorem",
         **theorem_5_part(8),
         erratum=Erratum(
-            printed="If the camera centres are in general position, i.e. E^0_A = {}, then closure(J_A) ∩ C_A = "
-                    "closure(X_A) (8).",
             corrected="If E^0_A = {} and the centres are not collinear: (closure(J_A) ∩ C_A) \\ B_A = closure(X_A) "
                       "(B_A of corrected Lemma 1).",
             errata_id="E13 seed 000 Theorem 5 (8), (9): the points B_A", kind="error",
@@ -557,7 +559,10 @@ def check_theorem_5_eq8(inst) -> Outcome:
 
 
 def theorem_5_eq8_collinear_printed(inst) -> Outcome:
-    """(8) as printed applied to collinear centres (two cameras always qualify): with D_A != {} and E^0 = {},
+    """If the camera centres are in general position, i.e. E^0_A = {}, then closure(J_A) ∩ C_A = closure(X_A) (8) — read
+    for collinear centres too (nothing in (8) excludes them; any two cameras have collinear centres).
+
+    (8) as printed applied to collinear centres (two cameras always qualify): with D_A != {} and E^0 = {},
     p in closure(J_A) ∩ C_A iff p in closure(X_A)."""
     if not t5_hypothesis("8-collinear")(inst):
         return printed_holds(True, "", {"hypothesis": False})
@@ -577,9 +582,6 @@ def theorem_5_eq8_collinear_evidence() -> Outcome:
 @checks("chiral-domain/theorem-5/eq-8/collinear", source("Theorem 5 (8), collinear centres"), "theorem",
         **theorem_5_part("8-collinear", 16),
         erratum=Erratum(
-            printed="If the camera centres are in general position, i.e. E^0_A = {}, then closure(J_A) ∩ C_A = "
-                    "closure(X_A) (8) — read for collinear centres too (nothing in (8) excludes them; any two "
-                    "cameras have collinear centres).",
             corrected="(8) is meant for centres in general position, not collinear; for collinear centres (10) "
                       "applies, which with E^0 = {} reads closure(J_A) ∩ C_A = closure(X_A) ∪ {e} (e may lie "
                       "outside closure(X_A)).",
@@ -599,7 +601,9 @@ def check_theorem_5_eq8_collinear(inst) -> Outcome:
 
 
 def theorem_5_eq9_printed(inst) -> Outcome:
-    """(9) as printed on one point: with D_A != {}, E^0 != {} and the centres not collinear,
+    """closure(J_A) ∩ C_A = X_A ∪ E_A^+ = closure(X_A) ∪ E_A^0 (9).
+
+    (9) as printed on one point: with D_A != {}, E^0 != {} and the centres not collinear,
     p in closure(J_A) ∩ C_A iff p in X_A ∪ E^+ iff p in closure(X_A) ∪ E^0."""
     if not t5_hypothesis(9)(inst):
         return printed_holds(True, "", {"hypothesis": False})
@@ -627,7 +631,6 @@ def theorem_5_eq9_evidence() -> Outcome:
 @checks("chiral-domain/theorem-5/eq-9", source("Theorem 5 (9)"), "theorem",
         **theorem_5_part(9),
         erratum=Erratum(
-            printed="closure(J_A) ∩ C_A = X_A ∪ E_A^+ = closure(X_A) ∪ E_A^0 (9).",
             corrected="(closure(J_A) ∩ C_A) \\ B_A = X_A ∪ E_A^+ = closure(X_A) ∪ E_A^0 (the second equality holds "
                       "as printed); closure(X_A) itself is decided exactly by the sign rule on E^0.",
             errata_id="E13 seed 000 Theorem 5 (8), (9): the points B_A", kind="error",

@@ -338,7 +338,10 @@ def _m_matrices(rec: Reconstruction) -> tuple:
 
 
 def example_3_printed(inst) -> Outcome:
-    """Example 3's claim as printed, on a reconstruction: it is not projectively equivalent to a chiral one (the
+    """(A, Q) with A_2 = [[1,0,0,1],[0,0,-1,1],[0,1,0,0]] (and A_1, A_3, q_1, q_2 as printed) is not projectively
+    equivalent to a chiral reconstruction; M^± have columns c_1, c_2, c_3 with c_2 = (1, 0, 1, 1).
+
+    Example 3's claim as printed, on a reconstruction: it is not projectively equivalent to a chiral one (the
     certified solver finds no H)."""
     ans = certified_make_chiral(inst["reconstruction"])
     return printed_holds(not ans.possible, "a verified H makes the reconstruction chiral", {"H": ans.H})
@@ -365,9 +368,6 @@ def example_3_evidence() -> Outcome:
 @checks("chiral-domain/example-3", source("Example 3"), "example",
         examples={"corrected A_2": lambda: {"reconstruction": example_3(corrected=True)}},
         erratum=Erratum(
-            printed="(A, Q) with A_2 = [[1,0,0,1],[0,0,-1,1],[0,1,0,0]] (and A_1, A_3, q_1, q_2 as printed) is not "
-                    "projectively equivalent to a chiral reconstruction; M^± have columns c_1, c_2, c_3 with "
-                    "c_2 = (1, 0, 1, 1).",
             corrected="With A_2 = [[1,0,0,-1],[0,0,-1,1],[0,1,0,0]] (centre (1, 0, 1, 1), matching the printed M^±) "
                       "the reconstruction is signed, not chiral, and not projectively equivalent to a chiral one.",
             errata_id="E2 seed 000 Example 3: the printed A_2 does not match M^±", kind="error",
@@ -398,7 +398,9 @@ def _printed_m_and_v() -> dict:
 
 
 def example_3_kernel_printed(inst) -> Outcome:
-    """The printed argument on matrices M^±: "M^+ has full rank, so {h != 0 : h^T M^± >= 0} is infeasible" —
+    """As M^+ has full rank, y = h^T M^+ != 0; so {h : h != 0, h^T M^± >= 0} is infeasible.
+
+    The printed argument on matrices M^±: "M^+ has full rank, so {h != 0 : h^T M^± >= 0} is infeasible" —
     holds iff both have rank 4 and both cones {h : h^T M >= 0} are {0} (no generator, no lineality)."""
     out = {}
     for name in ("M_plus", "M_minus"):
@@ -423,7 +425,6 @@ def example_3_kernel_evidence() -> Outcome:
 @checks("chiral-domain/example-3/kernel-argument", source("Example 3"), "example",
         examples={"printed M and v": _printed_m_and_v},
         erratum=Erratum(
-            printed="As M^+ has full rank, y = h^T M^+ != 0; so {h : h != 0, h^T M^± >= 0} is infeasible.",
             corrected="M^± have rank 3 and the sets {h != 0 : h^T M^± >= 0} contain h = (1, 1, -1, 0); what the "
                       "example needs, and what holds, is that no h has h^T M^± >= 0 with h^T (±c_i) > 0 (strictly), "
                       "because then y != 0 and y^T v^± > 0.",

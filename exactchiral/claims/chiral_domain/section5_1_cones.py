@@ -68,7 +68,11 @@ def check_theorem_7(inst) -> Outcome:
 
 
 def theorem_8_printed(inst) -> Outcome:
-    """Theorem 8 as printed, with Definition 7's "int" read by §2's convention (the relative interior), on one
+    """Definition 7: H is strictly quasi-affine w.r.t. X if h in int K*_X ∪ int K*_{-X}, with 'int' the relative
+    interior (the convention of §2); Theorem 8: chiral iff quasi-affine w.r.t. Q and strictly quasi-affine w.r.t. sigma
+    C.
+
+    Theorem 8 as printed, with Definition 7's "int" read by §2's convention (the relative interior), on one
     signed reconstruction: a chiral reconstruction exists (certified solver) iff some h is quasi-affine w.r.t. Q
     and in relint K*_{sigma C} ∪ relint K*_{-sigma C}."""
     rec = inst["reconstruction"]
@@ -121,9 +125,6 @@ def theorem_8_relint_evidence() -> Outcome:
 @checks("chiral-domain/theorem-8", source("Theorem 8 with Definition 7"), "theorem",
         generate=gen_signed, default_instances=40, directions={"if": 10, "only_if": 10},
         erratum=Erratum(
-            printed="Definition 7: H is strictly quasi-affine w.r.t. X if h in int K*_X ∪ int K*_{-X}, with 'int' "
-                    "the relative interior (the convention of §2); Theorem 8: chiral iff quasi-affine w.r.t. Q and "
-                    "strictly quasi-affine w.r.t. sigma C.",
             corrected="Theorem 8 holds when 'int' in Definition 7 is the interior of the dual cone (equivalently "
                       "the strict set {h : h^T x > 0 for all x in X}), as in Theorem 7; with the relative interior it "
                       "fails when K_{sigma C} is not pointed (collinear centres with mixed signs).",
@@ -245,7 +246,9 @@ def gen_sigma_n(src) -> dict:
 
 
 def sigma_n_printed(inst) -> Outcome:
-    """The printed sentence on one signed reconstruction: if K_{sigma N} meets K*_{sigma C} or K*_{-sigma C}
+    """This argument works for any number of cameras if K_{sigma N} intersects K*_{sigma C} or K*_{-sigma C}.
+
+    The printed sentence on one signed reconstruction: if K_{sigma N} meets K*_{sigma C} or K*_{-sigma C}
     (exact LP), the reconstruction can be made chiral (certified solver)."""
     rec = inst["reconstruction"]
     meets = _sigma_n_meets(rec)
@@ -278,8 +281,6 @@ def sigma_n_nonpointed_evidence() -> Outcome:
 @checks("chiral-domain/example-3/sigma-n-argument", source("text after Example 3"), "text claim",
         generate=gen_sigma_n, hypothesis=_sigma_n_hypothesis, default_instances=40,
         erratum=Erratum(
-            printed="This argument works for any number of cameras if K_{sigma N} intersects K*_{sigma C} or "
-                    "K*_{-sigma C}.",
             corrected="It works when moreover K_{sigma C} is pointed (so K*_{±sigma C} has an interior to perturb "
                       "into), which is automatic for two distinct centres but fails for collinear centres with "
                       "mixed signs.",
@@ -332,7 +333,10 @@ def _sign_region(h, rec):
 
 
 def example_3_regions_printed(inst) -> Outcome:
-    """The printed sentence on a signed three-camera reconstruction: K_{sigma N}, and even all of K_Q^*, lies in
+    """For m > 2 cameras, it can be that K_sigmaN, and even all of K_Q^*, lies in a region of mixed signs of the
+    hyperplane arrangement with oriented normals sigma_i c_i, as in Example 3.
+
+    The printed sentence on a signed three-camera reconstruction: K_{sigma N}, and even all of K_Q^*, lies in
     one region of mixed signs of the hyperplanes with normals sigma_i c_i — every nonzero point of K_Q^* has the
     same sign vector, with no zero and both signs (the sign vectors met are decided exactly)."""
     rec = inst["reconstruction"]
@@ -360,8 +364,6 @@ def example_3_regions_evidence() -> Outcome:
 @checks("chiral-domain/example-3/regions", source("text after Example 3"), "text claim",
         examples={"Example 3, corrected A_2": lambda: {"reconstruction": example_3(corrected=True)}},
         erratum=Erratum(
-            printed="For m > 2 cameras, it can be that K_sigmaN, and even all of K_Q^*, lies in a region of mixed "
-                    "signs of the hyperplane arrangement with oriented normals sigma_i c_i, as in Example 3.",
             corrected="In Example 3, K_Q^* avoids the open all-plus and all-minus regions (so it meets neither "
                       "int K*_(sigma C) nor int K*_(-sigma C)), and K_sigmaN meets neither K*_(sigma C) nor "
                       "K*_(-sigma C) (so the two-view argument has nothing to start from); neither lies in one "

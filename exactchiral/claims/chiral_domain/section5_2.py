@@ -58,7 +58,10 @@ THEOREM_10_COUNTEREXAMPLES = {
 
 
 def theorem_10_printed_check(inst) -> Outcome:
-    """Theorem 10 as printed on one signed two-view reconstruction: a chiral Euclidean reconstruction exists
+    """There exists a chiral Euclidean reconstruction iff n_inf in K_Q^* ∪ K_{-Q}^* or r := [-2/||t||^2 R^T t; 1] in
+    K_Q^* ∪ K_{-Q}^*.
+
+    Theorem 10 as printed on one signed two-view reconstruction: a chiral Euclidean reconstruction exists
     (the independent decision) iff n_inf or r = [-2 R^T t/||t||^2; 1] lies in K_Q^* ∪ K_{-Q}^*."""
     rec = inst["reconstruction"]
     possible, _ = _decided(rec)
@@ -99,8 +102,6 @@ def _counterexample(name: str) -> dict:
 @checks("chiral-domain/theorem-10", source("Theorem 10"), "theorem",
         **theorem_10_part(12),
         erratum=Erratum(
-            printed="There exists a chiral Euclidean reconstruction iff n_inf in K_Q^* ∪ K_{-Q}^* or "
-                    "r := [-2/||t||^2 R^T t; 1] in K_Q^* ∪ K_{-Q}^*.",
             corrected="With r' := [2/||t||^2 R^T t; 1] (the last row of H_3, eq. (61)): if sigma_1 = sigma_2, a "
                       "chiral Euclidean reconstruction exists iff n_inf in K_Q^* ∪ K_{-Q}^* (q_k4 of one sign, "
                       "zeros allowed); if sigma_1 != sigma_2, iff r' in K_Q^* ∪ K_{-Q}^*.",
@@ -130,7 +131,10 @@ EXACTLY_ONE_COUNTEREXAMPLES = {
 
 
 def exactly_one_printed(inst) -> Outcome:
-    """The "Equivalently" sentence as printed on one reconstruction: a chiral Euclidean reconstruction exists
+    """Equivalently, if exactly one of the following holds for all q_i: q_i4 >= 0 or q_i4 <= 0 or r^T q_i >= 0 or r^T
+    q_i <= 0.
+
+    The "Equivalently" sentence as printed on one reconstruction: a chiral Euclidean reconstruction exists
     (the independent decision) iff exactly one of 'q_i4 >= 0 for all i', 'q_i4 <= 0 for all i', 'r^T q_i >= 0 for
     all i', 'r^T q_i <= 0 for all i' holds (r printed)."""
     rec = inst["reconstruction"]
@@ -160,8 +164,6 @@ def exactly_one_evidence() -> Outcome:
 @checks("chiral-domain/theorem-10/equivalently", source("Theorem 10, second sentence"), "theorem",
         **theorem_10_part(10),
         erratum=Erratum(
-            printed="Equivalently, if exactly one of the following holds for all q_i: q_i4 >= 0 or q_i4 <= 0 or "
-                    "r^T q_i >= 0 or r^T q_i <= 0.",
             corrected="If sigma_1 = sigma_2: iff at least one of 'q_i4 >= 0 for all i', 'q_i4 <= 0 for all i' holds; "
                       "if sigma_1 != sigma_2: iff at least one of 'r'^T q_i >= 0 for all i', 'r'^T q_i <= 0 for all "
                       "i' holds, r' = [2/||t||^2 R^T t; 1].",

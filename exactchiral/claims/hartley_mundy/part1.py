@@ -117,7 +117,9 @@ def _printed_12(f, xh) -> dict:
 
 
 def _printed_13(inst) -> Outcome:
-    """(1.3) as printed: the middle vector (f x + p_u, f y + p_v, z) equals the matrix times (x, y, z, 1),
+    """(x, y, z, 1)^T -> (f x + p_u, f y + p_v, z)^T = [f p_u 0; f p_v 0; 1 0] (x, y, z, 1)^T (1.3)
+
+    (1.3) as printed: the middle vector (f x + p_u, f y + p_v, z) equals the matrix times (x, y, z, 1),
     projectively, and dehomogenises to (f x/z + p_u, f y/z + p_v)."""
     f, p, x = inst["f"], inst["p"], inst["x"]
     if x[2] == 0:
@@ -135,7 +137,6 @@ def _printed_13(inst) -> Outcome:
 @checks("hartley-mundy/equation-1.3", _src("(1.3)"), "text claim",
         generate=gen_projection, default_instances=20, hypothesis=_z_nonzero,
         erratum=Erratum(
-            printed="(x, y, z, 1)^T -> (f x + p_u, f y + p_v, z)^T = [f p_u 0; f p_v 0; 1 0] (x, y, z, 1)^T (1.3)",
             corrected="(x, y, z, 1)^T -> (f x + z p_u, f y + z p_v, z)^T = [[f, 0, p_u, 0], [0, f, p_v, 0], "
                       "[0, 0, 1, 0]] (x, y, z, 1)^T",
             errata_id="E60 seed 002 (1.3)", kind="typo", printed_check=_printed_13,
@@ -307,7 +308,11 @@ def gen_finite_camera(src) -> dict:
 
 
 def _printed_finite_kr(inst) -> Outcome:
-    """As printed: M = K R with R a rotation (det +1) and K upper triangular with positive diagonal.  Such a
+    """The camera matrix P may be written in the form P = [M | -M c] where c is the camera centre and M is
+    non-singular.  Using the QR decomposition M can be decomposed as M = K R, where R is a rotation and K is an upper
+    triangular matrix with positive diagonal entries.
+
+    As printed: M = K R with R a rotation (det +1) and K upper triangular with positive diagonal.  Such a
     product has det = det K det R > 0, so it exists iff det M > 0 (for det M > 0 the exact decomposition exists:
     see the corrected check)."""
     d = inst["P"].det_G
@@ -319,9 +324,6 @@ def _printed_finite_kr(inst) -> Outcome:
 @checks("hartley-mundy/section-1.3/finite-camera-kr", _src("Finite Projective Camera"), "definition",
         generate=gen_finite_camera, default_instances=15, float_check=lambda inst: float_finite_kr(inst),
         erratum=Erratum(
-            printed="The camera matrix P may be written in the form P = [M | -M c] where c is the camera centre and M "
-                    "is non-singular.  Using the QR decomposition M can be decomposed as M = K R, where R is a "
-                    "rotation and K is an upper triangular matrix with positive diagonal entries.",
             corrected="M = lambda K R with lambda = sign(det M) sqrt((M M^T)_33), i.e. M = K R holds for one of the "
                       "representatives P, -P of the camera (the one with det M > 0)",
             errata_id="E61 seed 002 §1:3 finite camera", kind="reading", printed_check=_printed_finite_kr,

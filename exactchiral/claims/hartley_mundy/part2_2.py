@@ -46,7 +46,10 @@ from ._part2_common import (WITNESS_CAMERA, _F, _distinct_centres, _epipoles, _i
 
 
 def _printed_215(inst) -> Outcome:
-    """As printed: with P_0 = [I | 0] the projective freedom is 3 (beyond the scale of each free camera), and three
+    """Setting P_0 = [I | 0] still leaves three degrees of freedom. ... If desired, however, it is possible to constrain
+    the solution completely by specifying three arbitrary points to lie on the plane at infinity.
+
+    As printed: with P_0 = [I | 0] the projective freedom is 3 (beyond the scale of each free camera), and three
     points on the plane at infinity remove it completely."""
     nz = gauge.ba_nullity(inst["cameras"], inst["points"])
     left = len(gauge.plane_fixing_stabiliser()) - 1
@@ -62,9 +65,6 @@ def _printed_215(inst) -> Outcome:
         "text claim",
         generate=gen_ba, default_instances=8,
         erratum=Erratum(
-            printed="Setting P_0 = [I | 0] still leaves three degrees of freedom. ... If desired, however, it is "
-                    "possible to constrain the solution completely by specifying three arbitrary points to lie on "
-                    "the plane at infinity.",
             corrected="Setting P_0 = [I | 0] leaves four degrees of freedom (15 - 11): H = [[I, 0], [v^T, k]]; "
                       "specifying the plane at infinity (three points on it) fixes v and leaves the scaling "
                       "diag(1, 1, 1, k) about the centre of P_0, which must be fixed separately (e.g. one more "
@@ -107,7 +107,10 @@ def gen_plane_homography(src) -> dict:
 
 
 def _printed_general_form(inst) -> Outcome:
-    """As printed: every H with [I | 0] H^{-1} = [I | 0] is [[I, 0], [v^T, 1]] (up to scale)."""
+    """It may be easily verified that a matrix of the type H = [[I, 0], [v^T, 1]] is the general form for a 4 x 4 matrix
+    satisfying the condition [I | 0] H^{-1} = [I | 0].
+
+    As printed: every H with [I | 0] H^{-1} = [I | 0] is [[I, 0], [v^T, 1]] (up to scale)."""
     H = ft.plane_homography(inst["v"], inst["k"])
     holds = gauge.stabilises_canonical_camera(H)
     printed_form = H[3, 3] == H[0, 0]  # mu [[I, 0], [v^T, 1]] has equal (1, 1) and (4, 4) entries
@@ -120,8 +123,6 @@ def _printed_general_form(inst) -> Outcome:
         "text claim",
         generate=gen_plane_homography, default_instances=15,
         erratum=Erratum(
-            printed="It may be easily verified that a matrix of the type H = [[I, 0], [v^T, 1]] is the general form "
-                    "for a 4 x 4 matrix satisfying the condition [I | 0] H^{-1} = [I | 0].",
             corrected="the general form is H = [[I, 0], [v^T, k]] with k != 0 (the scaling k about the first centre "
                       "is not removed by the scale of H)",
             errata_id="E65 seed 002 §2:2.2 general form of H", kind="error", printed_check=_printed_general_form,
@@ -160,7 +161,9 @@ def gen_cross(src) -> dict:
 
 
 def _printed_211(inst) -> Outcome:
-    """(2.11) as printed is the cross-product matrix: [t]_x v = t x v."""
+    """[t]_x = [[0, -t_x, t_y], [t_x, 0, -t_z], [-t_y, t_z, 0]] (2.11)
+
+    (2.11) as printed is the cross-product matrix: [t]_x v = t x v."""
     t, v = inst["t"], inst["v"]
     got = ft.skew_as_printed(t) @ v
     ok = got == t.cross(v)
@@ -170,7 +173,6 @@ def _printed_211(inst) -> Outcome:
 @checks("hartley-mundy/equation-2.11", _src("§2:2", "(2.11)"), "definition",
         generate=gen_cross, default_instances=15,
         erratum=Erratum(
-            printed="[t]_x = [[0, -t_x, t_y], [t_x, 0, -t_z], [-t_y, t_z, 0]] (2.11)",
             corrected="[t]_x = [[0, -t_z, t_y], [t_z, 0, -t_x], [-t_y, t_x, 0]]",
             errata_id="E62 seed 002 (2.11)", kind="typo", printed_check=_printed_211,
             witness={"t": Vector([2, 3, 5]), "v": Vector([7, -1, 4]), "M": identity(3)}))
@@ -357,7 +359,9 @@ def check_prop_2_1_3(inst) -> Outcome:
 
 
 def _printed_prop_214(inst) -> Outcome:
-    """As printed: p^T F = F p = 0 for an epipole p (either of the two)."""
+    """If p and p' are the two epipoles, then p^T F = F p = 0.
+
+    As printed: p^T F = F p = 0 for an epipole p (either of the two)."""
     P, Q = inst["P"], inst["Q"]
     F = _F(P, Q)
     res = {}
@@ -371,7 +375,6 @@ def _printed_prop_214(inst) -> Outcome:
 @checks("hartley-mundy/proposition-2.1/4", _prop21("4"), "proposition",
         generate=gen_general_pair, default_instances=20, hypothesis=_distinct_centres,
         erratum=Erratum(
-            printed="If p and p' are the two epipoles, then p^T F = F p = 0.",
             corrected="F p = 0 and p'^T F = 0 (p the epipole of image 1, p' that of image 2)",
             errata_id="E63 seed 002 Proposition 2.1 (4) and (6)", kind="typo", printed_check=_printed_prop_214,
             witness=lambda: _witness_pair()))
@@ -404,7 +407,9 @@ def check_prop_2_1_5(inst) -> Outcome:
 
 
 def _printed_prop_216(inst) -> Outcome:
-    """As printed: F = p^T x M, read as p x M = [p]_x M with p the epipole of image 1 (F p = 0), for some M:
+    """F factors as a product F = p^T x M, where M is non-singular.
+
+    As printed: F = p^T x M, read as p x M = [p]_x M with p the epipole of image 1 (F p = 0), for some M:
     [p]_x M = F is solvable iff every column of F is orthogonal to p, i.e. p^T F = 0."""
     P, Q = inst["P"], inst["Q"]
     F = _F(P, Q)
@@ -416,7 +421,6 @@ def _printed_prop_216(inst) -> Outcome:
 @checks("hartley-mundy/proposition-2.1/6", _prop21("6"), "proposition",
         generate=gen_general_pair, default_instances=20, hypothesis=_distinct_centres,
         erratum=Erratum(
-            printed="F factors as a product F = p^T x M, where M is non-singular.",
             corrected="F = p' x M with p' the epipole of the second image (the left kernel of F) and M non-singular",
             errata_id="E63 seed 002 Proposition 2.1 (4) and (6)", kind="typo", printed_check=_printed_prop_216,
             witness=lambda: _witness_pair()))

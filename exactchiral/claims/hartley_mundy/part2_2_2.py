@@ -87,7 +87,9 @@ def gen_realisation_ambiguity(src) -> dict:
 
 
 def _printed_ambiguity(inst) -> Outcome:
-    """As printed: (P'H, PH) is also a realisation of F, i.e. (PH)^T F (P'H) is skew-symmetric."""
+    """This shows that (P, P') and (P'H, PH) are both realizations of the matrix F.
+
+    As printed: (P'H, PH) is also a realisation of F, i.e. (PH)^T F (P'H) is skew-symmetric."""
     P, Q, H = inst["P"], inst["Q"], inst["H"]
     F = _F(P, Q)
     A = (P.matrix @ H).T @ F @ (Q.matrix @ H)
@@ -99,7 +101,6 @@ def _printed_ambiguity(inst) -> Outcome:
 @checks("hartley-mundy/section-2.2.2/realisation-ambiguity", _src("§2:2.2", "after Proposition 2.3"), "text claim",
         generate=gen_realisation_ambiguity, default_instances=15, hypothesis=_distinct_centres,
         erratum=Erratum(
-            printed="This shows that (P, P') and (P'H, PH) are both realizations of the matrix F.",
             corrected="(P, P') and (PH, P'H) are both realisations of F",
             errata_id="E64 seed 002 §2:2.2 (P'H, PH)", kind="typo", printed_check=_printed_ambiguity,
             witness=lambda: _witness_pair(H=identity(4))))
@@ -414,7 +415,10 @@ def _solutions(P, Q, u, u2) -> int:
 
 
 def _printed_unique(inst) -> Outcome:
-    """As printed: the space point x giving rise to a matched pair u <-> u' is uniquely defined (for the
+    """Given a pair of camera matrices P and P' and a pair of matched points u <-> u' it is evident that the space point
+    x that gives rise to the two matching image points is uniquely defined
+
+    As printed: the space point x giving rise to a matched pair u <-> u' is uniquely defined (for the
     realisation ([I | 0], [M' | t']))."""
     R, R2 = Camera(ft.I0), Camera(hstack([inst["M"], inst["t"]]))
     H = ft.relating_homography((inst["P"], inst["Q"]), (R, R2))[0]
@@ -427,8 +431,6 @@ def _printed_unique(inst) -> Outcome:
 @checks("hartley-mundy/section-2.2.3/point-reconstruction", _src("§2:2.3", "point set reconstruction"), "text claim",
         generate=gen_reconstruction_point, default_instances=20, directions={"if": 3, "only_if": 10},
         erratum=Erratum(
-            printed="Given a pair of camera matrices P and P' and a pair of matched points u <-> u' it is evident "
-                    "that the space point x that gives rise to the two matching image points is uniquely defined",
             corrected="x is uniquely defined unless it lies on the baseline (u and u' the epipoles), where every "
                       "point of the baseline gives rise to the same pair; §2:4's triangulation assumes neither u "
                       "nor u' is an epipole",
@@ -511,7 +513,10 @@ def _pipeline(inst) -> dict:
 
 
 def _printed_28(inst) -> Outcome:
-    """As printed: every x_i is computed (determined) up to one collineation."""
+    """Given a set of image correspondences {u_i} <-> {u'_i} sufficient to determine the fundamental matrix, the
+    corresponding object space coordinates {x_i} may be computed up to a collineation of projective 3-space P^3.
+
+    As printed: every x_i is computed (determined) up to one collineation."""
     out = _pipeline(inst)
     ok = all(n == 1 for n in out["dims"]) and all(projectively_equal(x, out["H"] @ X)
                                                   for x, X in zip(out["xs"], inst["points"]))
@@ -522,9 +527,6 @@ def _printed_28(inst) -> Outcome:
 @checks("hartley-mundy/theorem-2.8", _src("§2:2.3", "Theorem 2.8"), "theorem",
         generate=gen_theorem_28, default_instances=10,
         erratum=Erratum(
-            printed="Given a set of image correspondences {u_i} <-> {u'_i} sufficient to determine the fundamental "
-                    "matrix, the corresponding object space coordinates {x_i} may be computed up to a collineation "
-                    "of projective 3-space P^3.",
             corrected="... the x_i not on the baseline (u_i, u'_i not the epipoles) may be computed up to a "
                       "collineation; a point on the baseline is not determined by its images",
             errata_id="E68 seed 002 Theorem 2.8", kind="reading", printed_check=_printed_28,

@@ -83,7 +83,10 @@ def check_rank_of_A(inst) -> Outcome:
 
 
 def _eigen_printed(inst) -> Outcome:
-    """As printed: 'all its eigenvectors are real and positive, or zero'.  Orthonormal eigenvectors of X = A^T A
+    """'the solution to this problem is the unit eigenvector of A^T A corresponding to the smallest eigenvalue of A.
+    Note that since A^T A is positive semi-definite and symmetric, all its eigenvectors are real and positive, or zero.'
+
+    As printed: 'all its eigenvectors are real and positive, or zero'.  Orthonormal eigenvectors of X = A^T A
     that were all entrywise >= 0 (up to sign) would have disjoint supports, so X would be diagonal with distinct
     eigenvalues; the printed statement holds exactly then."""
     A = e8.design_matrix(inst["pairs"])
@@ -106,9 +109,6 @@ def _printed_example() -> dict:
         generate=gen_noisy_scaled, default_instances=10, examples={"pixel-like": _printed_example},
         float_check=lambda inst: float_least_eigenvector(inst),
         erratum=Erratum(
-            printed="'the solution to this problem is the unit eigenvector of A^T A corresponding to the smallest "
-                    "eigenvalue of A. Note that since A^T A is positive semi-definite and symmetric, all its "
-                    "eigenvectors are real and positive, or zero.'",
             corrected="the eigenvector of A^T A for the smallest eigenvalue of A^T A; all the eigenvalues of A^T A "
                       "are real and non-negative (its eigenvectors are real, not positive).",
             errata_id="E70 seed 002 §2:3.1: eigenvectors for eigenvalues", kind="typo",
@@ -391,7 +391,10 @@ def _off_diagonal_after(d8, eps, t) -> fmpq:
 
 
 def _rotation_printed(inst) -> Outcome:
-    """As printed, theta = arctan(2 eps / d8): tan theta = t means eps = t d8 / 2; is the matrix diagonal after V?"""
+    """'In order to restore this matrix to diagonal form we need to multiply left and right by V^T and V, where V is a
+    rotation through an angle theta = arctan(2 eps / d_8)'
+
+    As printed, theta = arctan(2 eps / d8): tan theta = t means eps = t d8 / 2; is the matrix diagonal after V?"""
     d8, t = inst["d8"], inst["t"]
     off = _off_diagonal_after(d8, t * d8 / 2, t)
     return Outcome(off == 0, "" if off == 0 else f"tan theta = {t}, eps = {t * d8 / 2}: off-diagonal (1+t^2) x "
@@ -401,8 +404,6 @@ def _rotation_printed(inst) -> Outcome:
 @checks("hartley-mundy/section-2.3.3/perturbation-rotation", _src(S33, "theta = arctan(2 eps / d_8)"), "text claim",
         generate=gen_rotation_tan, default_instances=20,
         erratum=Erratum(
-            printed="'In order to restore this matrix to diagonal form we need to multiply left and right by V^T and "
-                    "V, where V is a rotation through an angle theta = arctan(2 eps / d_8)'",
             corrected="theta = (1/2) arctan(2 eps / d_8), i.e. tan 2 theta = 2 eps / d_8 (the Jacobi rotation)",
             errata_id="E71 seed 002 §2:3.3: the Jacobi angle is half of arctan(2 eps/d_8)", kind="error",
             printed_check=_rotation_printed, witness={"d8": fmpq(1), "t": fmpq(1, 2)}))

@@ -302,7 +302,11 @@ def _foot_distance_squared(l: Vector, p: Vector) -> fmpq:
 
 
 def _distance_printed(inst) -> Outcome:
-    """As printed: d(u', F u) = u'^T F u / sqrt(lambda^2 + nu^2) (squared, for u' with w' = 1)."""
+    """'Writing F u_i = (lambda, mu, nu)^T, the distance d(u'_i, F u_i) is equal to u'_i^T F u_i / sqrt(lambda^2 +
+    nu^2). Thus, weighting the equation u'_i^T F u_i = 0 by the weight sqrt(lambda^2 + nu^2), where lambda and mu are
+    computed from the current estimate of F, one measures the distance'
+
+    As printed: d(u', F u) = u'^T F u / sqrt(lambda^2 + nu^2) (squared, for u' with w' = 1)."""
     F, u, u2 = inst["F"], inst["u"], inst["u2"]
     l = F @ u
     printed = e8.epipolar_residual(F, u, u2 / u2[2]) ** 2 / (l[0] ** 2 + l[2] ** 2)
@@ -314,10 +318,6 @@ def _distance_printed(inst) -> Outcome:
 @checks("hartley-mundy/section-2.3.6/epipolar-distance", _src(S36, "Iterative Linear: d(u', F u)"), "text claim",
         generate=gen_distance, default_instances=20,
         erratum=Erratum(
-            printed="'Writing F u_i = (lambda, mu, nu)^T, the distance d(u'_i, F u_i) is equal to u'_i^T F u_i / "
-                    "sqrt(lambda^2 + nu^2). Thus, weighting the equation u'_i^T F u_i = 0 by the weight "
-                    "sqrt(lambda^2 + nu^2), where lambda and mu are computed from the current estimate of F, one "
-                    "measures the distance'",
             corrected="d(u'_i, F u_i) = |u'_i^T F u_i| / sqrt(lambda^2 + mu^2), and the weight is "
                       "1 / sqrt(lambda^2 + mu^2) (as the symmetric weight w_i printed next implies)",
             errata_id="E72 seed 002 §2:3.6: the point-line distance divides by sqrt(lambda^2 + mu^2)", kind="typo",

@@ -97,7 +97,11 @@ def _fig26_instance() -> dict:
 
 
 def _fig_2_6_printed(inst) -> Outcome:
-    """As printed: the function of Fig. 2.6 has three local minima."""
+    """Setting f = f' = 1 and F = [[3, -4, -3], [-2, 3, 2], [-3, 4, 3]] gives a function s(t) = t^2/(1+t^2) +
+    (4t+3)^2/((3t+2)^2 + (4t+3)^2) with graph as shown in Fig 2.6. The three minima are clearly shown. (Figure 2.6:
+    Example of a cost function with three minima.)
+
+    As printed: the function of Fig. 2.6 has three local minima."""
     land = tri.landscape(tri.special_cost(*inst["params"]))
     n = land.local_minima
     return Outcome(n == 3, f"the printed s(t) has {n} local minima over the projective line", {"local_minima": n})
@@ -119,9 +123,6 @@ def _fig_2_6_evidence() -> Outcome:
 @checks("hartley-mundy/figure-2.6", _src(S3, "Fig. 2.6 and the text before it"), "figure",
         examples={"printed": _fig26_instance},
         erratum=Erratum(
-            printed="Setting f = f' = 1 and F = [[3, -4, -3], [-2, 3, 2], [-3, 4, 3]] gives a function s(t) = t^2/(1+t^2)"
-                    " + (4t+3)^2/((3t+2)^2 + (4t+3)^2) with graph as shown in Fig 2.6. The three minima are clearly "
-                    "shown. (Figure 2.6: Example of a cost function with three minima.)",
             corrected="This s(t) has two local minima (t ~ -0.74885, s ~ 0.35964; t ~ 0.032634, s ~ 0.69115) and two "
                       "maxima; t = oo is not critical.  Three minima occur, e.g., for (a, b, c, d) = (2, 3, 3, 4), "
                       "F = [[4, -3, -4], [-3, 2, 3], [-4, 3, 4]], f = f' = 1: minima at t = -2 (s = 8/5) and at two "
@@ -302,7 +303,10 @@ def float_trap(inst):
 # =================================================================================================================
 
 def _printed_line_at_infinity(inst) -> Outcome:
-    """As printed: t = oo corresponds to the epipolar line -f u = 1, i.e. the line vector (-f, 0, -1)."""
+    """One should also check the asymptotic value of s(t) as t -> oo to see if the minimum distance occurs when t = oo,
+    corresponding to an epipolar line -fu = 1 in the first image.
+
+    As printed: t = oo corresponds to the epipolar line -f u = 1, i.e. the line vector (-f, 0, -1)."""
     a, b, c, d, f, fp = _params(inst)
     printed = Vector([-f, 0, -1])
     lam_inf = Vector([f, 0, -1])
@@ -320,10 +324,7 @@ def _has_f(inst) -> bool:
 
 @checks("hartley-mundy/section-2.4.3/t-infinity", _src(S3, "after (2.26)"), "text claim",
         generate=gen_normal_form, default_instances=15, hypothesis=_has_f,
-        erratum=Erratum(printed="One should also check the asymptotic value of s(t) as t -> oo to see if the minimum "
-                                "distance occurs when t = oo, corresponding to an epipolar line -fu = 1 in the first "
-                                "image.",
-                        corrected="... corresponding to the epipolar line f u = 1 (the line through the epipole "
+        erratum=Erratum(corrected="... corresponding to the epipolar line f u = 1 (the line through the epipole "
                                   "(1/f, 0) parallel to the v axis), the limit of lambda(t) = (tf, 1, -t).",
                         errata_id="E80 seed 002 §2:4.3", kind="typo",
                         printed_check=_printed_line_at_infinity,

@@ -256,7 +256,10 @@ def _ratios(table: dict) -> dict:
 
 
 def _printed_timing(inst) -> Outcome:
-    """As printed in §2:4.8: Poly and Poly-Abs are slower than the other methods "by a factor of 2 or 3 only", and
+    """Poly, Poly-Abs: 'They are a bit slower that the other methods, but by a factor of 2 or 3 only' (§2:4.8);
+    Iterative-LS: 'about 3 times as fast as the polynomial method'.
+
+    As printed in §2:4.8: Poly and Poly-Abs are slower than the other methods "by a factor of 2 or 3 only", and
     Iterative-LS is "about 3 times as fast as the polynomial method" (read generously: factors in [2, 3.5])."""
     r = _ratios(inst["table"])
     lo, hi = fmpq(2), fmpq(7, 2)
@@ -272,8 +275,6 @@ def _printed_timing(inst) -> Outcome:
 @checks("hartley-mundy/section-2.4.7/timing", _src("§2:4.7, §2:4.8", "the timing table and its discussion"), "table",
         examples={"the printed table": {"table": TIMING_TABLE}},
         erratum=Erratum(
-            printed="Poly, Poly-Abs: 'They are a bit slower that the other methods, but by a factor of 2 or 3 only' "
-                    "(§2:4.8); Iterative-LS: 'about 3 times as fast as the polynomial method'.",
             corrected="By the report's own table Poly is 2.8 (vs Iterative-Eigen) to 7 (vs Linear-LS, Mid-point) times "
                       "slower than the other methods, Poly-Abs 6 to 15 times, and Iterative-LS is 14/3 ~ 4.7 times as "
                       "fast as Poly",

@@ -530,7 +530,9 @@ def _abs_cost(inst) -> tabs.AbsCost:
 
 
 def _printed_abs(inst) -> Outcome:
-    """As printed: the global minimum of s_2 is its least value at the real roots of the octic."""
+    """We evaluate s_2(t) at the roots of this polynomial to find the global minimum of s_2(t).
+
+    As printed: the global minimum of s_2 is its least value at the real roots of the octic."""
     cost = _abs_cost(inst)
     m = tabs.abs_minimum(cost)
     roots = [c for c in m.candidates if c.kind == "root"]
@@ -550,7 +552,6 @@ def _printed_abs(inst) -> Outcome:
 @checks("hartley-mundy/section-2.4.4/poly-abs-algorithm", _src(S4, "Poly-Abs, last sentence"), "algorithm",
         generate=gen_abs, default_instances=14,
         erratum=Erratum(
-            printed="We evaluate s_2(t) at the roots of this polynomial to find the global minimum of s_2(t).",
             corrected="Evaluate s_2 at the real roots of the degree-8 polynomial, at t = 0 and t = -d/c (where s_2 is "
                       "not differentiable) and at t = oo; the least of these is the global minimum (it is usually at "
                       "t = 0 or t = -d/c)",

@@ -87,7 +87,9 @@ def gen_six_two_views(src) -> dict:
 
 
 def printed_3_15(inst) -> Outcome:
-    """As printed: I_1(l12, l45, l13, l46) (by (3.4)) equals |l12 l45||l13 l46| / (|l12 l46||l13 l45|)."""
+    """I_1(l12, l45, l13, l46) = |l12 l45||l13 l46| / (|l12 l46||l13 l45|) (3.15)
+
+    As printed: I_1(l12, l45, l13, l46) (by (3.4)) equals |l12 l45||l13 l46| / (|l12 l46||l13 l45|)."""
     lhs, rhs = da.printed_I1_315(inst["points"]), da.six_point_ratio_315(inst["points"])
     ok = lhs is not None and lhs == rhs
     return Outcome(ok, "" if ok else f"I_1(l12, l45, l13, l46) = {lhs} (denominator |l12 l13||l45 l46| = 0) while "
@@ -97,7 +99,6 @@ def printed_3_15(inst) -> Outcome:
 @checks("hartley-mundy/equation-3.15", _src("(3.15)"), "text claim",
         generate=gen_six_two_views, default_instances=10,
         erratum=Erratum(
-            printed="I_1(l12, l45, l13, l46) = |l12 l45||l13 l46| / (|l12 l46||l13 l45|) (3.15)",
             corrected="The ratio is I_2(l12, l45, l13, l46) of (3.5) (= I_1(l12, l45, l46, l13)); I_1 with the printed "
                       "argument order has the denominator |l12 l13||l45 l46| = 0.  The ratio is invariant and equals "
                       "b/c for the sixth point's frame coordinates (a : b : c : d).",

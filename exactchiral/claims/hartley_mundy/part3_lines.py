@@ -256,7 +256,10 @@ def _star(meet) -> bool:
 
 
 def printed_degenerate(inst) -> Outcome:
-    """As printed: I = 0 iff three of the lines lie in a plane or one line meets the other three."""
+    """If all three components of I vanish ... there are two essentially different configurations: 1. Three of the lines
+    lie in a plane. 2. One of the lines meets all the other three.
+
+    As printed: I = 0 iff three of the lines lie in a plane or one line meets the other three."""
     ls = inst["lines"]
     meet = set(fl.meeting_pairs(ls))
     coplanar, _ = _triples(ls, meet)
@@ -277,8 +280,6 @@ def _concurrent_witness() -> dict:
 @checks("hartley-mundy/section-3.1.2/degenerate-cases", _src("Degenerate Cases"), "text claim",
         generate=gen_patterns, default_instances=21, directions={"if": 6, "only_if": 6},
         erratum=Erratum(
-            printed="If all three components of I vanish ... there are two essentially different configurations: "
-                    "1. Three of the lines lie in a plane. 2. One of the lines meets all the other three.",
             corrected="I = 0 iff the pairs of meeting lines contain a triangle or a star: three lines in a plane, "
                       "three lines through one point (the dual of case 1, missing), or one line meeting the other "
                       "three.",

@@ -304,7 +304,9 @@ def _footnote_state(pts) -> dict:
 
 
 def printed_footnote_5(inst) -> Outcome:
-    """As printed: with three collinear points, both the frame definition and the pencil definition (base points
+    """Both these definitions of invariants fail if three of the points happen to be collinear
+
+    As printed: with three collinear points, both the frame definition and the pencil definition (base points
     x_0, x_1 = points 1, 2) fail."""
     st = _footnote_state(inst["points"])
     both = st["frame_failure"] is not None and st["pencil_12"] is None
@@ -323,7 +325,6 @@ def _footnote_witness() -> dict:
 @checks("hartley-mundy/footnote-5", Source("002", S, "footnote 5"), "remark",
         generate=gen_collinear, default_instances=15,
         erratum=Erratum(
-            printed="Both these definitions of invariants fail if three of the points happen to be collinear",
             corrected="The frame definition fails iff four of the first five points are coplanar (in particular "
                       "when three of them are collinear); the pencil about x_i x_j is 0/0 when another point lies on "
                       "the line x_i x_j.  A collinear triple elsewhere (e.g. the last three points) spoils neither; "

@@ -128,7 +128,9 @@ def check_318(inst) -> Outcome:
 # --- table (3.19) ---------------------------------------------------------------------------------------------------
 
 def printed_319(inst) -> Outcome:
-    """As printed: the only bad entry of the table is (4, 4)."""
+    """The only bad entry in this matrix is in the position (4, 4).
+
+    As printed: the only bad entry of the table is (4, 4)."""
     bad = bad_diagonal(table(inst["table"]))
     ok = bad == [(4, 4)]
     T = table(inst["table"])
@@ -139,7 +141,6 @@ def printed_319(inst) -> Outcome:
 @checks("hartley-mundy/table-3.19", Source("002", "§3:4.3", "table (3.19)"), "table",
         examples={"printed table": {"table": TABLE_3_19}},
         erratum=Erratum(
-            printed="The only bad entry in this matrix is in the position (4, 4).",
             corrected="As printed the table has two bad diagonal entries: (4, 4) = 0.890303 (explained by the three "
                       "coplanar lines) and (3, 3) = 0.229193, which exceeds (3, 1) = 0.0619738 and (4, 3) = 0.182331, "
                       "so S_3 would be matched with S_1; the text does not mention it (it cannot be resolved without "

@@ -365,7 +365,10 @@ def gen_3_13(src) -> dict:
 
 
 def printed_3_13(inst) -> Outcome:
-    """(3.13) as printed: I ∝ (alpha beta, 1, 1 + alpha beta - alpha - beta), alpha and beta being what the
+    """I = (alpha beta, 1, 1 + alpha beta - alpha - beta) (3.13) for a_1 = (0,0,alpha,1), a_2 = (0,0,0,1), a_3 =
+    (0,0,1,1), a_4 = (0,0,1,0), b_1 = (beta,1,0,0), b_3 = (1,1,0,0), b_4 = (1,0,0,0)
+
+    (3.13) as printed: I ∝ (alpha beta, 1, 1 + alpha beta - alpha - beta), alpha and beta being what the
     printed coordinates make them (the parameter of l_1 ∩ tau when l_2, l_3, l_4 ∩ tau are 0, 1, infinity)."""
     I = fl.invariant_vector(inst["lines"])
     T = _T(inst)
@@ -385,9 +388,6 @@ def printed_3_13(inst) -> Outcome:
         generate=gen_3_13, default_instances=16,
         float_check=lambda inst: float_3_13(inst),
         erratum=Erratum(
-            printed="I = (alpha beta, 1, 1 + alpha beta - alpha - beta) (3.13) for a_1 = (0,0,alpha,1), "
-                    "a_2 = (0,0,0,1), a_3 = (0,0,1,1), a_4 = (0,0,1,0), b_1 = (beta,1,0,0), b_3 = (1,1,0,0), "
-                    "b_4 = (1,0,0,0)",
             corrected="For the printed points (b_2 = (0,1,0,0)) I = (alpha beta, (alpha-1)(beta-1), 1), the printed "
                       "value with components 2 and 3 swapped.  With alpha, beta the cross ratios "
                       "cr(l_1∩tau, l_2∩tau; l_3∩tau, l_4∩tau) = [12][34]/([13][24]) of the pattern of I_1 (the printed "

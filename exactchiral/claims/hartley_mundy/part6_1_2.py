@@ -328,7 +328,10 @@ def check_known_pp(inst) -> Outcome:
 
 
 def printed_known_pp(inst) -> Outcome:
-    """As printed: C = diag(k_u^{-2}, k_v^{-2}, 1) satisfies Kruppa's equations."""
+    """K = diag(k_u, k_v, 1). In this case, C = diag(k_u^{-2}, k_v^{-2}, 1) and the kruppa equations (6.4) are quadratic
+    in the variables k_u^{-2} and k_v^{-2}
+
+    As printed: C = diag(k_u^{-2}, k_v^{-2}, 1) satisfies Kruppa's equations."""
     ku, kv = inst["ku"], inst["kv"]
     C = Matrix([[1 / ku ** 2, 0, 0], [0, 1 / kv ** 2, 0], [0, 0, 1]])
     res = kr.kruppa_residuals(inst["F"], C)
@@ -350,8 +353,6 @@ checks("hartley-mundy/section-6.2.1/known-principal-point", _src("§6:2.1", "cam
        "1) and Kruppa's equations are two quadratics in k_u^2, k_v^2 with at most four common solutions.",
        generate=gen_known_pp, default_instances=10, hypothesis=_pp_generic,
        erratum=Erratum(
-           printed="K = diag(k_u, k_v, 1). In this case, C = diag(k_u^{-2}, k_v^{-2}, 1) and the kruppa equations "
-                   "(6.4) are quadratic in the variables k_u^{-2} and k_v^{-2}",
            corrected="C = K K^T = diag(k_u^2, k_v^2, 1) (the DIAC; diag(k_u^{-2}, k_v^{-2}, 1) is the IAC), and the "
                      "equations are quadratic in k_u^2 and k_v^2",
            errata_id="E100 seed 002 §6:2.1", kind="typo", printed_check=printed_known_pp,

@@ -456,7 +456,10 @@ def gen_square_hrx(src) -> dict:
 
 
 def printed_square(inst) -> Outcome:
-    """As printed: some positive root alpha^2 of alpha^4 (k11^2 r31^2) + alpha^2 (k11^2 (1 - r31^2) - k22^2 (1 - r11^2))
+    """Squaring both sides of this equation leads to a quadratic equation in alpha^2: alpha^4 (k11^2 r31^2) + alpha^2
+    (k11^2 (1 - r31^2) - k22^2 (1 - r11^2)) - k22^2 r11^2 = 0
+
+    As printed: some positive root alpha^2 of alpha^4 (k11^2 r31^2) + alpha^2 (k11^2 (1 - r31^2) - k22^2 (1 - r11^2))
     - k22^2 r11^2 = 0 gives K K'' with k_u = k_v, i.e. is a root of the squared condition k11^2 alpha^2 A =
     k22^2 B^2.  Tested exactly: the two quadratics share a root iff their resultant is 0."""
     K, R = inst["K0"], inst["R0"]
@@ -506,8 +509,6 @@ checks("hartley-mundy/section-6.6.9/square-pixels", _src("§6:6.9", "square pixe
        "in alpha^2 (two solutions possible; the one with the smaller skew is chosen).",
        generate=gen_square_hrx, default_instances=15,
        erratum=Erratum(
-           printed="Squaring both sides of this equation leads to a quadratic equation in alpha^2: alpha^4 (k11^2 r31^2) "
-                   "+ alpha^2 (k11^2 (1 - r31^2) - k22^2 (1 - r11^2)) - k22^2 r11^2 = 0",
            corrected="alpha^4 (k11^2 r31^2 - k22^2 (1 - r11^2)^2) + alpha^2 (k11^2 (1 - r31^2) - 2 k22^2 r11^2 "
                      "(1 - r11^2)) - k22^2 r11^4 = 0 (the square of k11 alpha sqrt(A) = k22 B is k11^2 alpha^2 A = "
                      "k22^2 B^2; the printed quadratic is k11^2 alpha^2 A = k22^2 B)",

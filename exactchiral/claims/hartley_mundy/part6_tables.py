@@ -388,7 +388,9 @@ def _float_6_10(inst) -> Outcome:
 
 
 def printed_table_6_10(inst) -> Outcome:
-    """As printed, the caption: the 19.29-degree rotation is about the x axis.  A rotation about x moves the image
+    """Table 6.10 caption: 'The rotation was 19.29 degrees about the x axis.'
+
+    As printed, the caption: the 19.29-degree rotation is about the x axis.  A rotation about x moves the image
     vertically; half the image *height* (230 pixels of 460) at k = 1000 is atan(0.23) = 12.95 degrees, while
     19.29 = atan(350 / 1000) is half the *width*, the side-by-side (y-axis) pan of the text."""
     half_height = _degrees(arb(fmpq(230, 1000)).atan())
@@ -403,8 +405,7 @@ checks("hartley-mundy/table-6.10", _src("§6:6.11", "Table 6.10"), "table",
        "and 5 pixels in the principal point at 0.5 pixels of noise, progressively worse with more; LM with zero skew "
        "is not significantly better except for the skew (reproduced in distribution).",
        examples={"seeded run": {"seed": 610}},
-       erratum=Erratum(printed="Table 6.10 caption: 'The rotation was 19.29 degrees about the x axis.'",
-                       corrected="about the y axis (the text: two images overlapping by 50% side-by-side, 19.29 "
+       erratum=Erratum(corrected="about the y axis (the text: two images overlapping by 50% side-by-side, 19.29 "
                                  "degrees = half the image width)",
                        errata_id="E103 seed 002 Table 6.10", kind="typo", printed_check=printed_table_6_10,
                        witness={"seed": 610}))(check_table_6_10)
@@ -435,7 +436,10 @@ def _float_6_11(inst) -> Outcome:
 
 
 def printed_table_6_11(inst) -> Outcome:
-    """As printed: a 10-degree rotation about one axis then 90 degrees about the z axis is a rotation through 90.63
+    """Table 6.11 caption: 'The rotation angle is 10 degrees about the x-axis and 90 degrees about the z axis, for a
+    combined rotation of 90.63 degrees.'
+
+    As printed: a 10-degree rotation about one axis then 90 degrees about the z axis is a rotation through 90.63
     degrees.  Exactly: the trace of R_z(90) R_y(10) (or R_x(10)) is cos 10 degrees, so the angle is
     acos((cos 10 - 1) / 2), enclosed rigorously (arb)."""
     c = (arb.pi() * fmpq(10, 180)).cos()
@@ -449,9 +453,7 @@ checks("hartley-mundy/table-6.11", _src("§6:6.11", "Table 6.11"), "table",
        "ratio k_u / k_v computed very exactly because of the rotation about the principal axis (reproduced in "
        "distribution).",
        examples={"seeded run": {"seed": 611}},
-       erratum=Erratum(printed="Table 6.11 caption: 'The rotation angle is 10 degrees about the x-axis and 90 degrees "
-                               "about the z axis, for a combined rotation of 90.63 degrees.'",
-                       corrected="a combined rotation of 90.44 degrees (acos((cos 10 - 1) / 2)); 90.63 degrees would "
+       erratum=Erratum(corrected="a combined rotation of 90.44 degrees (acos((cos 10 - 1) / 2)); 90.63 degrees would "
                                  "need a 12.0-degree pan",
                        errata_id="E102 seed 002 Table 6.11", kind="error", printed_check=printed_table_6_11,
                        witness={"seed": 611}))(check_table_6_11)
@@ -555,7 +557,10 @@ def check_table_6_12(inst) -> Outcome:
 
 
 def printed_table_6_12(inst) -> Outcome:
-    """As printed: "the principal point is accurate within 30 pixels" (for the pairs, against row 1)."""
+    """'In general, magnification is accurate within 10%, usually much less, and the principal point is accurate within
+    30 pixels.'
+
+    As printed: "the principal point is accurate within 30 pixels" (for the pairs, against row 1)."""
     rows = _t612(inst["rows"])
     ref = rows[0]
     d2 = [(r["images"], r["constraint"], (r["p_u"] - ref["p_u"]) ** 2 + (r["p_v"] - ref["p_v"]) ** 2) for r in rows[1:]]
@@ -568,9 +573,7 @@ checks("hartley-mundy/table-6.12", _src("§6:6.11", "Table 6.12"), "table",
        "panning rotations does best, and the pair related mainly by a rotation about the principal axis is inferior "
        "(internal consistency; the images are not available).",
        examples={"printed": {"rows": TABLE_6_12}},
-       erratum=Erratum(printed="'In general, magnification is accurate within 10%, usually much less, and the "
-                               "principal point is accurate within 30 pixels.'",
-                       corrected="the principal point is within 30 pixels for two of the four panning pairs only: "
+       erratum=Erratum(corrected="the principal point is within 30 pixels for two of the four panning pairs only: "
                                  "(2,3) is 91 pixels and (4,5) 31 pixels from the five-image calibration",
                        errata_id="E104 seed 002 Table 6.12", kind="error", printed_check=printed_table_6_12,
                        witness={"rows": TABLE_6_12}))(check_table_6_12)

@@ -200,7 +200,10 @@ def _prediction(inst):
 
 
 def printed_prediction(inst) -> Outcome:
-    """As printed: 'x^{A_3} could be predicted as the intersection of the epipolar lines of x^{A_1} and x^{A_2} in
+    """Similarly, x^{A_3} could be predicted as the intersection of the epipolar lines of x^{A_1} and x^{A_2} in
+    P^{A_3}.  This intersection always exists, ...
+
+    As printed: 'x^{A_3} could be predicted as the intersection of the epipolar lines of x^{A_1} and x^{A_2} in
     P^{A_3}.  This intersection always exists' - ok iff the two epipolar lines are two distinct lines (their cross
     product, the intersection point, is not 0)."""
     _, m1, m2, p = _prediction(inst)
@@ -227,8 +230,6 @@ def witness_prediction() -> dict:
               generate=gen_prediction, hypothesis=_generic_triple, default_instances=28,
               directions={"if": 6, "only_if": 6},
               erratum=Erratum(
-                  printed="Similarly, x^{A_3} could be predicted as the intersection of the epipolar lines of x^{A_1} "
-                          "and x^{A_2} in P^{A_3}.  This intersection always exists, ...",
                   corrected="The intersection exists unless the two epipolar lines coincide or one is undefined: "
                             "exactly when x^{A_1} is the epipole e_3^{A_1}, x^{A_2} is the epipole e_3^{A_2}, or both "
                             "points lie on their trifocal lines (the images of the plane of the three centres: both "

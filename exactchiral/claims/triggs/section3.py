@@ -67,7 +67,10 @@ def _proportional(a: Vector, b: Vector) -> bool:
 
 
 def printed_epipolar(inst) -> Outcome:
-    """As printed: the test pair corresponds iff F_{AA'} x^A x^{A'} = 0."""
+    """Two image points correspond in the sense that they could be the projections of a single world point if and only
+    if each lies on the epipolar line of the other: F_{AA'} x^A x^{A'} = 0
+
+    As printed: the test pair corresponds iff F_{AA'} x^A x^{A'} = 0."""
     cams, (x, xp) = inst["cameras"], inst["pair"]
     F, _, _ = _epipolar_data(cams)
     return iff(_correspond(cams, x, xp), x.dot(F @ xp) == 0, "corresponds vs F x x' = 0",
@@ -82,9 +85,6 @@ EPIPOLE_WITNESS = {"cameras": GOLDEN[:2], "kind": "golden (catalogue X1)", "X": 
 @checks_under("triggs/section-3/epipolar-geometry", _src("§3", "C1"), "text claim",
               generate=gen_pair, hypothesis=distinct_centres, default_instances=12, directions={"if": 3, "only_if": 3},
               erratum=Erratum(
-                  printed="Two image points correspond in the sense that they could be the projections of a single "
-                          "world point if and only if each lies on the epipolar line of the other: F_{AA'} x^A x^{A'} "
-                          "= 0",
                   corrected="the 'if' needs the points not to be epipoles (or both to be): x = e^A satisfies F x x' = "
                             "0 for every x', but only x' = e^{A'} corresponds to it (its ray is the baseline; the "
                             "centre it meets projects to nothing in its own image, a lower stratum of FP^alpha, §4)",

@@ -231,7 +231,9 @@ def _parallel_candidates(cands: dict, X) -> tuple:
 
 
 def printed_minimal(inst) -> Outcome:
-    """As printed (last factor eps_{A3B3C3} x^{A3} P_d^{C2}, read literally): at the match of the instance some
+    """x^a ~ (eps_{A1B1C1} x^{A1} P_b^{C1})(eps_{A2B2C2} x^{A2} P_c^{C2})(eps_{A3B3C3} x^{A3} P_d^{C2}) eps^{abcd}
+
+    As printed (last factor eps_{A3B3C3} x^{A3} P_d^{C2}, read literally): at the match of the instance some
     three-view candidate is nonzero and every nonzero one is parallel to X.  Read literally the formula never
     involves image 3's camera and contracts the symmetric sum_{C2} (eps x_2)_{B2 C2} P^{C2}_c P^{C2}_d with
     eps^{abcd}."""
@@ -249,8 +251,6 @@ MINIMAL_WITNESS = {"cameras": GOLDEN, "X": Vector([1, 2, -1, 3]), "kind": "golde
 @checks("triggs/section-8/minimal-reconstruction", _src("§8, Note 3", "C37, C38, D23"), "text claim",
         generate=gen_minimal, default_instances=6,
         erratum=Erratum(
-            printed="x^a ~ (eps_{A1B1C1} x^{A1} P_b^{C1})(eps_{A2B2C2} x^{A2} P_c^{C2})(eps_{A3B3C3} x^{A3} "
-                    "P_d^{C2}) eps^{abcd}",
             corrected="the last factor is eps_{A3B3C3} x^{A3} P_d^{C3} (a constraint plane of image 3)",
             errata_id="E21 seed 001 §8: the three-view minimal reconstruction's last factor", kind="typo",
             printed_check=printed_minimal, witness=MINIMAL_WITNESS))
@@ -334,7 +334,9 @@ def gen_3d2d_lines(src):
 
 
 def printed_3d2d_lines(inst) -> Outcome:
-    """As printed: for the instance's image line each form's four equations have rank 2 (only two linearly
+    """Each form contains four bilinear equations, only two of which are linearly independent for any given image line.
+
+    As printed: for the instance's image line each form's four equations have rank 2 (only two linearly
     independent) as linear forms in the line coordinates l^{ab} / l_{ab}."""
     f = _line_forms(inst["P"], inst["l"])
     r1, r2 = f["contravariant"].rank(), f["covariant"].rank()
@@ -361,8 +363,6 @@ def evidence_3d2d_lines() -> Outcome:
 @checks("triggs/section-7.8/line-equation-count", _src("§7.8", "D22, N23"), "text claim",
         generate=gen_3d2d_lines, default_instances=10,
         erratum=Erratum(
-            printed="Each form contains four bilinear equations, only two of which are linearly independent for any "
-                    "given image line.",
             corrected="For a given image line the four equations have rank 3 as linear forms in the Plücker "
                       "coordinates (they say that the line lies in the plane l_A P^A_a); they impose two independent "
                       "conditions on a line (rank 2 on the tangent space of the Klein quadric), and for a given world "

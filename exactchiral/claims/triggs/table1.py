@@ -183,7 +183,9 @@ def _trace(t, e):
 
 
 def printed_trace(inst) -> Outcome:
-    """As printed: F_{A2A3} G_{A1}^{A2A3} = 2 F_{A1A2} e_3^{A2} with the stated e (the printed label
+    """F_{A2A3} G_{A1}^{A2A3} = 2 F_{A1A2} e_3^{A2} follows from tracing [112, 22233] (e as in §7.9)
+
+    As printed: F_{A2A3} G_{A1}^{A2A3} = 2 F_{A1A2} e_3^{A2} with the stated e (the printed label
     [112, 22233] is T11, whose free indices A1 A3 (lower) and A2 (upper) have no image-2 lower index to trace)."""
     t, how = _tensors(inst["cameras"])
     return residual_outcome("the printed trace identity", _trace(t, t.e),
@@ -192,7 +194,6 @@ def printed_trace(inst) -> Outcome:
 
 @checks("triggs/section-9/trace-identity", _src("§9 text", "C41"), "text claim",
         generate=gen_triple, default_instances=10, erratum=Erratum(
-            printed="F_{A2A3} G_{A1}^{A2A3} = 2 F_{A1A2} e_3^{A2} follows from tracing [112, 22233] (e as in §7.9)",
             corrected="F_{A2A3} G_{A1}^{A2A3} = 2 F_{A1A2} hat e_3^{A2} = -2 F_{A1A2} e_3^{A2}: the trace B2 = A2 "
                       "of T12 [112, 22333]",
             errata_id=ERRATUM_SIGN, kind="error", printed_check=printed_trace, witness=GOLDEN_RIG))
@@ -268,7 +269,10 @@ def _generic_rig(inst) -> bool:
 
 
 def printed_linear_G(inst) -> Outcome:
-    """As printed: F_12, F_13 and the epipoles (no F_23) determine G through [112, 11333] and [112, 22333]: the 54
+    """G_{A1}^{A2A3} follows linearly from F_{A1A2}, F_{A1A3} and the corresponding epipoles e_1^{A2}, e_3^{A1} and
+    e_3^{A2} by applying [112, 11333] and [112, 22333]
+
+    As printed: F_12, F_13 and the epipoles (no F_23) determine G through [112, 11333] and [112, 22333]: the 54
     equations have rank 27 in the G entries (with F_23 absent T12 contains no G at all; its G coefficients are
     exactly the entries of F_{A2A3})."""
     t, _ = _tensors(inst["cameras"])
@@ -280,8 +284,6 @@ def printed_linear_G(inst) -> Outcome:
 @checks_under("triggs/section-9/G-from-F-and-epipoles", _src("§9 text", "C43"), "text claim",
               generate=lambda src: rig(src, 3, "generic"), hypothesis=_generic_rig, default_instances=6,
               erratum=Erratum(
-                  printed="G_{A1}^{A2A3} follows linearly from F_{A1A2}, F_{A1A3} and the corresponding epipoles "
-                          "e_1^{A2}, e_3^{A1} and e_3^{A2} by applying [112, 11333] and [112, 22333]",
                   corrected="the relation [112, 22333] (T12) has F_{A2A3} as the coefficients of G, so the inputs are "
                             "F_12, F_13, F_23 and hat e_3^{A1}, hat e_1^{A2}, hat e_3^{A2}; the 54 equations then have "
                             "rank 27 and determine G",

@@ -126,7 +126,10 @@ def strong_typo_evidence() -> Outcome:
 
 
 def printed_strong(inst) -> Outcome:
-    """As printed: on the instance's weak realization, "chi(x_i; P) > 0 and chi(x_i; P) > 0 for all i ... implies
+    """A strong realization is a weak realization with 'chi(x_i; P) > 0 and chi(x_i; P) > 0 for all i. This condition
+    implies that the points and the camera centres are at finite points.'
+
+    As printed: on the instance's weak realization, "chi(x_i; P) > 0 and chi(x_i; P) > 0 for all i ... implies
     that the points and the camera centres are at finite points" (ok iff the printed condition fails there, or the
     points and both centres are finite)."""
     P, P2, xs = inst["P"], inst["P2"], inst["xs"]
@@ -152,8 +155,6 @@ def strong_typo_witness() -> dict:
         _src(S44, "epipolar configuration, weak/strong realization"), "definition",
         generate=gen_two_view, float_check=float_sign_condition, default_instances=25,
         directions={"if": 6, "only_if": 6}, erratum=Erratum(
-            printed="A strong realization is a weak realization with 'chi(x_i; P) > 0 and chi(x_i; P) > 0 for all i. "
-                    "This condition implies that the points and the camera centres are at finite points.'",
             corrected="chi(x_i; P) > 0 and chi(x_i; P') > 0 for all i (then the points and both centres are finite).",
             errata_id="E22 seed 002 §4:4: strong realization printed with chi(x_i; P) twice", kind="typo",
             printed_check=printed_strong, witness=strong_typo_witness, evidence=strong_typo_evidence))

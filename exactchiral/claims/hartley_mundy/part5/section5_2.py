@@ -124,7 +124,9 @@ def _rebuilt(inst, a4, b4, rational=False):
 
 
 def printed_512(inst) -> Outcome:
-    """As printed: (5.12) with the epipoles found as common perpendiculars, at the instance's scales k a_4,
+    """(5.12) as printed, with a_4, b_4 'found as common perpendiculars' (no scale fixed).
+
+    As printed: (5.12) with the epipoles found as common perpendiculars, at the instance's scales k a_4,
     k' b_4 (no normalisation stated), retrieves cameras whose tensor is T (up to scale)."""
     k, kp = inst["scales"]
     T, T2 = _rebuilt(inst, inst["a4"] * k, inst["b4"] * kp)
@@ -143,7 +145,6 @@ def witness_512() -> dict:
 @checks("hartley-mundy/equation-5.12", _src("§5:2.6", "(5.12) closed form"), "text claim",
         generate=gen_512, default_instances=10,
         erratum=Erratum(
-            printed="(5.12) as printed, with a_4, b_4 'found as common perpendiculars' (no scale fixed).",
             corrected="(5.12) holds when |a_4| = |b_4| = 1 (the unit vectors an SVD returns); for other scales divide "
                       "the a_4 a_4^T term and b_j by |a_4|^2 and a_j by |b_4|^2.",
             errata_id="E6 seed 002 (5.12): unstated normalisation |a_4| = |b_4| = 1", kind="reading",
@@ -214,7 +215,9 @@ def _has_estimate(inst) -> bool:
 
 
 def printed_5_7(inst) -> Outcome:
-    """(5.7) as printed, as the equations t (u'^j a^j_4 - u'^i a^j_4) = u^k (u'^i a^j_k - u'^j a^i_k) for the
+    """t = u^k (u'^i a^j_k - u'^j a^i_k) / (u'^j a^j_4 - u'^i a^j_4)   (5.7)
+
+    (5.7) as printed, as the equations t (u'^j a^j_4 - u'^i a^j_4) = u^k (u'^i a^j_k - u'^j a^i_k) for the
     three pairs i < j: ok iff the instance's true t satisfies all three."""
     B, u, u1, t = inst["B"], inst["u"], inst["u1"], inst["t"]
     bad = []
@@ -243,7 +246,6 @@ def evidence_5_7() -> Outcome:
 @checks_under("hartley-mundy/equation-5.7", _src("§5:2.4", "(5.7)"), "text claim",
               generate=gen_5_7, hypothesis=_has_estimate, default_instances=30,
               erratum=Erratum(
-                  printed="t = u^k (u'^i a^j_k - u'^j a^i_k) / (u'^j a^j_4 - u'^i a^j_4)   (5.7)",
                   corrected="t = u^k (u'^i a^j_k - u'^j a^i_k) / (u'^j a^i_4 - u'^i a^j_4), as in the display after "
                             "(5.7); a pair whose denominator vanishes gives no estimate (its equation is 0 = 0)",
                   errata_id="E51 seed 002 (5.7): the denominator of t", kind="typo", printed_check=printed_5_7,
@@ -281,7 +283,9 @@ def check_5_7(inst) -> Outcome:
 # ---------------------------------------------------------------------------------------------------------------
 
 def printed_projection(inst) -> Outcome:
-    """The display before (5.7) as printed, u'^i ~ a^i_k u^k + a^i_4 u^k: its second term read with the repeated
+    """u'^i ~ a^i_k u^k + a^i_4 u^k   (the display before (5.7))
+
+    The display before (5.7) as printed, u'^i ~ a^i_k u^k + a^i_4 u^k: its second term read with the repeated
     index k summed as in the first (the only way the printed expression is a 3-vector), i.e. u' ~ M' (u; sum_k u^k);
     ok iff that is proportional to the instance's u'."""
     B, u, u1 = inst["B"], inst["u"], inst["u1"]
@@ -298,7 +302,6 @@ def printed_projection(inst) -> Outcome:
               "text claim",
               generate=gen_5_7, hypothesis=_seen, default_instances=20,
               erratum=Erratum(
-                  printed="u'^i ~ a^i_k u^k + a^i_4 u^k   (the display before (5.7))",
                   corrected="u'^i ~ a^i_k u^k + a^i_4 t, as the next display (u'^i (a^j_k u^k + a^j_4 t) = u'^j (a^i_k "
                             "u^k + a^i_4 t)) and x = (u; t) require",
                   errata_id="E140 seed 002 §5:2.4: the display before (5.7) has a^i_4 u^k for a^i_4 t", kind="typo",

@@ -91,7 +91,9 @@ def _probe_lines(fit) -> list:
 
 
 def printed_pd(inst) -> Outcome:
-    """As printed: 'The matrix E = sum_i u_i u_i^T is positive-definite and symmetric' - Sylvester's criterion on the
+    """The matrix E = (sum_i u_i u_i^T) is positive-definite and symmetric.
+
+    As printed: 'The matrix E = sum_i u_i u_i^T is positive-definite and symmetric' - Sylvester's criterion on the
     instance's E (exact)."""
     E = scatter_matrix(inst["points"])
     ok = E == E.T and is_positive_definite(E)
@@ -130,7 +132,6 @@ def float_line_fit(inst):
               generate=gen_points, hypothesis=_unique_line, default_instances=24,
               float_check=float_line_fit,
               erratum=Erratum(
-                  printed="The matrix E = (sum_i u_i u_i^T) is positive-definite and symmetric.",
                   corrected="E is symmetric and positive semi-definite; it is positive definite iff the points are "
                             "not all collinear (exactly collinear points, the noise-free case, give det E = 0 and "
                             "xi_0 = 0).  The rest of §5:2.10 holds for every point set with a unique best line.",

@@ -75,7 +75,9 @@ def _same_relation(r: Vector, s: Vector) -> bool:
 
 
 def printed_510_interchange(inst) -> Outcome:
-    """As printed: 'we get the same relation by interchanging i and l, or l and m' - ok iff at the instance's
+    """Since we get the same relation by interchanging i and l, or l and m, we may assume that i < j and l < m.
+
+    As printed: 'we get the same relation by interchanging i and l, or l and m' - ok iff at the instance's
     triple every equation (5.10) with i != j, l != m is the same relation (proportional, as a linear form in T) as
     the one with i and l interchanged, wherever that one is also admissible (l != j, i != m) and both are nonzero."""
     u, u1, u2 = inst["other"]
@@ -105,8 +107,6 @@ def witness_510():
 @checks("hartley-mundy/equation-5.10", _src("§5:2.4", "(5.10)"), "text claim",
         generate=gen_point_kinds, default_instances=20,
         erratum=Erratum(
-            printed="Since we get the same relation by interchanging i and l, or l and m, we may assume that i < j and "
-                    "l < m.",
             corrected="Interchanging i and j, or l and m, negates the relation (the same relation), so we may assume "
                       "i < j and l < m; interchanging i and l gives a different relation.",
             errata_id="E120 seed 002 (5.10): interchanging i and j, not i and l", kind="typo",

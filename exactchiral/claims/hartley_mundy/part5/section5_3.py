@@ -301,7 +301,9 @@ def gen_prop_5_5_six(src):
 
 
 def printed_prop_5_5_six(inst) -> Outcome:
-    """As printed: n = 6 correspondences give 16n - C(n, 2) = 81 independent equations (rank 81), enough to solve
+    """For n = 6 points, 16n - C(n, 2) = 81, and we have enough equations to solve for the 81 entries of Q^{pqrs}.
+
+    As printed: n = 6 correspondences give 16n - C(n, 2) = 81 independent equations (rank 81), enough to solve
     for the 81 entries of Q."""
     D = design_quadrifocal(inst["exact"][:6])
     return Outcome(D.rank() == 16 * 6 - comb(6, 2), f"6 exact correspondences give rank {D.rank()}, the formula "
@@ -317,8 +319,6 @@ def witness_prop_5_5_six() -> dict:
 @checks_under("hartley-mundy/proposition-5.5/six-points", _src("§5:3.4", "text after Proposition 5.5"), "text claim",
               generate=gen_prop_5_5_six, hypothesis=generic_rig, default_instances=2, weight=0.2,
               erratum=Erratum(
-                  printed="For n = 6 points, 16n - C(n, 2) = 81, and we have enough equations to solve for the 81 "
-                          "entries of Q^{pqrs}.",
                   corrected="For n >= 6 exact correspondences the rank is 80 = 81 - 1 (Q spans the null space), so 6 "
                             "points determine Q up to scale; the count 16n - C(n, 2) is not the rank beyond n = 5 (it "
                             "is 81 only for inconsistent, e.g. noisy, image points).",

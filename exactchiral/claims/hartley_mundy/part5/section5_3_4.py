@@ -172,7 +172,11 @@ def _four(u: Vector, H1: Matrix, H2: Matrix) -> Matrix:
 
 
 def printed_householder(inst) -> Outcome:
-    """As printed, on the instance's (unnormalised) points: step 1 needs an orthogonal h' with u'^T h' = e_3^T (and h''
+    """1. Find Householder matrix h'_{qx} and h''_{ry} such that u'^q h'_{qx} = delta_{3x} and u''^r h'_{ry} =
+    delta_{3y}. ... 3. The formula u^i h'_{qx} h''_{ry} T_i^{qr} = 0_{xy} for x, y = 1, 2 gives a set of four
+    orthonormal equations.
+
+    As printed, on the instance's (unnormalised) points: step 1 needs an orthogonal h' with u'^T h' = e_3^T (and h''
     for u''), which exists iff |u'| = 1 (|u'^T h| = |u'|); step 3 says the four equations are orthonormal, i.e.
     A A^T = I, which (by the corrected check) holds iff |u| = 1.  ok iff all three hold."""
     u, u1, u2 = inst["points"]
@@ -194,9 +198,6 @@ def witness_householder():
 @checks("hartley-mundy/section-5.3.4/householder-equations", _src("§5:3.4", "Recommended method"), "algorithm",
         generate=gen_householder, default_instances=15,
         erratum=Erratum(
-            printed="1. Find Householder matrix h'_{qx} and h''_{ry} such that u'^q h'_{qx} = delta_{3x} and "
-                    "u''^r h'_{ry} = delta_{3y}. ... 3. The formula u^i h'_{qx} h''_{ry} T_i^{qr} = 0_{xy} for x, y = "
-                    "1, 2 gives a set of four orthonormal equations.",
             corrected="Scale u', u'' (and u) to unit length first: then h' = I - 2 v v^T / v^T v (v = u'/|u'| - e_3) "
                       "is orthogonal with (u'/|u'|)^T h' = e_3^T, its first two columns are orthonormal lines through "
                       "u', and the four equations satisfy A A^T = |u|^2 I (orthonormal for |u| = 1).",
