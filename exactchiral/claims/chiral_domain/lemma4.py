@@ -42,8 +42,8 @@ def _transformed_matrix(A: Camera, H: Matrix) -> Matrix:
     return A.matrix @ H.inverse()
 
 
-@checks("chiral-domain/lemma-4/1", Source("000", SECTION, "Lemma 4 (1)"), "lemma",
-        proof="chiral_domain_lemma_4_1", **COMMON)
+@checks("chiral-domain/lemma-4/1", Source("000", SECTION, "Lemma 4 (1)"), "lemma", proof="chiral_domain_lemma_4_1",
+        **COMMON)
 def check_part1(inst) -> Outcome:
     """Under q -> H q, the plane h^T q = 0 (h the last row of H) maps to the plane at infinity.
 
@@ -61,8 +61,8 @@ def check_part1(inst) -> Outcome:
                    {"h": h, "images_of_plane_basis": images})
 
 
-@checks("chiral-domain/lemma-4/2", Source("000", SECTION, "Lemma 4 (2)"), "lemma",
-        proof="chiral_domain_lemma_4_2", directions={"if": 5, "only_if": 5}, **COMMON)
+@checks("chiral-domain/lemma-4/2", Source("000", SECTION, "Lemma 4 (2)"), "lemma", proof="chiral_domain_lemma_4_2",
+        directions={"if": 5, "only_if": 5}, **COMMON)
 def check_part2(inst) -> Outcome:
     """A H^{-1} is finite iff h^T c_A != 0, and then its centre is H c_A / (h^T c_A).
 
@@ -84,8 +84,8 @@ def check_part2(inst) -> Outcome:
                    {"h_dot_cA": hc, "center": AH.center, "finite": True}, direction=direction)
 
 
-@checks("chiral-domain/lemma-4/3", Source("000", SECTION, "Lemma 4 (3)"), "lemma",
-        proof="chiral_domain_lemma_4_3", float_check=lambda inst: float_part3(inst), **COMMON)
+@checks("chiral-domain/lemma-4/3", Source("000", SECTION, "Lemma 4 (3)"), "lemma", proof="chiral_domain_lemma_4_3",
+        float_check=lambda inst: float_part3(inst), **COMMON)
 def check_part3(inst) -> Outcome:
     """n_{AH^{-1}} = delta (h^T c_A) H^{-T} n_A with delta = det(H^{-1}), hence n_{AH^{-1}}^T (H q) = delta (h^T
     c_A)(n_A^T q) for all q.

@@ -104,8 +104,8 @@ def _pair_data(inst):
     return arr, q, lam, p, ji.a_vectors(arr, p), ji.baseline_direction(arr, 0, 1)
 
 
-@checks("chiral-domain/lemma-6", source("Lemma 6"), "lemma",
-        generate=_pair_instance, default_instances=25, directions={"if": 6, "only_if": 6})
+@checks("chiral-domain/lemma-6", source("Lemma 6"), "lemma", generate=_pair_instance, default_instances=25,
+        directions={"if": 6, "only_if": 6})
 def check_lemma_6(inst) -> Outcome:
     """a_1, a_2, b_12 are collinear in R^3 iff q is on the baseline l_12; then p_1 = e_12, p_2 = e_21.
 
@@ -159,8 +159,8 @@ for _n, (_statement, _) in LEMMA_7.items():
            proof=f"chiral_domain_lemma_7_eq{_n}")(check_lemma_7(_n))
 
 
-@checks("chiral-domain/lemma-7/eq-25-28", source("proof of Lemma 7, (25)-(28)"), "lemma",
-        generate=_pair_instance, default_instances=20, proof="chiral_domain_lemma_7_eq25")
+@checks("chiral-domain/lemma-7/eq-25-28", source("proof of Lemma 7, (25)-(28)"), "lemma", generate=_pair_instance,
+        default_instances=20, proof="chiral_domain_lemma_7_eq25")
 def check_lemma_7_25_28(inst) -> Outcome:
     """lambda_1 a_1 - lambda_2 a_2 = q_4 b (25) and its cross products (26)-(28), as printed.
 
@@ -199,9 +199,8 @@ def gen_remark_7(src):
     return {"G": G, "t": t, "q": q, "lambdas": lam}
 
 
-@checks("chiral-domain/remark-7", source("Remark 7"), "remark",
-        generate=gen_remark_7, hypothesis=_remark_7_off_baseline, default_instances=20,
-        directions={"if": 5, "only_if": 5})
+@checks("chiral-domain/remark-7", source("Remark 7"), "remark", generate=gen_remark_7,
+        hypothesis=_remark_7_off_baseline, default_instances=20, directions={"if": 5, "only_if": 5})
 def check_remark_7(inst) -> Outcome:
     """w p_1 = G p_2 + rho t with w, rho > 0 iff lambda_1 p_1 = lambda_2 G p_2 + q_4 t with lambda_1 q_4, lambda_2 q_4,
     lambda_1 lambda_2 > 0; the signs come from the image data (Lemma 7).
@@ -286,13 +285,12 @@ def eq_37_printed(inst) -> Outcome:
                           "definition_4_values": [t["value"] for t in ji.definition_4_terms(arr, p)]})
 
 
-@checks("chiral-domain/lemma-1/eq-35", source("proof of Lemma 1, (35), (37), (41)-(42)"), "lemma",
-        generate=gen_eq_37, hypothesis=_some_pair_off_baseline, default_instances=15,
+@checks("chiral-domain/lemma-1/eq-35", source("proof of Lemma 1, (35), (37), (41)-(42)"), "lemma", generate=gen_eq_37,
+        hypothesis=_some_pair_off_baseline, default_instances=15,
         erratum=Erratum(
-            corrected="sign(lambda_i q_4) = sign((a_i x a_j)^T (b_ij x a_j)) (Lemma 7 (22)); (a_i x a_j)^T "
-                      "(b_ij x a_i) has the sign of lambda_j q_4 (Lemma 7 (23)). (35) should read as Definition 4.",
-            errata_id="E11 seed 000 Lemma 1 proof (35)/(37): a_i for a_j", kind="error",
-            printed_check=eq_37_printed,
+            corrected="sign(lambda_i q_4) = sign((a_i x a_j)^T (b_ij x a_j)) (Lemma 7 (22)); (a_i x a_j)^T (b_ij x "
+                      "a_i) has the sign of lambda_j q_4 (Lemma 7 (23)). (35) should read as Definition 4.",
+            errata_id="E11 seed 000 Lemma 1 proof (35)/(37): a_i for a_j", kind="error", printed_check=eq_37_printed,
             witness=lambda: {"arrangement": example_2(), "q": Vector([1, 0, 1, 1]), "lambdas": [fmpq(1), fmpq(-1)]}))
 def check_eq_37_corrected(inst) -> Outcome:
     """(37): for q not on l_ij, sign(lambda_i q_4) = sign((a_i x a_j)^T (b_ij x a_i)); (35) is Definition 4's first
@@ -321,8 +319,8 @@ def gen_eq_38(src):
     return inst
 
 
-@checks("chiral-domain/lemma-1/eq-38-40", source("proof of Lemma 1, (38)-(40)"), "lemma",
-        generate=gen_eq_38, hypothesis=lambda inst: bool(_triples(inst)), default_instances=12)
+@checks("chiral-domain/lemma-1/eq-38-40", source("proof of Lemma 1, (38)-(40)"), "lemma", generate=gen_eq_38,
+        hypothesis=lambda inst: bool(_triples(inst)), default_instances=12)
 def check_eq_38_40(inst) -> Outcome:
     """For q off l_ik and l_jk: sign(lambda_i lambda_j) = sign((b_ik x a_i)^T (b_ik x a_k)) * sign((b_jk x a_j)^T (b_jk
     x a_k)).
@@ -348,8 +346,7 @@ def gen_lemma_8(src):
     return e_instance(src, Arrangement(list(arr)[:2]))
 
 
-@checks("chiral-domain/lemma-8", source("Lemma 8"), "lemma",
-        generate=gen_lemma_8, default_instances=25)
+@checks("chiral-domain/lemma-8", source("Lemma 8"), "lemma", generate=gen_lemma_8, default_instances=25)
 def check_lemma_8(inst) -> Outcome:
     """For two cameras: if c_j has nonnegative depth in the other camera, E_j ⊆ C_A; otherwise (e_12, e_21) is the only
     point of E_j in C_A.
@@ -373,8 +370,8 @@ def gen_lemma_8_proof(src):
     return inst
 
 
-@checks("chiral-domain/lemma-8/proof", source("proof of Lemma 8, (43)-(48)"), "lemma",
-        generate=gen_lemma_8_proof, default_instances=10)
+@checks("chiral-domain/lemma-8/proof", source("proof of Lemma 8, (43)-(48)"), "lemma", generate=gen_lemma_8_proof,
+        default_instances=10)
 def check_lemma_8_proof(inst) -> Outcome:
     """s_1 = G_1 b = e_12, s_2 = -G_2 b = e_21; (43)-(46); (47); (48) depth(c_2; A_1) = det(G_1) s_13 / (|det G_1|
     |G_1,3.|).

@@ -24,8 +24,8 @@ source = sources("§7 (proofs from Section 5.2)")
 
 # --- Definition 8 and the sign step -------------------------------------------------------------------------------
 
-@checks("chiral-domain/definition-8", source("Definition 8 and the text after it"), "definition",
-        generate=gen_views, default_instances=12)
+@checks("chiral-domain/definition-8", source("Definition 8 and the text after it"), "definition", generate=gen_views,
+        default_instances=12)
 def check_definition_8(inst) -> Outcome:
     """A = [U | t] is quasi-Euclidean if U U^T = I; multiplying each A_i of a chiral quasi-Euclidean reconstruction by
     sign(det U_i) gives a chiral Euclidean reconstruction.
@@ -142,8 +142,7 @@ def check_homographies(inst) -> Outcome:
 
 # --- Lemma 10 -----------------------------------------------------------------------------------------------------
 
-@checks("chiral-domain/lemma-10", source("Lemma 10"), "lemma",
-        generate=gen_two_views, default_instances=20)
+@checks("chiral-domain/lemma-10", source("Lemma 10"), "lemma", generate=gen_two_views, default_instances=20)
 def check_lemma_10(inst) -> Outcome:
     """sigma_1 = sigma_2: h_1, h_2 in int K*_{sigma C} ∪ int K*_{-sigma C} and h_3, h_4 not; sigma_1 != sigma_2: the
     reverse; with the values (62)-(65).
@@ -209,13 +208,13 @@ def h3_rows_evidence() -> Outcome:
                     "h3_dot_c2": h3.dot(c2)})
 
 
-@checks("chiral-domain/theorem-10/proof-last-rows", source("proof of Theorem 10"), "text claim",
-        generate=gen_two_views, default_instances=10,
+@checks("chiral-domain/theorem-10/proof-last-rows", source("proof of Theorem 10"), "text claim", generate=gen_two_views,
+        default_instances=10,
         erratum=Erratum(
             corrected="By (61) the last rows are h_3 = (-v, 1) = [2/||t||^2 R^T t; 1] and h_4 = (v, -1) = -h_3.  The "
-                      "printed h_3 = (v, 1) is the last row of H_3^{-1}; the printed h_4 = (-v, -1) is the last row of "
-                      "neither H_4 nor H_4^{-1} (H_4 = H_4^{-1}, last row (v, -1)).  h_3^T x = 0 is the perpendicular "
-                      "bisector plane of the two centres.",
+                      "printed h_3 = (v, 1) is the last row of H_3^{-1}; the printed h_4 = (-v, -1) is the last row "
+                      "of neither H_4 nor H_4^{-1} (H_4 = H_4^{-1}, last row (v, -1)).  h_3^T x = 0 is the "
+                      "perpendicular bisector plane of the two centres.",
             errata_id="E24 seed 000 proof of Theorem 10: the printed h_3, h_4 are not the last rows of H_3, H_4",
             kind="error", printed_check=h3_rows_printed,
             witness=lambda: {"reconstruction": two_view(CAM_SAME, [(0, 0, 1, 1), (0, 1, 2, 1)])},

@@ -66,8 +66,7 @@ def _dot(a, b):
 # biduality, pointed <-> full-dimensional
 # ---------------------------------------------------------------------------------------------------------------
 
-@checks("chiral-domain/section-2/biduality", source("text after Fig. 2"), "text claim",
-        generate=gen_cone)
+@checks("chiral-domain/section-2/biduality", source("text after Fig. 2"), "text claim", generate=gen_cone)
 def check_biduality(inst) -> Outcome:
     """Polyhedral cones are bidual: K_U = (K_U^*)^*.
 
@@ -88,8 +87,7 @@ def check_biduality(inst) -> Outcome:
 
 
 @checks("chiral-domain/section-2/pointed-iff-dual-full-dimensional", source("text after Fig. 2"), "text claim",
-        generate=gen_cone,
-        directions={"if": 7, "only_if": 7})
+        generate=gen_cone, directions={"if": 7, "only_if": 7})
 def check_pointed_iff_dual_full(inst) -> Outcome:
     """K_U is pointed if and only if K_U^* is full-dimensional.
 
@@ -103,8 +101,7 @@ def check_pointed_iff_dual_full(inst) -> Outcome:
 
 
 @checks("chiral-domain/section-2/full-dimensional-iff-dual-pointed", source("text after Fig. 2"), "text claim",
-        generate=gen_cone,
-        directions={"if": 7, "only_if": 7})
+        generate=gen_cone, directions={"if": 7, "only_if": 7})
 def check_full_iff_dual_pointed(inst) -> Outcome:
     """K_U is full-dimensional if and only if K_U^* is pointed (by biduality).
 
@@ -146,8 +143,8 @@ def _dual_full_dimensional(inst) -> bool:
     return Cone(inst["U"]).dual_dim == inst["d"] and all(any(u) for u in inst["U"])
 
 
-@checks("chiral-domain/section-2/interior-of-dual", source("text after Fig. 2"), "text claim",
-        generate=gen_cone, hypothesis=_dual_full_dimensional)
+@checks("chiral-domain/section-2/interior-of-dual", source("text after Fig. 2"), "text claim", generate=gen_cone,
+        hypothesis=_dual_full_dimensional)
 def check_interior_formula(inst) -> Outcome:
     """If K_U^* is full-dimensional then int K_U^* = {y : y^T u_i > 0 for all i} (generators u_i nonzero; with a zero
     generator the right side is empty, see interior_formula_zero_generator).
@@ -224,13 +221,11 @@ def split_dual_evidence() -> Outcome:
                    {"U": U, "L": L, "W": W, "points": ys, "in_dual_cone": in_dual, "in_printed_set": printed})
 
 
-@checks("chiral-domain/section-2/figure-3", source("Figure 3 and the text before it"), "figure",
-        generate=gen_cone,
-        erratum=Erratum(
-            corrected="K_U^* = {y : A y = 0, y^T w_j >= 0}; {y : A y = 0, y^T w_j > 0} is relint K_U^* (for w_j "
-                      "not in L), which is what Remark 1 and the later theorems use.",
-            errata_id="E4 seed 000 §2 (Fig. 3 text): K_U^* printed with a strict inequality", kind="typo",
-            printed_check=figure_3_printed, witness=FIGURE_3_WITNESS, evidence=split_dual_evidence))
+@checks("chiral-domain/section-2/figure-3", source("Figure 3 and the text before it"), "figure", generate=gen_cone,
+        erratum=Erratum(corrected="K_U^* = {y : A y = 0, y^T w_j >= 0}; {y : A y = 0, y^T w_j > 0} is relint K_U^* "
+                                  "(for w_j not in L), which is what Remark 1 and the later theorems use.",
+                        errata_id="E4 seed 000 §2 (Fig. 3 text): K_U^* printed with a strict inequality", kind="typo",
+                        printed_check=figure_3_printed, witness=FIGURE_3_WITNESS, evidence=split_dual_evidence))
 def check_split_dual_corrected(inst) -> Outcome:
     """If K_U = L + K_W with K_W = cone(w_1..w_p) pointed and L^perp = ker A, then K_U^* = L^perp ∩ K_W^* = {y : A y =
     0, y^T w_j >= 0}; the strict version is relint K_U^*.
@@ -260,8 +255,7 @@ def check_split_dual_corrected(inst) -> Outcome:
 # Remark 1
 # ---------------------------------------------------------------------------------------------------------------
 
-@checks("chiral-domain/remark-1", source("Remark 1"), "remark",
-        generate=gen_cone, directions={"only_if": 7})
+@checks("chiral-domain/remark-1", source("Remark 1"), "remark", generate=gen_cone, directions={"only_if": 7})
 def check_remark1(inst) -> Outcome:
     """The optimum of max{eps : A y = 0, eps <= 1, y^T w_j >= eps} is positive iff int K_U^* != {}, with int read as the
     relative interior and the split K_U = L + K_W taken with no w_j in L (topologically it holds iff K_U is pointed; see

@@ -131,8 +131,8 @@ def float_membership(inst) -> FloatOutcome:
 
 # --- Definition 1, Theorem 1 --------------------------------------------------------------------------------------
 
-@checks("chiral-domain/definition-1", source("Definition 1"), "definition",
-        generate=gen_any, float_check=float_membership, default_instances=60, directions={"if": 15, "only_if": 15})
+@checks("chiral-domain/definition-1", source("Definition 1"), "definition", generate=gen_any,
+        float_check=float_membership, default_instances=60, directions={"if": 15, "only_if": 15})
 def check_definition_1(inst) -> Outcome:
     """q is in D_A (chi(q; A) = 1) iff q is a limit in P^3 of finite points with positive depth in every camera; decided
     directly with a witness segment or a certificate.
@@ -155,8 +155,8 @@ def _has_point_in_front(inst) -> bool:
     return in_front(inst["point_in_front"], inst["arrangement"])
 
 
-@checks("chiral-domain/theorem-1", source("Theorem 1"), "theorem",
-        generate=gen_nonempty, hypothesis=_has_point_in_front, float_check=float_membership, default_instances=80,
+@checks("chiral-domain/theorem-1", source("Theorem 1"), "theorem", generate=gen_nonempty,
+        hypothesis=_has_point_in_front, float_check=float_membership, default_instances=80,
         directions={"if": 20, "only_if": 20})
 def check_theorem_1(inst) -> Outcome:
     """If D_A is nonempty, D_A = {q : (n_inf^T q)(n_i^T q) >= 0, (n_i^T q)(n_j^T q) >= 0 for all i, j}.
@@ -172,8 +172,8 @@ def check_theorem_1(inst) -> Outcome:
 
 # --- Remark 2 -----------------------------------------------------------------------------------------------------
 
-@checks("chiral-domain/remark-2", source("Remark 2"), "remark",
-        generate=gen_emptiness, directions={"if": 7, "only_if": 7})
+@checks("chiral-domain/remark-2", source("Remark 2"), "remark", generate=gen_emptiness,
+        directions={"if": 7, "only_if": 7})
 def check_remark_2(inst) -> Outcome:
     """The chiral domain is nonempty iff it has nonempty interior.
 
@@ -217,8 +217,8 @@ def gen_remark_3(src) -> dict:
     return {"q": q, "line_point": line}
 
 
-@checks("chiral-domain/remark-3", source("Remark 3 and Fig. 4"), "remark",
-        generate=gen_remark_3, hypothesis=_finite_off_planes)
+@checks("chiral-domain/remark-3", source("Remark 3 and Fig. 4"), "remark", generate=gen_remark_3,
+        hypothesis=_finite_off_planes)
 def check_remark_3(inst) -> Outcome:
     """For the train-track cameras of Fig. 4, chi(q; A_1) = -chi(q; A_2) for finite q off the principal planes and D_A
     is empty, yet the points of L_inf ∩ L_A1 satisfy the inequalities (3).
@@ -258,8 +258,8 @@ def gen_remark_3_general(src) -> dict:
     return {"arrangement": arr, "q": q}
 
 
-@checks("chiral-domain/remark-3/general", source("Remark 3, last sentence"), "remark",
-        generate=gen_remark_3_general, hypothesis=_on_some_plane_nonneg)
+@checks("chiral-domain/remark-3/general", source("Remark 3, last sentence"), "remark", generate=gen_remark_3_general,
+        hypothesis=_on_some_plane_nonneg)
 def check_remark_3_general(inst) -> Outcome:
     """The non-strict inequalities (3) admit all points that lie on the principal planes of some cameras and have
     nonnegative depth in the others.
@@ -329,12 +329,11 @@ def remark_4_evidence() -> Outcome:
                     "definition_1_certificate": m.certificate})
 
 
-@checks("chiral-domain/remark-4", source("Remark 4"), "remark",
-        generate=gen_remark_4, hypothesis=_domain_nonempty, default_instances=60,
-        directions={"if": 15, "only_if": 15},
+@checks("chiral-domain/remark-4", source("Remark 4"), "remark", generate=gen_remark_4, hypothesis=_domain_nonempty,
+        default_instances=60, directions={"if": 15, "only_if": 15},
         erratum=Erratum(
-            corrected="If D_A is nonempty, D_A is the projectivization of Q (the hypothesis of Theorem 1, whose "
-                      "proof the remark cites, is needed).",
+            corrected="If D_A is nonempty, D_A is the projectivization of Q (the hypothesis of Theorem 1, whose proof "
+                      "the remark cites, is needed).",
             errata_id="E1 seed 000 Remark 4: missing hypothesis D_A != {}", kind="reading",
             printed_check=remark_4_printed, witness=lambda: {"arrangement": train_track(), "q": Vector([1, 0, 0, 0])},
             evidence=remark_4_evidence))
@@ -370,8 +369,8 @@ def gen_remark_5(src) -> dict:
     return {"arrangement": arr, "q": gen.point(src, src.choice(POINTS + ("finite",) * 5), arr, height=8)}
 
 
-@checks("chiral-domain/remark-5", source("Remark 5"), "remark",
-        generate=gen_remark_5, directions={"if": 7, "only_if": 7})
+@checks("chiral-domain/remark-5", source("Remark 5"), "remark", generate=gen_remark_5,
+        directions={"if": 7, "only_if": 7})
 def check_remark_5(inst) -> Outcome:
     """For one camera, D_{A} = {q : (n_A^T q)(n_inf^T q) >= 0}; so chi(q; {A}) = 1 on L_inf ∪ L_A.
 
@@ -415,8 +414,8 @@ def check_text_one_camera_approach(inst) -> Outcome:
 
 # --- Theorem 2 and its corollary ----------------------------------------------------------------------------------
 
-@checks("chiral-domain/theorem-2", source("Theorem 2"), "theorem",
-        generate=gen_emptiness, default_instances=40, directions={"if": 10, "only_if": 10})
+@checks("chiral-domain/theorem-2", source("Theorem 2"), "theorem", generate=gen_emptiness, default_instances=40,
+        directions={"if": 10, "only_if": 10})
 def check_theorem_2(inst) -> Outcome:
     """D_A is nonempty iff the row space of N = [n_1 ... n_m n_inf] meets the positive orthant.
 
@@ -443,8 +442,8 @@ def gen_corollary(src) -> dict:
     return {"arrangement": gen.arrangement(src, m=m, kind=src.choice(kinds), height=6)}
 
 
-@checks("chiral-domain/theorem-2/corollary", source("Theorem 2, second sentence"), "corollary",
-        generate=gen_corollary, hypothesis=_independent_rays)
+@checks("chiral-domain/theorem-2/corollary", source("Theorem 2, second sentence"), "corollary", generate=gen_corollary,
+        hypothesis=_independent_rays)
 def check_theorem_2_corollary(inst) -> Outcome:
     """For m <= 3 cameras whose rays n_1, ..., n_m and n_inf are linearly independent, D_A is nonempty.
 
@@ -458,8 +457,7 @@ def check_theorem_2_corollary(inst) -> Outcome:
 
 # --- Example 1 and Fig. 5 -----------------------------------------------------------------------------------------
 
-@checks("chiral-domain/example-1", source("Example 1"), "example",
-        examples={"printed rays": {}})
+@checks("chiral-domain/example-1", source("Example 1"), "example", examples={"printed rays": {}})
 def check_example_1(inst) -> Outcome:
     """The four printed principal rays give a full-rank N whose row space misses R^5_{++}: D_A is empty.
 
@@ -483,8 +481,7 @@ def gen_infinity(src) -> dict:
     return {"q": Vector([src.integer(-8, 8), src.integer(1, 8), 0, 0])}
 
 
-@checks("chiral-domain/figure-5/A", source("Fig. 5a-b"), "figure",
-        generate=gen_infinity)
+@checks("chiral-domain/figure-5/A", source("Fig. 5a-b"), "figure", generate=gen_infinity)
 def check_fig5_A(inst) -> Outcome:
     """For n_1 = (0,0,1,0), n_2 = (0,0,1,-1) every point at infinity is in D_A.
 
@@ -497,8 +494,8 @@ def check_fig5_A(inst) -> Outcome:
     return Outcome(ok, "" if ok else "a point at infinity outside D_A", {"q": q, "witness": m.witness})
 
 
-@checks("chiral-domain/figure-5/B", source("Fig. 5c-d"), "figure",
-        generate=gen_infinity, directions={"if": 7, "only_if": 7})
+@checks("chiral-domain/figure-5/B", source("Fig. 5c-d"), "figure", generate=gen_infinity,
+        directions={"if": 7, "only_if": 7})
 def check_fig5_B(inst) -> Outcome:
     """For n_B1 = (0,0,1,0), n_B2 = (0,0,-1,1) the only points at infinity in D_B are those of L_inf ∩ L_B1 ∩ L_B2.
 

@@ -36,8 +36,8 @@ def gen_definition_2(src):
     return {"arrangement": arr, "p": any_point(src, arr)[0]}
 
 
-@checks("chiral-domain/definition-2", source("Definition 2"), "definition",
-        generate=gen_definition_2, default_instances=20)
+@checks("chiral-domain/definition-2", source("Definition 2"), "definition", generate=gen_definition_2,
+        default_instances=20)
 def check_definition_2(inst) -> Outcome:
     """X_A = phi_A(D_A), decided exactly with a preimage in D_A or a certificate.
 
@@ -58,8 +58,8 @@ def gen_definition_3(src):
     return e_instance(src, any_arrangement(src))
 
 
-@checks("chiral-domain/definition-3", source("Definition 3"), "definition",
-        generate=gen_definition_3, default_instances=15)
+@checks("chiral-domain/definition-3", source("Definition 3"), "definition", generate=gen_definition_3,
+        default_instances=15)
 def check_definition_3(inst) -> Outcome:
     """E_j = e_1j x .. P^2_j .. x e_mj with e_ij = A_i c_j, E_A = union of the E_j; E_A lies in the closure of J_A.
 
@@ -94,8 +94,7 @@ def _curve_limit_ok(arr, p, j) -> bool:
     return ok
 
 
-@checks("chiral-domain/theorem-3", source("Theorem 3"), "theorem",
-        generate=gen_point_instance, default_instances=20)
+@checks("chiral-domain/theorem-3", source("Theorem 3"), "theorem", generate=gen_point_instance, default_instances=20)
 def check_theorem_3(inst) -> Outcome:
     """For distinct centres, the Zariski closure of J_A is J_A ∪ E_A.
 
@@ -143,8 +142,7 @@ def check_multiview_text(inst) -> Outcome:
     return out
 
 
-@checks("chiral-domain/theorem-4", source("Theorem 4"), "theorem",
-        generate=gen_definition_3, default_instances=15)
+@checks("chiral-domain/theorem-4", source("Theorem 4"), "theorem", generate=gen_definition_3, default_instances=15)
 def check_theorem_4(inst) -> Outcome:
     """The Euclidean closure of J_A equals its Zariski closure J_A ∪ E_A (the proof's curve v(s)).
 
@@ -162,8 +160,7 @@ def check_theorem_4(inst) -> Outcome:
 
 # --- Remark 6 -----------------------------------------------------------------------------------------------------
 
-@checks("chiral-domain/remark-6", source("Remark 6"), "remark",
-        examples={"printed map": {}})
+@checks("chiral-domain/remark-6", source("Remark 6"), "remark", examples={"printed map": {}})
 def check_remark_6(inst) -> Outcome:
     """(a:b) -> (a^3+ab^2 : a^2b+b^3 : a^3) has image on y^2 z = x^2 (x - z), which has an isolated real point (0:0:1)
     not in the closure of the image.
@@ -212,8 +209,8 @@ def check_def4_well_defined(inst) -> Outcome:
     return Outcome(ok, "", {"mu": mu})
 
 
-@checks("chiral-domain/definition-4/degree", source("Definition 4, text after"), "definition",
-        generate=gen_arr, default_instances=4)
+@checks("chiral-domain/definition-4/degree", source("Definition 4, text after"), "definition", generate=gen_arr,
+        default_instances=4)
 def check_def4_degree(inst) -> Outcome:
     """The inequalities of C_A are biquadratic: of degree (2, 2).
 
@@ -281,8 +278,7 @@ def baseline_directions_ok(arr, b_ij) -> bool:
     return True
 
 
-@checks("chiral-domain/definition-4/b-ij", source("Definition 4"), "definition",
-        generate=gen_arr, default_instances=15)
+@checks("chiral-domain/definition-4/b-ij", source("Definition 4"), "definition", generate=gen_arr, default_instances=15)
 def check_def4_baseline(inst) -> Outcome:
     """b_ij = G_i^{-1} t_i - G_j^{-1} t_j is a direction of the baseline connecting c_i and c_j.
 
@@ -306,8 +302,8 @@ def gen_example_2(src):
     return {"p1": Vector([1, 0, 0])}
 
 
-@checks("chiral-domain/example-2", source("Example 2, Figs. 6-7"), "example",
-        generate=gen_example_2, default_instances=8, examples={"p_1 = (-4, 0, 1)": {"p1": Vector([-4, 0, 1])}})
+@checks("chiral-domain/example-2", source("Example 2, Figs. 6-7"), "example", generate=gen_example_2,
+        default_instances=8, examples={"p_1 = (-4, 0, 1)": {"p1": Vector([-4, 0, 1])}})
 def check_example_2(inst) -> Outcome:
     """For A_1 = [I | 0], A_2 = [I | (1,1,1)], the inequalities of C_A clip the epipolar line of p_1 to the chiral
     segment; with p_23 = 1 one inequality is quadratic in p_2 and two are linear.

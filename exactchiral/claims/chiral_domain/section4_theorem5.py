@@ -90,8 +90,8 @@ def _lemma_1_witness() -> dict:
     return {"arrangement": arr, "p": ji.phi(arr, Vector([0, 0, 1, 0]))}
 
 
-@checks("chiral-domain/lemma-1", source("Lemma 1 (6)"), "lemma",
-        generate=gen_lemma_1, hypothesis=_lemma_1_hypothesis, default_instances=20,
+@checks("chiral-domain/lemma-1", source("Lemma 1 (6)"), "lemma", generate=gen_lemma_1, hypothesis=_lemma_1_hypothesis,
+        default_instances=20,
         erratum=Erratum(
             corrected="X_A = (J_A ∩ C_A) \\ B_A, B_A = {phi_A((b_ij, 0)) : i < j, (b_ij, 0) not in D_A}: the only "
                       "points of J_A ∩ C_A outside X_A are images of baseline points at infinity q = (b_ij, 0) with "
@@ -130,8 +130,8 @@ def gen_lemma_1_collinear(src):
     return {"arrangement": arr, "p": p, "q": q}
 
 
-@checks("chiral-domain/lemma-1/collinear", source("Lemma 1 (7)"), "lemma",
-        generate=gen_lemma_1_collinear, hypothesis=_lemma_1_collinear_hypothesis, default_instances=20)
+@checks("chiral-domain/lemma-1/collinear", source("Lemma 1 (7)"), "lemma", generate=gen_lemma_1_collinear,
+        hypothesis=_lemma_1_collinear_hypothesis, default_instances=20)
 def check_lemma_1_collinear(inst) -> Outcome:
     """If D_A is nonempty and the centres are collinear, X_A \\ {e} = (J_A ∩ C_A) \\ {e}.
 
@@ -156,8 +156,8 @@ def gen_in_closure(src):
     return {"arrangement": arr, "p": p}
 
 
-@checks("chiral-domain/lemma-1/closure-in-C", source("Lemma 1, last sentence"), "lemma",
-        generate=gen_in_closure, hypothesis=_in_closure_of_X, default_instances=20)
+@checks("chiral-domain/lemma-1/closure-in-C", source("Lemma 1, last sentence"), "lemma", generate=gen_in_closure,
+        hypothesis=_in_closure_of_X, default_instances=20)
 def check_lemma_1_closure(inst) -> Outcome:
     """In both cases the closure of X_A is contained in C_A.
 
@@ -206,13 +206,11 @@ def lemma_2_evidence() -> Outcome:
                    {"cameras": arr, "gordan": emp.certificate, "points_of_E_1_in_C": pts})
 
 
-@checks("chiral-domain/lemma-2", source("Lemma 2"), "lemma",
-        generate=gen_lemma_2, default_instances=25,
+@checks("chiral-domain/lemma-2", source("Lemma 2"), "lemma", generate=gen_lemma_2, default_instances=25,
         erratum=Erratum(
             corrected="Replace E_A^+ by E_A^{>=} (the E_j with c_j of nonnegative depth in every camera); it equals "
                       "E_A^+ when D_A != {} (so Lemma 2 holds under Theorem 5's hypothesis D_A != {}).",
-            errata_id="E12 seed 000 Lemma 2: needs D_A != {}", kind="error",
-            printed_check=lemma_2_printed,
+            errata_id="E12 seed 000 Lemma 2: needs D_A != {}", kind="error", printed_check=lemma_2_printed,
             witness=lambda: {"arrangement": train_track_plus(), "p": ji.E_point(train_track_plus(), 0, [1, 2, 3]),
                              "j": 0},
             evidence=lemma_2_evidence))
@@ -246,8 +244,8 @@ def gen_lemma_3(src):
                          "plusplus", example_2, 0)
 
 
-@checks("chiral-domain/lemma-3", source("Lemma 3"), "lemma",
-        generate=gen_lemma_3, hypothesis=_in_E_plusplus, default_instances=12)
+@checks("chiral-domain/lemma-3", source("Lemma 3"), "lemma", generate=gen_lemma_3, hypothesis=_in_E_plusplus,
+        default_instances=12)
 def check_lemma_3(inst) -> Outcome:
     """E_A^{++} is contained in the closure of X_A.
 
@@ -267,8 +265,7 @@ def check_lemma_3(inst) -> Outcome:
 # --- the sets E^+, E^{++}, E^0 and the text around Theorem 5 ----------------------------------------------------------
 
 @checks("chiral-domain/section-4/E-sets", source("text before Theorem 5"), "text claim",
-        generate=lambda src: {"arrangement": any_arrangement(src)},
-        default_instances=20)
+        generate=lambda src: {"arrangement": any_arrangement(src)}, default_instances=20)
 def check_e_sets(inst) -> Outcome:
     """E^+ is divided into E^{++} and E^0.
 
@@ -294,8 +291,8 @@ def gen_e0_points(src):
     return e_instance_in(src, ("e0", "planar", "named"), "zero", stereo_pair, 1)
 
 
-@checks("chiral-domain/section-4/E0-in-C", source("text before Theorem 5"), "text claim",
-        generate=gen_e0_points, hypothesis=_in_E_zero, default_instances=15)
+@checks("chiral-domain/section-4/E0-in-C", source("text before Theorem 5"), "text claim", generate=gen_e0_points,
+        hypothesis=_in_E_zero, default_instances=15)
 def check_e0_in_C(inst) -> Outcome:
     """E^0_A is always contained in C_A.
 
@@ -541,14 +538,12 @@ def _lemma_1_point(arr) -> dict:
     return {"arrangement": arr, "p": ji.phi(arr, Vector([0, 0, 1, 0]))}
 
 
-@checks("chiral-domain/theorem-5/eq-8", source("Theorem 5 (8)"), "theorem",
-        **theorem_5_part(8),
-        erratum=Erratum(
-            corrected="If E^0_A = {} and the centres are not collinear: (closure(J_A) ∩ C_A) \\ B_A = closure(X_A) "
-                      "(B_A of corrected Lemma 1).",
-            errata_id="E13 seed 000 Theorem 5 (8), (9): the points B_A", kind="error",
-            printed_check=theorem_5_eq8_printed, witness=lambda: _lemma_1_point(lemma_1_counterexample()),
-            evidence=theorem_5_eq8_evidence))
+@checks("chiral-domain/theorem-5/eq-8", source("Theorem 5 (8)"), "theorem", **theorem_5_part(8),
+        erratum=Erratum(corrected="If E^0_A = {} and the centres are not collinear: (closure(J_A) ∩ C_A) \\ B_A = "
+                                  "closure(X_A) (B_A of corrected Lemma 1).",
+                        errata_id="E13 seed 000 Theorem 5 (8), (9): the points B_A", kind="error",
+                        printed_check=theorem_5_eq8_printed, witness=lambda: _lemma_1_point(lemma_1_counterexample()),
+                        evidence=theorem_5_eq8_evidence))
 def check_theorem_5_eq8(inst) -> Outcome:
     """D_A nonempty, E^0_A empty (and the centres not collinear): closure(J_A) ∩ C_A = closure(X_A).
 
@@ -583,8 +578,8 @@ def theorem_5_eq8_collinear_evidence() -> Outcome:
         **theorem_5_part("8-collinear", 16),
         erratum=Erratum(
             corrected="(8) is meant for centres in general position, not collinear; for collinear centres (10) "
-                      "applies, which with E^0 = {} reads closure(J_A) ∩ C_A = closure(X_A) ∪ {e} (e may lie "
-                      "outside closure(X_A)).",
+                      "applies, which with E^0 = {} reads closure(J_A) ∩ C_A = closure(X_A) ∪ {e} (e may lie outside "
+                      "closure(X_A)).",
             errata_id="E13 seed 000 Theorem 5 (8), two cameras: (8) needs noncollinear centres", kind="reading",
             printed_check=theorem_5_eq8_collinear_printed,
             witness=lambda: {"arrangement": collinear_e_outside(),
@@ -628,14 +623,13 @@ def theorem_5_eq9_evidence() -> Outcome:
     return Outcome(ok, "a point of (closure J) ∩ C_A outside X_A ∪ E^+", {"cameras": arr, "p": p, "E0": es.zero})
 
 
-@checks("chiral-domain/theorem-5/eq-9", source("Theorem 5 (9)"), "theorem",
-        **theorem_5_part(9),
-        erratum=Erratum(
-            corrected="(closure(J_A) ∩ C_A) \\ B_A = X_A ∪ E_A^+ = closure(X_A) ∪ E_A^0 (the second equality holds "
-                      "as printed); closure(X_A) itself is decided exactly by the sign rule on E^0.",
-            errata_id="E13 seed 000 Theorem 5 (8), (9): the points B_A", kind="error",
-            printed_check=theorem_5_eq9_printed, witness=lambda: _lemma_1_point(lemma_1_counterexample_e0()),
-            evidence=theorem_5_eq9_evidence))
+@checks("chiral-domain/theorem-5/eq-9", source("Theorem 5 (9)"), "theorem", **theorem_5_part(9),
+        erratum=Erratum(corrected="(closure(J_A) ∩ C_A) \\ B_A = X_A ∪ E_A^+ = closure(X_A) ∪ E_A^0 (the second "
+                                  "equality holds as printed); closure(X_A) itself is decided exactly by the sign "
+                                  "rule on E^0.",
+                        errata_id="E13 seed 000 Theorem 5 (8), (9): the points B_A", kind="error",
+                        printed_check=theorem_5_eq9_printed,
+                        witness=lambda: _lemma_1_point(lemma_1_counterexample_e0()), evidence=theorem_5_eq9_evidence))
 def check_theorem_5_eq9(inst) -> Outcome:
     """D_A nonempty, E^0_A nonempty, centres not collinear: closure(J_A) ∩ C_A = X_A ∪ E^+_A = closure(X_A) ∪ E^0_A.
 
@@ -646,8 +640,7 @@ def check_theorem_5_eq9(inst) -> Outcome:
     return _theorem_5_outcome(s, s["lhs"] and not s["in_B"], rhs)
 
 
-@checks("chiral-domain/theorem-5/eq-10", source("Theorem 5 (10)"), "theorem",
-        **theorem_5_part(10))
+@checks("chiral-domain/theorem-5/eq-10", source("Theorem 5 (10)"), "theorem", **theorem_5_part(10))
 def check_theorem_5_eq10(inst) -> Outcome:
     """D_A nonempty, centres collinear: closure(J_A) ∩ C_A = X_A ∪ E^+_A ∪ {e} = closure(X_A) ∪ E^0_A ∪ {e}.
 

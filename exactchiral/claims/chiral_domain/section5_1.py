@@ -88,8 +88,8 @@ def check_identity(inst) -> Outcome:
     return Outcome(True, "", {"sigma": rec.sigma_matrix()})
 
 
-@checks("chiral-domain/definition-6", source("Definition 6"), "definition",
-        generate=gen_signing, directions={"if": 7, "only_if": 7})
+@checks("chiral-domain/definition-6", source("Definition 6"), "definition", generate=gen_signing,
+        directions={"if": 7, "only_if": 7})
 def check_definition_6(inst) -> Outcome:
     """A reconstruction can be signed iff the sign products sigma_ik sigma_jk are constant in k; signing changes only
     the signs of points.
@@ -118,7 +118,8 @@ def _equivalent_to_chiral(inst) -> bool:
 
 @checks("chiral-domain/lemma-5", source("Lemma 5"), "lemma", expected="verified",
         statement="A reconstruction projectively equivalent to a chiral one has sigma_ik sigma_jk constant in k and "
-                  "can be signed.", generate=gen_reconstruction, hypothesis=_equivalent_to_chiral)
+                  "can be signed.",
+        generate=gen_reconstruction, hypothesis=_equivalent_to_chiral)
 def check_lemma_5(inst) -> Outcome:
     """Lemma 5: a reconstruction projectively equivalent to a chiral one (the hypothesis: chiral scenes in a
     random frame, and any reconstruction the certified solver makes chiral) has sigma_ik sigma_jk constant in k
@@ -166,8 +167,8 @@ def gen_theorem_6(src) -> dict:
     return inst
 
 
-@checks("chiral-domain/theorem-6", source("Theorem 6"), "theorem",
-        generate=gen_theorem_6, default_instances=25, directions={"if": 6, "only_if": 6})
+@checks("chiral-domain/theorem-6", source("Theorem 6"), "theorem", generate=gen_theorem_6, default_instances=25,
+        directions={"if": 6, "only_if": 6})
 def check_theorem_6(inst) -> Outcome:
     """Some H makes (A H^{-1}, H Q) chiral iff S_1 (11) or S_2 (12) is nonempty.
 
@@ -284,8 +285,7 @@ def theorem_9_construction(rs: Reconstruction) -> tuple:
     return g + w * eps, fmpq(s)
 
 
-@checks("chiral-domain/theorem-9", source("Theorem 9"), "theorem",
-        generate=gen_two_views, default_instances=40,
+@checks("chiral-domain/theorem-9", source("Theorem 9"), "theorem", generate=gen_two_views, default_instances=40,
         directions={"if": 10, "only_if": 10})
 def check_theorem_9(inst) -> Outcome:
     """A two-view reconstruction can be made chiral iff (n_1^T q_k)(n_2^T q_k) has the same sign for all k; the proof's
@@ -367,12 +367,12 @@ def example_3_evidence() -> Outcome:
 
 @checks("chiral-domain/example-3", source("Example 3"), "example",
         examples={"corrected A_2": lambda: {"reconstruction": example_3(corrected=True)}},
-        erratum=Erratum(
-            corrected="With A_2 = [[1,0,0,-1],[0,0,-1,1],[0,1,0,0]] (centre (1, 0, 1, 1), matching the printed M^±) "
-                      "the reconstruction is signed, not chiral, and not projectively equivalent to a chiral one.",
-            errata_id="E2 seed 000 Example 3: the printed A_2 does not match M^±", kind="error",
-            printed_check=example_3_printed, witness=lambda: {"reconstruction": example_3()},
-            evidence=example_3_evidence))
+        erratum=Erratum(corrected="With A_2 = [[1,0,0,-1],[0,0,-1,1],[0,1,0,0]] (centre (1, 0, 1, 1), matching the "
+                                  "printed M^±) the reconstruction is signed, not chiral, and not projectively "
+                                  "equivalent to a chiral one.",
+                        errata_id="E2 seed 000 Example 3: the printed A_2 does not match M^±", kind="error",
+                        printed_check=example_3_printed, witness=lambda: {"reconstruction": example_3()},
+                        evidence=example_3_evidence))
 def check_example_3_corrected(inst) -> Outcome:
     """The printed three-camera signed reconstruction is not projectively equivalent to a chiral one.
 
@@ -424,12 +424,12 @@ def example_3_kernel_evidence() -> Outcome:
 
 @checks("chiral-domain/example-3/kernel-argument", source("Example 3"), "example",
         examples={"printed M and v": _printed_m_and_v},
-        erratum=Erratum(
-            corrected="M^± have rank 3 and the sets {h != 0 : h^T M^± >= 0} contain h = (1, 1, -1, 0); what the "
-                      "example needs, and what holds, is that no h has h^T M^± >= 0 with h^T (±c_i) > 0 (strictly), "
-                      "because then y != 0 and y^T v^± > 0.",
-            errata_id="E3 seed 000 Example 3: M^± do not have full rank", kind="error",
-            printed_check=example_3_kernel_printed, witness=_printed_m_and_v, evidence=example_3_kernel_evidence))
+        erratum=Erratum(corrected="M^± have rank 3 and the sets {h != 0 : h^T M^± >= 0} contain h = (1, 1, -1, 0); "
+                                  "what the example needs, and what holds, is that no h has h^T M^± >= 0 with h^T "
+                                  "(±c_i) > 0 (strictly), because then y != 0 and y^T v^± > 0.",
+                        errata_id="E3 seed 000 Example 3: M^± do not have full rank", kind="error",
+                        printed_check=example_3_kernel_printed, witness=_printed_m_and_v,
+                        evidence=example_3_kernel_evidence))
 def check_example_3_kernel_corrected(inst) -> Outcome:
     """M^± have strictly positive kernel vectors v^± and full rank, so {h != 0 : h^T M^± >= 0} is empty, hence K_Q^* ∩
     int K*_{±C} = {}.

@@ -51,8 +51,8 @@ def _pointed(rec) -> bool:
 
 # --- Theorems 7 and 8 ---------------------------------------------------------------------------------------------
 
-@checks("chiral-domain/theorem-7", source("Theorem 7"), "theorem",
-        generate=gen_signed, default_instances=40, directions={"if": 10, "only_if": 10})
+@checks("chiral-domain/theorem-7", source("Theorem 7"), "theorem", generate=gen_signed, default_instances=40,
+        directions={"if": 10, "only_if": 10})
 def check_theorem_7(inst) -> Outcome:
     """A signed reconstruction can be made chiral iff K_Q^* ∩ (int K*_{sigma C} ∪ int K*_{-sigma C}) != {0} (int the
     interior of the dual cone, as the theorem states).
@@ -122,11 +122,11 @@ def theorem_8_relint_evidence() -> Outcome:
                     "centres_sent_to_infinity_by_h": zero_centres})
 
 
-@checks("chiral-domain/theorem-8", source("Theorem 8 with Definition 7"), "theorem",
-        generate=gen_signed, default_instances=40, directions={"if": 10, "only_if": 10},
+@checks("chiral-domain/theorem-8", source("Theorem 8 with Definition 7"), "theorem", generate=gen_signed,
+        default_instances=40, directions={"if": 10, "only_if": 10},
         erratum=Erratum(
-            corrected="Theorem 8 holds when 'int' in Definition 7 is the interior of the dual cone (equivalently "
-                      "the strict set {h : h^T x > 0 for all x in X}), as in Theorem 7; with the relative interior it "
+            corrected="Theorem 8 holds when 'int' in Definition 7 is the interior of the dual cone (equivalently the "
+                      "strict set {h : h^T x > 0 for all x in X}), as in Theorem 7; with the relative interior it "
                       "fails when K_{sigma C} is not pointed (collinear centres with mixed signs).",
             errata_id="E7 seed 000 Definition 7 / Theorem 8: 'int' must be the interior, not the relative interior",
             kind="error", printed_check=theorem_8_printed,
@@ -189,8 +189,8 @@ def gen_nister(src) -> dict:
     return gen_signed(src, families=("scene", "scene", "signed", "collinear-mixed"))
 
 
-@checks("chiral-domain/theorem-8/nister", source("remark after Theorem 8"), "remark",
-        generate=gen_nister, hypothesis=_chiral_H_exists)
+@checks("chiral-domain/theorem-8/nister", source("remark after Theorem 8"), "remark", generate=gen_nister,
+        hypothesis=_chiral_H_exists)
 def check_nister(inst) -> Outcome:
     """Quasi-affineness with respect to the camera centres is a necessary condition for chirality (and not sufficient).
 
@@ -278,15 +278,14 @@ def sigma_n_nonpointed_evidence() -> Outcome:
                    {"reconstruction": rec, "meeting_point": _sigma_n_meets(rec), "certificate": ans.certificate})
 
 
-@checks("chiral-domain/example-3/sigma-n-argument", source("text after Example 3"), "text claim",
-        generate=gen_sigma_n, hypothesis=_sigma_n_hypothesis, default_instances=40,
+@checks("chiral-domain/example-3/sigma-n-argument", source("text after Example 3"), "text claim", generate=gen_sigma_n,
+        hypothesis=_sigma_n_hypothesis, default_instances=40,
         erratum=Erratum(
             corrected="It works when moreover K_{sigma C} is pointed (so K*_{±sigma C} has an interior to perturb "
-                      "into), which is automatic for two distinct centres but fails for collinear centres with "
-                      "mixed signs.",
+                      "into), which is automatic for two distinct centres but fails for collinear centres with mixed "
+                      "signs.",
             errata_id="E8 seed 000 after Example 3: the K_σN argument needs K_σC pointed", kind="error",
-            printed_check=sigma_n_printed,
-            witness=lambda: {"reconstruction": _sigma_n_nonpointed_counterexample()[1]},
+            printed_check=sigma_n_printed, witness=lambda: {"reconstruction": _sigma_n_nonpointed_counterexample()[1]},
             evidence=sigma_n_nonpointed_evidence))
 def check_sigma_n_argument(inst) -> Outcome:
     """K_{sigma N} ⊆ K_Q^* for any signed reconstruction, and the two-view argument works for any number of cameras if
@@ -364,14 +363,14 @@ def example_3_regions_evidence() -> Outcome:
 @checks("chiral-domain/example-3/regions", source("text after Example 3"), "text claim",
         examples={"Example 3, corrected A_2": lambda: {"reconstruction": example_3(corrected=True)}},
         erratum=Erratum(
-            corrected="In Example 3, K_Q^* avoids the open all-plus and all-minus regions (so it meets neither "
-                      "int K*_(sigma C) nor int K*_(-sigma C)), and K_sigmaN meets neither K*_(sigma C) nor "
-                      "K*_(-sigma C) (so the two-view argument has nothing to start from); neither lies in one "
-                      "region: K_Q^* meets the regions (+,+,-), (-,-,+), (-,+,+), ... and the common line of the "
-                      "hyperplanes, K_sigmaN the regions (-,+,+) and (-,+,-).",
+            corrected="In Example 3, K_Q^* avoids the open all-plus and all-minus regions (so it meets neither int "
+                      "K*_(sigma C) nor int K*_(-sigma C)), and K_sigmaN meets neither K*_(sigma C) nor K*_(-sigma C) "
+                      "(so the two-view argument has nothing to start from); neither lies in one region: K_Q^* meets "
+                      "the regions (+,+,-), (-,-,+), (-,+,+), ... and the common line of the hyperplanes, K_sigmaN "
+                      "the regions (-,+,+) and (-,+,-).",
             errata_id="E9 seed 000 after Example 3: K_Q^* is not in one mixed-sign region", kind="reading",
-            printed_check=example_3_regions_printed,
-            witness=lambda: {"reconstruction": example_3(corrected=True)}, evidence=example_3_regions_evidence))
+            printed_check=example_3_regions_printed, witness=lambda: {"reconstruction": example_3(corrected=True)},
+            evidence=example_3_regions_evidence))
 def check_example_3_regions(inst) -> Outcome:
     """In Example 3, K_{sigma N} and even all of K_Q^* lie in a region of mixed signs of the hyperplanes with normals
     sigma_i c_i, forcing K_Q^* ∩ (int K*_{sigma C} ∪ int K*_{-sigma C}) = {}.

@@ -67,10 +67,11 @@ def gen_lemma_4(src) -> dict:
     return {"A": A, "H": H, "q": q, "point_kind": kind}
 
 
-@checks("chiral-domain/any-rank-3-cameras/lemma-4", Source("000", SECTION, "Lemma 4 (2)-(3) for det G = 0; "
-                                                                        "seed 002 §4:7"), "lemma",
-        generate=gen_lemma_4, default_instances=40, expected="proved", proof="chiral_domain_lemma_4_any_camera",
-        directions={"if": 5, "only_if": 5})
+@checks("chiral-domain/any-rank-3-cameras/lemma-4",
+        Source("000", SECTION, "Lemma 4 (2)-(3) for det G = 0; "
+                            "seed 002 §4:7"),
+        "lemma", generate=gen_lemma_4, default_instances=40, expected="proved",
+        proof="chiral_domain_lemma_4_any_camera", directions={"if": 5, "only_if": 5})
 def check_lemma_4_any_camera(inst) -> Outcome:
     """For any rank-3 camera A (det G = 0 allowed) with Cramer centre c, H in GL_4 with last row h, delta = det(H^{-1}),
     and q with w = (A q)_3: det G' of A H^{-1} is delta h^T c, A H^{-1} (H q) = A q and (H q)_4 = h^T q; so A H^{-1} is
@@ -123,8 +124,7 @@ def _finite_version(inst):
     return inst["reconstruction"].transformed(inst["G"]).as_finite()
 
 
-@checks("chiral-domain/any-rank-3-cameras/definition-6", Source("000", SECTION, "Definition 6 / Lemma 5"),
-        "definition",
+@checks("chiral-domain/any-rank-3-cameras/definition-6", Source("000", SECTION, "Definition 6 / Lemma 5"), "definition",
         generate=gen_signing_any_frame, default_instances=25, directions={"if": 5, "only_if": 5})
 def check_definition_6_any_cameras(inst) -> Outcome:
     """A reconstruction with any rank-3 cameras can be signed iff sign(w_ik) sign(w_jk) is constant in k; this is seed
@@ -160,8 +160,7 @@ def gen_theorem_6_any_frame(src) -> dict:
     return inst
 
 
-@checks("chiral-domain/any-rank-3-cameras/theorem-6", Source("000", SECTION, "Theorem 6; seed 002 §4:7"),
-        "theorem",
+@checks("chiral-domain/any-rank-3-cameras/theorem-6", Source("000", SECTION, "Theorem 6; seed 002 §4:7"), "theorem",
         generate=gen_theorem_6_any_frame, default_instances=20, directions={"if": 5, "only_if": 5})
 def check_theorem_6_any_cameras(inst) -> Outcome:
     """For a reconstruction with any rank-3 cameras, some H makes (A H^{-1}, H Q) chiral iff S_1 (11) or S_2 (12), read

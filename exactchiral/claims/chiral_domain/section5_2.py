@@ -99,15 +99,14 @@ def _counterexample(name: str) -> dict:
     return {"reconstruction": two_view(cam2, pts)}
 
 
-@checks("chiral-domain/theorem-10", source("Theorem 10"), "theorem",
-        **theorem_10_part(12),
+@checks("chiral-domain/theorem-10", source("Theorem 10"), "theorem", **theorem_10_part(12),
         erratum=Erratum(
             corrected="With r' := [2/||t||^2 R^T t; 1] (the last row of H_3, eq. (61)): if sigma_1 = sigma_2, a "
-                      "chiral Euclidean reconstruction exists iff n_inf in K_Q^* ∪ K_{-Q}^* (q_k4 of one sign, "
-                      "zeros allowed); if sigma_1 != sigma_2, iff r' in K_Q^* ∪ K_{-Q}^*.",
+                      "chiral Euclidean reconstruction exists iff n_inf in K_Q^* ∪ K_{-Q}^* (q_k4 of one sign, zeros "
+                      "allowed); if sigma_1 != sigma_2, iff r' in K_Q^* ∪ K_{-Q}^*.",
             errata_id="E23 seed 000 Theorem 10: wrong sign in r, and the sigma_1 = sigma_2 / sigma_1 != sigma_2 case "
-                      "split is missing", kind="error",
-            printed_check=theorem_10_printed_check,
+                      "split is missing",
+            kind="error", printed_check=theorem_10_printed_check,
             witness=lambda: _counterexample("E-a1 sigma_1 != sigma_2, printed r misses a chiral reconstruction"),
             evidence=theorem_10_evidence))
 def check_theorem_10_corrected(inst) -> Outcome:
@@ -163,15 +162,15 @@ def exactly_one_evidence() -> Outcome:
 
 @checks("chiral-domain/theorem-10/equivalently", source("Theorem 10, second sentence"), "theorem",
         **theorem_10_part(10),
-        erratum=Erratum(
-            corrected="If sigma_1 = sigma_2: iff at least one of 'q_i4 >= 0 for all i', 'q_i4 <= 0 for all i' holds; "
-                      "if sigma_1 != sigma_2: iff at least one of 'r'^T q_i >= 0 for all i', 'r'^T q_i <= 0 for all "
-                      "i' holds, r' = [2/||t||^2 R^T t; 1].",
-            errata_id="E25 seed 000 Theorem 10: 'exactly one of the following holds' should be 'at least one'",
-            kind="error", printed_check=exactly_one_printed,
-            witness=lambda: {"reconstruction": two_view(*EXACTLY_ONE_COUNTEREXAMPLES[
-                "two of the four hold (q_4 > 0 and r^T q > 0), chiral by H_1"])},
-            evidence=exactly_one_evidence))
+        erratum=Erratum(corrected="If sigma_1 = sigma_2: iff at least one of 'q_i4 >= 0 for all i', 'q_i4 <= 0 for "
+                                  "all i' holds; if sigma_1 != sigma_2: iff at least one of 'r'^T q_i >= 0 for all "
+                                  "i', 'r'^T q_i <= 0 for all i' holds, r' = [2/||t||^2 R^T t; 1].",
+                        errata_id="E25 seed 000 Theorem 10: 'exactly one of the following holds' should be 'at least "
+                                  "one'",
+                        kind="error", printed_check=exactly_one_printed,
+                        witness=lambda: {"reconstruction": two_view(*EXACTLY_ONE_COUNTEREXAMPLES[
+                            "two of the four hold (q_4 > 0 and r^T q > 0), chiral by H_1"])},
+                        evidence=exactly_one_evidence))
 def check_exactly_one_corrected(inst) -> Outcome:
     """Equivalently, a chiral Euclidean reconstruction exists iff exactly one of 'q_i4 >= 0 for all i', 'q_i4 <= 0 for
     all i', 'r^T q_i >= 0 for all i', 'r^T q_i <= 0 for all i' holds.
@@ -191,8 +190,8 @@ def check_exactly_one_corrected(inst) -> Outcome:
 
 # --- Theorem 11 ---------------------------------------------------------------------------------------------------
 
-@checks("chiral-domain/theorem-11", source("Theorem 11"), "theorem",
-        generate=gen_multi, default_instances=10, directions={"if": 2, "only_if": 2})
+@checks("chiral-domain/theorem-11", source("Theorem 11"), "theorem", generate=gen_multi, default_instances=10,
+        directions={"if": 2, "only_if": 2})
 def check_theorem_11(inst) -> Outcome:
     """A signed Euclidean reconstruction with m > 2 cameras, distinct centres and A_1 = [I | 0] can be made chiral
     Euclidean iff all sigma_i are equal and q_i4 >= 0 for all i or q_i4 <= 0 for all i.
@@ -323,9 +322,7 @@ def gen_general(src) -> dict:
 
 
 @checks("chiral-domain/section-5.2/normalisation", source("text before Theorem 10 (Proposition 10 of [6])"),
-        "text claim",
-                      generate=gen_general,
-        default_instances=15)
+        "text claim", generate=gen_general, default_instances=15)
 def check_normalisation(inst) -> Outcome:
     """A similarity makes A_1 = [I | 0] without affecting chirality.
 

@@ -71,8 +71,8 @@ def _z_nonzero(inst) -> bool:
     return inst["x"][2] != 0
 
 
-@checks("hartley-mundy/equation-1.1", _src("(1.1)"), "text claim",
-        generate=gen_projection, default_instances=20, hypothesis=_z_nonzero)
+@checks("hartley-mundy/equation-1.1", _src("(1.1)"), "text claim", generate=gen_projection, default_instances=20,
+        hypothesis=_z_nonzero)
 def check_equation_1_1(inst) -> Outcome:
     """The line from the centre (the origin) through x = (x, y, z) meets the focal plane z = f at (f x/z, f y/z, f)
     (similar triangles); dropping the last coordinate gives the central projection (x, y, z) -> (f x/z, f y/z).
@@ -86,8 +86,8 @@ def check_equation_1_1(inst) -> Outcome:
     return Outcome(ok, "" if ok else f"intersection {q} vs (1.1) {cm.basic_pinhole(f, x)}", {"image": q})
 
 
-@checks("hartley-mundy/equation-1.2", _src("(1.2)"), "text claim",
-        generate=gen_projection, default_instances=20, hypothesis=_z_nonzero)
+@checks("hartley-mundy/equation-1.2", _src("(1.2)"), "text claim", generate=gen_projection, default_instances=20,
+        hypothesis=_z_nonzero)
 def check_equation_1_2(inst) -> Outcome:
     """In homogeneous coordinates central projection is linear: (x, y, z, 1) -> (f x, f y, z) = diag(f, f, 1) [I | 0]
     (x, y, z, 1)^T, whose dehomogenisation is (1.1); u = diag(f, f, 1)[I | 0] x for every homogeneous x.
@@ -134,13 +134,12 @@ def _printed_13(inst) -> Outcome:
                    {"printed_vector": printed, "matrix_image": matrix_image})
 
 
-@checks("hartley-mundy/equation-1.3", _src("(1.3)"), "text claim",
-        generate=gen_projection, default_instances=20, hypothesis=_z_nonzero,
-        erratum=Erratum(
-            corrected="(x, y, z, 1)^T -> (f x + z p_u, f y + z p_v, z)^T = [[f, 0, p_u, 0], [0, f, p_v, 0], "
-                      "[0, 0, 1, 0]] (x, y, z, 1)^T",
-            errata_id="E60 seed 002 (1.3)", kind="typo", printed_check=_printed_13,
-            witness={"f": fmpq(2), "p": Vector([3, 5]), "x": Vector([1, 1, 2]), "t": 1}))
+@checks("hartley-mundy/equation-1.3", _src("(1.3)"), "text claim", generate=gen_projection, default_instances=20,
+        hypothesis=_z_nonzero,
+        erratum=Erratum(corrected="(x, y, z, 1)^T -> (f x + z p_u, f y + z p_v, z)^T = [[f, 0, p_u, 0], [0, f, p_v, "
+                                  "0], [0, 0, 1, 0]] (x, y, z, 1)^T",
+                        errata_id="E60 seed 002 (1.3)", kind="typo", printed_check=_printed_13,
+                        witness={"f": fmpq(2), "p": Vector([3, 5]), "x": Vector([1, 1, 2]), "t": 1}))
 def check_equation_1_3(inst) -> Outcome:
     """With principal point offset, (x, y, z) -> (f x/z + p_u, f y/z + p_v); homogeneously (x, y, z, 1) -> (f x + z p_u,
     f y + z p_v, z) = [[f, 0, p_u, 0], [0, f, p_v, 0], [0, 0, 1, 0]] (x, y, z, 1)^T.
@@ -183,8 +182,7 @@ def check_world_to_camera(inst) -> Outcome:
     return Outcome(ok, "" if ok else "the homogeneous frame change disagrees with x' = R (x - c)", {"x_camera": xp})
 
 
-@checks("hartley-mundy/equation-1.4", _src("(1.4)"), "text claim",
-        generate=gen_pinhole, default_instances=15)
+@checks("hartley-mundy/equation-1.4", _src("(1.4)"), "text claim", generate=gen_pinhole, default_instances=15)
 def check_equation_1_4(inst) -> Outcome:
     """Composing the frame change with (1.3): a world point x maps to K R [I | -c] (x, 1) with K = [[f, 0, p_u], [0, f,
     p_v], [0, 0, 1]], which is (1.3) applied to the camera coordinates R (x - c).
@@ -204,8 +202,7 @@ def check_equation_1_4(inst) -> Outcome:
     return Outcome(ok, "" if ok else f"K R [I | -c] x = {u}, (1.3) of R (x - c) = {want}", {"u": u})
 
 
-@checks("hartley-mundy/equation-1.5", _src("(1.5)"), "definition",
-        generate=gen_pinhole, default_instances=10)
+@checks("hartley-mundy/equation-1.5", _src("(1.5)"), "definition", generate=gen_pinhole, default_instances=10)
 def check_equation_1_5(inst) -> Outcome:
     """With K = [[f, 0, p_u], [0, f, p_v], [0, 0, 1]] (1.5), the matrix of (1.3) is K [I | 0] and the mapping (1.4) is x
     -> K R [I | -c] x, i.e. K R [I | -c] = (K [I | 0]) [[R, -R c], [0, 1]].
@@ -226,8 +223,7 @@ def _dof_check(model: str, expected: int, point: dict) -> Outcome:
                    {k: v for k, v in d.items() if k != "camera"})
 
 
-@checks("hartley-mundy/equation-1.6", _src("(1.5)-(1.6)"), "text claim",
-        generate=gen_pinhole, default_instances=15)
+@checks("hartley-mundy/equation-1.6", _src("(1.5)-(1.6)"), "text claim", generate=gen_pinhole, default_instances=15)
 def check_equation_1_6(inst) -> Outcome:
     """The pinhole camera u = K R [I | -c] x with K = [[f, 0, p_u], [0, f, p_v], [0, 0, 1]] (1.5) has 9 degrees of
     freedom: its parametrisation (f, p_u, p_v, R, c) has a 9-dimensional image in P^11; it is a pinhole camera of the
@@ -254,8 +250,7 @@ def gen_ccd(src) -> dict:
     return d
 
 
-@checks("hartley-mundy/equation-1.7", _src("(1.7)"), "text claim",
-        generate=gen_ccd, default_instances=15)
+@checks("hartley-mundy/equation-1.7", _src("(1.7)"), "text claim", generate=gen_ccd, default_instances=15)
 def check_equation_1_7(inst) -> Outcome:
     """A CCD camera multiplies (1.5) on the left by diag(m_u, m_v, 1): K = [[k_u, 0, p_u], [0, k_v, p_v], [0, 0, 1]]
     with k_u = f m_u, k_v = f m_v (and the principal point in pixels); a CCD camera has 10 degrees of freedom and zero
@@ -273,8 +268,7 @@ def check_equation_1_7(inst) -> Outcome:
     return Outcome(ok, out.detail or ("" if ok else f"K = {K}, zero skew {zs}"), {**out.evidence, "K": K})
 
 
-@checks("hartley-mundy/equation-1.8", _src("(1.8)"), "text claim",
-        generate=gen_ccd, default_instances=15)
+@checks("hartley-mundy/equation-1.8", _src("(1.8)"), "text claim", generate=gen_ccd, default_instances=15)
 def check_equation_1_8(inst) -> Outcome:
     """A projective camera P = K R [I | -c] with K = [[k_u, s, p_u], [0, k_v, p_v], [0, 0, 1]] (skew s) has 11 degrees
     of freedom, the same number as a 3x4 matrix defined up to scale (12 - 1); for s != 0 it is not a zero-skew camera.
@@ -368,8 +362,7 @@ def gen_general_camera(src) -> dict:
             "lam": src.choice(cams.SCALES)}
 
 
-@checks("hartley-mundy/equation-1.9", _src("(1.9)"), "definition",
-        generate=gen_general_camera, default_instances=20)
+@checks("hartley-mundy/equation-1.9", _src("(1.9)"), "definition", generate=gen_general_camera, default_instances=20)
 def check_equation_1_9(inst) -> Outcome:
     """A general projective camera is a 3x4 matrix P of rank 3 acting by u = P x, defined up to a nonzero factor; its
     centre (the 1-dimensional kernel) is at infinity iff the left 3x3 block M is singular, and the cameras with a finite

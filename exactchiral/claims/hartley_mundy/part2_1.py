@@ -128,8 +128,7 @@ def _other(src_seed, n: int) -> list:
     return [fmpq(r.integer(-3, 3), r.integer(1, 4)) for _ in range(n)]
 
 
-@checks("hartley-mundy/section-2.1.1/normal-equations", _src(S1, "Newton iteration, normal equations"),
-        "text claim",
+@checks("hartley-mundy/section-2.1.1/normal-equations", _src(S1, "Newton iteration, normal equations"), "text claim",
         generate=gen_plain, default_instances=6)
 def check_normal_equations(inst) -> Outcome:
     """The Delta minimising ||eps_0 - J Delta|| is where J Delta - eps_0 is orthogonal to the columns of J: the normal
@@ -184,9 +183,8 @@ def gen_newton(src) -> dict:
         return {"rec": rec, "start": "near"}
 
 
-@checks("hartley-mundy/section-2.1.1/newton-iteration", _src(S1, "Newton iteration"), "text claim",
-        generate=gen_newton, default_instances=6,
-        examples={"far start": {"rec": _triangulation_problem((-3, -2, 3)), "start": "far"}})
+@checks("hartley-mundy/section-2.1.1/newton-iteration", _src(S1, "Newton iteration"), "text claim", generate=gen_newton,
+        default_instances=6, examples={"far start": {"rec": _triangulation_problem((-3, -2, 3)), "start": "far"}})
 def check_newton(inst) -> Outcome:
     """Newton iteration x_{i+1} = x_i + Delta_i (Delta_i from the normal equations) refines an estimate near the
     solution, but the iteration may fail to converge and depends strongly on the initial estimate: from a far start a
@@ -298,8 +296,7 @@ def check_weighted(inst) -> Outcome:
 # §2:1.4: (2.3)-(2.10)
 # =================================================================================================================
 
-@checks("hartley-mundy/equation-2.4", _src(S4, "(2.3)-(2.4)"), "text claim",
-        generate=gen_problem, default_instances=4)
+@checks("hartley-mundy/equation-2.4", _src(S4, "(2.3)-(2.4)"), "text claim", generate=gen_problem, default_instances=4)
 def check_2_4(inst) -> Outcome:
     """The normal equations J^T J Delta = J^T eps have the block form [[U, W], [W^T, V]] (Delta(P); Delta(X)) = (eps(P);
     eps(X)) with U_i = sum_j D(u_j^i, P_i)^T D(u_j^i, P_i), V_j = sum_i D(u_j^i, x_j)^T D(u_j^i, x_j), W_ij = D(u_j^i,
@@ -336,8 +333,8 @@ def _dense_blocks(inst):
     return N[0:k, 0:k], N[0:k, k:n], N[k:n, k:n], Vector(list(g)[:k]), Vector(list(g)[k:])
 
 
-@checks_under("hartley-mundy/equation-2.5", _src(S4, "(2.5)"), "text claim",
-              hypothesis=_V_invertible, generate=gen_problem, default_instances=5)
+@checks_under("hartley-mundy/equation-2.5", _src(S4, "(2.5)"), "text claim", hypothesis=_V_invertible,
+              generate=gen_problem, default_instances=5)
 def check_2_5(inst) -> Outcome:
     """If V is invertible, multiplying (2.3) on the left by [[I, -W V^{-1}], [0, I]] gives [[U - W V^{-1} W^T, 0], [W^T,
     V]] (Delta(P); Delta(X)) = (eps(P) - W V^{-1} eps(X); eps(X)).
@@ -359,8 +356,7 @@ def check_2_5(inst) -> Outcome:
     return Outcome(ok, "" if ok else "(2.5) does not follow", {"cameras_block": k, "points_block": n})
 
 
-@checks("hartley-mundy/equation-2.6", _src(S4, "(2.6)-(2.7)"), "text claim",
-        generate=gen_problem, default_instances=3)
+@checks("hartley-mundy/equation-2.6", _src(S4, "(2.6)-(2.7)"), "text claim", generate=gen_problem, default_instances=3)
 def check_2_6(inst) -> Outcome:
     """(2.6) (U - W V^{-1} W^T) Delta(P) = eps(P) - W V^{-1} eps(X), then (2.7) Delta(X) = V^{-1}(eps(X) - W^T
     Delta(P)), solve the normal equations (2.3) (LM-augmented here: with §2:1.5's redundant parameters the unaugmented
@@ -374,8 +370,7 @@ def check_2_6(inst) -> Outcome:
     return Outcome(ok, "" if ok else "the block solution differs from the dense one", {"counts": s["sparse"].counts})
 
 
-@checks("hartley-mundy/equation-2.8", _src(S4, "(2.8)-(2.9)"), "text claim",
-        generate=gen_problem, default_instances=3)
+@checks("hartley-mundy/equation-2.8", _src(S4, "(2.8)-(2.9)"), "text claim", generate=gen_problem, default_instances=3)
 def check_2_8(inst) -> Outcome:
     """A = U - W V^{-1} W^T has blocks A_ik = delta_ik U_i - sum_j W_ij V_j^{-1} W_kj^T (2.8), and b = eps(P) - W V^{-1}
     eps(X) has blocks b_i = eps(P_i) - sum_j W_ij V_j^{-1} eps(x_j) (2.9): both computed from (2.4) without forming J or
@@ -395,8 +390,7 @@ def check_2_8(inst) -> Outcome:
     return Outcome(ok, "" if ok else "(2.8)/(2.9) differ from the dense Schur complement", {})
 
 
-@checks("hartley-mundy/equation-2.10", _src(S4, "(2.10)"), "text claim",
-        generate=gen_problem, default_instances=3)
+@checks("hartley-mundy/equation-2.10", _src(S4, "(2.10)"), "text claim", generate=gen_problem, default_instances=3)
 def check_2_10(inst) -> Outcome:
     """The back-substitution (2.7) is done point by point: Delta(x_j) = V_j^{-1}(eps(x_j) - sum_i W_ij^T Delta(P_i)).
 
@@ -444,8 +438,8 @@ def check_augmentation(inst) -> Outcome:
     return p.outcome()
 
 
-@checks("hartley-mundy/section-2.1.4/extensions", _src(S4, "extensions 1 and 2"), "text claim",
-        generate=gen_problem, default_instances=5)
+@checks("hartley-mundy/section-2.1.4/extensions", _src(S4, "extensions 1 and 2"), "text claim", generate=gen_problem,
+        default_instances=5)
 def check_extensions(inst) -> Outcome:
     """The method extends to (1) different weights for the measured points and (2) estimated values, with confidence
     weights, for individual camera or point parameters: the block formulas with the weights, and the priors' information
@@ -535,8 +529,7 @@ def _finite_in_p0_frame(inst) -> bool:
 
 
 @checks_under("hartley-mundy/section-2.1.5/first-camera", _src(S5, "P_0 = [I | 0] without loss of generality"),
-              "text claim",
-              hypothesis=_finite_in_p0_frame, generate=gen_first_camera, default_instances=5)
+              "text claim", hypothesis=_finite_in_p0_frame, generate=gen_first_camera, default_instances=5)
 def check_first_camera(inst) -> Outcome:
     """Without loss of generality, and without changing the value of the error (2.2), the first camera may be taken to
     be P_0 = [I | 0]: (P_i, x_j) -> (P_i H^{-1}, H x_j) with P_0 H^{-1} = [I | 0].
@@ -640,8 +633,7 @@ def gen_plane_check(src) -> dict:
     return {"points": pts, "mode": mode}
 
 
-@checks("hartley-mundy/section-2.1.5/plane-at-infinity-check", _src(S5, "constraining the solution"),
-        "text claim",
+@checks("hartley-mundy/section-2.1.5/plane-at-infinity-check", _src(S5, "constraining the solution"), "text claim",
         generate=gen_plane_check, default_instances=12, directions={"if": 3, "only_if": 3})
 def check_plane_check(inst) -> Outcome:
     """Three points (none the centre of P_0 = [I | 0]) are non-collinear and not coplanar with that centre iff their

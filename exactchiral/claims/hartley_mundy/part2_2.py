@@ -62,13 +62,12 @@ def _printed_215(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-2.1.5/free-parameters", _src("§2:1.5", "projective reconstruction, P_0 = [I | 0]"),
-        "text claim",
-        generate=gen_ba, default_instances=8,
+        "text claim", generate=gen_ba, default_instances=8,
         erratum=Erratum(
             corrected="Setting P_0 = [I | 0] leaves four degrees of freedom (15 - 11): H = [[I, 0], [v^T, k]]; "
-                      "specifying the plane at infinity (three points on it) fixes v and leaves the scaling "
-                      "diag(1, 1, 1, k) about the centre of P_0, which must be fixed separately (e.g. one more "
-                      "point coordinate)",
+                      "specifying the plane at infinity (three points on it) fixes v and leaves the scaling diag(1, "
+                      "1, 1, k) about the centre of P_0, which must be fixed separately (e.g. one more point "
+                      "coordinate)",
             errata_id="E66 seed 002 §2:1.5", kind="error", printed_check=_printed_215,
             witness=lambda: {"cameras": [Camera(ft.I0), Camera(WITNESS_CAMERA)],
                              "points": [Vector(v) for v in ([1, 2, 3], [2, -1, 1], [0, 1, 4], [3, 3, 1],
@@ -120,14 +119,13 @@ def _printed_general_form(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-2.2.2/general-form-of-H", _src("§2:2.2", "normal form, the general form of H"),
-        "text claim",
-        generate=gen_plane_homography, default_instances=15,
-        erratum=Erratum(
-            corrected="the general form is H = [[I, 0], [v^T, k]] with k != 0 (the scaling k about the first centre "
-                      "is not removed by the scale of H)",
-            errata_id="E65 seed 002 §2:2.2 general form of H", kind="error", printed_check=_printed_general_form,
-            witness={"v": Vector([0, 0, 0]), "k": fmpq(2), "X": Vector([0, 0, 0, 1]), "on_plane": False,
-                     "idx": 0}))
+        "text claim", generate=gen_plane_homography, default_instances=15,
+        erratum=Erratum(corrected="the general form is H = [[I, 0], [v^T, k]] with k != 0 (the scaling k about the "
+                                  "first centre is not removed by the scale of H)",
+                        errata_id="E65 seed 002 §2:2.2 general form of H", kind="error",
+                        printed_check=_printed_general_form,
+                        witness={"v": Vector([0, 0, 0]), "k": fmpq(2), "X": Vector([0, 0, 0, 1]), "on_plane": False,
+                                 "idx": 0}))
 def check_general_form_of_H(inst) -> Outcome:
     """The 4x4 matrices H with [I | 0] H^{-1} = [I | 0] are exactly H = [[I, 0], [v^T, k]], k != 0; the choice of (v, k)
     is the choice of the plane at infinity: H maps x to infinity iff (v^T, k) x = 0.
@@ -170,12 +168,10 @@ def _printed_211(inst) -> Outcome:
     return Outcome(ok, "" if ok else f"printed [t]_x v = {got}, t x v = {t.cross(v)}", {"printed": got})
 
 
-@checks("hartley-mundy/equation-2.11", _src("§2:2", "(2.11)"), "definition",
-        generate=gen_cross, default_instances=15,
-        erratum=Erratum(
-            corrected="[t]_x = [[0, -t_z, t_y], [t_z, 0, -t_x], [-t_y, t_x, 0]]",
-            errata_id="E62 seed 002 (2.11)", kind="typo", printed_check=_printed_211,
-            witness={"t": Vector([2, 3, 5]), "v": Vector([7, -1, 4]), "M": identity(3)}))
+@checks("hartley-mundy/equation-2.11", _src("§2:2", "(2.11)"), "definition", generate=gen_cross, default_instances=15,
+        erratum=Erratum(corrected="[t]_x = [[0, -t_z, t_y], [t_z, 0, -t_x], [-t_y, t_x, 0]]",
+                        errata_id="E62 seed 002 (2.11)", kind="typo", printed_check=_printed_211,
+                        witness={"t": Vector([2, 3, 5]), "v": Vector([7, -1, 4]), "M": identity(3)}))
 def check_equation_2_11(inst) -> Outcome:
     """[t]_x = [[0, -t_z, t_y], [t_z, 0, -t_x], [-t_y, t_x, 0]], so that [t]_x v = t x v; then t x M = [t]_x M (cross
     product with the columns of M) and M x t = M [t]_x (each row of M crossed with t).
@@ -196,8 +192,7 @@ def gen_essential(src) -> dict:
     return {"R": R, "c": c, "X": X}
 
 
-@checks("hartley-mundy/section-2.2/essential-matrix", _src("§2:2", "Longuet-Higgins' essential matrix"),
-        "text claim",
+@checks("hartley-mundy/section-2.2/essential-matrix", _src("§2:2", "Longuet-Higgins' essential matrix"), "text claim",
         generate=gen_essential, default_instances=12)
 def check_essential_matrix(inst) -> Outcome:
     """For calibrated cameras [I | 0] and [R | -R c] = [R | t] the essential matrix Q = t x R satisfies u'^T Q u = 0 for
@@ -223,8 +218,8 @@ def _u_not_epipole(inst) -> bool:
     return not projectively_equal(_image(inst["P"], inst["X"]), inst["P"].matrix @ inst["Q"].cramer_center)
 
 
-@checks("hartley-mundy/equation-2.12", _src("§2:2.1", "(2.12)"), "text claim",
-        generate=gen_finite_pair, default_instances=20, hypothesis=_u_not_epipole)
+@checks("hartley-mundy/equation-2.12", _src("§2:2.1", "(2.12)"), "text claim", generate=gen_finite_pair,
+        default_instances=20, hypothesis=_u_not_epipole)
 def check_equation_2_12(inst) -> Outcome:
     """For finite P = [M | -M c], P' = [M' | -M' c'], the ray of u passes through (c; 1) and (M^{-1} u; 0); P' maps them
     to M'(c - c') and M' M^{-1} u, so the epipolar line of u is M'(c - c') x M' M^{-1} u, a line through the epipole
@@ -244,8 +239,8 @@ def check_equation_2_12(inst) -> Outcome:
     return Outcome(ok, "" if ok else f"line {line}", {"line": line, "point_kind": inst["point_kind"]})
 
 
-@checks("hartley-mundy/equation-2.13", _src("§2:2.1", "(2.13)"), "text claim",
-        generate=gen_finite_pair, default_instances=20, hypothesis=_distinct_centres)
+@checks("hartley-mundy/equation-2.13", _src("§2:2.1", "(2.13)"), "text claim", generate=gen_finite_pair,
+        default_instances=20, hypothesis=_distinct_centres)
 def check_equation_2_13(inst) -> Outcome:
     """F = [M'(c - c')]_x M' M^{-1} gives the epipolar line (2.12) as F u, and u'^T F u = 0 for every pair of matched
     points u = P x, u' = P' x; it is the fundamental matrix of the pair (equal up to scale to (5.19): F_(5.19) = -det(M)
@@ -261,10 +256,8 @@ def check_equation_2_13(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-2.13/oriented", _src("§2:2.1 (2.13) with §4:4", "oriented epipolar constraint"),
-        "text claim",
-        generate=gen_general_pair, default_instances=20, hypothesis=_distinct_centres,
-        proof="hartley_mundy_equation_2_13_oriented", expected="proved",
-        float_check=lambda inst: float_oriented(inst))
+        "text claim", generate=gen_general_pair, default_instances=20, hypothesis=_distinct_centres,
+        proof="hartley_mundy_equation_2_13_oriented", expected="proved", float_check=lambda inst: float_oriented(inst))
 def check_equation_2_13_oriented(inst) -> Outcome:
     """The chirality form of F: for any cameras P, P' (finite or not), F = F_(5.19) and e' = P' c_P (c_P the Cramer
     centre) satisfy F P = -[e']_x P', so for x with P x = w u, P' x = w' u' (u' not the epipole) sign((e' x u') . F u) =
@@ -325,8 +318,8 @@ def _prop21(part: str) -> Source:
     return Source("002", "§2:2.1", f"Proposition 2.1 ({part})")
 
 
-@checks("hartley-mundy/proposition-2.1/1", _prop21("1"), "proposition",
-        generate=gen_general_pair, default_instances=20, hypothesis=_distinct_centres)
+@checks("hartley-mundy/proposition-2.1/1", _prop21("1"), "proposition", generate=gen_general_pair, default_instances=20,
+        hypothesis=_distinct_centres)
 def check_prop_2_1_1(inst) -> Outcome:
     """The fundamental matrix of two cameras with distinct centres is a 3x3 matrix of rank 2.
 
@@ -337,8 +330,8 @@ def check_prop_2_1_1(inst) -> Outcome:
     return Outcome(ok, "" if ok else f"rank {r}, (5.19) rank {r2}", {"rank": r})
 
 
-@checks("hartley-mundy/proposition-2.1/2", _prop21("2"), "proposition",
-        generate=gen_general_pair, default_instances=20, hypothesis=_distinct_centres)
+@checks("hartley-mundy/proposition-2.1/2", _prop21("2"), "proposition", generate=gen_general_pair, default_instances=20,
+        hypothesis=_distinct_centres)
 def check_prop_2_1_2(inst) -> Outcome:
     """If u <-> u' are matching points (u = P x, u' = P' x), then u'^T F u = 0."""
     P, Q, X = inst["P"], inst["Q"], inst["X"]
@@ -346,8 +339,8 @@ def check_prop_2_1_2(inst) -> Outcome:
     return Outcome(r == 0, "" if r == 0 else f"residual {r}", {"residual": r, "point_kind": inst["point_kind"]})
 
 
-@checks("hartley-mundy/proposition-2.1/3", _prop21("3"), "proposition",
-        generate=gen_general_pair, default_instances=20, hypothesis=_distinct_centres)
+@checks("hartley-mundy/proposition-2.1/3", _prop21("3"), "proposition", generate=gen_general_pair, default_instances=20,
+        hypothesis=_distinct_centres)
 def check_prop_2_1_3(inst) -> Outcome:
     """If F is the fundamental matrix of the pair (J, J'), then F^T is the fundamental matrix of (J', J).
 
@@ -372,12 +365,11 @@ def _printed_prop_214(inst) -> Outcome:
     return Outcome(False, "no epipole satisfies both p^T F = 0 and F p = 0", res)
 
 
-@checks("hartley-mundy/proposition-2.1/4", _prop21("4"), "proposition",
-        generate=gen_general_pair, default_instances=20, hypothesis=_distinct_centres,
-        erratum=Erratum(
-            corrected="F p = 0 and p'^T F = 0 (p the epipole of image 1, p' that of image 2)",
-            errata_id="E63 seed 002 Proposition 2.1 (4) and (6)", kind="typo", printed_check=_printed_prop_214,
-            witness=lambda: _witness_pair()))
+@checks("hartley-mundy/proposition-2.1/4", _prop21("4"), "proposition", generate=gen_general_pair, default_instances=20,
+        hypothesis=_distinct_centres,
+        erratum=Erratum(corrected="F p = 0 and p'^T F = 0 (p the epipole of image 1, p' that of image 2)",
+                        errata_id="E63 seed 002 Proposition 2.1 (4) and (6)", kind="typo",
+                        printed_check=_printed_prop_214, witness=lambda: _witness_pair()))
 def check_prop_2_1_4(inst) -> Outcome:
     """If p and p' are the two epipoles (p = P c' in image 1, p' = P' c in image 2), then F p = 0 and p'^T F = 0."""
     P, Q = inst["P"], inst["Q"]
@@ -388,8 +380,8 @@ def check_prop_2_1_4(inst) -> Outcome:
     return Outcome(ok, "" if ok else "an epipole is not a kernel of F", {"p": p, "p_prime": p2})
 
 
-@checks("hartley-mundy/proposition-2.1/5", _prop21("5"), "proposition",
-        generate=gen_general_pair, default_instances=20, hypothesis=_u_not_epipole)
+@checks("hartley-mundy/proposition-2.1/5", _prop21("5"), "proposition", generate=gen_general_pair, default_instances=20,
+        hypothesis=_u_not_epipole)
 def check_prop_2_1_5(inst) -> Outcome:
     """F u is the epipolar line in the second image of the point u of the first image (u not the epipole): the image of
     the ray of u, a line through the epipole p'.
@@ -418,12 +410,12 @@ def _printed_prop_216(inst) -> Outcome:
     return Outcome(ok, "" if ok else f"[p]_x M = F has no solution M: p^T F = {F.T @ p} != 0", {"p": p})
 
 
-@checks("hartley-mundy/proposition-2.1/6", _prop21("6"), "proposition",
-        generate=gen_general_pair, default_instances=20, hypothesis=_distinct_centres,
-        erratum=Erratum(
-            corrected="F = p' x M with p' the epipole of the second image (the left kernel of F) and M non-singular",
-            errata_id="E63 seed 002 Proposition 2.1 (4) and (6)", kind="typo", printed_check=_printed_prop_216,
-            witness=lambda: _witness_pair()))
+@checks("hartley-mundy/proposition-2.1/6", _prop21("6"), "proposition", generate=gen_general_pair, default_instances=20,
+        hypothesis=_distinct_centres,
+        erratum=Erratum(corrected="F = p' x M with p' the epipole of the second image (the left kernel of F) and M "
+                                  "non-singular",
+                        errata_id="E63 seed 002 Proposition 2.1 (4) and (6)", kind="typo",
+                        printed_check=_printed_prop_216, witness=lambda: _witness_pair()))
 def check_prop_2_1_6(inst) -> Outcome:
     """F factors as F = p' x M = [p']_x M with M non-singular, p' the epipole of the second image.
 
@@ -440,9 +432,8 @@ def check_prop_2_1_6(inst) -> Outcome:
 # Proposition 2.2 and its identity
 # =================================================================================================================
 
-@checks("hartley-mundy/proposition-2.2", _src("§2:2.1", "Proposition 2.2"), "proposition",
-        generate=gen_finite_pair, default_instances=20, hypothesis=_distinct_centres,
-        proof="hartley_mundy_proposition_2_2", expected="proved")
+@checks("hartley-mundy/proposition-2.2", _src("§2:2.1", "Proposition 2.2"), "proposition", generate=gen_finite_pair,
+        default_instances=20, hypothesis=_distinct_centres, proof="hartley_mundy_proposition_2_2", expected="proved")
 def check_prop_2_2(inst) -> Outcome:
     """For P = [M | -M c], P' = [M' | -M' c'] (finite cameras), F = [M'(c' - c)]_x M'M^{-1} = M'^{-T}[c' - c]_x M^{-1} =
     (M'M^{-1})^{-T}[M(c' - c)]_x, equal as projective matrices: the first is det(M') times the second and the third
@@ -459,8 +450,7 @@ def check_prop_2_2(inst) -> Outcome:
 
 
 @checks("hartley-mundy/proposition-2.2/identity", _src("§2:2.1", "after Proposition 2.2"), "text claim",
-        generate=gen_identity, default_instances=15, proof="hartley_mundy_proposition_2_2_identity",
-        expected="proved")
+        generate=gen_identity, default_instances=15, proof="hartley_mundy_proposition_2_2_identity", expected="proved")
 def check_prop_2_2_identity(inst) -> Outcome:
     """M^* [t]_x = [M t]_x M for every 3x3 matrix M and vector t, where M^* is the cofactor matrix (det(M) M^{-T} for
     invertible M).

@@ -51,9 +51,8 @@ def gen_candidate_F(src) -> dict:
     return inst
 
 
-@checks("hartley-mundy/proposition-2.3", _src("§2:2.2", "Proposition 2.3"), "proposition",
-        generate=gen_candidate_F, default_instances=20, hypothesis=_distinct_centres,
-        directions={"if": 5, "only_if": 5})
+@checks("hartley-mundy/proposition-2.3", _src("§2:2.2", "Proposition 2.3"), "proposition", generate=gen_candidate_F,
+        default_instances=20, hypothesis=_distinct_centres, directions={"if": 5, "only_if": 5})
 def check_prop_2_3(inst) -> Outcome:
     """A matrix F satisfies u'^T F u = 0 for all matched points of the cameras P, P' iff P'^T F P is skew-symmetric ((P,
     P') is then a realisation of F).
@@ -100,10 +99,9 @@ def _printed_ambiguity(inst) -> Outcome:
 
 @checks("hartley-mundy/section-2.2.2/realisation-ambiguity", _src("§2:2.2", "after Proposition 2.3"), "text claim",
         generate=gen_realisation_ambiguity, default_instances=15, hypothesis=_distinct_centres,
-        erratum=Erratum(
-            corrected="(P, P') and (PH, P'H) are both realisations of F",
-            errata_id="E64 seed 002 §2:2.2 (P'H, PH)", kind="typo", printed_check=_printed_ambiguity,
-            witness=lambda: _witness_pair(H=identity(4))))
+        erratum=Erratum(corrected="(P, P') and (PH, P'H) are both realisations of F",
+                        errata_id="E64 seed 002 §2:2.2 (P'H, PH)", kind="typo", printed_check=_printed_ambiguity,
+                        witness=lambda: _witness_pair(H=identity(4))))
 def check_realisation_ambiguity(inst) -> Outcome:
     """If P'^T F P is skew-symmetric then so is H^T P'^T F P H for every non-singular H, so (P, P') and (PH, P'H) are
     both realisations of F.
@@ -115,8 +113,7 @@ def check_realisation_ambiguity(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-2.2.2/projective-transform", _src("§2:2.2", "projective transform of a reconstruction"),
-        "text claim",
-        generate=gen_realisation_ambiguity, default_instances=12)
+        "text claim", generate=gen_realisation_ambiguity, default_instances=12)
 def check_projective_transform(inst) -> Outcome:
     """Replacing P by P H^{-1} and x by H x leaves the image point u = P x unchanged, for every non-singular H."""
     P, X, H = inst["P"], inst["X"], inst["H"]
@@ -172,8 +169,8 @@ def gen_cameras_24(src) -> dict:
     return {"cameras": [cams.camera(src) for _ in range(src.integer(2, 4))], "adversarial": False}
 
 
-@checks("hartley-mundy/proposition-2.4", _src("§2:2.2", "Proposition 2.4"), "proposition",
-        generate=gen_cameras_24, default_instances=15)
+@checks("hartley-mundy/proposition-2.4", _src("§2:2.2", "Proposition 2.4"), "proposition", generate=gen_cameras_24,
+        default_instances=15)
 def check_prop_2_4(inst) -> Outcome:
     """For cameras P_0, ..., P_N there is a 4x4 H with P_0 H^{-1} = [I | 0] and no centre of P_i H^{-1} (i >= 1) at
     infinity: H = H' [P_0; r] with H' = [[I, 0], [v^T, 1]] for a plane (v^T, 1) through none of the centres (and not
@@ -195,8 +192,7 @@ def check_prop_2_4(inst) -> Outcome:
 
 
 @checks("hartley-mundy/proposition-2.4/make-centres-finite", _src("§2:2.2 and §4:5", "Proposition 2.4, second step"),
-        "algorithm",
-        generate=gen_cameras_24, default_instances=15)
+        "algorithm", generate=gen_cameras_24, default_instances=15)
 def check_make_centres_finite(inst) -> Outcome:
     """chirality.realizations.make_centres_finite returns H' = [[I, 0], [v^T, 1]] with (v^T, 1) c_j != 0 for every
     camera, so that every P_j H'^{-1} has a finite centre (the step of Proposition 2.4 used by §4:5).
@@ -226,9 +222,8 @@ def gen_canonical(src) -> dict:
             return {"M": M, "t": t, "P": P, "Q": Q, "X": X, "point_kind": kind}
 
 
-@checks("hartley-mundy/proposition-2.5", _src("§2:2.2", "Proposition 2.5"), "proposition",
-        generate=gen_canonical, default_instances=20, hypothesis=_distinct_centres,
-        proof="hartley_mundy_proposition_2_5", expected="proved")
+@checks("hartley-mundy/proposition-2.5", _src("§2:2.2", "Proposition 2.5"), "proposition", generate=gen_canonical,
+        default_instances=20, hypothesis=_distinct_centres, proof="hartley_mundy_proposition_2_5", expected="proved")
 def check_prop_2_5(inst) -> Outcome:
     """The fundamental matrix of P = [I | 0] and P' = [M | t] (M possibly singular: cameras at infinity allowed) is F =
     t x M = [t]_x M.
@@ -257,8 +252,7 @@ def gen_svd(src) -> dict:
 
 
 @checks("hartley-mundy/section-2.2.2/factorisation", _src("§2:2.2", "factorisation of the fundamental matrix"),
-        "text claim",
-        generate=gen_svd, default_instances=15, float_check=lambda inst: float_svd(inst))
+        "text claim", generate=gen_svd, default_instances=15, float_check=lambda inst: float_svd(inst))
 def check_svd_factorisation(inst) -> Outcome:
     """For the SVD F = U diag(r, s, 0) V^T: F = S M with S = U Z U^T skew-symmetric, S = [t]_x, and M = U E diag(r, s,
     alpha) V^T (alpha arbitrary; M non-singular iff alpha != 0), so P = [I | 0], P' = [M | t] is a pair of cameras with
@@ -293,8 +287,7 @@ def gen_rank2_F(src) -> dict:
 
 
 @checks("hartley-mundy/section-2.2.2/factorisation/rational", _src("§2:2.2", "factorisation of the fundamental matrix"),
-        "text claim",
-        generate=gen_rank2_F, default_instances=15)
+        "text claim", generate=gen_rank2_F, default_instances=15)
 def check_rational_factorisation(inst) -> Outcome:
     """Conversely, every fundamental matrix (rank 2) factors as F = t x M with M non-singular, and P = [I | 0], P' = [M
     | t] realise it (Proposition 2.5): the package's rational factorisation (tensors.factorisation.factor_fundamental),
@@ -328,8 +321,8 @@ def gen_two_factorisations(src) -> dict:
     return inst
 
 
-@checks("hartley-mundy/lemma-2.6", _src("§2:2.2", "Lemma 2.6"), "lemma",
-        generate=gen_two_factorisations, default_instances=15)
+@checks("hartley-mundy/lemma-2.6", _src("§2:2.2", "Lemma 2.6"), "lemma", generate=gen_two_factorisations,
+        default_instances=15)
 def check_lemma_2_6(inst) -> Outcome:
     """If the rank-2 matrix F factors as F = t x M = t' x M', then t' = k t and M' = k^{-1}(M + t a^T) for some k != 0
     and vector a (the printed t = t', M' = M + t a^T hold up to that scale, the report's '=' for homogeneous objects).
@@ -367,8 +360,8 @@ def _both_distinct(inst) -> bool:
     return _distinct_centres(inst) and _distinct_centres({"P": inst["P2"], "Q": inst["Q2"]})
 
 
-@checks("hartley-mundy/theorem-2.7", _src("§2:2.2", "Theorem 2.7"), "theorem",
-        generate=gen_theorem_27, default_instances=20, hypothesis=_both_distinct, directions={"if": 5, "only_if": 8})
+@checks("hartley-mundy/theorem-2.7", _src("§2:2.2", "Theorem 2.7"), "theorem", generate=gen_theorem_27,
+        default_instances=20, hypothesis=_both_distinct, directions={"if": 5, "only_if": 8})
 def check_theorem_2_7(inst) -> Outcome:
     """Two camera pairs (P_1, P'_1), (P_2, P'_2) (each with distinct centres) have the same fundamental matrix iff there
     is a non-singular H with P_1 H^{-1} = P_2 and P'_1 H^{-1} = P'_2 (as cameras, up to scale).
@@ -430,12 +423,11 @@ def _printed_unique(inst) -> Outcome:
 
 @checks("hartley-mundy/section-2.2.3/point-reconstruction", _src("§2:2.3", "point set reconstruction"), "text claim",
         generate=gen_reconstruction_point, default_instances=20, directions={"if": 3, "only_if": 10},
-        erratum=Erratum(
-            corrected="x is uniquely defined unless it lies on the baseline (u and u' the epipoles), where every "
-                      "point of the baseline gives rise to the same pair; §2:4's triangulation assumes neither u "
-                      "nor u' is an epipole",
-            errata_id="E67 seed 002 §2:2.3 point reconstruction", kind="reading", printed_check=_printed_unique,
-            witness=lambda: _baseline_witness()))
+        erratum=Erratum(corrected="x is uniquely defined unless it lies on the baseline (u and u' the epipoles), "
+                                  "where every point of the baseline gives rise to the same pair; §2:4's "
+                                  "triangulation assumes neither u nor u' is an epipole",
+                        errata_id="E67 seed 002 §2:2.3 point reconstruction", kind="reading",
+                        printed_check=_printed_unique, witness=lambda: _baseline_witness()))
 def check_point_reconstruction(inst) -> Outcome:
     """For a realisation P = [I | 0], P' = [M' | t'] of F = t' x M' and a match u = P x, u' = P' x: if x is not on the
     baseline, M' u = beta u' - alpha t' has a unique solution with beta != 0, x = (u; alpha) satisfies P x = u, P' x =
@@ -524,8 +516,8 @@ def _printed_28(inst) -> Outcome:
                                      "determined", {"dimensions": out["dims"]})
 
 
-@checks("hartley-mundy/theorem-2.8", _src("§2:2.3", "Theorem 2.8"), "theorem",
-        generate=gen_theorem_28, default_instances=10,
+@checks("hartley-mundy/theorem-2.8", _src("§2:2.3", "Theorem 2.8"), "theorem", generate=gen_theorem_28,
+        default_instances=10,
         erratum=Erratum(
             corrected="... the x_i not on the baseline (u_i, u'_i not the epipoles) may be computed up to a "
                       "collineation; a point on the baseline is not determined by its images",

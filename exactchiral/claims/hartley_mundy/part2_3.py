@@ -31,8 +31,8 @@ from ._part2_3_common import (S31, S32, S33, _fl, _ivec, _pixel, _src, gen_ident
 # §2:3.1: the linear solution and the singularity constraint
 # ---------------------------------------------------------------------------------------------------------------
 
-@checks("hartley-mundy/equation-2.15", _src(S31, "(2.15)-(2.16)"), "text claim",
-        generate=gen_identity, default_instances=20)
+@checks("hartley-mundy/equation-2.15", _src(S31, "(2.15)-(2.16)"), "text claim", generate=gen_identity,
+        default_instances=20)
 def check_equation_2_15(inst) -> Outcome:
     """The match (u, v, 1) <-> (u', v', 1) gives the equation uu'f11 + uv'f21 + uf31 + vu'f12 + vv'f22 + vf32 + u'f13 +
     v'f23 + f33 = 0 (2.15), i.e. the row (uu', uv', u, vu', vv', v, u', v', 1) (2.16) times the column-major vector of F
@@ -58,8 +58,8 @@ def check_equation_2_15(inst) -> Outcome:
                    {"residual": eps, "row_2_16": row216})
 
 
-@checks("hartley-mundy/section-2.3.1/rank-of-A", _src(S31, "rank of A (2.17)"), "text claim",
-        generate=gen_scene, default_instances=16)
+@checks("hartley-mundy/section-2.3.1/rank-of-A", _src(S31, "rank of A (2.17)"), "text claim", generate=gen_scene,
+        default_instances=16)
 def check_rank_of_A(inst) -> Outcome:
     """For exact matches of a two-camera scene (N >= 8) A has rank at most 8 and F spans its null space; 'except for
     exceptional configurations' (here: coplanar scene points) the rank is exactly 8; with inaccurate matches A has rank
@@ -111,8 +111,8 @@ def _printed_example() -> dict:
         erratum=Erratum(
             corrected="the eigenvector of A^T A for the smallest eigenvalue of A^T A; all the eigenvalues of A^T A "
                       "are real and non-negative (its eigenvectors are real, not positive).",
-            errata_id="E70 seed 002 §2:3.1: eigenvectors for eigenvalues", kind="typo",
-            printed_check=_eigen_printed, witness=_printed_example))
+            errata_id="E70 seed 002 §2:3.1: eigenvectors for eigenvalues", kind="typo", printed_check=_eigen_printed,
+            witness=_printed_example))
 def check_least_eigenvector(inst) -> Outcome:
     """The f minimising ||A f|| subject to ||f|| = 1 is the unit eigenvector of A^T A for its least eigenvalue; A^T A is
     symmetric positive semi-definite, so its eigenvalues are real and non-negative.
@@ -209,8 +209,7 @@ def float_closest_singular(inst) -> FloatOutcome:
 # ---------------------------------------------------------------------------------------------------------------
 
 @checks("hartley-mundy/section-2.3.2/transformed-residual", _src(S32, "u^'^T F^ u^ = u'^T F u"), "text claim",
-        generate=gen_transform, default_instances=20, proof="hartley_mundy_section_2_3_2_residual",
-        expected="proved")
+        generate=gen_transform, default_instances=20, proof="hartley_mundy_section_2_3_2_residual", expected="proved")
 def check_transformed_residual(inst) -> Outcome:
     """With u^ = T u, u^' = T' u' and F^ = T'^{-T} F T^{-1}: u^'^T F^ u^ = u'^T F u, and F = T'^T F^ T (step 3).
 
@@ -275,8 +274,7 @@ def _groups(S: Matrix) -> list:
 
 
 @checks("hartley-mundy/section-2.3.2/non-invariance", _src(S32, "S^{-1} f is not an eigenvector"), "text claim",
-        generate=gen_noisy_scaled, default_instances=10,
-        hypothesis=lambda inst: solve_linear(inst["pairs"]).rank == 9,
+        generate=gen_noisy_scaled, default_instances=10, hypothesis=lambda inst: solve_linear(inst["pairs"]).rank == 9,
         float_check=lambda inst: float_non_invariance(inst))
 def check_non_invariance(inst) -> Outcome:
     """For noisy matches (A of rank 9) and T = diag(s, s, 1), T' = diag(s', s', 1) not both the identity, S^{-1} f is
@@ -403,10 +401,10 @@ def _rotation_printed(inst) -> Outcome:
 
 @checks("hartley-mundy/section-2.3.3/perturbation-rotation", _src(S33, "theta = arctan(2 eps / d_8)"), "text claim",
         generate=gen_rotation_tan, default_instances=20,
-        erratum=Erratum(
-            corrected="theta = (1/2) arctan(2 eps / d_8), i.e. tan 2 theta = 2 eps / d_8 (the Jacobi rotation)",
-            errata_id="E71 seed 002 §2:3.3: the Jacobi angle is half of arctan(2 eps/d_8)", kind="error",
-            printed_check=_rotation_printed, witness={"d8": fmpq(1), "t": fmpq(1, 2)}))
+        erratum=Erratum(corrected="theta = (1/2) arctan(2 eps / d_8), i.e. tan 2 theta = 2 eps / d_8 (the Jacobi "
+                                  "rotation)",
+                        errata_id="E71 seed 002 §2:3.3: the Jacobi angle is half of arctan(2 eps/d_8)", kind="error",
+                        printed_check=_rotation_printed, witness={"d8": fmpq(1), "t": fmpq(1, 2)}))
 def check_perturbation_rotation(inst) -> Outcome:
     """The perturbed block [[d_8, eps], [eps, 0]] is restored to diagonal form by V^T . V with V the rotation by theta,
     tan 2 theta = 2 eps / d_8 (printed: theta = arctan(2 eps / d_8)).

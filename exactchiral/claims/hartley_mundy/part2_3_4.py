@@ -318,8 +318,8 @@ def _distance_printed(inst) -> Outcome:
 @checks("hartley-mundy/section-2.3.6/epipolar-distance", _src(S36, "Iterative Linear: d(u', F u)"), "text claim",
         generate=gen_distance, default_instances=20,
         erratum=Erratum(
-            corrected="d(u'_i, F u_i) = |u'_i^T F u_i| / sqrt(lambda^2 + mu^2), and the weight is "
-                      "1 / sqrt(lambda^2 + mu^2) (as the symmetric weight w_i printed next implies)",
+            corrected="d(u'_i, F u_i) = |u'_i^T F u_i| / sqrt(lambda^2 + mu^2), and the weight is 1 / sqrt(lambda^2 + "
+                      "mu^2) (as the symmetric weight w_i printed next implies)",
             errata_id="E72 seed 002 §2:3.6: the point-line distance divides by sqrt(lambda^2 + mu^2)", kind="typo",
             printed_check=_distance_printed,
             witness={"F": Matrix([[1, 0, 0], [0, 1, 0], [0, 0, 1]]), "u": Vector([1, 2, 1]), "u2": Vector([3, 1, 1])}))
@@ -386,8 +386,9 @@ def _float_pairs(pairs):
 
 
 @checks("hartley-mundy/section-2.3.4/normalised-8-point", _src(S34, "the normalized 8-point algorithm"), "algorithm",
-        generate=gen_exact_matches, default_instances=12, hypothesis=lambda inst: all(
-            u[2] != 0 and v[2] != 0 for u, v in inst["pairs"]),
+        generate=gen_exact_matches, default_instances=12,
+        hypothesis=lambda inst: all(
+u[2] != 0 and v[2] != 0 for u, v in inst["pairs"]),
         float_check=lambda inst: float_opencv(inst))
 def check_normalised_8_point(inst) -> Outcome:
     """The normalized 8-point algorithm (Normalization, Solution, Constraint enforcement, Denormalization) returns a
@@ -456,8 +457,8 @@ def gen_eight_noisy(src) -> dict:
     return out
 
 
-@checks("hartley-mundy/section-2.3.6/graph-2/n-8", _src(S36, "Graph 2, N = 8"), "text claim",
-        generate=gen_eight_noisy, default_instances=10, hypothesis=lambda inst: solve_linear(inst["pairs"]).rank == 8,
+@checks("hartley-mundy/section-2.3.6/graph-2/n-8", _src(S36, "Graph 2, N = 8"), "text claim", generate=gen_eight_noisy,
+        default_instances=10, hypothesis=lambda inst: solve_linear(inst["pairs"]).rank == 8,
         float_check=lambda inst: float_n_8(inst))
 def check_graph_2_n_8(inst) -> Outcome:
     """For N = 8 normalization has no effect on stage 1 (the equations are solved, not a least-squares problem): the

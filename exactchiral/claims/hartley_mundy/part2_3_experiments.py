@@ -92,8 +92,7 @@ def _curves(sc, matches, methods, Ns, k, rng) -> dict:
 # Graph 1, Graph 2
 # ---------------------------------------------------------------------------------------------------------------
 
-@checks("hartley-mundy/section-2.3.6/graph-1", _src(S36, "Graph 1"), "figure",
-        generate=gen_seed, default_instances=3)
+@checks("hartley-mundy/section-2.3.6/graph-1", _src(S36, "Graph 1"), "figure", generate=gen_seed, default_instances=3)
 def check_graph_1(inst) -> Outcome:
     """On the house images, normalisation improves the condition number kappa = d_1/d_8 of the linear equations by
     approximately 10^8 (the base-10 logarithm of kappa, plotted against the number of points N).
@@ -109,8 +108,7 @@ def check_graph_1(inst) -> Outcome:
                                                                                   "log10_kappa_normalised": nrm}))
 
 
-@checks("hartley-mundy/section-2.3.6/graph-2", _src(S36, "Graph 2"), "figure",
-        generate=gen_seed, default_instances=2)
+@checks("hartley-mundy/section-2.3.6/graph-2", _src(S36, "Graph 2"), "figure", generate=gen_seed, default_instances=2)
 def check_graph_2(inst) -> Outcome:
     """On the house images: normalisation has the greatest effect on stage 1 (Solution), normalisation for stage 2
     (Constraint enforcement) has a significant effect as well, and the best results are had by normalising in both
@@ -149,8 +147,7 @@ def _typical_gain(sc, matches, Ns, rng, k: int = 5) -> float:
     return float(np.mean(np.median(s["unnormalised"] - s["normalised"], axis=1)))
 
 
-@checks("hartley-mundy/section-2.3.6/graph-3", _src(S36, "Graph 3"), "figure",
-        generate=gen_seed, default_instances=1)
+@checks("hartley-mundy/section-2.3.6/graph-3", _src(S36, "Graph 3"), "figure", generate=gen_seed, default_instances=1)
 def check_graph_3(inst) -> Outcome:
     """In all cases (house, statue, museum, calibration, corridor) the normalised algorithm performs better than the
     unnormalised one; with very accurate matches (calibration, corridor) the effect is not so great, with less accurate
@@ -182,8 +179,7 @@ def check_graph_3(inst) -> Outcome:
                    {"advantage_px": {k: round(v, 4) for k, v in gains.items()}, "tests": tests})
 
 
-@checks("hartley-mundy/section-2.3.6/graph-4", _src(S36, "Graph 4"), "figure",
-        generate=gen_seed, default_instances=1)
+@checks("hartley-mundy/section-2.3.6/graph-4", _src(S36, "Graph 4"), "figure", generate=gen_seed, default_instances=1)
 def check_graph_4(inst) -> Outcome:
     """In all cases the normalised 8-point algorithm performs almost as well as the optimal algorithm (minimisation of
     point displacement).  Checked here: on the house, statue, museum and corridor analogues; on the calibration analogue
@@ -213,8 +209,7 @@ def check_graph_4(inst) -> Outcome:
                    {"reference": label, "curves": out, "tests": tests})
 
 
-@checks("hartley-mundy/section-2.3.6/graph-5", _src(S36, "Graph 5"), "figure",
-        generate=gen_seed, default_instances=1)
+@checks("hartley-mundy/section-2.3.6/graph-5", _src(S36, "Graph 5"), "figure", generate=gen_seed, default_instances=1)
 def check_graph_5(inst) -> Outcome:
     """The 8-point algorithm with isotropic and with non-isotropic scaling: the two graphs are almost indistinguishable.
 
@@ -233,8 +228,7 @@ def check_graph_5(inst) -> Outcome:
 # Graph 6, Graph 7
 # ---------------------------------------------------------------------------------------------------------------
 
-@checks("hartley-mundy/section-2.3.6/graph-6", _src(S36, "Graph 6"), "figure",
-        examples=FIXED, needs=("scipy",))
+@checks("hartley-mundy/section-2.3.6/graph-6", _src(S36, "Graph 6"), "figure", examples=FIXED, needs=("scipy",))
 def check_graph_6(inst) -> Outcome:
     """Normalised 8-point, optimal algorithm and Luong's epipolar-distance minimisation: the normalised 8-point and the
     optimal algorithm perform best, the epipolar-distance algorithm no better (the report: 'slightly less well'); with 8
@@ -267,8 +261,7 @@ def check_graph_6(inst) -> Outcome:
                     "N_8": _fmt(c8), "tests": tests})
 
 
-@checks("hartley-mundy/section-2.3.6/graph-7", _src(S36, "Graph 7"), "figure",
-        examples=FIXED)
+@checks("hartley-mundy/section-2.3.6/graph-7", _src(S36, "Graph 7"), "figure", examples=FIXED)
 def check_graph_7(inst) -> Outcome:
     """Normalised 8-point, optimal, Beardsley-Zisserman 'Approximate Calibration' and 'Iterative Linear', one test per
     data set with N > 20 but less than half the points: except for one case the results were comparable.  Checked here:
@@ -339,8 +332,7 @@ def check_reconstruction_accuracy(inst) -> Outcome:
                    {"reference": label, "sigma": sig, **_fmt(acc), "tests": tests})
 
 
-@checks("hartley-mundy/section-2.3.7/conclusions", _src(S37, "Conclusions"), "text claim",
-        examples=FIXED)
+@checks("hartley-mundy/section-2.3.7/conclusions", _src(S37, "Conclusions"), "text claim", examples=FIXED)
 def check_conclusions(inst) -> Outcome:
     """Without normalisation of the inputs the 8-point algorithm performs quite badly, often with errors as large as 10
     pixels; with normalisation it performs almost as well as the best iterative algorithms (Graph 4) and isotropic

@@ -85,8 +85,8 @@ def _ray_system(P: Camera, u: Vector) -> Matrix:
     return skew(u) @ P.matrix
 
 
-@checks("hartley-mundy/equation-2.21", _src(S2, "(2.21)"), "text claim",
-        generate=gen_rays, default_instances=30, directions={"if": 8, "only_if": 8})
+@checks("hartley-mundy/equation-2.21", _src(S2, "(2.21)"), "text claim", generate=gen_rays, default_instances=30,
+        directions={"if": 8, "only_if": 8})
 def check_equation_2_21(inst) -> Outcome:
     """The rays of u (camera P) and u' (camera P') meet in space iff u'^T F u = 0.
 
@@ -124,9 +124,8 @@ def _pair_cost(u1, u2, x1, x2) -> fmpq:
     return sum(((a - b) ** 2 for a, b in zip(list(u1[:2]) + list(u2[:2]), list(x1) + list(x2))), fmpq(0))
 
 
-@checks("hartley-mundy/equation-2.23", _src(S3, "(2.22)-(2.23)"), "text claim",
-        generate=gen_correspondence, default_instances=20, expected="proved", proof="hartley_mundy_equation_2_23",
-        float_check=_float_cost)
+@checks("hartley-mundy/equation-2.23", _src(S3, "(2.22)-(2.23)"), "text claim", generate=gen_correspondence,
+        default_instances=20, expected="proved", proof="hartley_mundy_equation_2_23", float_check=_float_cost)
 def check_equation_2_23(inst) -> Outcome:
     """The minimum of (2.22), d(u, x)^2 + d(u', x')^2 subject to x'^T F x = 0, equals the minimum of (2.23), d(u,
     lambda)^2 + d(u', lambda')^2 over corresponding epipolar lines, and is attained at the feet of the perpendiculars
@@ -199,8 +198,8 @@ def _params(inst) -> tuple:
     return a, b, c, d, inst["f"], inst["fp"]
 
 
-@checks("hartley-mundy/equation-2.24", _src(S3, "(2.24)"), "text claim",
-        generate=gen_normal_form, default_instances=20, expected="proved", proof="hartley_mundy_equation_2_24")
+@checks("hartley-mundy/equation-2.24", _src(S3, "(2.24)"), "text claim", generate=gen_normal_form, default_instances=20,
+        expected="proved", proof="hartley_mundy_equation_2_24")
 def check_equation_2_24(inst) -> Outcome:
     """With u = u' = (0, 0, 1) and epipoles (1, 0, f), (1, 0, f'), F has the special form [[ff'd, -f'c, -f'd], [-fb, a,
     b], [-fd, c, d]]; lambda(t) = (0, t, 1) x (1, 0, f) = (tf, 1, -t), d(u, lambda(t))^2 = t^2 / (1 + (tf)^2),
@@ -234,8 +233,8 @@ def check_equation_2_24(inst) -> Outcome:
                    {"s(t)": s, "t": t, "F_random": F})
 
 
-@checks("hartley-mundy/equation-2.25", _src(S3, "(2.25)"), "text claim",
-        generate=gen_normal_form, default_instances=20, expected="proved", proof="hartley_mundy_equation_2_25")
+@checks("hartley-mundy/equation-2.25", _src(S3, "(2.25)"), "text claim", generate=gen_normal_form, default_instances=20,
+        expected="proved", proof="hartley_mundy_equation_2_25")
 def check_equation_2_25(inst) -> Outcome:
     """s'(t) = 2t/(1 + f^2t^2)^2 - 2(ad - bc)(at + b)(ct + d)/((at + b)^2 + f'^2(ct + d)^2)^2.
 
@@ -256,9 +255,8 @@ def check_equation_2_25(inst) -> Outcome:
     return Outcome(ok, "" if ok else "(2.25) differs from the derivative of (2.24)", {"t": t})
 
 
-@checks("hartley-mundy/equation-2.26", _src(S3, "(2.26)"), "text claim",
-        generate=gen_normal_form, default_instances=20, expected="proved", proof="hartley_mundy_equation_2_26",
-        directions={"if": 5, "only_if": 5})
+@checks("hartley-mundy/equation-2.26", _src(S3, "(2.26)"), "text claim", generate=gen_normal_form, default_instances=20,
+        expected="proved", proof="hartley_mundy_equation_2_26", directions={"if": 5, "only_if": 5})
 def check_equation_2_26(inst) -> Outcome:
     """The critical points of s are the roots of f(t) = t((at+b)^2 + f'^2(ct+d)^2)^2 - (ad-bc)(1+f^2t^2)^2(at+b)(ct+d)
     (2.26), a polynomial of degree 6 (exactly 6 iff a c f (ad - bc) != 0; when it drops, t = oo is a critical point or a
@@ -330,8 +328,7 @@ def _substitute(N: fmpq_poly, P: fmpq_poly, Q: fmpq_poly) -> fmpq_poly:
 
 
 @checks("hartley-mundy/section-2.4.3/rigid-normalisation", _src(S3, "Details of Minimization, paragraph 2"),
-        "text claim",
-        generate=gen_rigid, default_instances=15)
+        "text claim", generate=gen_rigid, default_instances=15)
 def check_rigid_normalisation(inst) -> Outcome:
     """A rigid transformation of each image places u and u' at the origin and the epipoles at (1, 0, f) and (1, 0, f'),
     without changing (2.22); the problem is then the minimisation of (2.24) for the special form.

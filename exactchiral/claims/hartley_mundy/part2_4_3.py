@@ -58,8 +58,7 @@ def _not_constant(inst) -> bool:
     return not _landscape_of(inst).constant
 
 
-@checks("hartley-mundy/section-2.4.3/at-most-three-minima", _src(S3, "Local Minima, first sentence"),
-        "text claim",
+@checks("hartley-mundy/section-2.4.3/at-most-three-minima", _src(S3, "Local Minima, first sentence"), "text claim",
         generate=gen_correspondence, default_instances=25, examples={"three minima": _three_minima_example},
         hypothesis=_not_constant)
 def check_three_minima(inst) -> Outcome:
@@ -122,13 +121,13 @@ def _fig_2_6_evidence() -> Outcome:
 
 @checks("hartley-mundy/figure-2.6", _src(S3, "Fig. 2.6 and the text before it"), "figure",
         examples={"printed": _fig26_instance},
-        erratum=Erratum(
-            corrected="This s(t) has two local minima (t ~ -0.74885, s ~ 0.35964; t ~ 0.032634, s ~ 0.69115) and two "
-                      "maxima; t = oo is not critical.  Three minima occur, e.g., for (a, b, c, d) = (2, 3, 3, 4), "
-                      "F = [[4, -3, -4], [-3, 2, 3], [-4, 3, 4]], f = f' = 1: minima at t = -2 (s = 8/5) and at two "
-                      "irrational t with the same cost s ~ 0.63962.",
-            errata_id="E81 seed 002 §2:4.3 Fig. 2.6", kind="error",
-            printed_check=_fig_2_6_printed, witness=_fig26_instance, evidence=_fig_2_6_evidence))
+        erratum=Erratum(corrected="This s(t) has two local minima (t ~ -0.74885, s ~ 0.35964; t ~ 0.032634, s ~ "
+                                  "0.69115) and two maxima; t = oo is not critical.  Three minima occur, e.g., for "
+                                  "(a, b, c, d) = (2, 3, 3, 4), F = [[4, -3, -4], [-3, 2, 3], [-4, 3, 4]], f = f' = "
+                                  "1: minima at t = -2 (s = 8/5) and at two irrational t with the same cost s ~ "
+                                  "0.63962.",
+                        errata_id="E81 seed 002 §2:4.3 Fig. 2.6", kind="error", printed_check=_fig_2_6_printed,
+                        witness=_fig26_instance, evidence=_fig_2_6_evidence))
 def check_figure_2_6(inst) -> Outcome:
     """With f = f' = 1 and F = [[3, -4, -3], [-2, 3, 2], [-3, 4, 3]], s(t) = t^2/(1+t^2) + (4t+3)^2/((3t+2)^2 +
     (4t+3)^2) has exactly two local minima over the projective line (at t ~ -0.7488, the global minimum s ~ 0.35964, and
@@ -322,13 +321,13 @@ def _has_f(inst) -> bool:
     return inst["f"] != 0
 
 
-@checks("hartley-mundy/section-2.4.3/t-infinity", _src(S3, "after (2.26)"), "text claim",
-        generate=gen_normal_form, default_instances=15, hypothesis=_has_f,
-        erratum=Erratum(corrected="... corresponding to the epipolar line f u = 1 (the line through the epipole "
-                                  "(1/f, 0) parallel to the v axis), the limit of lambda(t) = (tf, 1, -t).",
-                        errata_id="E80 seed 002 §2:4.3", kind="typo",
-                        printed_check=_printed_line_at_infinity,
-                        witness=lambda: {"abcd": (3, 2, 4, 3), "f": fmpq(1), "fp": fmpq(1), "t": fmpq(0)}))
+@checks("hartley-mundy/section-2.4.3/t-infinity", _src(S3, "after (2.26)"), "text claim", generate=gen_normal_form,
+        default_instances=15, hypothesis=_has_f,
+        erratum=Erratum(
+            corrected="... corresponding to the epipolar line f u = 1 (the line through the epipole (1/f, 0) parallel "
+                      "to the v axis), the limit of lambda(t) = (tf, 1, -t).",
+            errata_id="E80 seed 002 §2:4.3", kind="typo", printed_check=_printed_line_at_infinity,
+            witness=lambda: {"abcd": (3, 2, 4, 3), "f": fmpq(1), "fp": fmpq(1), "t": fmpq(0)}))
 def check_t_infinity(inst) -> Outcome:
     """One must also check s at t = oo, which corresponds to the epipolar line f u = 1 of the first image (lambda(t)/t
     -> (f, 0, -1)); its partner is (-f'c, a, c) and s(oo) = 1/f^2 + c^2/(a^2 + f'^2 c^2).
@@ -463,8 +462,7 @@ def gen_degenerate(src) -> dict:
 
 
 @checks("hartley-mundy/section-2.4.3/degenerate-epipoles", _src(S3, "Details of Minimization, first paragraph"),
-        "text claim",
-        generate=gen_degenerate, default_instances=15)
+        "text claim", generate=gen_degenerate, default_instances=15)
 def check_degenerate_epipoles(inst) -> Outcome:
     """If both image points are the epipoles, the space point lies on the line joining the camera centres and cannot be
     determined; if only one is at an epipole, the space point is the other camera centre.
@@ -507,10 +505,10 @@ def gen_invariance(src) -> dict:
     return inst
 
 
-@checks("hartley-mundy/section-2.4.1/polynomial-method-invariant", _src("§2:4.1, §2:4 intro",
-                                                                       "transformational invariance"),
-        "text claim",
-        generate=gen_invariance, default_instances=12)
+@checks("hartley-mundy/section-2.4.1/polynomial-method-invariant",
+        _src("§2:4.1, §2:4 intro",
+            "transformational invariance"),
+        "text claim", generate=gen_invariance, default_instances=12)
 def check_invariance(inst) -> Outcome:
     """The Polynomial method is invariant under projective transformations: tau(u, u', P, P') = H^{-1} tau(u, u', P
     H^{-1}, P' H^{-1}), so it is equally valid for affine and projective reconstruction.

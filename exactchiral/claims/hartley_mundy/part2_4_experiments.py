@@ -137,8 +137,7 @@ def check_figure_2_8(inst) -> Outcome:
 # Graphs 1-9 (Configuration 1) and Configuration 2
 # =================================================================================================================
 
-@checks("hartley-mundy/section-2.4.5/graph-1", _src(S5, "Graph 1"), "figure",
-        examples=SEEDED)
+@checks("hartley-mundy/section-2.4.5/graph-1", _src(S5, "Graph 1"), "figure", examples=SEEDED)
 def check_graph_1(inst) -> Outcome:
     """3D error (RMS), Euclidean reconstruction, near points: Mid-point, Linear-LS and Iterative-LS are almost
     indistinguishable and marginally the best.  ("All perform almost equally" and "Polynomial marginally worse" are
@@ -149,8 +148,7 @@ def check_graph_1(inst) -> Outcome:
                      "they are (marginally) the best"})
 
 
-@checks("hartley-mundy/section-2.4.5/graph-2", _src(S5, "Graph 2"), "figure",
-        examples=SEEDED)
+@checks("hartley-mundy/section-2.4.5/graph-2", _src(S5, "Graph 2"), "figure", examples=SEEDED)
 def check_graph_2(inst) -> Outcome:
     """3D error (RMS), Euclidean reconstruction, far points: from the bottom Linear-LS (Mid-point and Iterative-LS
     identical with it), then Poly-Abs, then Poly and Linear-Eigen (Iterative-Eigen identical with
@@ -159,8 +157,7 @@ def check_graph_2(inst) -> Outcome:
     return _outcome(te.graph_2(far_run(inst["seed"])))
 
 
-@checks("hartley-mundy/section-2.4.5/graph-3", _src(S5, "Graph 3"), "figure",
-        examples=SEEDED)
+@checks("hartley-mundy/section-2.4.5/graph-3", _src(S5, "Graph 3"), "figure", examples=SEEDED)
 def check_graph_3(inst) -> Outcome:
     """Average 2D error, Euclidean reconstruction, near points: Poly-Abs performs best; Poly, Iterative-LS and
     Iterative-Eigen are almost indistinguishable; Linear-Eigen, Linear-LS and Mid-point are very bad (2D and 3D error
@@ -169,8 +166,7 @@ def check_graph_3(inst) -> Outcome:
     return _outcome(te.graph_3(near_run(inst["seed"])))
 
 
-@checks("hartley-mundy/section-2.4.5/graph-4", _src(S5, "Graph 4"), "figure",
-        examples=SEEDED)
+@checks("hartley-mundy/section-2.4.5/graph-4", _src(S5, "Graph 4"), "figure", examples=SEEDED)
 def check_graph_4(inst) -> Outcome:
     """Iterative-Eigen is almost projective-invariant (its Euclidean and projective 2D error curves, over the converged
     trials, are almost the same); it fails to converge occasionally in unstable situations; Poly is exactly
@@ -179,8 +175,7 @@ def check_graph_4(inst) -> Outcome:
     return _outcome(te.graph_4(near_run(inst["seed"])))
 
 
-@checks("hartley-mundy/section-2.4.5/graph-5", _src(S5, "Graph 5"), "figure",
-        examples=SEEDED)
+@checks("hartley-mundy/section-2.4.5/graph-5", _src(S5, "Graph 5"), "figure", examples=SEEDED)
 def check_graph_5(inst) -> Outcome:
     """2D error (RMS), projective reconstruction, near points: Poly is the bottom curve, below Iterative-Eigen and
     Iterative-LS; Poly-Abs performs almost identically with Poly; full Y-scale 20 pixels.  (The order of Iterative-Eigen
@@ -189,8 +184,7 @@ def check_graph_5(inst) -> Outcome:
     return _outcome(te.graph_5(near_run(inst["seed"])))
 
 
-@checks("hartley-mundy/section-2.4.5/graph-6", _src(S5, "Graph 6"), "figure",
-        examples=SEEDED)
+@checks("hartley-mundy/section-2.4.5/graph-6", _src(S5, "Graph 6"), "figure", examples=SEEDED)
 def check_graph_6(inst) -> Outcome:
     """Average 2D error, projective reconstruction, near points: from the bottom Poly-Abs, Linear-Eigen, Linear-LS,
     Mid-point -- non-invariance under transformations is a serious problem.
@@ -198,8 +192,7 @@ def check_graph_6(inst) -> Outcome:
     return _outcome(te.graph_6(near_run(inst["seed"])))
 
 
-@checks("hartley-mundy/section-2.4.5/graph-8", _src(S5, "Graph 8"), "figure",
-        examples=SEEDED)
+@checks("hartley-mundy/section-2.4.5/graph-8", _src(S5, "Graph 8"), "figure", examples=SEEDED)
 def check_graph_8(inst) -> Outcome:
     """3D error, projective reconstruction, near points: Mid-point is the top curve, far above Poly-Abs from the lowest
     noise level on (median 3D error, which the report says leads to the same conclusions; the RMS form and the bottom
@@ -209,8 +202,7 @@ def check_graph_8(inst) -> Outcome:
                     {"Mid-point is the top curve, far above from the lowest noise level on"})
 
 
-@checks("hartley-mundy/section-2.4.5/graph-9", _src(S5, "Graph 9"), "figure",
-        examples=SEEDED)
+@checks("hartley-mundy/section-2.4.5/graph-9", _src(S5, "Graph 9"), "figure", examples=SEEDED)
 def check_graph_9(inst) -> Outcome:
     """Affine invariance: Iterative-LS is precisely affine-invariant (its Euclidean and affine curves are superimposed),
     Iterative-Eigen is not (but almost).
@@ -218,8 +210,7 @@ def check_graph_9(inst) -> Outcome:
     return _outcome(te.graph_9(near_run(inst["seed"])))
 
 
-@checks("hartley-mundy/section-2.4.5/configuration-2", _src(S5, "Configuration 2"), "text claim",
-        examples=SEEDED)
+@checks("hartley-mundy/section-2.4.5/configuration-2", _src(S5, "Configuration 2"), "text claim", examples=SEEDED)
 def check_configuration_2(inst) -> Outcome:
     """Configuration 2 (nearly parallel cameras) is fairly benign: most of the methods work relatively well (Euclidean
     frame, RMS 3D error).
@@ -274,12 +265,11 @@ def _printed_timing(inst) -> Outcome:
 
 @checks("hartley-mundy/section-2.4.7/timing", _src("§2:4.7, §2:4.8", "the timing table and its discussion"), "table",
         examples={"the printed table": {"table": TIMING_TABLE}},
-        erratum=Erratum(
-            corrected="By the report's own table Poly is 2.8 (vs Iterative-Eigen) to 7 (vs Linear-LS, Mid-point) times "
-                      "slower than the other methods, Poly-Abs 6 to 15 times, and Iterative-LS is 14/3 ~ 4.7 times as "
-                      "fast as Poly",
-            errata_id="E131 seed 002 §2:4.8 timing", kind="error", printed_check=_printed_timing,
-            witness={"table": TIMING_TABLE}))
+        erratum=Erratum(corrected="By the report's own table Poly is 2.8 (vs Iterative-Eigen) to 7 (vs Linear-LS, "
+                                  "Mid-point) times slower than the other methods, Poly-Abs 6 to 15 times, and "
+                                  "Iterative-LS is 14/3 ~ 4.7 times as fast as Poly",
+                        errata_id="E131 seed 002 §2:4.8 timing", kind="error", printed_check=_printed_timing,
+                        witness={"table": TIMING_TABLE}))
 def check_timing(inst) -> Outcome:
     """The table's values are relative run times (larger is slower; the heading says 'relative speeds'): by it Poly is
     2.8 to 7 times slower than the non-polynomial methods, Poly-Abs 6 to 15 times, and Iterative-LS is 14/3 times as

@@ -59,8 +59,8 @@ def gen_2_27(src) -> dict:
     return inst
 
 
-@checks("hartley-mundy/equation-2.27", _src(S4, "(2.27), Linear Triangulation"), "text claim",
-        generate=gen_2_27, default_instances=16, directions={"if": 4, "only_if": 4})
+@checks("hartley-mundy/equation-2.27", _src(S4, "(2.27), Linear Triangulation"), "text claim", generate=gen_2_27,
+        default_instances=16, directions={"if": 4, "only_if": 4})
 def check_2_27(inst) -> Outcome:
     """Writing u = w (u, v, 1)^T = P x and eliminating w = p_3^T x gives u p_3^T x - p_1^T x = 0 and v p_3^T x - p_2^T x
     = 0; with the same for P', u' this is A x = 0 for a 4 x 4 matrix A, and x solves it iff P x ~ u and P' x ~ u' (or P
@@ -124,8 +124,8 @@ def float_noise_free(inst) -> FloatOutcome:
                         f"all float methods within {max(worst.values()):.1e}")
 
 
-@checks("hartley-mundy/section-2.4/noise-free", _src("§2:4", "introduction"), "text claim",
-        generate=gen_noise_free, default_instances=5, float_check=float_noise_free)
+@checks("hartley-mundy/section-2.4/noise-free", _src("§2:4", "introduction"), "text claim", generate=gen_noise_free,
+        default_instances=5, float_check=float_noise_free)
 def check_noise_free(inst) -> Outcome:
     """In the absence of noise, triangulation is trivial: the two rays meet, and every method (Linear-LS, Linear-Eigen,
     Iterative-LS, Mid-point, Poly, Poly-Abs; Iterative-Eigen in float) returns the true point (Linear-LS, Iterative-LS
@@ -178,8 +178,7 @@ def gen_projective(src) -> dict:
     return ins.with_homography(src, "projective")
 
 
-@checks("hartley-mundy/section-2.4.4/linear-ls-affine-invariant", _src(S4, "Linear-LS, Discussion"),
-        "text claim",
+@checks("hartley-mundy/section-2.4.4/linear-ls-affine-invariant", _src(S4, "Linear-LS, Discussion"), "text claim",
         generate=gen_affine, default_instances=10)
 def check_linear_ls_affine(inst) -> Outcome:
     """Linear-LS is affine-invariant: for an affine H, x = (x, y, z, 1) and H x = (x', y', z', 1) give the same error
@@ -190,8 +189,7 @@ def check_linear_ls_affine(inst) -> Outcome:
 
 
 @checks_under("hartley-mundy/section-2.4.4/linear-not-projective-invariant", _src(S4, "Linear-LS, Discussion"),
-              "text claim",
-              hypothesis=ins.noisy, generate=gen_projective, default_instances=8)
+              "text claim", hypothesis=ins.noisy, generate=gen_projective, default_instances=8)
 def check_linear_not_projective(inst) -> Outcome:
     """Neither linear method is projective-invariant: for noisy data and a projective H, neither ||x|| = 1
     (Linear-Eigen) nor x = (x, y, z, 1) (Linear-LS) is preserved, and the transformed problem's solution is not H x.
@@ -202,8 +200,7 @@ def check_linear_not_projective(inst) -> Outcome:
 
 
 @checks_under("hartley-mundy/section-2.4.4/linear-eigen-not-affine-invariant", _src(S4, "Linear-LS, Discussion"),
-              "text claim",
-              hypothesis=ins.noisy, generate=gen_affine_rotation, default_instances=8)
+              "text claim", hypothesis=ins.noisy, generate=gen_affine_rotation, default_instances=8)
 def check_linear_eigen_affine(inst) -> Outcome:
     """Linear-Eigen is not affine-invariant (||x|| = 1 is not preserved by an affine H); it is invariant exactly when
     H^T H is a multiple of I (the answer is then H x), e.g. a rotation about the origin.
@@ -222,8 +219,7 @@ def gen_infinity(src) -> dict:
     return ins.two_views(src, noisy=False, at_infinity=True)
 
 
-@checks("hartley-mundy/section-2.4.4/linear-ls-points-at-infinity", _src(S4, "Linear-LS, Discussion"),
-        "text claim",
+@checks("hartley-mundy/section-2.4.4/linear-ls-points-at-infinity", _src(S4, "Linear-LS, Discussion"), "text claim",
         generate=gen_infinity, default_instances=8)
 def check_points_at_infinity(inst) -> Outcome:
     """Linear-LS assumes the solution is not at infinity: for a point at infinity seen without noise, Linear-Eigen
@@ -256,8 +252,7 @@ def check_points_at_infinity(inst) -> Outcome:
 # the iterative methods
 # =================================================================================================================
 
-@checks("hartley-mundy/section-2.4.4/iterative-ls-affine-invariant", _src(S4, "Iterative Linear Methods"),
-        "text claim",
+@checks("hartley-mundy/section-2.4.4/iterative-ls-affine-invariant", _src(S4, "Iterative Linear Methods"), "text claim",
         generate=gen_affine, default_instances=8)
 def check_iterative_ls_affine(inst) -> Outcome:
     """Iterative-LS is affine-invariant, just as Linear-LS is: the weights w = p_3^T x are unchanged ((p_3^T H^{-1})(H
@@ -274,8 +269,7 @@ def check_iterative_ls_affine(inst) -> Outcome:
 
 
 @checks_under("hartley-mundy/section-2.4.4/iterative-not-projective-invariant", _src(S4, "Iterative Linear Methods"),
-              "text claim",
-              hypothesis=ins.noisy, generate=gen_projective, default_instances=8)
+              "text claim", hypothesis=ins.noisy, generate=gen_projective, default_instances=8)
 def check_iterative_projective(inst) -> Outcome:
     """Iterative-LS and Iterative-Eigen are not projective-invariant.
 
@@ -383,8 +377,8 @@ def gen_distinct(src) -> dict:
 
 
 @checks_under("hartley-mundy/section-2.4.4/iterative-methods-distinct", _src(S4, "Iterative Linear Methods"),
-              "text claim",
-              hypothesis=_finite_optimum, generate=gen_distinct, default_instances=5, float_check=float_distinct)
+              "text claim", hypothesis=_finite_optimum, generate=gen_distinct, default_instances=5,
+              float_check=float_distinct)
 def check_distinct(inst) -> Outcome:
     """Iterative-LS, Iterative-Eigen and LM (direct minimisation of (2.22)) are three distinct methods: the minimiser of
     (2.22) is a fixed point of neither iteration.
@@ -551,13 +545,12 @@ def _printed_abs(inst) -> Outcome:
 
 @checks("hartley-mundy/section-2.4.4/poly-abs-algorithm", _src(S4, "Poly-Abs, last sentence"), "algorithm",
         generate=gen_abs, default_instances=14,
-        erratum=Erratum(
-            corrected="Evaluate s_2 at the real roots of the degree-8 polynomial, at t = 0 and t = -d/c (where s_2 is "
-                      "not differentiable) and at t = oo; the least of these is the global minimum (it is usually at "
-                      "t = 0 or t = -d/c)",
-            errata_id="E130 seed 002 §2:4.4 Poly-Abs", kind="error", printed_check=_printed_abs,
-            witness={"normal_form": {"a": fmpq(3), "b": fmpq(2), "c": fmpq(4), "d": fmpq(3), "f": fmpq(1),
-                                     "fp": fmpq(1)}}))
+        erratum=Erratum(corrected="Evaluate s_2 at the real roots of the degree-8 polynomial, at t = 0 and t = -d/c "
+                                  "(where s_2 is not differentiable) and at t = oo; the least of these is the global "
+                                  "minimum (it is usually at t = 0 or t = -d/c)",
+                        errata_id="E130 seed 002 §2:4.4 Poly-Abs", kind="error", printed_check=_printed_abs,
+                        witness={"normal_form": {"a": fmpq(3), "b": fmpq(2), "c": fmpq(4), "d": fmpq(3), "f": fmpq(1),
+                                                 "fp": fmpq(1)}}))
 def check_abs_algorithm(inst) -> Outcome:
     """The global minimum of s_2 over the projective line of t is its least value at the real roots of the octic, at the
     points where s_2 is not differentiable (t = 0 and t = -d/c: u or u' on the epipolar line, a correction that leaves

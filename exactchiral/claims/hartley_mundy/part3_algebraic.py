@@ -40,8 +40,8 @@ def gen_lines_two_views(src) -> dict:
     return gen._retry(draw, "four lines not through a centre", src)
 
 
-@checks("hartley-mundy/equation-3.14", _src("(3.14)"), "text claim",
-        generate=gen_lines_two_views, default_instances=10, proof="hartley_mundy_equation_3_14", expected="proved")
+@checks("hartley-mundy/equation-3.14", _src("(3.14)"), "text claim", generate=gen_lines_two_views, default_instances=10,
+        proof="hartley_mundy_equation_3_14", expected="proved")
 def check_3_14(inst) -> Outcome:
     """For four lines seen as l_i <-> l'_i in two views, with u_ij = l_i x l_j and u'_ij = l'_i x l'_j, |l_i l_j| = k
     u'_ij^T F u_ij with a constant k (Carlsson).
@@ -96,12 +96,11 @@ def printed_3_15(inst) -> Outcome:
                    f"the printed ratio is {rhs}", {"I1_printed_arguments": lhs, "ratio": rhs})
 
 
-@checks("hartley-mundy/equation-3.15", _src("(3.15)"), "text claim",
-        generate=gen_six_two_views, default_instances=10,
+@checks("hartley-mundy/equation-3.15", _src("(3.15)"), "text claim", generate=gen_six_two_views, default_instances=10,
         erratum=Erratum(
-            corrected="The ratio is I_2(l12, l45, l13, l46) of (3.5) (= I_1(l12, l45, l46, l13)); I_1 with the printed "
-                      "argument order has the denominator |l12 l13||l45 l46| = 0.  The ratio is invariant and equals "
-                      "b/c for the sixth point's frame coordinates (a : b : c : d).",
+            corrected="The ratio is I_2(l12, l45, l13, l46) of (3.5) (= I_1(l12, l45, l46, l13)); I_1 with the "
+                      "printed argument order has the denominator |l12 l13||l45 l46| = 0.  The ratio is invariant and "
+                      "equals b/c for the sixth point's frame coordinates (a : b : c : d).",
             errata_id="E92 seed 002 (3.15)", kind="typo", printed_check=printed_3_15,
             witness=lambda: {"points": [Vector(v) for v in ([1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1],
                                                             [1, 1, 1, 1], [1, 2, 3, 4])]}))
@@ -124,8 +123,7 @@ def check_3_15(inst) -> Outcome:
                    {"ratio": r, "b_over_c": bc})
 
 
-@checks("hartley-mundy/equation-3.16", _src("(3.16)"), "text claim",
-        generate=gen_six_two_views, default_instances=10)
+@checks("hartley-mundy/equation-3.16", _src("(3.16)"), "text claim", generate=gen_six_two_views, default_instances=10)
 def check_3_16(inst) -> Outcome:
     """The six-point invariant (3.15) in image coordinates: with u_{ij:kl} = (u_i x u_j) x (u_k x u_l), I(x_1..x_6) =
     [u'_{12:45}^T F u_{12:45} u'_{13:46}^T F u_{13:46}] / [u'_{12:46}^T F u_{12:46} u'_{13:45}^T F u_{13:45}] (formula
@@ -158,8 +156,8 @@ def _all_ratios(x):
     return out
 
 
-@checks("hartley-mundy/section-3.3/six-point-count", _src("after (3.16)"), "text claim",
-        generate=gen_six_two_views, default_instances=3)
+@checks("hartley-mundy/section-3.3/six-point-count", _src("after (3.16)"), "text claim", generate=gen_six_two_views,
+        default_instances=3)
 def check_count(inst) -> Outcome:
     """Since l12, l13 meet (in x_1) and l45, l46 meet (in x_4), the four lines of (3.15) carry only one invariant; other
     ways of joining the points give more, three independent invariants of six points in total.

@@ -29,8 +29,8 @@ def gen_any_configuration(src) -> dict:
     return _configuration(src, src.integer(0, 7), src.integer(0, 4))
 
 
-@checks("hartley-mundy/equation-3.1", Source("002", S31, "(3.1)"), "text claim",
-        generate=gen_any_configuration, default_instances=12)
+@checks("hartley-mundy/equation-3.1", Source("002", S31, "(3.1)"), "text claim", generate=gen_any_configuration,
+        default_instances=12)
 def check_bound(inst) -> Outcome:
     """The number of invariants of a configuration of points and lines in P^3 is at least 3 #points + 4 #lines - 15.
 
@@ -67,9 +67,10 @@ def gen_table_configuration(src) -> dict:
     return _configuration(src, p, l)
 
 
-@checks("hartley-mundy/section-3.1/invariant-counts", Source("002", "§3:1, §3:1.1, §3:1.2, §3:2",
-                                                          "numbers of invariants"), "text claim",
-        generate=gen_table_configuration, default_instances=10)
+@checks("hartley-mundy/section-3.1/invariant-counts",
+        Source("002", "§3:1, §3:1.1, §3:1.2, §3:2",
+            "numbers of invariants"),
+        "text claim", generate=gen_table_configuration, default_instances=10)
 def check_counts(inst) -> Outcome:
     """The actual numbers of independent invariants: 6 points 3, 4 points + 1 line 1, 3 points + 2 lines 2, 4 lines 2
     (one more than (3.1), because of an isotropy); 2 points + 3 lines is not discussed (its count is 3).

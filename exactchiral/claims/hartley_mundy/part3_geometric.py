@@ -71,8 +71,8 @@ def gen_coplanarity(src) -> dict:
     return _views(src, 4, coplanar4=src.boolean())
 
 
-@checks("hartley-mundy/proposition-3.4", Source("002", S, "Proposition 3.4"), "proposition",
-        generate=gen_coplanarity, default_instances=16, hypothesis=_hypothesis, directions={"if": 4, "only_if": 4})
+@checks("hartley-mundy/proposition-3.4", Source("002", S, "Proposition 3.4"), "proposition", generate=gen_coplanarity,
+        default_instances=16, hypothesis=_hypothesis, directions={"if": 4, "only_if": 4})
 def check_prop_3_4(inst) -> Outcome:
     """Four points x_i seen as u_i <-> u'_i in two views with epipoles p, p' (no image point an epipole) lie in a plane
     iff a 2D projective transformation takes u_1, u_2, u_3, u_4, p to u'_1, u'_2, u'_3, u'_4, p'.
@@ -94,8 +94,8 @@ def gen_fig31(src) -> dict:
     return _views(src, 3, 1)
 
 
-@checks("hartley-mundy/figure-3.1", _src("Fig. 3.1"), "figure",
-        generate=gen_fig31, default_instances=10, hypothesis=_hypothesis_transfer)
+@checks("hartley-mundy/figure-3.1", _src("Fig. 3.1"), "figure", generate=gen_fig31, default_instances=10,
+        hypothesis=_hypothesis_transfer)
 def check_fig_3_1(inst) -> Outcome:
     """With T the transfer u_i -> u'_i, p -> p' of three points, the intersection of lambda' with the transferred line T
     lambda is the image in view 2 of the point where L meets the plane of the three points.
@@ -116,8 +116,8 @@ def gen_fig32(src) -> dict:
     return _views(src, 4, 2)
 
 
-@checks("hartley-mundy/figure-3.2", _src("Fig. 3.2 (three points and two lines)"), "figure",
-        generate=gen_fig32, default_instances=10, hypothesis=_hypothesis_transfer)
+@checks("hartley-mundy/figure-3.2", _src("Fig. 3.2 (three points and two lines)"), "figure", generate=gen_fig32,
+        default_instances=10, hypothesis=_hypothesis_transfer)
 def check_fig_3_2(inst) -> Outcome:
     """For three points and two lines: u'_1, u'_2, u'_3, A' ∩ A'' and B' ∩ B'' (A'', B'' the lines A, B transferred by
     H) are the images of five coplanar points, and their two 2D projective invariants are invariants of the three points
@@ -143,8 +143,8 @@ def gen_fig33(src) -> dict:
     return _views(src, 4, 1)
 
 
-@checks("hartley-mundy/figure-3.3", _src("Fig. 3.3 (four points and one line)"), "figure",
-        generate=gen_fig33, default_instances=10, hypothesis=_hypothesis_transfer)
+@checks("hartley-mundy/figure-3.3", _src("Fig. 3.3 (four points and one line)"), "figure", generate=gen_fig33,
+        default_instances=10, hypothesis=_hypothesis_transfer)
 def check_fig_3_3(inst) -> Outcome:
     """For four points and a line: mapping A by the transfers H_j (p -> p', u_i -> u'_i for i != j) gives lines A''_j
     whose intersections with A' have a cross ratio that is an invariant of the four points and the line: the cross ratio
@@ -183,8 +183,8 @@ def _six_line_affine(x):
     return [cross_ratio(b(e5, e6), b(par[0], par[j]), b(e5, par[0]), b(e6, par[j])) for j in (1, 2, 3)]
 
 
-@checks("hartley-mundy/section-3.2/six-points", _src("Six Points"), "text claim",
-        generate=gen_six, default_instances=8, hypothesis=_hypothesis_transfer)
+@checks("hartley-mundy/section-3.2/six-points", _src("Six Points"), "text claim", generate=gen_six, default_instances=8,
+        hypothesis=_hypothesis_transfer)
 def check_six_points(inst) -> Outcome:
     """For six points, the line through two of them reduces to four points and one line; with the two points defining
     the line this gives six points on A', from which three independent cross ratios are extracted.

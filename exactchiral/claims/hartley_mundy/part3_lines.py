@@ -33,8 +33,8 @@ def gen_lemma_3_1(src) -> dict:
     return {"P": A, "P2": B, "line": l3, "x": x, "x_on_plane": not off}
 
 
-@checks("hartley-mundy/lemma-3.1", _src("Lemma 3.1, (3.2)"), "lemma",
-        generate=gen_lemma_3_1, default_instances=16, directions={"if": 4, "only_if": 4})
+@checks("hartley-mundy/lemma-3.1", _src("Lemma 3.1, (3.2)"), "lemma", generate=gen_lemma_3_1, default_instances=16,
+        directions={"if": 4, "only_if": 4})
 def check_lemma_3_1(inst) -> Outcome:
     """The points of P^3 mapped by P onto the image line l form the plane pi = P^T l, which passes through the camera
     centre and contains the line lambda imaged as l; the lines of two views are the intersections P^T l ∩ P'^T l'.
@@ -78,8 +78,8 @@ def gen_pair(src) -> dict:
     return {"lines": [l1, l2]}
 
 
-@checks("hartley-mundy/equation-3.3", _src("(3.3) and Degenerate Cases"), "definition",
-        generate=gen_pair, default_instances=16, directions={"if": 4, "only_if": 4})
+@checks("hartley-mundy/equation-3.3", _src("(3.3) and Degenerate Cases"), "definition", generate=gen_pair,
+        default_instances=16, directions={"if": 4, "only_if": 4})
 def check_3_3(inst) -> Outcome:
     """|l_i l_j| = det[a_i; b_i; a_j; b_j] vanishes if and only if the four points are coplanar, that is, exactly when
     the two lines meet.
@@ -112,8 +112,8 @@ def _transformed(inst) -> list:
     return [(H @ a, H @ b) for a, b in inst["reparametrised"]]
 
 
-@checks("hartley-mundy/equation-3.4", _src("(3.4), (3.5) and their proof"), "proposition",
-        generate=gen_four, default_instances=12, proof="hartley_mundy_equation_3_4", expected="proved",
+@checks("hartley-mundy/equation-3.4", _src("(3.4), (3.5) and their proof"), "proposition", generate=gen_four,
+        default_instances=12, proof="hartley_mundy_equation_3_4", expected="proved",
         float_check=lambda inst: float_3_4(inst))
 def check_3_4(inst) -> Outcome:
     """I_1 = |l1 l2||l3 l4| / (|l1 l3||l2 l4|) and I_2 = |l1 l2||l3 l4| / (|l1 l4||l2 l3|) do not depend on the points
@@ -167,8 +167,8 @@ def gen_meeting_12(src) -> dict:
     return gen._retry(draw, "four lines of which only 1 and 2 meet", src)
 
 
-@checks("hartley-mundy/equation-3.6", _src("(3.6)"), "text claim",
-        generate=gen_meeting_12, default_instances=12, directions={"if": 3, "only_if": 3})
+@checks("hartley-mundy/equation-3.6", _src("(3.6)"), "text claim", generate=gen_meeting_12, default_instances=12,
+        directions={"if": 3, "only_if": 3})
 def check_3_6(inst) -> Outcome:
     """I_3 = |l1 l4||l2 l3| / (|l1 l3||l2 l4|) = I_1 / I_2; if |l1 l2| = 0 then I_1 = I_2 = 0 while I_3 is in general
     nonzero, so I_3 cannot always be deduced from I_1 and I_2.
@@ -189,8 +189,7 @@ def check_3_6(inst) -> Outcome:
     return Outcome(ok, "" if ok else f"I3 {i3} != I1/I2 {i1 / i2}", {"I1": i1, "I2": i2, "I3": i3}, direction="if")
 
 
-@checks("hartley-mundy/equation-3.7", _src("(3.7)"), "definition",
-        generate=gen_four, default_instances=12)
+@checks("hartley-mundy/equation-3.7", _src("(3.7)"), "definition", generate=gen_four, default_instances=12)
 def check_3_7(inst) -> Outcome:
     """The homogeneous vector I = (|l1 l2||l3 l4|, |l1 l3||l2 l4|, |l1 l4||l2 l3|) is invariant up to scale (and is the
     same whether the lines are given by pairs of points or dually by pairs of planes); it stays defined where a
@@ -277,14 +276,13 @@ def _concurrent_witness() -> dict:
     return {"lines": ls, "pattern": "concurrent-triple"}
 
 
-@checks("hartley-mundy/section-3.1.2/degenerate-cases", _src("Degenerate Cases"), "text claim",
-        generate=gen_patterns, default_instances=21, directions={"if": 6, "only_if": 6},
-        erratum=Erratum(
-            corrected="I = 0 iff the pairs of meeting lines contain a triangle or a star: three lines in a plane, "
-                      "three lines through one point (the dual of case 1, missing), or one line meeting the other "
-                      "three.",
-            errata_id="E91 seed 002 §3:1.2", kind="error", printed_check=printed_degenerate,
-            witness=_concurrent_witness))
+@checks("hartley-mundy/section-3.1.2/degenerate-cases", _src("Degenerate Cases"), "text claim", generate=gen_patterns,
+        default_instances=21, directions={"if": 6, "only_if": 6},
+        erratum=Erratum(corrected="I = 0 iff the pairs of meeting lines contain a triangle or a star: three lines in "
+                                  "a plane, three lines through one point (the dual of case 1, missing), or one line "
+                                  "meeting the other three.",
+                        errata_id="E91 seed 002 §3:1.2", kind="error", printed_check=printed_degenerate,
+                        witness=_concurrent_witness))
 def check_degenerate(inst) -> Outcome:
     """I = (0, 0, 0) (undefined) in exactly two essentially different configurations: three of the lines lie in a plane,
     or one of the lines meets all the other three.

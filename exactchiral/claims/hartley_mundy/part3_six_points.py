@@ -99,8 +99,8 @@ def float_frame(inst) -> FloatOutcome:
     return FloatOutcome(err < 1e-9, f"relative error {err:.2e}")
 
 
-@checks("hartley-mundy/section-3.1.1/pencil-cross-ratio", _src("pencil of planes"), "text claim",
-        generate=gen_six, default_instances=12)
+@checks("hartley-mundy/section-3.1.1/pencil-cross-ratio", _src("pencil of planes"), "text claim", generate=gen_six,
+        default_instances=12)
 def check_pencil(inst) -> Outcome:
     """For base points x_0, x_1, the four planes through the line x_0 x_1 and x_2, .., x_5 have a cross ratio, equal to
     the cross ratio of the points where any line skew to x_0 x_1 meets them; it is a projective invariant of the six
@@ -160,8 +160,8 @@ def _chord_parameter(pts, k, fixed, chord):
     return None if den == 0 else b(k, f1) * b(f2, f3) / den
 
 
-@checks("hartley-mundy/section-3.1.1/twisted-cubic", _src("twisted cubic"), "text claim",
-        generate=gen_six, default_instances=8)
+@checks("hartley-mundy/section-3.1.1/twisted-cubic", _src("twisted cubic"), "text claim", generate=gen_six,
+        default_instances=8)
 def check_twisted_cubic(inst) -> Outcome:
     """Six points in general position lie on a twisted cubic, which can be parametrised so that three of the points have
     parameters 0, 1 and infinity; the parameters alpha, beta, gamma of the other three are (independent) projective
@@ -211,8 +211,8 @@ def _planar_pencils(x):
     return [sp.planar_pencil_cross_ratio(pts, i, [k for k in range(5) if k != i]) for i in range(5)]
 
 
-@checks("hartley-mundy/section-3.1.1/planar-pencil", _src("5 points in a plane"), "text claim",
-        generate=gen_five, default_instances=10)
+@checks("hartley-mundy/section-3.1.1/planar-pencil", _src("5 points in a plane"), "text claim", generate=gen_five,
+        default_instances=10)
 def check_planar_pencil(inst) -> Outcome:
     """For five points of P^2, joining one of them, x_0, to the other four gives four lines whose cross ratio is a
     projective invariant of the five points (two of them are independent).
@@ -239,8 +239,8 @@ def check_planar_pencil(inst) -> Outcome:
     return Outcome(ok, "" if ok else f"differ at {bad}, rank {r}", {"cross_ratios": crs, "jacobian_rank": r})
 
 
-@checks("hartley-mundy/section-3.1.1/conic-parameters", _src("conic through 5 points"), "text claim",
-        generate=gen_five, default_instances=10)
+@checks("hartley-mundy/section-3.1.1/conic-parameters", _src("conic through 5 points"), "text claim", generate=gen_five,
+        default_instances=10)
 def check_conic(inst) -> Outcome:
     """Five points in general position in the plane define a unique conic; parametrised with three of the points at 0, 1
     and infinity, the parameters alpha, beta of the other two are independent invariants of the five points.
@@ -322,13 +322,13 @@ def _footnote_witness() -> dict:
     return {"points": pts, "triple": (3, 4, 5)}
 
 
-@checks("hartley-mundy/footnote-5", Source("002", S, "footnote 5"), "remark",
-        generate=gen_collinear, default_instances=15,
+@checks("hartley-mundy/footnote-5", Source("002", S, "footnote 5"), "remark", generate=gen_collinear,
+        default_instances=15,
         erratum=Erratum(
-            corrected="The frame definition fails iff four of the first five points are coplanar (in particular "
-                      "when three of them are collinear); the pencil about x_i x_j is 0/0 when another point lies on "
-                      "the line x_i x_j.  A collinear triple elsewhere (e.g. the last three points) spoils neither; "
-                      "the failures are detected and named.",
+            corrected="The frame definition fails iff four of the first five points are coplanar (in particular when "
+                      "three of them are collinear); the pencil about x_i x_j is 0/0 when another point lies on the "
+                      "line x_i x_j.  A collinear triple elsewhere (e.g. the last three points) spoils neither; the "
+                      "failures are detected and named.",
             errata_id="E94 seed 002 footnote 5", kind="reading", printed_check=printed_footnote_5,
             witness=_footnote_witness))
 def check_footnote_5(inst) -> Outcome:

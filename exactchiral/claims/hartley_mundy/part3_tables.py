@@ -73,9 +73,8 @@ def gen_317(src) -> dict:
     return {"v1": v1, "v2": v2}
 
 
-@checks("hartley-mundy/equation-3.17", Source("002", "§3:4.1", "(3.17)"), "definition",
-        generate=gen_317, default_instances=16, directions={"if": 4, "only_if": 4},
-        float_check=lambda inst: float_317(inst))
+@checks("hartley-mundy/equation-3.17", Source("002", "§3:4.1", "(3.17)"), "definition", generate=gen_317,
+        default_instances=16, directions={"if": 4, "only_if": 4}, float_check=lambda inst: float_317(inst))
 def check_317(inst) -> Outcome:
     """d(v1, v2) = (1 - |v1 . v2| / (||v1|| ||v2||))^(1/2) is a distance between homogeneous vectors up to scale and
     sign; for any v1, v2 it lies between 0 and 1 (and it is 0 exactly for proportional vectors).
@@ -164,8 +163,7 @@ def gen_coplanar(src) -> dict:
 
 
 @checks("hartley-mundy/section-3.4.3/three-coplanar-lines", Source("002", "§3:4.3", "text after table (3.19)"),
-        "text claim",
-        generate=gen_coplanar, default_instances=10, float_check=lambda inst: float_coplanar(inst))
+        "text claim", generate=gen_coplanar, default_instances=10, float_check=lambda inst: float_coplanar(inst))
 def check_coplanar(inst) -> Outcome:
     """Four lines of which three are coplanar have the indeterminate invariant (0, 0, 0), so such instances must be
     detected and avoided.
@@ -229,9 +227,10 @@ def synthetic_statistics(seed: int, trials: int) -> dict:
     }
 
 
-@checks("hartley-mundy/section-3.4/synthetic-experiment", Source("002", "§3:4", "tables (3.18), (3.19), in "
-                                                             "distribution"), "table",
-        generate=gen_synthetic, default_instances=2)
+@checks("hartley-mundy/section-3.4/synthetic-experiment",
+        Source("002", "§3:4", "tables (3.18), (3.19), in "
+           "distribution"),
+        "table", generate=gen_synthetic, default_instances=2)
 def check_synthetic(inst) -> Outcome:
     """Reproduced on synthetic data built to §3:4's description (two block houses, three views, F from the point
     matches): the six-point and four-line invariants from images 1-2 and 2-3 match (the diagonal of the (3.17) tables is

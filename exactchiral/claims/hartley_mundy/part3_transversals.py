@@ -73,8 +73,8 @@ def gen_lemma_3_2(src) -> dict:
     return {"lines": ls, "x": z, "drawn_on_S": on}
 
 
-@checks("hartley-mundy/lemma-3.2", _src("Lemma 3.2 and its proof"), "lemma",
-        generate=gen_lemma_3_2, default_instances=14, directions={"if": 4, "only_if": 4})
+@checks("hartley-mundy/lemma-3.2", _src("Lemma 3.2 and its proof"), "lemma", generate=gen_lemma_3_2,
+        default_instances=14, directions={"if": 4, "only_if": 4})
 def check_lemma_3_2(inst) -> Outcome:
     """Three lines in general position lie on a unique quadric surface S, and S is the locus of the points x through
     which a line meeting the three lines passes (the planes <x, l_i> then share a line: rank 2).
@@ -102,8 +102,8 @@ def check_lemma_3_2(inst) -> Outcome:
 
 
 @checks("hartley-mundy/equation-3.12", _src("(3.9)-(3.12)"), "text claim",
-        generate=lambda src: {"lines": gi.skew_lines(src, 3)}, default_instances=6,
-        proof="hartley_mundy_equation_3_12", expected="proved")
+        generate=lambda src: {"lines": gi.skew_lines(src, 3)}, default_instances=6, proof="hartley_mundy_equation_3_12",
+        expected="proved")
 def check_3_12(inst) -> Outcome:
     """For the planes p_i through x and the lines l_i (3.8): x p_i1 + y p_i2 + z p_i3 + t p_i4 = 0 (3.9); x det P^(4) =
     -t det P^(1) (3.11) and det P^(1)/x = -det P^(2)/y = det P^(3)/z = -det P^(4)/t = R, a quadric (3.12), on which the
@@ -125,8 +125,8 @@ def _on_quadric(S, pts) -> bool:
     return all(tr.bilinear(S, v, v) == 0 for v in (p, q, r))
 
 
-@checks("hartley-mundy/theorem-3.3", Source("002", S, "Theorem 3.3"), "theorem",
-        generate=gen_transversal_kinds, default_instances=15)
+@checks("hartley-mundy/theorem-3.3", Source("002", S, "Theorem 3.3"), "theorem", generate=gen_transversal_kinds,
+        default_instances=15)
 def check_theorem_3_3(inst) -> Outcome:
     """Four lines in general position have exactly two transversals (complex or double solutions allowed); for four real
     lines they are two real lines or two complex conjugate lines, and the cross ratios on two conjugate transversals are
@@ -166,8 +166,7 @@ def rank_of_lines(T) -> bool:
 
 # --- the dual construction ----------------------------------------------------------------------------------------
 
-@checks("hartley-mundy/section-3.1.2/dual-construction", _src("Geometric Formulation, dual construction"),
-        "text claim",
+@checks("hartley-mundy/section-3.1.2/dual-construction", _src("Geometric Formulation, dual construction"), "text claim",
         generate=gen_transversal_kinds, default_instances=12)
 def check_dual(inst) -> Outcome:
     """The cross ratio of the four planes <tau_1, l_i> through a transversal tau_1 equals the cross ratio of the points
@@ -384,15 +383,14 @@ def printed_3_13(inst) -> Outcome:
                    {"I": I, "alpha": al, "beta": be})
 
 
-@checks("hartley-mundy/equation-3.13", _src("(3.13)"), "text claim",
-        generate=gen_3_13, default_instances=16,
+@checks("hartley-mundy/equation-3.13", _src("(3.13)"), "text claim", generate=gen_3_13, default_instances=16,
         float_check=lambda inst: float_3_13(inst),
         erratum=Erratum(
             corrected="For the printed points (b_2 = (0,1,0,0)) I = (alpha beta, (alpha-1)(beta-1), 1), the printed "
-                      "value with components 2 and 3 swapped.  With alpha, beta the cross ratios "
-                      "cr(l_1∩tau, l_2∩tau; l_3∩tau, l_4∩tau) = [12][34]/([13][24]) of the pattern of I_1 (the printed "
-                      "value holds when points 1 and 2 swap labels), I ∝ (alpha beta, 1, (1-alpha)(1-beta)): alpha "
-                      "and beta are the roots of I_2 z^2 - (I_1 + I_2 - I_3) z + I_1.",
+                      "value with components 2 and 3 swapped.  With alpha, beta the cross ratios cr(l_1∩tau, l_2∩tau; "
+                      "l_3∩tau, l_4∩tau) = [12][34]/([13][24]) of the pattern of I_1 (the printed value holds when "
+                      "points 1 and 2 swap labels), I ∝ (alpha beta, 1, (1-alpha)(1-beta)): alpha and beta are the "
+                      "roots of I_2 z^2 - (I_1 + I_2 - I_3) z + I_1.",
             errata_id="E90 seed 002 (3.13)", kind="error", printed_check=printed_3_13,
             witness=lambda: {"lines": printed_points(2, 3), "alpha": fmpq(2), "beta": fmpq(3),
                              "drawn": "printed points"}))
@@ -445,9 +443,10 @@ def float_3_13(inst) -> FloatOutcome | None:
 
 # --- I is real, alpha and beta may be complex; I is complete ---------------------------------------------------------
 
-@checks("hartley-mundy/section-3.1.2/algebraic-invariant-complete", _src("Relationship of Geometric to Algebraic "
-                                                                        "Invariants"), "text claim",
-        generate=gen_transversal_kinds, default_instances=12)
+@checks("hartley-mundy/section-3.1.2/algebraic-invariant-complete",
+        _src("Relationship of Geometric to Algebraic "
+            "Invariants"),
+        "text claim", generate=gen_transversal_kinds, default_instances=12)
 def check_complete(inst) -> Outcome:
     """For real lines the algebraic invariant I is real while the geometric invariants may be complex (so they are not
     the same), yet I determines alpha and beta, so (3.7) is complete: four lines with proportional I are related by a

@@ -54,8 +54,8 @@ def gen_camera(src) -> dict:
     return {"K": K, "P": P.matrix * lam, "P2": scenes.euclidean_camera(K, R2, -t).matrix}
 
 
-@checks("hartley-mundy/section-6.1/iac", _src("§6:1", "the DIAC and calibration"), "definition",
-        generate=gen_camera, default_instances=20)
+@checks("hartley-mundy/section-6.1/iac", _src("§6:1", "the DIAC and calibration"), "definition", generate=gen_camera,
+        default_instances=20)
 def check_iac(inst) -> Outcome:
     """For P = K [R | -R t] a point (x, y, z, 0) of the absolute conic x^T x = 0 maps to u = K R x, and u lies on the
     conic K^{-T} K^{-1} (the IAC) iff x^T x = 0; the dual C = K K^T (the DIAC) depends only on K, not on R or t.
@@ -126,8 +126,8 @@ def gen_image_point(src) -> dict:
             Vector([src.integer(-9, 9) for _ in range(2)] + [src.integer(-3, 3)])}
 
 
-@checks("hartley-mundy/equation-6.1", _src("§6:2", "(6.1)"), "definition",
-        generate=gen_image_point, default_instances=20)
+@checks("hartley-mundy/equation-6.1", _src("§6:2", "(6.1)"), "definition", generate=gen_image_point,
+        default_instances=20)
 def check_6_1(inst) -> Outcome:
     """E = [[0, -1, 0], [1, 0, 0], [0, 0, 0]] is a fundamental matrix whose two epipoles are at the origin and whose
     corresponding epipolar lines are identical: the epipolar line E u of u is the line through u and the origin.
@@ -144,8 +144,8 @@ def check_6_1(inst) -> Outcome:
     return Outcome(ok, "" if ok else f"E u = {line2}, u x o = {line1}", {"Eu": line2})
 
 
-@checks("hartley-mundy/equation-6.2", _src("§6:2", "(6.2) Kruppa's equations"), "theorem",
-        generate=_pair, default_instances=25)
+@checks("hartley-mundy/equation-6.2", _src("§6:2", "(6.2) Kruppa's equations"), "theorem", generate=_pair,
+        default_instances=25)
 def check_6_2(inst) -> Outcome:
     """For two cameras with the same calibration (DIAC C) and any non-singular A, A' with F = A'^T E A, the conics D = A
     C A^T and D' = A' C A'^T satisfy d_11 / d'_11 = d_12 / d'_12 = d_22 / d'_22.
@@ -167,8 +167,7 @@ def check_6_2(inst) -> Outcome:
                    {"kruppa_matrix": kr.kruppa_matrix(F, C, factorisation=(A, Ap)), "perturbed_residuals": wrong})
 
 
-@checks("hartley-mundy/equation-6.3", _src("§6:2", "(6.3)"), "theorem",
-        generate=_pair, default_instances=20)
+@checks("hartley-mundy/equation-6.3", _src("§6:2", "(6.3)"), "theorem", generate=_pair, default_instances=20)
 def check_6_3(inst) -> Outcome:
     """A maps the conic envelope C to A C A^T (a line l is tangent to C iff A^{-T} l is tangent to A C A^T), so d_ij =
     a_i^T C a_j for the rows a_i of A, and Kruppa's equations read a_1^T C a_1 / a'_1^T C a'_1 = a_1^T C a_2 / a'_1^T C
@@ -196,8 +195,8 @@ def gen_svd(src) -> dict:
             "scene": _pair(src)}
 
 
-@checks("hartley-mundy/equation-6.4", _src("§6:2", "(6.4)"), "theorem",
-        generate=gen_svd, default_instances=15, float_check=lambda inst: float_6_4(inst))
+@checks("hartley-mundy/equation-6.4", _src("§6:2", "(6.4)"), "theorem", generate=gen_svd, default_instances=15,
+        float_check=lambda inst: float_6_4(inst))
 def check_6_4(inst) -> Outcome:
     """With the SVD F = U diag(r, s, 0) V^T, A' = diag(r, s, 1) U^T (rows r u_1^T, s u_2^T, u_3^T) and A = W V^T (rows
     v_2^T, -v_1^T, v_3^T) factor F = A'^T E A, and Kruppa's equations become v_2^T C v_2 / (r^2 u_1^T C u_1) = -v_2^T C
@@ -226,8 +225,7 @@ def float_6_4(inst) -> FloatOutcome:
 
 
 @checks("hartley-mundy/section-6.2.1/two-quadratics", _src("§6:2.1", "consequences of Kruppa's equations"),
-        "text claim",
-        generate=_pair, default_instances=20)
+        "text claim", generate=_pair, default_instances=20)
 def check_two_quadratics(inst) -> Outcome:
     """Numerator and denominator of (6.3) are linear in C, so Kruppa's equations are quadratic in C; one pair of views
     gives two independent quadratic equations, not enough for the five degrees of freedom of C.

@@ -99,8 +99,7 @@ def float_direct_lm(inst) -> FloatOutcome:
 
 # --- (6.5)-(6.9) -------------------------------------------------------------------------------------------------
 
-@checks("hartley-mundy/equation-6.5", _src("§6:4", "(6.5)"), "definition",
-        generate=gen_frame, default_instances=15)
+@checks("hartley-mundy/equation-6.5", _src("§6:4", "(6.5)"), "definition", generate=gen_frame, default_instances=15)
 def check_6_5(inst) -> Outcome:
     """Two reconstructions with first camera [I | 0] (projective) and K [I | 0] (Euclidean) differ by H^{-1} = [[K, 0],
     [v^T, alpha]], which with alpha = 1 is [[K, 0], [-v^T K, 1]] = [[I, 0], [-v^T, 1]] [[K, 0], [0, 1]]; H = [[K^{-1},
@@ -121,8 +120,7 @@ def check_6_5(inst) -> Outcome:
     return Outcome(ok, "" if ok else "(6.5) fails", {"H_inverse": Hi})
 
 
-@checks("hartley-mundy/equation-6.6", _src("§6:4", "(6.6)"), "proposition",
-        generate=gen_frame, default_instances=15)
+@checks("hartley-mundy/equation-6.6", _src("§6:4", "(6.6)"), "proposition", generate=gen_frame, default_instances=15)
 def check_6_6(inst) -> Outcome:
     """Writing the projective cameras P_i = [A_i | -A_i t_i], the upgrade requires A_i (I + t_i v^T) K ~ K R_i with R_i
     a rotation, for every i.
@@ -141,8 +139,8 @@ def check_6_6(inst) -> Outcome:
     return Outcome(True, "", {"lambdas": lams})
 
 
-@checks("hartley-mundy/equation-6.8", _src("§6:4", "(6.7)-(6.8)"), "algorithm",
-        generate=gen_frame, default_instances=12, float_check=lambda i: float_6_8(i))
+@checks("hartley-mundy/equation-6.8", _src("§6:4", "(6.7)-(6.8)"), "algorithm", generate=gen_frame,
+        default_instances=12, float_check=lambda i: float_6_8(i))
 def check_6_8(inst) -> Outcome:
     """With A_i (I + t_i v^T) K = K'_i R_i (QR) and X_i = K^{-1} K'_i, alpha_i X_i normalised (squared diagonal summing
     to 3, positive determinant), the 8-parameter cost sum_{i>0} ||alpha_i X_i - I||^2 over the 6(N - 1) entries of the
@@ -184,8 +182,7 @@ def float_6_8(inst) -> FloatOutcome:
     return FloatOutcome(ok, f"float residual at the truth {np.abs(r0).max():.1e}; LM from 2% off: K error {err:.1e}")
 
 
-@checks("hartley-mundy/equation-6.9", _src("§6:4.1", "(6.9)"), "proposition",
-        generate=gen_frame, default_instances=15)
+@checks("hartley-mundy/equation-6.9", _src("§6:4.1", "(6.9)"), "proposition", generate=gen_frame, default_instances=15)
 def check_6_9(inst) -> Outcome:
     """With B_i = alpha_i A_i (I + t_i v^T) (det B_i = 1), (K K^T) B_i^{-T} = B_i (K K^T): nine linear equations in the
     six entries of C = K K^T per view, not enough for one B_i, enough (C up to scale) for two or more; K is then the
@@ -274,8 +271,7 @@ checks("hartley-mundy/section-6.4.1/affine-constraints", _src("§6:4.1", "Euclid
 
 # --- §6:4.2: the plane at infinity from cheirality ------------------------------------------------------------
 
-@checks("hartley-mundy/section-6.4.2/cheiral-bound", _src("§6:4.2-6:4.3", "quasi-affine reconstruction"),
-        "text claim",
+@checks("hartley-mundy/section-6.4.2/cheiral-bound", _src("§6:4.2-6:4.3", "quasi-affine reconstruction"), "text claim",
         generate=lambda src: gen_frame(src, n=7), default_instances=10)
 def check_cheiral_bound(inst) -> Outcome:
     """The true plane at infinity (v^T, 1) satisfies the cheiral inequalities of the projective reconstruction (§4:7):

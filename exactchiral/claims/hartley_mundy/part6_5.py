@@ -122,8 +122,8 @@ def _at_principal_point(inst) -> bool:
 
 # --- (6.10)-(6.14) -----------------------------------------------------------------------------------------------
 
-@checks("hartley-mundy/equation-6.10", _src("§6:5.2", "(6.10)"), "proposition",
-        generate=gen_focal, default_instances=25, hypothesis=lambda i: not _at_principal_point(i))
+@checks("hartley-mundy/equation-6.10", _src("§6:5.2", "(6.10)"), "proposition", generate=gen_focal,
+        default_instances=25, hypothesis=lambda i: not _at_principal_point(i))
 def check_6_10(inst) -> Outcome:
     """A fundamental matrix with epipoles e = (e_1, 0, e_3) and e' = (e'_1, 0, e'_3) has the form diag(e'_3, 1, -e'_1)
     [[a, b, a], [c, d, c], [a, b, a]] diag(e_3, 1, -e_1) for real a, b, c, d.
@@ -317,8 +317,8 @@ def check_b_zero(inst) -> Outcome:
 
 
 @checks("hartley-mundy/theorem-6.1", _src("§6:5.4", "Theorem 6.1"), "theorem",
-        generate=lambda src: gen_focal(src, src.choice(("generic", "generic", "meet", "b-zero"))),
-        default_instances=24, directions={"if": 6, "only_if": 8},
+        generate=lambda src: gen_focal(src, src.choice(("generic", "generic", "meet", "b-zero"))), default_instances=24,
+        directions={"if": 6, "only_if": 8},
         hypothesis=lambda i: fo.focal_lengths(i["F"], i["p1"], i["p2"]).abcd is not None and _visible(i))
 def check_theorem_6_1(inst) -> Outcome:
     """For almost all configurations of two pinhole cameras with known principal points, the focal lengths and the

@@ -53,8 +53,8 @@ def check_prop_6_2(inst) -> Outcome:
     return Outcome(ok, "" if ok else "P = K R K^-1 does not map image 0 to image 1", {"det_P": P.det()})
 
 
-@checks("hartley-mundy/proposition-6.3", _src("§6:6.1", "Proposition 6.3"), "proposition",
-        generate=gen_rotating, default_instances=15)
+@checks("hartley-mundy/proposition-6.3", _src("§6:6.1", "Proposition 6.3"), "proposition", generate=gen_rotating,
+        default_instances=15)
 def check_prop_6_3(inst) -> Outcome:
     """For images J_0..J_N from one place with one calibration there are transforms P_j = K R_j K^{-1} taking J_0 to
     J_j, and the camera matrix of the j-th camera is M_j = K R_j = P_j K.
@@ -77,9 +77,10 @@ def gen_dlt(src) -> dict:
     return {**sc, "matches": images, "float_seed": src.integer(0, 10 ** 6)}
 
 
-@checks("hartley-mundy/section-6.6.3/dlt", _src("§6:6.3", "linear determination of P; computing all the "
-                                                          "transforms"), "algorithm",
-        generate=gen_dlt, default_instances=15)
+@checks("hartley-mundy/section-6.6.3/dlt",
+        _src("§6:6.3", "linear determination of P; computing all the "
+                       "transforms"),
+        "algorithm", generate=gen_dlt, default_instances=15)
 def check_dlt(inst) -> Outcome:
     """Each match gives two linear equations in P; four matches (eight equations) determine P up to scale, more are
     solved in least squares; a match u^k <-> u^j with P_k known is the match P_k^{-1} u^k <-> u^j with J_0, so all
@@ -167,8 +168,7 @@ def gen_conic(src) -> dict:
 
 
 @checks("hartley-mundy/section-6.6.5/conic-form", _src("§6:6.5", "interpretation with the absolute conic"),
-        "text claim",
-        generate=gen_conic, default_instances=20, directions={"if": 5, "only_if": 5})
+        "text claim", generate=gen_conic, default_instances=20, directions={"if": 5, "only_if": 5})
 def check_conic_form(inst) -> Outcome:
     """P_j preserves the image of the absolute conic, P_j^{-T} (K K^T)^{-1} P_j^{-1} = (K K^T)^{-1}, and this is the
     same equation as (6.17).
@@ -265,8 +265,8 @@ def gen_hrx(src) -> dict:
     return {"K0": K0, "R0": R0, "Rx": Rx, "H": H, "P": H @ Rx @ H.inverse()}
 
 
-@checks("hartley-mundy/proposition-6.4", _src("§6:6.9", "Proposition 6.4"), "proposition",
-        generate=gen_hrx, default_instances=20)
+@checks("hartley-mundy/proposition-6.4", _src("§6:6.9", "Proposition 6.4"), "proposition", generate=gen_hrx,
+        default_instances=20)
 def check_prop_6_4(inst) -> Outcome:
     """If P = H R_x H^{-1} (R_x a rotation about the x axis) and H = K R is the QR decomposition of H, then K is a
     calibration matrix consistent with P, and every other consistent K' is K K'' with K'' R'' the QR decomposition of R
@@ -320,8 +320,8 @@ def gen_r_alpha(src) -> dict:
     return {"R": scenes.random_cayley(src), "alpha": fmpq(src.integer(1, 9), src.integer(1, 4))}
 
 
-@checks("hartley-mundy/equation-6.20", _src("§6:6.9", "(6.20)"), "proposition",
-        generate=gen_r_alpha, default_instances=20, proof="hartley_mundy_equation_6_20", expected="proved",
+@checks("hartley-mundy/equation-6.20", _src("§6:6.9", "(6.20)"), "proposition", generate=gen_r_alpha,
+        default_instances=20, proof="hartley_mundy_equation_6_20", expected="proved",
         float_check=lambda i: float_6_20(i))
 def check_6_20(inst) -> Outcome:
     """R diag(alpha, 1, 1) = K'' R'' with K'' = (1 / sqrt(AB)) [[alpha sqrt(A), (alpha^2 - 1) r11 r21, (alpha^2 - 1) r11
@@ -358,8 +358,8 @@ def gen_pencil(src) -> dict:
     return {**sc, "t": t}
 
 
-@checks("hartley-mundy/proposition-6.5", _src("§6:6.9", "Proposition 6.5"), "proposition",
-        generate=gen_pencil, default_instances=24, directions={"if": 4, "only_if": 8})
+@checks("hartley-mundy/proposition-6.5", _src("§6:6.9", "Proposition 6.5"), "proposition", generate=gen_pencil,
+        default_instances=24, directions={"if": 4, "only_if": 8})
 def check_prop_6_5(inst) -> Outcome:
     """With P = H R_x H^{-1} and H = K R, every calibration matrix consistent with P is K K'' with K'' of the form
     (6.20) for some alpha > 0.
@@ -407,8 +407,8 @@ def gen_skewed_pair(src) -> dict:
     raise RuntimeError("no skewed draw")
 
 
-@checks("hartley-mundy/equation-6.21", _src("§6:6.9", "(6.21) zero skew"), "proposition",
-        generate=gen_skewed_pair, default_instances=15, hypothesis=lambda inst: _den_6_21(inst) != 0)
+@checks("hartley-mundy/equation-6.21", _src("§6:6.9", "(6.21) zero skew"), "proposition", generate=gen_skewed_pair,
+        default_instances=15, hypothesis=lambda inst: _den_6_21(inst) != 0)
 def check_6_21(inst) -> Outcome:
     """The skew of K K'' is zero exactly when k11 (alpha^2 - 1) r11 r21 + k12 B = 0, i.e. alpha^2 = (k11 r11 r21 - k12
     r11^2) / (k11 r11 r21 - k12 (r11^2 - 1)): from a skewed consistent K (H = K R, P = H R_x H^{-1}) it gives the
@@ -566,8 +566,7 @@ def check_exceptional(inst) -> Outcome:
 
 
 @checks("hartley-mundy/section-6.6.9/two-view-algorithm", _src("§6:6.9", "calibration from only two views"),
-        "algorithm",
-        generate=gen_zero_skew, default_instances=10, float_check=lambda i: float_two_view(i))
+        "algorithm", generate=gen_zero_skew, default_instances=10, float_check=lambda i: float_two_view(i))
 def check_two_view(inst) -> Outcome:
     """The six-step algorithm (det P = 1; theta from the eigenvalues; H from (6.18)-(6.19); H = K R; alpha from (6.21);
     QR of H diag(alpha, 1, 1)) returns the calibration matrix from two views under zero skew.

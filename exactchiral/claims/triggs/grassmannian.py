@@ -43,8 +43,8 @@ def gen_small(src):
             "L": invertible(src, n), "alt": ex.random_antisymmetric(src, n, k)}
 
 
-@checks("triggs/appendix-a/antisymmetrisation", _src("§2, App. A.1", "D3"), "definition",
-        generate=gen_small, default_instances=6)
+@checks("triggs/appendix-a/antisymmetrisation", _src("§2, App. A.1", "D3"), "definition", generate=gen_small,
+        default_instances=6)
 def check_antisym(inst) -> Outcome:
     """T^{[a b .. c]} is the average over all permutations with the sign of odd ones: T^{[ab]} = (T^{ab} - T^{ba})/2,
     T^{[abc]} = (1/3!)(T^{abc} - T^{bac} + T^{bca} - T^{cba} + T^{cab} - T^{acb}); (...) the same with all signs +.
@@ -69,8 +69,8 @@ def _sq(src):
     return {"M": Matrix([[draw_int(src, -5, 5) for _ in range(n)] for _ in range(n)]), "L": invertible(src, n)}
 
 
-@checks("triggs/appendix-a/determinant", _src("App. A.1", "D4"), "definition",
-        generate=lambda src: _sq(src), default_instances=6)
+@checks("triggs/appendix-a/determinant", _src("App. A.1", "D4"), "definition", generate=lambda src: _sq(src),
+        default_instances=6)
 def check_det_eps(inst) -> Outcome:
     """Det(T) = (1/n!) eps_{a_1..a_n} T^{a_1}_{b_1} .. T^{a_n}_{b_n} eps^{b_1..b_n}; the epsilon components rescale by
     the determinant under a change of basis.
@@ -100,8 +100,7 @@ def check_det_eps(inst) -> Outcome:
     return Outcome(ok, "" if ok else f"(1/n!) eps T..T eps = {acc / factorial(n)} != {M.det()}", {"n": n})
 
 
-@checks("triggs/section-2/duality", _src("§2, App. A.1", "D5"), "definition",
-        generate=gen_small, default_instances=8)
+@checks("triggs/section-2/duality", _src("§2, App. A.1", "D5"), "definition", generate=gen_small, default_instances=8)
 def check_duality(inst) -> Outcome:
     """An antisymmetric k+1 index contravariant tensor dualises to (*T)_{a_{k+1}..a_d} = (1/(k+1)!) eps_{a_{k+1}..a_d
     b_0..b_k} T^{b_0..b_k}, and T^{a_0..a_k} = (1/(d-k)!) (*T)_{b_{k+1}..b_d} eps^{b_{k+1}..b_d a_0..a_k}, without
@@ -158,8 +157,8 @@ def _combination(src, vs) -> Vector:
     return sum((v * draw_int(src, -4, 4) for v in vs), Vector([0] * len(vs[0])))
 
 
-@checks("triggs/section-5/grassmann-coordinates", _src("§5, App. A.2", "D6"), "definition",
-        generate=gen_span, default_instances=10, directions={"if": 2, "only_if": 2})
+@checks("triggs/section-5/grassmann-coordinates", _src("§5, App. A.2", "D6"), "definition", generate=gen_span,
+        default_instances=10, directions={"if": 2, "only_if": 2})
 def check_grassmann_coords(inst) -> Outcome:
     """x^{a_0..a_k} = x_0^{[a_0} .. x_k^{a_k]} characterises the span: its components are, up to a constant, the
     (k+1)x(k+1) minors; a basis change rescales it by Det(Lambda); y lies in the span iff x^{[a_0..a_k} y^{a_{k+1}]} =
@@ -312,8 +311,8 @@ def _covariant_line(X, Y):
     return ex.hodge_dual(ex.grassmann_coordinates([X, Y]))
 
 
-@checks("triggs/appendix-a/projective-subspaces", _src("App. A.3, §7.1, §7.6", "D7"), "text claim",
-        generate=gen_lines, default_instances=10, directions={"if": 2, "only_if": 2})
+@checks("triggs/appendix-a/projective-subspaces", _src("App. A.3, §7.1, §7.6", "D7"), "text claim", generate=gen_lines,
+        default_instances=10, directions={"if": 2, "only_if": 2})
 def check_projective(inst) -> Outcome:
     """Lines, planes and points as Grassmann tensors: lines x_{[ab]}, y_{[ab]} meet iff x_{ab} y_{cd} eps^{abcd} = 0; a
     plane meets a line at p_a L_{bc} eps^{abcd}; in 2D x^a = u_b v_c eps^{abc} is the intersection of the lines u and v.
@@ -357,8 +356,8 @@ def gen_rank(src):
     return {"cameras": r["cameras"], "kind": kind, "X": vec(src, 4, 6)}
 
 
-@checks("triggs/section-4/joint-image-dimension", _src("§3, §4, §6", "C2, C6"), "text claim",
-        generate=gen_rank, default_instances=12, directions={"if": 3, "only_if": 3})
+@checks("triggs/section-4/joint-image-dimension", _src("§3, §4, §6", "C2, C6"), "text claim", generate=gen_rank,
+        default_instances=12, directions={"if": 3, "only_if": 3})
 def check_rank(inst) -> Outcome:
     """If P^alpha has rank d+1 the homogeneous joint image is (d+1)-dimensional and P^alpha a bijection onto it; for 2D
     images of 3D space the rank is 4 as soon as two centres are distinct; the projection of the joint image to each
@@ -392,8 +391,8 @@ def gen_def(src):
     return {"cameras": r["cameras"], "kind": r["kind"], "X": vec(src, 4, 6), "y": y, "L": invertible(src, 4)}
 
 
-@checks_under("triggs/section-5/joint-image-grassmannian", _src("§5", "D10, D11, N4"), "definition",
-              generate=gen_def, hypothesis=distinct_centres, default_instances=8, directions={"if": 2, "only_if": 2})
+@checks_under("triggs/section-5/joint-image-grassmannian", _src("§5", "D10, D11, N4"), "definition", generate=gen_def,
+              hypothesis=distinct_centres, default_instances=8, directions={"if": 2, "only_if": 2})
 def check_definition(inst) -> Outcome:
     """I^{alpha_0..alpha_d} = (1/(d+1)!) P^{alpha_0}_{a_0} .. P^{alpha_d}_{a_d} eps^{a_0..a_d} ~ P_0^{[alpha_0} ..
     P_d^{alpha_d]}: an intrinsic, antisymmetric tensor with C(D+m, d+1) components characterising the joint image; the
@@ -438,8 +437,8 @@ def gen_cov(src):
             "T": [invertible(src, 3) for _ in range(3)], "s": [rational(src) for _ in range(3)]}
 
 
-@checks("triggs/section-5/covariance", _src("§4, §5", "C7, C8, C9"), "text claim",
-        generate=gen_cov, default_instances=8)
+@checks("triggs/section-5/covariance", _src("§4, §5", "C7, C8, C9"), "text claim", generate=gen_cov,
+        default_instances=8)
 def check_covariance(inst) -> Outcome:
     """Under a world basis change P -> P Lambda the joint image does not move and I -> Det(Lambda) I; rescaling the
     projections P_i -> lambda_i P_i moves the joint image bodily (I scales by the product of the lambdas of its
@@ -498,8 +497,8 @@ def _generic_jacobian(inst) -> bool:
     return _jacobian_rank(inst) >= f["grassmannian"] + 1
 
 
-@checks_under("triggs/section-5/degrees-of-freedom", _src("§5", "C10, N5, N6"), "text claim",
-              generate=gen_dof, hypothesis=_generic_jacobian, default_instances=8)
+@checks_under("triggs/section-5/degrees-of-freedom", _src("§5", "C10, N5, N6"), "text claim", generate=gen_dof,
+              hypothesis=_generic_jacobian, default_instances=8)
 def check_dof(inst) -> Outcome:
     """The projective geometry of m cameras has sum_i ((D_i+1)(d+1)-1) - ((d+1)^2-1) = (D+m-d-1)(d+1) - m + 1 degrees of
     freedom (11m - 15 for 2D cameras in 3D): the dimension (D+m-d-1)(d+1) of the space of joint image locations minus
@@ -565,8 +564,7 @@ def gen_epi(src):
     return {"cameras": r["cameras"], "kind": r["kind"]}
 
 
-@checks("triggs/section-7.9/epipoles", _src("§7.9, §3", "D8, C35"), "definition",
-        generate=gen_epi, default_instances=6)
+@checks("triggs/section-7.9/epipoles", _src("§7.9, §3", "D8, C35"), "definition", generate=gen_epi, default_instances=6)
 def check_epipoles(inst) -> Outcome:
     """e_i^{A_j} = (1/d!) eps_{A_i B_i .. C_i} I^{A_j A_i B_i .. C_i}, I^{A_j A_i B_i .. C_i} = e_i^{A_j} eps^{A_i B_i
     .. C_i}; the centre is the vector of d x d minors; the joint image meets {x^{A_i} = 0} at the joint image epipole

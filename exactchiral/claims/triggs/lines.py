@@ -96,8 +96,8 @@ def check_lines(inst) -> Outcome:
                          test_plane_rank=ln.line_plane_matrix(cams, test).rank())
 
 
-@checks("triggs/section-7.4/line-constraint-counts", _src("§7.4", "C31, N19"), "text claim",
-        generate=gen_lines, default_instances=3, weight=0.7)
+@checks("triggs/section-7.4/line-constraint-counts", _src("§7.4", "C31, N19"), "text claim", generate=gen_lines,
+        default_instances=3, weight=0.7)
 def check_line_counts(inst) -> Outcome:
     """For each triple of lines the naive 3m trilinear constraints contain at most 4 linearly independent ones; only 2m
     - 4 are algebraically independent.
@@ -138,8 +138,8 @@ def check_line_counts(inst) -> Outcome:
     return Outcome(ok, "" if ok else f"span {span}, Jacobian ranks {ranks}", {"span": span, "jacobian": ranks})
 
 
-@checks("triggs/section-7.5/k-subspace-constraints", _src("§7.5, §8", "D19"), "text claim",
-        generate=gen_lines, default_instances=3, weight=0.7)
+@checks("triggs/section-7.5/k-subspace-constraints", _src("§7.5, §8", "D19"), "text claim", generate=gen_lines,
+        default_instances=3, weight=0.7)
 def check_k_subspaces(inst) -> Outcome:
     """Matching constraints for k-subspaces: contract d + 1 - k covariant indices of the image Grassmann tensors with I,
     leaving k free indices; dropping one index gives the reconstruction of the subspace in another image.
@@ -272,8 +272,8 @@ def gen_epipolar_line(src):
     return {"cameras": cams, "kind": kind, "X": X, "Y": Y, "lines": ls}
 
 
-@checks("triggs/section-11.1/lines-in-epipolar-plane", _src("§11.1", "X6"), "text claim",
-        generate=gen_epipolar_line, default_instances=6)
+@checks("triggs/section-11.1/lines-in-epipolar-plane", _src("§11.1", "X6"), "text claim", generate=gen_epipolar_line,
+        default_instances=6)
 def check_epipolar_line(inst) -> Outcome:
     """For lines lying in an epipolar plane of two images the constraints mediated by trivalent tensors are vacuous
     (there is still enough information to reconstruct the 3D line unless it lies in the trifocal plane or the optical

@@ -86,8 +86,8 @@ def gen_note2(src):
             "l2_kind": lkind}
 
 
-@checks_under("triggs/note-2/transfer-through-a-line", _src("Note 2", "C21"), "text claim",
-              generate=gen_note2, hypothesis=_generic_triple, default_instances=24)
+@checks_under("triggs/note-2/transfer-through-a-line", _src("Note 2", "C21"), "text claim", generate=gen_note2,
+              hypothesis=_generic_triple, default_instances=24)
 def check_transfer_through_line(inst) -> Outcome:
     """For fixed x^{A_1} and any line l_{A_2} there is a 'solution' x^{A_3}(x^{A_1}, l_{A_2}) ~ l_{A_2} G_{A_1}^{A_2
     A_3} x^{A_1}: the intersection of the image 3 epipolar line of x^{A_1} with the image 3 epipolar line of the
@@ -122,8 +122,8 @@ def check_transfer_through_line(inst) -> Outcome:
     return parts.outcome()
 
 
-@checks_under("triggs/note-2/line-of-solutions", _src("Note 2", "X7"), "text claim",
-              generate=gen_note2, hypothesis=_generic_triple, default_instances=24, directions={"if": 6, "only_if": 6})
+@checks_under("triggs/note-2/line-of-solutions", _src("Note 2", "X7"), "text claim", generate=gen_note2,
+              hypothesis=_generic_triple, default_instances=24, directions={"if": 6, "only_if": 6})
 def check_line_of_solutions(inst) -> Outcome:
     """If x^{A_1} and x^{A_2} are not matching points, the transfer equations trace out an entire line of mutually
     inconsistent 'solutions' as [A_2 B_2] or C_2 vary; as l_{A_2} traces out the pencil of lines through x^{A_2} the
@@ -300,9 +300,8 @@ def _has_kernel(inst) -> bool:
     return inst["e"] is not None
 
 
-@checks_under("triggs/section-11.1/det-f", _src("§11.1", "C44"), "text claim",
-              generate=gen_det_f, hypothesis=_has_kernel, default_instances=20,
-              proof="triggs_section_11_1_det_f", expected="proved")
+@checks_under("triggs/section-11.1/det-f", _src("§11.1", "C44"), "text claim", generate=gen_det_f,
+              hypothesis=_has_kernel, default_instances=20, proof="triggs_section_11_1_det_f", expected="proved")
 def check_det_f(inst) -> Outcome:
     """The quadratic epipolar relation F_{A_1 A_2} e_1^{A_2} = 0 (e != 0) implies the cubic constraint Det(F) = 0.
 
@@ -378,8 +377,8 @@ def gen_coincident(src):
     return {"cameras": cams, "X": world_point(src, cams), "m": m}
 
 
-@checks("triggs/section-3/coincident-centres", _src("§3, §4, §6", "X4"), "text claim",
-        generate=gen_coincident, default_instances=12)
+@checks("triggs/section-3/coincident-centres", _src("§3, §4, §6", "X4"), "text claim", generate=gen_coincident,
+        default_instances=12)
 def check_coincident_centres(inst) -> Outcome:
     """When the centres of projection coincide (P_2 = M P_1) the joint projection has rank 3: the joint image is not
     4-dimensional and the reconstruction is not unique; every 4x4 minor of the joint projection vanishes, so the

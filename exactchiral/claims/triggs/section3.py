@@ -82,8 +82,8 @@ EPIPOLE_WITNESS = {"cameras": GOLDEN[:2], "kind": "golden (catalogue X1)", "X": 
                    "pair": [JointImage(GOLDEN[:2]).epipole(1, 0), Vector([1, 0, 0])]}
 
 
-@checks_under("triggs/section-3/epipolar-geometry", _src("§3", "C1"), "text claim",
-              generate=gen_pair, hypothesis=distinct_centres, default_instances=12, directions={"if": 3, "only_if": 3},
+@checks_under("triggs/section-3/epipolar-geometry", _src("§3", "C1"), "text claim", generate=gen_pair,
+              hypothesis=distinct_centres, default_instances=12, directions={"if": 3, "only_if": 3},
               erratum=Erratum(
                   corrected="the 'if' needs the points not to be epipoles (or both to be): x = e^A satisfies F x x' = "
                             "0 for every x', but only x' = e^{A'} corresponds to it (its ray is the baseline; the "
@@ -201,9 +201,8 @@ def _independent_factorisation(kF: Matrix, N: Matrix):
     return None
 
 
-@checks_under("triggs/appendix-b/refactorisation", _src("§3, App. B (1)", "C4"), "theorem",
-              generate=gen_factor, hypothesis=distinct_centres, proof="triggs_appendix_b", expected="proved",
-              default_instances=10)
+@checks_under("triggs/appendix-b/refactorisation", _src("§3, App. B (1)", "C4"), "theorem", generate=gen_factor,
+              hypothesis=distinct_centres, proof="triggs_appendix_b", expected="proved", default_instances=10)
 def check_refactor(inst) -> Outcome:
     """The most general redefinition of the u's and v's leaving F unchanged up to scale is Lambda [[u_A, u_A'], [v_A,
     v_A']] diag(1/lambda, 1/lambda'); Lambda mixes the constraints without moving I^alpha, lambda and lambda' rescale
@@ -233,8 +232,8 @@ def check_refactor(inst) -> Outcome:
     return parts.outcome(independent_factorisation=c is not None)
 
 
-@checks_under("triggs/note-1/epipolar-line-pairs", _src("§3, Note 1", "C5"), "text claim",
-              generate=gen_factor, hypothesis=distinct_centres, default_instances=10)
+@checks_under("triggs/note-1/epipolar-line-pairs", _src("§3, Note 1", "C5"), "text claim", generate=gen_factor,
+              hypothesis=distinct_centres, default_instances=10)
 def check_note1(inst) -> Outcome:
     """In F = u v' - v u', u_A and v_A are epipolar lines (u.e = v.e = 0, from F e = 0 and the independence of u', v'),
     and u <-> u', v <-> v' are pairs of corresponding epipolar lines.

@@ -53,8 +53,8 @@ def gen_rig(m: int):
 # C16: minors = 24 x the bilinear / trilinear / quadrilinear forms, with signs
 # ---------------------------------------------------------------------------------------------------------------
 
-@checks("triggs/section-7/minor-constants", _src("§7, §7.1-7.3", "C16"), "text claim",
-        generate=gen_rig(4), default_instances=2, weight=0.5)
+@checks("triggs/section-7/minor-constants", _src("§7, §7.1-7.3", "C16"), "text claim", generate=gen_rig(4),
+        default_instances=2, weight=0.5)
 def check_minor_constants(inst) -> Outcome:
     """The maximal minors of the basic reconstruction system are the matching constraints: det(6x6) = 24 F x x; 7x7 =
     -24 (-1)^{C2+C3} [eps eps G x x x]_{C2C3}; 8x8 = 24 (-1)^{C1+..+C4} [eps^4 x^4 H]_{C1..C4} (constants with I =
@@ -109,8 +109,8 @@ def gen_three_types(src):
     return {"cameras": cams, "points": [_vec(src) for _ in range(4)], "match": images(cams, X)}
 
 
-@checks("triggs/section-7/three-types", _src("§7", "C17"), "theorem",
-        generate=gen_three_types, default_instances=2, weight=0.5)
+@checks("triggs/section-7/three-types", _src("§7", "C17"), "theorem", generate=gen_three_types, default_instances=2,
+        weight=0.5)
 def check_three_types(inst) -> Outcome:
     """Every minor needs a row from each image and factorises if it takes one row from an image, so the irreducible
     constraints are bilinear (3,3), trilinear (3,2,2) and quadrilinear (2,2,2,2); none for more than 4 images.
@@ -256,8 +256,8 @@ def gen_estimation(src):
             "generic": is_generic(cams)}
 
 
-@checks("triggs/section-11.1/linear-estimation", _src("§11.1", "C47"), "text claim",
-        generate=gen_estimation, default_instances=3, weight=0.5)
+@checks("triggs/section-11.1/linear-estimation", _src("§11.1", "C47"), "text claim", generate=gen_estimation,
+        default_instances=3, weight=0.5)
 def check_estimation(inst) -> Outcome:
     """Linear estimation needs at least 8 point pairs for F, 7 triples for each trilinear tensor and 6 quadruples for
     the quadrilinear tensor.
@@ -278,8 +278,8 @@ def gen_component(src):
     return {"m": draw_int(src, 2, 8)}
 
 
-@checks("triggs/section-7.9/component-count", _src("§7.9", "C36"), "text claim",
-        generate=gen_component, default_instances=7)
+@checks("triggs/section-7.9/component-count", _src("§7.9", "C36"), "text claim", generate=gen_component,
+        default_instances=7)
 def check_component(inst) -> Outcome:
     """C(3m,4) = 81 C(m,4) + 27*3 C(m,3) + 9 C(m,2) + 3 m(m-1): the Grassmann coordinates are exactly the quadrilinear,
     trilinear, bilinear and epipole components.
@@ -317,8 +317,8 @@ def gen_trifocal_plane(src):
             return {"cameras": cams, "world_points": Ys, "points": xs}
 
 
-@checks("triggs/section-7.2/trifocal-plane", _src("§7.2", "X2"), "text claim",
-        generate=gen_trifocal_plane, default_instances=20)
+@checks("triggs/section-7.2/trifocal-plane", _src("§7.2", "X2"), "text claim", generate=gen_trifocal_plane,
+        default_instances=20)
 def check_trifocal_plane(inst) -> Outcome:
     """If three image points satisfy the three epipolar constraints but their rays do not meet in one point, the rays
     lie in the trifocal plane: there the epipolar constraints hold and the trilinear ones do not.
@@ -342,8 +342,8 @@ def gen_centre_stratum(src):
     return {"cameras": cams, "x2": _vec(src)}
 
 
-@checks("triggs/section-7/centre-stratum", _src("§4, §7.2", "X3"), "text claim",
-        generate=gen_centre_stratum, default_instances=20)
+@checks("triggs/section-7/centre-stratum", _src("§4, §7.2", "X3"), "text claim", generate=gen_centre_stratum,
+        default_instances=20)
 def check_centre_stratum(inst) -> Outcome:
     """Triples (e_2^{(1)}, x_2, e_2^{(3)}) satisfy every bilinear and trilinear constraint for any x_2; they are points
     of the lower stratum (centre 2 with lambda_2 = 0), not projections of a world point.
@@ -400,8 +400,8 @@ def _trilinear_transfer_ok(cams, xs) -> bool:
     return bool(good) and all(t.cross(xs[2]).is_zero() for t in good)
 
 
-@checks("triggs/section-11.1/collinear-centres", _src("§11.1", "C48 / X5"), "text claim",
-        generate=gen_collinear, default_instances=20)
+@checks("triggs/section-11.1/collinear-centres", _src("§11.1", "C48 / X5"), "text claim", generate=gen_collinear,
+        default_instances=20)
 def check_collinear(inst) -> Outcome:
     """Bilinear (epipolar) transfer breaks down when the optical centres are aligned; trilinear transfer continues to
     work.
@@ -424,8 +424,8 @@ def gen_plane_point(src):
             return {"cameras": cams, "X": Y, "points": xs}
 
 
-@checks("triggs/section-11.1/trifocal-plane-transfer", _src("§11.1", "C48"), "text claim",
-        generate=gen_plane_point, default_instances=20)
+@checks("triggs/section-11.1/trifocal-plane-transfer", _src("§11.1", "C48"), "text claim", generate=gen_plane_point,
+        default_instances=20)
 def check_plane_point(inst) -> Outcome:
     """Bilinear transfer breaks down when the 3D point lies in the trifocal plane; trilinear transfer continues to work.
 
@@ -463,8 +463,8 @@ def _system_in_x3(G, x1, x2) -> Matrix:
     return Matrix([[cols[c][r] for c in range(3)] for r in range(9)])
 
 
-@checks("triggs/section-7.2/trilinear-implies-matching", _src("§7.2", "C24"), "text claim",
-        generate=gen_implication, default_instances=20, directions={"if": 5, "only_if": 5})
+@checks("triggs/section-7.2/trilinear-implies-matching", _src("§7.2", "C24"), "text claim", generate=gen_implication,
+        default_instances=20, directions={"if": 5, "only_if": 5})
 def check_implication(inst) -> Outcome:
     """The image-1 trilinear constraint alone implies that the three rays meet: for fixed (x1, x2) its equations in x3
     have rank 2 (solution P3 X) at a match and rank 3 otherwise.

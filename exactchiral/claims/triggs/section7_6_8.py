@@ -95,8 +95,8 @@ def gen_1d(src):
             "random_mixed": [vec(src, 3, 6), vec(src, 2, 6), vec(src, 2, 6)]}
 
 
-@checks("triggs/section-7.7/1d-cameras", _src("§7.7", "C33, D21, N25"), "text claim",
-        generate=gen_1d, default_instances=8)
+@checks("triggs/section-7.7/1d-cameras", _src("§7.7", "C33, D21, N25"), "text claim", generate=gen_1d,
+        default_instances=8)
 def check_1d(inst) -> Outcome:
     """With 1D cameras, constraints needing three rows of a 1D image disappear: for all-1D rigs the only irreducible
     constraint is the scalar quadrilinear 0 = H_{A1A2A3A4} x x x x = (eps x P)(eps x P)(eps x P)(eps x P) eps^{abcd}
@@ -156,8 +156,8 @@ def gen_3d2d(src):
     return {"P": P, "X": X, "Y": Y, "x": x, "l": l}
 
 
-@checks("triggs/section-7.8/3d-to-2d", _src("§7.8", "C34, D22, N23"), "text claim",
-        generate=gen_3d2d, default_instances=10, directions={"if": 2, "only_if": 2})
+@checks("triggs/section-7.8/3d-to-2d", _src("§7.8", "C34, D22, N23"), "text claim", generate=gen_3d2d,
+        default_instances=10, directions={"if": 2, "only_if": 2})
 def check_3d2d(inst) -> Outcome:
     """x^{[A} P^{B]}_a x^a = 0 <=> eps_{ABC} x^A P^B_a x^a = 0 (three bilinear equations, two independent); a world line
     and a corresponding image line satisfy l_A P^A_{[a} l_{bc]} = 0 <=> l_A P^A_a l_{bc} eps^{abcd} = 0, or dually l_A
@@ -250,10 +250,9 @@ MINIMAL_WITNESS = {"cameras": GOLDEN, "X": Vector([1, 2, -1, 3]), "kind": "golde
 
 @checks("triggs/section-8/minimal-reconstruction", _src("§8, Note 3", "C37, C38, D23"), "text claim",
         generate=gen_minimal, default_instances=6,
-        erratum=Erratum(
-            corrected="the last factor is eps_{A3B3C3} x^{A3} P_d^{C3} (a constraint plane of image 3)",
-            errata_id="E21 seed 001 §8: the three-view minimal reconstruction's last factor", kind="typo",
-            printed_check=printed_minimal, witness=MINIMAL_WITNESS))
+        erratum=Erratum(corrected="the last factor is eps_{A3B3C3} x^{A3} P_d^{C3} (a constraint plane of image 3)",
+                        errata_id="E21 seed 001 §8: the three-view minimal reconstruction's last factor", kind="typo",
+                        printed_check=printed_minimal, witness=MINIMAL_WITNESS))
 def check_minimal(inst) -> Outcome:
     """A rank-k k x (k+1) system has the minor vector as unique solution; minimal reconstructions x^a ~ P^{a[B_i..]}
     x^{A_i}..: for 2D images of 3D, x^a ~ (eps x_1 P P)(eps x_2 P^{C2}_d) eps^{abcd} and x^a ~ (eps x_1 P^{C1}_b)(eps
@@ -360,8 +359,8 @@ def evidence_3d2d_lines() -> Outcome:
     return Outcome(not out.ok, out.detail + ", not 2", out.evidence)
 
 
-@checks("triggs/section-7.8/line-equation-count", _src("§7.8", "D22, N23"), "text claim",
-        generate=gen_3d2d_lines, default_instances=10,
+@checks("triggs/section-7.8/line-equation-count", _src("§7.8", "D22, N23"), "text claim", generate=gen_3d2d_lines,
+        default_instances=10,
         erratum=Erratum(
             corrected="For a given image line the four equations have rank 3 as linear forms in the Plücker "
                       "coordinates (they say that the line lies in the plane l_A P^A_a); they impose two independent "
@@ -422,8 +421,8 @@ def gen_types(src):
             "random": [vec(src, 3, 6) for _ in range(3)]}
 
 
-@checks("triggs/section-7.6/constraint-types", _src("§7.6, §7.7", "N24, N25"), "text claim",
-        generate=gen_types, default_instances=6)
+@checks("triggs/section-7.6/constraint-types", _src("§7.6, §7.7", "N24, N25"), "text claim", generate=gen_types,
+        default_instances=6)
 def check_types(inst) -> Outcome:
     """For 2D images of a planar scene there are only bilinear and trilinear matching constraints; with all cameras 1D
     the only irreducible constraint is the scalar quadrilinear; one 2D and two 1D cameras give a scalar trilinear

@@ -192,10 +192,11 @@ def printed_trace(inst) -> Outcome:
                             {"kind": inst["kind"], "T11_free": gi.FREE["T11"]})
 
 
-@checks("triggs/section-9/trace-identity", _src("§9 text", "C41"), "text claim",
-        generate=gen_triple, default_instances=10, erratum=Erratum(
-            corrected="F_{A2A3} G_{A1}^{A2A3} = 2 F_{A1A2} hat e_3^{A2} = -2 F_{A1A2} e_3^{A2}: the trace B2 = A2 "
-                      "of T12 [112, 22333]",
+@checks("triggs/section-9/trace-identity", _src("§9 text", "C41"), "text claim", generate=gen_triple,
+        default_instances=10,
+        erratum=Erratum(
+            corrected="F_{A2A3} G_{A1}^{A2A3} = 2 F_{A1A2} hat e_3^{A2} = -2 F_{A1A2} e_3^{A2}: the trace B2 = A2 of "
+                      "T12 [112, 22333]",
             errata_id=ERRATUM_SIGN, kind="error", printed_check=printed_trace, witness=GOLDEN_RIG))
 def check_trace(inst) -> Outcome:
     """F_{A2A3} G_{A1}^{A2A3} = 2 F_{A1A2} e_3^{A2}, which follows by tracing [112, 22233].
@@ -218,8 +219,8 @@ def _symmetrised_T8(t) -> dict:
                               fmpq(0)) for A1, B1, A2 in product(range(3), repeat=3)}
 
 
-@checks("triggs/section-9/symmetrised-T8", _src("§9 text", "C42"), "text claim",
-        generate=gen_triple, default_instances=10)
+@checks("triggs/section-9/symmetrised-T8", _src("§9 text", "C42"), "text claim", generate=gen_triple,
+        default_instances=10)
 def check_symmetrised(inst) -> Outcome:
     """F_{A3(A1} G_{B1)}^{A2A3} = 0, from symmetrising [112, 11333].
 
@@ -283,13 +284,12 @@ def printed_linear_G(inst) -> Outcome:
 
 @checks_under("triggs/section-9/G-from-F-and-epipoles", _src("§9 text", "C43"), "text claim",
               generate=lambda src: rig(src, 3, "generic"), hypothesis=_generic_rig, default_instances=6,
-              erratum=Erratum(
-                  corrected="the relation [112, 22333] (T12) has F_{A2A3} as the coefficients of G, so the inputs are "
-                            "F_12, F_13, F_23 and hat e_3^{A1}, hat e_1^{A2}, hat e_3^{A2}; the 54 equations then have "
-                            "rank 27 and determine G",
-                  errata_id="E18 seed 001 §9: G from F's and epipoles needs F_23", kind="error",
-                  printed_check=printed_linear_G,
-                  witness=lambda: {"cameras": generic_cameras(random.Random(43), 3), "kind": "generic"}))
+              erratum=Erratum(corrected="the relation [112, 22333] (T12) has F_{A2A3} as the coefficients of G, so "
+                                        "the inputs are F_12, F_13, F_23 and hat e_3^{A1}, hat e_1^{A2}, hat "
+                                        "e_3^{A2}; the 54 equations then have rank 27 and determine G",
+                              errata_id="E18 seed 001 §9: G from F's and epipoles needs F_23", kind="error",
+                              printed_check=printed_linear_G,
+                              witness=lambda: {"cameras": generic_cameras(random.Random(43), 3), "kind": "generic"}))
 def check_linear_G(inst) -> Outcome:
     """G_{A1}^{A2A3} follows linearly from F_{A1A2}, F_{A1A3} and the epipoles e_1^{A2}, e_3^{A1}, e_3^{A2} by applying
     [112, 11333] and [112, 22333].

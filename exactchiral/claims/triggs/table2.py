@@ -136,8 +136,7 @@ def gen_lambda(src):
     return gen_match((2, 3, 4)[src.integer(0, 2)], "generic")(src)
 
 
-@checks("triggs/section-10/scale-factors", _src("§10", "C45"), "text claim",
-        generate=gen_lambda, default_instances=6)
+@checks("triggs/section-10/scale-factors", _src("§10", "C45"), "text claim", generate=gen_lambda, default_instances=6)
 def check_lambda(inst) -> Outcome:
     """Given the Grassmannian and matching image points, the joint image reconstruction system (redundant, linear in the
     lambda_i) recovers the scale factors up to one overall scale and places sum_i lambda_i x^{A_i} in the joint image; m
@@ -213,8 +212,8 @@ def gen_basic(src):
             "same_centre": same, "same_centre_X": world_point(src, same)}
 
 
-@checks("triggs/section-6/basic-reconstruction", _src("§6", "C13, N8"), "text claim",
-        generate=gen_basic, default_instances=8)
+@checks("triggs/section-6/basic-reconstruction", _src("§6", "C13, N8"), "text claim", generate=gen_basic,
+        default_instances=8)
 def check_basic(inst) -> Outcome:
     """Any nonzero solution of the (D+m) x (d+1+m) basic reconstruction equations gives the world point and the scale
     factors; D < d or rank P^alpha < d+1 rules out a unique solution, and D > d overdetermines the system (a solution
@@ -258,8 +257,8 @@ def gen_reduced(src):
     return {"cameras": cams, "X": X, "points": xs, "scales": s, "random": [vec(src) for _ in cams]}
 
 
-@checks("triggs/section-6/reduced-reconstruction", _src("§6", "C14, N9"), "text claim",
-        generate=gen_reduced, default_instances=10)
+@checks("triggs/section-6/reduced-reconstruction", _src("§6", "C14, N9"), "text claim", generate=gen_reduced,
+        default_instances=10)
 def check_reduced(inst) -> Outcome:
     """With x^{0_i} != 0, lambda_i = (P^{A_i}_a x^a)/x^{0_i} and the D x (d+1) reduced equations (x^{0_i} P^{A_i}_a -
     x^{A_i} P^{0_i}_a) x^a = 0 are equivalent to the basic ones (from x^{[A_i} P^{B_i]}_a x^a = 0 with B_i = 0_i).

@@ -37,9 +37,8 @@ def quasi_affine_off_plane(inst) -> bool:
     return len(pts) == 2 and hm.is_quasi_affine(H, pts) and all(v.dot(hm.hat(p)) != 0 for p in pts)
 
 
-@checks_under("hartley-mundy/proposition-4.23", _src(S410, "Proposition 4.23"), "proposition",
-              generate=gen_prop_4_23, hypothesis=quasi_affine_off_plane, default_instances=30,
-              directions={"if": 7, "only_if": 7})
+@checks_under("hartley-mundy/proposition-4.23", _src(S410, "Proposition 4.23"), "proposition", generate=gen_prop_4_23,
+              hypothesis=quasi_affine_off_plane, default_instances=30, directions={"if": 7, "only_if": 7})
 def check_proposition_4_23(inst) -> Outcome:
     """Quasi-affine maps preserve the separation of two points by a plane.
 
@@ -122,8 +121,7 @@ def eta_nonzero(inst) -> bool:
 
 @checks_under("hartley-mundy/theorem-4.24", _src(S4101, "Theorem 4.24"), "theorem",
               generate=lambda src: gen_sequence(src, zero_eta=False), hypothesis=eta_nonzero,
-              float_check=float_sequence,
-              default_instances=40, directions={"if": 10, "only_if": 10})
+              float_check=float_sequence, default_instances=40, directions={"if": 10, "only_if": 10})
 def check_theorem_4_24(inst) -> Outcome:
     """With all eta_i != 0, h is quasi-affine iff eta_i ≐ eps eta'_i for one eps = ±1.
 
@@ -283,8 +281,7 @@ def _count_check(n: int, printed_classes: int | None, printed_missing: int | Non
                             "geometric": {cs.binary_string(s): str(c) for s, c in classes.items()}})
 
 
-@checks("hartley-mundy/section-4.10.2/seven-configurations", _src(S4102, "Fig. 4.11"), "figure",
-        examples={"n = 2": {}})
+@checks("hartley-mundy/section-4.10.2/seven-configurations", _src(S4102, "Fig. 4.11"), "figure", examples={"n = 2": {}})
 def check_seven(inst) -> Outcome:
     """Four labelled points in the plane have 7 quasi-affine classes, all distinguished by the cheiral sequence; one of
     the 8 sequences never occurs.
@@ -311,8 +308,8 @@ def check_fifteen(inst) -> Outcome:
 
 @checks("hartley-mundy/section-4.10.3/higher-dimensions",
         _src(S4103, "'Does this observation hold in higher "
-                                                                    "dimensions?'"), "text claim",
-        examples={f"n = {n}": {"n": n} for n in (2, 3, 4, 5)})
+                                                                    "dimensions?'"),
+        "text claim", examples={f"n = {n}": {"n": n} for n in (2, 3, 4, 5)})
 def check_higher(inst) -> Outcome:
     """For n+2 points in R^n exactly one cheiral sequence (up to sign) never occurs: 2^{n+1} - 1 classes.
 
@@ -399,8 +396,8 @@ def some_set_nondegenerate(inst) -> bool:
     return any(r is not None for r in _truth_and_views_12(inst))
 
 
-@checks_under("hartley-mundy/section-4.10.3/algorithm", _src(S4103, "four steps"), "algorithm",
-              generate=gen_experiment, hypothesis=some_set_nondegenerate, default_instances=6)
+@checks_under("hartley-mundy/section-4.10.3/algorithm", _src(S4103, "four steps"), "algorithm", generate=gen_experiment,
+              hypothesis=some_set_nondegenerate, default_instances=6)
 def check_algorithm(inst) -> Outcome:
     """Projective reconstruction with P = [I | 0], swap to a quasi-affine reconstruction, map to the basis, eta: the
     cheiral sequence of a point set from two views.

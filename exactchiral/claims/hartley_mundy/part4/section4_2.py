@@ -19,8 +19,8 @@ def finite_camera_and_point(inst) -> bool:
     return inst["P"].det_G != 0 and inst["x"][3] != 0
 
 
-@checks_under("hartley-mundy/definition-4.1", _src(S42, "Definition 4.1"), "definition",
-              generate=gen_camera_point, hypothesis=finite_camera_and_point, default_instances=30)
+@checks_under("hartley-mundy/definition-4.1", _src(S42, "Definition 4.1"), "definition", generate=gen_camera_point,
+              hypothesis=finite_camera_and_point, default_instances=30)
 def check_definition_4_1(inst) -> Outcome:
     """P = [M | v] is normalised iff det M > 0; then x is in front iff P x^ = w u^ with w > 0; any P is normalised by
     multiplying by -1; [I | 0] sees points with z > 0 in front.
@@ -48,8 +48,8 @@ def float_chi(inst):
     return FloatOutcome(got == exact, f"float chi sign {got}, exact {exact}")
 
 
-@checks("hartley-mundy/definition-4.2", _src(S42, "Definition 4.2"), "definition",
-        generate=gen_camera_point, float_check=float_chi, default_instances=40)
+@checks("hartley-mundy/definition-4.2", _src(S42, "Definition 4.2"), "definition", generate=gen_camera_point,
+        float_check=float_chi, default_instances=40)
 def check_definition_4_2(inst) -> Outcome:
     """chi(x; P) = (det M)^{1/3} t / w is independent of the representatives of x and P; chi ≐ t det M / w; chi = 0 at
     infinity and for a camera at infinity; for normalised P and x = x^, chi ≐ w.
@@ -68,9 +68,8 @@ def check_definition_4_2(inst) -> Outcome:
     return Outcome(ok, "", {"chi_cubed": c3})
 
 
-@checks_under("hartley-mundy/proposition-4.3", _src(S42, "Proposition 4.3"), "proposition",
-              generate=gen_camera_point, hypothesis=finite_camera_and_point, default_instances=30,
-              directions={"if": 7, "only_if": 7})
+@checks_under("hartley-mundy/proposition-4.3", _src(S42, "Proposition 4.3"), "proposition", generate=gen_camera_point,
+              hypothesis=finite_camera_and_point, default_instances=30, directions={"if": 7, "only_if": 7})
 def check_proposition_4_3(inst) -> Outcome:
     """x lies in front of P iff chi(x; P) > 0 (chi infinite on the principal plane).
 

@@ -24,9 +24,8 @@ def float_theorem_4_5(inst):
     return FloatOutcome(got == ex, f"float {got}, exact {ex}, min |w| = {min(abs(ws)):.3g}")
 
 
-@checks("hartley-mundy/theorem-4.5", _src(S43, "Definition 4.4, Theorem 4.5"), "theorem",
-        generate=gen_quasi_affine, float_check=float_theorem_4_5, default_instances=40,
-        directions={"if": 10, "only_if": 10})
+@checks("hartley-mundy/theorem-4.5", _src(S43, "Definition 4.4, Theorem 4.5"), "theorem", generate=gen_quasi_affine,
+        float_check=float_theorem_4_5, default_instances=40, directions={"if": 10, "only_if": 10})
 def check_theorem_4_5(inst) -> Outcome:
     """H is quasi-affine w.r.t. finite B (pi_inf misses conv B, Def. 4.4) iff the w_i with H x^_i = w_i x^'_i all have
     one sign.
@@ -135,8 +134,7 @@ def _camera_facing(src, x):
     return gen.mirrored(P) if P.depth_sign(x) < 0 else P
 
 
-@checks("hartley-mundy/theorem-4.6", _src(S43, "Theorem 4.6"), "theorem",
-        generate=gen_planar, default_instances=25)
+@checks("hartley-mundy/theorem-4.6", _src(S43, "Theorem 4.6"), "theorem", generate=gen_planar, default_instances=25)
 def check_theorem_4_6(inst) -> Outcome:
     """If B lies in an object plane and entirely in front of a camera, the plane-to-image map is q.a. w.r.t. B.
 
@@ -198,8 +196,8 @@ def visible_in_general_position(inst) -> bool:
                for i, j, k in ((0, 1, 2), (0, 1, 3), (0, 2, 3), (1, 2, 3)))
 
 
-@checks_under("hartley-mundy/proposition-4.7", _src(S43, "Proposition 4.7"), "proposition",
-              generate=gen_two_planar, hypothesis=visible_in_general_position, default_instances=15)
+@checks_under("hartley-mundy/proposition-4.7", _src(S43, "Proposition 4.7"), "proposition", generate=gen_two_planar,
+              hypothesis=visible_in_general_position, default_instances=15)
 def check_proposition_4_7(inst) -> Outcome:
     """For two views of planar points there is H with H u^_i = w_i u^'_i and all w_i of one sign.
 
@@ -214,8 +212,8 @@ def check_proposition_4_7(inst) -> Outcome:
 
 
 @checks("hartley-mundy/definition-4.4/agrees-with-chiral-domain-definition-7",
-        _src(S43, "Definition 4.4 = seed 000 Definition 7 (strict)"), "definition",
-        generate=gen_quasi_affine, default_instances=25, directions={"if": 6, "only_if": 6})
+        _src(S43, "Definition 4.4 = seed 000 Definition 7 (strict)"), "definition", generate=gen_quasi_affine,
+        default_instances=25, directions={"if": 6, "only_if": 6})
 def check_link_definition_7(inst) -> Outcome:
     """Hartley's quasi-affinity w.r.t. points of R^n is seed 000's strict quasi-affinity: the last row h lies in int
     K*_X ∪ int K*_{-X}.

@@ -22,8 +22,8 @@ from ._common import (S44, S441, S442, FRAME_MODES, _feasible_truth, _map_betwee
                       general_position, strong_answer)
 
 
-@checks("hartley-mundy/definition-4.8", _src(S44, "Definition 4.8"), "definition",
-        generate=gen_signed_centre, proof="hartley_mundy_definition_4_8", expected="proved", default_instances=30)
+@checks("hartley-mundy/definition-4.8", _src(S44, "Definition 4.8"), "definition", generate=gen_signed_centre,
+        proof="hartley_mundy_definition_4_8", expected="proved", default_instances=30)
 def check_definition_4_8(inst) -> Outcome:
     """c_P with c_i = (-1)^i det P^(i) satisfies det(P / v^T) = v^T c_P for all v, P c_P = 0 and c_4 = det M.
 
@@ -37,8 +37,7 @@ def check_definition_4_8(inst) -> Outcome:
     return Outcome(ok, "", {"c_P": c})
 
 
-@checks("hartley-mundy/equation-4.1", _src(S44, "(4.1)"), "text claim",
-        generate=gen_camera_point, default_instances=30)
+@checks("hartley-mundy/equation-4.1", _src(S44, "(4.1)"), "text claim", generate=gen_camera_point, default_instances=30)
 def check_equation_4_1(inst) -> Outcome:
     """chi(x; P) ≐ (e_4^T x)(e_4^T c_P) / w.
 
@@ -49,8 +48,8 @@ def check_equation_4_1(inst) -> Outcome:
     return Outcome(pred == hm.chi_sign(x, P) == sign(hm.chi_value(x, P)), "")
 
 
-@checks("hartley-mundy/equation-4.2", _src(S441, "(4.2)"), "text claim",
-        generate=gen_signed_centre, proof="hartley_mundy_equation_4_2", expected="proved", default_instances=30)
+@checks("hartley-mundy/equation-4.2", _src(S441, "(4.2)"), "text claim", generate=gen_signed_centre,
+        proof="hartley_mundy_equation_4_2", expected="proved", default_instances=30)
 def check_equation_4_2(inst) -> Outcome:
     """c_{P H^{-1}} = H c_P det H^{-1}.
 
@@ -61,8 +60,8 @@ def check_equation_4_2(inst) -> Outcome:
     return Outcome(lhs == rhs, "", {"c": lhs})
 
 
-@checks("hartley-mundy/equation-4.3", _src(S441, "(4.3)"), "text claim",
-        generate=gen_signed_centre, proof="hartley_mundy_equation_4_3", expected="proved", default_instances=30)
+@checks("hartley-mundy/equation-4.3", _src(S441, "(4.3)"), "text claim", generate=gen_signed_centre,
+        proof="hartley_mundy_equation_4_3", expected="proved", default_instances=30)
 def check_equation_4_3(inst) -> Outcome:
     """chi(H x; P H^{-1}) ≐ delta (h_4^T x)(h_4^T c) / w, delta = sign det H.
 
@@ -94,9 +93,8 @@ def finite_camera(inst) -> bool:
     return inst["P"].det_G != 0
 
 
-@checks_under("hartley-mundy/equation-4.2/agrees-with-chiral-domain-lemma-4",
-              _src(S441, "(4.2) = seed 000 Lemma 4"), "text claim",
-              generate=gen_lemma_4_link, hypothesis=finite_camera, default_instances=30,
+@checks_under("hartley-mundy/equation-4.2/agrees-with-chiral-domain-lemma-4", _src(S441, "(4.2) = seed 000 Lemma 4"),
+              "text claim", generate=gen_lemma_4_link, hypothesis=finite_camera, default_instances=30,
               directions={"if": 7, "only_if": 7})
 def check_equation_4_2_link(inst) -> Outcome:
     """For finite cameras (4.2) is seed 000 Lemma 4 (2): A H^{-1} is finite iff h^T c_A != 0 and its normalised centre
@@ -151,13 +149,13 @@ def strong_typo_witness() -> dict:
     return {"P": P, "P2": P2, "xs": xs, "F": F, "us": [P.matrix @ x for x in xs], "vs": [P2.matrix @ x for x in xs]}
 
 
-@checks("hartley-mundy/section-4.4/realizations",
-        _src(S44, "epipolar configuration, weak/strong realization"), "definition",
-        generate=gen_two_view, float_check=float_sign_condition, default_instances=25,
-        directions={"if": 6, "only_if": 6}, erratum=Erratum(
-            corrected="chi(x_i; P) > 0 and chi(x_i; P') > 0 for all i (then the points and both centres are finite).",
-            errata_id="E22 seed 002 §4:4: strong realization printed with chi(x_i; P) twice", kind="typo",
-            printed_check=printed_strong, witness=strong_typo_witness, evidence=strong_typo_evidence))
+@checks("hartley-mundy/section-4.4/realizations", _src(S44, "epipolar configuration, weak/strong realization"),
+        "definition", generate=gen_two_view, float_check=float_sign_condition, default_instances=25,
+        directions={"if": 6, "only_if": 6},
+        erratum=Erratum(corrected="chi(x_i; P) > 0 and chi(x_i; P') > 0 for all i (then the points and both centres "
+                                  "are finite).",
+                        errata_id="E22 seed 002 §4:4: strong realization printed with chi(x_i; P) twice", kind="typo",
+                        printed_check=printed_strong, witness=strong_typo_witness, evidence=strong_typo_evidence))
 def check_realizations(inst) -> Outcome:
     """(F, {u}, {u'}) with rank F = 2 and u'^T F u = 0 is an epipolar configuration; a weak realization (P, P', {x})
     realises F and the matches; a strong one has chi(x_i; P) > 0 and chi(x_i; P') > 0, which forces the points and the
@@ -266,8 +264,8 @@ def check_theorem_4_11(inst) -> Outcome:
     return Outcome(True, "", {"realizations": len(sets)})
 
 
-@checks_under("hartley-mundy/corollary-4.12", _src(S442, "Corollary 4.12"), "corollary",
-              generate=gen_two_view, hypothesis=_feasible_truth, default_instances=15)
+@checks_under("hartley-mundy/corollary-4.12", _src(S442, "Corollary 4.12"), "corollary", generate=gen_two_view,
+              hypothesis=_feasible_truth, default_instances=15)
 def check_corollary_4_12(inst) -> Outcome:
     """If the true points are in front of both true cameras, any strong realization is related to the truth by a
     quasi-affine map.
@@ -305,8 +303,8 @@ def _no_point_at_an_epipole(inst) -> bool:
     return general_position(pts)
 
 
-@checks_under("hartley-mundy/theorem-4.13", _src(S442, "Theorem 4.13"), "theorem",
-              generate=gen_three_view, hypothesis=_no_point_at_an_epipole, default_instances=8)
+@checks_under("hartley-mundy/theorem-4.13", _src(S442, "Theorem 4.13"), "theorem", generate=gen_three_view,
+              hypothesis=_no_point_at_an_epipole, default_instances=8)
 def check_theorem_4_13(inst) -> Outcome:
     """Strong realizations from different image pairs of one point set are related by a q.a. map.
 

@@ -19,8 +19,8 @@ from ._common import (S45, E2_P2, E3_P2, _certified, _example, _src, _strong_fra
                       finite_cameras, float_sign_condition, gen_two_view, sign_condition, strong_answer)
 
 
-@checks_under("hartley-mundy/proposition-4.14", _src(S45, "Proposition 4.14"), "proposition",
-              generate=gen_two_view, hypothesis=feasible_configuration, default_instances=15)
+@checks_under("hartley-mundy/proposition-4.14", _src(S45, "Proposition 4.14"), "proposition", generate=gen_two_view,
+              hypothesis=feasible_configuration, default_instances=15)
 def check_proposition_4_14(inst) -> Outcome:
     """In a realization of a feasible epipolar configuration w_i w'_i has the same sign for all i.
 
@@ -36,9 +36,9 @@ def check_proposition_4_14(inst) -> Outcome:
                    {"frames": len(cands)})
 
 
-@checks("hartley-mundy/theorem-4.16", _src(S45, "Condition 4.15, Theorem 4.16"), "theorem",
-        generate=gen_two_view, float_check=float_sign_condition, default_instances=30,
-        directions={"if": 7, "only_if": 7}, examples={"E2 (stereo)": _example(E2_P2), "E3 (facing)": _example(E3_P2)})
+@checks("hartley-mundy/theorem-4.16", _src(S45, "Condition 4.15, Theorem 4.16"), "theorem", generate=gen_two_view,
+        float_check=float_sign_condition, default_instances=30, directions={"if": 7, "only_if": 7},
+        examples={"E2 (stereo)": _example(E2_P2), "E3 (facing)": _example(E3_P2)})
 def check_theorem_4_16(inst) -> Outcome:
     """Under Condition 4.15 (automatic for finitely many finite image points) an epipolar configuration is feasible iff
     w_i w'_i has the same sign for all i, in any realization.
@@ -79,8 +79,7 @@ def gen_constructive(src) -> dict:
 
 
 @checks_under("hartley-mundy/theorem-4.16/constructive-proof", _src(S45, "proof of Theorem 4.16, Figs 4.4-4.7"),
-              "text claim",
-              generate=gen_constructive, hypothesis=sign_condition, default_instances=30,
+              "text claim", generate=gen_constructive, hypothesis=sign_condition, default_instances=30,
               examples={"E2": _example(E2_P2), "E3": _example(E3_P2)})
 def check_constructive_proof(inst) -> Outcome:
     """The two-step construction (pi_inf through the line of the principal planes; then a plane separating the centres
@@ -270,9 +269,8 @@ def check_condition_4_15(inst) -> Outcome:
 
 
 @checks_under("hartley-mundy/theorem-4.16/agrees-with-chiral-domain-theorem-9",
-              _src(S45, "Theorem 4.16 = seed 000 Theorem 9"), "theorem",
-              generate=gen_two_view, hypothesis=finite_cameras, default_instances=20,
-              directions={"if": 5, "only_if": 5})
+              _src(S45, "Theorem 4.16 = seed 000 Theorem 9"), "theorem", generate=gen_two_view,
+              hypothesis=finite_cameras, default_instances=20, directions={"if": 5, "only_if": 5})
 def check_link_theorem_9(inst) -> Outcome:
     """Hartley's Theorem 4.16 and seed 000's Theorem 9 give the same verdicts on the same instances.
 

@@ -45,8 +45,8 @@ def gen_corollary_4_19(src) -> dict:
             "E": Matrix([[1, 0, 0], [0, 1, 0], [0, 0, 0], [0, 0, 1]])}
 
 
-@checks("hartley-mundy/corollary-4.19", _src(S46, "Corollary 4.19"), "corollary",
-        generate=gen_corollary_4_19, default_instances=12, directions={"if": 3, "only_if": 3})
+@checks("hartley-mundy/corollary-4.19", _src(S46, "Corollary 4.19"), "corollary", generate=gen_corollary_4_19,
+        default_instances=12, directions={"if": 3, "only_if": 3})
 def check_corollary_4_19(inst) -> Outcome:
     """A q.a. map of P^2 w.r.t. {u_i} is orientation-preserving at all u_i or reversing at all; with det H > 0 it is
     preserving iff all w_i > 0 (two images from the same side of a planar object).
@@ -293,9 +293,8 @@ def sympy_rational(q):
     return sympy.Rational(int(q.p), int(q.q))
 
 
-@checks_under("hartley-mundy/theorem-4.20", _src(S46, "Theorem 4.20"), "theorem",
-              generate=gen_feasible_two_view, hypothesis=feasible_configuration, default_instances=20,
-              directions={"if": 5, "only_if": 5},
+@checks_under("hartley-mundy/theorem-4.20", _src(S46, "Theorem 4.20"), "theorem", generate=gen_feasible_two_view,
+              hypothesis=feasible_configuration, default_instances=20, directions={"if": 5, "only_if": 5},
               examples={"E2 (both orientations)": _example(E2_P2), "E3 (unique)": _example(E3_P2)})
 def check_theorem_4_20(inst) -> Outcome:
     """An oppositely oriented strong realization exists iff some plane has both centres on one side and all points on

@@ -22,9 +22,9 @@ from ._common import (S47, S471, E2_P2, E3_P2, _certified, _example, _feasible_t
                       sign_condition, strong_answer)
 
 
-@checks_under("hartley-mundy/equation-4.4", _src(S47, "(4.4)"), "text claim",
-              generate=gen_feasible_two_view, hypothesis=sign_condition, default_instances=20,
-              directions={"if": 5, "only_if": 5}, examples={"E2": _example(E2_P2), "E3": _example(E3_P2)})
+@checks_under("hartley-mundy/equation-4.4", _src(S47, "(4.4)"), "text claim", generate=gen_feasible_two_view,
+              hypothesis=sign_condition, default_instances=20, directions={"if": 5, "only_if": 5},
+              examples={"E2": _example(E2_P2), "E3": _example(E3_P2)})
 def check_equation_4_4(inst) -> Outcome:
     """A weak realization (normalised w_i, w'_i > 0) becomes strong under H (last row h_4, sign det H = delta) iff x_i^T
     h_4 > 0, delta c^T h_4 > 0, delta c'^T h_4 > 0; solve for delta = +1 and -1.
@@ -86,8 +86,8 @@ def float_printed_lp(inst):
 
 @checks_under("hartley-mundy/section-4.7/linear-program", _src(S47, "Solving the Cheiral Inequalities"), "algorithm",
               generate=gen_feasible_two_view, hypothesis=sign_condition, float_check=float_printed_lp,
-              default_instances=15,
-              directions={"if": 4, "only_if": 4}, examples={"E2": _example(E2_P2), "E3": _example(E3_P2)})
+              default_instances=15, directions={"if": 4, "only_if": 4},
+              examples={"E2": _example(E2_P2), "E3": _example(E3_P2)})
 def check_printed_lp(inst) -> Outcome:
     """Maximise d subject to a^T h_4 >= d for the rows a of (4.4) and -1 <= v_i <= 1; a solution with d > 0 is a desired
     solution.
@@ -163,8 +163,7 @@ def finite_with_sign_condition(inst) -> bool:
 
 
 @checks_under("hartley-mundy/equation-4.4/is-chiral-domain-theorem-7", _src(S47, "(4.4) = seed 000 Theorem 7"),
-              "text claim",
-              generate=gen_feasible_two_view, hypothesis=finite_with_sign_condition, default_instances=20)
+              "text claim", generate=gen_feasible_two_view, hypothesis=finite_with_sign_condition, default_instances=20)
 def check_equation_4_4_link(inst) -> Outcome:
     """The cheiral inequalities (4.4) for delta = +1 / -1 are seed 000's cone conditions (Theorem 7) with K_Q^* replaced
     by its interior: the strict systems T_1 / T_2 of the signed reconstruction.

@@ -32,8 +32,8 @@ def gen_visibility(src) -> dict:
             "j_test": src.integer(0, len(pts) - 1)}
 
 
-@checks("hartley-mundy/proposition-4.21", _src(S48, "Proposition 4.21"), "proposition",
-        generate=gen_visibility, default_instances=20, directions={"if": 5, "only_if": 5})
+@checks("hartley-mundy/proposition-4.21", _src(S48, "Proposition 4.21"), "proposition", generate=gen_visibility,
+        default_instances=20, directions={"if": 5, "only_if": 5})
 def check_proposition_4_21(inst) -> Outcome:
     """w^1_j w^3_j has the same sign for all points visible in the third view (and, with one reference point known
     visible, this decides visibility).

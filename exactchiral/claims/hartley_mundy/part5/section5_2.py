@@ -42,8 +42,8 @@ def check_line_transfer(inst) -> Outcome:
     return Outcome(ok, "" if ok else f"transferred {t}, true {ls[0]}", {"transferred": t, "true": ls[0]})
 
 
-@checks("hartley-mundy/equation-5.9/point-transfer", _src("§5:2.4", "(5.9)"), "text claim",
-        generate=gen_table(3), default_instances=20)
+@checks("hartley-mundy/equation-5.9/point-transfer", _src("§5:2.4", "(5.9)"), "text claim", generate=gen_table(3),
+        default_instances=20)
 def check_point_transfer(inst) -> Outcome:
     """u''^l ~ u^k (u'^i T_k^{jl} - u'^j T_k^{il}) for each pair i != j (point transfer).
 
@@ -142,13 +142,12 @@ def witness_512() -> dict:
     return dict(gen_512(RandomSource(seed=512)), scales=[fmpq(7), fmpq(5)])
 
 
-@checks("hartley-mundy/equation-5.12", _src("§5:2.6", "(5.12) closed form"), "text claim",
-        generate=gen_512, default_instances=10,
-        erratum=Erratum(
-            corrected="(5.12) holds when |a_4| = |b_4| = 1 (the unit vectors an SVD returns); for other scales divide "
-                      "the a_4 a_4^T term and b_j by |a_4|^2 and a_j by |b_4|^2.",
-            errata_id="E6 seed 002 (5.12): unstated normalisation |a_4| = |b_4| = 1", kind="reading",
-            printed_check=printed_512, witness=witness_512))
+@checks("hartley-mundy/equation-5.12", _src("§5:2.6", "(5.12) closed form"), "text claim", generate=gen_512,
+        default_instances=10,
+        erratum=Erratum(corrected="(5.12) holds when |a_4| = |b_4| = 1 (the unit vectors an SVD returns); for other "
+                                  "scales divide the a_4 a_4^T term and b_j by |a_4|^2 and a_j by |b_4|^2.",
+                        errata_id="E6 seed 002 (5.12): unstated normalisation |a_4| = |b_4| = 1", kind="reading",
+                        printed_check=printed_512, witness=witness_512))
 def check_512_corrected(inst) -> Outcome:
     """(5.12) a_j^i = sum_l (T_j^{il} - a_4^i a_4^k T_j^{kl}) b_4^l, b_j^i = -sum_k T_j^{ki} a_4^k retrieves cameras of
     T, provided |a_4| = |b_4| = 1.
@@ -243,13 +242,13 @@ def evidence_5_7() -> Outcome:
     return Outcome(not out.ok, out.detail, out.evidence)
 
 
-@checks_under("hartley-mundy/equation-5.7", _src("§5:2.4", "(5.7)"), "text claim",
-              generate=gen_5_7, hypothesis=_has_estimate, default_instances=30,
-              erratum=Erratum(
-                  corrected="t = u^k (u'^i a^j_k - u'^j a^i_k) / (u'^j a^i_4 - u'^i a^j_4), as in the display after "
-                            "(5.7); a pair whose denominator vanishes gives no estimate (its equation is 0 = 0)",
-                  errata_id="E51 seed 002 (5.7): the denominator of t", kind="typo", printed_check=printed_5_7,
-                  witness=witness_5_7))
+@checks_under("hartley-mundy/equation-5.7", _src("§5:2.4", "(5.7)"), "text claim", generate=gen_5_7,
+              hypothesis=_has_estimate, default_instances=30,
+              erratum=Erratum(corrected="t = u^k (u'^i a^j_k - u'^j a^i_k) / (u'^j a^i_4 - u'^i a^j_4), as in the "
+                                        "display after (5.7); a pair whose denominator vanishes gives no estimate "
+                                        "(its equation is 0 = 0)",
+                              errata_id="E51 seed 002 (5.7): the denominator of t", kind="typo",
+                              printed_check=printed_5_7, witness=witness_5_7))
 def check_5_7(inst) -> Outcome:
     """For M = [I | 0] and x = (u; t): t = u^k (u'^i a^j_k - u'^j a^i_k) / (u'^j a^i_4 - u'^i a^j_4), one estimate per
     pair i != j, and x ~ ((u'^j a^i_4 - u'^i a^j_4) u ; u^k (u'^i a^j_k - u'^j a^i_k)).
@@ -299,13 +298,11 @@ def printed_projection(inst) -> Outcome:
 
 
 @checks_under("hartley-mundy/section-5.2.4/projection-into-view-2", _src("§5:2.4", "display before (5.7)"),
-              "text claim",
-              generate=gen_5_7, hypothesis=_seen, default_instances=20,
-              erratum=Erratum(
-                  corrected="u'^i ~ a^i_k u^k + a^i_4 t, as the next display (u'^i (a^j_k u^k + a^j_4 t) = u'^j (a^i_k "
-                            "u^k + a^i_4 t)) and x = (u; t) require",
-                  errata_id="E140 seed 002 §5:2.4: the display before (5.7) has a^i_4 u^k for a^i_4 t", kind="typo",
-                  printed_check=printed_projection, witness=witness_5_7))
+              "text claim", generate=gen_5_7, hypothesis=_seen, default_instances=20,
+              erratum=Erratum(corrected="u'^i ~ a^i_k u^k + a^i_4 t, as the next display (u'^i (a^j_k u^k + a^j_4 t) "
+                                        "= u'^j (a^i_k u^k + a^i_4 t)) and x = (u; t) require",
+                              errata_id="E140 seed 002 §5:2.4: the display before (5.7) has a^i_4 u^k for a^i_4 t",
+                              kind="typo", printed_check=printed_projection, witness=witness_5_7))
 def check_projection(inst) -> Outcome:
     """Projecting x = (u; t) into the second image by u'^i ~ a^i_j x_j gives u'^i ~ a^i_k u^k + a^i_4 t; eliminating the
     scale, u'^i (a^j_k u^k + a^j_4 t) = u'^j (a^i_k u^k + a^i_4 t) for each choice of i, j, and of the three resulting

@@ -129,8 +129,7 @@ def float_line_fit(inst):
 
 
 @checks_under("hartley-mundy/section-5.2.10/line-from-points", _src("§5:2.10", "(5.13)"), "algorithm",
-              generate=gen_points, hypothesis=_unique_line, default_instances=24,
-              float_check=float_line_fit,
+              generate=gen_points, hypothesis=_unique_line, default_instances=24, float_check=float_line_fit,
               erratum=Erratum(
                   corrected="E is symmetric and positive semi-definite; it is positive definite iff the points are "
                             "not all collinear (exactly collinear points, the noise-free case, give det E = 0 and "

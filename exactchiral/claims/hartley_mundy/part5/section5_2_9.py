@@ -243,8 +243,8 @@ def conclusions_graph_3(runs, parts) -> None:
     parts.evidence.update(linear_lines=lines, linear_points=points)
 
 
-@checks("hartley-mundy/section-5.2.9/graph-3", _src("§5:2.9", "Graph 3"), "figure",
-        examples={"house stand-in": HOUSE}, float_check=_float_skip)
+@checks("hartley-mundy/section-5.2.9/graph-3", _src("§5:2.9", "Graph 3"), "figure", examples={"house stand-in": HOUSE},
+        float_check=_float_skip)
 def check_graph_3(inst) -> Outcome:
     """Synthetic house data, linear algorithm: the bottom curve is the line error, the top curve the point error.
 
@@ -269,8 +269,8 @@ def conclusions_graph_4(runs, parts) -> None:
     parts.evidence.update(refined_lines=lines, refined_points=points, refined_points_over_sigma=ratio)
 
 
-@checks("hartley-mundy/section-5.2.9/graph-4", _src("§5:2.9", "Graph 4"), "figure",
-        examples={"house stand-in": HOUSE}, float_check=_float_skip)
+@checks("hartley-mundy/section-5.2.9/graph-4", _src("§5:2.9", "Graph 4"), "figure", examples={"house stand-in": HOUSE},
+        float_check=_float_skip)
 def check_graph_4(inst) -> Outcome:
     """Synthetic house data after refining the linear result with Levenberg-Marquardt: the bottom curve is the line
     error; the results are very good, and the glitch is removed.
@@ -292,8 +292,8 @@ def conclusions_graph_5(runs, parts) -> None:
                           refined_all=summary(runs, lambda r: r["lm_all"]))
 
 
-@checks("hartley-mundy/section-5.2.9/graph-5", _src("§5:2.9", "Graph 5"), "figure",
-        examples={"house stand-in": HOUSE}, float_check=_float_skip)
+@checks("hartley-mundy/section-5.2.9/graph-5", _src("§5:2.9", "Graph 5"), "figure", examples={"house stand-in": HOUSE},
+        float_check=_float_skip)
 def check_graph_5(inst) -> Outcome:
     """Synthetic house data, comparison: the iterative method is lower than the linear one, but (except for the 8 pixel
     glitch) there is very little difference: the linear algorithm is very nearly as good as the optimum least-squares

@@ -104,8 +104,8 @@ def witness_510():
     return gen_point_kinds(RandomSource(seed=510))
 
 
-@checks("hartley-mundy/equation-5.10", _src("§5:2.4", "(5.10)"), "text claim",
-        generate=gen_point_kinds, default_instances=20,
+@checks("hartley-mundy/equation-5.10", _src("§5:2.4", "(5.10)"), "text claim", generate=gen_point_kinds,
+        default_instances=20,
         erratum=Erratum(
             corrected="Interchanging i and j, or l and m, negates the relation (the same relation), so we may assume "
                       "i < j and l < m; interchanging i and l gives a different relation.",
@@ -159,8 +159,8 @@ def _finite_images(inst) -> bool:
     return all(u[2] != 0 for u in inst["points"])
 
 
-@checks_under("hartley-mundy/equation-5.11", _src("§5:2.4", "(5.11)"), "text claim",
-              generate=gen_point_kinds, hypothesis=_finite_images, default_instances=20)
+@checks_under("hartley-mundy/equation-5.11", _src("§5:2.4", "(5.11)"), "text claim", generate=gen_point_kinds,
+              hypothesis=_finite_images, default_instances=20)
 def check_511(inst) -> Outcome:
     """Choosing j = m = 3 and setting u^3 = u'^3 = u''^3 = 1, (5.10) becomes u^k (u'^i u''^l T_k^{33} - u''^l T_k^{i3} -
     u'^i T_k^{3l} + T_k^{il}) = 0; the four choices i, l = 1, 2 give four different (independent) equations in the
@@ -258,8 +258,7 @@ def gen_mixed(src):
 
 
 @checks_under("hartley-mundy/section-5.2.5/lines-and-points", _src("§5:2.5, §5:2.8", "2 #lines + 4 #points >= 26"),
-              "text claim",
-              generate=gen_mixed, hypothesis=general_position, default_instances=16,
+              "text claim", generate=gen_mixed, hypothesis=general_position, default_instances=16,
               directions={"if": 5, "only_if": 5})
 def check_mixed(inst) -> Outcome:
     """Each line correspondence gives two linear equations (5.6) in T and each point correspondence four (5.11);

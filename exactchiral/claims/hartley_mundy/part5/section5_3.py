@@ -146,8 +146,7 @@ def gen_vector(src):
     return {"u": _vec(src)}
 
 
-@checks("hartley-mundy/lemma-5.4", _src("§5:3.4", "Lemma 5.4"), "lemma",
-        generate=gen_vector, default_instances=40)
+@checks("hartley-mundy/lemma-5.4", _src("§5:3.4", "Lemma 5.4"), "lemma", generate=gen_vector, default_instances=40)
 def check_lemma_5_4(inst) -> Outcome:
     """A 3x3 skew-symmetric matrix (nonzero) has two equal non-zero singular values.
 
@@ -222,8 +221,8 @@ def _quads(pts):
     return combinations(pts, 4)
 
 
-@checks_under("hartley-mundy/proposition-5.2", _src("§5:3.4", "Proposition 5.2"), "proposition",
-              generate=gen_prop_5_2, hypothesis=generic_rig, default_instances=10)
+@checks_under("hartley-mundy/proposition-5.2", _src("§5:3.4", "Proposition 5.2"), "proposition", generate=gen_prop_5_2,
+              hypothesis=generic_rig, default_instances=10)
 def check_prop_5_2(inst) -> Outcome:
     """It is not possible to determine the positions of 4 (or any number of) cameras from the images of 5 points (each
     camera's 10 DLT equations leave a 1-parameter family).
@@ -276,8 +275,8 @@ def gen_prop_5_5(src):
     return inst
 
 
-@checks_under("hartley-mundy/proposition-5.5", _src("§5:3.4", "Proposition 5.5"), "proposition",
-              generate=gen_prop_5_5, hypothesis=generic_rig, default_instances=3, weight=0.3)
+@checks_under("hartley-mundy/proposition-5.5", _src("§5:3.4", "Proposition 5.5"), "proposition", generate=gen_prop_5_5,
+              hypothesis=generic_rig, default_instances=3, weight=0.3)
 def check_prop_5_5(inst) -> Outcome:
     """The equations (5.39) from n general point correspondences across four views have rank 16n - C(n, 2) for n <= 5.
 
@@ -372,9 +371,8 @@ def _polynomial_span(cams) -> dict:
             "bilinear_products": Matrix(rows_bil).rank(), "trilinear_and_bilinear": Matrix(rows_all + rows_bil).rank()}
 
 
-@checks_under("hartley-mundy/section-5.3.2/27-trilinear-relations",
-              _src("§5:3.2", "27 relations, 12 independent"), "text claim",
-              generate=gen_correspondence(3), hypothesis=generic_rig, default_instances=5, weight=0.5)
+@checks_under("hartley-mundy/section-5.3.2/27-trilinear-relations", _src("§5:3.2", "27 relations, 12 independent"),
+              "text claim", generate=gen_correspondence(3), hypothesis=generic_rig, default_instances=5, weight=0.5)
 def check_27(inst) -> Outcome:
     """There are 27 trilinear relations (3 choices of the camera giving 3 rows x 9 choices of rows omitted), of which 12
     are linearly independent (4 per trifocal tensor) - as linear equations in the tensor entries at a given
@@ -400,8 +398,8 @@ def check_27(inst) -> Outcome:
 
 
 
-@checks("hartley-mundy/equation-5.18", _src("§5:3.1", "(5.17)-(5.19)"), "text claim",
-        generate=gen_table(2), float_check=float_5_18, default_instances=20)
+@checks("hartley-mundy/equation-5.18", _src("§5:3.1", "(5.17)-(5.19)"), "text claim", generate=gen_table(2),
+        float_check=float_5_18, default_instances=20)
 def check_5_18(inst) -> Outcome:
     """det of the 6x6 matrix X of (5.17) equals u'^T F u with F_{ji} = (-1)^{i+j} det[~a^i; ~b^j].
 
@@ -416,8 +414,8 @@ def check_5_18(inst) -> Outcome:
 
 
 
-@checks("hartley-mundy/equation-5.30", _src("§5:3.2", "(5.28), (5.30), (5.31)"), "definition",
-        generate=gen_table(3), default_instances=20)
+@checks("hartley-mundy/equation-5.30", _src("§5:3.2", "(5.28), (5.30), (5.31)"), "definition", generate=gen_table(3),
+        default_instances=20)
 def check_5_30(inst) -> Outcome:
     """(5.28) = (5.30); for A = [I | 0], (5.30) = (5.31) T_i^{qr} = b_i^q c_4^r - b_4^q c_i^r.
 
@@ -492,8 +490,8 @@ def gen_5_23(src):
     return inst
 
 
-@checks_under("hartley-mundy/equation-5.23", _src("§5:3.1", "(5.22), (5.23)"), "text claim",
-              generate=gen_5_23, hypothesis=_invariant_defined, default_instances=10)
+@checks_under("hartley-mundy/equation-5.23", _src("§5:3.1", "(5.22), (5.23)"), "text claim", generate=gen_5_23,
+              hypothesis=_invariant_defined, default_instances=10)
 def check_5_23(inst) -> Outcome:
     """I_ij = det[A^T l_i, A^T l_j, B^T l'_i, B^T l'_j] = (l'_i x l'_j)^T F (l_i x l_j), and I = (I_12 I_34, I_13 I_24,
     I_14 I_23) is a projective invariant of the four world lines (Carlsson).

@@ -197,12 +197,12 @@ def witness_householder():
 
 @checks("hartley-mundy/section-5.3.4/householder-equations", _src("§5:3.4", "Recommended method"), "algorithm",
         generate=gen_householder, default_instances=15,
-        erratum=Erratum(
-            corrected="Scale u', u'' (and u) to unit length first: then h' = I - 2 v v^T / v^T v (v = u'/|u'| - e_3) "
-                      "is orthogonal with (u'/|u'|)^T h' = e_3^T, its first two columns are orthonormal lines through "
-                      "u', and the four equations satisfy A A^T = |u|^2 I (orthonormal for |u| = 1).",
-            errata_id="E122 seed 002 §5:3.4 recommended method: the points must be scaled to unit length",
-            kind="reading", printed_check=printed_householder, witness=witness_householder))
+        erratum=Erratum(corrected="Scale u', u'' (and u) to unit length first: then h' = I - 2 v v^T / v^T v (v = "
+                                  "u'/|u'| - e_3) is orthogonal with (u'/|u'|)^T h' = e_3^T, its first two columns "
+                                  "are orthonormal lines through u', and the four equations satisfy A A^T = |u|^2 I "
+                                  "(orthonormal for |u| = 1).",
+                        errata_id="E122 seed 002 §5:3.4 recommended method: the points must be scaled to unit length",
+                        kind="reading", printed_check=printed_householder, witness=witness_householder))
 def check_householder(inst) -> Outcome:
     """Given u <-> u' <-> u'': find Householder matrices h', h'' with u'^q h'_{qx} = delta_{3x}, u''^r h''_{ry} =
     delta_{3y}; for x, y = 1, 2 set lambda'_{qx} = h'_{qx}, lambda''_{ry} = h''_{ry}; then u^i lambda'_{qx}

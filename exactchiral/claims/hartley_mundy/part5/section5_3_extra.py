@@ -48,8 +48,7 @@ def gen_pair(src):
     return {"cameras": cams, "kind": kind}
 
 
-@checks("hartley-mundy/equation-5.20", _src("§5:3.1", "(5.20)"), "text claim",
-        generate=gen_pair, default_instances=20)
+@checks("hartley-mundy/equation-5.20", _src("§5:3.1", "(5.20)"), "text claim", generate=gen_pair, default_instances=20)
 def check_520(inst) -> Outcome:
     """F_{ji} = (1/4) eps_{ipq} eps_{jrs} det[a^p; a^q; b^r; b^s]: of the sum over p, q, r, s only 4 terms are nonzero,
     all equal to the single term (-1)^{i+j} det[~a^i; ~b^j] of (5.19).
@@ -70,8 +69,7 @@ def check_520(inst) -> Outcome:
     return parts.outcome()
 
 
-@checks("hartley-mundy/equation-5.21", _src("§5:3.1", "(5.21)"), "text claim",
-        generate=gen_pair, default_instances=20)
+@checks("hartley-mundy/equation-5.21", _src("§5:3.1", "(5.21)"), "text claim", generate=gen_pair, default_instances=20)
 def check_521(inst) -> Outcome:
     """F_{ji} eps^{ipq} eps^{jrs} = det[a^p; a^q; b^r; b^s] for all p, q, r, s.
 
@@ -88,8 +86,8 @@ def check_521(inst) -> Outcome:
 # (5.24)-(5.27): the 9 x 7 matrix of three views
 # ---------------------------------------------------------------------------------------------------------------
 
-@checks("hartley-mundy/equation-5.24", _src("§5:3.2", "(5.24)"), "text claim",
-        generate=gen_point_kinds, default_instances=15)
+@checks("hartley-mundy/equation-5.24", _src("§5:3.2", "(5.24)"), "text claim", generate=gen_point_kinds,
+        default_instances=15)
 def check_524(inst) -> Outcome:
     """For corresponding points the 9x7 matrix X = [[A, u, 0, 0], [B, 0, u', 0], [C, 0, 0, u'']] has the non-zero
     solution (x; -k; -k'; -k''), so its rank is at most 6 and every 7x7 minor vanishes; there are two types of 7x7
@@ -126,8 +124,7 @@ def gen_rig(src):
     return {"cameras": generic_cameras(src, 3)}
 
 
-@checks("hartley-mundy/equation-5.25", _src("§5:3.2", "(5.25)"), "text claim",
-        generate=gen_rig, default_instances=3)
+@checks("hartley-mundy/equation-5.25", _src("§5:3.2", "(5.25)"), "text claim", generate=gen_rig, default_instances=3)
 def check_525(inst) -> Outcome:
     """A 7x7 minor with three rows from each of two cameras and one row c^i from the third equals u''^i times the 6x6
     determinant of the other two views, which is the bilinear relation of the fundamental matrix.
@@ -161,8 +158,8 @@ def _other_sign(distinguished: int, x: int, y: int) -> int:
     return -s if distinguished == 1 else s
 
 
-@checks("hartley-mundy/equation-5.27", _src("§5:3.2", "(5.26), (5.27), (5.29)"), "text claim",
-        generate=gen_rig, default_instances=3)
+@checks("hartley-mundy/equation-5.27", _src("§5:3.2", "(5.26), (5.27), (5.29)"), "text claim", generate=gen_rig,
+        default_instances=3)
 def check_527(inst) -> Outcome:
     """The 7x7 minor with all rows of A and the rows of B and C other than x and y is det X = +-(1/2) u^i u'^j u''^k
     eps_{ilm} eps_{jqx} eps_{kry} det[a^l; a^m; b^q; c^r], i.e. +- u^i u'^j u''^k eps_{jqx} eps_{kry} T_i^{qr} (5.29).
@@ -200,8 +197,8 @@ def check_527(inst) -> Outcome:
 # (5.37): the point relation as a line relation
 # ---------------------------------------------------------------------------------------------------------------
 
-@checks("hartley-mundy/equation-5.37", _src("§5:3.2", "(5.37)"), "text claim",
-        generate=gen_point_kinds, default_instances=20)
+@checks("hartley-mundy/equation-5.37", _src("§5:3.2", "(5.37)"), "text claim", generate=gen_point_kinds,
+        default_instances=20)
 def check_537(inst) -> Outcome:
     """With lambda'_{qx} = u'^j eps_{jqx} and lambda''_{ry} = u''^k eps_{kry}, (5.29) becomes u^i lambda'_{qx}
     lambda''_{ry} T_i^{qr} = 0_{xy}; each lambda'_{.x} is a line through u' (x = 1 parallel with the first coordinate
