@@ -308,7 +308,10 @@ def _pp_generic(inst) -> bool:
 
 
 def check_known_pp(inst) -> Outcome:
-    """Corrected statement: C = diag(k_u^2, k_v^2, 1) (the DIAC K K^T), the Kruppa equations are quadratic in
+    """With known principal point (moved to the origin) and zero skew, K = diag(k_u, k_v, 1), C = diag(k_u^2, k_v^2, 1)
+    and Kruppa's equations are two quadratics in k_u^2, k_v^2 with at most four common solutions.
+
+    Corrected statement: C = diag(k_u^2, k_v^2, 1) (the DIAC K K^T), the Kruppa equations are quadratic in
     (x, y) = (k_u^2, k_v^2) with the true (x, y) a common root, and (Bezout) a pair of them has at most four common
     roots: the resultant in y has degree <= 4 in x and the true x among its roots."""
     F, ku, kv = inst["F"], inst["ku"], inst["kv"]
@@ -345,16 +348,14 @@ def witness_known_pp() -> dict:
     return {"K": K, "cameras": [A, B], "F": fundamental_matrix(A, B), "ku": fmpq(2), "kv": fmpq(3)}
 
 
-checks("hartley-mundy/section-6.2.1/known-principal-point", _src("§6:2.1", "camera with known principal point"),
-       "text claim",
-       "With known principal point (moved to the origin) and zero skew, K = diag(k_u, k_v, 1), C = diag(k_u^2, k_v^2, "
-       "1) and Kruppa's equations are two quadratics in k_u^2, k_v^2 with at most four common solutions.",
-       generate=gen_known_pp, default_instances=10, hypothesis=_pp_generic,
-       erratum=Erratum(
-           corrected="C = K K^T = diag(k_u^2, k_v^2, 1) (the DIAC; diag(k_u^{-2}, k_v^{-2}, 1) is the IAC), and the "
-                     "equations are quadratic in k_u^2 and k_v^2",
-           errata_id="E100 seed 002 §6:2.1", kind="typo", printed_check=printed_known_pp,
-           witness=witness_known_pp))(check_known_pp)
+checks("hartley-mundy/section-6.2.1/known-principal-point",
+       _src("§6:2.1", "camera with known principal point"), "text claim", generate=gen_known_pp,
+       default_instances=10, hypothesis=_pp_generic,
+       erratum=Erratum(corrected="C = K K^T = diag(k_u^2, k_v^2, 1) (the DIAC; diag(k_u^{-2}, "
+                                 "k_v^{-2}, 1) is the IAC), and the equations are quadratic in k_u^2 "
+                                 "and k_v^2",
+                       errata_id="E100 seed 002 §6:2.1", kind="typo", printed_check=printed_known_pp,
+                       witness=witness_known_pp))(check_known_pp)
 
 
 def gen_translation(src) -> dict:

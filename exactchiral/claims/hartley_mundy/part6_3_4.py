@@ -213,7 +213,11 @@ def check_6_9(inst) -> Outcome:
 # --- §6:4.1: affine constraints -------------------------------------------------------------------------------
 
 def check_affine(inst) -> Outcome:
-    """Exact in the projective frame: three pairs of parallel scene lines (through random scene points, three
+    """Three independent pairs of parallel lines determine the plane at infinity of a projective reconstruction (the
+    points where they meet lie on it), as does a known ratio OA / OB = a / b of collinear points (the point of parameter
+    infinity when O, A, B get 0, a, b).
+
+    Exact in the projective frame: three pairs of parallel scene lines (through random scene points, three
     independent directions) meet in three points that span the plane (v^T, 1); and for collinear O, A, B with
     known OA / OB = a / b, the point of parameter infinity of the projective parametrisation with O, A, B at 0, a, b
     lies on (v^T, 1) too."""
@@ -261,12 +265,10 @@ def _point_at_parameter_infinity(o, pa, pb, a, b):
     return o * c1 + pa * c2
 
 
-checks("hartley-mundy/section-6.4.1/affine-constraints", _src("§6:4.1", "Euclidean reconstruction from affine "
-                                                                        "constraints"), "text claim",
-       "Three independent pairs of parallel lines determine the plane at infinity of a projective reconstruction (the "
-       "points where they meet lie on it), as does a known ratio OA / OB = a / b of collinear points (the point of "
-       "parameter infinity when O, A, B get 0, a, b).",
-       generate=gen_frame, default_instances=10)(check_affine)
+checks("hartley-mundy/section-6.4.1/affine-constraints",
+       _src("§6:4.1", "Euclidean reconstruction from affine "
+                      "constraints"),
+       "text claim", generate=gen_frame, default_instances=10)(check_affine)
 
 
 # --- §6:4.2: the plane at infinity from cheirality ------------------------------------------------------------

@@ -485,7 +485,10 @@ def witness_square() -> dict:
 
 
 def check_square_corrected(inst) -> Outcome:
-    """The corrected quadratic is the squared square-pixel condition: for x = alpha^2, its value times A(x)^... equals
+    """Equating the first two diagonal entries of K K'' gives k11 alpha sqrt(A) = k22 B; squaring gives a quadratic in
+    alpha^2 (two solutions possible; the one with the smaller skew is chosen).
+
+    The corrected quadratic is the squared square-pixel condition: for x = alpha^2, its value times A(x)^... equals
     k22^2 ... : checked as the polynomial identity corrected(x) = k11^2 x A(x) - k22^2 B(x)^2 at five points, and the
     DIAC-space square-pixel members of the pencil are the K0 (I + (x - 1) r_1 r_1^T) K0^T for its positive roots x."""
     K, R, P = inst["K0"], inst["R0"], inst["P"]
@@ -505,13 +508,11 @@ def check_square_corrected(inst) -> Outcome:
 
 
 checks("hartley-mundy/section-6.6.9/square-pixels", _src("§6:6.9", "square pixels"), "text claim",
-       "Equating the first two diagonal entries of K K'' gives k11 alpha sqrt(A) = k22 B; squaring gives a quadratic "
-       "in alpha^2 (two solutions possible; the one with the smaller skew is chosen).",
        generate=gen_square_hrx, default_instances=15,
        erratum=Erratum(
-           corrected="alpha^4 (k11^2 r31^2 - k22^2 (1 - r11^2)^2) + alpha^2 (k11^2 (1 - r31^2) - 2 k22^2 r11^2 "
-                     "(1 - r11^2)) - k22^2 r11^4 = 0 (the square of k11 alpha sqrt(A) = k22 B is k11^2 alpha^2 A = "
-                     "k22^2 B^2; the printed quadratic is k11^2 alpha^2 A = k22^2 B)",
+           corrected="alpha^4 (k11^2 r31^2 - k22^2 (1 - r11^2)^2) + alpha^2 (k11^2 (1 - r31^2) - 2 k22^2 r11^2 (1 - "
+                     "r11^2)) - k22^2 r11^4 = 0 (the square of k11 alpha sqrt(A) = k22 B is k11^2 alpha^2 A = k22^2 "
+                     "B^2; the printed quadratic is k11^2 alpha^2 A = k22^2 B)",
            errata_id="E101 seed 002 §6:6.9", kind="error", printed_check=printed_square, witness=witness_square))(
     check_square_corrected)
 

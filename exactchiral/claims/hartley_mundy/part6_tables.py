@@ -121,7 +121,10 @@ def _upgrade_runs(n_views: int, n_points: int, which: str, noises: tuple, seed: 
 
 
 def check_table_6_1(inst) -> Outcome:
-    """Exact: the noise-free row (the table's K recovered exactly from a rational three-view scene at the true plane
+    """Euclidean reconstruction from three views converges for noise-free data and for 0.1 and 0.5 pixels of noise,
+    degrading for more noise, while k_u / k_v stays relatively stable (reproduced in distribution).
+
+    Exact: the noise-free row (the table's K recovered exactly from a rational three-view scene at the true plane
     at infinity, which satisfies the cheiral inequalities).  Float (scipy): 3 views, 15 points in the unit ball seen
     from about 6.5 units (k_v = 2500 fills the ~700 pixel image), 0.5 pixels of noise: the §6:4.3 pipeline
     converges with a residual of the order of the noise (Delta < 2 x 0.5 x sqrt 2) and k_u / k_v within 1%
@@ -140,13 +143,15 @@ def _float_6_1(inst) -> Outcome:
 
 
 checks("hartley-mundy/table-6.1", _src("§6:4.4", "Table 6.1"), "table",
-       "Euclidean reconstruction from three views converges for noise-free data and for 0.1 and 0.5 pixels of noise, "
-       "degrading for more noise, while k_u / k_v stays relatively stable (reproduced in distribution).",
        examples={"seeded run": {"seed": 61}})(check_table_6_1)
 
 
 def check_table_6_2(inst) -> Outcome:
-    """Exact: the noise-free row (K recovered exactly, four views).  Float (scipy): 4 views (the table has 15), 15
+    """With many views the reconstruction is extremely good and immune to noise, the three error measures (3-D error,
+    residual after step 4, after step 5) grow linearly with the noise, and step 5 reduces the residual only by about 10%
+    (reproduced in distribution).
+
+    Exact: the noise-free row (K recovered exactly, four views).  Float (scipy): 4 views (the table has 15), 15
     points in the unit ball, cameras at 2.5 +- 0.25 with principal rays through the sphere of radius 0.1, the
     table's K; one noise pattern scaled to 1 and 2 pixels.  Conclusions checked: the calibration "immune to noise"
     (within 5% at 2 pixels); the three errors "show extraordinary linearity" (Delta(2) / Delta(1) in [1.7, 2.3]
@@ -172,9 +177,6 @@ def _float_6_2(inst) -> Outcome:
 
 
 checks("hartley-mundy/table-6.2", _src("§6:4.4", "Table 6.2"), "table",
-       "With many views the reconstruction is extremely good and immune to noise, the three error measures (3-D error, "
-       "residual after step 4, after step 5) grow linearly with the noise, and step 5 reduces the residual only by "
-       "about 10% (reproduced in distribution).",
        examples={"seeded run": {"seed": 62}})(check_table_6_2)
 
 
@@ -212,7 +214,10 @@ TRUE_K = np.array([[1000.0, 0, 0], [0, 1000.0, 0], [0, 0, 1]])
 
 
 def check_table_6_3(inst) -> Outcome:
-    """3 views within 10 degrees, 40 points on the unit sphere (the table: 100), one noise pattern scaled to 0,
+    """The non-iterative calibration from three views within 10 degrees is exact without noise and degrades gracefully
+    with noise, accurately for realistic noise levels (reproduced in distribution).
+
+    3 views within 10 degrees, 40 points on the unit sphere (the table: 100), one noise pattern scaled to 0,
     0.25, 1, 4, 16 pixels, the non-iterative (Choleski) algorithm.  Conclusions: exact without noise; accurate for
     realistic noise (within 10% at <= 1 pixel; the table itself is 4% off at 1 pixel); the error grows with the noise level (Spearman-monotone over the
     levels, ties allowed) — graceful degradation."""
@@ -229,13 +234,14 @@ def _float_6_3(inst) -> Outcome:
 
 
 checks("hartley-mundy/table-6.3", _src("§6:6.8", "Table 6.3"), "table",
-       "The non-iterative calibration from three views within 10 degrees is exact without noise and degrades "
-       "gracefully with noise, accurately for realistic noise levels (reproduced in distribution).",
        examples={"seeded run": {"seed": 63}})(check_table_6_3)
 
 
 def check_table_6_4(inst) -> Outcome:
-    """Exact: the noise-free row.  Float (scipy): six runs (3 views within 10 degrees, 40 points, 1 pixel) refined
+    """Levenberg-Marquardt refinement (initialised by the non-iterative result) improves the three-view calibration for
+    moderate noise (reproduced in distribution).
+
+    Exact: the noise-free row.  Float (scipy): six runs (3 views within 10 degrees, 40 points, 1 pixel) refined
     by the LM of 6:6.6 from the Choleski result: "significant improvement over those of the non-iterative
     algorithm", checked in distribution as a smaller mean absolute error of (k_u, k_v, p_u, p_v) (one noise pattern,
     as in the table, is too noisy a statistic: the two can swap on one run)."""
@@ -253,14 +259,15 @@ def _float_6_4(inst) -> Outcome:
                    {"choleski_mae": mae_c.tolist(), "lm_mae": mae_l.tolist(), "runs": len(ch)})
 
 
-checks("hartley-mundy/table-6.4", _src("§6:6.8", "Table 6.4"), "table",
-       "Levenberg-Marquardt refinement (initialised by the non-iterative result) improves the three-view calibration "
-       "for moderate noise (reproduced in distribution).",
-       examples={"seeded run": {"seed": 65}})(check_table_6_4)  # the same six runs as Table 6.5
+checks("hartley-mundy/table-6.4", _src("§6:6.8", "Table 6.4"),
+       "table", examples={"seeded run": {"seed": 65}})(check_table_6_4)  # the same six runs as Table 6.5
 
 
 def check_table_6_5(inst) -> Outcome:
-    """Exact: the noise-free row.  Float: six runs (the table: 100) of 3 views within 10 degrees, 40 points, 1 pixel
+    """Over repeated runs with 1 pixel of noise k_u and k_v are highly correlated, the other parameters little, and LM
+    shows no clear advantage over the non-iterative algorithm (reproduced in distribution).
+
+    Exact: the noise-free row.  Float: six runs (the table: 100) of 3 views within 10 degrees, 40 points, 1 pixel
     of noise.  Checked: "the parameters k_u and k_v were highly correlated" (corr > 0.75 over the Choleski
     estimates; the full-size run of examples/calibration_rotating.py gives 0.83 at 1 pixel and 0.91 at 2, the
     other correlations at most 0.44 and 0.20).  Not claimed: "LM does not show a clear advantage" — its size
@@ -283,13 +290,14 @@ def _float_6_5(inst) -> Outcome:
 
 
 checks("hartley-mundy/table-6.5", _src("§6:6.8", "Table 6.5"), "table",
-       "Over repeated runs with 1 pixel of noise k_u and k_v are highly correlated, the other parameters little, "
-       "and LM shows no clear advantage over the non-iterative algorithm (reproduced in distribution).",
        examples={"seeded run": {"seed": 65}})(check_table_6_5)
 
 
 def check_table_6_6(inst) -> Outcome:
-    """10 views within 30 degrees, 40 points, one noise pattern at 0, 0.5, 2 and 16 pixels, Choleski.  Conclusions:
+    """Calibration from ten views within 30 degrees by the non-iterative algorithm is good for moderate noise; at 16
+    pixels it fails (K K^T not positive definite) (reproduced in distribution).
+
+    10 views within 30 degrees, 40 points, one noise pattern at 0, 0.5, 2 and 16 pixels, Choleski.  Conclusions:
     exact without noise, usable for moderate noise (within 15% at 0.5 and 2 pixels: the table itself is 5% off at
     2 pixels, and its ten-view non-iterative results are worse than the three-view ones in principal point and
     skew, as ours are), and at 16 pixels the calibration fails (C not positive definite) or is far off (more than
@@ -306,13 +314,13 @@ def _float_6_6(inst) -> Outcome:
 
 
 checks("hartley-mundy/table-6.6", _src("§6:6.8", "Table 6.6"), "table",
-       "Calibration from ten views within 30 degrees by the non-iterative algorithm is good for moderate noise; at 16 "
-       "pixels it fails (K K^T not positive definite) (reproduced in distribution).",
        examples={"seeded run": {"seed": 66}})(check_table_6_6)
 
 
 def check_table_6_7(inst) -> Outcome:
-    """The ten-view runs refined by LM: results satisfactory (within 5% at 0.5 and 2 pixels, better than the
+    """Ten-view calibration refined by Levenberg-Marquardt gives satisfactory results (reproduced in distribution).
+
+    The ten-view runs refined by LM: results satisfactory (within 5% at 0.5 and 2 pixels, better than the
     non-iterative start; exact without noise)."""
     return _with_float(_exact_rotating(10, inst["seed"] + 1), lambda: _float_6_7(inst))
 
@@ -326,7 +334,6 @@ def _float_6_7(inst) -> Outcome:
 
 
 checks("hartley-mundy/table-6.7", _src("§6:6.8", "Table 6.7"), "table",
-       "Ten-view calibration refined by Levenberg-Marquardt gives satisfactory results (reproduced in distribution).",
        examples={"seeded run": {"seed": 66}})(check_table_6_7)
 
 
@@ -358,7 +365,11 @@ def _two_view_levels(kind: str, noises: tuple, seed: int, scenes_: int = 1, lm: 
 
 
 def check_table_6_10(inst) -> Outcome:
-    """Two images overlapping 50% side by side (a 19.29-degree pan), two scenes of 100 matched points, one noise
+    """Calibration from two images with 50% overlap under k_u = k_v: exact without noise, about 1% in magnification and
+    5 pixels in the principal point at 0.5 pixels of noise, progressively worse with more; LM with zero skew is not
+    significantly better except for the skew (reproduced in distribution).
+
+    Two images overlapping 50% side by side (a 19.29-degree pan), two scenes of 100 matched points, one noise
     pattern each at 0, 0.5, 2 pixels, square-pixel constraint.  Conclusions: exact without noise (angle 19.29); at
     0.5 pixels "the magnification is accurate to about 1% and the principal point is displaced by about 5 pixels"
     (medians within 2% and 10 pixels); progressively less exact with noise (medians larger at 2 pixels); the LM
@@ -401,18 +412,18 @@ def printed_table_6_10(inst) -> Outcome:
 
 
 checks("hartley-mundy/table-6.10", _src("§6:6.11", "Table 6.10"), "table",
-       "Calibration from two images with 50% overlap under k_u = k_v: exact without noise, about 1% in magnification "
-       "and 5 pixels in the principal point at 0.5 pixels of noise, progressively worse with more; LM with zero skew "
-       "is not significantly better except for the skew (reproduced in distribution).",
        examples={"seeded run": {"seed": 610}},
-       erratum=Erratum(corrected="about the y axis (the text: two images overlapping by 50% side-by-side, 19.29 "
-                                 "degrees = half the image width)",
-                       errata_id="E103 seed 002 Table 6.10", kind="typo", printed_check=printed_table_6_10,
-                       witness={"seed": 610}))(check_table_6_10)
+       erratum=Erratum(corrected="about the y axis (the text: two images overlapping by 50% "
+                                 "side-by-side, 19.29 degrees = half the image width)",
+                       errata_id="E103 seed 002 Table 6.10", kind="typo",
+                       printed_check=printed_table_6_10, witness={"seed": 610}))(check_table_6_10)
 
 
 def check_table_6_11(inst) -> Outcome:
-    """A 10-degree pan then a 90-degree roll about the principal axis, zero-skew constraint, the same protocol.
+    """Calibration from two images (10-degree pan, 90-degree roll) assuming zero skew: exact without noise, and the
+    ratio k_u / k_v computed very exactly because of the rotation about the principal axis (reproduced in distribution).
+
+    A 10-degree pan then a 90-degree roll about the principal axis, zero-skew constraint, the same protocol.
     Conclusions: exact without noise; "the ratio k_u / k_v was computed very exactly" (within 0.2% at 0.5 and 1
     pixel, far tighter than k itself).  The noise-free rotation angle is 90.44 degrees (see the erratum for the
     printed 90.63).  Recorded, not claimed: "a complete Levenberg-Marquardt optimization makes little difference"
@@ -449,14 +460,11 @@ def printed_table_6_11(inst) -> Outcome:
 
 
 checks("hartley-mundy/table-6.11", _src("§6:6.11", "Table 6.11"), "table",
-       "Calibration from two images (10-degree pan, 90-degree roll) assuming zero skew: exact without noise, and the "
-       "ratio k_u / k_v computed very exactly because of the rotation about the principal axis (reproduced in "
-       "distribution).",
        examples={"seeded run": {"seed": 611}},
-       erratum=Erratum(corrected="a combined rotation of 90.44 degrees (acos((cos 10 - 1) / 2)); 90.63 degrees would "
-                                 "need a 12.0-degree pan",
-                       errata_id="E102 seed 002 Table 6.11", kind="error", printed_check=printed_table_6_11,
-                       witness={"seed": 611}))(check_table_6_11)
+       erratum=Erratum(corrected="a combined rotation of 90.44 degrees (acos((cos 10 - 1) / 2)); "
+                                 "90.63 degrees would need a 12.0-degree pan",
+                       errata_id="E102 seed 002 Table 6.11", kind="error",
+                       printed_check=printed_table_6_11, witness={"seed": 611}))(check_table_6_11)
 
 
 # =================================================================================================================
@@ -483,7 +491,11 @@ TABLE_6_12 = (("1,2,3,4,5", "-", "964.4", "966.4", "-4.9", "392.8", "282.0", Non
 
 
 def check_table_6_8(inst) -> Outcome:
-    """Capitol, 776 x 536 pixels, 35 mm camera: the caption's 35 x 960 / 776 = 43.3 mm (exact arithmetic); the two
+    """Capitol images: the Choleski and Marquardt calibrations are very similar, the skew is small, the magnification
+    almost the same in both directions, the principal point near the image centre, and k = 960 is a focal length of
+    about 35 x 960 / 776 = 43.3 mm (internal consistency; the images are not available).
+
+    Capitol, 776 x 536 pixels, 35 mm camera: the caption's 35 x 960 / 776 = 43.3 mm (exact arithmetic); the two
     methods agree within 1% in k and 1 pixel in the principal point; k_u / k_v within 0.3% of 1; skew small (< 1% of
     k); the principal point within 20 pixels of the image centre (388, 268); the focal length ~43 mm matches "a
     zoom lens of approximately 40mm"."""
@@ -500,14 +512,14 @@ def check_table_6_8(inst) -> Outcome:
 
 
 checks("hartley-mundy/table-6.8", _src("§6:6.8", "Table 6.8"), "table",
-       "Capitol images: the Choleski and Marquardt calibrations are very similar, the skew is small, the "
-       "magnification almost the same in both directions, the principal point near the image centre, and k = 960 is "
-       "a focal length of about 35 x 960 / 776 = 43.3 mm (internal consistency; the images are not available).",
        examples={"printed": {"table": TABLE_6_8}})(check_table_6_8)
 
 
 def check_table_6_9(inst) -> Outcome:
-    """Parking lot, 470 x 320 pixels, 105 mm lens: the ratio k_u / k_v is stable (both methods within 0.05% of 1)
+    """Parking-lot images: the focal length shows some instability but the ratio of the magnifications k_u and k_v is
+    very stable (internal consistency; the images are not available).
+
+    Parking lot, 470 x 320 pixels, 105 mm lens: the ratio k_u / k_v is stable (both methods within 0.05% of 1)
     while the focal length differs by more (1.3%, "some instability"); principal point within 15 pixels of (235,
     160).  Recorded, not claimed by the report: k = 1242 on a 470-pixel-wide image is 2 atan(235 / 1242) = 21.4
     degrees, against the 18.92 degrees of a nominal 105 mm lens."""
@@ -523,8 +535,6 @@ def check_table_6_9(inst) -> Outcome:
 
 
 checks("hartley-mundy/table-6.9", _src("§6:6.8", "Table 6.9"), "table",
-       "Parking-lot images: the focal length shows some instability but the ratio of the magnifications k_u and k_v is "
-       "very stable (internal consistency; the images are not available).",
        examples={"printed": {"table": TABLE_6_9}})(check_table_6_9)
 
 
@@ -537,7 +547,11 @@ def _t612(rows):
 
 
 def check_table_6_12(inst) -> Outcome:
-    """Internal consistency, exactly: row 1 is Table 6.8's Choleski row; the k rows have k_u = k_v, the s row skew 0;
+    """Capitol pairs: magnification is accurate within 10% for the panning pairs, the square-pixel constraint with
+    panning rotations does best, and the pair related mainly by a rotation about the principal axis is inferior
+    (internal consistency; the images are not available).
+
+    Internal consistency, exactly: row 1 is Table 6.8's Choleski row; the k rows have k_u = k_v, the s row skew 0;
     the two (1, 5) rows share the angle (one transform); the panning pairs have magnification within 10% of row 1
     ("magnification is accurate within 10%, usually much less") and the roll pair (1, 5) is the worst (the 'k'
     row 24% off).  The principal-point statement is the erratum."""
@@ -569,14 +583,12 @@ def printed_table_6_12(inst) -> Outcome:
 
 
 checks("hartley-mundy/table-6.12", _src("§6:6.11", "Table 6.12"), "table",
-       "Capitol pairs: magnification is accurate within 10% for the panning pairs, the square-pixel constraint with "
-       "panning rotations does best, and the pair related mainly by a rotation about the principal axis is inferior "
-       "(internal consistency; the images are not available).",
        examples={"printed": {"rows": TABLE_6_12}},
-       erratum=Erratum(corrected="the principal point is within 30 pixels for two of the four panning pairs only: "
-                                 "(2,3) is 91 pixels and (4,5) 31 pixels from the five-image calibration",
-                       errata_id="E104 seed 002 Table 6.12", kind="error", printed_check=printed_table_6_12,
-                       witness={"rows": TABLE_6_12}))(check_table_6_12)
+       erratum=Erratum(corrected="the principal point is within 30 pixels for two of the four "
+                                 "panning pairs only: (2,3) is 91 pixels and (4,5) 31 pixels from "
+                                 "the five-image calibration",
+                       errata_id="E104 seed 002 Table 6.12", kind="error",
+                       printed_check=printed_table_6_12, witness={"rows": TABLE_6_12}))(check_table_6_12)
 
 
 # =================================================================================================================
@@ -584,7 +596,11 @@ checks("hartley-mundy/table-6.12", _src("§6:6.11", "Table 6.12"), "table",
 # =================================================================================================================
 
 def check_numbers_6_6(inst) -> Outcome:
-    """Exact and rigorous (arb): 35 x 23 mm at 20 px/mm is 700 x 460 pixels; k = 50 x 20 = 1000; the field of view
+    """A 35 mm camera with a 50 mm lens digitised at 20 pixels per mm gives 700 x 460 pixels, k = 1000 and a field of
+    view of about 38 x 26 degrees; 50% overlap side by side is a 19.29-degree rotation; a 105 mm lens has a field of
+    view of 18.92 degrees.
+
+    Exact and rigorous (arb): 35 x 23 mm at 20 px/mm is 700 x 460 pixels; k = 50 x 20 = 1000; the field of view
     2 atan(17.5 / 50) x 2 atan(11.5 / 50) = 38.6 x 25.9 degrees ("approximately 38 x 26"); half the image width
     is atan(350 / 1000) = 19.29 degrees; a 105 mm lens on 35 mm film has a field of view 2 atan(17.5 / 105) =
     18.92 degrees."""
@@ -600,11 +616,8 @@ def check_numbers_6_6(inst) -> Outcome:
                    {"fov": [fx.str(4), fy.str(4)], "half_width_deg": half.str(6), "fov_105mm": park.str(6)})
 
 
-checks("hartley-mundy/section-6.6.8/numbers", _src("§6:6.8, §6:6.11, §6:6.13", "experiment descriptions"),
-       "text claim",
-       "A 35 mm camera with a 50 mm lens digitised at 20 pixels per mm gives 700 x 460 pixels, k = 1000 and a field of "
-       "view of about 38 x 26 degrees; 50% overlap side by side is a 19.29-degree rotation; a 105 mm lens has a field "
-       "of view of 18.92 degrees.",
+checks("hartley-mundy/section-6.6.8/numbers",
+       _src("§6:6.8, §6:6.11, §6:6.13", "experiment descriptions"), "text claim",
        examples={"printed": {}})(check_numbers_6_6)
 
 
