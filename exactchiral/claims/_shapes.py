@@ -8,6 +8,8 @@
   of components) must vanish, the first nonzero component is the counterexample;
 * :func:`proof_evidence` — the bespoke evidence of an erratum whose corrected form is proved symbolically (the
   runner does not run the proof of an erratum claim itself);
+* :func:`degenerate` — what a check returns when its computation finds the configuration degenerate although the
+  claim's declared hypothesis holds (a failure: the hypothesis or the computation is wrong);
 * :func:`unmet` — what a check returns when it is called directly (tests, search) on an instance outside the
   hypothesis its claim declares (the runner never calls it there);
 * :func:`checks_under` — :func:`exactchiral.claims.base.checks` for a claim with a declared hypothesis: the check
@@ -21,8 +23,8 @@ import functools
 
 from ..outcome import Outcome
 
-__all__ = ["direction", "iff", "Parts", "nonzero", "residual_outcome", "proof_evidence", "unmet", "per_instance",
-           "checks_under"]
+__all__ = ["direction", "iff", "Parts", "nonzero", "residual_outcome", "proof_evidence", "degenerate", "unmet",
+           "per_instance", "checks_under"]
 
 
 def direction(left: bool) -> str:
@@ -90,6 +92,12 @@ def proof_evidence(proof: str):
                        else f"the proof of the corrected form failed: {pr.get('detail', '')}",
                        {"corrected_form_proof": rec})
     return evidence
+
+
+def degenerate(reason) -> Outcome:
+    """A failing outcome: the check's computation found the configuration degenerate (``reason``, e.g. the
+    DegenerateConfiguration raised) although the claim's declared hypothesis holds."""
+    return Outcome(False, f"degenerate although the declared hypothesis holds: {reason}")
 
 
 def unmet(reason: str) -> Outcome:

@@ -15,6 +15,7 @@ from ...invariants.degenerate import DegenerateConfiguration, rank_of
 from ...invariants.dual import jacobian
 from ...numbers import projectively_equal
 from ..base import Outcome, Source, checks
+from .._shapes import degenerate
 from . import _part3_instances as gi
 
 S = "§3:2"
@@ -83,19 +84,15 @@ def check_prop_3_4(inst) -> Outcome:
     try:
         test = gq.coplanarity_test(im["us"], im["vs"], im["p"], im["pp"])
     except DegenerateConfiguration as e:
-        return Outcome(False, "degenerate although the declared hypothesis holds: " + str(e))
+        return degenerate(e)
     coplanar = rank_of(inst["X"]) < 4
     ok = test.coplanar == coplanar
     return Outcome(ok, "" if ok else f"test says {test.coplanar}, points coplanar {coplanar}",
                    {"T": test.T, "residual": test.residual}, direction="only_if" if coplanar else "if")
 
 
-def gen_fig31(src) -> dict:
-    return _views(src, 3, 1)
-
-
-@checks("hartley-mundy/figure-3.1", _src("Fig. 3.1"), "figure", generate=gen_fig31, default_instances=10,
-        hypothesis=_hypothesis_transfer)
+@checks("hartley-mundy/figure-3.1", _src("Fig. 3.1"), "figure", generate=lambda src: _views(src, 3, 1),
+        default_instances=10, hypothesis=_hypothesis_transfer)
 def check_fig_3_1(inst) -> Outcome:
     """With T the transfer u_i -> u'_i, p -> p' of three points, the intersection of lambda' with the transferred line T
     lambda is the image in view 2 of the point where L meets the plane of the three points.
@@ -105,19 +102,15 @@ def check_fig_3_1(inst) -> Outcome:
     try:
         q = gq.line_meets_plane_image(im["us"], im["vs"], im["p"], im["pp"], im["l1"][0], im["l2"][0])
     except DegenerateConfiguration as e:
-        return Outcome(False, "degenerate although the declared hypothesis holds: " + str(e))
+        return degenerate(e)
     X3 = gq.plane_line_meet(inst["X"][:3], inst["L"][0])
     truth = inst["P2"].matrix @ X3
     ok = projectively_equal(q, truth)
     return Outcome(ok, "" if ok else f"{q} vs the image {truth}", {"image_point": q})
 
 
-def gen_fig32(src) -> dict:
-    return _views(src, 4, 2)
-
-
-@checks("hartley-mundy/figure-3.2", _src("Fig. 3.2 (three points and two lines)"), "figure", generate=gen_fig32,
-        default_instances=10, hypothesis=_hypothesis_transfer)
+@checks("hartley-mundy/figure-3.2", _src("Fig. 3.2 (three points and two lines)"), "figure",
+        generate=lambda src: _views(src, 4, 2), default_instances=10, hypothesis=_hypothesis_transfer)
 def check_fig_3_2(inst) -> Outcome:
     """For three points and two lines: u'_1, u'_2, u'_3, A' ∩ A'' and B' ∩ B'' (A'', B'' the lines A, B transferred by
     H) are the images of five coplanar points, and their two 2D projective invariants are invariants of the three points
@@ -130,7 +123,7 @@ def check_fig_3_2(inst) -> Outcome:
     try:
         five, inv = gq.three_points_two_lines(im["us"], im["vs"], im["p"], im["pp"], im["l1"], im["l2"])
     except DegenerateConfiguration as e:
-        return Outcome(False, "degenerate although the declared hypothesis holds: " + str(e))
+        return degenerate(e)
     X = inst["X"]
     five3 = X[:3] + [gq.plane_line_meet(X[:3], l) for l in inst["L"]]
     images = all(projectively_equal(u, inst["P2"].matrix @ x) for u, x in zip(five, five3))
@@ -139,12 +132,8 @@ def check_fig_3_2(inst) -> Outcome:
     return Outcome(ok, "" if ok else f"images {images}, invariants {inv} vs {inv3}", {"invariants": inv})
 
 
-def gen_fig33(src) -> dict:
-    return _views(src, 4, 1)
-
-
-@checks("hartley-mundy/figure-3.3", _src("Fig. 3.3 (four points and one line)"), "figure", generate=gen_fig33,
-        default_instances=10, hypothesis=_hypothesis_transfer)
+@checks("hartley-mundy/figure-3.3", _src("Fig. 3.3 (four points and one line)"), "figure",
+        generate=lambda src: _views(src, 4, 1), default_instances=10, hypothesis=_hypothesis_transfer)
 def check_fig_3_3(inst) -> Outcome:
     """For four points and a line: mapping A by the transfers H_j (p -> p', u_i -> u'_i for i != j) gives lines A''_j
     whose intersections with A' have a cross ratio that is an invariant of the four points and the line: the cross ratio
@@ -156,15 +145,11 @@ def check_fig_3_3(inst) -> Outcome:
     try:
         qs, cr = gq.four_points_one_line(im["us"], im["vs"], im["p"], im["pp"], im["l1"][0], im["l2"][0])
     except DegenerateConfiguration as e:
-        return Outcome(False, "degenerate although the declared hypothesis holds: " + str(e))
+        return degenerate(e)
     Qs, cr3 = gq.line_plane_cross_ratio_3d(inst["X"], inst["L"][0])
     images = all(projectively_equal(q, inst["P2"].matrix @ Q) for q, Q in zip(qs, Qs))
     ok = images and cr == cr3
     return Outcome(ok, "" if ok else f"images {images}, cross ratio {cr} vs {cr3}", {"cross_ratio": cr})
-
-
-def gen_six(src) -> dict:
-    return _views(src, 6)
 
 
 def _six_line_affine(x):
@@ -183,8 +168,8 @@ def _six_line_affine(x):
     return [cross_ratio(b(e5, e6), b(par[0], par[j]), b(e5, par[0]), b(e6, par[j])) for j in (1, 2, 3)]
 
 
-@checks("hartley-mundy/section-3.2/six-points", _src("Six Points"), "text claim", generate=gen_six, default_instances=8,
-        hypothesis=_hypothesis_transfer)
+@checks("hartley-mundy/section-3.2/six-points", _src("Six Points"), "text claim", generate=lambda src: _views(src, 6),
+        default_instances=8, hypothesis=_hypothesis_transfer)
 def check_six_points(inst) -> Outcome:
     """For six points, the line through two of them reduces to four points and one line; with the two points defining
     the line this gives six points on A', from which three independent cross ratios are extracted.
@@ -196,14 +181,14 @@ def check_six_points(inst) -> Outcome:
     try:
         six, crs = gq.six_points_via_line(im["us"], im["vs"], im["p"], im["pp"])
     except DegenerateConfiguration as e:
-        return Outcome(False, "degenerate although the declared hypothesis holds: " + str(e))
+        return degenerate(e)
     on_line = all(v.dot(im["vs"][4].cross(im["vs"][5])) == 0 for v in six)
     crs3 = gq.six_point_line_3d(inst["X"])
     x = [c for p in inst["X"] for c in p]
     try:
         r = jacobian(_six_line_affine, x).rank()
     except ZeroDivisionError:
-        return Outcome(False, "degenerate although the declared hypothesis holds: " "a cross ratio is undefined at this configuration")
+        return degenerate("a cross ratio is undefined at this configuration")
     ok = on_line and crs == crs3 and r == 3
     return Outcome(ok, "" if ok else f"on A' {on_line}, cross ratios equal {crs == crs3}, rank {r}",
                    {"cross_ratios": crs, "jacobian_rank": r})

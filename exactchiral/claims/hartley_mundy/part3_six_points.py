@@ -18,6 +18,7 @@ from ...invariants.dual import jacobian, jacobian_rank
 from ...invariants.normal_curves import (quadric_value, quadrics_through, rational_normal_curve)
 from ...numbers import Matrix, Vector, projectively_equal
 from ..base import Erratum, FloatOutcome, Outcome, Source, checks
+from .._shapes import degenerate
 from . import _part3_instances as gi
 
 S = "§3:1.1"
@@ -46,25 +47,22 @@ def _moved(inst) -> list:
     return [(inst["H"] @ p) * s for p, s in zip(inst["points"], inst["scales"])]
 
 
+def _cramer(cols: list, b) -> list:
+    """The solution z of [cols] z = b by Cramer's rule (4 columns), with + - * / only (for dual numbers):
+    z_i = [cols with column i replaced by b] / [cols]."""
+    d = bracket(*cols)
+    return [bracket(*(cols[:i] + [b] + cols[i + 1:])) / d for i in range(4)]
+
+
 def _frame_affine(x, k: int = 3):
     """The frame coordinates in the affine chart y_k = 1 (the three ratios y_i / y_k), computed with + - * / only
     (for dual numbers): B = [x1..x4] diag(lambda), lambda = [x1..x4]^{-1} x5 by Cramer's rule, y = B^{-1} x6 by
     Cramer's rule as well."""
     pts = _unflat(x, 4)
-    cols = pts[:4]
-    d = bracket(*cols)
-    lam = []
-    for i in range(4):
-        c = list(cols)
-        c[i] = pts[4]
-        lam.append(bracket(*c) / d)
+    cols = list(pts[:4])
+    lam = _cramer(cols, pts[4])
     B = [[cols[j][r] * lam[j] for r in range(4)] for j in range(4)]  # columns of B
-    db = bracket(*B)
-    y = []
-    for i in range(4):
-        c = list(B)
-        c[i] = pts[5]
-        y.append(bracket(*c) / db)
+    y = _cramer(B, pts[5])
     return [y[i] / y[k] for i in range(4) if i != k]
 
 
@@ -141,7 +139,7 @@ def check_three(inst) -> Outcome:
     x = _flat(inst["points"])
     y = sp.frame_coordinates(inst["points"])
     if y[3] == 0 or any(v is None for v in sp.pencil_cross_ratios(inst["points"]).values()):
-        return Outcome(False, "degenerate although the declared hypothesis holds: " "a chart or a cross ratio is undefined here")
+        return degenerate("a chart or a cross ratio is undefined here")
     J_frame, J_pencil = jacobian(_frame_affine, x), jacobian(_pencils_affine, x)
     r_frame, r_pencil = J_frame.rank(), J_pencil.rank()
     r_both = Matrix.from_rows(J_frame.rows() + J_pencil.rows()).rank()
@@ -176,7 +174,7 @@ def check_twisted_cubic(inst) -> Outcome:
     try:
         curve = rational_normal_curve(pts)
     except DegenerateConfiguration as e:
-        return Outcome(False, "degenerate although the declared hypothesis holds: " + str(e))
+        return degenerate(e)
     on = curve.on_curve()
     rank = curve.coefficients().rank()
     qs = quadrics_through(pts)
@@ -253,7 +251,7 @@ def check_conic(inst) -> Outcome:
     try:
         curve = rational_normal_curve(pts)
     except DegenerateConfiguration as e:
-        return Outcome(False, "degenerate although the declared hypothesis holds: " + str(e))
+        return degenerate(e)
     conics = quadrics_through(pts)
     on_conic = len(conics) == 1 and all(quadric_value(conics[0], curve(k, 1)) == 0 for k in range(5))
     params = curve.parameters()

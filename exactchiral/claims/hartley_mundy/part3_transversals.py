@@ -25,6 +25,7 @@ from ...invariants.equivalence import collineation_space, find_collineation, map
 from ...invariants.quadratic_field import rational_sqrt
 from ...numbers import Matrix, Vector
 from ..base import Erratum, FloatOutcome, Outcome, Source, checks
+from .._shapes import degenerate
 from . import _part3_instances as gi
 
 S = "§3:1.2"
@@ -177,7 +178,7 @@ def check_dual(inst) -> Outcome:
     point cross ratio on the other transversal (in Q or Q(sqrt D))."""
     T = _T(inst)
     if isinstance(T, DegenerateConfiguration):
-        return Outcome(False, "degenerate although the declared hypothesis holds: " + str(T))
+        return degenerate(T)
     bad = []
     for k in (0, 1):
         tau, other = T.members[k], T.members[1 - k]
@@ -372,10 +373,10 @@ def printed_3_13(inst) -> Outcome:
     I = fl.invariant_vector(inst["lines"])
     T = _T(inst)
     if isinstance(T, DegenerateConfiguration):
-        return Outcome(False, "degenerate although the declared hypothesis holds: " + str(T))
+        return degenerate(T)
     al, be = (_printed_parameter(m.points) for m in T.members)
     if al is None or be is None:
-        return Outcome(False, "degenerate although the declared hypothesis holds: " "a printed parameter is infinite")
+        return degenerate("a printed parameter is infinite")
     printed = [al * be, al * 0 + 1, 1 + al * be - al - be]
     ok = _proportional(printed, list(I))
     return Outcome(ok, "" if ok else f"I = {list(I)} is not proportional to the printed (3.13) "
@@ -405,7 +406,7 @@ def check_3_13(inst) -> Outcome:
     I = fl.invariant_vector(inst["lines"])
     T = _T(inst)
     if isinstance(T, DegenerateConfiguration):
-        return Outcome(False, "degenerate although the declared hypothesis holds: " + str(T))
+        return degenerate(T)
     Q = tr.invariant_quadratic(I)
     roots_ok = all(Q.vanishes_at(m.cross_ratio) for m in T.members)
     printed_ok = True
@@ -458,7 +459,7 @@ def check_complete(inst) -> Outcome:
     ls = inst["lines"]
     T = _T(inst)
     if isinstance(T, DegenerateConfiguration):
-        return Outcome(False, "degenerate although the declared hypothesis holds: " + str(T))
+        return degenerate(T)
     non_real = all(hasattr(a, "b") and a.b != 0 for a in T.cross_ratios) if T.kind == "complex" else True
     other = [ls[1], ls[0], ls[3], ls[2]]
     same_I = fl.invariant_vector(other) == fl.invariant_vector(ls)

@@ -142,10 +142,6 @@ def _float_6_1(inst) -> Outcome:
     return Outcome(ok0 and ok5, "" if ok0 and ok5 else f"noise 0 ok {ok0}, noise 0.5 ok {ok5}", ev)
 
 
-checks("hartley-mundy/table-6.1", _src("§6:4.4", "Table 6.1"), "table",
-       examples={"seeded run": {"seed": 61}})(check_table_6_1)
-
-
 def check_table_6_2(inst) -> Outcome:
     """With many views the reconstruction is extremely good and immune to noise, the three error measures (3-D error,
     residual after step 4, after step 5) grow linearly with the noise, and step 5 reduces the residual only by about 10%
@@ -174,10 +170,6 @@ def _float_6_2(inst) -> Outcome:
           for s, r in ((1, r1), (2, r2))}
     ev["ratios_2_over_1"] = lin
     return Outcome(ok, "" if ok else f"linearity {lin}", ev)
-
-
-checks("hartley-mundy/table-6.2", _src("§6:4.4", "Table 6.2"), "table",
-       examples={"seeded run": {"seed": 62}})(check_table_6_2)
 
 
 # =================================================================================================================
@@ -233,10 +225,6 @@ def _float_6_3(inst) -> Outcome:
                     "K_at_1px": _params(levels[2][1]) if levels[2][1] is not None else None})
 
 
-checks("hartley-mundy/table-6.3", _src("§6:6.8", "Table 6.3"), "table",
-       examples={"seeded run": {"seed": 63}})(check_table_6_3)
-
-
 def check_table_6_4(inst) -> Outcome:
     """Levenberg-Marquardt refinement (initialised by the non-iterative result) improves the three-view calibration for
     moderate noise (reproduced in distribution).
@@ -257,10 +245,6 @@ def _float_6_4(inst) -> Outcome:
     ok = len(ch) >= 5 and mae_l[:4].sum() < mae_c[:4].sum()
     return Outcome(ok, "" if ok else f"mean absolute errors Choleski {mae_c}, LM {mae_l}",
                    {"choleski_mae": mae_c.tolist(), "lm_mae": mae_l.tolist(), "runs": len(ch)})
-
-
-checks("hartley-mundy/table-6.4", _src("§6:6.8", "Table 6.4"),
-       "table", examples={"seeded run": {"seed": 65}})(check_table_6_4)  # the same six runs as Table 6.5
 
 
 def check_table_6_5(inst) -> Outcome:
@@ -289,10 +273,6 @@ def _float_6_5(inst) -> Outcome:
                     "choleski_std": dict(zip(("k_u", "k_v", "p_u", "p_v", "skew"), ch.std(axis=0).tolist()))})
 
 
-checks("hartley-mundy/table-6.5", _src("§6:6.8", "Table 6.5"), "table",
-       examples={"seeded run": {"seed": 65}})(check_table_6_5)
-
-
 def check_table_6_6(inst) -> Outcome:
     """Calibration from ten views within 30 degrees by the non-iterative algorithm is good for moderate noise; at 16
     pixels it fails (K K^T not positive definite) (reproduced in distribution).
@@ -313,10 +293,6 @@ def _float_6_6(inst) -> Outcome:
                                                                 "failed_at_16": levels[3][1] is None})
 
 
-checks("hartley-mundy/table-6.6", _src("§6:6.8", "Table 6.6"), "table",
-       examples={"seeded run": {"seed": 66}})(check_table_6_6)
-
-
 def check_table_6_7(inst) -> Outcome:
     """Ten-view calibration refined by Levenberg-Marquardt gives satisfactory results (reproduced in distribution).
 
@@ -331,10 +307,6 @@ def _float_6_7(inst) -> Outcome:
     errc = [(_rel(Kc, K) if Kc is not None else np.inf) for _, Kc, _ in levels]
     ok = errs[0] < 1e-8 and max(errs[1:]) < 0.05 and all(l <= c for l, c in zip(errs[1:], errc[1:]))
     return Outcome(ok, "" if ok else f"LM relative errors {errs}", {"relative_errors": errs, "choleski": errc})
-
-
-checks("hartley-mundy/table-6.7", _src("§6:6.8", "Table 6.7"), "table",
-       examples={"seeded run": {"seed": 66}})(check_table_6_7)
 
 
 # =================================================================================================================
@@ -411,12 +383,6 @@ def printed_table_6_10(inst) -> Outcome:
                    {"half_height_deg": half_height.str(6), "half_width_deg": half_width.str(6)})
 
 
-checks("hartley-mundy/table-6.10", _src("§6:6.11", "Table 6.10"), "table",
-       examples={"seeded run": {"seed": 610}},
-       erratum=Erratum(corrected="about the y axis (the text: two images overlapping by 50% "
-                                 "side-by-side, 19.29 degrees = half the image width)",
-                       errata_id="E103 seed 002 Table 6.10", kind="typo",
-                       printed_check=printed_table_6_10, witness={"seed": 610}))(check_table_6_10)
 
 
 def check_table_6_11(inst) -> Outcome:
@@ -459,12 +425,39 @@ def printed_table_6_11(inst) -> Outcome:
     return Outcome(ok, f"the angle is {angle.str(6)} degrees, not 90.63", {"angle_deg": angle.str(8)})
 
 
-checks("hartley-mundy/table-6.11", _src("§6:6.11", "Table 6.11"), "table",
-       examples={"seeded run": {"seed": 611}},
-       erratum=Erratum(corrected="a combined rotation of 90.44 degrees (acos((cos 10 - 1) / 2)); "
-                                 "90.63 degrees would need a 12.0-degree pan",
-                       errata_id="E102 seed 002 Table 6.11", kind="error",
-                       printed_check=printed_table_6_11, witness={"seed": 611}))(check_table_6_11)
+#: The tables of simulations (§6:4.4, §6:6.8, §6:6.11), each reproduced in distribution on one seeded run: (claim id,
+#: section, the seed of its run, check, None or the erratum of its caption as (errata_id, kind, printed check,
+#: corrected)); the statement is the first paragraph of the check's docstring, the erratum's witness is the run.
+SIMULATED_TABLES = (
+    ("hartley-mundy/table-6.1", "§6:4.4", 61, check_table_6_1, None),
+    ("hartley-mundy/table-6.2", "§6:4.4", 62, check_table_6_2, None),
+    ("hartley-mundy/table-6.3", "§6:6.8", 63, check_table_6_3, None),
+    ("hartley-mundy/table-6.4", "§6:6.8", 65, check_table_6_4, None),  # the same six runs as Table 6.5
+    ("hartley-mundy/table-6.5", "§6:6.8", 65, check_table_6_5, None),
+    ("hartley-mundy/table-6.6", "§6:6.8", 66, check_table_6_6, None),
+    ("hartley-mundy/table-6.7", "§6:6.8", 66, check_table_6_7, None),
+    ("hartley-mundy/table-6.10", "§6:6.11", 610, check_table_6_10,
+     ("E103 seed 002 Table 6.10", "typo", printed_table_6_10,
+      "about the y axis (the text: two images overlapping by 50% side-by-side, 19.29 degrees = half the image width)")),
+    ("hartley-mundy/table-6.11", "§6:6.11", 611, check_table_6_11,
+     ("E102 seed 002 Table 6.11", "error", printed_table_6_11,
+      "a combined rotation of 90.44 degrees (acos((cos 10 - 1) / 2)); 90.63 degrees would need a 12.0-degree pan")),
+)
+
+
+def _caption_erratum(caption, seed: int):
+    """The erratum of a table's caption from its row, (errata_id, kind, printed check, corrected), witnessed by the
+    table's own seeded run (None: the caption is right)."""
+    if caption is None:
+        return None
+    errata_id, kind, printed_check, corrected = caption
+    return Erratum(errata_id=errata_id, kind=kind, printed_check=printed_check, witness={"seed": seed},
+                   corrected=corrected)
+
+
+for _id, _section, _seed, _check, _caption in SIMULATED_TABLES:
+    checks(_id, _src(_section, "Table " + _id.rsplit("-", 1)[1]), "table", examples={"seeded run": {"seed": _seed}},
+           erratum=_caption_erratum(_caption, _seed))(_check)
 
 
 # =================================================================================================================

@@ -141,16 +141,22 @@ def _mixed_match(cams, pts) -> bool:
 # §7.8 3D-to-2D
 # ---------------------------------------------------------------------------------------------------------------
 
-def gen_3d2d(src):
-    """A camera, two world points X, Y with distinct images, a test image point x (P X rescaled, or random) and a
-    test image line l (the image of the line XY rescaled, or random), each case in about half the draws."""
+def _camera_and_line(src) -> tuple:
+    """(P, X, Y, l): the camera of a one-camera rig (generic or any) and two world points X, Y with distinct images,
+    l = P X x P Y the image of the line XY."""
     r = rig(src, 1, ["generic", "any"][src.integer(0, 1)])
     P = r["cameras"][0]
     while True:
         X, Y = world_point(src, [P]), world_point(src, [P])
-        line = (P.matrix @ X).cross(P.matrix @ Y)
-        if not line.is_zero():
-            break
+        l = (P.matrix @ X).cross(P.matrix @ Y)
+        if not l.is_zero():
+            return P, X, Y, l
+
+
+def gen_3d2d(src):
+    """A camera, two world points X, Y with distinct images, a test image point x (P X rescaled, or random) and a
+    test image line l (the image of the line XY rescaled, or random), each case in about half the draws."""
+    P, X, Y, line = _camera_and_line(src)
     x = P.matrix @ X * draw_int(src, 1, 5) if src.boolean() else vec(src)
     l = line * draw_int(src, 1, 5) if src.boolean() else vec(src)
     return {"P": P, "X": X, "Y": Y, "x": x, "l": l}
@@ -323,13 +329,8 @@ def _line_forms(P, l) -> dict:
 
 
 def gen_3d2d_lines(src):
-    r = rig(src, 1, ["generic", "any"][src.integer(0, 1)])
-    P = r["cameras"][0]
-    while True:
-        X, Y = world_point(src, [P]), world_point(src, [P])
-        l = (P.matrix @ X).cross(P.matrix @ Y)
-        if not l.is_zero():
-            return {"P": P, "X": X, "Y": Y, "l": l}
+    P, X, Y, l = _camera_and_line(src)
+    return {"P": P, "X": X, "Y": Y, "l": l}
 
 
 def printed_3d2d_lines(inst) -> Outcome:

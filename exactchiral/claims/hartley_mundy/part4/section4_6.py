@@ -104,24 +104,18 @@ def _check_jacobian(inst) -> Outcome:
                    {"det_J": dJ, "w": w}, direction=direction(dJ > 0))
 
 
-@checks("hartley-mundy/proposition-4.17", _src(S46, "Proposition 4.17"), "proposition",
-        generate=lambda src: gen_jacobian(src, 3), proof="hartley_mundy_proposition_4_17", expected="proved",
-        default_instances=4, directions={"if": 1, "only_if": 1})
-def check_proposition_4_17(inst) -> Outcome:
-    """det J = det H / w^4 in P^3, so h is orientation-preserving at every point of R^3 - pi_inf iff det H > 0.
-
-    Prop. 4.17 (n = 3): see :func:`_check_jacobian`."""
-    return _check_jacobian(inst)
-
-
-@checks("hartley-mundy/proposition-4.18", _src(S46, "Proposition 4.18"), "proposition",
-        generate=lambda src: gen_jacobian(src, 2), proof="hartley_mundy_proposition_4_18", expected="proved",
-        default_instances=5, directions={"if": 1, "only_if": 1})
-def check_proposition_4_18(inst) -> Outcome:
-    """det J = det H / w^3 in P^2, so h is orientation-preserving at u iff w det H > 0.
-
-    Prop. 4.18 (n = 2): see :func:`_check_jacobian`."""
-    return _check_jacobian(inst)
+#: Propositions 4.17 (P^3) and 4.18 (P^2), one check (:func:`_check_jacobian`) on instances of dimension n, each
+#: proved for all inputs by its proof in proofs/: (claim id, number, n, proof, default instances, statement)
+JACOBIAN_PROPOSITIONS = (
+    ("hartley-mundy/proposition-4.17", "Proposition 4.17", 3, "hartley_mundy_proposition_4_17", 4,
+     "det J = det H / w^4 in P^3, so h is orientation-preserving at every point of R^3 - pi_inf iff det H > 0."),
+    ("hartley-mundy/proposition-4.18", "Proposition 4.18", 2, "hartley_mundy_proposition_4_18", 5,
+     "det J = det H / w^3 in P^2, so h is orientation-preserving at u iff w det H > 0."),
+)
+for _id, _number, _n, _proof, _instances, _statement in JACOBIAN_PROPOSITIONS:
+    checks(_id, _src(S46, _number), "proposition", _statement, generate=lambda src, n=_n: gen_jacobian(src, n),
+           proof=_proof, expected="proved", default_instances=_instances,
+           directions={"if": 1, "only_if": 1})(_check_jacobian)
 
 
 def _p3_point(src, H, k, kind) -> Vector:

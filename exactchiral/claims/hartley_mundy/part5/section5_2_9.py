@@ -234,12 +234,21 @@ def check_graph_2(inst) -> Outcome:
 # Graphs 3-5: the house stand-in
 # ---------------------------------------------------------------------------------------------------------------
 
-def conclusions_graph_3(runs, parts) -> None:
+def _lines_below_points(runs, parts, method: str, levels: str) -> tuple:
+    """The parts "line error < point error" of the house graphs for ``method`` ("linear" or "lm"): the median over
+    runs of line error / point error is < 1, and at every noise level (``levels`` names them in the part) the median
+    line error is below the median point error.  Returns the per-level medians (lines, points)."""
+    line_key, point_key = f"{method}_lines", f"{method}_points"
     parts.add("lines below points (median ratio < 1)",
-              _median([_ratio(r["linear_lines"], r["linear_points"]) for r in runs]) < 1)
-    lines, points = summary(runs, lambda r: r["linear_lines"]), summary(runs, lambda r: r["linear_points"])
-    parts.add("at every noise level the median line error < the median point error",
+              _median([_ratio(r[line_key], r[point_key]) for r in runs]) < 1)
+    lines, points = summary(runs, lambda r: r[line_key]), summary(runs, lambda r: r[point_key])
+    parts.add(f"at every {levels} the median line error < the median point error",
               all(lines[s] < points[s] for s in lines if s != "all"))
+    return lines, points
+
+
+def conclusions_graph_3(runs, parts) -> None:
+    lines, points = _lines_below_points(runs, parts, "linear", "noise level")
     parts.evidence.update(linear_lines=lines, linear_points=points)
 
 
@@ -256,11 +265,7 @@ def check_graph_3(inst) -> Outcome:
 
 
 def conclusions_graph_4(runs, parts) -> None:
-    parts.add("lines below points (median ratio < 1)",
-              _median([_ratio(r["lm_lines"], r["lm_points"]) for r in runs]) < 1)
-    lines, points = summary(runs, lambda r: r["lm_lines"]), summary(runs, lambda r: r["lm_points"])
-    parts.add("at every level the median line error < the median point error",
-              all(lines[s] < points[s] for s in lines if s != "all"))
+    lines, points = _lines_below_points(runs, parts, "lm", "level")
     ratio = summary(runs, lambda r: r["lm_points"] / r["sigma"])
     parts.add("very good: refined errors below the injected noise",
               ratio["all"] < 1 and _median([r["lm_lines"] / r["sigma"] for r in runs]) < 1)
