@@ -18,9 +18,15 @@ Statuses (issue 2):
 Writing a claim (the builder: one decorator beside the check it registers)::
 
     @checks("chiral-domain/lemma-4/1", Source("000", "§5.1", "Lemma 4 (1)"), "lemma",
-            "Under q -> H q, the plane h^T q = 0 maps to the plane at infinity.",
             generate=gen_fn, hypothesis=None, float_check=float_fn, examples={"name": inst})
-    def check_part1(inst) -> Outcome: ...
+    def check_part1(inst) -> Outcome:
+        \"\"\"Under q -> H q, the plane h^T q = 0 maps to the plane at infinity.
+
+        How the check tests it (which equation, which direction, the certificate).\"\"\"
+
+The statement is the first paragraph of the check's docstring (:func:`docstring_statement`), or the fourth
+argument of :func:`checks` when the check is shared (a family of claims registered from a table of rows by one
+loop, the ids written out in full in the rows so that grepping an id finds its claim).
 
 ``generate(src)`` receives a source (see :mod:`exactchiral.generate`) and returns an instance (a dict);
 ``check(instance)`` returns an :class:`Outcome`; ``hypothesis(instance) -> bool`` is the statement's hypothesis
@@ -28,8 +34,9 @@ Writing a claim (the builder: one decorator beside the check it registers)::
 returns a :class:`FloatOutcome` or None when the float backend has nothing to say on that instance.  An "iff"
 claim sets ``Outcome.direction`` and may ask for a minimum number of instances per direction with
 ``directions={"if": k, "only_if": k}``.  An erratum claim passes ``erratum=Erratum(...)`` with the printed
-statement, its kind, a per-instance predicate ``printed_check`` for the printed form, and the instance
-(``witness``) on which that predicate fails; the check then tests the corrected statement.
+statement (by default the first paragraph of ``printed_check``'s docstring), its kind, a per-instance predicate
+``printed_check`` for the printed form, and the instance (``witness``) on which that predicate fails; the check then
+tests the corrected statement.
 """
 
 from __future__ import annotations
