@@ -51,8 +51,8 @@ from typing import Callable
 from ..outcome import DIRECTIONS, FloatOutcome, Outcome, jsonable
 
 __all__ = ["STATUSES", "KINDS", "EXPECTED", "ERRATUM_KINDS", "Source", "Outcome", "FloatOutcome", "Erratum", "Claim",
-           "claim", "checks", "docstring_statement", "register", "all_claims", "get_claim", "claim_modules", "jsonable",
-           "REGISTRY"]
+           "claim", "checks", "docstring_statement", "first_paragraph", "register", "all_claims", "get_claim",
+           "claim_modules", "jsonable", "REGISTRY"]
 
 STATUSES = ("proved", "verified", "erratum", "refuted", "error", "skipped")
 #: statuses with which ``verify`` exits 0 (an erratum only when documented, which the status implies; ``skipped``:
@@ -75,18 +75,23 @@ class Source:
         return f"seed {self.seed} {self.section} {self.number}"
 
 
-def docstring_statement(fn: Callable) -> str:
-    """The statement ``fn``'s docstring declares: its first paragraph (up to the first blank line), the lines
-    stripped and joined by single spaces."""
-    lines = (fn.__doc__ or "").strip().splitlines()
+def first_paragraph(text: str) -> str:
+    """The first paragraph of a text block (up to the first blank line), its lines stripped and joined by single
+    spaces: how a statement written as prose (a docstring, a row of a table of claims) becomes one line."""
     para = []
-    for line in lines:
+    for line in (text or "").strip().splitlines():
         if not line.strip():
             break
         para.append(line.strip())
-    if not para:
-        raise ValueError(f"{fn.__qualname__}: no statement given and no docstring to take it from")
     return " ".join(para)
+
+
+def docstring_statement(fn: Callable) -> str:
+    """The statement ``fn``'s docstring declares: its :func:`first_paragraph`."""
+    statement = first_paragraph(fn.__doc__)
+    if not statement:
+        raise ValueError(f"{fn.__qualname__}: no statement given and no docstring to take it from")
+    return statement
 
 
 #: the kinds of an erratum (issue 15): false under every reasonable reading; a misprint whose intended form is

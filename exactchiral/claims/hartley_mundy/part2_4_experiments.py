@@ -30,7 +30,7 @@ from flint import fmpq
 from ...estimation import triangulation_experiment as te
 from ...numbers import Matrix, Vector, projectively_equal
 from ...tensors import fundamental_matrix
-from ..base import Erratum, Outcome, Source, checks
+from ..base import Erratum, Outcome, Source, checks, first_paragraph
 from .._shapes import Parts
 
 S5 = "§2:4.5"
@@ -139,50 +139,60 @@ def check_figure_2_8(inst) -> Outcome:
 
 #: (claim id, source (section, number), kind, the run (a function of the seed), the conclusions of
 #: :mod:`~exactchiral.estimation.triangulation_experiment` it is checked by, the statements of those kept (None: all),
-#: the statement)
+#: the statement, a text block like a docstring's first paragraph)
 GRAPHS = (
     ("hartley-mundy/section-2.4.5/graph-1", (S5, "Graph 1"), "figure", near_run, te.graph_1,
      {"Mid-point, Linear-LS and Iterative-LS are almost indistinguishable", "they are (marginally) the best"},
-     "3D error (RMS), Euclidean reconstruction, near points: Mid-point, Linear-LS and Iterative-LS are almost "
-     "indistinguishable and marginally the best.  (\"All perform almost equally\" and \"Polynomial marginally worse\" "
-     "are checked at full size by the example only: see the module docstring.)"),
+     """
+     3D error (RMS), Euclidean reconstruction, near points: Mid-point, Linear-LS and Iterative-LS are almost
+     indistinguishable and marginally the best.  ("All perform almost equally" and "Polynomial marginally worse" are
+     checked at full size by the example only: see the module docstring.)"""),
     ("hartley-mundy/section-2.4.5/graph-2", (S5, "Graph 2"), "figure", far_run, te.graph_2, None,
-     "3D error (RMS), Euclidean reconstruction, far points: from the bottom Linear-LS (Mid-point and Iterative-LS "
-     "identical with it), then Poly-Abs, then Poly and Linear-Eigen (Iterative-Eigen identical with "
-     "Linear-Eigen).  (Whether Poly and Linear-Eigen cross is not checked.)"),
+     """
+     3D error (RMS), Euclidean reconstruction, far points: from the bottom Linear-LS (Mid-point and Iterative-LS
+     identical with it), then Poly-Abs, then Poly and Linear-Eigen (Iterative-Eigen identical with
+     Linear-Eigen).  (Whether Poly and Linear-Eigen cross is not checked.)"""),
     ("hartley-mundy/section-2.4.5/graph-3", (S5, "Graph 3"), "figure", near_run, te.graph_3, None,
-     "Average 2D error, Euclidean reconstruction, near points: Poly-Abs performs best; Poly, Iterative-LS and "
-     "Iterative-Eigen are almost indistinguishable; Linear-Eigen, Linear-LS and Mid-point are very bad (2D and 3D "
-     "error are not well correlated)."),
+     """
+     Average 2D error, Euclidean reconstruction, near points: Poly-Abs performs best; Poly, Iterative-LS and
+     Iterative-Eigen are almost indistinguishable; Linear-Eigen, Linear-LS and Mid-point are very bad (2D and 3D error
+     are not well correlated)."""),
     ("hartley-mundy/section-2.4.5/graph-4", (S5, "Graph 4"), "figure", near_run, te.graph_4, None,
-     "Iterative-Eigen is almost projective-invariant (its Euclidean and projective 2D error curves, over the converged "
-     "trials, are almost the same); it fails to converge occasionally in unstable situations; Poly is exactly "
-     "projective-invariant."),
+     """
+     Iterative-Eigen is almost projective-invariant (its Euclidean and projective 2D error curves, over the converged
+     trials, are almost the same); it fails to converge occasionally in unstable situations; Poly is exactly
+     projective-invariant."""),
     ("hartley-mundy/section-2.4.5/graph-5", (S5, "Graph 5"), "figure", near_run, te.graph_5, None,
-     "2D error (RMS), projective reconstruction, near points: Poly is the bottom curve, below Iterative-Eigen and "
-     "Iterative-LS; Poly-Abs performs almost identically with Poly; full Y-scale 20 pixels.  (The order of "
-     "Iterative-Eigen and Iterative-LS is not reproduced: see the module docstring.)"),
+     """
+     2D error (RMS), projective reconstruction, near points: Poly is the bottom curve, below Iterative-Eigen and
+     Iterative-LS; Poly-Abs performs almost identically with Poly; full Y-scale 20 pixels.  (The order of
+     Iterative-Eigen and Iterative-LS is not reproduced: see the module docstring.)"""),
     ("hartley-mundy/section-2.4.5/graph-6", (S5, "Graph 6"), "figure", near_run, te.graph_6, None,
-     "Average 2D error, projective reconstruction, near points: from the bottom Poly-Abs, Linear-Eigen, Linear-LS, "
-     "Mid-point -- non-invariance under transformations is a serious problem."),
+     """
+     Average 2D error, projective reconstruction, near points: from the bottom Poly-Abs, Linear-Eigen, Linear-LS,
+     Mid-point -- non-invariance under transformations is a serious problem."""),
     ("hartley-mundy/section-2.4.5/graph-8", (S5, "Graph 8"), "figure", near_run, partial(te.graph_8, stat="median3"),
      {"Mid-point is the top curve, far above from the lowest noise level on"},
-     "3D error, projective reconstruction, near points: Mid-point is the top curve, far above Poly-Abs from the lowest "
-     "noise level on (median 3D error, which the report says leads to the same conclusions; the RMS form and the "
-     "bottom curve are checked at full size by the example)."),
+     """
+     3D error, projective reconstruction, near points: Mid-point is the top curve, far above Poly-Abs from the lowest
+     noise level on (median 3D error, which the report says leads to the same conclusions; the RMS form and the bottom
+     curve are checked at full size by the example)."""),
     ("hartley-mundy/section-2.4.5/graph-9", (S5, "Graph 9"), "figure", near_run, te.graph_9, None,
-     "Affine invariance: Iterative-LS is precisely affine-invariant (its Euclidean and affine curves are "
-     "superimposed), Iterative-Eigen is not (but almost)."),
+     """
+     Affine invariance: Iterative-LS is precisely affine-invariant (its Euclidean and affine curves are superimposed),
+     Iterative-Eigen is not (but almost)."""),
     ("hartley-mundy/section-2.4.5/configuration-2", (S5, "Configuration 2"), "text claim", configuration_2_run,
      te.configuration_2_benign, None,
-     "Configuration 2 (nearly parallel cameras) is fairly benign: most of the methods work relatively well (Euclidean "
-     "frame, RMS 3D error)."),
+     """
+     Configuration 2 (nearly parallel cameras) is fairly benign: most of the methods work relatively well (Euclidean
+     frame, RMS 3D error)."""),
     ("hartley-mundy/section-2.4.6/graph-10", ("§2:4.6", "Graph 10 (synthetic stand-in)"), "figure", stand_in_run,
      te.graph_10, None,
-     "Triangulating in a projective frame computed once from noiseless data (a synthetic calibration-jig stand-in for "
-     "the report's real images): Mid-point has a larger reconstruction error than Poly; Linear-LS, Linear-Eigen, "
-     "Iterative-LS and Iterative-Eigen are close to Poly; at the matches' own accuracy (0.02 pixels) the error is "
-     "small and it grows with the noise."),
+     """
+     Triangulating in a projective frame computed once from noiseless data (a synthetic calibration-jig stand-in for the
+     report's real images): Mid-point has a larger reconstruction error than Poly; Linear-LS, Linear-Eigen, Iterative-LS
+     and Iterative-Eigen are close to Poly; at the matches' own accuracy (0.02 pixels) the error is small and it grows
+     with the noise."""),
 )
 
 
@@ -195,7 +205,7 @@ def _conclusions_check(claim_id: str, run, conclusions, keep):
 
 
 for _id, (_section, _number), _kind, _run, _conclusions, _keep, _statement in GRAPHS:
-    checks(_id, _src(_section, _number), _kind, _statement, examples=SEEDED)(
+    checks(_id, _src(_section, _number), _kind, first_paragraph(_statement), examples=SEEDED)(
         _conclusions_check(_id, _run, _conclusions, _keep))
 
 

@@ -425,9 +425,8 @@ def printed_table_6_11(inst) -> Outcome:
     return Outcome(ok, f"the angle is {angle.str(6)} degrees, not 90.63", {"angle_deg": angle.str(8)})
 
 
-#: The tables of simulations (§6:4.4, §6:6.8, §6:6.11), each reproduced in distribution on one seeded run: (claim id,
-#: section, the seed of its run, check, None or the erratum of its caption as (errata_id, kind, printed check,
-#: corrected)); the statement is the first paragraph of the check's docstring, the erratum's witness is the run.
+#: The simulated tables, each reproduced in distribution on one seeded run (the statement: its check's docstring):
+#: (claim id, section, seed, check, None or the erratum of the caption: (errata_id, kind, printed check, corrected))
 SIMULATED_TABLES = (
     ("hartley-mundy/table-6.1", "§6:4.4", 61, check_table_6_1, None),
     ("hartley-mundy/table-6.2", "§6:4.4", 62, check_table_6_2, None),
@@ -446,8 +445,7 @@ SIMULATED_TABLES = (
 
 
 def _caption_erratum(caption, seed: int):
-    """The erratum of a table's caption from its row, (errata_id, kind, printed check, corrected), witnessed by the
-    table's own seeded run (None: the caption is right)."""
+    """The erratum of a table's caption from its row (None: the caption is right), witnessed by the table's run."""
     if caption is None:
         return None
     errata_id, kind, printed_check, corrected = caption
