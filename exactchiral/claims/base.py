@@ -18,9 +18,15 @@ Statuses (issue 2):
 Writing a claim (the builder: one decorator beside the check it registers)::
 
     @checks("chiral-domain/lemma-4/1", Source("000", "§5.1", "Lemma 4 (1)"), "lemma",
-            "Under q -> H q, the plane h^T q = 0 maps to the plane at infinity.",
             generate=gen_fn, hypothesis=None, float_check=float_fn, examples={"name": inst})
-    def check_part1(inst) -> Outcome: ...
+    def check_part1(inst) -> Outcome:
+        \"\"\"Under q -> H q, the plane h^T q = 0 maps to the plane at infinity.
+
+        How the check tests it (which equation, which direction, the certificate).\"\"\"
+
+The statement is the first paragraph of the check's docstring (:func:`docstring_statement`), or the fourth
+argument of :func:`checks` when the check is shared (a family of claims registered from a table of rows by one
+loop, the ids written out in full in the rows so that grepping an id finds its claim).
 
 ``generate(src)`` receives a source (see :mod:`exactchiral.generate`) and returns an instance (a dict);
 ``check(instance)`` returns an :class:`Outcome`; ``hypothesis(instance) -> bool`` is the statement's hypothesis
@@ -28,8 +34,9 @@ Writing a claim (the builder: one decorator beside the check it registers)::
 returns a :class:`FloatOutcome` or None when the float backend has nothing to say on that instance.  An "iff"
 claim sets ``Outcome.direction`` and may ask for a minimum number of instances per direction with
 ``directions={"if": k, "only_if": k}``.  An erratum claim passes ``erratum=Erratum(...)`` with the printed
-statement, its kind, a per-instance predicate ``printed_check`` for the printed form, and the instance
-(``witness``) on which that predicate fails; the check then tests the corrected statement.
+statement (by default the first paragraph of ``printed_check``'s docstring), its kind, a per-instance predicate
+``printed_check`` for the printed form, and the instance (``witness``) on which that predicate fails; the check then
+tests the corrected statement.
 """
 
 from __future__ import annotations
@@ -44,7 +51,8 @@ from typing import Callable
 from ..outcome import DIRECTIONS, FloatOutcome, Outcome, jsonable
 
 __all__ = ["STATUSES", "KINDS", "EXPECTED", "ERRATUM_KINDS", "Source", "Outcome", "FloatOutcome", "Erratum", "Claim",
-           "claim", "checks", "register", "all_claims", "get_claim", "claim_modules", "jsonable", "REGISTRY"]
+           "claim", "checks", "docstring_statement", "first_paragraph", "register", "all_claims", "get_claim",
+           "claim_modules", "jsonable", "REGISTRY"]
 
 STATUSES = ("proved", "verified", "erratum", "refuted", "error", "skipped")
 #: statuses with which ``verify`` exits 0 (an erratum only when documented, which the status implies; ``skipped``:
@@ -67,6 +75,25 @@ class Source:
         return f"seed {self.seed} {self.section} {self.number}"
 
 
+def first_paragraph(text: str) -> str:
+    """The first paragraph of a text block (up to the first blank line), its lines stripped and joined by single
+    spaces: how a statement written as prose (a docstring, a row of a table of claims) becomes one line."""
+    para = []
+    for line in (text or "").strip().splitlines():
+        if not line.strip():
+            break
+        para.append(line.strip())
+    return " ".join(para)
+
+
+def docstring_statement(fn: Callable) -> str:
+    """The statement ``fn``'s docstring declares: its :func:`first_paragraph`."""
+    statement = first_paragraph(fn.__doc__)
+    if not statement:
+        raise ValueError(f"{fn.__qualname__}: no statement given and no docstring to take it from")
+    return statement
+
+
 #: the kinds of an erratum (issue 15): false under every reasonable reading; a misprint whose intended form is
 #: clear; false as literally printed but true under the intended reading (e.g. a hypothesis stated elsewhere)
 ERRATUM_KINDS = ("error", "typo", "reading")
@@ -76,8 +103,9 @@ ERRATUM_KINDS = ("error", "typo", "reading")
 class Erratum:
     """A documented error of the seed.
 
-    ``printed``: the statement as printed; ``corrected``: the corrected statement (or "" if unknown);
-    ``errata_id``: the heading of the entry in ERRATA.md; ``kind``: one of :data:`ERRATUM_KINDS`.
+    ``printed``: the statement as printed (omitted: the first paragraph of ``printed_check``'s docstring, the
+    statement that predicate tests, see :func:`docstring_statement`); ``corrected``: the corrected statement (or ""
+    if unknown); ``errata_id``: the heading of the entry in ERRATA.md; ``kind``: one of :data:`ERRATUM_KINDS`.
 
     ``printed_check(instance) -> Outcome``: the printed statement tested on one instance (``ok`` iff it holds
     there); counterexample search refutes it on the claim's own generator.  ``witness``: an instance (or a
@@ -87,15 +115,22 @@ class Erratum:
     least one is required.
     """
 
-    printed: str
-    corrected: str
-    errata_id: str
+    printed: str | None = None
+    corrected: str = ""
+    errata_id: str = ""
     kind: str = ""
     printed_check: Callable | None = None
     witness: object = None
     evidence: Callable | None = None
 
     def __post_init__(self):
+        if not self.errata_id:
+            raise ValueError("an erratum needs the errata_id of its ERRATA.md entry")
+        if self.printed is None:
+            if self.printed_check is None:
+                raise ValueError(f"erratum {self.errata_id!r}: give the printed statement, or a printed_check whose "
+                                 "docstring states it")
+            self.printed = docstring_statement(self.printed_check)
         if self.kind and self.kind not in ERRATUM_KINDS:
             raise ValueError(f"erratum {self.errata_id!r}: kind {self.kind!r} is not one of {ERRATUM_KINDS}")
         if self.evidence is None and (self.printed_check is None or self.witness is None):
@@ -228,11 +263,14 @@ def _guarded(check, hypothesis):
     return guarded
 
 
-def checks(id: str, source: Source, kind: str, statement: str, **kw):
+def checks(id: str, source: Source, kind: str, statement: str | None = None, **kw):
     """Decorator: register the decorated function as the check of the claim ``id`` (see :func:`claim` for the
-    keywords); the function is returned unchanged, so it stays importable and testable by name."""
+    keywords); the function is returned unchanged, so it stays importable and testable by name.  Without
+    ``statement`` the claim's statement is the first paragraph of the function's docstring
+    (:func:`docstring_statement`); the rest of the docstring says how the check tests it."""
     def deco(fn):
-        register(claim(id=id, source=source, kind=kind, statement=statement, check=fn, **kw))
+        register(claim(id=id, source=source, kind=kind,
+                       statement=docstring_statement(fn) if statement is None else statement, check=fn, **kw))
         return fn
     return deco
 

@@ -53,7 +53,9 @@ def gen_lemma_1(src, kinds=("generic", "facing-generic", "center-on-principal-pl
 
 
 def lemma_1_printed(inst) -> Outcome:
-    """Lemma 1 (6) as printed on one instance: under its hypotheses (D_A != {}, centres not collinear; otherwise
+    """Let D_A be nonempty. If the centres of A are not collinear, then X_A = J_A ∩ C_A (6).
+
+    Lemma 1 (6) as printed on one instance: under its hypotheses (D_A != {}, centres not collinear; otherwise
     it says nothing and holds), p is in X_A (decided independently, answer re-checked) iff p is in J_A ∩ C_A."""
     if not _lemma_1_hypothesis(inst):
         return printed_holds(True, "", {"hypothesis": False})
@@ -88,18 +90,18 @@ def _lemma_1_witness() -> dict:
     return {"arrangement": arr, "p": ji.phi(arr, Vector([0, 0, 1, 0]))}
 
 
-@checks("chiral-domain/lemma-1", source("Lemma 1 (6)"), "lemma",
-        "If D_A is nonempty and the centres are not collinear, X_A = J_A ∩ C_A.",
-        generate=gen_lemma_1, hypothesis=_lemma_1_hypothesis, default_instances=20,
+@checks("chiral-domain/lemma-1", source("Lemma 1 (6)"), "lemma", generate=gen_lemma_1, hypothesis=_lemma_1_hypothesis,
+        default_instances=20,
         erratum=Erratum(
-            printed="Let D_A be nonempty. If the centres of A are not collinear, then X_A = J_A ∩ C_A (6).",
             corrected="X_A = (J_A ∩ C_A) \\ B_A, B_A = {phi_A((b_ij, 0)) : i < j, (b_ij, 0) not in D_A}: the only "
                       "points of J_A ∩ C_A outside X_A are images of baseline points at infinity q = (b_ij, 0) with "
                       "(n_i^T q)(n_j^T q) < 0 that lie on L_k for every camera k with c_k off l_ij.",
             errata_id="E10 seed 000 Lemma 1 (6): J_A ∩ C_A is larger than X_A", kind="error",
             printed_check=lemma_1_printed, witness=_lemma_1_witness, evidence=lemma_1_evidence))
 def check_lemma_1_corrected(inst) -> Outcome:
-    """Corrected Lemma 1 (6) (hypothesis: D_A != {}, centres not collinear): X_A = (J_A ∩ C_A) \\ B_A with B_A the
+    """If D_A is nonempty and the centres are not collinear, X_A = J_A ∩ C_A.
+
+    Corrected Lemma 1 (6) (hypothesis: D_A != {}, centres not collinear): X_A = (J_A ∩ C_A) \\ B_A with B_A the
     images of the baselines' points at infinity that are not in D_A.  Compared pointwise with the independent X_A
     decision (its answer re-checked)."""
     arr, p = inst["arrangement"], inst["p"]
@@ -128,11 +130,12 @@ def gen_lemma_1_collinear(src):
     return {"arrangement": arr, "p": p, "q": q}
 
 
-@checks("chiral-domain/lemma-1/collinear", source("Lemma 1 (7)"), "lemma",
-        "If D_A is nonempty and the centres are collinear, X_A \\ {e} = (J_A ∩ C_A) \\ {e}.",
-        generate=gen_lemma_1_collinear, hypothesis=_lemma_1_collinear_hypothesis, default_instances=20)
+@checks("chiral-domain/lemma-1/collinear", source("Lemma 1 (7)"), "lemma", generate=gen_lemma_1_collinear,
+        hypothesis=_lemma_1_collinear_hypothesis, default_instances=20)
 def check_lemma_1_collinear(inst) -> Outcome:
-    """Lemma 1 (7) (hypothesis: D_A != {}, centres collinear, p != e): p in X_A iff p in J_A ∩ C_A (pointwise,
+    """If D_A is nonempty and the centres are collinear, X_A \\ {e} = (J_A ∩ C_A) \\ {e}.
+
+    Lemma 1 (7) (hypothesis: D_A != {}, centres collinear, p != e): p in X_A iff p in J_A ∩ C_A (pointwise,
     the independent X_A decision re-checked)."""
     arr, p = inst["arrangement"], inst["p"]
     x = ji.decide_chiral_joint_image(arr, p)
@@ -153,11 +156,12 @@ def gen_in_closure(src):
     return {"arrangement": arr, "p": p}
 
 
-@checks("chiral-domain/lemma-1/closure-in-C", source("Lemma 1, last sentence"), "lemma",
-        "In both cases the closure of X_A is contained in C_A.",
-        generate=gen_in_closure, hypothesis=_in_closure_of_X, default_instances=20)
+@checks("chiral-domain/lemma-1/closure-in-C", source("Lemma 1, last sentence"), "lemma", generate=gen_in_closure,
+        hypothesis=_in_closure_of_X, default_instances=20)
 def check_lemma_1_closure(inst) -> Outcome:
-    """Lemma 1, last sentence: a point of the closure of X_A (the hypothesis, decided independently) lies in
+    """In both cases the closure of X_A is contained in C_A.
+
+    Lemma 1, last sentence: a point of the closure of X_A (the hypothesis, decided independently) lies in
     C_A; the closure witness is re-checked."""
     arr, p = inst["arrangement"], inst["p"]
     cx = ji.decide_chiral_closure(arr, p)
@@ -176,7 +180,10 @@ def gen_lemma_2(src):
 
 
 def lemma_2_printed(inst) -> Outcome:
-    """Lemma 2 as printed (no hypothesis D_A != {}) on one point p of E_A: p in C_A iff p in E_A^+ (c_j in D_A
+    """Let A be an arrangement of finite cameras. If the centres are not collinear then E_A ∩ C_A = E_A^+; otherwise E_A
+    ∩ C_A = E_A^+ ∪ {e} (no hypothesis D_A != {}).
+
+    Lemma 2 as printed (no hypothesis D_A != {}) on one point p of E_A: p in C_A iff p in E_A^+ (c_j in D_A
     for some j with p in E_j), or, for collinear centres, p = e."""
     arr, p = inst["arrangement"], inst["p"]
     es = ji.e_sets(arr)
@@ -199,21 +206,18 @@ def lemma_2_evidence() -> Outcome:
                    {"cameras": arr, "gordan": emp.certificate, "points_of_E_1_in_C": pts})
 
 
-@checks("chiral-domain/lemma-2", source("Lemma 2"), "lemma",
-        "If the centres are not collinear, E_A ∩ C_A = E_A^+; otherwise E_A ∩ C_A = E_A^+ ∪ {e}.",
-        generate=gen_lemma_2, default_instances=25,
+@checks("chiral-domain/lemma-2", source("Lemma 2"), "lemma", generate=gen_lemma_2, default_instances=25,
         erratum=Erratum(
-            printed="Let A be an arrangement of finite cameras. If the centres are not collinear then "
-                    "E_A ∩ C_A = E_A^+; otherwise E_A ∩ C_A = E_A^+ ∪ {e} (no hypothesis D_A != {}).",
             corrected="Replace E_A^+ by E_A^{>=} (the E_j with c_j of nonnegative depth in every camera); it equals "
                       "E_A^+ when D_A != {} (so Lemma 2 holds under Theorem 5's hypothesis D_A != {}).",
-            errata_id="E12 seed 000 Lemma 2: needs D_A != {}", kind="error",
-            printed_check=lemma_2_printed,
+            errata_id="E12 seed 000 Lemma 2: needs D_A != {}", kind="error", printed_check=lemma_2_printed,
             witness=lambda: {"arrangement": train_track_plus(), "p": ji.E_point(train_track_plus(), 0, [1, 2, 3]),
                              "j": 0},
             evidence=lemma_2_evidence))
 def check_lemma_2_corrected(inst) -> Outcome:
-    """Corrected Lemma 2 (any arrangement, D_A possibly empty): for p in E_A, p in C_A iff p in E^{>=} (c_j of
+    """If the centres are not collinear, E_A ∩ C_A = E_A^+; otherwise E_A ∩ C_A = E_A^+ ∪ {e}.
+
+    Corrected Lemma 2 (any arrangement, D_A possibly empty): for p in E_A, p in C_A iff p in E^{>=} (c_j of
     nonnegative depth in every camera, for some j with p in E_j) or (centres collinear and p = e).  When
     D_A != {}, E^{>=} = E^+ (so Lemma 2 as printed holds)."""
     arr, p = inst["arrangement"], inst["p"]
@@ -240,10 +244,12 @@ def gen_lemma_3(src):
                          "plusplus", example_2, 0)
 
 
-@checks("chiral-domain/lemma-3", source("Lemma 3"), "lemma", "E_A^{++} is contained in the closure of X_A.",
-        generate=gen_lemma_3, hypothesis=_in_E_plusplus, default_instances=12)
+@checks("chiral-domain/lemma-3", source("Lemma 3"), "lemma", generate=gen_lemma_3, hypothesis=_in_E_plusplus,
+        default_instances=12)
 def check_lemma_3(inst) -> Outcome:
-    """E^{++} ⊆ closure of X_A: for p in E_j with c_j of positive depth in every other camera (the hypothesis),
+    """E_A^{++} is contained in the closure of X_A.
+
+    E^{++} ⊆ closure of X_A: for p in E_j with c_j of positive depth in every other camera (the hypothesis),
     the independent closure decision says inside with a witness that re-checks; and the proof's curve
     v(s) = (s G_j^{-1} p_j, 0) + c_j is in D_A for small s of one sign (checked at s = +-2^-20 by Definition 1)."""
     arr, p, j = inst["arrangement"], inst["p"], inst["j"]
@@ -259,10 +265,11 @@ def check_lemma_3(inst) -> Outcome:
 # --- the sets E^+, E^{++}, E^0 and the text around Theorem 5 ----------------------------------------------------------
 
 @checks("chiral-domain/section-4/E-sets", source("text before Theorem 5"), "text claim",
-        "E^+ is divided into E^{++} and E^0.", generate=lambda src: {"arrangement": any_arrangement(src)},
-        default_instances=20)
+        generate=lambda src: {"arrangement": any_arrangement(src)}, default_instances=20)
 def check_e_sets(inst) -> Outcome:
-    """§4: E^{++} ⊆ E^+ (positive depth in every other camera puts c_j in D_A), and when D_A != {}:
+    """E^+ is divided into E^{++} and E^0.
+
+    §4: E^{++} ⊆ E^+ (positive depth in every other camera puts c_j in D_A), and when D_A != {}:
     E^+ = E^{++} ∪ E^0 (disjoint as index sets), with c_j in D_A iff c_j has nonnegative depth in every camera."""
     es = ji.e_sets(inst["arrangement"])
     ok = set(es.plusplus) <= set(es.plus)
@@ -284,10 +291,12 @@ def gen_e0_points(src):
     return e_instance_in(src, ("e0", "planar", "named"), "zero", stereo_pair, 1)
 
 
-@checks("chiral-domain/section-4/E0-in-C", source("text before Theorem 5"), "text claim",
-        "E^0_A is always contained in C_A.", generate=gen_e0_points, hypothesis=_in_E_zero, default_instances=15)
+@checks("chiral-domain/section-4/E0-in-C", source("text before Theorem 5"), "text claim", generate=gen_e0_points,
+        hypothesis=_in_E_zero, default_instances=15)
 def check_e0_in_C(inst) -> Outcome:
-    """§4: E^0 is always contained in C_A (points of E_j, j in E^0)."""
+    """E^0_A is always contained in C_A.
+
+    §4: E^0 is always contained in C_A (points of E_j, j in E^0)."""
     return Outcome(ji.in_C(inst["arrangement"], inst["p"])[0], "", {"j": inst["j"]})
 
 
@@ -317,7 +326,10 @@ def gen_e0_refined(src):
 
 
 def e0_closure_printed(inst) -> Outcome:
-    """The §4 text as printed on one instance: E^0 "may intersect (but not be contained in)" the closure of X_A,
+    """E^0 may intersect (but not be contained in) the closure of X_A; ... only parts of E^0 are included in the closed
+    set ... particularly relevant for ... the stereo pair and the planar camera array.
+
+    The §4 text as printed on one instance: E^0 "may intersect (but not be contained in)" the closure of X_A,
     i.e. for j in E^0 the set E_j is not contained in it.  Decided by the sign rule of the closure theorem
     (:mod:`exactchiral.chirality.joint_image`): E_j ⊆ closure(X_A) iff the restricted active forms at c_j are
     positive multiples of one another; when they are not, the point built with mixed signs is certified outside
@@ -365,13 +377,8 @@ def e0_text_evidence() -> Outcome:
 
 
 @checks("chiral-domain/section-4/E0-closure", source("text before and after Theorem 5"), "text claim",
-        "E^0_A may intersect (but not be contained in) the closure of X_A; for the stereo pair and the planar "
-        "camera array only parts of E^0_A are in the closure.",
         generate=gen_e0_refined, hypothesis=_in_E_zero, default_instances=12,
         erratum=Erratum(
-            printed="E^0 may intersect (but not be contained in) the closure of X_A; ... only parts of E^0 are "
-                    "included in the closed set ... particularly relevant for ... the stereo pair and the planar "
-                    "camera array.",
             corrected="For j in E^0, p in E_j is in the closure of X_A iff the signs of n_i^T (G_j^{-1} p_j, 0) over "
                       "the cameras i with c_j on L_i (j included) are not both +1 and -1; E_j ⊆ closure iff these "
                       "restricted forms are positive multiples of one another — true for the stereo pair and planar "
@@ -381,7 +388,10 @@ def e0_text_evidence() -> Outcome:
             witness=lambda: {"arrangement": stereo_pair(), "p": ji.E_point(stereo_pair(), 1, [1, 2, 3]), "j": 1},
             evidence=e0_text_evidence))
 def check_e0_refined(inst) -> Outcome:
-    """Corrected text claim (E^0 decided exactly; hypothesis j in E^0): E_j ⊆ closure(X_A) iff the restricted
+    """E^0_A may intersect (but not be contained in) the closure of X_A; for the stereo pair and the planar camera array
+    only parts of E^0_A are in the closure.
+
+    Corrected text claim (E^0 decided exactly; hypothesis j in E^0): E_j ⊆ closure(X_A) iff the restricted
     active forms n_i[1:3] (i with c_j on L_i) are positive multiples of one vector; otherwise an explicit point of
     E_j with mixed signs (built here) is certified outside the closure, and it lies in C_A.  The instance's own
     closure answer is re-checked (witness / Motzkin certificate)."""
@@ -495,7 +505,9 @@ def gen_theorem_5(case):
 
 
 def theorem_5_eq8_printed(inst) -> Outcome:
-    """(8) as printed, for noncollinear centres (the reading of "general position" that E13's first part keeps;
+    """If the camera centres are in general position, i.e. E^0_A = {}, then closure(J_A) ∩ C_A = closure(X_A) (8).
+
+    (8) as printed, for noncollinear centres (the reading of "general position" that E13's first part keeps;
     the collinear part is chiral-domain/theorem-5/eq-8/collinear): with D_A != {} and E^0 = {},
     p in closure(J_A) ∩ C_A iff p in closure(X_A)."""
     if not t5_hypothesis(8)(inst):
@@ -526,26 +538,26 @@ def _lemma_1_point(arr) -> dict:
     return {"arrangement": arr, "p": ji.phi(arr, Vector([0, 0, 1, 0]))}
 
 
-@checks("chiral-domain/theorem-5/eq-8", source("Theorem 5 (8)"), "theorem",
-        "D_A nonempty, E^0_A empty (and the centres not collinear): closure(J_A) ∩ C_A = closure(X_A).",
-        **theorem_5_part(8),
-        erratum=Erratum(
-            printed="If the camera centres are in general position, i.e. E^0_A = {}, then closure(J_A) ∩ C_A = "
-                    "closure(X_A) (8).",
-            corrected="If E^0_A = {} and the centres are not collinear: (closure(J_A) ∩ C_A) \\ B_A = closure(X_A) "
-                      "(B_A of corrected Lemma 1).",
-            errata_id="E13 seed 000 Theorem 5 (8), (9): the points B_A", kind="error",
-            printed_check=theorem_5_eq8_printed, witness=lambda: _lemma_1_point(lemma_1_counterexample()),
-            evidence=theorem_5_eq8_evidence))
+@checks("chiral-domain/theorem-5/eq-8", source("Theorem 5 (8)"), "theorem", **theorem_5_part(8),
+        erratum=Erratum(corrected="If E^0_A = {} and the centres are not collinear: (closure(J_A) ∩ C_A) \\ B_A = "
+                                  "closure(X_A) (B_A of corrected Lemma 1).",
+                        errata_id="E13 seed 000 Theorem 5 (8), (9): the points B_A", kind="error",
+                        printed_check=theorem_5_eq8_printed, witness=lambda: _lemma_1_point(lemma_1_counterexample()),
+                        evidence=theorem_5_eq8_evidence))
 def check_theorem_5_eq8(inst) -> Outcome:
-    """Corrected (8) (hypothesis D_A != {}, E^0 = {}, centres not collinear): p in (closure(J) ∩ C_A) \\ B_A iff p
+    """D_A nonempty, E^0_A empty (and the centres not collinear): closure(J_A) ∩ C_A = closure(X_A).
+
+    Corrected (8) (hypothesis D_A != {}, E^0 = {}, centres not collinear): p in (closure(J) ∩ C_A) \\ B_A iff p
     in closure(X_A), both sides decided independently."""
     s = _theorem_5_sides(inst)
     return _theorem_5_outcome(s, s["lhs"] and not s["in_B"], (s["closure_X"],))
 
 
 def theorem_5_eq8_collinear_printed(inst) -> Outcome:
-    """(8) as printed applied to collinear centres (two cameras always qualify): with D_A != {} and E^0 = {},
+    """If the camera centres are in general position, i.e. E^0_A = {}, then closure(J_A) ∩ C_A = closure(X_A) (8) — read
+    for collinear centres too (nothing in (8) excludes them; any two cameras have collinear centres).
+
+    (8) as printed applied to collinear centres (two cameras always qualify): with D_A != {} and E^0 = {},
     p in closure(J_A) ∩ C_A iff p in closure(X_A)."""
     if not t5_hypothesis("8-collinear")(inst):
         return printed_holds(True, "", {"hypothesis": False})
@@ -563,30 +575,30 @@ def theorem_5_eq8_collinear_evidence() -> Outcome:
 
 
 @checks("chiral-domain/theorem-5/eq-8/collinear", source("Theorem 5 (8), collinear centres"), "theorem",
-        "D_A nonempty, E^0_A empty and the centres collinear (for instance two cameras): closure(J_A) ∩ C_A = "
-        "closure(X_A) ∪ {e}.",
         **theorem_5_part("8-collinear", 16),
         erratum=Erratum(
-            printed="If the camera centres are in general position, i.e. E^0_A = {}, then closure(J_A) ∩ C_A = "
-                    "closure(X_A) (8) — read for collinear centres too (nothing in (8) excludes them; any two "
-                    "cameras have collinear centres).",
             corrected="(8) is meant for centres in general position, not collinear; for collinear centres (10) "
-                      "applies, which with E^0 = {} reads closure(J_A) ∩ C_A = closure(X_A) ∪ {e} (e may lie "
-                      "outside closure(X_A)).",
+                      "applies, which with E^0 = {} reads closure(J_A) ∩ C_A = closure(X_A) ∪ {e} (e may lie outside "
+                      "closure(X_A)).",
             errata_id="E13 seed 000 Theorem 5 (8), two cameras: (8) needs noncollinear centres", kind="reading",
             printed_check=theorem_5_eq8_collinear_printed,
             witness=lambda: {"arrangement": collinear_e_outside(),
                              "p": ji.point_of_epipoles(collinear_e_outside())},
             evidence=theorem_5_eq8_collinear_evidence))
 def check_theorem_5_eq8_collinear(inst) -> Outcome:
-    """(8) for collinear centres read as (10) (hypothesis D_A != {}, E^0 = {}, centres collinear): p in
+    """D_A nonempty, E^0_A empty and the centres collinear (for instance two cameras): closure(J_A) ∩ C_A = closure(X_A)
+    ∪ {e}.
+
+    (8) for collinear centres read as (10) (hypothesis D_A != {}, E^0 = {}, centres collinear): p in
     closure(J) ∩ C_A iff p in closure(X_A) or p = e, both sides decided independently."""
     s = _theorem_5_sides(inst)
     return _theorem_5_outcome(s, s["lhs"], (s["closure_X"] or s["is_e"],))
 
 
 def theorem_5_eq9_printed(inst) -> Outcome:
-    """(9) as printed on one point: with D_A != {}, E^0 != {} and the centres not collinear,
+    """closure(J_A) ∩ C_A = X_A ∪ E_A^+ = closure(X_A) ∪ E_A^0 (9).
+
+    (9) as printed on one point: with D_A != {}, E^0 != {} and the centres not collinear,
     p in closure(J_A) ∩ C_A iff p in X_A ∪ E^+ iff p in closure(X_A) ∪ E^0."""
     if not t5_hypothesis(9)(inst):
         return printed_holds(True, "", {"hypothesis": False})
@@ -611,30 +623,28 @@ def theorem_5_eq9_evidence() -> Outcome:
     return Outcome(ok, "a point of (closure J) ∩ C_A outside X_A ∪ E^+", {"cameras": arr, "p": p, "E0": es.zero})
 
 
-@checks("chiral-domain/theorem-5/eq-9", source("Theorem 5 (9)"), "theorem",
-        "D_A nonempty, E^0_A nonempty, centres not collinear: closure(J_A) ∩ C_A = X_A ∪ E^+_A = "
-        "closure(X_A) ∪ E^0_A.",
-        **theorem_5_part(9),
-        erratum=Erratum(
-            printed="closure(J_A) ∩ C_A = X_A ∪ E_A^+ = closure(X_A) ∪ E_A^0 (9).",
-            corrected="(closure(J_A) ∩ C_A) \\ B_A = X_A ∪ E_A^+ = closure(X_A) ∪ E_A^0 (the second equality holds "
-                      "as printed); closure(X_A) itself is decided exactly by the sign rule on E^0.",
-            errata_id="E13 seed 000 Theorem 5 (8), (9): the points B_A", kind="error",
-            printed_check=theorem_5_eq9_printed, witness=lambda: _lemma_1_point(lemma_1_counterexample_e0()),
-            evidence=theorem_5_eq9_evidence))
+@checks("chiral-domain/theorem-5/eq-9", source("Theorem 5 (9)"), "theorem", **theorem_5_part(9),
+        erratum=Erratum(corrected="(closure(J_A) ∩ C_A) \\ B_A = X_A ∪ E_A^+ = closure(X_A) ∪ E_A^0 (the second "
+                                  "equality holds as printed); closure(X_A) itself is decided exactly by the sign "
+                                  "rule on E^0.",
+                        errata_id="E13 seed 000 Theorem 5 (8), (9): the points B_A", kind="error",
+                        printed_check=theorem_5_eq9_printed,
+                        witness=lambda: _lemma_1_point(lemma_1_counterexample_e0()), evidence=theorem_5_eq9_evidence))
 def check_theorem_5_eq9(inst) -> Outcome:
-    """Corrected (9) (hypothesis D_A != {}, E^0 != {}, centres not collinear): p in (closure(J) ∩ C_A) \\ B_A iff
+    """D_A nonempty, E^0_A nonempty, centres not collinear: closure(J_A) ∩ C_A = X_A ∪ E^+_A = closure(X_A) ∪ E^0_A.
+
+    Corrected (9) (hypothesis D_A != {}, E^0 != {}, centres not collinear): p in (closure(J) ∩ C_A) \\ B_A iff
     p in X_A ∪ E^+ iff p in closure(X_A) ∪ E^0, all decided independently."""
     s = _theorem_5_sides(inst)
     rhs = (s["X"] or s["in_plus"], s["closure_X"] or s["in_zero"])
     return _theorem_5_outcome(s, s["lhs"] and not s["in_B"], rhs)
 
 
-@checks("chiral-domain/theorem-5/eq-10", source("Theorem 5 (10)"), "theorem",
-        "D_A nonempty, centres collinear: closure(J_A) ∩ C_A = X_A ∪ E^+_A ∪ {e} = closure(X_A) ∪ E^0_A ∪ {e}.",
-        **theorem_5_part(10))
+@checks("chiral-domain/theorem-5/eq-10", source("Theorem 5 (10)"), "theorem", **theorem_5_part(10))
 def check_theorem_5_eq10(inst) -> Outcome:
-    """(10) as printed (hypothesis D_A != {}, centres collinear): p in closure(J) ∩ C_A iff p in X_A ∪ E^+ ∪ {e}
+    """D_A nonempty, centres collinear: closure(J_A) ∩ C_A = X_A ∪ E^+_A ∪ {e} = closure(X_A) ∪ E^0_A ∪ {e}.
+
+    (10) as printed (hypothesis D_A != {}, centres collinear): p in closure(J) ∩ C_A iff p in X_A ∪ E^+ ∪ {e}
     iff p in closure(X_A) ∪ E^0 ∪ {e}, all decided independently."""
     s = _theorem_5_sides(inst)
     return _theorem_5_outcome(s, s["lhs"], (s["X"] or s["in_plus"] or s["is_e"],

@@ -51,12 +51,13 @@ def _pointed(rec) -> bool:
 
 # --- Theorems 7 and 8 ---------------------------------------------------------------------------------------------
 
-@checks("chiral-domain/theorem-7", source("Theorem 7"), "theorem",
-        "A signed reconstruction can be made chiral iff K_Q^* ∩ (int K*_{sigma C} ∪ int K*_{-sigma C}) != {0} "
-        "(int the interior of the dual cone, as the theorem states).",
-        generate=gen_signed, default_instances=40, directions={"if": 10, "only_if": 10})
+@checks("chiral-domain/theorem-7", source("Theorem 7"), "theorem", generate=gen_signed, default_instances=40,
+        directions={"if": 10, "only_if": 10})
 def check_theorem_7(inst) -> Outcome:
-    """Theorem 7 with "int" the interior (as its statement says): the certified solver (Theorem 6) makes the
+    """A signed reconstruction can be made chiral iff K_Q^* ∩ (int K*_{sigma C} ∪ int K*_{-sigma C}) != {0} (int the
+    interior of the dual cone, as the theorem states).
+
+    Theorem 7 with "int" the interior (as its statement says): the certified solver (Theorem 6) makes the
     reconstruction chiral iff (19) holds.  The evidence records what the relative-interior reading would say."""
     rec = inst["reconstruction"]
     ans = certified_make_chiral(rec)
@@ -67,7 +68,11 @@ def check_theorem_7(inst) -> Outcome:
 
 
 def theorem_8_printed(inst) -> Outcome:
-    """Theorem 8 as printed, with Definition 7's "int" read by §2's convention (the relative interior), on one
+    """Definition 7: H is strictly quasi-affine w.r.t. X if h in int K*_X ∪ int K*_{-X}, with 'int' the relative
+    interior (the convention of §2); Theorem 8: chiral iff quasi-affine w.r.t. Q and strictly quasi-affine w.r.t. sigma
+    C.
+
+    Theorem 8 as printed, with Definition 7's "int" read by §2's convention (the relative interior), on one
     signed reconstruction: a chiral reconstruction exists (certified solver) iff some h is quasi-affine w.r.t. Q
     and in relint K*_{sigma C} ∪ relint K*_{-sigma C}."""
     rec = inst["reconstruction"]
@@ -117,23 +122,21 @@ def theorem_8_relint_evidence() -> Outcome:
                     "centres_sent_to_infinity_by_h": zero_centres})
 
 
-@checks("chiral-domain/theorem-8", source("Theorem 8 with Definition 7"), "theorem",
-        "A signed reconstruction has a chiral one iff some H is quasi-affine w.r.t. Q and strictly "
-        "quasi-affine w.r.t. sigma C (Definition 7).",
-        generate=gen_signed, default_instances=40, directions={"if": 10, "only_if": 10},
+@checks("chiral-domain/theorem-8", source("Theorem 8 with Definition 7"), "theorem", generate=gen_signed,
+        default_instances=40, directions={"if": 10, "only_if": 10},
         erratum=Erratum(
-            printed="Definition 7: H is strictly quasi-affine w.r.t. X if h in int K*_X ∪ int K*_{-X}, with 'int' "
-                    "the relative interior (the convention of §2); Theorem 8: chiral iff quasi-affine w.r.t. Q and "
-                    "strictly quasi-affine w.r.t. sigma C.",
-            corrected="Theorem 8 holds when 'int' in Definition 7 is the interior of the dual cone (equivalently "
-                      "the strict set {h : h^T x > 0 for all x in X}), as in Theorem 7; with the relative interior it "
+            corrected="Theorem 8 holds when 'int' in Definition 7 is the interior of the dual cone (equivalently the "
+                      "strict set {h : h^T x > 0 for all x in X}), as in Theorem 7; with the relative interior it "
                       "fails when K_{sigma C} is not pointed (collinear centres with mixed signs).",
             errata_id="E7 seed 000 Definition 7 / Theorem 8: 'int' must be the interior, not the relative interior",
             kind="error", printed_check=theorem_8_printed,
             witness=lambda: {"reconstruction": _theorem_8_relint_counterexample()[1]},
             evidence=theorem_8_relint_evidence))
 def check_theorem_8_interior(inst) -> Outcome:
-    """Theorem 8 with strictly quasi-affine read with the interior (or the strict set, equal here): a chiral
+    """A signed reconstruction has a chiral one iff some H is quasi-affine w.r.t. Q and strictly quasi-affine w.r.t.
+    sigma C (Definition 7).
+
+    Theorem 8 with strictly quasi-affine read with the interior (or the strict set, equal here): a chiral
     reconstruction exists (certified solver) iff some h is quasi-affine w.r.t. Q and strictly quasi-affine w.r.t.
     sigma C, under both readings."""
     rec = inst["reconstruction"]
@@ -164,10 +167,12 @@ def gen_21_3(src) -> dict:
 
 
 @checks("chiral-domain/section-5.1.1/hartley-definition-21.3", source("text before Definition 7"), "text claim",
-        "For X with last coordinates 1, H is quasi-affine w.r.t. X (no point of conv X sent to infinity) "
-        "iff h lies in int K*_X or int K*_{-X}.", generate=gen_21_3, directions={"if": 7, "only_if": 7})
+        generate=gen_21_3, directions={"if": 7, "only_if": 7})
 def check_hartley_21_3(inst) -> Outcome:
-    """Hartley's Def. 21.3 as restated: for X with last coordinates 1, no point of conv(X) is sent to infinity by
+    """For X with last coordinates 1, H is quasi-affine w.r.t. X (no point of conv X sent to infinity) iff h lies in int
+    K*_X or int K*_{-X}.
+
+    Hartley's Def. 21.3 as restated: for X with last coordinates 1, no point of conv(X) is sent to infinity by
     H iff h in int K*_X ∪ int K*_{-X} (both sides decided exactly; h drawn random, or through a point of X)."""
     r = quasi_affine_def_21_3(inst["X"], inst["h"])
     return iff(r["hull_avoids_plane"], r["h_in_int_dual"], "", r)
@@ -184,11 +189,12 @@ def gen_nister(src) -> dict:
     return gen_signed(src, families=("scene", "scene", "signed", "collinear-mixed"))
 
 
-@checks("chiral-domain/theorem-8/nister", source("remark after Theorem 8"), "remark",
-        "Quasi-affineness with respect to the camera centres is a necessary condition for chirality (and not "
-        "sufficient).", generate=gen_nister, hypothesis=_chiral_H_exists)
+@checks("chiral-domain/theorem-8/nister", source("remark after Theorem 8"), "remark", generate=gen_nister,
+        hypothesis=_chiral_H_exists)
 def check_nister(inst) -> Outcome:
-    """Remark after Theorem 8 (Nistér): quasi-affineness with respect to the camera centres is necessary for
+    """Quasi-affineness with respect to the camera centres is a necessary condition for chirality (and not sufficient).
+
+    Remark after Theorem 8 (Nistér): quasi-affineness with respect to the camera centres is necessary for
     chirality — the last row h of the chiral H found (the hypothesis: one exists) has sign(h^T sigma_i c_i)
     constant and nonzero — and it is not sufficient (Example 3 with the corrected A_2: some h has h^T c_i > 0
     for all i, yet no chiral H)."""
@@ -240,7 +246,9 @@ def gen_sigma_n(src) -> dict:
 
 
 def sigma_n_printed(inst) -> Outcome:
-    """The printed sentence on one signed reconstruction: if K_{sigma N} meets K*_{sigma C} or K*_{-sigma C}
+    """This argument works for any number of cameras if K_{sigma N} intersects K*_{sigma C} or K*_{-sigma C}.
+
+    The printed sentence on one signed reconstruction: if K_{sigma N} meets K*_{sigma C} or K*_{-sigma C}
     (exact LP), the reconstruction can be made chiral (certified solver)."""
     rec = inst["reconstruction"]
     meets = _sigma_n_meets(rec)
@@ -270,22 +278,20 @@ def sigma_n_nonpointed_evidence() -> Outcome:
                    {"reconstruction": rec, "meeting_point": _sigma_n_meets(rec), "certificate": ans.certificate})
 
 
-@checks("chiral-domain/example-3/sigma-n-argument", source("text after Example 3"), "text claim",
-        "K_{sigma N} ⊆ K_Q^* for any signed reconstruction, and the two-view argument works for any number of "
-        "cameras if K_{sigma N} meets K*_{sigma C} or K*_{-sigma C}.",
-        generate=gen_sigma_n, hypothesis=_sigma_n_hypothesis, default_instances=40,
+@checks("chiral-domain/example-3/sigma-n-argument", source("text after Example 3"), "text claim", generate=gen_sigma_n,
+        hypothesis=_sigma_n_hypothesis, default_instances=40,
         erratum=Erratum(
-            printed="This argument works for any number of cameras if K_{sigma N} intersects K*_{sigma C} or "
-                    "K*_{-sigma C}.",
             corrected="It works when moreover K_{sigma C} is pointed (so K*_{±sigma C} has an interior to perturb "
-                      "into), which is automatic for two distinct centres but fails for collinear centres with "
-                      "mixed signs.",
+                      "into), which is automatic for two distinct centres but fails for collinear centres with mixed "
+                      "signs.",
             errata_id="E8 seed 000 after Example 3: the K_σN argument needs K_σC pointed", kind="error",
-            printed_check=sigma_n_printed,
-            witness=lambda: {"reconstruction": _sigma_n_nonpointed_counterexample()[1]},
+            printed_check=sigma_n_printed, witness=lambda: {"reconstruction": _sigma_n_nonpointed_counterexample()[1]},
             evidence=sigma_n_nonpointed_evidence))
 def check_sigma_n_argument(inst) -> Outcome:
-    """Text after Example 3: K_{sigma N} ⊆ K_Q^* (sigma_i n_i^T q_k > 0 for all i, k), and, under the
+    """K_{sigma N} ⊆ K_Q^* for any signed reconstruction, and the two-view argument works for any number of cameras if
+    K_{sigma N} meets K*_{sigma C} or K*_{-sigma C}.
+
+    Text after Example 3: K_{sigma N} ⊆ K_Q^* (sigma_i n_i^T q_k > 0 for all i, k), and, under the
     hypotheses of the corrected statement (K_{sigma C} pointed, K_{sigma N} meets K*_{sigma C} or K*_{-sigma C}),
     the reconstruction can be made chiral (certified solver)."""
     rec = inst["reconstruction"]
@@ -326,7 +332,10 @@ def _sign_region(h, rec):
 
 
 def example_3_regions_printed(inst) -> Outcome:
-    """The printed sentence on a signed three-camera reconstruction: K_{sigma N}, and even all of K_Q^*, lies in
+    """For m > 2 cameras, it can be that K_sigmaN, and even all of K_Q^*, lies in a region of mixed signs of the
+    hyperplane arrangement with oriented normals sigma_i c_i, as in Example 3.
+
+    The printed sentence on a signed three-camera reconstruction: K_{sigma N}, and even all of K_Q^*, lies in
     one region of mixed signs of the hyperplanes with normals sigma_i c_i — every nonzero point of K_Q^* has the
     same sign vector, with no zero and both signs (the sign vectors met are decided exactly)."""
     rec = inst["reconstruction"]
@@ -352,22 +361,21 @@ def example_3_regions_evidence() -> Outcome:
 
 
 @checks("chiral-domain/example-3/regions", source("text after Example 3"), "text claim",
-        "In Example 3, K_{sigma N} and even all of K_Q^* lie in a region of mixed signs of the hyperplanes "
-        "with normals sigma_i c_i, forcing K_Q^* ∩ (int K*_{sigma C} ∪ int K*_{-sigma C}) = {}.",
         examples={"Example 3, corrected A_2": lambda: {"reconstruction": example_3(corrected=True)}},
         erratum=Erratum(
-            printed="For m > 2 cameras, it can be that K_sigmaN, and even all of K_Q^*, lies in a region of mixed "
-                    "signs of the hyperplane arrangement with oriented normals sigma_i c_i, as in Example 3.",
-            corrected="In Example 3, K_Q^* avoids the open all-plus and all-minus regions (so it meets neither "
-                      "int K*_(sigma C) nor int K*_(-sigma C)), and K_sigmaN meets neither K*_(sigma C) nor "
-                      "K*_(-sigma C) (so the two-view argument has nothing to start from); neither lies in one "
-                      "region: K_Q^* meets the regions (+,+,-), (-,-,+), (-,+,+), ... and the common line of the "
-                      "hyperplanes, K_sigmaN the regions (-,+,+) and (-,+,-).",
+            corrected="In Example 3, K_Q^* avoids the open all-plus and all-minus regions (so it meets neither int "
+                      "K*_(sigma C) nor int K*_(-sigma C)), and K_sigmaN meets neither K*_(sigma C) nor K*_(-sigma C) "
+                      "(so the two-view argument has nothing to start from); neither lies in one region: K_Q^* meets "
+                      "the regions (+,+,-), (-,-,+), (-,+,+), ... and the common line of the hyperplanes, K_sigmaN "
+                      "the regions (-,+,+) and (-,+,-).",
             errata_id="E9 seed 000 after Example 3: K_Q^* is not in one mixed-sign region", kind="reading",
-            printed_check=example_3_regions_printed,
-            witness=lambda: {"reconstruction": example_3(corrected=True)}, evidence=example_3_regions_evidence))
+            printed_check=example_3_regions_printed, witness=lambda: {"reconstruction": example_3(corrected=True)},
+            evidence=example_3_regions_evidence))
 def check_example_3_regions(inst) -> Outcome:
-    """Explanation after Example 3 (corrected A_2), read as "in the closure of the mixed-sign regions": K_Q^*
+    """In Example 3, K_{sigma N} and even all of K_Q^* lie in a region of mixed signs of the hyperplanes with normals
+    sigma_i c_i, forcing K_Q^* ∩ (int K*_{sigma C} ∪ int K*_{-sigma C}) = {}.
+
+    Explanation after Example 3 (corrected A_2), read as "in the closure of the mixed-sign regions": K_Q^*
     avoids the open all-plus and all-minus regions of the hyperplanes with normals sigma_i c_i (certified: the
     strict systems are infeasible), while it meets two different mixed-sign regions — h = (1, -1, 0, 0) and -h,
     both in K_Q^* — and contains h = (1, 1, -1, 0) on all three hyperplanes.  K_{sigma N}, the other half of the

@@ -67,7 +67,10 @@ def _proportional(a: Vector, b: Vector) -> bool:
 
 
 def printed_epipolar(inst) -> Outcome:
-    """As printed: the test pair corresponds iff F_{AA'} x^A x^{A'} = 0."""
+    """Two image points correspond in the sense that they could be the projections of a single world point if and only
+    if each lies on the epipolar line of the other: F_{AA'} x^A x^{A'} = 0
+
+    As printed: the test pair corresponds iff F_{AA'} x^A x^{A'} = 0."""
     cams, (x, xp) = inst["cameras"], inst["pair"]
     F, _, _ = _epipolar_data(cams)
     return iff(_correspond(cams, x, xp), x.dot(F @ xp) == 0, "corresponds vs F x x' = 0",
@@ -79,22 +82,20 @@ EPIPOLE_WITNESS = {"cameras": GOLDEN[:2], "kind": "golden (catalogue X1)", "X": 
                    "pair": [JointImage(GOLDEN[:2]).epipole(1, 0), Vector([1, 0, 0])]}
 
 
-@checks_under("triggs/section-3/epipolar-geometry", _src("§3", "C1"), "text claim",
-              "With distinct centres F_{AA'} is 3x3 of rank 2, l_{A'} ~ F_{AA'} x^A is the epipolar line, F_{AA'} e^A "
-              "= F_{AA'} e^{A'} = 0, and two image points correspond (could be the projections of one world point) iff "
-              "F_{AA'} x^A x^{A'} = 0.",
-              generate=gen_pair, hypothesis=distinct_centres, default_instances=12, directions={"if": 3, "only_if": 3},
+@checks_under("triggs/section-3/epipolar-geometry", _src("§3", "C1"), "text claim", generate=gen_pair,
+              hypothesis=distinct_centres, default_instances=12, directions={"if": 3, "only_if": 3},
               erratum=Erratum(
-                  printed="Two image points correspond in the sense that they could be the projections of a single "
-                          "world point if and only if each lies on the epipolar line of the other: F_{AA'} x^A x^{A'} "
-                          "= 0",
                   corrected="the 'if' needs the points not to be epipoles (or both to be): x = e^A satisfies F x x' = "
                             "0 for every x', but only x' = e^{A'} corresponds to it (its ray is the baseline; the "
                             "centre it meets projects to nothing in its own image, a lower stratum of FP^alpha, §4)",
                   errata_id="E20 seed 001 §3: the epipolar 'iff' fails at the epipoles", kind="error",
                   printed_check=printed_epipolar, witness=EPIPOLE_WITNESS))
 def check_epipolar(inst) -> Outcome:
-    """C1 (§3): with distinct centres F is rank 2; F_{AA'} e^A = 0 and F_{AA'} e^{A'} = 0 (e^A the image of the
+    """With distinct centres F_{AA'} is 3x3 of rank 2, l_{A'} ~ F_{AA'} x^A is the epipolar line, F_{AA'} e^A = F_{AA'}
+    e^{A'} = 0, and two image points correspond (could be the projections of one world point) iff F_{AA'} x^A x^{A'} =
+    0.
+
+    C1 (§3): with distinct centres F is rank 2; F_{AA'} e^A = 0 and F_{AA'} e^{A'} = 0 (e^A the image of the
     second centre in image 1); projections satisfy F x x' = 0; the epipolar line l_{A'} = F_{AA'} x^A passes through
     the epipole; and (corrected 'iff') the test pair corresponds iff F x x' = 0 when neither point is an epipole or
     both are (a match or a point of the epipolar line exercises "only if", a random pair "if"), while exactly one
@@ -136,14 +137,15 @@ def gen_factor(src):
 
 
 @checks_under("triggs/section-3/factorised-joint-image", _src("§3, App. B (2)", "C3"), "text claim",
-              "A factorisation F_{AA'} = u_A v_{A'} - v_A u_{A'} defines a 4D I^alpha by u.x + u'.x' = v.x + v'.x' = "
-              "0; its points satisfy the epipolar constraint, a pair can be rescaled into it iff F x x' = 0, and for "
-              "compatible nonsingular projections a constant rescaling (lambda P, lambda' P') makes the two joint "
-              "images coincide (the symmetric part of F P P' vanishes).",
               generate=gen_factor, hypothesis=distinct_centres, default_instances=10,
               directions={"if": 2, "only_if": 2})
 def check_factor(inst) -> Outcome:
-    """C3 (§3, App. B (2)): for a factorisation F = u v' - v u' the covectors cut a 4-dimensional I^alpha whose
+    """A factorisation F_{AA'} = u_A v_{A'} - v_A u_{A'} defines a 4D I^alpha by u.x + u'.x' = v.x + v'.x' = 0; its
+    points satisfy the epipolar constraint, a pair can be rescaled into it iff F x x' = 0, and for compatible
+    nonsingular projections a constant rescaling (lambda P, lambda' P') makes the two joint images coincide (the
+    symmetric part of F P P' vanishes).
+
+    C3 (§3, App. B (2)): for a factorisation F = u v' - v u' the covectors cut a 4-dimensional I^alpha whose
     points satisfy F x x' = 0; (lambda x, lambda' x') can be put in I^alpha with (lambda, lambda') != 0 iff
     F x x' = Det[[u.x, u'.x'], [v.x, v'.x']] = 0 (both directions: x' on the epipolar line of x, or not); for any
     compatible rank-3 pair (the given cameras, transformed by a world homography and rescaled) P^T F P' is
@@ -199,14 +201,14 @@ def _independent_factorisation(kF: Matrix, N: Matrix):
     return None
 
 
-@checks_under("triggs/appendix-b/refactorisation", _src("§3, App. B (1)", "C4"), "theorem",
-              "The most general redefinition of the u's and v's leaving F unchanged up to scale is Lambda [[u_A, "
-              "u_A'], [v_A, v_A']] diag(1/lambda, 1/lambda'); Lambda mixes the constraints without moving I^alpha, "
-              "lambda and lambda' rescale the images; Lambda = -Det(Lambda) J Lambda^{-T} J.",
-              generate=gen_factor, hypothesis=distinct_centres, proof="triggs_appendix_b", expected="proved",
-              default_instances=10)
+@checks_under("triggs/appendix-b/refactorisation", _src("§3, App. B (1)", "C4"), "theorem", generate=gen_factor,
+              hypothesis=distinct_centres, proof="triggs_appendix_b", expected="proved", default_instances=10)
 def check_refactor(inst) -> Outcome:
-    """C4 (App. B (1)): Lambda [[u, u'], [v, v']] diag(1/lambda, 1/lambda') leaves I^alpha's location unchanged
+    """The most general redefinition of the u's and v's leaving F unchanged up to scale is Lambda [[u_A, u_A'], [v_A,
+    v_A']] diag(1/lambda, 1/lambda'); Lambda mixes the constraints without moving I^alpha, lambda and lambda' rescale
+    the images; Lambda = -Det(Lambda) J Lambda^{-T} J.
+
+    C4 (App. B (1)): Lambda [[u, u'], [v, v']] diag(1/lambda, 1/lambda') leaves I^alpha's location unchanged
     for lambda = lambda' and gives F_new = Det(Lambda)/(lambda lambda') F; an independently obtained factorisation of
     a multiple of F (another rank factorisation) is of this form (the 'most general' claim); and the 2x2 identity
     Lambda = -Det(Lambda) J Lambda^{-T} J holds."""
@@ -230,12 +232,13 @@ def check_refactor(inst) -> Outcome:
     return parts.outcome(independent_factorisation=c is not None)
 
 
-@checks_under("triggs/note-1/epipolar-line-pairs", _src("§3, Note 1", "C5"), "text claim",
-              "In F = u v' - v u', u_A and v_A are epipolar lines (u.e = v.e = 0, from F e = 0 and the independence of "
-              "u', v'), and u <-> u', v <-> v' are pairs of corresponding epipolar lines.",
-              generate=gen_factor, hypothesis=distinct_centres, default_instances=10)
+@checks_under("triggs/note-1/epipolar-line-pairs", _src("§3, Note 1", "C5"), "text claim", generate=gen_factor,
+              hypothesis=distinct_centres, default_instances=10)
 def check_note1(inst) -> Outcome:
-    """C5 (Note 1): u_A e^A = v_A e^A = 0 (u, v are epipolar lines), and for x on u, F_{AA'} x^A =
+    """In F = u v' - v u', u_A and v_A are epipolar lines (u.e = v.e = 0, from F e = 0 and the independence of u', v'),
+    and u <-> u', v <-> v' are pairs of corresponding epipolar lines.
+
+    C5 (Note 1): u_A e^A = v_A e^A = 0 (u, v are epipolar lines), and for x on u, F_{AA'} x^A =
     -(v.x) u_{A'} ~ u_{A'}: u and u' correspond."""
     J = JointImage(inst["cameras"])
     kF = J.fundamental(0, 1) * inst["k"]
