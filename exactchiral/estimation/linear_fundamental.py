@@ -4,9 +4,12 @@ degenerate configurations named.
 :func:`solve_linear` returns the rank of A, a basis of its null space (as 3x3 matrices, Hartley-Mundy convention
 ``u'^T F u = 0``, row-major), and a certificate of the rank: the row and column indices of a nonzero r x r minor
 (rank >= r) together with the null basis (9 - r independent vectors with A f = 0: rank <= r).  It works on
-integer rows (each row scaled by the lcm of its denominators, which changes neither rank nor null space) and on
-``A^T A`` (9 x 9), whose rank and null space over Q are those of A, so 10^4 correspondences cost little more than
-8.
+integer rows (each point scaled by the lcm of its denominators, which changes neither rank nor null space).  The
+fast path (:func:`solve_linear_fast`: integer points of moderate size, the usual case) finds the null space from
+the first 36 rows of A and certifies it on all N rows with exact ``int64`` limb arithmetic
+(:mod:`~exactchiral.estimation.design_integers`), adding a row whenever one is not annihilated; the general path
+(:func:`solve_linear_general`: any rationals) works on ``A^T A`` (9 x 9), whose rank and null space over Q are
+those of A.  Both return the same solution (same rank, basis, minor rows and columns).
 
 :func:`degeneracy` names why the null space is larger than the 8-point algorithm needs (§2:3.1: "except for
 exceptional configurations the matrix A will have rank exactly 8"): too few or repeated correspondences,
@@ -19,15 +22,20 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from itertools import chain
+from operator import attrgetter
+
+import numpy as np
 
 from flint import fmpq, fmpq_mat, fmpz_mat
 
 from ..errors import InputError
 from ..geometry import as_point
 from ..numbers import Matrix, Vector, as_vector, projectively_equal
+from . import design_integers as di
 
-__all__ = ["LinearSolution", "integer_rows", "solve_linear", "independent_rows", "Degeneracy", "degeneracy",
-           "homography_relating", "normalised_first_nonzero"]
+__all__ = ["LinearSolution", "integer_rows", "solve_linear", "solve_linear_fast", "solve_linear_general",
+           "independent_rows", "Degeneracy", "degeneracy", "homography_relating", "normalised_first_nonzero"]
 
 
 @dataclass(frozen=True)
@@ -90,7 +98,17 @@ def independent_rows(Z: fmpz_mat, r: int) -> tuple:
 
 
 def solve_linear(pairs) -> LinearSolution:
-    """Rank, null space and rank certificate of the 8-point equation matrix of ``pairs`` (module doc)."""
+    """Rank, null space and rank certificate of the 8-point equation matrix of ``pairs`` (module doc): the fast
+    path when it applies (integer points of at most 62 bits with ``max|u| max|u'| < 2^50``), else the general path;
+    both give the same :class:`LinearSolution`."""
+    pairs = pairs if isinstance(pairs, list) else list(pairs)
+    sol = solve_linear_fast(pairs)
+    return sol if sol is not None else solve_linear_general(pairs)
+
+
+def solve_linear_general(pairs) -> LinearSolution:
+    """:func:`solve_linear` on any exact input: each point scaled to integers, rank and null space from the 9 x 9
+    ``A^T A``, the minor's rows the first independent rows of A."""
     pairs = list(pairs)
     Z = integer_rows(pairs)
     X = Z.transpose() * Z
@@ -100,8 +118,133 @@ def solve_linear(pairs) -> LinearSolution:
     rows = independent_rows(Z, r) if r else ()
     sub = Matrix._wrap(fmpq_mat(fmpz_mat([[Z[i, j] for j in range(9)] for i in rows]))) if r else None
     cols = sub.rref()[1] if r else ()
+    return _solution(r, basis, rows, cols, len(pairs))
+
+
+def _solution(r: int, basis, rows, cols, n: int) -> LinearSolution:
     mats = tuple(Matrix._wrap(fmpq_mat(3, 3, list(normalised_first_nonzero(v)))) for v in basis)
-    return LinearSolution(r, mats, tuple(rows), tuple(cols), len(pairs))
+    return LinearSolution(r, mats, tuple(rows), tuple(cols), n)
+
+
+PREFIX = 36  # rows of A solved first (4 x 9, as independent_rows tries first)
+_E = attrgetter("_e")
+
+
+def solve_linear_fast(pairs: list) -> LinearSolution | None:
+    """:func:`solve_linear` for integer points (``Vector`` 3-vectors of at most 62-bit integers, ``max|u| max|u'|
+    < 2^50``), None for anything else (including zero points, which the general path names).
+
+    The points go to ``int64`` exactly (:func:`design_integers.integer_coordinates`) and A is built there.  The
+    null space comes from a few rows: S = the first min(N, 36) rows; while some later row i has ``A_i . f != 0``
+    for a null vector f of A_S (exact limb arithmetic, :func:`design_integers.nonzero_residual_rows`), the first
+    such row joins S (it raises the rank of A_S).  At the end every row of A is annihilated by null(A_S) and
+    null(A) is contained in null(A_S), so null(A) = null(A_S); the basis is read off the rref of A_S, whose row
+    space is A's, hence it is the basis of the general path.  The minor's rows are the first independent rows of
+    A (those of the first 36 rows, then the rows that joined S, each independent of all rows before it), as in
+    :func:`independent_rows`; its columns are the pivots of that rref.
+    """
+    n = len(pairs)
+    try:
+        us, vs = zip(*pairs)
+        e1, e2 = list(map(_E, us)), list(map(_E, vs))
+    except (AttributeError, TypeError, ValueError):
+        return None
+    if len(e1) != n or set(map(len, e1)) != {3} or set(map(len, e2)) != {3}:
+        return None
+    flat = list(chain.from_iterable(e1))
+    flat.extend(chain.from_iterable(e2))
+    if n <= PREFIX:
+        return _solve_small(flat, n)
+    X = di.integer_coordinates(flat)
+    if X is None:
+        return None
+    U = X.reshape(2, n, 3)
+    if not U.any(axis=2).all():
+        return None
+    A = di.design_rows(U[0], U[1])
+    if A is None:
+        return None
+    head = A[:PREFIX].ravel().tolist()
+    extra = []
+    r, cols, basis = rref_null_basis(fmpz_mat(PREFIX, 9, head))
+    while basis:
+        last = extra[-1] if extra else PREFIX - 1
+        if last == n - 1:
+            break
+        bad = di.nonzero_residual_rows(A[last + 1:], [di.integer_vector(v) for v in basis])
+        j = int(np.argmax(bad))
+        if not bad[j]:
+            break
+        extra.append(last + 1 + j)
+        r, cols, basis = rref_null_basis(fmpz_mat(PREFIX + len(extra), 9, head + A[extra].ravel().tolist()))
+    rows = first_independent_rows(head, PREFIX, r - len(extra)) + tuple(extra)
+    return _solution(r, basis, rows, cols, n)
+
+
+def _solve_small(flat: list, n: int) -> LinearSolution | None:
+    """:func:`solve_linear_fast` for N <= 36 (S is all of A: no residuals to check), in Python ints."""
+    words = di.integer_words(flat)
+    if words is None:
+        return None
+    c = di.words_to_ints(words)
+    h = 3 * n
+    ents = []
+    for i in range(0, h, 3):
+        a0, a1, a2 = c[i:i + 3]
+        b0, b1, b2 = c[h + i:h + i + 3]
+        if not (a0 or a1 or a2) or not (b0 or b1 or b2):
+            return None
+        if max(abs(a0), abs(a1), abs(a2)) * max(abs(b0), abs(b1), abs(b2)) >= 1 << 50:
+            return None
+        ents += (b0 * a0, b0 * a1, b0 * a2, b1 * a0, b1 * a1, b1 * a2, b2 * a0, b2 * a1, b2 * a2)
+    r, cols, basis = rref_null_basis(fmpz_mat(n, 9, ents))
+    return _solution(r, basis, first_independent_rows(ents, n, r), cols, n)
+
+
+_ZERO, _ONE = fmpq(0), fmpq(1)
+
+
+def rref_null_basis(Z: fmpz_mat) -> tuple:
+    """``(rank, pivot columns, null basis)`` of an integer matrix from flint's fraction-free rref ``R / den``; the
+    basis is the one :meth:`Matrix.nullspace` reads off the rref over Q (entry 1 at each free column)."""
+    R, den, r = Z.rref()
+    m = Z.ncols()
+    pivots = []
+    j = 0
+    for i in range(r):
+        while R[i, j] == 0:
+            j += 1
+        pivots.append(j)
+        j += 1
+    basis = []
+    for f in range(m):
+        if f in pivots:
+            continue
+        v = [_ZERO] * m
+        v[f] = _ONE
+        for i, p in enumerate(pivots):
+            x = R[i, f]
+            if x != 0:
+                v[p] = fmpq(-x, den)
+        basis.append(Vector._raw(tuple(v)))
+    return r, tuple(pivots), basis
+
+
+def first_independent_rows(ents: list, n: int, r: int) -> tuple:
+    """Indices of the first r independent rows of the n x 9 integer matrix with entries ``ents`` (row-major; rank
+    r): 0..r-1 when those are independent, else the pivot columns of the transpose's rref."""
+    if r == 0:
+        return ()
+    if r == n or fmpz_mat(r, 9, ents[:9 * r]).rank() == r:
+        return tuple(range(r))
+    R, _, rank = fmpz_mat(n, 9, ents).transpose().rref()
+    rows, j = [], 0
+    for i in range(rank):
+        while R[i, j] == 0:
+            j += 1
+        rows.append(j)
+        j += 1
+    return tuple(rows)
 
 
 def normalised_first_nonzero(v) -> Vector:

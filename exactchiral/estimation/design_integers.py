@@ -1,0 +1,118 @@
+"""Exact integer arithmetic in bulk for the 8-point equation matrix (seed 002 (2.17)): the fast path of
+:func:`exactchiral.estimation.linear_fundamental.solve_linear`.
+
+Two exact tools, both free of floats:
+
+* :func:`integer_coordinates` -- a list of rationals as an ``int64`` array when every one of them is an integer of
+  at most 62 bits, else None.  The values enter flint in chunks as one ``fmpq_poly`` each (flint keeps a
+  polynomial over Q as an integer polynomial over one common denominator, so ``denom() == 1`` proves that every
+  value of the chunk is an integer), and leave it as the bit-packed integer ``P(2^64)`` read as little-endian
+  64-bit words (each coefficient plus 2^63 is one word, so the words are the coefficients exactly).  This costs a
+  small constant per value where ``int()`` of an ``fmpq`` or a matrix built entry by entry costs several times
+  more.
+* :func:`nonzero_residual_rows` -- which rows of an integer matrix A (N x 9, ``int64``) have ``A_i . f != 0`` for
+  some integer vector f of any size: f is cut into signed b-bit limbs ``f = sum_t f_t 2^(b t)``, the products
+  ``s_t = A f_t`` are exact in ``int64`` (b is chosen so that ``9 max|A| 2^b < 2^61``), and ``A f = sum_t s_t
+  2^(b t)`` is zero exactly when the carries propagate to zero: ``v_t = s_t + c_t`` divisible by ``2^b`` at every
+  t, ``c_(t+1) = v_t / 2^b``, and a final carry of 0.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from flint import fmpq_poly, fmpz
+
+__all__ = ["integer_coordinates", "design_rows", "nonzero_residual_rows", "integer_vector", "CHUNK", "MAX_BITS"]
+
+CHUNK = 48           # values per fmpq_poly: flint's Horner evaluation at 2^64 is quadratic in the length
+MAX_BITS = 62        # |value| < 2^62: each value + 2^63 fits one unsigned 64-bit word
+_X = fmpz(1 << 64)
+_SIGN = np.uint64(1 << 63)
+_OFFSET: dict = {}
+
+
+def _offset(k: int) -> int:
+    """sum_{j < k} 2^63 2^(64 j): adding it to P(2^64) turns every coefficient c_j into the word c_j + 2^63."""
+    o = _OFFSET.get(k)
+    if o is None:
+        o = _OFFSET[k] = int.from_bytes(b"\0\0\0\0\0\0\0\x80" * k, "little")
+    return o
+
+
+def integer_words(values: list) -> bytes | None:
+    """The values (``fmpq``) as little-endian words ``c + 2^63`` (8 bytes each), or None when one of them is not
+    an integer or has more than :data:`MAX_BITS` bits (module doc)."""
+    out = []
+    for s in range(0, len(values), CHUNK):
+        chunk = values[s:s + CHUNK]
+        P = fmpq_poly(chunk)
+        if P.denom() != 1:
+            return None
+        Z = P.numer()
+        if Z.height_bits() > MAX_BITS:
+            return None
+        k = len(chunk)
+        out.append((int(Z(_X)) + _offset(k)).to_bytes(8 * k, "little"))
+    return b"".join(out)
+
+
+def integer_coordinates(values: list) -> np.ndarray | None:
+    """The values (``fmpq``) as an exact ``int64`` array of the same length, or None (module doc)."""
+    words = integer_words(values)
+    if words is None:
+        return None
+    return (np.frombuffer(words, dtype=np.uint64) ^ _SIGN).view(np.int64)
+
+
+def words_to_ints(words: bytes) -> list:
+    """The Python ints of :func:`integer_words` (for small inputs, where numpy's per-call cost dominates)."""
+    n = len(words) // 8
+    return [x - (1 << 63) for x in memoryview(words).cast("Q")[:n]]
+
+
+def design_rows(U1: np.ndarray, U2: np.ndarray) -> np.ndarray | None:
+    """The rows ``kron(u'_i, u_i)`` (N x 9 ``int64``, entry ``3 r + c = u'_r u_c``) of integer points (N x 3
+    each), or None when ``max|u| max|u'| >= 2^50`` (the products or the residual limbs would not fit)."""
+    m = int(np.abs(U1).max()) * int(np.abs(U2).max())
+    if m >= 1 << 50:
+        return None
+    return (U2[:, :, None] * U1[:, None, :]).reshape(len(U1), 9)
+
+
+def integer_vector(v) -> list:
+    """A rational vector times the lcm of its denominators: Python ints, the same line."""
+    d = math.lcm(*(int(x.q) for x in v))
+    return [int(x.p) * (d // int(x.q)) for x in v]
+
+
+def nonzero_residual_rows(A: np.ndarray, vectors: list) -> np.ndarray:
+    """Boolean mask of the rows i of A (N x 9, ``int64``, ``max|A| < 2^50``) with ``A_i . f != 0`` for some f in
+    ``vectors`` (9-lists of Python ints, any size); exact (module doc)."""
+    n = len(A)
+    bad = np.zeros(n, dtype=bool)
+    if not n or not vectors:
+        return bad
+    amax = int(np.abs(A).max())
+    b = 61 - (9 * amax).bit_length()
+    if b < 1:
+        raise ValueError("nonzero_residual_rows: entries of A too large for int64 limbs")
+    T = max(abs(x).bit_length() for v in vectors for x in v) // b + 1
+    mask = (1 << b) - 1
+    limbs = [[0] * (len(vectors) * T) for _ in range(9)]
+    for k, v in enumerate(vectors):
+        for j, x in enumerate(v):
+            a = abs(x)
+            sgn = -1 if x < 0 else 1
+            for t in range(T):
+                limbs[j][k * T + t] = sgn * ((a >> (b * t)) & mask)
+    S = A @ np.array(limbs, dtype=np.int64)
+    for k in range(len(vectors)):
+        c = np.zeros(n, dtype=np.int64)
+        for t in range(T):
+            v = S[:, k * T + t] + c
+            bad |= (v & mask) != 0
+            c = v >> b
+        bad |= c != 0
+    return bad
