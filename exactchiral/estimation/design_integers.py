@@ -4,12 +4,10 @@
 Two exact tools, both free of floats:
 
 * :func:`integer_coordinates` -- a list of rationals as an ``int64`` array when every one of them is an integer of
-  at most 62 bits, else None.  The values enter flint in chunks as one ``fmpq_poly`` each (flint keeps a
-  polynomial over Q as an integer polynomial over one common denominator, so ``denom() == 1`` proves that every
-  value of the chunk is an integer), and leave it as the bit-packed integer ``P(2^64)`` read as little-endian
-  64-bit words (each coefficient plus 2^63 is one word, so the words are the coefficients exactly).  This costs a
-  small constant per value where ``int()`` of an ``fmpq`` or a matrix built entry by entry costs several times
-  more.
+  moderate size (below 2^63, every chunk's sum of squares below 2^126), else None.  The values enter flint in chunks as one ``fmpq_mat`` each (one C loop), whose
+  common denominator proves that they are integers and whose ``Z^T Z`` bounds them; they leave it 48 at a time as
+  one bit-packed integer read as little-endian 64-bit words (:func:`integer_words`).  This costs a small constant
+  per value where ``int()`` of each ``fmpq`` costs several times more.
 * :func:`nonzero_residual_rows` -- which rows of an integer matrix A (N x 9, ``int64``) have ``A_i . f != 0`` for
   some integer vector f of any size: f is cut into signed b-bit limbs ``f = sum_t f_t 2^(b t)``, the products
   ``s_t = A f_t`` are exact in ``int64`` (b is chosen so that ``9 max|A| 2^b < 2^61``), and ``A f = sum_t s_t
@@ -22,39 +20,44 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from flint import fmpq_poly, fmpz
+from flint import fmpq_mat, fmpz_mat
 
-__all__ = ["integer_coordinates", "design_rows", "nonzero_residual_rows", "integer_vector", "CHUNK", "MAX_BITS"]
+__all__ = ["integer_words", "integer_coordinates", "words_to_ints", "design_rows", "nonzero_residual_rows",
+           "integer_vector", "CHUNK", "MAX_BITS"]
 
-CHUNK = 48           # values per fmpq_poly: flint's Horner evaluation at 2^64 is quadratic in the length
-MAX_BITS = 62        # |value| < 2^62: each value + 2^63 fits one unsigned 64-bit word
-_X = fmpz(1 << 64)
+WIDTH = 48           # values per packed integer (one row of a chunk)
+CHUNK = 64 * WIDTH   # values per fmpq_mat (64 rows): bounds the cost of a chunk of non-integers
+MAX_BITS = 63        # |value| < 2^63: each value + 2^63 fits one unsigned 64-bit word
+_POWERS = fmpz_mat(WIDTH, 1, [1 << (64 * j) for j in range(WIDTH)])
+_OFFSET = int.from_bytes(b"\0\0\0\0\0\0\0\x80" * WIDTH, "little")  # sum_j 2^63 2^(64 j)
+_BOUND = 1 << (2 * MAX_BITS)
 _SIGN = np.uint64(1 << 63)
-_OFFSET: dict = {}
-
-
-def _offset(k: int) -> int:
-    """sum_{j < k} 2^63 2^(64 j): adding it to P(2^64) turns every coefficient c_j into the word c_j + 2^63."""
-    o = _OFFSET.get(k)
-    if o is None:
-        o = _OFFSET[k] = int.from_bytes(b"\0\0\0\0\0\0\0\x80" * k, "little")
-    return o
 
 
 def integer_words(values: list) -> bytes | None:
-    """The values (``fmpq``) as little-endian words ``c + 2^63`` (8 bytes each), or None when one of them is not
-    an integer or has more than :data:`MAX_BITS` bits (module doc)."""
+    """The values (``fmpq``) as little-endian words ``c + 2^63`` (8 bytes each; the last chunk padded with zeros
+    to a multiple of 48 values), or None when one of them is not an integer or the sum of the squares of a chunk
+    reaches 2^126 (which every chunk of values below 2^56 passes; the fast path needs far smaller ones).
+
+    Each chunk of values is an R x 48 ``fmpq_mat`` (entered in C); ``numer_denom()`` gives its integer matrix Z
+    and the common denominator (1 iff every value is an integer); the trace of ``Z^T Z`` or ``Z Z^T`` (the sum of the squares,
+    < 2^126) bounds every value by 2^63; ``Z (1, 2^64, ..., 2^(64*47))^T`` packs each row into one integer, and that
+    integer plus ``sum_j 2^63 2^(64 j)`` has the base-2^64 digits ``c_j + 2^63`` (each in [0, 2^64): the digits of a
+    base-2^64 expansion are unique)."""
     out = []
     for s in range(0, len(values), CHUNK):
         chunk = values[s:s + CHUNK]
-        P = fmpq_poly(chunk)
-        if P.denom() != 1:
+        pad = -len(chunk) % WIDTH
+        if pad:
+            chunk = chunk + [0] * pad
+        Z, den = fmpq_mat(len(chunk) // WIDTH, WIDTH, chunk).numer_denom()
+        if den != 1:
             return None
-        Z = P.numer()
-        if Z.height_bits() > MAX_BITS:
+        r = Z.nrows()
+        G = Z * Z.transpose() if r < WIDTH else Z.transpose() * Z  # the smaller Gram matrix: same trace
+        if sum(G[j, j] for j in range(min(r, WIDTH))) >= _BOUND:
             return None
-        k = len(chunk)
-        out.append((int(Z(_X)) + _offset(k)).to_bytes(8 * k, "little"))
+        out += [(int(e) + _OFFSET).to_bytes(8 * WIDTH, "little") for e in (Z * _POWERS).entries()]
     return b"".join(out)
 
 
@@ -63,7 +66,7 @@ def integer_coordinates(values: list) -> np.ndarray | None:
     words = integer_words(values)
     if words is None:
         return None
-    return (np.frombuffer(words, dtype=np.uint64) ^ _SIGN).view(np.int64)
+    return (np.frombuffer(words, dtype=np.uint64, count=len(values)) ^ _SIGN).view(np.int64)
 
 
 def words_to_ints(words: bytes) -> list:

@@ -1,0 +1,179 @@
+"""The fast exact path of solve_linear (seed 002 (2.17)): same solution as the general A^T A path on random,
+degenerate and large inputs; the exact int64 tools it rests on reject what they must."""
+
+from __future__ import annotations
+
+import random
+
+import numpy as np
+import pytest
+from flint import fmpq, fmpz_mat
+
+from exactchiral.errors import InputError
+from exactchiral.estimation import design_integers as di
+from exactchiral.estimation.linear_fundamental import (PREFIX, first_independent_rows, solve_linear,
+                                                       solve_linear_fast, solve_linear_general)
+from exactchiral.numbers import Matrix, Vector
+from exactchiral.tensors import epipole
+from exactchiral.tensors.instances import generic_cameras, world_point
+
+
+def scene(seed: int, n: int, planar: bool = False, height: int = 20):
+    r = random.Random(seed)
+    A, B = generic_cameras(r, 2, height=height)
+    pairs = []
+    while len(pairs) < n:
+        X = world_point(r, [A, B], height=50)
+        if planar:
+            X = Vector([X[0], X[1], 0, X[3] or 1])
+        u, v = A.matrix @ X, B.matrix @ X
+        if not (u.is_zero() or v.is_zero()):
+            pairs.append((u, v))
+    return (A, B), pairs
+
+
+def same(pairs):
+    """The fast path applies and agrees with the general path in every field; the certificate is valid."""
+    fast, general = solve_linear_fast(pairs), solve_linear_general(pairs)
+    assert fast is not None
+    assert fast == general
+    check_certificate(pairs, fast)
+    return fast
+
+
+def check_certificate(pairs, sol):
+    """Independent check: the minor is nonzero (rank >= r) and every basis vector annihilates every row (rank
+    <= r), over Q with Matrix."""
+    rows = [[v[i] * u[j] for i in range(3) for j in range(3)] for u, v in pairs]
+    if sol.rank:
+        assert Matrix([[rows[i][j] for j in sol.minor_cols] for i in sol.minor_rows]).det() != 0
+    for F in sol.basis:
+        f = list(F.flint.entries())
+        assert all(sum(a * b for a, b in zip(row, f)) == 0 for row in rows)
+    assert len(sol.basis) == 9 - sol.rank
+
+
+@pytest.mark.parametrize("n", [8, 9, 20, PREFIX, PREFIX + 1, 100, 400])
+def test_generic_scenes_rank_8(n):
+    sol = same(scene(n, n)[1])
+    assert sol.rank == 8
+
+
+def test_large_input():
+    sol = same(scene(3, 3000)[1])
+    assert sol.rank == 8 and sol.minor_rows == tuple(range(8))
+
+
+def test_noise_gives_rank_9_late():
+    """A perturbed match after the first 36 rows: the residual check must find it and add it to S."""
+    _, pairs = scene(4, 60)
+    u, v = pairs[50]
+    pairs[50] = (u, v + Vector([1, 0, 0]))
+    sol = same(pairs)
+    assert sol.rank == 9 and sol.minor_rows[-1] == 50 and not sol.basis
+
+
+def test_coplanar_rank_6_and_rank_below_7():
+    _, pairs = scene(5, 80, planar=True)
+    sol = same(pairs)
+    assert sol.rank == 6
+    # coplanar points for the first 40 rows, generic ones of the same cameras after: rank 8 only from row 40 on
+    _, tail = scene(5, 40)
+    sol = same(pairs[:40] + tail)
+    assert sol.rank == 8 and sol.minor_rows[:6] == tuple(range(6)) and sol.minor_rows[6] >= 40
+
+
+def test_points_on_the_baseline_and_repeated_points():
+    """Matches of baseline points (images: the epipoles e <-> e'), coincident copies of one match first."""
+    (A, B), pairs = scene(7, 50)
+    e, e2 = epipole(image=A, of=B), epipole(image=B, of=A)
+    rep = [pairs[0]] * 40 + [(e, e2)] * 3 + pairs[1:12]
+    sol = same(rep)
+    assert sol.rank == 8 and sol.minor_rows[:2] == (0, 40)
+    only_rep = [pairs[0]] * 45 + [pairs[1]] * 3
+    sol = same(only_rep)
+    assert sol.rank == 2 and sol.minor_rows == (0, 45)
+
+
+def test_rank_7_critical_and_degenerate_collinear():
+    line = [(Vector([k, 2 * k + 1, 1]), Vector([k * k + 1, k - 3, 1])) for k in range(50)]
+    sol = same(line)
+    assert sol.rank < 8
+    A = Matrix([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]])
+    B = Matrix([[1, 0, 0, -1], [0, 1, 0, -2], [0, 0, 1, -2]])
+    r = random.Random(8)
+    pairs = []
+    while len(pairs) < 60:
+        x, y = r.randint(-9, 9), r.randint(-9, 9)
+        X = Vector([x, y, x * y, 1])
+        u, v = A @ X, B @ X
+        if not v.is_zero() and not u.is_zero():
+            pairs.append((u, v))
+    assert same(pairs).rank == 7
+
+
+def test_general_path_inputs_fall_back():
+    """Rationals, huge integers and plain lists leave the fast path (None) and solve_linear still answers."""
+    _, pairs = scene(9, 40)
+    rational = [(u / 3, v) for u, v in pairs]
+    assert solve_linear_fast(rational) is None
+    assert solve_linear(rational) == solve_linear_general(pairs)
+    huge = [(u * (1 << 40), v) for u, v in pairs]
+    assert solve_linear_fast(huge) is None and solve_linear(huge).rank == 8
+    lists = [(list(u), list(v)) for u, v in pairs[:10]]
+    assert solve_linear_fast(lists) is None and solve_linear(lists) == solve_linear_general(pairs[:10])
+    small_rational = [(u / 7, v) for u, v in pairs[:10]]
+    assert solve_linear_fast(small_rational) is None
+
+
+def test_zero_point_is_named_by_the_general_path():
+    _, pairs = scene(10, 50)
+    pairs[45] = (Vector([0, 0, 0]), pairs[45][1])
+    assert solve_linear_fast(pairs) is None
+    with pytest.raises(InputError, match="zero vector"):
+        solve_linear(pairs)
+    with pytest.raises(InputError, match="zero vector"):
+        solve_linear(pairs[40:])
+
+
+def test_integer_coordinates_exact_and_refusing():
+    vals = [fmpq(x) for x in (0, 1, -1, (1 << 55) - 1, -(1 << 55) + 1, 5, -7)] * 500
+    got = di.integer_coordinates(vals)
+    assert got.tolist() == [int(x) for x in vals]
+    assert di.integer_coordinates(vals + [fmpq(1, 2)]) is None
+    for edge in ((1 << 63) - 1, -(1 << 63) + 1):                     # alone in a chunk: its square < 2^126
+        assert di.integer_coordinates([fmpq(edge)]).tolist() == [edge]
+    assert di.integer_coordinates([fmpq(1 << 63)]) is None          # one bit too many
+    assert di.integer_coordinates([fmpq(-(1 << 63))]) is None
+    # a value that would alias in the packing (2^64 - 1 next to -1) is refused by the bound, not mis-decoded
+    assert di.integer_coordinates([fmpq((1 << 64) - 1), fmpq(-1)]) is None
+    assert di.words_to_ints(di.integer_words([fmpq(3), fmpq(-4)]))[:2] == [3, -4]
+
+
+def test_nonzero_residual_rows_rejects_wrong_null_vectors():
+    r = random.Random(11)
+    A = np.array([[r.randint(-10 ** 6, 10 ** 6) for _ in range(9)] for _ in range(200)], dtype=np.int64)
+    Z = fmpz_mat(8, 9, A[:8].ravel().tolist())
+    X, nullity = Z.nullspace()
+    f = [int(X[i, 0]) for i in range(9)]
+    assert nullity == 1 and any(abs(x) > 1 << 100 for x in f)     # many limbs
+    bad = di.nonzero_residual_rows(A, [f])
+    assert not bad[:8].any() and bad[8:].all()
+    A2 = A.copy()
+    A2[8:] = A[:8].sum(axis=0)      # rows in the span: annihilated exactly
+    assert not di.nonzero_residual_rows(A2, [f]).any()
+    # wrong certificates: off by one in one entry, a sign flipped, the zero vector is not a null vector claim
+    g = list(f)
+    g[0] += 1
+    assert di.nonzero_residual_rows(A2[:8], [g]).any()
+    h = [-x if k == 3 else x for k, x in enumerate(f)]
+    assert di.nonzero_residual_rows(A2[:8], [h]).any()
+    # a residual that is exactly 2^b times something (passes the lowest limb) is still caught by the carries
+    big = [x * (1 << 200) for x in f]
+    big[5] += 1 << 200
+    assert di.nonzero_residual_rows(A2[:8], [big]).any()
+
+
+def test_first_independent_rows_is_the_greedy_choice():
+    ents = [1, 0, 0, 0, 0, 0, 0, 0, 0] * 2 + [0, 1, 0, 0, 0, 0, 0, 0, 0] + [1, 1, 0, 0, 0, 0, 0, 0, 0]
+    assert first_independent_rows(ents, 4, 2) == (0, 2)
