@@ -11,7 +11,7 @@ from flint import fmpq, fmpz_mat
 
 from exactchiral.errors import InputError
 from exactchiral.estimation import design_integers as di
-from exactchiral.estimation.linear_fundamental import (PREFIX, first_independent_rows, solve_linear,
+from exactchiral.estimation.linear_fundamental import (PREFIX, SMALL, first_independent_rows, solve_linear,
                                                        solve_linear_fast, solve_linear_general)
 from exactchiral.numbers import Matrix, Vector
 from exactchiral.tensors import epipole
@@ -53,7 +53,7 @@ def check_certificate(pairs, sol):
     assert len(sol.basis) == 9 - sol.rank
 
 
-@pytest.mark.parametrize("n", [8, 9, 20, PREFIX, PREFIX + 1, 100, 400])
+@pytest.mark.parametrize("n", [PREFIX, PREFIX + 1, 20, SMALL, SMALL + 1, 100, 400])
 def test_generic_scenes_rank_8(n):
     sol = same(scene(n, n)[1])
     assert sol.rank == 8
@@ -65,12 +65,14 @@ def test_large_input():
 
 
 def test_noise_gives_rank_9_late():
-    """A perturbed match after the first 36 rows: the residual check must find it and add it to S."""
-    _, pairs = scene(4, 60)
-    u, v = pairs[50]
-    pairs[50] = (u, v + Vector([1, 0, 0]))
-    sol = same(pairs)
-    assert sol.rank == 9 and sol.minor_rows[-1] == 50 and not sol.basis
+    """A perturbed match far after the first rows: the residual check must find it and add it to S (both the
+    Python-int rows, N <= SMALL, and the int64 rows)."""
+    for n, k in ((30, 25), (60, 50)):
+        _, pairs = scene(4, n)
+        u, v = pairs[k]
+        pairs[k] = (u, v + Vector([1, 0, 0]))
+        sol = same(pairs)
+        assert sol.rank == 9 and sol.minor_rows == tuple(range(8)) + (k,) and not sol.basis
 
 
 def test_coplanar_rank_6_and_rank_below_7():

@@ -23,7 +23,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from itertools import chain
-from operator import attrgetter
+from operator import attrgetter, mul
 
 import numpy as np
 
@@ -126,21 +126,23 @@ def _solution(r: int, basis, rows, cols, n: int) -> LinearSolution:
     return LinearSolution(r, mats, tuple(rows), tuple(cols), n)
 
 
-PREFIX = 36  # rows of A solved first (4 x 9, as independent_rows tries first)
+PREFIX = 8   # rows of A solved first
+SMALL = 36   # up to this many correspondences the rows stay Python ints (numpy's per-call cost would dominate)
 _E = attrgetter("_e")
 
 
 def solve_linear_fast(pairs: list) -> LinearSolution | None:
-    """:func:`solve_linear` for integer points (``Vector`` 3-vectors of at most 62-bit integers, ``max|u| max|u'|
-    < 2^50``), None for anything else (including zero points, which the general path names).
+    """:func:`solve_linear` for integer points (``Vector`` 3-vectors of moderate integers, ``max|u| max|u'| <
+    2^50``), None for anything else (including zero points, which the general path names).
 
-    The points go to ``int64`` exactly (:func:`design_integers.integer_coordinates`) and A is built there.  The
-    null space comes from a few rows: S = the first min(N, 36) rows; while some later row i has ``A_i . f != 0``
-    for a null vector f of A_S (exact limb arithmetic, :func:`design_integers.nonzero_residual_rows`), the first
-    such row joins S (it raises the rank of A_S).  At the end every row of A is annihilated by null(A_S) and
-    null(A) is contained in null(A_S), so null(A) = null(A_S); the basis is read off the rref of A_S, whose row
-    space is A's, hence it is the basis of the general path.  The minor's rows are the first independent rows of
-    A (those of the first 36 rows, then the rows that joined S, each independent of all rows before it), as in
+    The points leave their ``fmpq`` exactly as machine integers (:func:`design_integers.integer_words`) and the
+    rows of A are built from them.  The null space comes from a few rows (:func:`_grow`): S = the first
+    min(N, 8) rows; while some later row i has ``A_i . f != 0`` for a null vector f of A_S (exact: Python ints
+    for N <= 36, ``int64`` limb arithmetic beyond, :func:`design_integers.nonzero_residual_rows`), the first such
+    row joins S (it raises the rank of A_S).  At the end every row of A is annihilated by null(A_S) and null(A)
+    is contained in null(A_S), so null(A) = null(A_S); the basis is read off the rref of A_S, whose row space is
+    A's, hence it is the basis of the general path.  The minor's rows are the first independent rows of A (those
+    of the first 8 rows, then the rows that joined S, each independent of all rows before it), as in
     :func:`independent_rows`; its columns are the pivots of that rref.
     """
     n = len(pairs)
@@ -153,7 +155,7 @@ def solve_linear_fast(pairs: list) -> LinearSolution | None:
         return None
     flat = list(chain.from_iterable(e1))
     flat.extend(chain.from_iterable(e2))
-    if n <= PREFIX:
+    if n <= SMALL:
         return _solve_small(flat, n)
     X = di.integer_coordinates(flat)
     if X is None:
@@ -164,25 +166,17 @@ def solve_linear_fast(pairs: list) -> LinearSolution | None:
     A = di.design_rows(U[0], U[1])
     if A is None:
         return None
-    head = A[:PREFIX].ravel().tolist()
-    extra = []
-    r, cols, basis = rref_null_basis(fmpz_mat(PREFIX, 9, head))
-    while basis:
-        last = extra[-1] if extra else PREFIX - 1
-        if last == n - 1:
-            break
-        bad = di.nonzero_residual_rows(A[last + 1:], [di.integer_vector(v) for v in basis])
+
+    def first_bad(start: int, vectors: list):
+        bad = di.nonzero_residual_rows(A[start:], vectors)
         j = int(np.argmax(bad))
-        if not bad[j]:
-            break
-        extra.append(last + 1 + j)
-        r, cols, basis = rref_null_basis(fmpz_mat(PREFIX + len(extra), 9, head + A[extra].ravel().tolist()))
-    rows = first_independent_rows(head, PREFIX, r - len(extra)) + tuple(extra)
-    return _solution(r, basis, rows, cols, n)
+        return start + j if bad[j] else None
+
+    return _grow(n, lambda idx: A[list(idx)].ravel().tolist(), first_bad)
 
 
 def _solve_small(flat: list, n: int) -> LinearSolution | None:
-    """:func:`solve_linear_fast` for N <= 36 (S is all of A: no residuals to check), in Python ints."""
+    """:func:`solve_linear_fast` for N <= 36, the rows of A in Python ints."""
     words = di.integer_words(flat)
     if words is None:
         return None
@@ -197,8 +191,35 @@ def _solve_small(flat: list, n: int) -> LinearSolution | None:
         if max(abs(a0), abs(a1), abs(a2)) * max(abs(b0), abs(b1), abs(b2)) >= 1 << 50:
             return None
         ents += (b0 * a0, b0 * a1, b0 * a2, b1 * a0, b1 * a1, b1 * a2, b2 * a0, b2 * a1, b2 * a2)
-    r, cols, basis = rref_null_basis(fmpz_mat(n, 9, ents))
-    return _solution(r, basis, first_independent_rows(ents, n, r), cols, n)
+
+    def first_bad(start: int, vectors: list):
+        for i in range(start, n):
+            row = ents[9 * i:9 * i + 9]
+            for f in vectors:
+                if sum(map(mul, row, f)):
+                    return i
+        return None
+
+    return _grow(n, lambda idx: [x for i in idx for x in ents[9 * i:9 * i + 9]], first_bad)
+
+
+def _grow(n: int, row_entries, first_bad) -> LinearSolution:
+    """The row-growing solve of :func:`solve_linear_fast`: ``row_entries(indices)`` gives those rows of A
+    (row-major Python ints), ``first_bad(start, vectors)`` the first row index >= start with a nonzero
+    ``A_i . f`` for an integer f in ``vectors``, or None."""
+    m = min(n, PREFIX)
+    head = row_entries(range(m))
+    extra = []
+    r, cols, basis = rref_null_basis(fmpz_mat(m, 9, head))
+    while basis:
+        start = (extra[-1] if extra else m - 1) + 1
+        j = first_bad(start, [di.integer_vector(v) for v in basis]) if start < n else None
+        if j is None:
+            break
+        extra.append(j)
+        r, cols, basis = rref_null_basis(fmpz_mat(m + len(extra), 9, head + row_entries(extra)))
+    rows = first_independent_rows(head, m, r - len(extra)) + tuple(extra)
+    return _solution(r, basis, rows, cols, n)
 
 
 _ZERO, _ONE = fmpq(0), fmpq(1)
