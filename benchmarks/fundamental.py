@@ -7,6 +7,10 @@
    sympy Rationals, building the rows included, as exactchiral's is timed from its exact vectors; sympy uses
    python-flint for its domain matrices when it is installed, as here).  Both answers are checked: the
    null space is one-dimensional and spanned by the F of the cameras (5.19).  Target: exactchiral >= 50x faster.
+   solve_linear takes its fast path here (integer points: the null space of the first rows, certified on all N
+   rows in exact int64 limb arithmetic); at 10^4 its time is mostly python-flint reading the 6N ``fmpq``
+   coordinates (about 0.1-0.15 us each on an idle core), which bounds the ratio near 50.  The load average is
+   printed before and after: on a shared machine both sides slow down, not always equally.
 2. **Float normalised 8-point on 10^4 noisy correspondences** (the statue analogue's geometry, 10^4 random scene
    points, Gaussian noise 0.5 px): :func:`exactchiral.floating.eight_point.eight_point` (isotropic) against
    ``cv2.findFundamentalMat(..., cv2.FM_8POINT)``, best of ``--repeat`` runs each; the two estimates agree (the
@@ -138,8 +142,10 @@ def main(argv=None) -> int:
     ap.add_argument("--float-n", type=int, default=10000)
     args = ap.parse_args(argv)
     solve_linear(exact_instance(8, 0)[1])  # warm-up imports
+    print("load average (1, 5, 15 min): %.2f %.2f %.2f" % os.getloadavg())
     bench_exact(args.sizes, args.sympy_cap, args.repeat)
     bench_float(args.float_n, args.repeat)
+    print("load average (1, 5, 15 min): %.2f %.2f %.2f" % os.getloadavg())
     return 0
 
 

@@ -122,7 +122,12 @@ def solve_linear_general(pairs) -> LinearSolution:
 
 
 def _solution(r: int, basis, rows, cols, n: int) -> LinearSolution:
-    mats = tuple(Matrix._wrap(fmpq_mat(3, 3, list(normalised_first_nonzero(v)))) for v in basis)
+    mats = []
+    for v in basis:
+        e = v._e if isinstance(v, Vector) else tuple(v)
+        s = next(x for x in e if x != 0)
+        mats.append(Matrix._wrap(fmpq_mat(3, 3, [x / s for x in e])))  # normalised_first_nonzero, as a 3x3
+    mats = tuple(mats)
     return LinearSolution(r, mats, tuple(rows), tuple(cols), n)
 
 
@@ -227,9 +232,19 @@ _ZERO, _ONE = fmpq(0), fmpq(1)
 
 def rref_null_basis(Z: fmpz_mat) -> tuple:
     """``(rank, pivot columns, null basis)`` of an integer matrix from flint's fraction-free rref ``R / den``; the
-    basis is the one :meth:`Matrix.nullspace` reads off the rref over Q (entry 1 at each free column)."""
-    R, den, r = Z.rref()
+    basis is the one :meth:`Matrix.nullspace` reads off the rref over Q (entry 1 at each free column), each vector
+    up to a nonzero factor."""
     m = Z.ncols()
+    if Z.nrows() >= m - 1:
+        X, nullity = Z.nullspace()
+        if nullity == 1:
+            # rank m - 1: the rref's null vector has its 1 at the one free column k and zeros after it, so k is
+            # the last nonzero entry of any null vector f, the basis is f / f_k (returned as the integer f: the
+            # callers scale each basis vector anyway) and the pivots are the other columns
+            f = [X[i, 0] for i in range(m)]
+            k = max(i for i in range(m) if f[i] != 0)
+            return m - 1, tuple(i for i in range(m) if i != k), [Vector._raw(tuple(map(fmpq, f)))]
+    R, den, r = Z.rref()
     pivots = []
     j = 0
     for i in range(r):
