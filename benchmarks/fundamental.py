@@ -8,9 +8,10 @@
    python-flint for its domain matrices when it is installed, as here).  Both answers are checked: the
    null space is one-dimensional and spanned by the F of the cameras (5.19).  Target: exactchiral >= 50x faster.
    solve_linear takes its fast path here (integer points: the null space of the first rows, certified on all N
-   rows in exact int64 limb arithmetic); at 10^4 its time is mostly python-flint reading the 6N ``fmpq``
-   coordinates (about 0.1-0.15 us each on an idle core), which bounds the ratio near 50.  The load average is
-   printed before and after: on a shared machine both sides slow down, not always equally.
+   rows in exact int64 limb arithmetic); at 10^4 about two thirds of its time is python-flint reading the 6N
+   ``fmpq`` coordinates into C (0.1-0.15 us each on an idle core, 8 ms of the 6 * 10^4: by itself a ceiling of
+   about 70x against sympy's 0.56 s there).  The load average is printed before and after: on a shared machine
+   both sides slow down, not always equally.
 2. **Float normalised 8-point on 10^4 noisy correspondences** (the statue analogue's geometry, 10^4 random scene
    points, Gaussian noise 0.5 px): :func:`exactchiral.floating.eight_point.eight_point` (isotropic) against
    ``cv2.findFundamentalMat(..., cv2.FM_8POINT)``, best of ``--repeat`` runs each; the two estimates agree (the
