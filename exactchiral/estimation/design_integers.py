@@ -4,9 +4,10 @@
 Two exact tools, both free of floats:
 
 * :func:`integer_coordinates` -- a list of rationals as an ``int64`` array when every one of them is an integer of
-  moderate size (below 2^63, every chunk's sum of squares below 2^126), else None.  The values enter flint in chunks as one ``fmpq_mat`` each (one C loop), whose
-  common denominator proves that they are integers and whose ``Z^T Z`` bounds them; they leave it 48 at a time as
-  one bit-packed integer read as little-endian 64-bit words (:func:`integer_words`).  This costs a small constant
+  moderate size (below 2^63, every chunk's sum of squares below 2^126), else None.  The values enter flint in
+  chunks as one ``fmpq_mat`` each (one C loop), whose common denominator proves that they are integers and whose
+  ``Z^T Z`` bounds them; they leave it 48 at a time as one bit-packed integer read as little-endian 64-bit words
+  (:func:`integer_words`).  This costs a small constant
   per value where ``int()`` of each ``fmpq`` costs several times more.
 * :func:`nonzero_residual_rows` -- which rows of an integer matrix A (N x 9, ``int64``) have ``A_i . f != 0`` for
   some integer vector f of any size: f is cut into signed b-bit limbs ``f = sum_t f_t 2^(b t)``, the products
@@ -40,8 +41,8 @@ def integer_words(values: list) -> bytes | None:
     reaches 2^126 (which every chunk of values below 2^56 passes; the fast path needs far smaller ones).
 
     Each chunk of values is an R x 48 ``fmpq_mat`` (entered in C); ``numer_denom()`` gives its integer matrix Z
-    and the common denominator (1 iff every value is an integer); the trace of ``Z^T Z`` or ``Z Z^T`` (the sum of the squares,
-    < 2^126) bounds every value by 2^63; ``Z (1, 2^64, ..., 2^(64*47))^T`` packs each row into one integer, and that
+    and the common denominator (1 iff every value is an integer); the trace of ``Z^T Z`` or ``Z Z^T`` (the sum of
+    the squares, < 2^126) bounds every value by 2^63; ``Z (1, 2^64, ..., 2^(64*47))^T`` packs each row into one integer, and that
     integer plus ``sum_j 2^63 2^(64 j)`` has the base-2^64 digits ``c_j + 2^63`` (each in [0, 2^64): the digits of a
     base-2^64 expansion are unique)."""
     out = []
