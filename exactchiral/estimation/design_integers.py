@@ -42,9 +42,9 @@ def integer_words(values: list) -> bytes | None:
 
     Each chunk of values is an R x 48 ``fmpq_mat`` (entered in C); ``numer_denom()`` gives its integer matrix Z
     and the common denominator (1 iff every value is an integer); the trace of ``Z^T Z`` or ``Z Z^T`` (the sum of
-    the squares, < 2^126) bounds every value by 2^63; ``Z (1, 2^64, ..., 2^(64*47))^T`` packs each row into one integer, and that
-    integer plus ``sum_j 2^63 2^(64 j)`` has the base-2^64 digits ``c_j + 2^63`` (each in [0, 2^64): the digits of a
-    base-2^64 expansion are unique)."""
+    the squares, < 2^126) bounds every value by 2^63; ``Z (1, 2^64, ..., 2^(64*47))^T`` packs each row into one
+    integer, and that integer plus ``sum_j 2^63 2^(64 j)`` has the base-2^64 digits ``c_j + 2^63`` (each in
+    [0, 2^64): the digits of a base-2^64 expansion are unique)."""
     out = []
     for s in range(0, len(values), CHUNK):
         chunk = values[s:s + CHUNK]
