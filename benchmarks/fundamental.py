@@ -1,17 +1,25 @@
 """Benchmark (issue 23): the fundamental matrix, exact and float.
 
 1. **Exact F from N exact correspondences** (N = 8, 100, 10^4; random integer cameras and world points, the exact
-   images): exactchiral's :func:`exactchiral.estimation.linear_fundamental.solve_linear` (rank, null space and rank
-   certificate of the 8-point equation matrix, over Q) against sympy (``Matrix.nullspace`` of the same N x 9
-   rational matrix, in a subprocess with a time cap as in ``benchmarks/lp.py``; timed from the correspondences as
-   sympy Rationals, building the rows included, as exactchiral's is timed from its exact vectors; sympy uses
-   python-flint for its domain matrices when it is installed, as here).  Both answers are checked: the
-   null space is one-dimensional and spanned by the F of the cameras (5.19).  Target: exactchiral >= 50x faster.
-   solve_linear takes its fast path here (integer points: the null space of the first rows, certified on all N
-   rows in exact int64 limb arithmetic); at 10^4 about two thirds of its time is python-flint reading the 6N
-   ``fmpq`` coordinates into C (0.1-0.15 us each on an idle core, 8 ms of the 6 * 10^4: by itself a ceiling of
-   about 70x against sympy's 0.56 s there).  The load average is printed before and after: on a shared machine
-   both sides slow down, not always equally.
+   images), in two input forms, each side timed as the best of ``--repeat`` warm runs (sympy in a subprocess with
+   a time cap as in ``benchmarks/lp.py``; sympy uses python-flint for its domain matrices when it is installed, as
+   here, and its own arithmetic under ``SYMPY_GROUND_TYPES=python``).  Both answers are checked: the null space is
+   one-dimensional and spanned by the F of the cameras (5.19).  Target: exactchiral >= 50x faster.
+
+   a. *From exact rationals*: :func:`exactchiral.estimation.linear_fundamental.solve_linear` on ``Vector`` pairs
+      (rank, null space and rank certificate of the 8-point equation matrix over Q) against sympy's
+      ``Matrix(rows).nullspace()`` timed from the correspondences as sympy Rationals, building the rows included.
+      solve_linear takes its fast path here (integer points: the null space of the first rows, certified on all N
+      rows in exact int64 limb arithmetic); at 10^4 about two thirds of its time is python-flint reading the 6N
+      ``fmpq`` coordinates into C (0.1-0.15 us each on an idle core): by itself a ceiling of about 70x there.
+   b. *From integer points* (what a structure-from-motion user has: integer pixel coordinates in arrays):
+      :func:`~exactchiral.estimation.linear_fundamental.solve_linear_arrays` on two N x 3 ``int64`` arrays against
+      sympy from the same integers as Python lists (``tolist()`` of the arrays, outside its timer), building the
+      rows included.
+
+   At N = 8 both forms are bound by fixed costs on our side: python-flint's 8 x 9 ``fmpz_mat`` construction and
+   ``nullspace`` (about 20 us each here) and the 3 x 3 ``fmpq_mat`` result; sympy's warm solve is under 1 ms.
+   The load average is printed before and after: on a shared machine both sides slow down, not always equally.
 2. **Float normalised 8-point on 10^4 noisy correspondences** (the statue analogue's geometry, 10^4 random scene
    points, Gaussian noise 0.5 px): :func:`exactchiral.floating.eight_point.eight_point` (isotropic) against
    ``cv2.findFundamentalMat(..., cv2.FM_8POINT)``, best of ``--repeat`` runs each; the two estimates agree (the
@@ -24,6 +32,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import random
 import subprocess
@@ -36,7 +45,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
 import numpy as np  # noqa: E402
 
 from exactchiral.estimation import eight_point_scenes as es  # noqa: E402
-from exactchiral.estimation.linear_fundamental import solve_linear  # noqa: E402
+from exactchiral.estimation.linear_fundamental import solve_linear, solve_linear_arrays  # noqa: E402
 from exactchiral.floating import eight_point as ep  # noqa: E402
 from exactchiral.numbers import projectively_equal  # noqa: E402
 from exactchiral.optional import optional_module  # noqa: E402
@@ -54,24 +63,37 @@ def exact_instance(n: int, seed: int):
 SYMPY_CODE = r"""
 import json, sys, time
 import sympy as sp
-pairs = [[[sp.Rational(x) for x in u] for u in p] for p in json.load(open(sys.argv[1]))]
-t0 = time.perf_counter()   # from the correspondences as sympy Rationals, as ours starts from exact Vectors
-rows = [[b[r] * a[c] for r in range(3) for c in range(3)] for a, b in pairs]
-ns = sp.Matrix(rows).nullspace()
-print(json.dumps({"time": time.perf_counter() - t0, "null": [[str(x) for x in v] for v in ns]}))
+data, form, reps, cap = json.load(open(sys.argv[1])), sys.argv[2], int(sys.argv[3]), float(sys.argv[4])
+best, spent = None, 0.0
+for _ in range(reps):    # best of reps warm runs, as exactchiral's side is timed; stop early near the cap
+    if form == "rational":
+        pairs = [[[sp.Rational(x) for x in u] for u in p] for p in data]
+        t0 = time.perf_counter()   # from the correspondences as sympy Rationals, as ours starts from exact Vectors
+        rows = [[b[r] * a[c] for r in range(3) for c in range(3)] for a, b in pairs]
+    else:
+        U1, U2 = data       # integer points: Python ints, as ours starts from the same integers in numpy arrays
+        t0 = time.perf_counter()
+        rows = [[b[r] * a[c] for r in range(3) for c in range(3)] for a, b in zip(U1, U2)]
+    ns = sp.Matrix(rows).nullspace()
+    t = time.perf_counter() - t0
+    best = t if best is None else min(best, t)
+    spent += t
+    if spent * (1 + 1 / len(data)) > cap / 2:
+        break
+print(json.dumps({"time": best, "null": [[str(x) for x in v] for v in ns]}))
 """
 
 
-def run_sympy(pairs, cap: float, ground_types: str):
+def run_sympy(data, form: str, cap: float, ground_types: str, repeat: int):
     """sympy in a subprocess (``SYMPY_GROUND_TYPES=ground_types``: "flint" uses python-flint underneath, "python"
-    is sympy's own arithmetic); None on timeout."""
-    data = [[[str(x) for x in u], [str(x) for x in v]] for u, v in pairs]
+    is sympy's own arithmetic), the best of ``repeat`` warm runs on ``data`` (``form`` "rational": the pairs as
+    strings of rationals; "integer": the two lists of integer points); None on timeout."""
     with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as f:
         json.dump(data, f)
     env = dict(os.environ, SYMPY_GROUND_TYPES=ground_types)
     try:
-        p = subprocess.run([sys.executable, "-c", SYMPY_CODE, f.name], capture_output=True, text=True, timeout=cap,
-                           env=env)
+        p = subprocess.run([sys.executable, "-c", SYMPY_CODE, f.name, form, str(repeat), str(cap)],
+                           capture_output=True, text=True, timeout=cap, env=env)
         return json.loads(p.stdout.strip().splitlines()[-1])
     except subprocess.TimeoutExpired:
         return None
@@ -79,28 +101,49 @@ def run_sympy(pairs, cap: float, ground_types: str):
         os.unlink(f.name)
 
 
+def integer_arrays(pairs):
+    """The correspondences as two N x 3 ``int64`` arrays (each point scaled by the lcm of its denominators: the
+    same projective point, the same equation u'^T F u = 0)."""
+    def ints(v):
+        d = math.lcm(*(int(x.q) for x in v))
+        return [int(x.p) * (d // int(x.q)) for x in v]
+    return np.array([ints(u) for u, _ in pairs], dtype=np.int64), np.array([ints(v) for _, v in pairs], dtype=np.int64)
+
+
 def bench_exact(sizes, cap: float, repeat: int) -> None:
-    print("1. exact F from N exact correspondences: exactchiral solve_linear vs sympy Matrix.nullspace "
-          f"(cap {cap:g} s)")
-    print(f"{'N':>7} {'exactchiral s':>14} {'sympy(flint) s':>15} {'ratio':>7} {'sympy(python) s':>16} {'ratio':>7}"
-          "  checks")
-    for n in sizes:
-        cams, pairs = exact_instance(n, seed=n)
-        F = fundamental_matrix(*cams)
-        te = min(_timed(lambda: solve_linear(pairs)) for _ in range(repeat))
-        sol = solve_linear(pairs)
-        ours_ok = sol.rank == 8 and projectively_equal(list(sol.basis[0].flint.entries()), list(F.flint.entries()))
-        cells, notes = [], [f"ours rank 8 and = F(5.19): {ours_ok}"]
-        for gt in ("flint", "python"):
-            sy = run_sympy(pairs, cap, gt)
-            if sy is None:
-                cells.append(f"{'>' + format(cap, 'g'):>15} {'>' + format(cap / te, '.0f'):>7}")
-                notes.append(f"sympy({gt}) timed out")
-                continue
-            ok = len(sy["null"]) == 1 and projectively_equal(sy["null"][0], list(F.flint.entries()))
-            cells.append(f"{sy['time']:>15.3f} {sy['time'] / te:>7.0f}")
-            notes.append(f"sympy({gt}) null space = F: {ok}")
-        print(f"{n:>7} {te:>14.4f} {cells[0]} {cells[1]:>24}  " + "; ".join(notes), flush=True)
+    print("1. exact F from N exact correspondences: exactchiral vs sympy Matrix.nullspace, best of "
+          f"{repeat} warm runs each (cap {cap:g} s)")
+    for form, title in (("rational", "a. from exact rationals: solve_linear(Vector pairs) vs sympy from Rationals"),
+                        ("integer", "b. from integer points: solve_linear_arrays(N x 3 int64 arrays) vs sympy "
+                                    "from the same Python ints")):
+        print(f"   {title}")
+        print(f"{'N':>7} {'exactchiral s':>14} {'sympy(flint) s':>15} {'ratio':>7} {'sympy(python) s':>16} "
+              f"{'ratio':>7}  checks")
+        for n in sizes:
+            cams, pairs = exact_instance(n, seed=n)
+            F = fundamental_matrix(*cams)
+            if form == "rational":
+                solve = lambda: solve_linear(pairs)  # noqa: E731
+                data = [[[str(x) for x in u], [str(x) for x in v]] for u, v in pairs]
+            else:
+                U1, U2 = integer_arrays(pairs)
+                solve = lambda: solve_linear_arrays(U1, U2)  # noqa: E731
+                data = [U1.tolist(), U2.tolist()]
+            te = min(_timed(solve) for _ in range(repeat))
+            sol = solve()
+            ours_ok = sol.rank == 8 and projectively_equal(list(sol.basis[0].flint.entries()),
+                                                           list(F.flint.entries()))
+            cells, notes = [], [f"ours rank 8 and = F(5.19): {ours_ok}"]
+            for gt in ("flint", "python"):
+                sy = run_sympy(data, form, cap, gt, repeat)
+                if sy is None:
+                    cells.append(f"{'>' + format(cap, 'g'):>15} {'>' + format(cap / te, '.0f'):>7}")
+                    notes.append(f"sympy({gt}) timed out")
+                    continue
+                ok = len(sy["null"]) == 1 and projectively_equal(sy["null"][0], list(F.flint.entries()))
+                cells.append(f"{sy['time']:>15.4f} {sy['time'] / te:>7.0f}")
+                notes.append(f"sympy({gt}) null space = F: {ok}")
+            print(f"{n:>7} {te:>14.5f} {cells[0]} {cells[1]:>24}  " + "; ".join(notes), flush=True)
 
 
 def _timed(fn) -> float:

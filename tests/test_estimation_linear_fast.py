@@ -12,7 +12,8 @@ from flint import fmpq, fmpz_mat
 from exactchiral.errors import InputError
 from exactchiral.estimation import design_integers as di
 from exactchiral.estimation.linear_fundamental import (PREFIX, SMALL, first_independent_rows, solve_linear,
-                                                       solve_linear_fast, solve_linear_general)
+                                                       solve_linear_arrays, solve_linear_fast,
+                                                       solve_linear_general)
 from exactchiral.numbers import Matrix, Vector
 from exactchiral.tensors import epipole
 from exactchiral.tensors.instances import generic_cameras, world_point
@@ -179,3 +180,61 @@ def test_nonzero_residual_rows_rejects_wrong_null_vectors():
 def test_first_independent_rows_is_the_greedy_choice():
     ents = [1, 0, 0, 0, 0, 0, 0, 0, 0] * 2 + [0, 1, 0, 0, 0, 0, 0, 0, 0] + [1, 1, 0, 0, 0, 0, 0, 0, 0]
     assert first_independent_rows(ents, 4, 2) == (0, 2)
+
+
+def arrays(pairs, dtype=np.int64):
+    return (np.array([[int(x) for x in u] for u, _ in pairs], dtype=dtype),
+            np.array([[int(x) for x in v] for _, v in pairs], dtype=dtype))
+
+
+def test_integer_arrays_give_the_vectors_solution():
+    """solve_linear_arrays on the integer arrays of the same points: the same solution as solve_linear (general
+    path as the reference) on generic, noisy (rank 9), coplanar (rank 6), baseline and repeated inputs, both below
+    and above SMALL, and for unsigned and narrower integer dtypes."""
+    cases = [scene(n, n)[1] for n in (PREFIX, 20, SMALL, SMALL + 1, 300)]
+    _, noisy = scene(4, 60)
+    noisy[50] = (noisy[50][0], noisy[50][1] + Vector([1, 0, 0]))
+    (A, B), base = scene(7, 50)
+    e, e2 = epipole(image=A, of=B), epipole(image=B, of=A)
+    cases += [noisy, scene(5, 80, planar=True)[1], [base[0]] * 40 + [(e, e2)] * 3 + base[1:12]]
+    assert all(x.q == 1 for pairs in cases for u, v in pairs for x in (*u, *v))
+    for pairs in cases:
+        sol = solve_linear_arrays(*arrays(pairs))
+        assert sol == solve_linear_general(pairs)
+        check_certificate(pairs, sol)
+    assert solve_linear_arrays(*arrays(noisy)).rank == 9
+    positive = [(Vector([k + 1, 2 * k + 3, 1]), Vector([k * k + 1, k + 5, 1])) for k in range(40)]
+    for dt in (np.uint16, np.int32, np.uint64):
+        assert solve_linear_arrays(*arrays(positive, dt)) == solve_linear_general(positive)
+
+
+def test_integer_arrays_outside_the_int64_path_still_answer():
+    """Large points (max|u| max|u'| >= 2^50) and zero points leave the int64 path; the general path answers
+    (and names the zero point)."""
+    _, pairs = scene(9, 60)
+    U1, U2 = arrays(pairs)
+    big = U1 * (1 << 30)
+    assert solve_linear_arrays(big, U2) == solve_linear_general([(u * (1 << 30), v) for u, v in pairs])
+    extreme = U1.copy()
+    extreme[3] = [np.iinfo(np.int64).min, 1, 1]
+    ref = [(Vector([int(x) for x in a]), v) for a, (_, v) in zip(extreme.tolist(), pairs)]
+    assert solve_linear_arrays(extreme, U2) == solve_linear_general(ref)
+    for n in (10, 60):
+        Z = U1[:n].copy()
+        Z[n - 2] = 0
+        with pytest.raises(InputError, match="zero vector"):
+            solve_linear_arrays(Z, U2[:n])
+
+
+@pytest.mark.parametrize("u1, u2, match", [
+    (np.zeros((5, 3)), np.zeros((5, 3), dtype=int), "u1 must be an integer numpy array"),
+    ([[1, 2, 3]] * 8, np.ones((8, 3), dtype=int), "u1 must be an integer numpy array"),
+    (np.ones((8, 3), dtype=int), np.ones((8, 2), dtype=int), r"u2 must have shape \(N, 3\)"),
+    (np.ones((0, 3), dtype=int), np.ones((0, 3), dtype=int), "N >= 1"),
+    (np.ones((8, 3), dtype=int), np.ones((9, 3), dtype=int), "u1 has 8 points and u2 has 9"),
+    (np.full((8, 3), 1 << 63, dtype=np.uint64), np.ones((8, 3), dtype=int), "2\\^63 or more"),
+    (np.ones((8, 3), dtype=object), np.ones((8, 3), dtype=int), "u1 must be an integer numpy array"),
+])
+def test_integer_arrays_bad_input_is_named(u1, u2, match):
+    with pytest.raises(InputError, match=match):
+        solve_linear_arrays(u1, u2)

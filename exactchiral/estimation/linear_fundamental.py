@@ -34,7 +34,8 @@ from ..geometry import as_point
 from ..numbers import Matrix, Vector, as_vector, projectively_equal
 from . import design_integers as di
 
-__all__ = ["LinearSolution", "integer_rows", "solve_linear", "solve_linear_fast", "solve_linear_general",
+__all__ = ["LinearSolution", "integer_rows", "solve_linear", "solve_linear_arrays", "solve_linear_fast",
+           "solve_linear_general",
            "independent_rows", "Degeneracy", "degeneracy", "homography_relating", "normalised_first_nonzero"]
 
 
@@ -169,8 +170,46 @@ def solve_linear_fast(pairs: list) -> LinearSolution | None:
     if not U.any(axis=2).all():
         return None
     A = di.design_rows(U[0], U[1])
-    if A is None:
-        return None
+    return None if A is None else _solve_design(A, n)
+
+
+def solve_linear_arrays(u1, u2) -> LinearSolution:
+    """:func:`solve_linear` for integer image points given as two N x 3 integer numpy arrays (row i: u_i and u'_i,
+    e.g. integer pixel coordinates with w = 1): the same :class:`LinearSolution` as ``solve_linear`` on the
+    ``Vector`` pairs of the same rows, without turning N x 6 numbers into ``fmpq`` and back.  Points too large for
+    the ``int64`` path (``max|u| max|u'| >= 2^50``) and zero points go through the general path, which names the
+    zero point; anything that is not two N x 3 integer arrays is an :class:`~exactchiral.errors.InputError`."""
+    U1, U2 = _integer_array(u1, "u1"), _integer_array(u2, "u2")
+    if U1.shape != U2.shape:
+        raise InputError(f"solve_linear_arrays: u1 has {len(U1)} points and u2 has {len(U2)}")
+    n = len(U1)
+    if n <= SMALL:
+        flat = U1.ravel().tolist() + U2.ravel().tolist()
+        sol = _solve_small_ints(flat, n)
+    else:
+        small = max(int(U1.max()), -int(U1.min())) * max(int(U2.max()), -int(U2.min())) < 1 << 50
+        nonzero = U1.any(axis=1).all() and U2.any(axis=1).all()
+        sol = _solve_design(di.design_rows(U1, U2), n) if small and nonzero else None
+    if sol is not None:
+        return sol
+    return solve_linear_general([(Vector(a), Vector(b)) for a, b in zip(U1.tolist(), U2.tolist())])
+
+
+def _integer_array(u, what: str) -> np.ndarray:
+    """u as an N x 3 ``int64`` array (N >= 1), exactly, or an InputError naming ``what``."""
+    if not isinstance(u, np.ndarray) or u.dtype.kind not in "iu":
+        kind = u.dtype if isinstance(u, np.ndarray) else type(u).__name__
+        raise InputError(f"solve_linear_arrays: {what} must be an integer numpy array (N x 3), not {kind}: "
+                         "rational points go through solve_linear")
+    if u.ndim != 2 or u.shape[1] != 3 or not len(u):
+        raise InputError(f"solve_linear_arrays: {what} must have shape (N, 3) with N >= 1, not {u.shape}")
+    if u.dtype.kind == "u" and u.itemsize == 8 and int(u.max()) >= 1 << 63:
+        raise InputError(f"solve_linear_arrays: {what} has entries of 2^63 or more")
+    return u.astype(np.int64, copy=False)
+
+
+def _solve_design(A: np.ndarray, n: int) -> LinearSolution:
+    """The row-growing solve (:func:`_grow`) on the ``int64`` design matrix A (N x 9, ``max|A| < 2^50``)."""
 
     def first_bad(start: int, vectors: list):
         bad = di.nonzero_residual_rows(A[start:], vectors)
@@ -183,9 +222,11 @@ def solve_linear_fast(pairs: list) -> LinearSolution | None:
 def _solve_small(flat: list, n: int) -> LinearSolution | None:
     """:func:`solve_linear_fast` for N <= 36, the rows of A in Python ints."""
     words = di.integer_words(flat)
-    if words is None:
-        return None
-    c = di.words_to_ints(words)
+    return None if words is None else _solve_small_ints(di.words_to_ints(words), n)
+
+
+def _solve_small_ints(c: list, n: int) -> LinearSolution | None:
+    """:func:`_solve_small` on the Python ints ``c`` (the 3N coordinates of the u_i, then those of the u'_i)."""
     h = 3 * n
     ents = []
     for i in range(0, h, 3):
