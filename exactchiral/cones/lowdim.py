@@ -53,9 +53,10 @@ basis, used only if it is exactly nonsingular and dual feasible.
 from __future__ import annotations
 
 from itertools import chain
+from operator import mul
 
 import numpy as np
-from flint import fmpq, fmpq_mat, fmpz
+from flint import fmpq, fmpq_mat, fmpz, fmpz_mat
 
 from ._linalg import ONE, ZERO
 
@@ -412,12 +413,17 @@ class _DualSimplex:
     ``idx`` of ``R``), from a dual feasible basis, keeping the primal vertex ``x = A_B^(-1) b_B``.
 
     One pivot: a row ``j`` of ``W`` that ``x`` violates enters (``a_j x > b_j``, checked exactly); ``A_B^T u = a_j``
-    and the ratio test ``min { y_q / u_q : u_q > 0 }`` are exact (flint).  No ``u_q > 0``: ``y_j = 1, y_B = -u`` is
-    a Farkas vector (``A^T y = a_j - A_B^T u = 0`` and ``b^T y = b_j - b_B^T u = b_j - a_j x < 0``).  The entering
+    and the ratio test ``min { y_q / u_q : u_q > 0 }`` are exact.  No ``u_q > 0``: ``y_j = 1, y_B = -u`` is a
+    Farkas vector (``A^T y = a_j - A_B^T u = 0`` and ``b^T y = b_j - b_B^T u = b_j - a_j x < 0``).  The entering
     row is the one with the largest float residual per unit row norm, confirmed exactly; when the float shows no
     violated row, or its choice is not exactly violated, :func:`exact_signs` finds the exactly violated rows of
     ``W`` (none: ``x`` is optimal on ``W``, and its dual ``y_B`` certifies it).  So floats only choose among
     pivots; the decisions are exact.
+
+    **The basis, fraction-free** (:class:`_Adjugate`).  ``A_B`` is an integer matrix (rows of ``M``); the simplex
+    keeps ``det = det A_B`` and the adjugate ``adj = det A_B^(-1)`` in Python integers, so that ``x = adj b_B / det``
+    and ``u = adj^T a_j / det``, and a pivot updates both by integer products and exact divisions; rationals are
+    formed only for the values the simplex hands on (``x``, ``y_B``, the ratio).
 
     **Anti-cycling: the lexicographic rule** (Dantzig, Orden and Wolfe 1955).  ``c`` is perturbed to
     ``c(eps) = c + P (eps, eps^2, ..., eps^n)`` with ``P = A_B0^T`` for the first basis ``B0``, so that the basic
@@ -426,22 +432,24 @@ class _DualSimplex:
     (``G`` is nonsingular, so the minimum is unique).  The perturbed problem is then non-degenerate: every pivot
     decreases ``b^T y(eps)`` lexicographically, no basis repeats, and the simplex ends, whatever row enters.
     Adding rows to ``W`` leaves ``y_B(eps)`` unchanged, so a basis stays lexicographically feasible from one round
-    of constraint sampling to the next (``P`` is kept).
+    of constraint sampling to the next (``P`` is kept).  ``P`` is stored as the rows of ``A_B0`` (Python integers:
+    row ``k`` is column ``k`` of ``P``), and ``G_qk = adj_q . P_k / det`` is formed only for the tied ``q``, one
+    column ``k`` at a time.
     """
 
-    def __init__(self, R: IntegerRows, idx: np.ndarray, c: list, stats: dict, P: fmpq_mat):
+    def __init__(self, R: IntegerRows, idx: np.ndarray, c: list, stats: dict, P: list | None):
         self.R, self.idx, self.c, self.stats, self.P = R, idx, c, stats, P
         AnT, bn = R.normalized
         if len(idx) == R.m:  # every row: no copies
             self.MW, self.AnT, self.bn = R.M, AnT, bn
         else:
             self.MW, self.AnT, self.bn = R.M[idx], AnT[:, idx], bn[idx]
-        self.cvec = fmpq_mat(R.n, 1, c)
 
-    def _entering(self, x: list):
-        """A row of ``W`` that the vertex ``x`` (``fmpq``) violates exactly (global index), or ``None`` when there
-        is none."""
+    def _entering(self, x: list, z: tuple):
+        """A row of ``W`` that the vertex ``x`` (``fmpq``; ``z = (xnum, det)`` with ``x = xnum / det``) violates
+        exactly (global index), or ``None`` when there is none."""
         R, n = self.R, self.R.n
+        xnum, det = z
         xf = _float_point(x)
         score = None
         if xf is not None:
@@ -451,7 +459,8 @@ class _DualSimplex:
             if score[k] > FLOAT_VIOLATION * (1.0 + float(np.abs(xf).max())):
                 j = int(self.idx[k])
                 row = R.row(j)
-                if sum(a * v for a, v in zip(row, x)) + row[n] > 0:  # exactly violated
+                e = sum(map(mul, row, xnum)) + row[n] * det  # det (a_j x - b_j)
+                if e > 0 if det > 0 else e < 0:  # exactly violated
                     return j
                 _count(self.stats, "float_false_alarms")  # the float's choice is not violated: decide exactly
         _count(self.stats, "exact_pricing")
@@ -464,26 +473,43 @@ class _DualSimplex:
             return int(self.idx[viol[int(np.argmax(score[viol]))]])
         return int(self.idx[viol[0]])
 
-    def _leaving(self, ABT: fmpq_mat, yB: list, u: list):
-        """The lexicographic ratio test: the position ``q`` leaving the basis and the step ``y_q / u_q``."""
-        ratio, tied = None, []
-        for q, uq in enumerate(u):
-            if uq > 0:
-                r = yB[q] / uq
-                if ratio is None or r < ratio:
-                    ratio, tied = r, [q]
-                elif r == ratio:
-                    tied.append(q)
+    def _leaving(self, B: "_Adjugate", yB: list, unum: list):
+        """The lexicographic ratio test for ``u = unum / det``: the position ``q`` leaving the basis and the step
+        ``y_q / u_q`` (``(None, None)`` when no ``u_q > 0``).
+
+        ``y_B >= 0`` (dual feasibility), so every ratio is ``>= 0`` and the positions with ``y_q = 0`` tie at the
+        minimum when there are any (no division needed).  Among the ``u_q > 0`` the denominators ``unum_q`` share
+        the sign of ``det``, so ``a/unum_q < a'/unum_q'`` iff ``a unum_q' < a' unum_q``: the lexicographic
+        comparison of ``G_qk / u_q = (adj_q . P_k) / unum_q`` is done in integers."""
+        det = B.det
+        cand = [q for q, uq in enumerate(unum) if (uq > 0 if det > 0 else uq < 0)]
+        if not cand:
+            return None, None
+        tied = [q for q in cand if yB[q] == 0]
+        if tied:
+            ratio = ZERO
+        else:  # y_q / u_q = y_q |det| / |unum_q|: the minimum of y_q / |unum_q|, times |det|
+            t = [yB[q] / abs(unum[q]) for q in cand]
+            best = min(t)
+            tied = [q for q, v in zip(cand, t) if v == best]
+            ratio = best * abs(det)
         if len(tied) > 1:
             _count(self.stats, "lex_ties")
-            G = ABT.solve(self.P)
-            for k in range(len(u)):
-                vals = [G[q, k] / u[q] for q in tied]
-                best = min(vals)
-                tied = [q for q, v in zip(tied, vals) if v == best]
+            cols = B.cols
+            for Pk in self.P:  # column k of G = A_B^-T P, over u: G_qk / u_q = (adj_q . P_k) / unum_q
+                ba = bu = None
+                keep = []
+                for q in tied:
+                    a, uq = sum(map(mul, cols[q], Pk)), unum[q]
+                    s = 1 if ba is None else a * bu - ba * uq  # the sign of a / uq - ba / bu (uq bu > 0)
+                    if s < 0 or ba is None:
+                        ba, bu, keep = a, uq, [q]
+                    elif s == 0:
+                        keep.append(q)
+                tied = keep
                 if len(tied) == 1:
                     break
-        return (tied[0] if tied else None), ratio
+        return tied[0], ratio
 
     def run(self, basis: list):
         """``("optimal", x, {row: y})``, ``("infeasible", {row: y})``, or ``None`` when ``basis`` is not an exactly
@@ -493,52 +519,104 @@ class _DualSimplex:
         basis = list(basis)
         if len(set(basis)) != n:
             return None
-        AB = fmpq_mat(n, n, [v for i in basis for v in R.row(i)[:n]])
-        if AB.det() == 0:
+        B = _Adjugate.of([R.row(i) for i in basis], n)
+        if B is None:
             return None
-        ABT = AB.transpose()
-        yB = ABT.solve(self.cvec).entries()
+        yB = B.solve_transposed(self.c)
         if any(v < 0 for v in yB):
             return None
-        if self.P is None or not _lex_positive(yB, ABT.solve(self.P)):
-            self.P = AB.transpose()  # perturb afresh for this run: G = I, lexicographically positive
+        if self.P is None or not _lex_positive(yB, B.lex_rows(self.P)):
+            self.P = [R.row(i)[:n] for i in basis]  # perturb afresh for this run: P = A_B^T, G = I
         bB = [-R.row(i)[n] for i in basis]
         stats["warm_start"] = True
         while True:
             stats["pivots"] = stats.get("pivots", 0) + 1
-            x = AB.solve(fmpq_mat(n, 1, bB)).entries()
-            j = self._entering(x)
+            z = B.solve(bB)
+            x = [fmpq(v, z[1]) for v in z[0]]
+            j = self._entering(x, z)
             if j is None:
                 stats["basis"] = list(basis)
                 return "optimal", x, dict(zip(basis, yB))
             rj = R.row(j)
-            u = ABT.solve(fmpq_mat(n, 1, rj[:n])).entries()
-            leave, ratio = self._leaving(ABT, yB, u)
+            unum = B.transposed_times(rj)
+            leave, ratio = self._leaving(B, yB, unum)
             if leave is None:
-                y = {basis[q]: -u[q] for q in range(n)}
+                y = {basis[q]: fmpq(-uq, B.det) for q, uq in enumerate(unum)}
                 y[j] = ONE
                 return "infeasible", y
             if ratio == 0:
                 _count(stats, "degenerate")
             else:
-                yB = [v - ratio * w for v, w in zip(yB, u)]
+                step = ratio / B.det  # y_B - ratio u, u = unum / det
+                yB = [v - step * w for v, w in zip(yB, unum)]
             yB[leave] = ratio
             basis[leave] = j
             bB[leave] = -rj[n]
-            for k in range(n):
-                AB[leave, k] = rj[k]
-                ABT[k, leave] = rj[k]
+            B.replace_row(leave, unum)
 
 
-def _lex_positive(yB: list, G: fmpq_mat) -> bool:
-    """Every row ``(y_q, G_q)`` is lexicographically positive."""
-    n = len(yB)
-    for q in range(n):
-        if yB[q] > 0:
+class _Adjugate:
+    """A nonsingular integer ``n x n`` matrix ``A_B`` kept as ``det = det A_B`` and its adjugate
+    ``adj = det A_B^(-1)`` (Python integers; ``cols[q]`` is column ``q`` of ``adj``), so that ``A_B adj = det I``.
+
+    :meth:`replace_row` is the rank-one update of a simplex pivot (row ``l`` of ``A_B`` becomes ``a``), with
+    ``w = adj^T a`` (:meth:`transposed_times`): ``A_B' = A_B (I + A_B^(-1) e_l (a - a_l)^T)``, so
+    ``det' = det (1 + (a - a_l)^T A_B^(-1) e_l) = a^T adj e_l = w_l`` (``a_l^T adj e_l = det``), and by
+    Sherman-Morrison ``adj' = det' A_B'^(-1) = (w_l adj - adj e_l (w - det e_l)^T) / det``: column ``l`` of
+    ``adj`` stays, column ``k != l`` becomes ``(w_l adj_k - w_k adj_l) / det``.  The entries of ``adj'`` are
+    cofactors of the integer matrix ``A_B'``, so the division is exact (Bareiss's argument); ``det' = 0``
+    cannot occur in a pivot (the entering position has ``u_l = w_l / det > 0``)."""
+
+    __slots__ = ("cols", "det", "n")
+
+    def __init__(self, cols: list, det: int, n: int):
+        self.cols, self.det, self.n = cols, det, n
+
+    @classmethod
+    def of(cls, rows: list, n: int):
+        """From the first ``n`` entries of each of ``n`` integer rows; ``None`` when the matrix is singular."""
+        A = fmpz_mat(n, n, [v for r in rows for v in r[:n]])
+        det = int(A.det())
+        if det == 0:
+            return None
+        inv = A.inv().entries()  # row-major A^(-1); adj = det A^(-1) is an integer matrix
+        cols = [[int((inv[i * n + q] * det).p) for i in range(n)] for q in range(n)]
+        return cls(cols, det, n)
+
+    def solve(self, b: list) -> tuple:
+        """``A_B^(-1) b = xnum / det`` for integers ``b``: ``(xnum, det)``."""
+        return [sum(map(mul, r, b)) for r in zip(*self.cols)], self.det
+
+    def transposed_times(self, a: list) -> list:
+        """``adj^T a`` (``det A_B^(-T) a``) for the first ``n`` entries of the integer row ``a``."""
+        return [sum(map(mul, col, a)) for col in self.cols]
+
+    def solve_transposed(self, c: list) -> list:
+        """``A_B^(-T) c`` for rationals ``c`` (``fmpq``)."""
+        return [sum(map(mul, col, c), ZERO) / self.det for col in self.cols]
+
+    def lex_rows(self, P: list) -> list:
+        """``G = A_B^(-T) P`` as rows of ``fmpq`` (``P`` given by its columns ``P_k``, integers)."""
+        return [[fmpq(sum(map(mul, col, Pk)), self.det) for Pk in P] for col in self.cols]
+
+    def replace_row(self, l: int, w: list) -> None:
+        """Row ``l`` of ``A_B`` becomes ``a``, given ``w = adj^T a`` (see the class docstring)."""
+        cols, det, wl = self.cols, self.det, w[l]
+        cl = cols[l]
+        for k, wk in enumerate(w):
+            if k != l:
+                cols[k] = [(wl * a - wk * b) // det for a, b in zip(cols[k], cl)]
+        self.det = wl
+
+
+def _lex_positive(yB: list, G: list) -> bool:
+    """Every row ``(y_q, G_q)`` is lexicographically positive (``G``: a list of rows)."""
+    for yq, Gq in zip(yB, G):
+        if yq > 0:
             continue
-        if yB[q] < 0:
+        if yq < 0:
             return False
-        first = next((G[q, k] for k in range(n) if G[q, k] != 0), ZERO)
+        first = next((v for v in Gq if v != 0), ZERO)
         if first <= 0:
             return False
     return True
