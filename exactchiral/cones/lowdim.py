@@ -52,6 +52,7 @@ basis, used only if it is exactly nonsingular and dual feasible.
 
 from __future__ import annotations
 
+import math
 from itertools import chain
 from operator import mul
 
@@ -189,22 +190,24 @@ def integer_rows(A_ub, b_ub, lo: list, hi: list, n: int):
     b = _as_int_vector(b_ub, m0)
     if b is None:
         return None
-    extra, scales, kinds = [], [], []
+    extra, scales, kinds = [], [], []  # bound row r: (column, sign * q, -sign * p)
     for kind, bounds, sign in (("lo", lo, -1), ("hi", hi, 1)):
         for j in range(n):
             if bounds[j] is not None:
                 q, p = int(bounds[j].q), int(bounds[j].p)
-                extra.append([sign * q if k == j else 0 for k in range(n)] + [-sign * p])
+                if q >= LIMIT or abs(p) >= LIMIT:  # beyond the entry size of M: the general path
+                    return None
+                extra.append((j, sign * q, -sign * p))
                 scales.append(q)
                 kinds.append((kind, j))
     M = np.empty((m0 + len(extra), n + 1), dtype=np.int64)
     M[:m0, :n] = A
     np.negative(b, out=M[:m0, n])
     if extra:
-        try:
-            M[m0:] = np.array(extra, dtype=np.int64)
-        except OverflowError:  # a bound beyond int64 (the size test below catches the rest)
-            return None
+        M[m0:] = 0
+        for r, (j, a, rhs) in enumerate(extra, m0):
+            M[r, j] = a
+            M[r, n] = rhs
     big = max(int(M.max()), -int(M.min())) if M.size else 0
     if big >= LIMIT:
         return None
@@ -233,13 +236,13 @@ def exact_signs(M: np.ndarray, z: list, bits: int | None = None) -> np.ndarray:
     mask = (1 << L) - 1
     top = max((abs(v).bit_length() for v in z), default=0)
     K = max(1, -(-top // L))
+    if K == 1:  # |z_j| < 2^L: z is its own single limb
+        return np.sign(M @ np.array([int(v) for v in z], dtype=np.int64)).astype(np.int8)
     Z = np.zeros((k, K), dtype=np.int64)
     for j, v in enumerate(z):
         s, a = (-1 if v < 0 else 1), abs(int(v))
         for t in range(K):
             Z[j, t] = s * ((a >> (L * t)) & mask)
-    if K == 1:
-        return np.sign(M @ Z[:, 0]).astype(np.int8)
     carry = np.zeros(m, dtype=np.int64)
     nonzero = np.zeros(m, dtype=bool)
     for t in range(K):
@@ -456,7 +459,7 @@ class _DualSimplex:
             score = xf @ self.AnT
             score += self.bn
             k = int(score.argmax())
-            if score[k] > FLOAT_VIOLATION * (1.0 + float(np.abs(xf).max())):
+            if score[k] > FLOAT_VIOLATION * (1.0 + max(map(abs, xf.tolist()))):
                 j = int(self.idx[k])
                 row = R.row(j)
                 e = sum(map(mul, row, xnum)) + row[n] * det  # det (a_j x - b_j)
@@ -464,7 +467,8 @@ class _DualSimplex:
                     return j
                 _count(self.stats, "float_false_alarms")  # the float's choice is not violated: decide exactly
         _count(self.stats, "exact_pricing")
-        p, D = _scaled_integers(x)
+        g = math.gcd(*xnum, det) * (1 if det > 0 else -1)  # x = p / D with D > 0
+        p, D = [v // g for v in xnum], det // g
         viol = np.flatnonzero(exact_signs(self.MW, p + [D], R.bits) > 0)
         if len(viol) == 0:
             return None
@@ -575,12 +579,35 @@ class _Adjugate:
     @classmethod
     def of(cls, rows: list, n: int):
         """From the first ``n`` entries of each of ``n`` integer rows; ``None`` when the matrix is singular."""
-        A = fmpz_mat(n, n, [v for r in rows for v in r[:n]])
+        B = cls._monomial(rows, n)
+        if B is not None:
+            return B
+        A = fmpz_mat([r[:n] for r in rows])
         det = int(A.det())
         if det == 0:
             return None
         inv = A.inv().entries()  # row-major A^(-1); adj = det A^(-1) is an integer matrix
         cols = [[int((inv[i * n + q] * det).p) for i in range(n)] for q in range(n)]
+        return cls(cols, det, n)
+
+    @classmethod
+    def _monomial(cls, rows: list, n: int):
+        """The closed form when every row has one nonzero entry ``d_i`` in column ``pi(i)``, ``pi`` a permutation
+        (a basis of bound rows): ``det = sgn(pi) prod d_i``, and ``A_B^(-1)`` has ``1 / d_i`` at ``(pi(i), i)``,
+        so column ``i`` of ``adj`` is ``det / d_i`` times ``e_pi(i)``.  ``None`` for any other matrix."""
+        perm, diag = [], []
+        for r in rows:
+            nz = [j for j in range(n) if r[j] != 0]
+            if len(nz) != 1:
+                return None
+            perm.append(nz[0])
+            diag.append(r[nz[0]])
+        if len(set(perm)) != n:
+            return None
+        det = -1 if sum(perm[a] > perm[b] for a in range(n) for b in range(a + 1, n)) % 2 else 1
+        for d in diag:
+            det *= d
+        cols = [[det // d if k == p else 0 for k in range(n)] for p, d in zip(perm, diag)]
         return cls(cols, det, n)
 
     def solve(self, b: list) -> tuple:

@@ -526,7 +526,7 @@ def _solve_lowdim(R, c: list, lo: list, hi: list, maximize: bool, hint, stats: d
     n = len(c)
     sgn = ONE if maximize else -ONE
     m_ub = R.m - len(R.fixed)
-    brow = _bound_rows(lo, hi, n)
+    brow = [(kind, j, None, None) for kind, j in R.bounds]  # what _split_multipliers reads of _bound_rows
     res = lowdim.solve_rows(R, [sgn * v for v in c], stats, hint)
     if res[0] == "infeasible":
         raw = {"status": "infeasible", "y": lowdim.lift_multipliers(R, res[1]), "y_eq": [], "brow": brow}
