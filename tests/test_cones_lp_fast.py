@@ -130,8 +130,8 @@ def rational_leaving(ABT, yB, u, P):
 
 
 class _Stub:
-    def __init__(self, P):
-        self.P, self.stats = P, {}
+    def __init__(self, P, P0=None):
+        self.P, self.P0, self.stats = P, P0, {}
 
 
 @pytest.mark.parametrize("seed", range(4))
@@ -144,8 +144,14 @@ def test_integer_ratio_test_equals_the_rational_one(seed):
         B = _Adjugate.of(rows, n)
         if B is None:
             continue
-        P0 = random_rows(rng, n, 2)  # rows of the first basis: P = A_B0^T (its columns are these rows)
-        P = [r[:n] for r in P0]
+        # the first basis B0 (P = A_B0^T: its columns are the rows of B0): fresh rows, or some rows of the current
+        # basis (whose columns of G are unit vectors, a shortcut of _leaving)
+        basis = list(range(n))
+        B0 = [rng.choice([q, n + q]) for q in range(n)]
+        rows0 = [rows[i] if i < n else random_rows(rng, n, 2)[0] for i in B0]
+        rng.shuffle(B0_order := list(range(n)))
+        B0 = [B0[k] for k in B0_order]
+        P = [rows0[k][:n] for k in B0_order]
         # y_B >= 0 with many zeros (degenerate) or few; u from a random entering row
         yB = [fmpq(0) if rng.random() < 0.5 else fmpq(rng.randint(1, 6), rng.randint(1, 3)) for _ in range(n)]
         a = [rng.randint(-4, 4) for _ in range(n + 1)]
@@ -154,8 +160,8 @@ def test_integer_ratio_test_equals_the_rational_one(seed):
         u = [fmpq(w, B.det) for w in unum]
         Pm = fmpq_mat(n, n, [P[k][i] for i in range(n) for k in range(n)])
         want = rational_leaving(ABT, yB, u, Pm)
-        got = _DualSimplex._leaving(_Stub(P), B, yB, unum)
-        assert got == want, (rows, yB, a)
+        assert _DualSimplex._leaving(_Stub(P), B, yB, unum) == want, (rows, yB, a)
+        assert _DualSimplex._leaving(_Stub(P, B0), B, yB, unum, basis) == want, (rows, yB, a, B0)
         cases["none" if want[0] is None else "tie" if sum(1 for v in u if v > 0) > 1 and want[1] == 0
               else "nonzero"] += 1
     assert min(cases.values()) > 5, cases

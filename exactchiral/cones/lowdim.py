@@ -367,7 +367,7 @@ def solve_rows(R: IntegerRows, c: list, stats: dict, hint: str | None = None) ->
     batch = max(ADD_FACTOR * n, 8)
     stats["lowdim"] = True
     stats["rounds"] = 0
-    P = None  # the lexicographic perturbation A_B0^T, fixed at the first basis the dual simplex accepts
+    P = None  # the lexicographic perturbation A_B0^T (and B0), fixed at the first basis the dual simplex accepts
     while True:
         stats["rounds"] += 1
         idx = np.flatnonzero(W)
@@ -375,7 +375,7 @@ def solve_rows(R: IntegerRows, c: list, stats: dict, hint: str | None = None) ->
         if basis is not None:
             ds = _DualSimplex(R, idx, c, stats, P)
             res = ds.run(basis)
-            P = ds.P
+            P = (ds.P, ds.P0) if ds.P is not None else None
         if res is None:  # no exactly dual feasible basis known: the general simplex (with phase 1) on W
             _count(stats, "general_rounds")
             ilist = idx.tolist()
@@ -436,12 +436,14 @@ class _DualSimplex:
     decreases ``b^T y(eps)`` lexicographically, no basis repeats, and the simplex ends, whatever row enters.
     Adding rows to ``W`` leaves ``y_B(eps)`` unchanged, so a basis stays lexicographically feasible from one round
     of constraint sampling to the next (``P`` is kept).  ``P`` is stored as the rows of ``A_B0`` (Python integers:
-    row ``k`` is column ``k`` of ``P``), and ``G_qk = adj_q . P_k / det`` is formed only for the tied ``q``, one
-    column ``k`` at a time.
+    row ``k`` is column ``k`` of ``P``) with the indices of those rows (``P0``), and ``G_qk = adj_q . P_k / det`` is
+    formed only for the tied ``q``, one column ``k`` at a time; a column whose row of ``B0`` is still basic, at
+    position ``p``, is ``e_p`` (``A_B^T e_p = a_(B0_k)``) and needs no arithmetic.
     """
 
-    def __init__(self, R: IntegerRows, idx: np.ndarray, c: list, stats: dict, P: list | None):
-        self.R, self.idx, self.c, self.stats, self.P = R, idx, c, stats, P
+    def __init__(self, R: IntegerRows, idx: np.ndarray, c: list, stats: dict, P: tuple | None):
+        self.R, self.idx, self.c, self.stats = R, idx, c, stats
+        self.P, self.P0 = P if P is not None else (None, None)  # columns of P, and the rows of B0 they are
         AnT, bn = R.normalized
         if len(idx) == R.m:  # every row: no copies
             self.MW, self.AnT, self.bn = R.M, AnT, bn
@@ -477,9 +479,10 @@ class _DualSimplex:
             return int(self.idx[viol[int(np.argmax(score[viol]))]])
         return int(self.idx[viol[0]])
 
-    def _leaving(self, B: "_Adjugate", yB: list, unum: list):
+    def _leaving(self, B: "_Adjugate", yB: list, unum: list, basis: list | None = None):
         """The lexicographic ratio test for ``u = unum / det``: the position ``q`` leaving the basis and the step
-        ``y_q / u_q`` (``(None, None)`` when no ``u_q > 0``).
+        ``y_q / u_q`` (``(None, None)`` when no ``u_q > 0``).  ``basis``: the current basis (row indices), so that
+        columns of ``G`` belonging to rows of ``B0`` that are still basic are known without arithmetic.
 
         ``y_B >= 0`` (dual feasibility), so every ratio is ``>= 0`` and the positions with ``y_q = 0`` tie at the
         minimum when there are any (no division needed).  Among the ``u_q > 0`` the denominators ``unum_q`` share
@@ -500,7 +503,15 @@ class _DualSimplex:
         if len(tied) > 1:
             _count(self.stats, "lex_ties")
             cols = B.cols
-            for Pk in self.P:  # column k of G = A_B^-T P, over u: G_qk / u_q = (adj_q . P_k) / unum_q
+            at = {} if basis is None or self.P0 is None else {i: p for p, i in enumerate(basis)}
+            for k, Pk in enumerate(self.P):  # column k of G = A_B^-T P, over u: G_qk / u_q = (adj_q . P_k) / unum_q
+                p = at.get(self.P0[k]) if at else None
+                if p is not None:  # row k of B0 is still basic, at position p: column k of G is e_p
+                    if p in tied:  # G_pk / u_p > 0 = G_qk / u_q for the other tied q
+                        tied.remove(p)
+                        if len(tied) == 1:
+                            break
+                    continue
                 ba = bu = None
                 keep = []
                 for q in tied:
@@ -531,6 +542,7 @@ class _DualSimplex:
             return None
         if self.P is None or not _lex_positive(yB, B.lex_rows(self.P)):
             self.P = [R.row(i)[:n] for i in basis]  # perturb afresh for this run: P = A_B^T, G = I
+            self.P0 = list(basis)
         bB = [-R.row(i)[n] for i in basis]
         stats["warm_start"] = True
         while True:
@@ -543,7 +555,7 @@ class _DualSimplex:
                 return "optimal", x, dict(zip(basis, yB))
             rj = R.row(j)
             unum = B.transposed_times(rj)
-            leave, ratio = self._leaving(B, yB, unum)
+            leave, ratio = self._leaving(B, yB, unum, basis)
             if leave is None:
                 y = {basis[q]: fmpq(-uq, B.det) for q, uq in enumerate(unum)}
                 y[j] = ONE
