@@ -21,7 +21,8 @@ peers must give the same rational t*, HiGHS the same verdict and t* to 1e-6.  Op
 subprocess with a time cap, as before).
 
 Measurement: each solver runs ``--repeat`` times per problem, interleaved with the others (so that they share the
-machine's load); the median is printed.  The time cap (``--cap`` seconds, per run) stops PPL by an alarm signal
+machine's load); the median is printed (the targets also give the ratio of the best runs, which a
+loaded machine disturbs less).  The time cap (``--cap`` seconds, per run) stops PPL by an alarm signal
 (cysignals turns it into an exception); a peer that hits the cap is reported as "cap" and not run again at larger
 n (at larger n its column reads "cap" too: it would need longer still).  The load average is printed before and
 after.  The machine may be shared: run it under ``nice -n 19``.
@@ -308,10 +309,11 @@ def main():
                       f"{ratio(med['e'], med['h']):>6} {fmt(med['c']):>8} {fmt(med['cb']):>8} "
                       f"{ratio(med['e'], med['c']):>7} {fmt(med['p']):>8} {fmt(med['pb']):>8} "
                       f"{ratio(med['e'], med['p']):>7} {fmt(sym):>8}  {' '.join(notes)}", flush=True)
-                summary.append((d, n, case, med))
+                best = {k: min(v) if isinstance(v, list) and v else None for k, v in (("e", te), ("c", tc), ("p", tp))}
+                summary.append((d, n, case, med, best))
     print(f"load average {os.getloadavg()[0]:.2f} {os.getloadavg()[1]:.2f}")
     print("targets:")
-    for d, n, case, med in summary:
+    for d, n, case, med, best in summary:
         parts = []
         if 10 ** 3 <= n <= 10 ** 5:
             for k, name in (("c", "cdd"), ("p", "PPL")):
@@ -319,7 +321,8 @@ def main():
                 if v == "cap":
                     parts.append(f"ahead of {name}: yes ({name} hit the cap)")
                 elif v is not None:
-                    parts.append(f"ahead of {name}: {'yes' if med['e'] < v else 'NO'} ({med['e'] / v:.2f}x)")
+                    b = f", best of {args.repeat}: {best['e'] / best[k]:.2f}x" if best[k] else ""
+                    parts.append(f"ahead of {name}: {'yes' if med['e'] < v else 'NO'} ({med['e'] / v:.2f}x{b})")
         if 10 ** 5 <= n <= 10 ** 6:
             r = med["e"] / med["h"]
             parts.append(f"within 1.0x of HiGHS: {'yes' if r <= 1.0 else 'NO'} ({r:.2f}x)")

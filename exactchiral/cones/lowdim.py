@@ -26,8 +26,9 @@ float is involved: this is integer arithmetic with a proved range.
 
 **The exact simplex** (:class:`_DualSimplex`).  A simplex on the dual ``min b^T y, A^T y = c, y >= 0`` from a
 dual feasible basis ``B`` of ``n`` rows, keeping the primal vertex ``x = A_B^(-1) b_B``: an exactly violated row
-enters, the ratio test is exact (flint rationals, ``n x n`` solves only), and ties are broken by the lexicographic
-rule, which rules out cycling whatever row enters.  The start: the bound rows when they form a dual feasible basis
+enters, the ratio test is exact (the basis kept fraction-free as ``det A_B`` and the integer adjugate, updated by
+one exact rank-one step per pivot: :class:`_Adjugate`), and ties are broken by the lexicographic rule, which
+rules out cycling whatever row enters.  The start: the bound rows when they form a dual feasible basis
 (:func:`_bound_start`: ``x_j <= hi_j`` for ``c_j > 0``, ``-x_j <= -lo_j`` for ``c_j < 0``, either for ``c_j = 0``),
 otherwise (and whenever a proposed basis fails its exact check) the two-phase revised simplex of
 :mod:`~exactchiral.cones.lp` on the working set, whose optimal basis then warm starts the next rounds.
