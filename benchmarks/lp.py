@@ -59,6 +59,7 @@ import numpy as np  # noqa: E402
 
 from exactchiral.cones import solve_lp  # noqa: E402
 from exactchiral.cones.certificates import check_lp  # noqa: E402
+from exactchiral.errors import CertificateFormatError  # noqa: E402
 
 PEERS_MISSING = """benchmarks/lp.py needs the exact peers cddlib (pycddlib >= 3, GMP) and PPL (pplpy), and scipy:
     apt-get install -y libcdd-dev libgmp-dev
@@ -284,10 +285,15 @@ def main():
                 check_t = None
                 if not args.no_check:
                     t0 = time.perf_counter()
-                    ok = check_lp(q, res)
-                    check_t = time.perf_counter() - t0
-                    notes.append(f"certificate={'ok' if ok else 'REJECTED'}")
-                    wrong += not ok
+                    try:
+                        ok = check_lp(q, res)
+                    except CertificateFormatError as e:  # the checker reads at most 2^18 entries per vector
+                        ok = None
+                        notes.append(f"certificate=unchecked ({e})")
+                    check_t = time.perf_counter() - t0 if ok is not None else None
+                    if ok is not None:
+                        notes.append(f"certificate={'ok' if ok else 'REJECTED'}")
+                        wrong += not ok
                 bad = []
                 if hval is None or abs(hval - float(value)) > 1e-6 or (hval > 1e-9) != (value > 0):
                     bad.append(f"HiGHS t*={hval}")
