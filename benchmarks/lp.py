@@ -287,7 +287,7 @@ def main():
                     t0 = time.perf_counter()
                     try:
                         ok = check_lp(q, res)
-                    except CertificateFormatError as e:  # the checker reads at most 2^18 entries per vector
+                    except CertificateFormatError as e:  # beyond the checker's limits (certificates.MAX_ENTRIES)
                         ok = None
                         notes.append(f"certificate=unchecked ({e})")
                     check_t = time.perf_counter() - t0 if ok is not None else None

@@ -7,7 +7,8 @@ integer / rational arithmetic.  A certificate produced for a different question,
 
 Every ``check_*`` function returns ``True`` or ``False``; with ``explain=True`` it returns ``(ok, reason)``.  A
 certificate (or question) of the wrong *type* — a bool, NaN or an infinity, a string where a number or a vector
-belongs, a ragged or nested list, a number with more than :data:`MAX_BITS` bits, an unknown certificate kind —
+belongs, a ragged or nested list, a number with more than :data:`MAX_BITS` bits, a vector of more than
+:data:`MAX_ENTRIES` entries, an unknown certificate kind —
 raises :class:`~exactchiral.errors.CertificateFormatError` at once (before any arithmetic on it); a well-formed
 but wrong certificate (wrong signs, wrong lengths, zero strict part, another instance's multipliers) is rejected.
 
@@ -31,11 +32,14 @@ from fractions import Fraction
 from ..errors import CertificateFormatError
 
 __all__ = ["check_lp", "check_feasibility", "check_cone_membership", "check_dual_membership",
-           "check_dual_strict", "check_remark1", "CertificateFormatError", "MAX_BITS"]
+           "check_dual_strict", "check_remark1", "CertificateFormatError", "MAX_BITS", "MAX_ENTRIES"]
 
 #: numbers with a numerator or denominator of more bits than this are refused unread (about 78,900 digits)
 MAX_BITS = 1 << 18
 _MAX_CHARS = 2 * int(MAX_BITS * 0.30103) + 16
+#: vectors of more entries than this, and matrices of more rows, are refused unread: 2^24, room for the 10^6-row
+#: LPs of benchmarks/lp.py (the check is linear in the entries: this bounds its time)
+MAX_ENTRIES = 1 << 24
 
 
 class _Fail(Exception):
@@ -124,7 +128,7 @@ def _vec(v, name: str, length: int | None = None) -> list:
             raise _Fail(f"{name} is missing")
         return [0] * length
     v = _sequence(v, name)
-    if len(v) > MAX_BITS:
+    if len(v) > MAX_ENTRIES:
         raise CertificateFormatError(f"{name} has {len(v)} entries (refused unread)")
     if v and isinstance(v[0], list) and all(isinstance(r, list) and len(r) == 1 for r in v):
         v = [r[0] for r in v]  # a column
@@ -143,6 +147,8 @@ def _mat(M, name: str, ncols: int | None) -> list:
     if hasattr(M, "to_fractions"):
         M = M.to_fractions()
     M = _sequence(M, name)
+    if len(M) > MAX_ENTRIES:
+        raise CertificateFormatError(f"{name} has {len(M)} rows (refused unread)")
     out = [_vec(r, f"{name} row {i}") for i, r in enumerate(M)]
     for i, r in enumerate(out):
         if ncols is not None and len(r) != ncols:
