@@ -99,32 +99,97 @@ def read_equivalents() -> dict:
     return out
 
 
-def function_hashes(root: pathlib.Path, mutated: bool) -> dict:
-    """{mutmut function name (``module.x_f``, ``module.xǁCǁm``): hash of its code} for the trust-core files under
-    ``root``: the ``mutants/`` copy of the last run (``mutated``: the ``__mutmut_orig`` functions) or the source."""
+def function_hashes(root: pathlib.Path, mutated: bool = False) -> dict:
+    """{mutmut function name (``module.x_f``, ``module.xǁCǁm``): hash of what decides its behaviour} for the
+    trust-core files under ``root``: the source (default) or the ``mutants/`` copy (``mutated``: its
+    ``__mutmut_orig`` functions; only a fallback for results saved before the hashes were saved with them).
+
+    The hash of a function covers its arguments (defaults included), its body, and the module-level (or class-level)
+    assignments of its module or class: a changed constant (a bit limit, a tolerance) changes every verdict that
+    rests on it, so it counts as a change of every function beside it."""
     out = {}
     for path in sorted((root / "exactchiral").rglob("*.py")):
         module = ".".join(path.relative_to(root).with_suffix("").parts)
         if not any(p.startswith(module + ".") for ps in TRUST_CORE.values() for p in ps):
             continue
-        tree = ast.parse(path.read_text(encoding="utf-8"))
-        for node in ast.walk(tree):
-            if not isinstance(node, (ast.Module, ast.ClassDef)):
-                continue
-            for fn in node.body:
-                if not isinstance(fn, (ast.FunctionDef, ast.AsyncFunctionDef)):
-                    continue
-                if mutated:
-                    if not fn.name.endswith("__mutmut_orig"):
-                        continue
-                    name = fn.name[:-len("__mutmut_orig")]
-                elif isinstance(node, ast.ClassDef):
-                    name = f"x\u01c1{node.name}\u01c1{fn.name}"
-                else:
-                    name = f"x_{fn.name}"
-                code = ast.dump(ast.Module(body=fn.body, type_ignores=[])) + ast.dump(fn.args)
-                out[f"{module}.{name}"] = hashlib.sha256(code.encode()).hexdigest()[:16]
+        out.update(source_function_hashes(module, path.read_text(encoding="utf-8"), mutated))
     return out
+
+
+def source_function_hashes(module: str, source: str, mutated: bool = False) -> dict:
+    """:func:`function_hashes` of one module's ``source`` (a pure function of the text, tested)."""
+    tree = ast.parse(source)
+    out = {}
+
+    def constants(node) -> str:
+        return "".join(ast.dump(st) for st in node.body if isinstance(st, (ast.Assign, ast.AnnAssign, ast.AugAssign))
+                       and not any("mutmut" in ast.dump(t) for t in getattr(st, "targets", [getattr(st, "target",
+                                                                                                   None)])))
+
+    module_constants = constants(tree)
+    for node in ast.walk(tree):
+        if not isinstance(node, (ast.Module, ast.ClassDef)):
+            continue
+        scope_constants = module_constants + (constants(node) if isinstance(node, ast.ClassDef) else "")
+        for fn in node.body:
+            if not isinstance(fn, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                continue
+            if mutated:
+                if not fn.name.endswith("__mutmut_orig"):
+                    continue
+                name = fn.name[:-len("__mutmut_orig")]
+            elif isinstance(node, ast.ClassDef):
+                name = f"x\u01c1{node.name}\u01c1{fn.name}"
+            else:
+                name = f"x_{fn.name}"
+            code = ast.dump(ast.Module(body=fn.body, type_ignores=[])) + ast.dump(fn.args) + scope_constants
+            out[f"{module}.{name}"] = hashlib.sha256(code.encode()).hexdigest()[:16]
+    return out
+
+
+def function_of(mutant: str) -> str:
+    """``module.x_f__mutmut_7`` -> ``module.x_f``."""
+    return mutant.rsplit("__mutmut_", 1)[0]
+
+
+def plan_recheck(saved: dict, baseline: dict, now: dict, equivalents, in_scope) -> tuple[list, list, list]:
+    """What ``--recheck`` must run: ``(survivors, changed, removed)``.
+
+    ``saved`` {mutant: status} and ``baseline`` {function: hash} are the saved run's verdicts and the hashes of the
+    source it ran on; ``now`` the hashes of the source today; ``in_scope(function) -> bool``.  ``changed``: every
+    in-scope function whose hash differs from the baseline, or that the baseline does not know (added since: its
+    mutants were never run); all their mutants run again.  ``removed``: functions of the baseline deleted since
+    (their mutants are gone).  ``survivors``: the saved survivors, not marked equivalent, of the other functions."""
+    changed = sorted(f for f in now if in_scope(f) and baseline.get(f) != now[f])
+    removed = sorted(f for f in baseline if f not in now)
+    skip = set(changed) | set(removed)
+    survivors = sorted(n for n, st in saved.items() if st in SURVIVED and n not in equivalents
+                       and in_scope(function_of(n)) and function_of(n) not in skip)
+    return survivors, changed, removed
+
+
+def merge_recheck(saved: dict, new: dict, survivors, changed, removed) -> dict:
+    """The saved verdicts updated by a recheck run: the mutants of changed and removed functions are dropped and the
+    changed functions' mutants today (``new``, mutmut's verdicts after the run) take their place; a survivor
+    re-run gets its new verdict (one not reached in the budget keeps its saved one)."""
+    skip = set(changed) | set(removed)
+    merged = {n: st for n, st in saved.items() if function_of(n) not in skip}
+    merged.update({n: new[n] for n in survivors if new.get(n) not in (None, "not checked")})
+    merged.update({n: st for n, st in new.items() if function_of(n) in set(changed)})
+    return merged
+
+
+def load_saved() -> tuple[dict, dict | None]:
+    """(verdicts, source hashes of the run that produced them, or None for a file saved without them)."""
+    data = json.loads(SAVED.read_text(encoding="utf-8"))
+    if "verdicts" in data and isinstance(data["verdicts"], dict):
+        return data["verdicts"], data.get("function_hashes")
+    return data, None
+
+
+def save(verdicts: dict, hashes: dict) -> None:
+    SAVED.write_text(json.dumps({"function_hashes": hashes, "verdicts": verdicts}, indent=0, sort_keys=True),
+                     encoding="utf-8")
 
 
 def results() -> dict:
@@ -147,7 +212,7 @@ def module_of(name: str, modules) -> str | None:
 
 
 def report(modules, show: bool) -> int:
-    res = json.loads(SAVED.read_text(encoding="utf-8")) if SAVED.exists() else results()
+    res = load_saved()[0] if SAVED.exists() else results()
     eq = read_equivalents()
     rows, survivors = {}, []
     for name, status in res.items():
@@ -242,28 +307,32 @@ def main() -> int:
     ap.add_argument("--log", help="write mutmut's own output to this file")
     ap.add_argument("--show", action="store_true", help="print each survivor's diff")
     a = ap.parse_args()
+    def in_scope(function: str) -> bool:
+        return module_of(function + "__mutmut_1", a.modules) is not None
+
     if a.recheck:
-        saved = json.loads(SAVED.read_text(encoding="utf-8"))
-        eq = read_equivalents()
-        # a function whose code changed since the saved run (a fixed bug) has other mutants now: all of them run
-        before, now = function_hashes(ROOT / "mutants", True), function_hashes(ROOT, False)
-        changed = sorted(f for f in before if f in now and before[f] != now[f]
-                         and module_of(f + "__mutmut_1", a.modules))
-        removed = {f for f in before if f not in now}           # dead code deleted since: its mutants are gone
-        names = sorted(n for n, st in saved.items() if st in SURVIVED and n not in eq and module_of(n, a.modules)
-                       and n.rsplit("__mutmut_", 1)[0] not in set(changed) | removed)
-        patterns = [f"{f}__mutmut_*" for f in changed]
+        saved, baseline = load_saved()
+        if baseline is None:  # saved before the hashes were: the mutants/ copy is the best guess of its source
+            print("the saved results carry no source hashes: comparing with the mutants/ copy (mutmut rewrites it on "
+                  "every run, so a function changed before an earlier recheck is not seen)")
+            baseline = function_hashes(ROOT / "mutants", True)
+        # the hashes of the source this recheck runs on, taken before mutmut copies it
+        now = function_hashes(ROOT)
+        names, changed, removed = plan_recheck(saved, baseline, now, read_equivalents(), in_scope)
         print(f"re-running the {len(names)} survivors of the saved run and every mutant of the {len(changed)} "
-              f"functions changed since: {', '.join(changed)}; removed since: {', '.join(sorted(removed)) or '-'}")
-        run_mutmut(names + patterns, a.jobs, a.budget, a.log)
-        new = results()
-        merged = {n: st for n, st in saved.items() if n.rsplit("__mutmut_", 1)[0] not in set(changed) | removed}
-        merged.update({n: new[n] for n in names if new.get(n) not in (None, "not checked")})
-        merged.update({n: st for n, st in new.items() if n.rsplit("__mutmut_", 1)[0] in changed})
-        SAVED.write_text(json.dumps(merged, indent=0, sort_keys=True), encoding="utf-8")
+              f"functions changed or added since: {', '.join(changed) or '-'}; removed since: "
+              f"{', '.join(removed) or '-'}")
+        if names or changed:
+            run_mutmut(names + [f"{f}__mutmut_*" for f in changed], a.jobs, a.budget, a.log)
+        merged = merge_recheck(saved, results(), names, changed, removed)
+        # the baseline moves to today's source for the functions re-run, and only for them
+        hashes = {f: h for f, h in baseline.items() if f not in removed}
+        hashes.update({f: now[f] for f in changed})
+        save(merged, hashes)
     elif not a.report_only:
+        now = function_hashes(ROOT)
         run_mutmut([p for key in a.modules for p in TRUST_CORE[key]], a.jobs, a.budget, a.log)
-        SAVED.write_text(json.dumps(results(), indent=0, sort_keys=True), encoding="utf-8")
+        save(results(), now)
     return report(a.modules, a.show)
 
 
