@@ -50,7 +50,7 @@ import heapq
 
 from flint import fmpq, fmpq_mat, fmpz, fmpz_mat
 
-from ..errors import InputError, ShapeError
+from ..errors import InputError, NotANumberError, ShapeError
 from ..numbers import Vector, to_rational
 from . import lowdim
 from ._linalg import ONE, ZERO, dot, from_rows, matvec, nullspace, parse_matrix, parse_vector, pivots_of, rows, \
@@ -462,7 +462,10 @@ def _parse_bound(v, name: str):
         return None
     if isinstance(v, float) and math.isinf(v):
         return None
-    return to_rational(v)
+    try:
+        return to_rational(v)
+    except NotANumberError as e:  # name the bound: "bounds[2][0]: string 'x' is not a number ..."
+        raise NotANumberError(f"{name}: {e}") from None
 
 
 def _parse_bounds(bounds, n: int) -> tuple:
