@@ -118,3 +118,10 @@ def test_points_of_the_wrong_kind_are_refused_with_the_reason():
         mb.members(np.zeros((2, 4), dtype=np.int64), _arr())
     with pytest.raises(ShapeError, match=r"points must have shape \(n, 4\), got \(2, 3\)"):
         mb.members(np.zeros((2, 3)), _arr())
+
+
+def test_an_empty_right_hand_side_alone_is_an_empty_block():
+    r = solve_lp([1], b_ub=[], bounds=[(0, 5)])
+    assert r.status == "optimal" and r.value == 5
+    r = solve_lp([1], b_eq=[], bounds=[(0, 5)], maximize=False)
+    assert r.status == "optimal" and r.value == 0
