@@ -115,8 +115,26 @@ def _qpt(seg, s):
     return es.P1Point(None if s is None else es.QNum(Fraction(s)), tuple(seg.o), tuple(seg.v))
 
 
+def _unambiguous(arc) -> bool:
+    """An arc whose two ends are one parameter with different closedness, or that passes s = infinity while ending
+    there, reads two ways (Arc.contains lets the start decide, the checker either end): such arcs are left out."""
+    if arc.kind != "arc":
+        return True
+    a, b = arc.start.s, arc.end.s
+    if arc.through_infinity and (a is None or b is None):
+        return False
+    same = (a is None and b is None) or (a is not None and b is not None and a == b)
+    return not (same and arc.closed[0] != arc.closed[1])
+
+
 def perturbations(seg):
     """Well-formed variants of the answer seg (some right, most wrong)."""
+    for field, arcs in _perturbations(seg):
+        if all(_unambiguous(a) for a in arcs):
+            yield field, arcs
+
+
+def _perturbations(seg):
     e = _param(seg, seg.epipole)
     for f in FIELDS:
         arcs = getattr(seg, f)
@@ -152,6 +170,8 @@ def _pairs():
     arr = c4.example_2()
     yield "example 2, p1 = (-4, 0, 1)", arr[0], arr[1], [-4, 0, 1]
     yield "example 2, p1 = (1, 2, 1)", arr[0], arr[1], [1, 2, 1]
+    # p_1 at infinity: n_1 vanishes on the whole preimage ray, so e_21 is no root of a form and is listed alone
+    yield "example 2, p1 = (1, 2, 0)", arr[0], arr[1], [1, 2, 0]
     # camera 1's centre on camera 2's principal plane: e_21 is a point at infinity of image 2
     A1 = Camera([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]])
     A2 = Camera([[1, 0, 0, 1], [0, 1, 0, 0], [0, 0, 1, 0]])
@@ -225,3 +245,19 @@ def test_an_irrational_end_is_rejected():
     assert not es.check_epipolar_segment(arr[0], arr[1], p1, replace(seg, closure=[replace(cl, end=irr)]))
     assert not es.check_epipolar_segment(arr[0], arr[1], p1, replace(seg, open=seg.open + [
         es.Arc("point", irr, irr, (True, True))]))
+
+
+def test_every_arc_after_a_whole_line_is_still_read():
+    """p_1 = (1, 2, 0) in Example 2: the closure is the whole line.  An arc listed after the line is read all the
+    same: an irrational end makes the answer wrong, a malformed arc is a format error."""
+    arr = c4.example_2()
+    p1 = [1, 2, 0]
+    seg = es.chiral_epipolar_segment(arr[0], arr[1], p1)
+    (line,) = seg.closure
+    assert line.kind == "line" and es.check_epipolar_segment(arr[0], arr[1], p1, seg)
+    irr = es.P1Point(es.QNum(Fraction(0), Fraction(1), Fraction(2)), tuple(seg.o), tuple(seg.v))
+    assert not es.check_epipolar_segment(arr[0], arr[1], p1, replace(seg, closure=[line, es.Arc(
+        "point", irr, irr, (True, True))]))
+    bad = es.Arc("arc", _qpt(seg, 0), _qpt(seg, 1), (True, 1))
+    with pytest.raises(es.CertificateFormatError, match="closure\\[1\\]: closed is a pair of bools"):
+        es.check_epipolar_segment(arr[0], arr[1], p1, replace(seg, closure=[line, bad]))
