@@ -135,3 +135,16 @@ def test_the_trust_core_hashes_of_this_checkout_are_complete():
     for fn in ("exactchiral.cones.certificates.x_check_feasibility", "exactchiral.chirality.certify.x_check_yes",
                "exactchiral.cones.fourier_motzkin.x\u01c1FMRow\u01c1scaled", "exactchiral.cones.lp.x_solve_lp"):
         assert fn in now
+
+
+def test_every_trust_core_test_file_is_in_the_mutation_selection():
+    """A killing test that mutmut never runs kills nothing: the selection must name every checker and
+    mutation-kill test file (this one excepted: it tests the tool, not the trust core)."""
+    import tomllib
+
+    cfg = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["tool"]["mutmut"]
+    selected = set(cfg["pytest_add_cli_args_test_selection"])
+    wanted = {f"tests/{p.name}" for p in (ROOT / "tests").glob("test_mutation_kills_*.py")} \
+        | {f"tests/{p.name}" for p in (ROOT / "tests").glob("test_checkers_*.py")}
+    wanted.discard("tests/test_mutation_kills_recheck.py")
+    assert wanted <= selected, sorted(wanted - selected)
