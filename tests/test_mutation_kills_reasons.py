@@ -179,3 +179,21 @@ def test_motzkin_certificates_are_primitive_integers(system):
     for v in ys:
         g = gcd(g, int(fmpq(v).p))
     assert g == 1, ys
+
+
+def test_signed_hexadecimal_strings_are_read():
+    for s, v in (("-0x1p1", -2), ("+0x1p1", 2), ("0x1.8p0", Fraction(3, 2)), ("-0x1p-1", Fraction(-1, 2))):
+        q = dict(n=1, equal=[[1]], equal_rhs=[v])
+        assert check_feasibility(q, {"feasible": True, "witness": [s]}), s
+        assert not check_feasibility(q, {"feasible": True, "witness": [str(-v) if v else "1"]}), s
+
+
+def test_the_certificate_bit_limit_is_exact():
+    from exactchiral.cones.certificates import MAX_BITS
+
+    at = 2 ** (MAX_BITS - 1)                       # MAX_BITS bits: read
+    assert check_feasibility(Q, {"feasible": True, "witness": [at]})
+    assert check_feasibility(Q, {"feasible": True, "witness": [Fraction(at, 3)]})
+    for beyond in (2 ** MAX_BITS, Fraction(1, 2 ** MAX_BITS), -(2 ** MAX_BITS)):
+        with pytest.raises(CertificateFormatError, match=f"a number of more than {MAX_BITS} bits is refused"):
+            check_feasibility(Q, {"feasible": True, "witness": [beyond]})
