@@ -125,3 +125,15 @@ def test_an_empty_right_hand_side_alone_is_an_empty_block():
     assert r.status == "optimal" and r.value == 5
     r = solve_lp([1], b_eq=[], bounds=[(0, 5)], maximize=False)
     assert r.status == "optimal" and r.value == 0
+
+
+def test_a_huge_sympy_number_is_refused_by_name():
+    import sympy as sp
+
+    from exactchiral.parse import MAX_CERTIFICATE_BITS, certificate_number
+
+    with pytest.raises(CertificateFormatError, match=r"^y\[0\]"):
+        certificate_number(sp.Integer(2 ** (MAX_CERTIFICATE_BITS + 5)), "y[0]")
+    with pytest.raises(CertificateFormatError, match=r"^y\[1\]"):
+        certificate_number(sp.Rational(1, 2 ** (MAX_CERTIFICATE_BITS + 5)), "y[1]")
+    assert certificate_number(sp.Rational(-3, 4), "y") == fmpq(-3, 4)
