@@ -137,3 +137,22 @@ def test_a_huge_sympy_number_is_refused_by_name():
     with pytest.raises(CertificateFormatError, match=r"^y\[1\]"):
         certificate_number(sp.Rational(1, 2 ** (MAX_CERTIFICATE_BITS + 5)), "y[1]")
     assert certificate_number(sp.Rational(-3, 4), "y") == fmpq(-3, 4)
+
+
+def test_an_empty_domain_says_so_and_contains_nothing():
+    from exactchiral.claims.chiral_domain import _joint_image as c4
+
+    b = mb.members(np.array([[0.0, 0.0, 1.0, 1.0], [1.0, 2.0, 3.0, 0.0]]), c4.train_track_plus())
+    assert b.domain_nonempty is False and not b.inside.any()
+
+
+def test_sign_statistics_accumulate_over_calls():
+    from exactchiral import predicates as pr
+
+    F = pr.prepare_forms([[1, -1, 0, 0], [0, 0, 1, 0]])
+    Q = np.array([[1.0, 1.0, 0.0, 1.0], [2.0, 1.0, 3.0, 1.0], [0.1, 0.3, -1.0, 1.0]])
+    st = pr.SignStats()
+    pr.form_signs(Q, F, stats=st)
+    once = st.as_dict()
+    pr.form_signs(Q, F, stats=st)
+    assert st.as_dict() == {k: 2 * v for k, v in once.items()} and st.total == 2 * Q.shape[0] * 2
