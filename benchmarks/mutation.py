@@ -13,9 +13,16 @@ certificate the checkers verify or a witness checked exactly); and the checker f
 What makes it fit the budget (``[tool.mutmut]`` in pyproject.toml): mutmut 3 runs, for each mutant, only the tests
 that call the mutated function (recorded in its stats run), fastest first and stopping at the first failure; the
 test selection is the trust core's own test files; every property test runs at most ``MUTATION_MAX_EXAMPLES``
-(20) hypothesis examples under mutation (``benchmarks/mutation_plugin.py``); a mutant whose tests run 3x longer
-than measured (+ 2 s each side) is stopped and counted as a timeout; string contents are not mutated.
-``mutants/`` is git-ignored.
+(20) hypothesis examples under mutation (``benchmarks/mutation_plugin.py``); a test that uses more than 10x its
+measured time + 2 s of CPU under a mutant fails at once (the plugin: a hanging mutant is detected in seconds, not
+after mutmut's per-mutant wall limit, (the sum of all its tests' times + 2 s) x 3, which is kept as a backstop);
+string contents are not mutated.  ``mutants/`` is git-ignored.
+
+``--recheck`` compares the source with the hashes saved with the verdicts (the source the saved run ran on; a
+function's hash covers its arguments, its body and its module's / class's assignments), never with the
+``mutants/`` copy, which mutmut rewrites on every run: every mutant of a function changed or added since is run,
+the mutants of deleted functions are dropped, and the saved survivors of the other functions are re-run (after
+adding tests; mutmut collects the new tests' coverage itself).
 
 Prints, per module and in total: the number of mutants, killed, survived, timed out, not run; the **raw kill
 rate** (killed / run), the mutants marked equivalent (``benchmarks/mutation_equivalents.txt``: one mutant name per
