@@ -168,3 +168,16 @@ def test_a_wrong_system_type_is_named():
         fm.feasible([[1, 2]])
     with pytest.raises(ShapeError, match="got str"):
         fm.project("x + y >= 0", keep=[0])
+
+
+def test_feasible_uses_chernikovs_rule_by_default_and_returns_its_system():
+    from exactchiral.cones.systems import as_system
+
+    sy = _random_system(0, n=5, m=10)
+    default, rule, plain = fm.feasible(**sy), fm.feasible(chernikov=True, **sy), fm.feasible(chernikov=False, **sy)
+    assert default.stats["log"] == rule.stats["log"] != plain.stats["log"]
+    assert default.feasible == plain.feasible
+    assert default.system == as_system(**sy)
+    bad = dict(n=1, strict=[[1], [-1]], strict_rhs=[0, 0])
+    r = fm.feasible(**bad)
+    assert not r.feasible and r.system == as_system(**bad)
