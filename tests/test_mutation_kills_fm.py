@@ -173,7 +173,7 @@ def test_a_wrong_system_type_is_named():
 def test_feasible_uses_chernikovs_rule_by_default_and_returns_its_system():
     from exactchiral.cones.systems import as_system
 
-    sy = _random_system(0, n=5, m=10)
+    sy = _random_system(2, n=5, m=10)                  # feasible, and the rule prunes on the way
     default, rule, plain = fm.feasible(**sy), fm.feasible(chernikov=True, **sy), fm.feasible(chernikov=False, **sy)
     assert default.stats["log"] == rule.stats["log"] != plain.stats["log"]
     assert default.feasible == plain.feasible
