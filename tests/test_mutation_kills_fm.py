@@ -181,3 +181,13 @@ def test_feasible_uses_chernikovs_rule_by_default_and_returns_its_system():
     bad = dict(n=1, strict=[[1], [-1]], strict_rhs=[0, 0])
     r = fm.feasible(**bad)
     assert not r.feasible and r.system == as_system(**bad)
+
+
+def test_the_log_of_a_pruning_that_needed_every_lp():
+    """The triangle with LP pruning: after x1, two rows (x0 >= 0, -x0 >= -1); the first is kept unasked, the
+    second needs an LP (no stored basis yet), and pass 2 re-tests both: 3 LPs, no precheck decided."""
+    log = fm.feasible(lp_redundancy=True, **TRIANGLE).stats["log"]
+    assert log[1] == {"step": 1, "eliminated": 1, "how": "fourier-motzkin (1 pairs)", "rows": 2, "equations": 0,
+                      "generated": 2, "lp": 3, "precheck": 0}
+    assert log[2] == {"step": 2, "eliminated": 0, "how": "fourier-motzkin (1 pairs)", "rows": 0, "equations": 0,
+                      "generated": 0}

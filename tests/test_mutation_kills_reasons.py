@@ -134,6 +134,9 @@ def test_certify_reads_every_documented_number_kind():
     (np.complex128(1), "is not a number"),
     ("1e100000", "is not a rational number"),           # an exponent that would build a 100,000-digit integer
     ("1E100000", "is not a rational number"),
+    ("1e10001", "is not a rational number"),          # 10^10001 has ~33,000 bits, within the bit limit: refused
+    ("1E20000", "is not a rational number"),          # for its exponent alone (beyond 10,000)
+    ("-2.5e-10001", "is not a rational number"),
     ("0x10", "is not a rational number"),
     (" " * (certify.MAX_BITS // 3) + "1", "a string of 87382 characters is refused unread"),
 ])
@@ -142,6 +145,14 @@ def test_certify_refuses_numbers_it_does_not_read(bad, words):
     h[0][0] = bad
     with pytest.raises(CertificateFormatError, match=words):
         certify.check_yes([I34], [[0, 0, 1, 1]], h)
+
+
+def test_a_decimal_exponent_of_10000_is_read():
+    h = [row[:] for row in H]
+    h[3][3] = "1e10000"
+    assert certify.check_yes([I34], [[0, 0, 1, 1]], h)
+    h[3][3] = "1E-10000"
+    assert certify.check_yes([I34], [[0, 0, 1, 1]], h)
 
 
 def test_a_string_at_the_length_limit_is_read():
