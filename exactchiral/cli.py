@@ -339,23 +339,6 @@ def _resolve_target(name: str):
                        "target") from None
 
 
-def _count_interrupts() -> list:
-    """Make SIGINT (Ctrl-C) also set a flag (``[True]`` once received) besides raising KeyboardInterrupt: CPython
-    prints and drops an exception raised inside a finalizer (``__del__``, a weakref callback), so a Ctrl-C that
-    lands there would be lost; the search's progress callback, called after every chunk of tries, re-raises it."""
-    import signal
-
-    flag = [False]
-
-    def handler(signum, frame):
-        flag[0] = True
-        raise KeyboardInterrupt
-
-    if signal.getsignal(signal.SIGINT) is signal.default_int_handler:
-        signal.signal(signal.SIGINT, handler)
-    return flag
-
-
 def cmd_search(args) -> int:
     from .search import load_targets, read_state, recheck_file, search, shrink, write_hit
 
@@ -372,15 +355,12 @@ def cmd_search(args) -> int:
             read_state(states[s], args.target, s)
     show = args.progress or (sys.stderr.isatty() and not args.json)
     summary = []
-    interrupted = _count_interrupts()
     for s in seeds:
         done = [0]
         t0 = time.perf_counter()
 
         def prog(d, total, s=s):
             done[0] = d
-            if interrupted[0]:  # a Ctrl-C that Python dropped (raised inside a finalizer) still stops the search
-                raise KeyboardInterrupt
             if show:
                 rate = d / max(time.perf_counter() - t0, 1e-9)
                 print(f"\rseed {s}: {d}/{total} tries, {rate:.0f} tries/s, no hit yet", end="", file=sys.stderr,
