@@ -107,7 +107,10 @@ def test_search_scheduler_where_nothing_listens():
 def test_ctrl_c_during_a_search_reports_the_tries_and_the_saved_state(tmp_path):
     state = tmp_path / "s.json"
     proc = subprocess.Popen([EXE, "search", THREE_VIEW, "--state", str(state), "--max-tries", "10000000",
-                             "--seed", "12345"], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                             "--seed", "12345"], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            # a foreground process, as a user's Ctrl-C reaches it: a shell's background job (`cmd &`
+                            # without job control) inherits SIGINT ignored, and the search then rightly ignores it
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.time() + 60
     while not state.exists() and time.time() < deadline:  # the first chunk of tries is done
         time.sleep(0.2)
