@@ -78,8 +78,9 @@ def words_to_ints(words: bytes) -> list:
 
 def design_rows(U1: np.ndarray, U2: np.ndarray) -> np.ndarray | None:
     """The rows ``kron(u'_i, u_i)`` (N x 9 ``int64``, entry ``3 r + c = u'_r u_c``) of integer points (N x 3
-    each), or None when ``max|u| max|u'| >= 2^50`` (the products or the residual limbs would not fit)."""
-    m = int(np.abs(U1).max()) * int(np.abs(U2).max())
+    each), or None when ``max|u| max|u'| >= 2^50`` (the products or the residual limbs would not fit); the
+    maxima are taken in Python ints (``np.abs`` wraps at the most negative ``int64``)."""
+    m = max(int(U1.max()), -int(U1.min())) * max(int(U2.max()), -int(U2.min()))
     if m >= 1 << 50:
         return None
     return (U2[:, :, None] * U1[:, None, :]).reshape(len(U1), 9)

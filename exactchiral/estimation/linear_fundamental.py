@@ -187,9 +187,8 @@ def solve_linear_arrays(u1, u2) -> LinearSolution:
         flat = U1.ravel().tolist() + U2.ravel().tolist()
         sol = _solve_small_ints(flat, n)
     else:
-        small = max(int(U1.max()), -int(U1.min())) * max(int(U2.max()), -int(U2.min())) < 1 << 50
-        nonzero = U1.any(axis=1).all() and U2.any(axis=1).all()
-        sol = _solve_design(di.design_rows(U1, U2), n) if small and nonzero else None
+        A = di.design_rows(U1, U2) if U1.any(axis=1).all() and U2.any(axis=1).all() else None
+        sol = None if A is None else _solve_design(A, n)
     if sol is not None:
         return sol
     return solve_linear_general([(Vector(a), Vector(b)) for a, b in zip(U1.tolist(), U2.tolist())])
