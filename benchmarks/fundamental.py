@@ -32,7 +32,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import os
 import random
 import subprocess
@@ -45,6 +44,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
 import numpy as np  # noqa: E402
 
 from exactchiral.estimation import eight_point_scenes as es  # noqa: E402
+from exactchiral.estimation.design_integers import integer_vector  # noqa: E402
 from exactchiral.estimation.linear_fundamental import solve_linear, solve_linear_arrays  # noqa: E402
 from exactchiral.floating import eight_point as ep  # noqa: E402
 from exactchiral.numbers import projectively_equal  # noqa: E402
@@ -104,10 +104,8 @@ def run_sympy(data, form: str, cap: float, ground_types: str, repeat: int):
 def integer_arrays(pairs):
     """The correspondences as two N x 3 ``int64`` arrays (each point scaled by the lcm of its denominators: the
     same projective point, the same equation u'^T F u = 0)."""
-    def ints(v):
-        d = math.lcm(*(int(x.q) for x in v))
-        return [int(x.p) * (d // int(x.q)) for x in v]
-    return np.array([ints(u) for u, _ in pairs], dtype=np.int64), np.array([ints(v) for _, v in pairs], dtype=np.int64)
+    return (np.array([integer_vector(u) for u, _ in pairs], dtype=np.int64),
+            np.array([integer_vector(v) for _, v in pairs], dtype=np.int64))
 
 
 def bench_exact(sizes, cap: float, repeat: int) -> None:
