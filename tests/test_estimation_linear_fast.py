@@ -3,6 +3,7 @@ degenerate and large inputs; the exact int64 tools it rests on reject what they 
 
 from __future__ import annotations
 
+import math
 import random
 
 import numpy as np
@@ -238,3 +239,47 @@ def test_integer_arrays_outside_the_int64_path_still_answer():
 def test_integer_arrays_bad_input_is_named(u1, u2, match):
     with pytest.raises(InputError, match=match):
         solve_linear_arrays(u1, u2)
+
+
+def test_one_limb_residuals_are_exact_and_reject_wrong_vectors():
+    """The one-limb route (every |f_j| < 2^b: A f exact in int64) on rows built to be annihilated by a small f:
+    no row is flagged for f; off-by-one, sign-flipped and scaled-past-the-limb vectors are caught, the last by
+    the limb route, and both routes agree."""
+    r = random.Random(12)
+    f = [3, -2, 5, 0, 7, -1, 4, 2, 1]
+    rows = []
+    for _ in range(300):
+        a = [r.randint(-10 ** 6, 10 ** 6) for _ in range(8)]
+        rows.append(a + [-sum(x * y for x, y in zip(a, f[:8]))])
+    A = np.array(rows, dtype=np.int64)
+    amax = int(np.abs(A).max())
+    b = 61 - (9 * amax).bit_length()
+    assert not di.nonzero_residual_rows(A, [f]).any()
+    assert not di.nonzero_residual_rows(A, [f], amax).any()
+    g = list(f)
+    g[3] = 1                                              # A g = A[:, 3]: flagged exactly where that is nonzero
+    assert (di.nonzero_residual_rows(A, [f, g], amax) == (A[:, 3] != 0)).all()
+    h = [-x if k == 0 else x for k, x in enumerate(f)]
+    assert (di.nonzero_residual_rows(A, [h], amax) == (A[:, 0] != 0)).all()
+    for e in ((1 << (b - 1)) - 1, 1 << (b - 1)):         # the largest one-limb entry, the smallest two-limb one
+        assert (di.nonzero_residual_rows(A, [[e] + [0] * 8], amax) == (A[:, 0] != 0)).all()
+        assert (di.nonzero_residual_rows(A, [[x * e for x in f]], amax) == 0).all()
+    past = [x << b for x in f]                            # two limbs, still a null vector
+    assert not di.nonzero_residual_rows(A, [past], amax).any()
+    past[8] += 1 << b
+    assert (di.nonzero_residual_rows(A, [past], amax) == (A[:, 8] != 0)).all()
+
+
+def test_null_basis_is_primitive_and_spans_the_null_space():
+    from exactchiral.estimation.linear_fundamental import null_basis, primitive
+    assert primitive([6, -4, 0, 2]) == [3, -2, 0, 1] and primitive([0, -5]) == [0, -1] and primitive([1, 7]) == [1, 7]
+    r = random.Random(13)
+    for rows, rank in ((8, 8), (5, 5), (12, 3)):
+        base = [[r.randint(-9, 9) for _ in range(9)] for _ in range(rank)]
+        ents = [sum(r.randint(-3, 3) * x for x in col) for _ in range(rows) for col in zip(*base)]
+        Z = fmpz_mat(rows, 9, ents)
+        got_rank, pivots, basis = null_basis(Z)
+        assert got_rank == Z.rank() and len(basis) == 9 - got_rank and len(pivots) == got_rank
+        for v in basis:
+            assert math.gcd(*v) == 1 and all(x == 0 for x in (Z * fmpz_mat(9, 1, v)).entries())
+        assert fmpz_mat(len(basis), 9, [x for v in basis for x in v]).rank() == len(basis)

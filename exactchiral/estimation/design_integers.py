@@ -76,14 +76,20 @@ def words_to_ints(words: bytes) -> list:
     return [x - (1 << 63) for x in memoryview(words).cast("Q")[:n]]
 
 
-def design_rows(U1: np.ndarray, U2: np.ndarray) -> np.ndarray | None:
-    """The rows ``kron(u'_i, u_i)`` (N x 9 ``int64``, entry ``3 r + c = u'_r u_c``) of integer points (N x 3
-    each), or None when ``max|u| max|u'| >= 2^50`` (the products or the residual limbs would not fit); the
-    maxima are taken in Python ints (``np.abs`` wraps at the most negative ``int64``)."""
+def design_rows(U1: np.ndarray, U2: np.ndarray) -> tuple | None:
+    """``(A, m)``: the rows ``kron(u'_i, u_i)`` (A, N x 9 ``int64``, entry ``3 r + c = u'_r u_c``) of integer
+    points (N x 3 each) and the bound ``m = max|u| max|u'| >= max|A|``, or None when ``m >= 2^50`` (the products
+    or the residual limbs would not fit); the maxima are taken in Python ints (``np.abs`` wraps at the most
+    negative ``int64``).  The nine columns are formed one by one (long inner loops: a broadcast product over
+    the length-3 axes runs numpy's inner loop three elements at a time)."""
     m = max(int(U1.max()), -int(U1.min())) * max(int(U2.max()), -int(U2.min()))
     if m >= 1 << 50:
         return None
-    return (U2[:, :, None] * U1[:, None, :]).reshape(len(U1), 9)
+    A = np.empty((len(U1), 9), dtype=np.int64)
+    for r in range(3):
+        for c in range(3):
+            np.multiply(U2[:, r], U1[:, c], out=A[:, 3 * r + c])
+    return A, m
 
 
 def integer_vector(v) -> list:
@@ -92,18 +98,23 @@ def integer_vector(v) -> list:
     return [int(x.p) * (d // int(x.q)) for x in v]
 
 
-def nonzero_residual_rows(A: np.ndarray, vectors: list) -> np.ndarray:
+def nonzero_residual_rows(A: np.ndarray, vectors: list, amax: int | None = None) -> np.ndarray:
     """Boolean mask of the rows i of A (N x 9, ``int64``, ``max|A| < 2^50``) with ``A_i . f != 0`` for some f in
-    ``vectors`` (9-lists of Python ints, any size); exact (module doc)."""
+    ``vectors`` (9-lists of Python ints, any size); exact (module doc).  ``amax``: a known bound on ``max|A|``
+    (else it is computed).  When one limb holds every f (T = 1: every ``|f_j| < 2^(b-1)``), ``A f`` itself is exact
+    in ``int64`` (``|A f| < 9 max|A| 2^b < 2^61``) and is tested directly."""
     n = len(A)
     bad = np.zeros(n, dtype=bool)
     if not n or not vectors:
         return bad
-    amax = int(np.abs(A).max())
+    if amax is None:
+        amax = int(np.abs(A).max())
     b = 61 - (9 * amax).bit_length()
     if b < 1:
         raise ValueError("nonzero_residual_rows: entries of A too large for int64 limbs")
     T = max(abs(x).bit_length() for v in vectors for x in v) // b + 1
+    if T == 1:
+        return (A @ np.array(vectors, dtype=np.int64).T).any(axis=1)
     mask = (1 << b) - 1
     limbs = [[0] * (len(vectors) * T) for _ in range(9)]
     for k, v in enumerate(vectors):

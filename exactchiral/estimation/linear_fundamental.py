@@ -119,17 +119,17 @@ def solve_linear_general(pairs) -> LinearSolution:
     rows = independent_rows(Z, r) if r else ()
     sub = Matrix._wrap(fmpq_mat(fmpz_mat([[Z[i, j] for j in range(9)] for i in rows]))) if r else None
     cols = sub.rref()[1] if r else ()
-    return _solution(r, basis, rows, cols, len(pairs))
+    return _solution(r, [di.integer_vector(v) for v in basis], rows, cols, len(pairs))
 
 
 def _solution(r: int, basis, rows, cols, n: int) -> LinearSolution:
+    """The :class:`LinearSolution` of rank r with the null basis given as integer 9-lists, each scaled so that
+    its first nonzero entry is 1 (:func:`normalised_first_nonzero`) and read as a 3x3 matrix."""
     mats = []
-    for v in basis:
-        e = v._e if isinstance(v, Vector) else tuple(v)
-        s = next(x for x in e if x != 0)
-        mats.append(Matrix._wrap(fmpq_mat(3, 3, [x / s for x in e])))  # normalised_first_nonzero, as a 3x3
-    mats = tuple(mats)
-    return LinearSolution(r, mats, tuple(rows), tuple(cols), n)
+    for f in basis:
+        s = next(x for x in f if x)
+        mats.append(Matrix._wrap(fmpq_mat(3, 3, f) * fmpq(1, s)))
+    return LinearSolution(r, tuple(mats), tuple(rows), tuple(cols), n)
 
 
 PREFIX = 8   # rows of A solved first
@@ -169,8 +169,8 @@ def solve_linear_fast(pairs: list) -> LinearSolution | None:
     U = X.reshape(2, n, 3)
     if not U.any(axis=2).all():
         return None
-    A = di.design_rows(U[0], U[1])
-    return None if A is None else _solve_design(A, n)
+    design = di.design_rows(U[0], U[1])
+    return None if design is None else _solve_design(*design, n)
 
 
 def solve_linear_arrays(u1, u2) -> LinearSolution:
@@ -187,8 +187,8 @@ def solve_linear_arrays(u1, u2) -> LinearSolution:
         flat = U1.ravel().tolist() + U2.ravel().tolist()
         sol = _solve_small_ints(flat, n)
     else:
-        A = di.design_rows(U1, U2) if U1.any(axis=1).all() and U2.any(axis=1).all() else None
-        sol = None if A is None else _solve_design(A, n)
+        design = di.design_rows(U1, U2) if U1.any(axis=1).all() and U2.any(axis=1).all() else None
+        sol = None if design is None else _solve_design(*design, n)
     if sol is not None:
         return sol
     return solve_linear_general([(Vector(a), Vector(b)) for a, b in zip(U1.tolist(), U2.tolist())])
@@ -207,11 +207,12 @@ def _integer_array(u, what: str) -> np.ndarray:
     return u.astype(np.int64, copy=False)
 
 
-def _solve_design(A: np.ndarray, n: int) -> LinearSolution:
-    """The row-growing solve (:func:`_grow`) on the ``int64`` design matrix A (N x 9, ``max|A| < 2^50``)."""
+def _solve_design(A: np.ndarray, amax: int, n: int) -> LinearSolution:
+    """The row-growing solve (:func:`_grow`) on the ``int64`` design matrix A (N x 9, ``max|A| <= amax <
+    2^50``)."""
 
     def first_bad(start: int, vectors: list):
-        bad = di.nonzero_residual_rows(A[start:], vectors)
+        bad = di.nonzero_residual_rows(A[start:], vectors, amax)
         j = int(np.argmax(bad))
         return start + j if bad[j] else None
 
@@ -255,35 +256,38 @@ def _grow(n: int, row_entries, first_bad) -> LinearSolution:
     m = min(n, PREFIX)
     head = row_entries(range(m))
     extra = []
-    r, cols, basis = rref_null_basis(fmpz_mat(m, 9, head))
+    r, cols, basis = null_basis(fmpz_mat(m, 9, head))
     while basis:
         start = (extra[-1] if extra else m - 1) + 1
-        j = first_bad(start, [di.integer_vector(v) for v in basis]) if start < n else None
+        j = first_bad(start, basis) if start < n else None
         if j is None:
             break
         extra.append(j)
-        r, cols, basis = rref_null_basis(fmpz_mat(m + len(extra), 9, head + row_entries(extra)))
+        r, cols, basis = null_basis(fmpz_mat(m + len(extra), 9, head + row_entries(extra)))
     rows = first_independent_rows(head, m, r - len(extra)) + tuple(extra)
     return _solution(r, basis, rows, cols, n)
 
 
-_ZERO, _ONE = fmpq(0), fmpq(1)
+def primitive(f: list) -> list:
+    """A nonzero integer vector divided by the gcd of its entries (the same line, the smallest integers)."""
+    g = math.gcd(*f)
+    return f if g == 1 else [x // g for x in f]
 
 
-def rref_null_basis(Z: fmpz_mat) -> tuple:
+def null_basis(Z: fmpz_mat) -> tuple:
     """``(rank, pivot columns, null basis)`` of an integer matrix from flint's fraction-free rref ``R / den``; the
     basis is the one :meth:`Matrix.nullspace` reads off the rref over Q (entry 1 at each free column), each vector
-    up to a nonzero factor."""
+    as a primitive integer list (the same vector up to a nonzero factor)."""
     m = Z.ncols()
     if Z.nrows() >= m - 1:
         X, nullity = Z.nullspace()
         if nullity == 1:
             # rank m - 1: the rref's null vector has its 1 at the one free column k and zeros after it, so k is
-            # the last nonzero entry of any null vector f, the basis is f / f_k (returned as the integer f: the
-            # callers scale each basis vector anyway) and the pivots are the other columns
-            f = [X[i, 0] for i in range(m)]
-            k = max(i for i in range(m) if f[i] != 0)
-            return m - 1, tuple(i for i in range(m) if i != k), [Vector._raw(tuple(map(fmpq, f)))]
+            # the last nonzero entry of any null vector f, the basis is f / f_k and the pivots are the other
+            # columns
+            f = primitive([int(X[i, 0]) for i in range(m)])
+            k = max(i for i in range(m) if f[i])
+            return m - 1, tuple(i for i in range(m) if i != k), [f]
     R, den, r = Z.rref()
     pivots = []
     j = 0
@@ -292,17 +296,16 @@ def rref_null_basis(Z: fmpz_mat) -> tuple:
             j += 1
         pivots.append(j)
         j += 1
+    d = int(den)
     basis = []
     for f in range(m):
         if f in pivots:
             continue
-        v = [_ZERO] * m
-        v[f] = _ONE
+        v = [0] * m
+        v[f] = d
         for i, p in enumerate(pivots):
-            x = R[i, f]
-            if x != 0:
-                v[p] = fmpq(-x, den)
-        basis.append(Vector._raw(tuple(v)))
+            v[p] = -int(R[i, f])
+        basis.append(primitive(v))
     return r, tuple(pivots), basis
 
 
