@@ -78,17 +78,20 @@ def words_to_ints(words: bytes) -> list:
 
 def design_rows(U1: np.ndarray, U2: np.ndarray) -> tuple | None:
     """``(A, m)``: the rows ``kron(u'_i, u_i)`` (A, N x 9 ``int64``, entry ``3 r + c = u'_r u_c``) of integer
-    points (N x 3 each) and the bound ``m = max|u| max|u'| >= max|A|``, or None when ``m >= 2^50`` (the products
-    or the residual limbs would not fit); the maxima are taken in Python ints (``np.abs`` wraps at the most
-    negative ``int64``).  The nine columns are formed one by one (long inner loops: a broadcast product over
-    the length-3 axes runs numpy's inner loop three elements at a time)."""
-    m = max(int(U1.max()), -int(U1.min())) * max(int(U2.max()), -int(U2.min()))
+    points (N x 3 ``int64`` each) and the bound ``m = max|u| max|u'| >= max|A|``, or None when ``m >= 2^50`` (the
+    products or the residual limbs would not fit).  ``np.abs`` is read as ``uint64``: the most negative ``int64``,
+    whose ``np.abs`` wraps to itself, reads as 2^63, its true modulus.
+
+    A is the transpose of a C-ordered 9 x N array (``A.T`` holds column ``3 r + c`` as the row ``u'_r * u_c`` of N
+    products): the products run along N, where a broadcast over the length-3 axes runs numpy's inner loop three
+    elements at a time (5x slower at N = 10^4)."""
+    m = int(np.abs(U1).view(np.uint64).max()) * int(np.abs(U2).view(np.uint64).max())
     if m >= 1 << 50:
         return None
-    A = np.empty((len(U1), 9), dtype=np.int64)
-    for r in range(3):
-        for c in range(3):
-            np.multiply(U2[:, r], U1[:, c], out=A[:, 3 * r + c])
+    n = len(U1)
+    At = np.empty((9, n), dtype=np.int64)
+    np.multiply(U2.T[:, None, :], U1.T[None, :, :], out=At.reshape(3, 3, n))
+    A = At.T
     return A, m
 
 

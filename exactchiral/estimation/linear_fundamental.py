@@ -100,7 +100,8 @@ def independent_rows(Z: fmpz_mat, r: int) -> tuple:
 
 def solve_linear(pairs) -> LinearSolution:
     """Rank, null space and rank certificate of the 8-point equation matrix of ``pairs`` (module doc): the fast
-    path when it applies (integer points of at most 62 bits with ``max|u| max|u'| < 2^50``), else the general path;
+    path when it applies (integer points of at most 62 bits, and ``max|u| max|u'| < 2^50`` beyond 36
+    correspondences), else the general path;
     both give the same :class:`LinearSolution`."""
     pairs = pairs if isinstance(pairs, list) else list(pairs)
     sol = solve_linear_fast(pairs)
@@ -138,8 +139,9 @@ _E = attrgetter("_e")
 
 
 def solve_linear_fast(pairs: list) -> LinearSolution | None:
-    """:func:`solve_linear` for integer points (``Vector`` 3-vectors of moderate integers, ``max|u| max|u'| <
-    2^50``), None for anything else (including zero points, which the general path names).
+    """:func:`solve_linear` for integer points (``Vector`` 3-vectors of integers below 2^63; beyond 36
+    correspondences also ``max|u| max|u'| < 2^50``, for the ``int64`` rows), None for anything else (including
+    zero points, which the general path names).
 
     The points leave their ``fmpq`` exactly as machine integers (:func:`design_integers.integer_words`) and the
     rows of A are built from them.  The null space comes from a few rows (:func:`_grow`): S = the first
@@ -167,7 +169,7 @@ def solve_linear_fast(pairs: list) -> LinearSolution | None:
     if X is None:
         return None
     U = X.reshape(2, n, 3)
-    if not U.any(axis=2).all():
+    if not _no_zero_points(U):
         return None
     design = di.design_rows(U[0], U[1])
     return None if design is None else _solve_design(*design, n)
@@ -176,8 +178,8 @@ def solve_linear_fast(pairs: list) -> LinearSolution | None:
 def solve_linear_arrays(u1, u2) -> LinearSolution:
     """:func:`solve_linear` for integer image points given as two N x 3 integer numpy arrays (row i: u_i and u'_i,
     e.g. integer pixel coordinates with w = 1): the same :class:`LinearSolution` as ``solve_linear`` on the
-    ``Vector`` pairs of the same rows, without turning N x 6 numbers into ``fmpq`` and back.  Points too large for
-    the ``int64`` path (``max|u| max|u'| >= 2^50``) and zero points go through the general path, which names the
+    ``Vector`` pairs of the same rows, without turning N x 6 numbers into ``fmpq`` and back.  Beyond 36 points, points
+    too large for the ``int64`` rows (``max|u| max|u'| >= 2^50``) and zero points go through the general path, which names the
     zero point; anything that is not two N x 3 integer arrays is an :class:`~exactchiral.errors.InputError`."""
     U1, U2 = _integer_array(u1, "u1"), _integer_array(u2, "u2")
     if U1.shape != U2.shape:
@@ -187,11 +189,17 @@ def solve_linear_arrays(u1, u2) -> LinearSolution:
         flat = U1.ravel().tolist() + U2.ravel().tolist()
         sol = _solve_small_ints(flat, n)
     else:
-        design = di.design_rows(U1, U2) if U1.any(axis=1).all() and U2.any(axis=1).all() else None
+        design = di.design_rows(U1, U2) if _no_zero_points(U1) and _no_zero_points(U2) else None
         sol = None if design is None else _solve_design(*design, n)
     if sol is not None:
         return sol
     return solve_linear_general([(Vector(a), Vector(b)) for a, b in zip(U1.tolist(), U2.tolist())])
+
+
+def _no_zero_points(U: np.ndarray) -> bool:
+    """No point (last axis: 3 integer coordinates) is the zero vector (a bitwise or of the three coordinate
+    arrays: long inner loops, where a reduction over the length-3 axis runs three elements at a time)."""
+    return bool((U[..., 0] | U[..., 1] | U[..., 2]).all())
 
 
 def _integer_array(u, what: str) -> np.ndarray:
@@ -213,10 +221,11 @@ def _solve_design(A: np.ndarray, amax: int, n: int) -> LinearSolution:
 
     def first_bad(start: int, vectors: list):
         bad = di.nonzero_residual_rows(A[start:], vectors, amax)
-        j = int(np.argmax(bad))
-        return start + j if bad[j] else None
+        if not bad.any():
+            return None
+        return start + int(np.argmax(bad))
 
-    return _grow(n, lambda idx: A[list(idx)].ravel().tolist(), first_bad)
+    return _grow(n, A[:PREFIX].ravel().tolist(), lambda idx: A[list(idx)].ravel().tolist(), first_bad)
 
 
 def _solve_small(flat: list, n: int) -> LinearSolution | None:
@@ -228,13 +237,10 @@ def _solve_small(flat: list, n: int) -> LinearSolution | None:
 def _solve_small_ints(c: list, n: int) -> LinearSolution | None:
     """:func:`_solve_small` on the Python ints ``c`` (the 3N coordinates of the u_i, then those of the u'_i)."""
     h = 3 * n
+    ia, ib = iter(c[:h]), iter(c[h:])
     ents = []
-    for i in range(0, h, 3):
-        a0, a1, a2 = c[i:i + 3]
-        b0, b1, b2 = c[h + i:h + i + 3]
+    for (a0, a1, a2), (b0, b1, b2) in zip(zip(ia, ia, ia), zip(ib, ib, ib)):
         if not (a0 or a1 or a2) or not (b0 or b1 or b2):
-            return None
-        if max(abs(a0), abs(a1), abs(a2)) * max(abs(b0), abs(b1), abs(b2)) >= 1 << 50:
             return None
         ents += (b0 * a0, b0 * a1, b0 * a2, b1 * a0, b1 * a1, b1 * a2, b2 * a0, b2 * a1, b2 * a2)
 
@@ -246,15 +252,14 @@ def _solve_small_ints(c: list, n: int) -> LinearSolution | None:
                     return i
         return None
 
-    return _grow(n, lambda idx: [x for i in idx for x in ents[9 * i:9 * i + 9]], first_bad)
+    return _grow(n, ents[:9 * PREFIX], lambda idx: [x for i in idx for x in ents[9 * i:9 * i + 9]], first_bad)
 
 
-def _grow(n: int, row_entries, first_bad) -> LinearSolution:
-    """The row-growing solve of :func:`solve_linear_fast`: ``row_entries(indices)`` gives those rows of A
-    (row-major Python ints), ``first_bad(start, vectors)`` the first row index >= start with a nonzero
-    ``A_i . f`` for an integer f in ``vectors``, or None."""
+def _grow(n: int, head: list, row_entries, first_bad) -> LinearSolution:
+    """The row-growing solve of :func:`solve_linear_fast`: ``head`` the first min(N, 8) rows of A and
+    ``row_entries(indices)`` those rows (row-major Python ints), ``first_bad(start, vectors)`` the first row
+    index >= start with a nonzero ``A_i . f`` for an integer f in ``vectors``, or None."""
     m = min(n, PREFIX)
-    head = row_entries(range(m))
     extra = []
     r, cols, basis = null_basis(fmpz_mat(m, 9, head))
     while basis:
