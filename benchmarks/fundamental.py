@@ -42,6 +42,7 @@ import time
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
 
 import numpy as np  # noqa: E402
+from flint import fmpq_mat, fmpz_mat  # noqa: E402
 
 from exactchiral.estimation import eight_point_scenes as es  # noqa: E402
 from exactchiral.estimation.design_integers import integer_vector  # noqa: E402
@@ -108,15 +109,34 @@ def integer_arrays(pairs):
             np.array([integer_vector(v) for _, v in pairs], dtype=np.int64))
 
 
+def floor_time(pairs, form: str, repeat: int) -> float:
+    """The python-flint calls that any exact solve on python-flint makes, timed alone (best of ``repeat``): the
+    null space of the first 8 rows of A, entered as one 8 x 9 ``fmpz_mat`` (``nullspace()``); for ``form``
+    "rational" also reading the 6N ``fmpq`` coordinates out of the Python objects (one ``fmpq_mat``, entered by
+    python-flint's C loop).  sympy's time over it is the largest ratio that an exact solve on python-flint can
+    reach on this input."""
+    U1, U2 = integer_arrays(pairs[:8])
+    head = (U2[:, :, None] * U1[:, None, :]).reshape(len(U1), 9).ravel().tolist()
+    coords = [x for u, v in pairs for x in (*u._e, *v._e)]
+
+    def floor():
+        fmpz_mat(len(U1), 9, head).nullspace()
+        if form == "rational":
+            fmpq_mat(1, len(coords), coords)
+
+    return min(_timed(floor) for _ in range(repeat))
+
+
 def bench_exact(sizes, cap: float, repeat: int) -> None:
     print("1. exact F from N exact correspondences: exactchiral vs sympy Matrix.nullspace, best of "
-          f"{repeat} warm runs each (cap {cap:g} s)")
+          f"{repeat} warm runs each (cap {cap:g} s); 'ceiling' = the faster sympy's time over the floor (the "
+          "python-flint calls any exact solve makes, timed alone)")
     for form, title in (("rational", "a. from exact rationals: solve_linear(Vector pairs) vs sympy from Rationals"),
                         ("integer", "b. from integer points: solve_linear_arrays(N x 3 int64 arrays) vs sympy "
                                     "from the same Python ints")):
         print(f"   {title}")
         print(f"{'N':>7} {'exactchiral s':>14} {'sympy(flint) s':>15} {'ratio':>7} {'sympy(python) s':>16} "
-              f"{'ratio':>7}  checks")
+              f"{'ratio':>7} {'floor s':>10} {'ceiling':>8}  checks")
         for n in sizes:
             cams, pairs = exact_instance(n, seed=n)
             F = fundamental_matrix(*cams)
@@ -128,20 +148,24 @@ def bench_exact(sizes, cap: float, repeat: int) -> None:
                 solve = lambda: solve_linear_arrays(U1, U2)  # noqa: E731
                 data = [U1.tolist(), U2.tolist()]
             te = min(_timed(solve) for _ in range(repeat))
+            tf = floor_time(pairs, form, repeat)
             sol = solve()
             ours_ok = sol.rank == 8 and projectively_equal(list(sol.basis[0].flint.entries()),
                                                            list(F.flint.entries()))
-            cells, notes = [], [f"ours rank 8 and = F(5.19): {ours_ok}"]
+            cells, notes, times = [], [f"ours rank 8 and = F(5.19): {ours_ok}"], []
             for gt in ("flint", "python"):
                 sy = run_sympy(data, form, cap, gt, repeat)
                 if sy is None:
                     cells.append(f"{'>' + format(cap, 'g'):>15} {'>' + format(cap / te, '.0f'):>7}")
                     notes.append(f"sympy({gt}) timed out")
+                    times.append(cap)
                     continue
                 ok = len(sy["null"]) == 1 and projectively_equal(sy["null"][0], list(F.flint.entries()))
                 cells.append(f"{sy['time']:>15.4f} {sy['time'] / te:>7.0f}")
                 notes.append(f"sympy({gt}) null space = F: {ok}")
-            print(f"{n:>7} {te:>14.5f} {cells[0]} {cells[1]:>24}  " + "; ".join(notes), flush=True)
+                times.append(sy["time"])
+            print(f"{n:>7} {te:>14.5f} {cells[0]} {cells[1]:>24} {tf:>10.6f} {min(times) / tf:>8.0f}  "
+                  + "; ".join(notes), flush=True)
 
 
 def _timed(fn) -> float:

@@ -283,3 +283,37 @@ def test_null_basis_is_primitive_and_spans_the_null_space():
         for v in basis:
             assert math.gcd(*v) == 1 and all(x == 0 for x in (Z * fmpz_mat(9, 1, v)).entries())
         assert fmpz_mat(len(basis), 9, [x for v in basis for x in v]).rank() == len(basis)
+
+
+def test_bilinear_residuals_exact_and_refusing_past_int64():
+    """u'^T F u = 0 at every match of the cameras' F, and not for a wrong F; None when 9 m max|f| reaches 2^63
+    (int64 could wrap); point_bound reads the most negative int64 as 2^63."""
+    from exactchiral.tensors import fundamental_matrix
+    (A, B), pairs = scene(14, 200)
+    U1, U2 = arrays(pairs)
+    F = fundamental_matrix(A, B)
+    f = di.integer_vector(list(F.flint.entries()))
+    m = di.point_bound(U1, U2)
+    assert m == max(abs(x) for x in U1.ravel().tolist()) * max(abs(x) for x in U2.ravel().tolist())
+    assert di.bilinear_residuals_vanish(U1, U2, f, m) is True
+    for k in range(9):
+        g = list(f)
+        g[k] += 1
+        assert di.bilinear_residuals_vanish(U1, U2, g, m) is False
+    assert di.bilinear_residuals_vanish(U1, U2, [-x for x in f], m) is True
+    edge = ((1 << 63) - 1) // (9 * max(map(abs, f)))        # the largest m with 9 m max|f| < 2^63
+    assert di.bilinear_residuals_vanish(U1, U2, f, edge) is True
+    assert di.bilinear_residuals_vanish(U1, U2, f, edge + 1) is None
+    lo = np.array([[np.iinfo(np.int64).min, 1, 1]], dtype=np.int64)
+    assert di.point_bound(lo, np.ones((1, 3), dtype=np.int64)) == 1 << 63
+
+
+def test_large_points_take_the_limb_route_and_agree():
+    """Points large enough that the int64 residual check refuses (9 m max|f| >= 2^63, m < 2^50): the rows and
+    the limb arithmetic answer, the same solution as the general path."""
+    _, pairs = scene(15, 60)
+    big = [(u * (1 << 18), v) for u, v in pairs]
+    U1, U2 = arrays(big)
+    assert di.point_bound(U1, U2) < 1 << 50
+    sol = solve_linear_arrays(U1, U2)
+    assert sol == solve_linear_general(big) and sol.rank == 8

@@ -169,10 +169,7 @@ def solve_linear_fast(pairs: list) -> LinearSolution | None:
     if X is None:
         return None
     U = X.reshape(2, n, 3)
-    if not _no_zero_points(U):
-        return None
-    design = di.design_rows(U[0], U[1])
-    return None if design is None else _solve_design(*design, n)
+    return _solve_points(U[0], U[1], n) if _no_zero_points(U) else None
 
 
 def solve_linear_arrays(u1, u2) -> LinearSolution:
@@ -189,8 +186,7 @@ def solve_linear_arrays(u1, u2) -> LinearSolution:
         flat = U1.ravel().tolist() + U2.ravel().tolist()
         sol = _solve_small_ints(flat, n)
     else:
-        design = di.design_rows(U1, U2) if _no_zero_points(U1) and _no_zero_points(U2) else None
-        sol = None if design is None else _solve_design(*design, n)
+        sol = _solve_points(U1, U2, n) if _no_zero_points(U1) and _no_zero_points(U2) else None
     if sol is not None:
         return sol
     return solve_linear_general([(Vector(a), Vector(b)) for a, b in zip(U1.tolist(), U2.tolist())])
@@ -215,6 +211,22 @@ def _integer_array(u, what: str) -> np.ndarray:
     return u.astype(np.int64, copy=False)
 
 
+def _solve_points(U1: np.ndarray, U2: np.ndarray, n: int) -> LinearSolution | None:
+    """:func:`solve_linear_fast` on integer points (N x 3 ``int64`` each, no zero point), or None when
+    ``max|u| max|u'| >= 2^50``.  The usual case first: when the first 8 rows have rank 8 and their null vector f
+    satisfies ``u'_i^T F u_i = 0`` at every i (:func:`design_integers.bilinear_residuals_vanish`, without forming
+    A), that is the solution :func:`_grow` returns (rank 8, minor rows 0..7); otherwise the row-growing solve on
+    the design matrix A."""
+    m = di.point_bound(U1, U2)
+    if m >= 1 << 50:
+        return None
+    head = _rows(U1[:PREFIX].ravel().tolist() + U2[:PREFIX].ravel().tolist(), PREFIX)
+    r, cols, basis = null_basis(fmpz_mat(PREFIX, 9, head))
+    if r == PREFIX and di.bilinear_residuals_vanish(U1, U2, basis[0], m):
+        return _solution(r, basis, tuple(range(PREFIX)), cols, n)
+    return _solve_design(*di.design_rows(U1, U2), n)
+
+
 def _solve_design(A: np.ndarray, amax: int, n: int) -> LinearSolution:
     """The row-growing solve (:func:`_grow`) on the ``int64`` design matrix A (N x 9, ``max|A| <= amax <
     2^50``)."""
@@ -236,13 +248,9 @@ def _solve_small(flat: list, n: int) -> LinearSolution | None:
 
 def _solve_small_ints(c: list, n: int) -> LinearSolution | None:
     """:func:`_solve_small` on the Python ints ``c`` (the 3N coordinates of the u_i, then those of the u'_i)."""
-    h = 3 * n
-    ia, ib = iter(c[:h]), iter(c[h:])
-    ents = []
-    for (a0, a1, a2), (b0, b1, b2) in zip(zip(ia, ia, ia), zip(ib, ib, ib)):
-        if not (a0 or a1 or a2) or not (b0 or b1 or b2):
-            return None
-        ents += (b0 * a0, b0 * a1, b0 * a2, b1 * a0, b1 * a1, b1 * a2, b2 * a0, b2 * a1, b2 * a2)
+    ents = _rows(c, n)
+    if ents is None:
+        return None
 
     def first_bad(start: int, vectors: list):
         for i in range(start, n):
@@ -253,6 +261,19 @@ def _solve_small_ints(c: list, n: int) -> LinearSolution | None:
         return None
 
     return _grow(n, ents[:9 * PREFIX], lambda idx: [x for i in idx for x in ents[9 * i:9 * i + 9]], first_bad)
+
+
+def _rows(c: list, n: int) -> list | None:
+    """The rows ``kron(u'_i, u_i)`` of A, row-major Python ints, from the Python ints ``c`` (the 3N coordinates
+    of the u_i, then those of the u'_i); None when a point is zero."""
+    h = 3 * n
+    ia, ib = iter(c[:h]), iter(c[h:])
+    ents = []
+    for (a0, a1, a2), (b0, b1, b2) in zip(zip(ia, ia, ia), zip(ib, ib, ib)):
+        if not (a0 or a1 or a2) or not (b0 or b1 or b2):
+            return None
+        ents += (b0 * a0, b0 * a1, b0 * a2, b1 * a0, b1 * a1, b1 * a2, b2 * a0, b2 * a1, b2 * a2)
+    return ents
 
 
 def _grow(n: int, head: list, row_entries, first_bad) -> LinearSolution:
