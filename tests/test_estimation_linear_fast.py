@@ -312,8 +312,10 @@ def test_large_points_take_the_limb_route_and_agree():
     """Points large enough that the int64 residual check refuses (9 m max|f| >= 2^63, m < 2^50): the rows and
     the limb arithmetic answer, the same solution as the general path."""
     _, pairs = scene(15, 60)
-    big = [(u * (1 << 18), v) for u, v in pairs]
+    big = [(u * (1 << 25), v) for u, v in pairs]
     U1, U2 = arrays(big)
-    assert di.point_bound(U1, U2) < 1 << 50
+    m = di.point_bound(U1, U2)
+    f = di.integer_vector(list(solve_linear_general(big).basis[0].flint.entries()))
+    assert m < 1 << 50 and di.bilinear_residuals_vanish(U1, U2, f, m) is None
     sol = solve_linear_arrays(U1, U2)
     assert sol == solve_linear_general(big) and sol.rank == 8
