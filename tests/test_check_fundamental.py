@@ -10,7 +10,7 @@ import copy
 import json
 import random
 import subprocess
-import shutil
+import sys
 from pathlib import Path
 
 import pytest
@@ -25,7 +25,7 @@ from exactchiral.tensors.instances import generic_cameras, images, world_point
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = ROOT / "examples" / "instances"
-EXE = shutil.which("exactchiral")
+CLI = [sys.executable, "-m", "exactchiral.cli"]   # the installed command, without needing it on PATH
 
 
 def Q(x) -> sp.Rational:
@@ -296,11 +296,10 @@ def test_points_at_infinity_in_the_least_squares_case(tmp_path, capsys):
     assert len(err) == 1 and "infinity" in err[0]
 
 
-@pytest.mark.skipif(EXE is None, reason="the exactchiral command is not installed")
 def test_cli_json_output_and_the_question_list():
-    p = subprocess.run([EXE, "check", str(EXAMPLES / "fundamental_exact.json"), "-q", "fundamental-matrix", "--json"],
+    p = subprocess.run([*CLI, "check", str(EXAMPLES / "fundamental_exact.json"), "-q", "fundamental-matrix", "--json"],
                        capture_output=True, text=True, timeout=120)
     assert p.returncode == 0 and json.loads(p.stdout)["checked"] is True
-    p = subprocess.run([EXE, "check", str(EXAMPLES / "fundamental_exact.json"), "-q", "no-such-question"],
+    p = subprocess.run([*CLI, "check", str(EXAMPLES / "fundamental_exact.json"), "-q", "no-such-question"],
                        capture_output=True, text=True, timeout=120)
     assert p.returncode == 2 and "fundamental-matrix" in p.stderr
