@@ -113,3 +113,28 @@ def test_the_chiral_segment_contains_exactly_the_closure_points(seed):
     off = seg.line  # l . l > 0: the point with the line's coordinates is off the line
     assert not any(a.contains(off, seg.line) for a in seg.closure)
     assert not any(a.contains(off) for a in seg.closure if a.kind != "line")
+
+
+def test_arcs_that_read_two_ways_are_refused():
+    """An arc from s to the same s closed at one end only, or one passing infinity while ending there: contains
+    refuses it (the checker too, tests/test_mutation_kills_epipolar.py); the well-formed coincident-end arcs read
+    as documented."""
+    from exactchiral.chirality.epipolar_segment import P1Point
+    from exactchiral.errors import InputError
+
+    def pt(s):
+        return P1Point(None if s is None else QNum(Fraction(s)), O, V)
+
+    for start, end, closed, thru in ((2, 2, (True, False), True), (2, 2, (False, True), False),
+                                     (None, None, (True, False), False), (None, 3, (False, False), True),
+                                     (1, None, (True, True), True)):
+        with pytest.raises(InputError, match="this arc"):
+            Arc("arc", pt(start), pt(end), closed, thru).contains(at(Fraction(5)))
+    hole = Arc("arc", pt(2), pt(2), (False, False), True)         # the line less s = 2
+    assert not hole.contains(at(Fraction(2))) and hole.contains(at(Fraction(7))) and hole.contains(at(None))
+    whole = Arc("arc", pt(2), pt(2), (True, True), True)
+    assert whole.contains(at(Fraction(2))) and whole.contains(at(Fraction(-7))) and whole.contains(at(None))
+    empty = Arc("arc", pt(2), pt(2), (False, False), False)
+    assert not any(empty.contains(at(s)) for s in (Fraction(2), Fraction(3), None))
+    point = Arc("arc", pt(2), pt(2), (True, True), False)
+    assert point.contains(at(Fraction(2))) and not point.contains(at(Fraction(3)))

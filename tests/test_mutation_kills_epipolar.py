@@ -117,7 +117,7 @@ def _qpt(seg, s):
 
 def _unambiguous(arc) -> bool:
     """An arc whose two ends are one parameter with different closedness, or that passes s = infinity while ending
-    there, reads two ways (Arc.contains lets the start decide, the checker either end): such arcs are left out."""
+    there, reads two ways: the checker refuses it as a format error (and Arc.contains as bad input)."""
     if arc.kind != "arc":
         return True
     a, b = arc.start.s, arc.end.s
@@ -128,13 +128,7 @@ def _unambiguous(arc) -> bool:
 
 
 def perturbations(seg):
-    """Well-formed variants of the answer seg (some right, most wrong)."""
-    for field, arcs in _perturbations(seg):
-        if all(_unambiguous(a) for a in arcs):
-            yield field, arcs
-
-
-def _perturbations(seg):
+    """Variants of the answer seg: some right, most wrong, a few ill-formed (:func:`_unambiguous`)."""
     e = _param(seg, seg.epipole)
     for f in FIELDS:
         arcs = getattr(seg, f)
@@ -188,16 +182,21 @@ def test_the_checker_accepts_exactly_the_answers_with_the_right_sets_in_every_ch
     inner = (ends[0] + ends[-1]) / 2 if len(ends) > 1 else ends[0] + 1
     charts = [seg, rechart(seg, ends[0] - 3, inner)]          # v' inside the segment: arcs through infinity
     assert any(a.through_infinity for c in charts[1:] for f in FIELDS for a in getattr(c, f)) or not seg.closure
-    rejected = accepted = 0
+    rejected = accepted = ill_formed = 0
     for chart in charts:
         assert es.check_epipolar_segment(A1, A2, p1, chart)
         for field, arcs in perturbations(chart):
             claim = replace(chart, **{field: arcs})
+            if not all(_unambiguous(a) for a in arcs):
+                with pytest.raises(es.CertificateFormatError, match=f"{field}\\[\\d+\\]: the arc "):
+                    es.check_epipolar_segment(A1, A2, p1, claim)
+                ill_formed += 1
+                continue
             right = all(same_set(claim, getattr(claim, f), seg, getattr(seg, f)) for f in FIELDS)
             assert es.check_epipolar_segment(A1, A2, p1, claim) == right, (name, field, arcs)
             rejected += not right
             accepted += right
-    assert rejected > 20 and accepted >= 4
+    assert rejected > 20 and accepted >= 4 and ill_formed >= 1
 
 
 def test_the_epipole_at_infinity_has_no_parameter_and_its_hole_is_checked():

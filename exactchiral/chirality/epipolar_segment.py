@@ -38,7 +38,7 @@ from math import isqrt
 
 from flint import fmpq
 
-from ..errors import CertificateFormatError, PointError
+from ..errors import CertificateFormatError, InputError, PointError
 from ..geometry import Arrangement, as_camera
 from ..numbers import Vector, projectively_equal
 from ..parse import certificate_vector
@@ -302,7 +302,12 @@ class Arc:
     direction of increasing s — if ``through_infinity`` it passes s = inf (the line's point at infinity v), i.e.
     it is {s >= start} ∪ {inf} ∪ {s <= end}, otherwise it is the interval between them; ``closed`` = (whether
     ``start`` belongs to it, whether ``end`` does).  "point": start = end, closed (True, True); "line": the whole
-    line."""
+    line.  An "arc" whose start and end coincide is the line less that point ``closed`` (False, False) through
+    infinity, the whole line (True, True) through infinity, the point (True, True) or empty (False, False)
+    otherwise; with one end closed and the other open it would both hold and not hold the point.  An arc that
+    starts or ends at s = infinity cannot also pass it.  Both are refused (:meth:`contains` raises
+    :class:`~exactchiral.errors.InputError`, the checker a :class:`~exactchiral.errors.CertificateFormatError`):
+    read either way, they would mean two different sets."""
 
     kind: str
     start: P1Point | None
@@ -334,6 +339,9 @@ class Arc:
             return False
         s = _s_of(p, o, v)
         lo, hi = self.start.s, self.end.s
+        problem = _ill_formed(self.kind, lo, hi, self.closed, self.through_infinity)
+        if problem:
+            raise InputError(f"this arc {problem}")
         if self.kind == "point":
             return (s is None and lo is None) or (s is not None and lo is not None and s == lo)
         c0, c1 = self.closed
@@ -351,6 +359,17 @@ class Arc:
             return {"from": None, "to": None, "closed": [True, True], "kind": "line", "through_infinity": True}
         return {"from": self.start.to_json(), "to": self.end.to_json(), "closed": list(self.closed),
                 "kind": self.kind, "through_infinity": self.through_infinity}
+
+
+def _ill_formed(kind: str, a, b, closed: tuple, through_infinity: bool) -> str:
+    """Why an arc with end parameters a, b (numbers, None for infinity) reads two ways (:class:`Arc`), or ""."""
+    if kind != "arc":
+        return ""
+    if (a is None) == (b is None) and (a is None or a == b) and closed[0] != closed[1]:
+        return "starts and ends at one point, closed at one end and open at the other"
+    if through_infinity and (a is None or b is None):
+        return "passes s = infinity while starting or ending there"
+    return ""
 
 
 def arcs_from_predicate(pred, critical: list, o=(), v=()) -> tuple:
@@ -647,6 +666,9 @@ def _arcs(arcs, what: str) -> list:
         a, b = _arc_param(arc.start, f"{what}[{k}].start"), _arc_param(arc.end, f"{what}[{k}].end")
         if "irrational" in (a, b):
             return None
+        problem = _ill_formed(arc.kind, a, b, arc.closed, arc.through_infinity)
+        if problem:
+            raise CertificateFormatError(f"{what}[{k}]: the arc {problem}")
         out.append((arc.kind, a, b, arc.closed, arc.through_infinity))
     return out
 
