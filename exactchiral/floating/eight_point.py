@@ -117,7 +117,12 @@ def _isotropic_scale(x) -> tuple:
     if mean_dist == 0:
         raise ValueError("all points coincide: isotropic scaling is undefined")
     s = np.sqrt(2.0) / mean_dist
-    return np.array([[s, 0.0, -s * c[0]], [0.0, s, -s * c[1]], [0.0, 0.0, 1.0]]), s, d
+    return _isotropic_matrix(s, c), s, d
+
+
+def _isotropic_matrix(s, c) -> np.ndarray:
+    """T = [[s, 0, -s c_x], [0, s, -s c_y], [0, 0, 1]] (3x3): translation by -c, then scaling by s (§2:3.4)."""
+    return np.array([[s, 0.0, -s * c[0]], [0.0, s, -s * c[1]], [0.0, 0.0, 1.0]])
 
 
 def _isotropic(x) -> tuple:
@@ -128,6 +133,47 @@ def _isotropic(x) -> tuple:
     np.multiply(d, s, out=h[:, :2])
     h[:, 2] = 1.0
     return T, h
+
+
+def _isotropic_columns(x) -> tuple:
+    """(T, the transformed pixel coordinates s (x - c) as a (2, N) array) for (N, 2) pixel coordinates x: the
+    values of :func:`_isotropic` (the centroid by the same matrix-vector product, the same distances and sums),
+    computed in the transposed layout used by :func:`eight_point`.  The rows of a (2, N) array are contiguous, so
+    the centring, the distances and the scaling are each a loop of length N; on an (N, 2) array numpy runs N inner
+    loops of length 2, several times slower (at N = 10^4: about 80-90 us here against 300-340 us)."""
+    n = len(x)
+    c = np.ones(n) @ x / n
+    d = np.ascontiguousarray(x.T) - c[:, None]   # the copy first: subtracting from the strided x.T is much slower
+    mean_dist = np.sqrt(d[0] * d[0] + d[1] * d[1]).sum() / n
+    if mean_dist == 0:
+        raise ValueError("all points coincide: isotropic scaling is undefined")
+    s = np.sqrt(2.0) / mean_dist
+    d *= s
+    return _isotropic_matrix(s, c), d
+
+
+def _design_columns(x1, x2) -> np.ndarray:
+    """A^T (9 x N) for the equation matrix A of :func:`design_matrix` (row-major f) of the pixel coordinates x1, x2
+    given as (2, N) arrays (w = 1): row 3r + c of A^T is the product of coordinate r of u2 and coordinate c of u1
+    (the third coordinate being 1), the same products as ``kron(u2_i, u1_i)``.  Built row by row: each product is
+    one loop of length N, where the broadcast of :func:`design_matrix` on (N, 3) rows runs 3N loops of length 3
+    (about 40 us here at N = 10^4 against 450-600 us)."""
+    n = x1.shape[1]
+    At = np.empty((3, 3, n))
+    np.multiply(x2[:, None, :], x1[None, :, :], out=At[:2, :2])
+    At[:2, 2] = x2
+    At[2, :2] = x1
+    At[2, 2] = 1.0
+    return At.reshape(9, n)
+
+
+def _least_eigenvector_columns(At) -> np.ndarray:
+    """``least_eigenvector(At.T, normalised=True)`` for a *normalised* equation matrix given transposed (9 x N,
+    from :func:`_design_columns`): above :data:`NORMAL_EQUATIONS_ABOVE` rows the eigenvector of ``A^T A = At At^T``
+    (a product of a matrix and its own transpose, which numpy hands to BLAS syrk), else the same SVD route."""
+    if At.shape[1] > NORMAL_EQUATIONS_ABOVE:
+        return np.linalg.eigh(At @ At.T)[1][:, 0]
+    return least_eigenvector(At.T, True)
 
 
 def nonisotropic_transform(p) -> np.ndarray:
@@ -195,10 +241,16 @@ def eight_point(u1, u2, normalisation: str | None = "isotropic", stages: tuple =
     if not set(stages) <= {1, 2}:
         raise ValueError(f"stages are a subset of (1, 2), got {stages!r}")
     p1, p2 = pixels(u1), pixels(u2)
-    if stages:
+    if len(p1) != len(p2):
+        raise ValueError(f"{len(p1)} points in image 1 against {len(p2)} in image 2")
+    isotropic = normalisation == "isotropic"
+    if stages and isotropic:   # the (2, N) layout of _isotropic_columns: the same values, computed faster
+        (T1, n1), (T2, n2) = _isotropic_columns(p1), _isotropic_columns(p2)
+    elif stages:
         (T1, n1), (T2, n2) = _normalised(p1, normalisation), _normalised(p2, normalisation)
-    if 1 in stages:
-        F = linear_solution(n1, n2, True)                  # in the normalised frame
+    if 1 in stages:                                        # in the normalised frame
+        F = (_least_eigenvector_columns(_design_columns(n1, n2)).reshape(3, 3) if isotropic
+             else linear_solution(n1, n2, True))
         if 2 not in stages:
             F = denormalise(F, T1, T2)
     else:
