@@ -23,7 +23,9 @@
 2. **Float normalised 8-point on 10^4 noisy correspondences** (the statue analogue's geometry, 10^4 random scene
    points, Gaussian noise 0.5 px): :func:`exactchiral.floating.eight_point.eight_point` (isotropic) against
    ``cv2.findFundamentalMat(..., cv2.FM_8POINT)``, best of ``--repeat`` runs each; the two estimates agree (the
-   difference is OpenCV's float32 reading of the points).  Target: within 3x of OpenCV.
+   difference is OpenCV's float32 reading of the points).  Target: within 3x of OpenCV.  Measured on a shared
+   2-core machine (``OPENBLAS_NUM_THREADS=1 --float-n 10000 --repeat 20``, 3 runs): ratio 0.64-0.88 (0.48-0.57 ms
+   against 0.62-0.89 ms), from 2.77-3.29 before the isotropic route worked in (2, N) / (9, N) layouts.
 
     python benchmarks/fundamental.py [--sizes 8 100 10000] [--sympy-cap 60] [--repeat 5]
 """
