@@ -1,25 +1,28 @@
 """Benchmark (issue 23): the fundamental matrix, exact and float.
 
 1. **Exact F from N exact correspondences** (N = 8, 100, 10^4; random integer cameras and world points, the exact
-   images), in two input forms, each side timed as the best of ``--repeat`` warm runs (sympy in a subprocess with
-   a time cap as in ``benchmarks/lp.py``; sympy uses python-flint for its domain matrices when it is installed, as
-   here, and its own arithmetic under ``SYMPY_GROUND_TYPES=python``).  Both answers are checked: the null space is
-   one-dimensional and spanned by the F of the cameras (5.19).  Target: exactchiral >= 50x faster.
+   images), in two input forms, each side timed by the same rule: the best of at least ``--repeat`` samples and
+   0.5 s of sampling, a sample repeating the solve until it lasts 2 ms (sympy in a subprocess with a time cap as in ``benchmarks/lp.py``; sympy
+   uses python-flint for its domain matrices when it is installed, as here, and its own arithmetic under
+   ``SYMPY_GROUND_TYPES=python``).  Both answers are checked: the null space is one-dimensional and spanned by the
+   F of the cameras (5.19).  Target: exactchiral >= 50x faster.
 
    a. *From exact rationals*: :func:`exactchiral.estimation.linear_fundamental.solve_linear` on ``Vector`` pairs
       (rank, null space and rank certificate of the 8-point equation matrix over Q) against sympy's
       ``Matrix(rows).nullspace()`` timed from the correspondences as sympy Rationals, building the rows included.
-      solve_linear takes its fast path here (integer points: the null space of the first rows, certified on all N
-      rows in exact int64 limb arithmetic); at 10^4 about two thirds of its time is python-flint reading the 6N
-      ``fmpq`` coordinates into C (0.1-0.15 us each on an idle core): by itself a ceiling of about 70x there.
+      solve_linear takes its fast path here (integer points: the null vector of the first 8 rows, made primitive,
+      checked as u'^T F u = 0 on all N points in exact int64).
    b. *From integer points* (what a structure-from-motion user has: integer pixel coordinates in arrays):
       :func:`~exactchiral.estimation.linear_fundamental.solve_linear_arrays` on two N x 3 ``int64`` arrays against
-      sympy from the same integers as Python lists (``tolist()`` of the arrays, outside its timer), building the
-      rows included.
+      sympy from the same integers as Python lists (outside its timer), building the rows included.
 
-   At N = 8 both forms are bound by fixed costs on our side: python-flint's 8 x 9 ``fmpz_mat`` construction and
-   ``nullspace`` (about 20 us each here) and the 3 x 3 ``fmpq_mat`` result; sympy's warm solve is under 1 ms.
-   The load average is printed before and after: on a shared machine both sides slow down, not always equally.
+   The ``floor`` column times, alone, the python-flint calls that any exact solve on python-flint makes
+   (:func:`floor_time`): the null space of 8 rows entered as an 8 x 9 ``fmpz_mat`` and, from rationals, reading
+   the 6N ``fmpq`` coordinates into C; ``ceiling`` is the faster sympy's time over it, the largest ratio such a
+   solve could reach.  At N = 8 it is below 50x in both forms (sympy's warm solve takes 0.6-1.4 ms, the two
+   python-flint calls alone about 25 us); from rationals at N = 100 and 10^4 reading the coordinates out of their
+   ``fmpq`` (about 0.12-0.15 us each) bounds the ratio near 50-65x.  The load average is printed before and
+   after: on a shared machine both sides slow down, not always equally.
 2. **Float normalised 8-point on 10^4 noisy correspondences** (the statue analogue's geometry, 10^4 random scene
    points, Gaussian noise 0.5 px): :func:`exactchiral.floating.eight_point.eight_point` (isotropic) against
    ``cv2.findFundamentalMat(..., cv2.FM_8POINT)``, best of ``--repeat`` runs each; the two estimates agree (the
@@ -34,6 +37,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import random
 import subprocess
@@ -64,28 +68,34 @@ def exact_instance(n: int, seed: int):
 
 
 SYMPY_CODE = r"""
-import json, sys, time
+import json, math, sys, time
 import sympy as sp
 data, form, reps, cap = json.load(open(sys.argv[1])), sys.argv[2], int(sys.argv[3]), float(sys.argv[4])
-best, spent = None, 0.0
-for _ in range(reps):    # best of reps warm runs, as exactchiral's side is timed; stop early near the cap
-    if form == "rational":
-        pairs = [[[sp.Rational(x) for x in u] for u in p] for p in data]
-        t0 = time.perf_counter()   # from the correspondences as sympy Rationals, as ours starts from exact Vectors
-        rows = [[b[r] * a[c] for r in range(3) for c in range(3)] for a, b in pairs]
-    else:
-        U1, U2 = data       # integer points: Python ints, as ours starts from the same integers in numpy arrays
-        t0 = time.perf_counter()
-        rows = [[b[r] * a[c] for r in range(3) for c in range(3)] for a, b in zip(U1, U2)]
-    ns = sp.Matrix(rows).nullspace()
+if form == "rational":     # the correspondences as sympy Rationals, as ours starts from exact Vectors
+    pairs = [[[sp.Rational(x) for x in u] for u in p] for p in data]
+else:                      # integer points: Python ints, as ours starts from the same integers in numpy arrays
+    pairs = list(zip(*data))
+
+def solve():
+    rows = [[b[r] * a[c] for r in range(3) for c in range(3)] for a, b in pairs]
+    return sp.Matrix(rows).nullspace()
+
+t0 = time.perf_counter()
+ns = solve()
+first = time.perf_counter() - t0
+k = max(1, math.ceil(%(SAMPLE)r / first))   # solves per sample, as exactchiral's side is timed
+best, spent = None, first
+for _ in range(max(reps, math.ceil(%(TOTAL)r / (k * first)))):  # best of the samples; stop early near the cap
+    t0 = time.perf_counter()
+    for _ in range(k):
+        ns = solve()
     t = time.perf_counter() - t0
-    best = t if best is None else min(best, t)
+    best = t / k if best is None else min(best, t / k)
     spent += t
-    if spent * (1 + 1 / len(data)) > cap / 2:
+    if spent + t > cap / 2:
         break
 print(json.dumps({"time": best, "null": [[str(x) for x in v] for v in ns]}))
 """
-
 
 def run_sympy(data, form: str, cap: float, ground_types: str, repeat: int):
     """sympy in a subprocess (``SYMPY_GROUND_TYPES=ground_types``: "flint" uses python-flint underneath, "python"
@@ -95,7 +105,8 @@ def run_sympy(data, form: str, cap: float, ground_types: str, repeat: int):
         json.dump(data, f)
     env = dict(os.environ, SYMPY_GROUND_TYPES=ground_types)
     try:
-        p = subprocess.run([sys.executable, "-c", SYMPY_CODE, f.name, form, str(repeat), str(cap)],
+        code = SYMPY_CODE % {"SAMPLE": SAMPLE, "TOTAL": TOTAL}
+        p = subprocess.run([sys.executable, "-c", code, f.name, form, str(repeat), str(cap)],
                            capture_output=True, text=True, timeout=cap, env=env)
         return json.loads(p.stdout.strip().splitlines()[-1])
     except subprocess.TimeoutExpired:
@@ -126,7 +137,7 @@ def floor_time(pairs, form: str, repeat: int) -> float:
         if form == "rational":
             fmpq_mat(1, len(coords), coords)
 
-    return min(_timed(floor) for _ in range(repeat))
+    return _best(floor, repeat)
 
 
 def bench_exact(sizes, cap: float, repeat: int) -> None:
@@ -149,7 +160,7 @@ def bench_exact(sizes, cap: float, repeat: int) -> None:
                 U1, U2 = integer_arrays(pairs)
                 solve = lambda: solve_linear_arrays(U1, U2)  # noqa: E731
                 data = [U1.tolist(), U2.tolist()]
-            te = min(_timed(solve) for _ in range(repeat))
+            te = _best(solve, repeat)
             tf = floor_time(pairs, form, repeat)
             sol = solve()
             ours_ok = sol.rank == 8 and projectively_equal(list(sol.basis[0].flint.entries()),
@@ -170,6 +181,27 @@ def bench_exact(sizes, cap: float, repeat: int) -> None:
                   + "; ".join(notes), flush=True)
 
 
+SAMPLE = 0.002   # seconds: a sample repeats a solve until it lasts this long (as timeit's autorange does)
+TOTAL = 0.5      # seconds: at least this much sampling per measurement (more samples than --repeat when short)
+
+
+def _best(fn, repeat: int) -> float:
+    """Seconds per call of fn: the best of at least ``repeat`` samples, each ``k`` calls in a row with k such that a
+    sample lasts about :data:`SAMPLE`, and samples for at least :data:`TOTAL` seconds.  On this shared machine the
+    speed of a core changes by up to 2x over a second (after a pause above all), so a few short samples are timed
+    mostly by the machine's state; the sympy side is timed by the same rule."""
+    first = max(_timed(fn), 1e-7)
+    k = max(1, math.ceil(SAMPLE / first))
+
+    def sample():
+        t = time.perf_counter()
+        for _ in range(k):
+            fn()
+        return (time.perf_counter() - t) / k
+
+    return min(sample() for _ in range(max(repeat, math.ceil(TOTAL / (k * first)))))
+
+
 def _timed(fn) -> float:
     t = time.perf_counter()
     fn()
@@ -185,14 +217,14 @@ def bench_float(n: int, repeat: int) -> None:
     u1, _ = es.project(sc.P1, X)
     u2, _ = es.project(sc.P2, X)
     a, b = u1 + rng.normal(0, 0.5, u1.shape), u2 + rng.normal(0, 0.5, u2.shape)
-    ours = min(_timed(lambda: ep.eight_point(a, b)) for _ in range(repeat))
+    ours = _best(lambda: ep.eight_point(a, b), repeat)
     F = ep.eight_point(a, b)
     err = ep.mean_epipolar_distance(F, a, b)
     print(f"   exactchiral floating.eight_point: {1000 * ours:8.2f} ms   error {err:.3f} px")
     if cv2 is None:
         print("   OpenCV not installed (pip install -e '.[crosscheck]'): no ratio")
         return
-    theirs = min(_timed(lambda: cv2.findFundamentalMat(a, b, cv2.FM_8POINT)) for _ in range(repeat))
+    theirs = _best(lambda: cv2.findFundamentalMat(a, b, cv2.FM_8POINT), repeat)
     Fcv, _ = cv2.findFundamentalMat(a, b, cv2.FM_8POINT)
     a32, b32 = a.astype(np.float32).astype(float), b.astype(np.float32).astype(float)
     print(f"   OpenCV {cv2.__version__} FM_8POINT:        {1000 * theirs:8.2f} ms   error "

@@ -319,3 +319,19 @@ def test_large_points_take_the_limb_route_and_agree():
     assert m < 1 << 50 and di.bilinear_residuals_vanish(U1, U2, f, m) is None
     sol = solve_linear_arrays(U1, U2)
     assert sol == solve_linear_general(big) and sol.rank == 8
+
+
+def test_point_bound_names_zero_points_and_only_refuses_huge_ones_otherwise():
+    one = np.ones((2, 3), dtype=np.int64)
+    z = one.copy()
+    z[1] = 0
+    assert di.point_bound(z, one) is None and di.point_bound(one, z) is None
+    assert di.point_bound(one * 3, one * -5) == 15
+    lo = np.iinfo(np.int64).min
+    wrap = np.array([[lo, lo, 0], [1, 2, 3]], dtype=np.int64)     # moduli 2^63 + 2^63: 0 mod 2^64
+    assert di.point_bound(wrap, one) is None                       # refused: the general path answers
+    _, pairs = scene(16, 60)
+    U1, U2 = arrays(pairs)
+    U1[7] = [lo, lo, 0]
+    ref = [(Vector([int(x) for x in a]), v) for a, (_, v) in zip(U1.tolist(), pairs)]
+    assert solve_linear_arrays(U1, U2) == solve_linear_general(ref)

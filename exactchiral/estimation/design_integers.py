@@ -77,40 +77,44 @@ def words_to_ints(words: bytes) -> list:
     return [x - (1 << 63) for x in memoryview(words).cast("Q")[:n]]
 
 
-def point_bound(U1: np.ndarray, U2: np.ndarray) -> int:
-    """``max|u| max|u'|`` over integer points (N x 3 ``int64`` each), exactly: ``np.abs`` is read as ``uint64``,
-    where the most negative ``int64`` (whose ``np.abs`` wraps to itself) reads as 2^63, its true modulus."""
-    return int(np.abs(U1).view(np.uint64).max()) * int(np.abs(U2).view(np.uint64).max())
+_ONES = np.ones(3, dtype=np.uint64)
+_ONES_INT = np.ones(3, dtype=np.int64)
+
+
+def point_bound(U1: np.ndarray, U2: np.ndarray) -> int | None:
+    """``max|u| max|u'|`` over integer points (N x 3 ``int64`` each), exactly, or None when a point is zero (or,
+    harmlessly, when the moduli of a point's coordinates sum to a multiple of 2^64: only points of norm >= 2^63,
+    which the fast path refuses anyway).  ``np.abs`` is read as ``uint64``, where the most negative ``int64``
+    (whose ``np.abs`` wraps to itself) reads as 2^63, its true modulus."""
+    a1, a2 = np.abs(U1).view(np.uint64), np.abs(U2).view(np.uint64)
+    if not ((a1 @ _ONES).all() and (a2 @ _ONES).all()):
+        return None
+    return int(a1.max()) * int(a2.max())
 
 
 def bilinear_residuals_vanish(U1: np.ndarray, U2: np.ndarray, f: list, m: int) -> bool | None:
     """Whether ``u'_i^T F u_i = 0`` for every i (F the 3x3 of the integer 9-list f, row-major; U1, U2 the points,
-    N x 3 ``int64`` with ``max|u| max|u'| <= m``, no zero point), exactly, without forming A: ``G = U2 F`` then the
-    row sums of ``G * U1``.  Every intermediate is below ``9 m max|f|`` in modulus (``|G| <= 3 max|u'| max|f|``,
+    N x 3 ``int64`` with ``max|u| max|u'| <= m``, no zero point), exactly, without forming A: ``G = U2 F``, then the
+    row sums of ``G * U1`` (a product with (1, 1, 1)).  Every intermediate is below ``9 m max|f|`` in modulus (``|G| <= 3 max|u'| max|f|``,
     ``max|u'| <= m``), so when that is below 2^63 ``int64`` is exact; else None."""
     fmax = max(map(abs, f))
     if 9 * m * fmax >= 1 << 63:
         return None
     G = U2 @ np.array(f, dtype=np.int64).reshape(3, 3)
-    return not np.einsum("ij,ij->i", G, U1).any()
+    return not ((G * U1) @ _ONES_INT).any()
 
 
-def design_rows(U1: np.ndarray, U2: np.ndarray) -> tuple | None:
-    """``(A, m)``: the rows ``kron(u'_i, u_i)`` (A, N x 9 ``int64``, entry ``3 r + c = u'_r u_c``) of integer
-    points (N x 3 ``int64`` each) and the bound ``m = max|u| max|u'| >= max|A|`` (:func:`point_bound`), or None
-    when ``m >= 2^50`` (the products or the residual limbs would not fit).
+def design_rows(U1: np.ndarray, U2: np.ndarray) -> np.ndarray:
+    """The rows ``kron(u'_i, u_i)`` (N x 9 ``int64``, entry ``3 r + c = u'_r u_c``) of integer points (N x 3
+    ``int64`` each, ``max|u| max|u'| < 2^63`` (:func:`point_bound`): the products must fit).
 
-    A is the transpose of a C-ordered 9 x N array (``A.T`` holds column ``3 r + c`` as the row ``u'_r * u_c`` of N
-    products): the products run along N, where a broadcast over the length-3 axes runs numpy's inner loop three
-    elements at a time (5x slower at N = 10^4)."""
-    m = point_bound(U1, U2)
-    if m >= 1 << 50:
-        return None
+    The result is the transpose of a C-ordered 9 x N array (row ``3 r + c`` of it holds the N products
+    ``u'_r * u_c``): the products run along N, where a broadcast over the length-3 axes runs numpy's inner loop
+    three elements at a time (5x slower at N = 10^4)."""
     n = len(U1)
     At = np.empty((9, n), dtype=np.int64)
     np.multiply(U2.T[:, None, :], U1.T[None, :, :], out=At.reshape(3, 3, n))
-    A = At.T
-    return A, m
+    return At.T
 
 
 def integer_vector(v) -> list:

@@ -169,7 +169,7 @@ def solve_linear_fast(pairs: list) -> LinearSolution | None:
     if X is None:
         return None
     U = X.reshape(2, n, 3)
-    return _solve_points(U[0], U[1], n) if _no_zero_points(U) else None
+    return _solve_points(U[0], U[1], n)
 
 
 def solve_linear_arrays(u1, u2) -> LinearSolution:
@@ -186,20 +186,16 @@ def solve_linear_arrays(u1, u2) -> LinearSolution:
         flat = U1.ravel().tolist() + U2.ravel().tolist()
         sol = _solve_small_ints(flat, n)
     else:
-        sol = _solve_points(U1, U2, n) if _no_zero_points(U1) and _no_zero_points(U2) else None
+        sol = _solve_points(U1, U2, n)
     if sol is not None:
         return sol
     return solve_linear_general([(Vector(a), Vector(b)) for a, b in zip(U1.tolist(), U2.tolist())])
 
 
-def _no_zero_points(U: np.ndarray) -> bool:
-    """No point (last axis: 3 integer coordinates) is the zero vector (a bitwise or of the three coordinate
-    arrays: long inner loops, where a reduction over the length-3 axis runs three elements at a time)."""
-    return bool((U[..., 0] | U[..., 1] | U[..., 2]).all())
-
-
 def _integer_array(u, what: str) -> np.ndarray:
     """u as an N x 3 ``int64`` array (N >= 1), exactly, or an InputError naming ``what``."""
+    if type(u) is np.ndarray and u.dtype == np.int64 and u.ndim == 2 and u.shape[1] == 3 and len(u):
+        return u
     if not isinstance(u, np.ndarray) or u.dtype.kind not in "iu":
         kind = u.dtype if isinstance(u, np.ndarray) else type(u).__name__
         raise InputError(f"solve_linear_arrays: {what} must be an integer numpy array (N x 3), not {kind}: "
@@ -212,19 +208,19 @@ def _integer_array(u, what: str) -> np.ndarray:
 
 
 def _solve_points(U1: np.ndarray, U2: np.ndarray, n: int) -> LinearSolution | None:
-    """:func:`solve_linear_fast` on integer points (N x 3 ``int64`` each, no zero point), or None when
+    """:func:`solve_linear_fast` on integer points (N x 3 ``int64`` each), or None when a point is zero or
     ``max|u| max|u'| >= 2^50``.  The usual case first: when the first 8 rows have rank 8 and their null vector f
     satisfies ``u'_i^T F u_i = 0`` at every i (:func:`design_integers.bilinear_residuals_vanish`, without forming
     A), that is the solution :func:`_grow` returns (rank 8, minor rows 0..7); otherwise the row-growing solve on
     the design matrix A."""
     m = di.point_bound(U1, U2)
-    if m >= 1 << 50:
+    if m is None or m >= 1 << 50:
         return None
-    head = _rows(U1[:PREFIX].ravel().tolist() + U2[:PREFIX].ravel().tolist(), PREFIX)
+    head = (U2[:PREFIX, :, None] * U1[:PREFIX, None, :]).ravel().tolist()
     r, cols, basis = null_basis(fmpz_mat(PREFIX, 9, head))
     if r == PREFIX and di.bilinear_residuals_vanish(U1, U2, basis[0], m):
         return _solution(r, basis, tuple(range(PREFIX)), cols, n)
-    return _solve_design(*di.design_rows(U1, U2), n)
+    return _solve_design(di.design_rows(U1, U2), m, n)
 
 
 def _solve_design(A: np.ndarray, amax: int, n: int) -> LinearSolution:
@@ -312,8 +308,10 @@ def null_basis(Z: fmpz_mat) -> tuple:
             # the last nonzero entry of any null vector f, the basis is f / f_k and the pivots are the other
             # columns
             f = primitive([int(X[i, 0]) for i in range(m)])
-            k = max(i for i in range(m) if f[i])
-            return m - 1, tuple(i for i in range(m) if i != k), [f]
+            k = m - 1
+            while not f[k]:
+                k -= 1
+            return m - 1, tuple(range(k)) + tuple(range(k + 1, m)), [f]
     R, den, r = Z.rref()
     pivots = []
     j = 0
