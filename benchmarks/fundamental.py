@@ -1,11 +1,13 @@
 """Benchmark (issue 23): the fundamental matrix, exact and float.
 
 1. **Exact F from N exact correspondences** (N = 8, 100, 10^4; random integer cameras and world points, the exact
-   images), in two input forms, each side timed by the same rule: the best of at least ``--repeat`` samples and
-   0.5 s of sampling, a sample repeating the solve until it lasts 2 ms (sympy in a subprocess with a time cap as in ``benchmarks/lp.py``; sympy
-   uses python-flint for its domain matrices when it is installed, as here, and its own arithmetic under
-   ``SYMPY_GROUND_TYPES=python``).  Both answers are checked: the null space is one-dimensional and spanned by the
-   F of the cameras (5.19).  Target: exactchiral >= 50x faster.
+   images), in two input forms.  exactchiral and sympy run in one subprocess per sympy ground type
+   (``SYMPY_GROUND_TYPES=flint``: sympy's domain matrices on python-flint, as installed here; ``python``: sympy's
+   own arithmetic), with the parent's time cap as in ``benchmarks/lp.py``; in that process the two sides and the
+   floor alternate in 5 rounds, each timed by the same rule (the best of at least ``--repeat`` samples and 0.5 s
+   of sampling, a sample repeating the solve until it lasts 2 ms), so a change of the machine's speed reaches all
+   alike.  Both answers are checked: the null space is one-dimensional and spanned by the F of the cameras
+   (5.19).  Target: exactchiral >= 50x faster.
 
    a. *From exact rationals*: :func:`exactchiral.estimation.linear_fundamental.solve_linear` on ``Vector`` pairs
       (rank, null space and rank certificate of the 8-point equation matrix over Q) against sympy's
@@ -54,7 +56,7 @@ from exactchiral.estimation import eight_point_scenes as es  # noqa: E402
 from exactchiral.estimation.design_integers import integer_vector  # noqa: E402
 from exactchiral.estimation.linear_fundamental import solve_linear, solve_linear_arrays  # noqa: E402
 from exactchiral.floating import eight_point as ep  # noqa: E402
-from exactchiral.numbers import projectively_equal  # noqa: E402
+from exactchiral.numbers import Vector, projectively_equal  # noqa: E402
 from exactchiral.optional import optional_module  # noqa: E402
 from exactchiral.tensors import fundamental_matrix  # noqa: E402
 from exactchiral.tensors.instances import generic_cameras, images, world_point  # noqa: E402
@@ -67,52 +69,64 @@ def exact_instance(n: int, seed: int):
     return (A, B), pairs
 
 
-SYMPY_CODE = r"""
-import json, math, sys, time
-import sympy as sp
-data, form, reps, cap = json.load(open(sys.argv[1])), sys.argv[2], int(sys.argv[3]), float(sys.argv[4])
-if form == "rational":     # the correspondences as sympy Rationals, as ours starts from exact Vectors
-    pairs = [[[sp.Rational(x) for x in u] for u in p] for p in data]
-else:                      # integer points: Python ints, as ours starts from the same integers in numpy arrays
-    pairs = list(zip(*data))
-
-def solve():
-    rows = [[b[r] * a[c] for r in range(3) for c in range(3)] for a, b in pairs]
-    return sp.Matrix(rows).nullspace()
-
-t0 = time.perf_counter()
-ns = solve()
-first = time.perf_counter() - t0
-k = max(1, math.ceil(%(SAMPLE)r / first))   # solves per sample, as exactchiral's side is timed
-best, spent = None, first
-for _ in range(max(reps, math.ceil(%(TOTAL)r / (k * first)))):  # best of the samples; stop early near the cap
-    t0 = time.perf_counter()
-    for _ in range(k):
-        ns = solve()
-    t = time.perf_counter() - t0
-    best = t / k if best is None else min(best, t / k)
-    spent += t
-    if spent + t > cap / 2:
-        break
-print(json.dumps({"time": best, "null": [[str(x) for x in v] for v in ns]}))
-"""
-
-def run_sympy(data, form: str, cap: float, ground_types: str, repeat: int):
-    """sympy in a subprocess (``SYMPY_GROUND_TYPES=ground_types``: "flint" uses python-flint underneath, "python"
-    is sympy's own arithmetic), the best of ``repeat`` warm runs on ``data`` (``form`` "rational": the pairs as
-    strings of rationals; "integer": the two lists of integer points); None on timeout."""
+def run_peers(data, form: str, cap: float, ground_types: str, repeat: int):
+    """exactchiral, the floor and sympy timed in one subprocess (``SYMPY_GROUND_TYPES=ground_types``: "flint" uses
+    python-flint underneath, "python" is sympy's own arithmetic), interleaved (:func:`worker`), on ``data``
+    (``form`` "rational": the pairs as strings of rationals; "integer": the two lists of integer points); None on
+    timeout (the cap)."""
     with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as f:
         json.dump(data, f)
     env = dict(os.environ, SYMPY_GROUND_TYPES=ground_types)
     try:
-        code = SYMPY_CODE % {"SAMPLE": SAMPLE, "TOTAL": TOTAL}
-        p = subprocess.run([sys.executable, "-c", code, f.name, form, str(repeat), str(cap)],
+        p = subprocess.run([sys.executable, __file__, "--worker", f.name, form, str(repeat), str(cap)],
                            capture_output=True, text=True, timeout=cap, env=env)
         return json.loads(p.stdout.strip().splitlines()[-1])
     except subprocess.TimeoutExpired:
         return None
     finally:
         os.unlink(f.name)
+
+
+ROUNDS = 5   # the three timings alternate this many times; each keeps its best
+
+
+def worker(path: str, form: str, repeat: int, cap: float) -> None:
+    """In the subprocess: ours, the floor and sympy on the same correspondences, in the same process, in
+    :data:`ROUNDS` alternating rounds (each side's best over them), so a change of the machine's speed reaches
+    all three alike; sympy stops early when half the cap is spent.  Prints one JSON line."""
+    import sympy as sp
+    from fractions import Fraction
+
+    data = json.load(open(path))
+    if form == "rational":   # ours from exact Vectors, sympy from the same numbers as Rationals
+        ours_pairs = [(Vector([Fraction(x) for x in u]), Vector([Fraction(x) for x in v])) for u, v in data]
+        sym_pairs = [[[sp.Rational(x) for x in u] for u in p] for p in data]
+        ours = lambda: solve_linear(ours_pairs)  # noqa: E731
+    else:                    # ours from int64 arrays, sympy from the same integers as Python ints
+        U1, U2 = (np.array(x, dtype=np.int64) for x in data)
+        ours_pairs = [(Vector(a), Vector(b)) for a, b in zip(*data)]
+        sym_pairs = list(zip(*data))
+        ours = lambda: solve_linear_arrays(U1, U2)  # noqa: E731
+    floor = floor_call(ours_pairs, form)
+
+    def sympy_solve():
+        rows = [[b[r] * a[c] for r in range(3) for c in range(3)] for a, b in sym_pairs]
+        return sp.Matrix(rows).nullspace()
+
+    per_round = max(1, repeat // ROUNDS)
+    best = {"ours": None, "floor": None, "sympy": None}
+    spent, ns = 0.0, None
+    for _ in range(ROUNDS):
+        for name, fn in (("ours", ours), ("floor", floor)):
+            t = _best(fn, per_round, TOTAL / ROUNDS)
+            best[name] = t if best[name] is None else min(best[name], t)
+        if spent < cap / 2:
+            t0 = time.perf_counter()
+            ns = sympy_solve()
+            t = _best(sympy_solve, per_round, TOTAL / ROUNDS, first=time.perf_counter() - t0)
+            best["sympy"] = t if best["sympy"] is None else min(best["sympy"], t)
+            spent += time.perf_counter() - t0
+    print(json.dumps({**best, "null": [[str(x) for x in v] for v in ns]}))
 
 
 def integer_arrays(pairs):
@@ -122,12 +136,11 @@ def integer_arrays(pairs):
             np.array([integer_vector(v) for _, v in pairs], dtype=np.int64))
 
 
-def floor_time(pairs, form: str, repeat: int) -> float:
-    """The python-flint calls that any exact solve on python-flint makes, timed alone (best of ``repeat``): the
-    null space of the first 8 rows of A, entered as one 8 x 9 ``fmpz_mat`` (``nullspace()``); for ``form``
-    "rational" also reading the 6N ``fmpq`` coordinates out of the Python objects (one ``fmpq_mat``, entered by
-    python-flint's C loop).  sympy's time over it is the largest ratio that an exact solve on python-flint can
-    reach on this input."""
+def floor_call(pairs, form: str):
+    """The python-flint calls that any exact solve on python-flint makes, as one function to time: the null space
+    of the first 8 rows of A, entered as one 8 x 9 ``fmpz_mat`` (``nullspace()``); for ``form`` "rational" also
+    reading the 6N ``fmpq`` coordinates out of the Python objects (one ``fmpq_mat``, entered by python-flint's C
+    loop).  sympy's time over its time is the largest ratio that an exact solve on python-flint can reach."""
     U1, U2 = integer_arrays(pairs[:8])
     head = (U2[:, :, None] * U1[:, None, :]).reshape(len(U1), 9).ravel().tolist()
     coords = [x for u, v in pairs for x in (*u._e, *v._e)]
@@ -137,60 +150,51 @@ def floor_time(pairs, form: str, repeat: int) -> float:
         if form == "rational":
             fmpq_mat(1, len(coords), coords)
 
-    return _best(floor, repeat)
+    return floor
 
 
 def bench_exact(sizes, cap: float, repeat: int) -> None:
-    print("1. exact F from N exact correspondences: exactchiral vs sympy Matrix.nullspace, best of "
-          f"{repeat} warm runs each (cap {cap:g} s); 'ceiling' = the faster sympy's time over the floor (the "
-          "python-flint calls any exact solve makes, timed alone)")
+    print("1. exact F from N exact correspondences: exactchiral vs sympy Matrix.nullspace in one process per sympy "
+          f"ground type, interleaved, best of >= {repeat} samples each (cap {cap:g} s); 'floor' = the python-flint "
+          "calls any exact solve makes, timed alone; 'ceiling' = sympy's time over it")
     for form, title in (("rational", "a. from exact rationals: solve_linear(Vector pairs) vs sympy from Rationals"),
                         ("integer", "b. from integer points: solve_linear_arrays(N x 3 int64 arrays) vs sympy "
                                     "from the same Python ints")):
         print(f"   {title}")
-        print(f"{'N':>7} {'exactchiral s':>14} {'sympy(flint) s':>15} {'ratio':>7} {'sympy(python) s':>16} "
-              f"{'ratio':>7} {'floor s':>10} {'ceiling':>8}  checks")
+        print(f"{'N':>7} {'ground':>7} {'exactchiral s':>14} {'sympy s':>10} {'ratio':>7} {'floor s':>10} "
+              f"{'ceiling':>8}  checks")
         for n in sizes:
             cams, pairs = exact_instance(n, seed=n)
-            F = fundamental_matrix(*cams)
+            F = list(fundamental_matrix(*cams).flint.entries())
             if form == "rational":
-                solve = lambda: solve_linear(pairs)  # noqa: E731
+                sol = solve_linear(pairs)
                 data = [[[str(x) for x in u], [str(x) for x in v]] for u, v in pairs]
             else:
                 U1, U2 = integer_arrays(pairs)
-                solve = lambda: solve_linear_arrays(U1, U2)  # noqa: E731
+                sol = solve_linear_arrays(U1, U2)
                 data = [U1.tolist(), U2.tolist()]
-            te = _best(solve, repeat)
-            tf = floor_time(pairs, form, repeat)
-            sol = solve()
-            ours_ok = sol.rank == 8 and projectively_equal(list(sol.basis[0].flint.entries()),
-                                                           list(F.flint.entries()))
-            cells, notes, times = [], [f"ours rank 8 and = F(5.19): {ours_ok}"], []
+            ours_ok = sol.rank == 8 and projectively_equal(list(sol.basis[0].flint.entries()), F)
             for gt in ("flint", "python"):
-                sy = run_sympy(data, form, cap, gt, repeat)
-                if sy is None:
-                    cells.append(f"{'>' + format(cap, 'g'):>15} {'>' + format(cap / te, '.0f'):>7}")
-                    notes.append(f"sympy({gt}) timed out")
-                    times.append(cap)
+                r = run_peers(data, form, cap, gt, repeat)
+                if r is None:
+                    print(f"{n:>7} {gt:>7} {'':>14} {'>' + format(cap, 'g'):>10}  sympy timed out", flush=True)
                     continue
-                ok = len(sy["null"]) == 1 and projectively_equal(sy["null"][0], list(F.flint.entries()))
-                cells.append(f"{sy['time']:>15.4f} {sy['time'] / te:>7.0f}")
-                notes.append(f"sympy({gt}) null space = F: {ok}")
-                times.append(sy["time"])
-            print(f"{n:>7} {te:>14.5f} {cells[0]} {cells[1]:>24} {tf:>10.6f} {min(times) / tf:>8.0f}  "
-                  + "; ".join(notes), flush=True)
+                ok = len(r["null"]) == 1 and projectively_equal(r["null"][0], F)
+                print(f"{n:>7} {gt:>7} {r['ours']:>14.6f} {r['sympy']:>10.5f} {r['sympy'] / r['ours']:>7.0f} "
+                      f"{r['floor']:>10.6f} {r['sympy'] / r['floor']:>8.0f}  ours rank 8 and = F(5.19): {ours_ok}; "
+                      f"sympy null space = F: {ok}", flush=True)
 
 
 SAMPLE = 0.002   # seconds: a sample repeats a solve until it lasts this long (as timeit's autorange does)
 TOTAL = 0.5      # seconds: at least this much sampling per measurement (more samples than --repeat when short)
 
 
-def _best(fn, repeat: int) -> float:
+def _best(fn, repeat: int, total: float = TOTAL, first: float | None = None) -> float:
     """Seconds per call of fn: the best of at least ``repeat`` samples, each ``k`` calls in a row with k such that a
-    sample lasts about :data:`SAMPLE`, and samples for at least :data:`TOTAL` seconds.  On this shared machine the
-    speed of a core changes by up to 2x over a second (after a pause above all), so a few short samples are timed
-    mostly by the machine's state; the sympy side is timed by the same rule."""
-    first = max(_timed(fn), 1e-7)
+    sample lasts about :data:`SAMPLE`, and samples for at least ``total`` seconds (``first``: the time of one call
+    already made).  On this shared machine the speed of a core changes by up to 2x over a second (after a pause
+    above all), so a few short samples are timed mostly by the machine's state."""
+    first = max(_timed(fn) if first is None else first, 1e-7)
     k = max(1, math.ceil(SAMPLE / first))
 
     def sample():
@@ -199,7 +203,7 @@ def _best(fn, repeat: int) -> float:
             fn()
         return (time.perf_counter() - t) / k
 
-    return min(sample() for _ in range(max(repeat, math.ceil(TOTAL / (k * first)))))
+    return min(sample() for _ in range(max(repeat, math.ceil(total / (k * first)))))
 
 
 def _timed(fn) -> float:
@@ -235,6 +239,10 @@ def bench_float(n: int, repeat: int) -> None:
 
 
 def main(argv=None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    if argv[:1] == ["--worker"]:
+        worker(argv[1], argv[2], int(argv[3]), float(argv[4]))
+        return 0
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--sizes", type=int, nargs="+", default=[8, 100, 10000])
     ap.add_argument("--sympy-cap", type=float, default=60.0, help="seconds per sympy problem")

@@ -128,8 +128,10 @@ def _solution(r: int, basis, rows, cols, n: int) -> LinearSolution:
     its first nonzero entry is 1 (:func:`normalised_first_nonzero`) and read as a 3x3 matrix."""
     mats = []
     for f in basis:
-        s = next(x for x in f if x)
-        mats.append(Matrix._wrap(fmpq_mat(3, 3, f) * fmpq(1, s)))
+        k = 0
+        while not f[k]:
+            k += 1
+        mats.append(Matrix._wrap(fmpq_mat(3, 3, f) * fmpq(1, f[k])))
     return LinearSolution(r, tuple(mats), tuple(rows), tuple(cols), n)
 
 
