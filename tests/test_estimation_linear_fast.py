@@ -230,7 +230,8 @@ def test_integer_arrays_outside_the_int64_path_still_answer():
 @pytest.mark.parametrize("u1, u2, match", [
     (np.zeros((5, 3)), np.zeros((5, 3), dtype=int), "u1 must be an integer numpy array"),
     ([[1, 2, 3]] * 8, np.ones((8, 3), dtype=int), "u1 must be an integer numpy array"),
-    (np.ones((8, 3), dtype=int), np.ones((8, 2), dtype=int), r"u2 must have shape \(N, 3\)"),
+    (np.ones((8, 3), dtype=int), np.ones((8, 4), dtype=int), r"u2 must have shape \(N, 3\) or \(N, 2\)"),
+    (np.ones((8, 3), dtype=int), np.ones(8, dtype=int), r"u2 must have shape \(N, 3\) or \(N, 2\)"),
     (np.ones((0, 3), dtype=int), np.ones((0, 3), dtype=int), "N >= 1"),
     (np.ones((8, 3), dtype=int), np.ones((9, 3), dtype=int), "u1 has 8 points and u2 has 9"),
     (np.full((8, 3), 1 << 63, dtype=np.uint64), np.ones((8, 3), dtype=int), "2\\^63 or more"),
@@ -335,3 +336,24 @@ def test_point_bound_names_zero_points_and_only_refuses_huge_ones_otherwise():
     U1[7] = [lo, lo, 0]
     ref = [(Vector([int(x) for x in a]), v) for a, (_, v) in zip(U1.tolist(), pairs)]
     assert solve_linear_arrays(U1, U2) == solve_linear_general(ref)
+
+
+def test_pixel_arrays_get_w_1():
+    """N x 2 integer pixel coordinates: the solution of the homogeneous rows (x, y, 1), alone or beside an N x 3
+    array (random matches: rank 8 at N = 8, rank 9 beyond, found by the residual check), and of true matches of a
+    plane z = 1 under a translation (a degenerate rank: the homography case)."""
+    r = random.Random(17)
+    for n in (8, 20, 60):
+        P1, P2 = (np.array([[r.randint(-500, 500), r.randint(-500, 500)] for _ in range(n)], dtype=np.int64)
+                  for _ in range(2))
+        H1, H2 = (np.hstack([P, np.ones((n, 1), dtype=np.int64)]) for P in (P1, P2))
+        ref = solve_linear_general([(Vector(a), Vector(b)) for a, b in zip(H1.tolist(), H2.tolist())])
+        assert solve_linear_arrays(P1, P2) == ref == solve_linear_arrays(H1, P2.astype(np.int32))
+        assert ref.rank == min(n, 9)
+    A = Matrix([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]])
+    B = Matrix([[1, 0, 0, 3], [0, 1, 0, -2], [0, 0, 1, 0]])           # a pure translation: w = 1 in both images
+    X = [Vector([x, y, 1, 1]) for x in range(-4, 5) for y in range(-3, 4)]
+    U1 = np.array([[int(c) for c in (A @ x)[:2]] for x in X], dtype=np.int64)
+    U2 = np.array([[int(c) for c in (B @ x)[:2]] for x in X], dtype=np.int64)
+    sol = solve_linear_arrays(U1, U2)
+    assert sol == solve_linear_general([(A @ x, B @ x) for x in X]) and sol.rank < 8

@@ -175,11 +175,12 @@ def solve_linear_fast(pairs: list) -> LinearSolution | None:
 
 
 def solve_linear_arrays(u1, u2) -> LinearSolution:
-    """:func:`solve_linear` for integer image points given as two N x 3 integer numpy arrays (row i: u_i and u'_i,
-    e.g. integer pixel coordinates with w = 1): the same :class:`LinearSolution` as ``solve_linear`` on the
-    ``Vector`` pairs of the same rows, without turning N x 6 numbers into ``fmpq`` and back.  Beyond 36 points, points
-    too large for the ``int64`` rows (``max|u| max|u'| >= 2^50``) and zero points go through the general path, which names the
-    zero point; anything that is not two N x 3 integer arrays is an :class:`~exactchiral.errors.InputError`."""
+    """:func:`solve_linear` for integer image points given as two integer numpy arrays, N x 3 (row i: u_i and
+    u'_i, homogeneous) or N x 2 (integer pixel coordinates, w = 1 implied): the same :class:`LinearSolution` as
+    ``solve_linear`` on the ``Vector`` pairs of the same rows, without turning N x 6 numbers into ``fmpq`` and
+    back.  Beyond 36 points, points too large for the ``int64`` rows (``max|u| max|u'| >= 2^50``) and zero points
+    go through the general path, which names the zero point; anything that is not two such integer arrays is an
+    :class:`~exactchiral.errors.InputError`."""
     U1, U2 = _integer_array(u1, "u1"), _integer_array(u2, "u2")
     if U1.shape != U2.shape:
         raise InputError(f"solve_linear_arrays: u1 has {len(U1)} points and u2 has {len(U2)}")
@@ -195,18 +196,21 @@ def solve_linear_arrays(u1, u2) -> LinearSolution:
 
 
 def _integer_array(u, what: str) -> np.ndarray:
-    """u as an N x 3 ``int64`` array (N >= 1), exactly, or an InputError naming ``what``."""
+    """u as an N x 3 ``int64`` array (N >= 1; an N x 2 array gets w = 1), exactly, or an InputError naming
+    ``what``."""
     if type(u) is np.ndarray and u.dtype == np.int64 and u.ndim == 2 and u.shape[1] == 3 and len(u):
         return u
     if not isinstance(u, np.ndarray) or u.dtype.kind not in "iu":
         kind = u.dtype if isinstance(u, np.ndarray) else type(u).__name__
-        raise InputError(f"solve_linear_arrays: {what} must be an integer numpy array (N x 3), not {kind}: "
-                         "rational points go through solve_linear")
-    if u.ndim != 2 or u.shape[1] != 3 or not len(u):
-        raise InputError(f"solve_linear_arrays: {what} must have shape (N, 3) with N >= 1, not {u.shape}")
+        raise InputError(f"solve_linear_arrays: {what} must be an integer numpy array (N x 3 or N x 2), not "
+                         f"{kind}: rational points go through solve_linear")
+    if u.ndim != 2 or u.shape[1] not in (2, 3) or not len(u):
+        raise InputError(f"solve_linear_arrays: {what} must have shape (N, 3) or (N, 2) with N >= 1, not "
+                         f"{u.shape}")
     if u.dtype.kind == "u" and u.itemsize == 8 and int(u.max()) >= 1 << 63:
         raise InputError(f"solve_linear_arrays: {what} has entries of 2^63 or more")
-    return u.astype(np.int64, copy=False)
+    u = u.astype(np.int64, copy=False)
+    return np.hstack([u, np.ones((len(u), 1), dtype=np.int64)]) if u.shape[1] == 2 else u
 
 
 def _solve_points(U1: np.ndarray, U2: np.ndarray, n: int) -> LinearSolution | None:
