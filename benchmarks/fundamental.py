@@ -153,6 +153,31 @@ def floor_call(pairs, form: str):
     return floor
 
 
+def python_elimination(rows: list) -> list:
+    """Fraction-free (Bareiss) forward elimination of an integer matrix in Python ints (the pivots taken in order,
+    nonzero on generic rows): the exact route that needs no python-flint, timed against the floor."""
+    M = [r[:] for r in rows]
+    prev = 1
+    for k in range(len(M)):
+        pk, p = M[k], M[k][k]
+        for i in range(k + 1, len(M)):
+            a = M[i][k]
+            M[i] = [(p * x - a * y) // prev for x, y in zip(M[i], pk)]
+        prev = p
+    return M
+
+
+def print_python_floor(repeat: int) -> None:
+    """The N = 8 floor against an exact solve without python-flint: Python-int elimination of the same rows."""
+    _, pairs = exact_instance(8, seed=8)
+    U1, U2 = integer_arrays(pairs)
+    rows = (U2[:, :, None] * U1[:, None, :]).reshape(8, 9).tolist()
+    tp = _best(lambda: python_elimination(rows), repeat)
+    tf = _best(floor_call(pairs, "integer"), repeat)
+    print(f"   N = 8 without python-flint: Python-int fraction-free forward elimination of the 8 x 9 rows alone "
+          f"{tp * 1e6:.1f} us, {tp / tf:.1f}x the floor ({tf * 1e6:.1f} us)")
+
+
 def bench_exact(sizes, cap: float, repeat: int) -> None:
     print("1. exact F from N exact correspondences: exactchiral vs sympy Matrix.nullspace in one process per sympy "
           f"ground type, interleaved, best of >= {repeat} samples each (cap {cap:g} s); 'floor' = the python-flint "
@@ -183,6 +208,8 @@ def bench_exact(sizes, cap: float, repeat: int) -> None:
                 print(f"{n:>7} {gt:>7} {r['ours']:>14.6f} {r['sympy']:>10.5f} {r['sympy'] / r['ours']:>7.0f} "
                       f"{r['floor']:>10.6f} {r['sympy'] / r['floor']:>8.0f}  ours rank 8 and = F(5.19): {ours_ok}; "
                       f"sympy null space = F: {ok}", flush=True)
+    if 8 in sizes:
+        print_python_floor(repeat)
 
 
 SAMPLE = 0.002   # seconds: a sample repeats a solve until it lasts this long (as timeit's autorange does)
