@@ -23,7 +23,8 @@
    the 6N ``fmpq`` coordinates into C; ``ceiling`` is the faster sympy's time over it, the largest ratio such a
    solve could reach.  At N = 8 it is below 50x in both forms (sympy's warm solve takes 0.6-1.4 ms, the two
    python-flint calls alone about 25 us); from rationals at N = 100 and 10^4 reading the coordinates out of their
-   ``fmpq`` (about 0.12-0.15 us each) bounds the ratio near 50-65x.  The load average is printed before and
+   ``fmpq`` (about 0.12-0.15 us each) bounds the ratio near 40-60x.  A last line times the exact route without
+   python-flint, a Python-int fraction-free elimination of the same 8 x 9 rows: 3.7x the floor here.  The load average is printed before and
    after: on a shared machine both sides slow down, not always equally.
 2. **Float normalised 8-point on 10^4 noisy correspondences** (the statue analogue's geometry, 10^4 random scene
    points, Gaussian noise 0.5 px): :func:`exactchiral.floating.eight_point.eight_point` (isotropic) against
