@@ -337,7 +337,7 @@ def filter_signs(P: np.ndarray, T: np.ndarray) -> np.ndarray:
     """Stage 1: sign(P) where |P| > T, else UNDECIDED (T broadcastable to P)."""
     with _quiet():
         sure = np.abs(P) > T
-    out = np.sign(P).astype(np.int8)
+        out = np.sign(P).astype(np.int8)      # NaN (an overflowed inf - inf) casts to 0, then UNDECIDED: no warning
     out[~sure] = UNDECIDED
     return out
 
