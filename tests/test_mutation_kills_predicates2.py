@@ -117,3 +117,12 @@ def test_an_overflowing_inf_minus_inf_raises_no_warning():
         a = pr.pair_signs(F, Q, np.array([0]), np.array([0]))
         b = pr.form_signs(Q, F)
     assert int(a[0]) == int(b[0, 0]) == _exact(form, Q[0]) == 1
+
+
+def test_prepared_forms_have_the_documented_shapes_and_types():
+    """``expansions`` is (4, L, k) with L the longest exact expansion (1 for integer forms below 2^53, 2 for
+    2^400 + 1 scaled to 1 + 2^-400); ``eligible`` and ``zero`` are bool arrays, also for no forms at all."""
+    assert pr.prepare_forms([(1, 2, 3, 4), (0, 0, 0, 0)]).expansions.shape == (4, 1, 2)
+    assert pr.prepare_forms([(2 ** 400 + 1, 1, 0, 0)]).expansions.shape == (4, 2, 1)
+    empty = pr.prepare_forms([])
+    assert empty.eligible.dtype == bool and empty.zero.dtype == bool and empty.approx.shape == (0, 4)
