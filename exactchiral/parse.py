@@ -250,7 +250,10 @@ def parse_matrix(data, name: str | None = "matrix", ncols: int | None = None) ->
 
 
 def _slow_matrix(data, name: str) -> fmpq_mat:
-    if type(data).__module__.startswith("sympy"):
+    empty_ncols = 0  # the number of columns of a matrix without rows (a sympy matrix knows it; a row list does not)
+    if type(data).__module__.startswith("sympy") and hasattr(data, "tolist"):
+        shape = tuple(getattr(data, "shape", ()))
+        empty_ncols = shape[1] if len(shape) == 2 else 0
         data = data.tolist()
     prefix = f"{name}: " if name else ""
     try:
@@ -263,7 +266,7 @@ def _slow_matrix(data, name: str) -> fmpq_mat:
             if _is_sequence(x):
                 raise ShapeError(f"{prefix}matrix entry ({i}, {j}) is itself a sequence")
             entries.append(to_rational(x))
-    return fmpq_mat(len(r), len(r[0]) if r else 0, entries)
+    return fmpq_mat(len(r), len(r[0]) if r else empty_ncols, entries)
 
 
 def _is_sequence(x) -> bool:
