@@ -69,7 +69,8 @@ def test_empty_inputs_give_matrices_without_rows_of_the_right_width():
     for data, ncols, shape in [(None, None, (0, 0)), (None, 3, (0, 3)), ([], None, (0, 0)), ((), 2, (0, 2)),
                                (np.zeros((0, 3)), None, (0, 3)), (np.zeros((0, 3)), 3, (0, 3)),
                                (np.zeros((0, 0)), 3, (0, 3)), (sympy.zeros(0, 3), 3, (0, 3)),
-                               (sympy.zeros(0, 3), None, (0, 3)), (iter(()), None, (0, 0))]:
+                               (sympy.zeros(0, 3), None, (0, 3)), (sympy.Array([]), None, (0, 0)),
+                               (iter(()), None, (0, 0))]:
         M = parse_matrix(data, ncols=ncols)
         assert (M.nrows(), M.ncols()) == shape, (data, ncols)
     with pytest.raises(ShapeError, match="^blk has 1 columns, expected 3$"):
@@ -77,9 +78,12 @@ def test_empty_inputs_give_matrices_without_rows_of_the_right_width():
 
 
 def test_a_sympy_object_that_is_not_a_matrix_is_refused_with_a_shape_error():
-    """A sympy number where a matrix belongs is a ShapeError naming the field (it was an AttributeError: fixed)."""
+    """A sympy number (it was an AttributeError: fixed) or a 1-d sympy array where a matrix belongs is a
+    ShapeError naming the field."""
     with pytest.raises(ShapeError, match="^F: 3 is not a list of rows$"):
         parse_matrix(sympy.Integer(3), "F")
+    with pytest.raises(ShapeError, match=r"^F: matrix row 0 is not a sequence \(got 1\)$"):
+        parse_matrix(sympy.Array([1, 2]), "F")
 
 
 def test_exact_matrix_objects_are_taken_as_they_are():
@@ -131,6 +135,12 @@ def test_duck_typed_inputs_with_a_dtype_but_no_ndim_are_read_by_iteration():
     M = parse_matrix(_ArrayLike([[1, 2], [3, 4]], dtype=dt, tolist=lambda: [[9, 9], [9, 9]]))
     assert M == fmpq_mat(2, 2, [1, 2, 3, 4])
     assert parse_vector(_ArrayLike([1, 2], dtype=dt)) == [1, 2]
+    assert parse_matrix(_ArrayLike([[1, 2]], dtype=dt)) == fmpq_mat(1, 2, [1, 2])  # no tolist either
+
+
+def test_an_iterable_with_two_dimensions_but_no_dtype_is_read_by_iteration():
+    """An iterable of rows with ``ndim == 2`` but no ``dtype`` / ``tolist`` is read row by row."""
+    assert parse_matrix(_ArrayLike([[1, 2], [3, 4]], ndim=2)) == fmpq_mat(2, 2, [1, 2, 3, 4])
 
 
 def test_an_object_with_ndim_but_no_tolist_is_checked_row_by_row():

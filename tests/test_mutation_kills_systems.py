@@ -51,6 +51,15 @@ def test_a_homogeneous_witness_is_the_lp_point_inside_the_box():
         assert all(abs(w) <= 1 for w in res.witness) and max(abs(w) for w in res.witness) == 1
 
 
+def test_the_inhomogeneous_start_vertex_is_the_all_ones_corner_of_the_box():
+    """The inhomogeneous start basis (``t <= x0``, ``x0 <= 1``, ``x_j <= 1``) is the vertex x = (1, ..., 1),
+    x0 = t = 1; a system that this corner satisfies with slack >= 1 gets it as its witness."""
+    res = feasible(strict=[[1, 0, 0], [0, 1, 0], [0, 0, 1]], strict_rhs=[-1, -1, -1])
+    assert res.feasible and list(res.witness) == [1, 1, 1]
+    res = feasible(strict=[[1, 0], [0, 1]], strict_rhs=[-1, -1], nonstrict=[[1, 1]], nonstrict_rhs=[-3])
+    assert res.feasible and list(res.witness) == [1, 1]
+
+
 def test_the_start_row_is_the_first_nonzero_row_of_least_l1_norm_among_the_first_16():
     """The documented choice of the homogeneous start row: smallest l1 norm among rows 0..15, zero rows skipped,
     the first one on ties (row 16 and later are not looked at)."""
