@@ -252,7 +252,7 @@ def parse_matrix(data, name: str | None = "matrix", ncols: int | None = None) ->
 def _slow_matrix(data, name: str) -> fmpq_mat:
     empty_ncols = 0  # the number of columns of a matrix without rows (a sympy matrix knows it; a row list does not)
     if type(data).__module__.startswith("sympy") and hasattr(data, "tolist"):
-        shape = tuple(getattr(data, "shape", ()))
+        shape = tuple(data.shape)  # every sympy class with tolist has a shape (matrices, NDimArray, ...)
         empty_ncols = shape[1] if len(shape) == 2 else 0
         data = data.tolist()
     prefix = f"{name}: " if name else ""
