@@ -173,8 +173,10 @@ def print_python_floor(repeat: int) -> None:
     _, pairs = exact_instance(8, seed=8)
     U1, U2 = integer_arrays(pairs)
     rows = (U2[:, :, None] * U1[:, None, :]).reshape(8, 9).tolist()
-    tp = _best(lambda: python_elimination(rows), repeat)
-    tf = _best(floor_call(pairs, "integer"), repeat)
+    floor, tp, tf = floor_call(pairs, "integer"), None, None
+    for _ in range(ROUNDS):     # alternating, as in the worker: a change of the machine's speed reaches both
+        a, b = _best(lambda: python_elimination(rows), repeat, TOTAL / ROUNDS), _best(floor, repeat, TOTAL / ROUNDS)
+        tp, tf = min(a, tp or a), min(b, tf or b)
     print(f"   N = 8 without python-flint: Python-int fraction-free forward elimination of the 8 x 9 rows alone "
           f"{tp * 1e6:.1f} us, {tp / tf:.1f}x the floor ({tf * 1e6:.1f} us)")
 
