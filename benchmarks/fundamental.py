@@ -19,13 +19,13 @@
       sympy from the same integers as Python lists (outside its timer), building the rows included.
 
    The ``floor`` column times, alone, the python-flint calls that any exact solve on python-flint makes
-   (:func:`floor_time`): the null space of 8 rows entered as an 8 x 9 ``fmpz_mat`` and, from rationals, reading
-   the 6N ``fmpq`` coordinates into C; ``ceiling`` is the faster sympy's time over it, the largest ratio such a
-   solve could reach.  At N = 8 it is below 50x in both forms (sympy's warm solve takes 0.6-1.4 ms, the two
+   (:func:`floor_call`): the null space of 8 rows entered as an 8 x 9 ``fmpz_mat`` and, from rationals, reading
+   the 6N ``fmpq`` coordinates into C; ``ceiling`` is sympy's time over it, the largest ratio such a solve could
+   reach.  At N = 8 it is below 50x in both forms (sympy's warm solve takes 0.6-1.4 ms, the two
    python-flint calls alone about 25 us); from rationals at N = 100 and 10^4 reading the coordinates out of their
    ``fmpq`` (about 0.12-0.15 us each) bounds the ratio near 40-60x.  A last line times the exact route without
-   python-flint, a Python-int fraction-free elimination of the same 8 x 9 rows: 3.7x the floor here.  The load average is printed before and
-   after: on a shared machine both sides slow down, not always equally.
+   python-flint, a Python-int fraction-free elimination of the same 8 x 9 rows: 3.5-3.7x the floor here.  The
+   load average is printed before and after: on a shared machine both sides slow down, not always equally.
 2. **Float normalised 8-point on 10^4 noisy correspondences** (the statue analogue's geometry, 10^4 random scene
    points, Gaussian noise 0.5 px): :func:`exactchiral.floating.eight_point.eight_point` (isotropic) against
    ``cv2.findFundamentalMat(..., cv2.FM_8POINT)``, best of ``--repeat`` runs each; the two estimates agree (the

@@ -95,8 +95,8 @@ def point_bound(U1: np.ndarray, U2: np.ndarray) -> int | None:
 def bilinear_residuals_vanish(U1: np.ndarray, U2: np.ndarray, f: list, m: int) -> bool | None:
     """Whether ``u'_i^T F u_i = 0`` for every i (F the 3x3 of the integer 9-list f, row-major; U1, U2 the points,
     N x 3 ``int64`` with ``max|u| max|u'| <= m``, no zero point), exactly, without forming A: ``G = U2 F``, then the
-    row sums of ``G * U1`` (a product with (1, 1, 1)).  Every intermediate is below ``9 m max|f|`` in modulus (``|G| <= 3 max|u'| max|f|``,
-    ``max|u'| <= m``), so when that is below 2^63 ``int64`` is exact; else None."""
+    row sums of ``G * U1`` (a product with (1, 1, 1)).  Every intermediate is below ``9 m max|f|`` in modulus
+    (``|G| <= 3 max|u'| max|f|``, ``max|u'| <= m``), so when that is below 2^63 ``int64`` is exact; else None."""
     fmax = max(map(abs, f))
     if 9 * m * fmax >= 1 << 63:
         return None
