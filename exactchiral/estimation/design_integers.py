@@ -84,8 +84,8 @@ _ONES_INT = np.ones(3, dtype=np.int64)
 def point_bound(U1: np.ndarray, U2: np.ndarray) -> int | None:
     """``max|u| max|u'|`` over integer points (N x 3 ``int64`` each), exactly, or None when a point is zero (or,
     harmlessly, when the moduli of a point's coordinates sum to a multiple of 2^64: such a point has a coordinate
-    of modulus above 2^62, which the fast path refuses anyway).  ``np.abs`` is read as ``uint64``, where the most negative ``int64``
-    (whose ``np.abs`` wraps to itself) reads as 2^63, its true modulus."""
+    of modulus above 2^62, which the fast path refuses anyway).  ``np.abs`` is read as ``uint64``, where the most
+    negative ``int64`` (whose ``np.abs`` wraps to itself) reads as 2^63, its true modulus."""
     a1, a2 = np.abs(U1).view(np.uint64), np.abs(U2).view(np.uint64)
     if not ((a1 @ _ONES).all() and (a2 @ _ONES).all()):
         return None
