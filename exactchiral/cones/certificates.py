@@ -141,6 +141,15 @@ def _vec(v, name: str, length: int | None = None) -> list:
     return out
 
 
+def _given_vec(v, name: str) -> list:
+    """A vector that must be given (no length to default to): ``None`` is a format error naming it (the private
+    :class:`_Fail` of :func:`_vec` is read inside a check only)."""
+    try:
+        return _vec(v, name)
+    except _Fail as e:
+        raise CertificateFormatError(str(e)) from None
+
+
 def _mat(M, name: str, ncols: int | None) -> list:
     if M is None:
         return []
@@ -235,8 +244,9 @@ def _lp_question(q: dict) -> tuple:
     c = _vec(q["c"], "c")
     n = len(c)
     Aub, Aeq = _mat(q.get("A_ub"), "A_ub", n), _mat(q.get("A_eq"), "A_eq", n)
-    bub = _question_vec(q.get("b_ub"), "b_ub", len(Aub)) if Aub else []
-    beq = _question_vec(q.get("b_eq"), "b_eq", len(Aeq)) if Aeq else []
+    # a right-hand side without its rows is malformed too (solve_lp and check_feasibility refuse it)
+    bub = _question_vec(q.get("b_ub"), "b_ub", len(Aub))
+    beq = _question_vec(q.get("b_eq"), "b_eq", len(Aeq))
     lo, hi = _bounds(q.get("bounds"), n)
     return c, Aub, bub, Aeq, beq, lo, hi, _bool(q.get("maximize", True), "maximize")
 
@@ -434,9 +444,9 @@ def check_cone_membership(generators, x, certificate, explain: bool = False):
     """``certificate = ("in", lambdas)``: lambdas >= 0 with sum lambda_i u_i = x;
     ``("out", y)``: y^T u_i >= 0 for all i and y^T x < 0 (y in K* separates x from K)."""
     G = _gens(generators)
-    xv = _vec(x, "x")
+    xv = _given_vec(x, "x")
     kind, data = _kind(certificate)
-    vec = _vec(data, "lambdas" if kind == "in" else "y")
+    vec = _given_vec(data, "lambdas" if kind == "in" else "y")
 
     def run():
         if kind == "in":
@@ -463,7 +473,7 @@ def _check_dual(generators, y, certificate, strict: bool, explain: bool):
     """K^* (``strict=False``: y^T u_i >= 0) or its strict set (``strict=True``: y^T u_i > 0) for every i:
     ``("in", None)``; ``("out", i)`` names a generator where it fails."""
     G = _gens(generators)
-    yv = _vec(y, "y")
+    yv = _given_vec(y, "y")
     kind, data = _kind(certificate)
     i = _index(data, "the named generator") if kind == "out" else None
     if G and len(yv) != len(G[0]):
@@ -502,7 +512,7 @@ def check_remark1(A, W, result, explain: bool = False):
     Wm = _gens(W)
     if Am and Wm and len(Am[0]) != len(Wm[0]):
         raise CertificateFormatError(f"A has {len(Am[0])} columns but the w_j have {len(Wm[0])} entries")
-    y = _vec(_get(result, "y"), "y")
+    y = _given_vec(_get(result, "y"), "y")
     val = _num(_get(result, "value"))
     d = len(Wm[0]) if Wm else len(Am[0]) if Am else len(y)
 
