@@ -58,3 +58,22 @@ def test_the_highs_hint_is_used_on_large_lps_and_never_changes_the_answer():
     h, a = solve_lp(**q, hint="highs"), solve_lp(**q, hint="auto")
     assert h.stats.get("lowdim") and h.stats.get("hint") == "highs" and a.stats.get("hint") != "highs"
     assert h.value == a.value and check_lp(q, h) and check_lp(q, a)
+
+
+def test_equations_that_fix_the_point_and_equations_alone():
+    """Equations that determine x uniquely (no free direction left: the reduced problem has no columns), with
+    inequalities that the point satisfies (optimal) or violates (infeasible, a Farkas certificate); and an LP of
+    equations only, with neither inequality rows nor bounds.  Every answer re-verified by the checker."""
+    eq = dict(A_eq=[[1, 0], [0, 1]], b_eq=[1, 2])
+    q = dict(c=[3, -1], A_ub=[[1, 1]], b_ub=[5], **eq)
+    res = solve_lp(**q)
+    assert res.status == "optimal" and list(res.x) == [1, 2] and res.value == 1 and check_lp(q, res)
+    q = dict(c=[3, -1], A_ub=[[1, 1]], b_ub=[2], bounds=[(0, None), (None, 3)], **eq)
+    res = solve_lp(**q)
+    assert res.status == "infeasible" and check_lp(q, res)
+    q = dict(c=[1, 1], A_eq=[[1, 1]], b_eq=[1])
+    res = solve_lp(**q)
+    assert res.status == "optimal" and res.value == 1 and list(res.y_eq) == [1] and check_lp(q, res)
+    q = dict(c=[1, 1], A_eq=[[1, 1], [2, 2]], b_eq=[1, 3])
+    res = solve_lp(**q)
+    assert res.status == "infeasible" and check_lp(q, res)
