@@ -83,7 +83,7 @@ def test_columns_are_read_as_vectors_and_matrices_are_not():
 def test_a_non_integer_index_is_refused_naming_it():
     """``n`` of a systems question and the generator index of a dual 'out' certificate must be integers: the
     refusal names the field and shows the value, also when the conversion itself fails."""
-    class Intish:  # its type name contains 'int' but int() fails on it
+    class Pint:  # its type name contains "int" but int() fails on it
         def __int__(self):
             raise TypeError("no")
 
@@ -91,7 +91,7 @@ def test_a_non_integer_index_is_refused_naming_it():
         check_feasibility({"n": 1.5, "nonstrict": [[1]], "nonstrict_rhs": [1]}, {"status": "feasible",
                                                                                "witness": [0]})
     with pytest.raises(CertificateFormatError, match=r"^n must be an integer index, got <"):
-        check_feasibility({"n": Intish(), "nonstrict": [[1]], "nonstrict_rhs": [1]}, {"status": "feasible",
+        check_feasibility({"n": Pint(), "nonstrict": [[1]], "nonstrict_rhs": [1]}, {"status": "feasible",
                                                                                     "witness": [0]})
 
 
