@@ -77,3 +77,11 @@ def test_equations_that_fix_the_point_and_equations_alone():
     q = dict(c=[1, 1], A_eq=[[1, 1], [2, 2]], b_eq=[1, 3])
     res = solve_lp(**q)
     assert res.status == "infeasible" and check_lp(q, res)
+
+
+def test_more_inequality_rows_than_bound_rows():
+    """Three (redundant) inequality rows and one lower bound: the bound row is appended after the A_ub rows
+    (the general path's row count is rows plus bounds); the optimum and its multipliers check."""
+    q = dict(c=[1], A_ub=[[1], [1], [2]], b_ub=[1, 2, 3], bounds=[(0, None)])
+    res = solve_lp(**q)
+    assert res.status == "optimal" and res.value == 1 and check_lp(q, res)
