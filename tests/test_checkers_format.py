@@ -213,3 +213,39 @@ def test_signing_and_euclidean_format():
 def test_format_errors_name_the_field(call, words):
     with pytest.raises(CertificateFormatError, match=words):
         call()
+
+
+def test_long_number_strings_are_read_up_to_the_documented_limits():
+    """Python's int() refuses strings of more than 4300 digits; the checkers' limits (MAX_BITS, _MAX_CHARS) admit
+    far longer ones, so they are read in pieces: an LP certificate whose optimum is written with 8000 digits (as
+    an integer, a ratio, a decimal, with an exponent) is checked exactly, a wrong one by one unit in the last
+    digit rejected, malformed long strings and numbers past the bit limit refused with their reason."""
+    import sys
+
+    from exactchiral.cones.certificates import MAX_BITS
+    from exactchiral.errors import CertificateFormatError
+    digits = "1234567890" * 800
+    old = sys.get_int_max_str_digits()
+    sys.set_int_max_str_digits(0)
+    try:
+        big = int(digits)
+    finally:
+        sys.set_int_max_str_digits(old)
+    # max x s.t. x <= big: optimum big, dual y = 1
+    q = {"c": [1], "A_ub": [[1]], "b_ub": [digits]}
+    for x in (digits, f"{digits}/1", f"{digits}.000", f"{digits[:-1]}.{digits[-1]}e1", f"+{digits}"):
+        assert check_lp(q, SimpleNamespace(status="optimal", x=[x], y_ub=[1], y_eq=[], objective=x))
+    assert big % 10 == 0
+    off = digits[:-1] + "1"                                     # big + 1: one unit past the bound
+    assert not check_lp(q, SimpleNamespace(status="optimal", x=[off], y_ub=[1], y_eq=[], objective=off))
+    assert not check_lp({"c": [1], "A_ub": [[1]], "b_ub": [f"-{digits}/7"]},
+                        SimpleNamespace(status="optimal", x=[digits], y_ub=[1], y_eq=[], objective=digits))
+    assert check_lp({"c": [-1], "A_ub": [[-1]], "b_ub": [f"0.{digits}"]},
+                    SimpleNamespace(status="optimal", x=[f"-0.{digits}"], y_ub=[1], y_eq=[],
+                                    objective=f"0.{digits}"))
+    for bad in (digits + "x", digits + "/-3", digits + "..1", "1_" + digits, digits + "/", "/" + digits):
+        with pytest.raises(CertificateFormatError, match="is not a number"):
+            check_lp(q, SimpleNamespace(status="optimal", x=[bad], y_ub=[1], y_eq=[], objective=digits))
+    huge = "9" * (MAX_BITS // 3 + 10)                           # more than MAX_BITS bits, fewer characters
+    with pytest.raises(CertificateFormatError, match="bits"):
+        check_lp(q, SimpleNamespace(status="optimal", x=[huge], y_ub=[1], y_eq=[], objective=digits))

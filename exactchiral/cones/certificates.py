@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import math
 import operator
+import re
 from decimal import Decimal
 from fractions import Fraction
 
@@ -54,6 +55,36 @@ def _small(n: int, x) -> int:
     if n.bit_length() > MAX_BITS:
         raise CertificateFormatError(f"a number of more than {MAX_BITS} bits is refused unread")
     return n
+
+
+#: strings up to this long go to Fraction; Python refuses int() of more than 4300 digits
+#: (``sys.get_int_max_str_digits()``), so longer ones, which the limits above admit, are read by :func:`_long_string`
+_INT_DIGITS = 4000
+_DECIMAL = re.compile(r"([+-]?)(\d*)(?:\.(\d*))?(?:[eE]([+-]?\d+))?")
+_RATIO = re.compile(r"([+-]?\d+)/(\d+)")
+
+
+def _digits(s: str) -> int:
+    """int of a string of decimal digits of any length, in pieces of at most :data:`_INT_DIGITS` digits."""
+    if len(s) <= _INT_DIGITS:
+        return int(s)
+    h = len(s) // 2
+    return _digits(s[:h]) * 10 ** (len(s) - h) + _digits(s[h:])
+
+
+def _long_string(t: str) -> Fraction:
+    """A long number string as a Fraction: ``[+-]p/q`` or ``[+-]digits[.digits][e[+-]digits]`` (the forms of
+    Fraction, without underscores); a ValueError otherwise."""
+    m = _RATIO.fullmatch(t)
+    if m:
+        sign = -1 if m.group(1).startswith("-") else 1
+        return Fraction(sign * _digits(m.group(1).lstrip("+-")), _digits(m.group(2)))
+    m = _DECIMAL.fullmatch(t)
+    if not m or not (m.group(2) or m.group(3)):
+        raise ValueError(t)
+    whole, frac, exp = m.group(2) or "0", m.group(3) or "", int(m.group(4) or 0)
+    value = Fraction(_digits(whole + frac) if (whole + frac) else 0) * Fraction(10) ** (exp - len(frac))
+    return -value if m.group(1) == "-" else value
 
 
 def _num(x):
@@ -88,9 +119,10 @@ def _num(x):
         if too_large:   # outside the try: a CertificateFormatError is a ValueError, and this message is the reason
             raise CertificateFormatError(f"string {x!r} has an exponent too large to read")
         try:
-            return _num(Fraction(t))
+            v = Fraction(t) if len(t) <= _INT_DIGITS else _long_string(t)
         except (ValueError, ZeroDivisionError, OverflowError, IndexError):
             raise CertificateFormatError(f"string {x!r} is not a number") from None
+        return _num(v)     # outside the try: the bit limit names itself
     if hasattr(x, "p") and hasattr(x, "q"):  # flint fmpq, sympy Rational
         return _num(Fraction(int(x.p), int(x.q)))
     mod = type(x).__module__ or ""
