@@ -206,7 +206,8 @@ def _bool(x, name: str) -> bool:
 
 
 def _index(i, name: str) -> int:
-    if isinstance(i, bool) or type(i).__name__ in ("bool_", "bool") or not (isinstance(i, int) or "int" in type(i).__name__):
+    if (isinstance(i, bool) or type(i).__name__ in ("bool_", "bool")
+            or not (isinstance(i, int) or "int" in type(i).__name__)):
         raise CertificateFormatError(f"{name} must be an integer index, got {i!r}")
     try:
         return int(i)
