@@ -118,7 +118,8 @@ def test_exponents_up_to_the_limit_are_read():
 
 def test_vectors_up_to_the_entry_limit_are_read(monkeypatch):
     """A vector of exactly ``MAX_ENTRIES`` entries is read, one of more (or a matrix of more rows) is refused
-    unread naming the field (the limit lowered to 3 here: the comparison, not the memory of a 2^24-entry list, is under test)."""
+    unread naming the field (the limit lowered to 3 here: the comparison, not the memory of a 2^24-entry list, is
+    under test)."""
     monkeypatch.setattr(certificates, "MAX_ENTRIES", 3)
     q = {"c": [1, 1, 1], "A_ub": [[1, 0, 0], [0, 1, 0], [0, 0, 1]], "b_ub": [1, 1, 1]}
     assert check_lp(q, {"status": "optimal", "x": [1, 1, 1], "y_ub": [1, 1, 1]})
