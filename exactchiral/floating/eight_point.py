@@ -104,20 +104,7 @@ def closest_singular(F) -> np.ndarray:
 def isotropic_transform(p) -> np.ndarray:
     """T (3x3) of §2:3.4 "Isotropic Scaling": the centroid to the origin, then one scale factor so that the mean
     distance from the origin is sqrt 2."""
-    return _isotropic_scale(pixels(p))[0]
-
-
-def _isotropic_scale(x) -> tuple:
-    """(T, s, d) for (N, 2) pixel coordinates x: T of :func:`isotropic_transform`, its scale s and the centred
-    points d = x - c."""
-    n = len(x)
-    c = np.ones(n) @ x / n  # the centroid (a matrix-vector product: a column-wise mean of an (N, 2) array is slower)
-    d = x - c
-    mean_dist = np.sqrt(np.einsum("ij,ij->i", d, d)).sum() / n
-    if mean_dist == 0:
-        raise ValueError("all points coincide: isotropic scaling is undefined")
-    s = np.sqrt(2.0) / mean_dist
-    return _isotropic_matrix(s, c), s, d
+    return _isotropic_columns(pixels(p))[0]
 
 
 def _isotropic_matrix(s, c) -> np.ndarray:
@@ -126,19 +113,20 @@ def _isotropic_matrix(s, c) -> np.ndarray:
 
 
 def _isotropic(x) -> tuple:
-    """(T, T u as (N, 3) homogeneous rows) for (N, 2) pixel coordinates x: the transformed points s (x - c) are
-    formed directly, without the product with T."""
-    T, s, d = _isotropic_scale(x)
+    """(T, T u as (N, 3) homogeneous rows) for (N, 2) pixel coordinates x: the transformed points s (x - c) of
+    :func:`_isotropic_columns`, formed directly (without the product with T), as rows."""
+    T, d = _isotropic_columns(x)
     h = np.empty((len(x), 3))
-    np.multiply(d, s, out=h[:, :2])
+    h[:, :2] = d.T
     h[:, 2] = 1.0
     return T, h
 
 
 def _isotropic_columns(x) -> tuple:
-    """(T, the transformed pixel coordinates s (x - c) as a (2, N) array) for (N, 2) pixel coordinates x: the
-    values of :func:`_isotropic` (the centroid by the same matrix-vector product, the same distances and sums),
-    computed in the transposed layout used by :func:`eight_point`.  The rows of a (2, N) array are contiguous, so
+    """(T, the transformed pixel coordinates s (x - c) as a (2, N) array) for (N, 2) pixel coordinates x: the one
+    computation of the isotropic scaling (:func:`isotropic_transform` and :func:`_isotropic` read it), in the
+    transposed layout used by :func:`eight_point`; the centroid is a matrix-vector product (a column-wise mean of
+    an (N, 2) array is slower).  The rows of a (2, N) array are contiguous, so
     the centring, the distances and the scaling are each a loop of length N; on an (N, 2) array numpy runs N inner
     loops of length 2, several times slower (at N = 10^4: about 80-90 us here against 300-340 us)."""
     n = len(x)
