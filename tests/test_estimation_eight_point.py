@@ -23,23 +23,9 @@ from exactchiral.floating import eight_point as ep
 from exactchiral.numbers import Matrix, Vector, projectively_equal
 from exactchiral.optional import optional_module
 from exactchiral.tensors import fundamental_matrix
-from exactchiral.tensors.instances import generic_cameras, world_point
+from _exact_scenes import scene_pairs
 
 scipy_missing = pytest.mark.skipif(optional_module("scipy.optimize") is None, reason="scipy not installed")
-
-
-def scene_pairs(seed: int, n: int, planar: bool = False):
-    r = random.Random(seed)
-    A, B = generic_cameras(r, 2, height=6)
-    pairs = []
-    while len(pairs) < n:
-        X = world_point(r, [A, B])
-        if planar:
-            X = Vector([X[0], X[1], 0, X[3] or 1])
-        u, v = A.matrix @ X, B.matrix @ X
-        if not (u.is_zero() or v.is_zero()):
-            pairs.append((u, v))
-    return (A, B), pairs
 
 
 def as_float(pairs):

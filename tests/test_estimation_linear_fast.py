@@ -17,21 +17,12 @@ from exactchiral.estimation.linear_fundamental import (PREFIX, SMALL, first_inde
                                                        solve_linear_general)
 from exactchiral.numbers import Matrix, Vector
 from exactchiral.tensors import epipole
-from exactchiral.tensors.instances import generic_cameras, world_point
+from _exact_scenes import scene_pairs
 
 
-def scene(seed: int, n: int, planar: bool = False, height: int = 20):
-    r = random.Random(seed)
-    A, B = generic_cameras(r, 2, height=height)
-    pairs = []
-    while len(pairs) < n:
-        X = world_point(r, [A, B], height=50)
-        if planar:
-            X = Vector([X[0], X[1], 0, X[3] or 1])
-        u, v = A.matrix @ X, B.matrix @ X
-        if not (u.is_zero() or v.is_zero()):
-            pairs.append((u, v))
-    return (A, B), pairs
+def scene(seed: int, n: int, planar: bool = False):
+    """The scenes of these tests: cameras of height 20, world points of height 50."""
+    return scene_pairs(seed, n, planar, camera_height=20, point_height=50)
 
 
 def same(pairs):
