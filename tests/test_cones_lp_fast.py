@@ -31,6 +31,17 @@ def random_rows(rng, n, bits):
     return [[rng.randint(-(2 ** bits), 2 ** bits) for _ in range(n + 1)] for _ in range(n)]
 
 
+def nonsingular_bases(rng, draws: int, bits: int):
+    """``(n, rows, _Adjugate)`` for each of ``draws`` random n x (n + 1) row sets (n in 1..6) whose leading n x n
+    block is nonsingular (the singular draws are skipped)."""
+    for _ in range(draws):
+        n = rng.randint(1, 6)
+        rows = random_rows(rng, n, bits)
+        B = _Adjugate.of(rows, n)
+        if B is not None:
+            yield n, rows, B
+
+
 # ---------------------------------------------------------------------------------------------------------------
 # the adjugate and its update
 # ---------------------------------------------------------------------------------------------------------------
@@ -67,12 +78,7 @@ def test_adjugate_equals_flint_through_a_chain_of_row_replacements(bits):
 
 def test_adjugate_solves_agree_with_flint():
     rng = random.Random(3)
-    for _ in range(60):
-        n = rng.randint(1, 6)
-        rows = random_rows(rng, n, 6)
-        B = _Adjugate.of(rows, n)
-        if B is None:
-            continue
+    for n, rows, B in nonsingular_bases(rng, 60, 6):
         A = fmpq_mat([r[:n] for r in rows])
         b = [rng.randint(-50, 50) for _ in range(n)]
         xnum, det = B.solve(b)
@@ -138,12 +144,7 @@ class _Stub:
 def test_integer_ratio_test_equals_the_rational_one(seed):
     rng = random.Random(seed)
     cases = {"none": 0, "tie": 0, "nonzero": 0}
-    for _ in range(300):
-        n = rng.randint(1, 6)
-        rows = random_rows(rng, n, 3)
-        B = _Adjugate.of(rows, n)
-        if B is None:
-            continue
+    for n, rows, B in nonsingular_bases(rng, 300, 3):
         # the first basis B0 (P = A_B0^T: its columns are the rows of B0): fresh rows, or some rows of the current
         # basis (whose columns of G are unit vectors, a shortcut of _leaving)
         basis = list(range(n))
