@@ -54,7 +54,7 @@ import numpy as np  # noqa: E402
 from flint import fmpq_mat, fmpz_mat  # noqa: E402
 
 from exactchiral.estimation import eight_point_scenes as es  # noqa: E402
-from exactchiral.estimation.design_integers import integer_vector  # noqa: E402
+from exactchiral.estimation.design_integers import design_rows, integer_vector  # noqa: E402
 from exactchiral.estimation.linear_fundamental import solve_linear, solve_linear_arrays  # noqa: E402
 from exactchiral.floating import eight_point as ep  # noqa: E402
 from exactchiral.numbers import Vector, projectively_equal  # noqa: E402
@@ -143,7 +143,7 @@ def floor_call(pairs, form: str):
     reading the 6N ``fmpq`` coordinates out of the Python objects (one ``fmpq_mat``, entered by python-flint's C
     loop).  sympy's time over its time is the largest ratio that an exact solve on python-flint can reach."""
     U1, U2 = integer_arrays(pairs[:8])
-    head = (U2[:, :, None] * U1[:, None, :]).reshape(len(U1), 9).ravel().tolist()
+    head = design_rows(U1, U2).ravel().tolist()
     coords = [x for u, v in pairs for x in (*u._e, *v._e)]
 
     def floor():
@@ -172,7 +172,7 @@ def print_python_floor(repeat: int) -> None:
     """The N = 8 floor against an exact solve without python-flint: Python-int elimination of the same rows."""
     _, pairs = exact_instance(8, seed=8)
     U1, U2 = integer_arrays(pairs)
-    rows = (U2[:, :, None] * U1[:, None, :]).reshape(8, 9).tolist()
+    rows = design_rows(U1, U2).tolist()
     floor, tp, tf = floor_call(pairs, "integer"), None, None
     for _ in range(ROUNDS):     # alternating, as in the worker: a change of the machine's speed reaches both
         a, b = _best(lambda: python_elimination(rows), repeat, TOTAL / ROUNDS), _best(floor, repeat, TOTAL / ROUNDS)
